@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "plant/actuator.h"
+#include "plant/aircraft_model.h"
+#include "plant/surface_fault.h"
+
+namespace fdisim::plant {
+
+/// The plant block: actuators with faults, then the rigid body integrated with fixed-step RK4.
+///
+/// Step contract: output k is the state at t_k = k * dt. step(k, in) takes the commands of
+/// step k-1 (the plant's input is the loop's one delayed edge), advances the actuators by one
+/// base step, and integrates the rigid body from t_{k-1} to t_k in `substeps` RK4 substeps
+/// with each surface moving linearly from its position at t_{k-1} to its position at t_k.
+class AircraftPlant {
+ public:
+  struct Params {
+    AircraftParams aircraft;
+    std::int64_t dt_ns = 5'000'000;     ///< base step [ns]
+    int substeps = 1;                   ///< RK4 substeps per base step, >= 1
+    RigidBodyState initial_state;
+    SurfaceVector initial_deflection_rad;  ///< size = number of surfaces
+    double initial_throttle = 0.0;
+    std::vector<StuckSurfaceFault> faults;
+    Eigen::Vector3d wind_N_mps = Eigen::Vector3d::Zero();  ///< constant wind (later issues: turbulence)
+  };
+
+  struct Input {
+    SurfaceVector command_rad;  ///< one per surface [rad]
+    double throttle_cmd = 0.0;  ///< [0, 1]
+  };
+
+  struct Output {
+    std::int64_t step = 0;
+    RigidBodyState state;
+    SurfaceVector deflection_rad;         ///< actual surface positions at t_k [rad]
+    double throttle = 0.0;                ///< actual throttle at t_k [-]
+    AirData air;
+    Eigen::Vector3d specific_force_B_mps2 = Eigen::Vector3d::Zero();
+    Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();   ///< roll, pitch, yaw
+    std::uint32_t stuck_mask = 0;         ///< bit i set: surface i stuck at t_k (ground truth)
+  };
+
+  explicit AircraftPlant(Params params);  // validates; throws std::invalid_argument
+
+  /// Output at step 0 (the initial condition), without advancing.
+  const Output& initial_output() const { return out_; }
+  /// Advances from step k-1 to step k. Requires k == last step + 1.
+  const Output& step(std::int64_t k, const Input& in);
+
+  const Params& params() const { return params_; }
+  const AircraftModel& model() const { return model_; }
+
+ private:
+  Params params_;
+  AircraftModel model_;
+  std::vector<Actuator> actuators_;
+  double throttle_lag_gain_;
+  Output out_;
+};
+
+/// Classic fixed-step RK4 of x' = f(x) over one step h on the rigid body state; the
+/// quaternion is renormalised after the step. `f(state, tau)` gets tau in [0, 1] across the step.
+template <class F>
+RigidBodyState rk4_step(const RigidBodyState& x, double h_s, F&& f);
+
+}  // namespace fdisim::plant
+
+#include "plant/rk4.inl"

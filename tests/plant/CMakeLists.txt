@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: MIT
+fdisim_add_test(test_plant
+  SOURCES
+    actuator_test.cpp
+    aircraft_model_test.cpp
+    aircraft_params_test.cpp
+    random_test.cpp
+    rigid_body_test.cpp
+    sensor_suite_test.cpp
+    stuck_fault_test.cpp
+    trim_test.cpp
+  LIBS fdisim_plant fdisim_config)

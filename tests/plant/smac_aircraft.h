@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+// The SMAC-FDI aircraft for the plant tests: read from deploy/aircraft/smac-fdi.yaml.
+#pragma once
+
+#include <string>
+
+#include "plant/aircraft_params.h"
+#include "tests/support/smac_aircraft.h"
+
+namespace fdisim::plant::test {
+
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kDeg = kPi / 180.0;
+
+inline AircraftParams smac_aircraft() { return fdisim::testing::smac_aircraft(); }
+
+/// A surface with the aircraft's actuator (limits, rate, lag) and no aerodynamic effect.
+inline SurfaceParams smac_surface(const std::string& name, const std::string& group) {
+  SurfaceParams s = smac_aircraft().surfaces.front();
+  s.name = name;
+  s.group = group;
+  s.dCX = s.dCY = s.dCZ = s.dCl = s.dCm = s.dCn = 0.0;
+  return s;
+}
+
+}  // namespace fdisim::plant::test
