@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "control/autopilot.h"
+#include "plant/aircraft_params.h"
+#include "plant/sensor_suite.h"
+#include "plant/trim.h"
+
+namespace fdisim::config {
+
+inline constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+
+/// A scheduled fault, times already in integer nanoseconds.
+struct FaultSpec {
+  std::string surface;            ///< surface name, checked against the aircraft
+  std::string kind = "stuck";     ///< only "stuck" in this version
+  double angle_rad = 0.0;         ///< stuck angle [rad] (file: angle_deg)
+  std::int64_t start_ns = 0;      ///< [ns]
+  std::int64_t end_ns = kNever;   ///< [ns]; kNever: the fault does not end
+};
+
+struct PlantConfig {
+  int substeps = 1;  ///< RK4 substeps per base step
+};
+
+struct SensorsConfig {
+  bool enabled = true;
+  int rate_divider = 1;
+  bool noise = true;
+  plant::SensorNoise sigma;  ///< per-channel standard deviations
+};
+
+struct AutopilotConfig {
+  bool enabled = true;
+  int rate_divider = 1;
+  control::AutopilotReference reference;  ///< defaults to the trim point when not given
+  bool reference_given = false;
+};
+
+struct RecorderConfig {
+  bool enabled = true;
+  int rate_divider = 4;  ///< record every Nth base step
+};
+
+/// A whole scenario: one struct, read from one YAML file (deploy/scenarios/*.yaml).
+struct Scenario {
+  std::string name;
+  std::string source_path;     ///< the scenario file as given
+  std::string aircraft_path;   ///< resolved path of the aircraft file
+  plant::AircraftParams aircraft;
+
+  std::int64_t dt_ns = 5'000'000;       ///< base step [ns] (file: base_rate_hz, 1e9 divisible by it)
+  std::int64_t duration_ns = 0;         ///< [ns] (file: duration_s)
+  std::uint64_t seed = 1;
+  plant::TrimRequest trim;              ///< initial condition: straight-and-level trim
+
+  PlantConfig plant;
+  SensorsConfig sensors;
+  AutopilotConfig autopilot;
+  RecorderConfig recorder;
+  std::vector<FaultSpec> faults;
+
+  /// Number of base steps after step 0: the run computes steps 0..steps().
+  std::int64_t steps() const { return duration_ns / dt_ns; }
+  /// First base step at or after t_ns (ceil(t_ns / dt_ns)).
+  std::int64_t step_at_or_after(std::int64_t t_ns) const;
+};
+
+/// Reads and validates a scenario file (and the aircraft file it names, relative to the
+/// scenario's folder). Throws ConfigError with file, line, key and what was expected.
+Scenario load_scenario(const std::string& path);
+
+/// Reads and validates an aircraft parameter file (deploy/aircraft/*.yaml).
+plant::AircraftParams load_aircraft(const std::string& path);
+
+/// The scenario with every default filled in, as YAML (written into the run directory;
+/// load_scenario() of this text gives the same Scenario, with the aircraft inlined).
+std::string to_yaml(const Scenario& scenario);
+
+}  // namespace fdisim::config

@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: MIT
+// The scenario file (deploy/scenarios/*.yaml); format reference: docs/SCENARIO.md.
+#include <algorithm>
+#include <cassert>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "components/config/scenario.h"
+#include "components/config/yaml_reader.h"
+
+namespace fdisim::config {
+
+std::int64_t Scenario::step_at_or_after(std::int64_t t_ns) const {
+  assert(dt_ns > 0);
+  // Integer division truncates toward zero, which is already the ceiling for t_ns < 0.
+  const std::int64_t q = t_ns / dt_ns;
+  return t_ns % dt_ns > 0 ? q + 1 : q;
+}
+
+namespace {
+
+constexpr std::int64_t kNsPerS = 1'000'000'000;
+constexpr std::int64_t kDefaultBaseRate_hz = 200;
+
+const Bounds kTime = in_range(0.0, kMaxTime_s);
+const Bounds kRateDivider = in_range(1, 1'000'000);
+
+struct SigmaKey {
+  const char* key;
+  double plant::SensorNoise::*member;
+};
+const SigmaKey kSigmas[] = {
+    {"gyro_radps", &plant::SensorNoise::gyro_radps},
+    {"accel_mps2", &plant::SensorNoise::accel_mps2},
+    {"airspeed_mps", &plant::SensorNoise::airspeed_mps},
+    {"alpha_rad", &plant::SensorNoise::alpha_rad},
+    {"beta_rad", &plant::SensorNoise::beta_rad},
+    {"attitude_rad", &plant::SensorNoise::attitude_rad},
+    {"altitude_m", &plant::SensorNoise::altitude_m},
+};
+
+std::string join(const std::vector<std::string>& items) {
+  std::string text;
+  for (const std::string& item : items) text += (text.empty() ? "" : ", ") + item;
+  return text;
+}
+
+// TrimRequest and AutopilotReference share these three keys.
+template <class Point>
+Point read_flight_point(MapReader map, Point point) {
+  point.airspeed_mps = map.optional<double>("airspeed_mps", point.airspeed_mps, positive());
+  point.altitude_m = map.optional<double>("altitude_m", point.altitude_m);
+  if (const std::optional<Value> heading = map.find("heading_deg")) {
+    point.heading_rad = from_file_units(heading->as<double>(in_range(-360.0, 360.0)), kDegToRad);
+  }
+  map.finish();
+  return point;
+}
+
+template <class Point>
+void write_flight_point(YAML::Emitter& out, const Point& point) {
+  out << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "airspeed_mps" << YAML::Value << format_number(point.airspeed_mps);
+  out << YAML::Key << "altitude_m" << YAML::Value << format_number(point.altitude_m);
+  out << YAML::Key << "heading_deg" << YAML::Value
+      << format_number(to_file_units(point.heading_rad, kDegToRad));
+  out << YAML::EndMap;
+}
+
+void read_aircraft_entry(const Value& v, Scenario& s) {
+  if (v.is_map()) {
+    s.aircraft = detail::read_aircraft(v);
+    s.aircraft_path = s.source_path;  // inlined: it came from this file
+    return;
+  }
+  if (!v.is_scalar()) v.fail("expected the path of an aircraft file or an aircraft map");
+  const std::filesystem::path folder = std::filesystem::path(s.source_path).parent_path();
+  s.aircraft_path = (folder / v.as<std::string>()).lexically_normal().string();
+  // Opened here so that a wrong path is reported at the scenario's `aircraft:` line.
+  if (std::FILE* file = std::fopen(s.aircraft_path.c_str(), "rb")) {
+    std::fclose(file);
+  } else {
+    v.fail("cannot open aircraft file '" + s.aircraft_path +
+           "' (named relative to the scenario's folder): " + std::strerror(errno));
+  }
+  s.aircraft = load_aircraft(s.aircraft_path);
+}
+
+void read_base_rate(MapReader& root, Scenario& s) {
+  const std::optional<Value> v = root.find("base_rate_hz");
+  const std::int64_t rate_hz = v ? v->as<std::int64_t>(in_range(1, 1e9)) : kDefaultBaseRate_hz;
+  if (kNsPerS % rate_hz != 0) {
+    v->fail(
+        "expected a rate that divides 1e9 exactly (so that the base step is a whole "
+        "number of ns), found " +
+        std::to_string(rate_hz) + " (1e9 / " + std::to_string(rate_hz) + " = " +
+        format_number(static_cast<double>(kNsPerS) / static_cast<double>(rate_hz)) + " ns)");
+  }
+  s.dt_ns = kNsPerS / rate_hz;
+}
+
+void read_duration(const Value& v, Scenario& s) {
+  s.duration_ns = seconds_to_ns(v.as<double>(Bounds{0.0, kMaxTime_s, true, false}));
+  const std::string step = "the base step (" + format_seconds(s.dt_ns) + " s)";
+  if (s.duration_ns < s.dt_ns) v.fail("expected at least " + step + ", found " + v.node().Scalar());
+  if (s.duration_ns % s.dt_ns != 0) {
+    v.fail("expected a whole number of base steps of " + format_seconds(s.dt_ns) + " s, found " +
+           v.node().Scalar() + " s (" +
+           format_number(static_cast<double>(s.duration_ns) / static_cast<double>(s.dt_ns)) +
+           " steps)");
+  }
+}
+
+void read_components(MapReader components, Scenario& s) {
+  MapReader plant = components.map("plant");
+  s.plant.substeps = plant.optional<int>("substeps", s.plant.substeps, in_range(1, 1000));
+  plant.finish();
+
+  std::optional<MapReader> sensors = components.optional_map("sensors");
+  s.sensors.enabled = sensors.has_value();
+  if (sensors) {
+    s.sensors.rate_divider =
+        sensors->optional<int>("rate_divider", s.sensors.rate_divider, kRateDivider);
+    s.sensors.noise = sensors->optional<bool>("noise", s.sensors.noise);
+    if (std::optional<MapReader> sigma = sensors->optional_map("sigma")) {
+      for (const SigmaKey& k : kSigmas) {
+        s.sensors.sigma.*k.member =
+            sigma->optional<double>(k.key, s.sensors.sigma.*k.member, non_negative());
+      }
+      sigma->finish();
+    }
+    sensors->finish();
+  }
+
+  // Without a reference the autopilot holds the trim point it starts from.
+  s.autopilot.reference = {s.trim.airspeed_mps, s.trim.altitude_m, s.trim.heading_rad};
+  s.autopilot.reference_given = false;
+  std::optional<MapReader> autopilot = components.optional_map("autopilot");
+  s.autopilot.enabled = autopilot.has_value();
+  if (autopilot) {
+    s.autopilot.rate_divider =
+        autopilot->optional<int>("rate_divider", s.autopilot.rate_divider, kRateDivider);
+    if (std::optional<MapReader> reference = autopilot->optional_map("reference")) {
+      s.autopilot.reference = read_flight_point(*reference, s.autopilot.reference);
+      s.autopilot.reference_given = true;
+    }
+    autopilot->finish();
+  }
+
+  std::optional<MapReader> recorder = components.optional_map("recorder");
+  s.recorder.enabled = recorder.has_value();
+  if (recorder) {
+    s.recorder.rate_divider =
+        recorder->optional<int>("rate_divider", s.recorder.rate_divider, kRateDivider);
+    recorder->finish();
+  }
+  components.finish("component");
+}
+
+std::string window_text(const FaultSpec& f) {
+  return "[" + format_seconds(f.start_ns) + ", " +
+         (f.end_ns == kNever ? std::string("end") : format_seconds(f.end_ns)) + ") s";
+}
+
+void read_faults(const std::vector<Value>& items, Scenario& s) {
+  std::vector<std::string> surface_names;
+  for (const plant::SurfaceParams& surface : s.aircraft.surfaces) {
+    surface_names.push_back(surface.name);
+  }
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    MapReader map = items[i].as_map();
+    FaultSpec f;
+
+    const Value surface = map.value("surface");
+    f.surface = surface.as<std::string>();
+    const auto found = std::find(surface_names.begin(), surface_names.end(), f.surface);
+    if (found == surface_names.end()) {
+      surface.fail("unknown surface '" + f.surface + "' (surfaces of aircraft '" + s.aircraft.name +
+                   "': " + join(surface_names) + ")");
+    }
+    const plant::SurfaceParams& params = s.aircraft.surfaces[found - surface_names.begin()];
+
+    f.kind = map.choice("kind", {"stuck"}, f.kind);
+
+    const Value angle = map.value("angle_deg");
+    f.angle_rad = from_file_units(angle.as<double>(in_range(-90.0, 90.0)), kDegToRad);
+    if (f.angle_rad < params.min_rad || f.angle_rad > params.max_rad) {
+      angle.fail("expected an angle within the limits of '" + f.surface + "' [" +
+                 format_number(to_file_units(params.min_rad, kDegToRad)) + ", " +
+                 format_number(to_file_units(params.max_rad, kDegToRad)) + "] deg, found " +
+                 angle.node().Scalar());
+    }
+
+    const Value start = map.value("start_s");
+    f.start_ns = seconds_to_ns(start.as<double>(kTime));
+    if (f.start_ns > s.duration_ns) {
+      start.fail("expected a start within the run (duration_s " + format_seconds(s.duration_ns) +
+                 "), found " + start.node().Scalar());
+    }
+    if (const std::optional<Value> end = map.find("end_s")) {
+      f.end_ns = seconds_to_ns(end->as<double>(kTime));
+      if (f.end_ns <= f.start_ns) {
+        end->fail("expected end_s > start_s (" + format_seconds(f.start_ns) + "), found " +
+                  end->node().Scalar());
+      }
+    }
+    map.finish();
+
+    // Two faults on one surface at once would contradict each other (two stuck angles).
+    for (std::size_t j = 0; j < s.faults.size(); ++j) {
+      const FaultSpec& other = s.faults[j];
+      if (other.surface == f.surface && f.start_ns < other.end_ns && other.start_ns < f.end_ns) {
+        items[i].fail("this fault on '" + f.surface + "' over " + window_text(f) +
+                      " overlaps faults[" + std::to_string(j) + "] (line " +
+                      std::to_string(items[j].line()) + ") over " + window_text(other) +
+                      "; faults on one surface must not overlap");
+      }
+    }
+    s.faults.push_back(f);
+  }
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  const YAML::Node node = read_yaml_file(path);
+  MapReader root = Value(node, node.Mark(), path, "").as_map();
+  Scenario s;
+  s.source_path = path;
+  s.name = root.value("name").as_name();
+  read_aircraft_entry(root.value("aircraft"), s);
+  read_base_rate(root, s);
+  read_duration(root.value("duration_s"), s);
+  s.seed = root.required<std::uint64_t>("seed");
+
+  if (std::optional<MapReader> initial = root.optional_map("initial")) {
+    if (std::optional<MapReader> trim = initial->optional_map("trim")) {
+      s.trim = read_flight_point(*trim, s.trim);
+    }
+    initial->finish();
+  }
+  read_components(root.map("components"), s);
+  read_faults(root.sequence("faults"), s);
+  root.finish();
+  return s;
+}
+
+std::string to_yaml(const Scenario& s) {
+  assert(s.dt_ns > 0 && kNsPerS % s.dt_ns == 0);  // base_rate_hz must be exact
+  YAML::Emitter out;
+  // Content only, no paths: the same scenario gives the same text wherever it was loaded from.
+  out << YAML::Comment("Resolved scenario (fdisim): every default filled in, aircraft inlined");
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << s.name;
+  out << YAML::Key << "aircraft" << YAML::Value;
+  detail::write_aircraft(out, s.aircraft);
+  out << YAML::Key << "duration_s" << YAML::Value << format_seconds(s.duration_ns);
+  out << YAML::Key << "base_rate_hz" << YAML::Value << std::to_string(kNsPerS / s.dt_ns);
+  out << YAML::Key << "seed" << YAML::Value << std::to_string(s.seed);
+  out << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "trim" << YAML::Value;
+  write_flight_point(out, s.trim);
+  out << YAML::EndMap;
+
+  // A component left out is not enabled.
+  out << YAML::Key << "components" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "plant" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "substeps" << YAML::Value << s.plant.substeps << YAML::EndMap;
+  if (s.sensors.enabled) {
+    out << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "rate_divider" << YAML::Value << s.sensors.rate_divider;
+    out << YAML::Key << "noise" << YAML::Value << s.sensors.noise;
+    out << YAML::Key << "sigma" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const SigmaKey& k : kSigmas) {
+      out << YAML::Key << k.key << YAML::Value << format_number(s.sensors.sigma.*k.member);
+    }
+    out << YAML::EndMap << YAML::EndMap;
+  }
+  if (s.autopilot.enabled) {
+    out << YAML::Key << "autopilot" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "rate_divider" << YAML::Value << s.autopilot.rate_divider;
+    // Left out when not given, so that it keeps following the trim point.
+    if (s.autopilot.reference_given) {
+      out << YAML::Key << "reference" << YAML::Value;
+      write_flight_point(out, s.autopilot.reference);
+    }
+    out << YAML::EndMap;
+  }
+  if (s.recorder.enabled) {
+    out << YAML::Key << "recorder" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "rate_divider" << YAML::Value << s.recorder.rate_divider << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+
+  out << YAML::Key << "faults" << YAML::Value << YAML::BeginSeq;
+  for (const FaultSpec& f : s.faults) {
+    out << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "surface" << YAML::Value << YAML::DoubleQuoted << f.surface;
+    out << YAML::Key << "kind" << YAML::Value << f.kind;
+    out << YAML::Key << "angle_deg" << YAML::Value
+        << format_number(to_file_units(f.angle_rad, kDegToRad));
+    out << YAML::Key << "start_s" << YAML::Value << format_seconds(f.start_ns);
+    if (f.end_ns != kNever) out << YAML::Key << "end_s" << YAML::Value << format_seconds(f.end_ns);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace fdisim::config
