@@ -1,0 +1,45 @@
+# SPDX-License-Identifier: MIT
+# Configuration readers (YAML -> structs): the only place yaml-cpp is used.
+add_library(fdisim_config STATIC
+  config/config_error.cpp
+  config/yaml_reader.cpp
+  config/aircraft_file.cpp
+  config/scenario_file.cpp)
+target_link_libraries(fdisim_config PUBLIC fdisim_plant fdisim_control yaml-cpp PRIVATE fdisim_options)
+
+# Build facts for the manifest.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE FDISIM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT FDISIM_GIT_COMMIT)
+  set(FDISIM_GIT_COMMIT unknown)
+endif()
+configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/components/version.h @ONLY)
+
+# The component runtime (ports, in-process bus), the component adapters and the run.
+add_library(fdisim_runtime STATIC
+  runtime/component.cpp
+  runtime/digest.cpp
+  runtime/in_process_runner.cpp
+  runtime/run_fingerprint.cpp
+  record/csv_writer.cpp
+  record/flight_metrics.cpp
+  run/run_directory.cpp
+  run/run_files.cpp
+  autopilot_component.cpp
+  block_params.cpp
+  msg_convert.cpp
+  plant_component.cpp
+  recorder_component.cpp
+  sensors_component.cpp
+  simulation.cpp)
+target_link_libraries(fdisim_runtime
+  PUBLIC fdisim_config fdisim_plant fdisim_control fdisim_msgs
+  PRIVATE fdisim_options nlohmann_json::nlohmann_json)
+target_include_directories(fdisim_runtime PUBLIC ${PROJECT_BINARY_DIR}/generated)
+
+add_executable(fdisim
+  cli/fdisim_main.cpp
+  cli/progress.cpp)
+target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_options CLI11::CLI11)
+target_compile_definitions(fdisim PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

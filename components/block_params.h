@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "components/config/scenario.h"
+#include "control/autopilot.h"
+#include "plant/aircraft_plant.h"
+#include "plant/sensor_suite.h"
+#include "plant/trim.h"
+
+// From a scenario to each block's Params. Every process of a run derives its block from the
+// same scenario file with these functions, so one process and many build identical blocks.
+namespace fdisim::setup {
+
+/// The initial straight-and-level trim of the scenario (deterministic).
+plant::TrimPoint trim_for(const config::Scenario& scenario);
+
+plant::AircraftPlant::Params plant_params(const config::Scenario& scenario,
+                                          const plant::TrimPoint& trim);
+plant::SensorSuite::Params sensor_params(const config::Scenario& scenario);
+control::Autopilot::Params autopilot_params(const config::Scenario& scenario,
+                                            const plant::TrimPoint& trim);
+
+/// The run id every sample carries: a hash of the resolved scenario text, so that it is the
+/// same in every process of a run and in every repetition of it.
+std::uint64_t run_id_for(const config::Scenario& scenario);
+
+}  // namespace fdisim::setup

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: MIT
+#include "components/msg_convert.h"
+
+#include <stdexcept>
+
+namespace fdisim::convert {
+
+static_assert(plant::kMaxSurfaces == msg::MAX_SURFACES, "idl and plant disagree on surfaces");
+
+namespace {
+
+template <std::size_t N>
+void put(std::array<double, N>& dst, const Eigen::Vector3d& v) {
+  static_assert(N == 3);
+  dst = {v.x(), v.y(), v.z()};
+}
+
+Eigen::Vector3d get(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+template <std::size_t N>
+std::uint16_t put_surfaces(std::array<double, N>& dst, const plant::SurfaceVector& v) {
+  if (v.size() > static_cast<Eigen::Index>(N)) throw std::length_error("too many surfaces");
+  dst.fill(0.0);
+  for (Eigen::Index i = 0; i < v.size(); ++i) dst[static_cast<std::size_t>(i)] = v[i];
+  return static_cast<std::uint16_t>(v.size());
+}
+
+}  // namespace
+
+void to_msg(const plant::AircraftPlant::Output& truth, msg::AircraftState& out) {
+  const auto& x = truth.state;
+  put(out.position_N_m(), x.position_N_m);
+  put(out.velocity_B_mps(), x.velocity_B_mps);
+  out.q_NB() = {x.q_NB.w(), x.q_NB.x(), x.q_NB.y(), x.q_NB.z()};
+  put(out.omega_B_radps(), x.omega_B_radps);
+  put(out.euler_rad(), truth.euler_rad);
+  put(out.specific_force_B_mps2(), truth.specific_force_B_mps2);
+  out.airspeed_mps(truth.air.airspeed_mps);
+  out.alpha_rad(truth.air.alpha_rad);
+  out.beta_rad(truth.air.beta_rad);
+}
+
+void to_msg(const plant::AircraftPlant::Output& truth, msg::SurfaceDeflections& out) {
+  out.count(put_surfaces(out.deflection_rad(), truth.deflection_rad));
+  out.throttle(truth.throttle);
+}
+
+void to_msg(const plant::AircraftPlant::Output& truth, int active_faults, msg::FaultTruth& out) {
+  const auto n = static_cast<std::size_t>(truth.deflection_rad.size());
+  out.count(static_cast<std::uint16_t>(n));
+  for (std::size_t i = 0; i < out.surface_stuck().size(); ++i) {
+    out.surface_stuck()[i] = i < n && ((truth.stuck_mask >> i) & 1u) != 0;
+  }
+  out.active_faults(static_cast<std::uint32_t>(active_faults));
+}
+
+void to_msg(const plant::SensorReadings& r, msg::SensorReadings& out) {
+  put(out.gyro_B_radps(), r.gyro_B_radps);
+  put(out.accel_B_mps2(), r.accel_B_mps2);
+  out.airspeed_mps(r.airspeed_mps);
+  out.alpha_rad(r.alpha_rad);
+  out.beta_rad(r.beta_rad);
+  put(out.euler_rad(), r.euler_rad);
+  out.altitude_m(r.altitude_m);
+}
+
+void to_msg(const control::Autopilot::Output& command, msg::ActuatorCommands& out) {
+  out.count(put_surfaces(out.command_rad(), command.command_rad));
+  out.throttle_cmd(command.throttle_cmd);
+}
+
+plant::AircraftPlant::Output truth_from_msg(const msg::AircraftState& s) {
+  plant::AircraftPlant::Output truth;
+  truth.step = static_cast<std::int64_t>(s.header().step());
+  truth.state.position_N_m = get(s.position_N_m());
+  truth.state.velocity_B_mps = get(s.velocity_B_mps());
+  truth.state.q_NB = Eigen::Quaterniond(s.q_NB()[0], s.q_NB()[1], s.q_NB()[2], s.q_NB()[3]);
+  truth.state.omega_B_radps = get(s.omega_B_radps());
+  truth.euler_rad = get(s.euler_rad());
+  truth.specific_force_B_mps2 = get(s.specific_force_B_mps2());
+  truth.air.airspeed_mps = s.airspeed_mps();
+  truth.air.alpha_rad = s.alpha_rad();
+  truth.air.beta_rad = s.beta_rad();
+  return truth;
+}
+
+control::AutopilotMeasurement measurement_from_msg(const msg::SensorReadings& r) {
+  control::AutopilotMeasurement y;
+  y.omega_B_radps = get(r.gyro_B_radps());
+  y.euler_rad = get(r.euler_rad());
+  y.airspeed_mps = r.airspeed_mps();
+  y.altitude_m = r.altitude_m();
+  y.beta_rad = r.beta_rad();
+  return y;
+}
+
+plant::AircraftPlant::Input plant_input_from_msg(const msg::ActuatorCommands& c) {
+  plant::AircraftPlant::Input in;
+  in.command_rad.resize(c.count());
+  for (int i = 0; i < c.count(); ++i) in.command_rad[i] = c.command_rad()[static_cast<std::size_t>(i)];
+  in.throttle_cmd = c.throttle_cmd();
+  return in;
+}
+
+}  // namespace fdisim::convert

@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "control/autopilot.h"
+#include "fdisim_msgs.h"
+#include "plant/aircraft_plant.h"
+#include "plant/sensor_suite.h"
+
+// Between algorithm value types and topic samples. Headers are stamped by Output::publish.
+namespace fdisim::convert {
+
+void to_msg(const plant::AircraftPlant::Output& truth, msg::AircraftState& out);
+void to_msg(const plant::AircraftPlant::Output& truth, msg::SurfaceDeflections& out);
+void to_msg(const plant::AircraftPlant::Output& truth, int active_faults, msg::FaultTruth& out);
+void to_msg(const plant::SensorReadings& readings, msg::SensorReadings& out);
+void to_msg(const control::Autopilot::Output& command, msg::ActuatorCommands& out);
+
+/// The truth a sensor suite needs, rebuilt from the plant's AircraftState sample.
+plant::AircraftPlant::Output truth_from_msg(const msg::AircraftState& state);
+control::AutopilotMeasurement measurement_from_msg(const msg::SensorReadings& readings);
+plant::AircraftPlant::Input plant_input_from_msg(const msg::ActuatorCommands& command);
+
+}  // namespace fdisim::convert

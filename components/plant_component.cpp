@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#include "components/plant_component.h"
+
+#include <bitset>
+#include <stdexcept>
+
+#include "components/msg_convert.h"
+#include "components/topics.h"
+
+namespace fdisim::components {
+
+PlantComponent::PlantComponent(plant::AircraftPlant::Params params, int rate_divider)
+    : Component("plant", rate_divider), plant_(std::move(params)) {
+  held_.command_rad = plant_.params().initial_deflection_rad;
+  held_.throttle_cmd = plant_.params().initial_throttle;
+}
+
+void PlantComponent::connect(runtime::Ports& ports) {
+  commands_in_ = ports.input<msg::ActuatorCommands>(topics::kActuatorCommands,
+                                                    runtime::Edge::previous_step,
+                                                    runtime::Need::optional);
+  state_out_ = ports.output<msg::AircraftState>(topics::kAircraftState);
+  surfaces_out_ = ports.output<msg::SurfaceDeflections>(topics::kSurfaceDeflections);
+  faults_out_ = ports.output<msg::FaultTruth>(topics::kFaultTruth);
+}
+
+void PlantComponent::step(std::int64_t k) {
+  if (k > 0) {
+    if (const msg::ActuatorCommands* command = commands_in_.at(k)) {
+      held_ = convert::plant_input_from_msg(*command);
+    } else if (commands_in_.connected()) {
+      throw std::logic_error("plant: no actuator_commands for step " + std::to_string(k));
+    }
+  }
+  const plant::AircraftPlant::Output& out = k == 0 ? plant_.initial_output() : plant_.step(k, held_);
+  convert::to_msg(out, state_msg_);
+  convert::to_msg(out, surfaces_msg_);
+  convert::to_msg(out, static_cast<int>(std::bitset<32>(out.stuck_mask).count()), faults_msg_);
+  state_out_.publish(k, state_msg_);
+  surfaces_out_.publish(k, surfaces_msg_);
+  faults_out_.publish(k, faults_msg_);
+}
+
+}  // namespace fdisim::components

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "components/runtime/component.h"
+#include "fdisim_msgs.h"
+#include "plant/aircraft_plant.h"
+
+namespace fdisim::components {
+
+/// The aircraft: actuators, faults, rigid body.
+/// Consumes actuator_commands (previous step: the loop's delayed edge; optional, the trim
+/// commands are held without an autopilot). Produces aircraft_state, surface_deflections,
+/// fault_truth at every step it runs.
+class PlantComponent final : public runtime::Component {
+ public:
+  PlantComponent(plant::AircraftPlant::Params params, int rate_divider = 1);
+
+  void connect(runtime::Ports& ports) override;
+  void step(std::int64_t k) override;
+
+ private:
+  runtime::Input<msg::ActuatorCommands> commands_in_;
+  runtime::Output<msg::AircraftState> state_out_;
+  runtime::Output<msg::SurfaceDeflections> surfaces_out_;
+  runtime::Output<msg::FaultTruth> faults_out_;
+
+  plant::AircraftPlant plant_;
+  plant::AircraftPlant::Input held_;  // the command in force (zero-order hold)
+  msg::AircraftState state_msg_;
+  msg::SurfaceDeflections surfaces_msg_;
+  msg::FaultTruth faults_msg_;
+};
+
+}  // namespace fdisim::components

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace fdisim::record {
+
+/// Writes one CSV file fast: a large buffer, numbers by std::to_chars (shortest text that
+/// reads back to the same double, so recorded values are exact).
+class CsvWriter {
+ public:
+  /// Creates (truncates) the file and writes the header row. Throws std::runtime_error.
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns);
+  ~CsvWriter();
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+
+  /// Starts a row with the time (exact decimal seconds from integer ns) and the step.
+  void begin_row(std::int64_t t_ns, std::int64_t step);
+  void add(double value);
+  void add(std::int64_t value);
+  void end_row();
+  /// Flushes and closes; throws if anything failed to reach the disk.
+  void close();
+
+ private:
+  void field_separator();
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  std::vector<char> buffer_;
+  std::string line_;
+};
+
+/// "12.345" for 12345000000 ns: exact, no trailing zeros.
+std::string format_seconds(std::int64_t t_ns);
+
+}  // namespace fdisim::record

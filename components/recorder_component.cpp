@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: MIT
+#include "components/recorder_component.h"
+
+#include "components/topics.h"
+
+namespace fdisim::components {
+namespace {
+
+using record::CsvWriter;
+
+template <std::size_t N>
+void add_all(CsvWriter& csv, const std::array<double, N>& values) {
+  for (double v : values) csv.add(v);
+}
+
+std::vector<std::string> per_surface(const std::vector<std::string>& names, const char* suffix) {
+  std::vector<std::string> columns;
+  for (const std::string& n : names) columns.push_back(n + suffix);
+  return columns;
+}
+
+}  // namespace
+
+RecorderComponent::RecorderComponent(Params params, int rate_divider)
+    : Component("recorder", rate_divider), params_(std::move(params)) {}
+
+std::unique_ptr<CsvWriter> RecorderComponent::open(const char* file,
+                                                   std::vector<std::string> columns) {
+  if (params_.out_dir.empty()) return nullptr;
+  return std::make_unique<CsvWriter>(params_.out_dir + "/" + file, columns);
+}
+
+void RecorderComponent::connect(runtime::Ports& ports) {
+  using runtime::Edge;
+  using runtime::Need;
+  state_in_ = ports.input<msg::AircraftState>(topics::kAircraftState, Edge::same_step, Need::optional);
+  surfaces_in_ = ports.input<msg::SurfaceDeflections>(topics::kSurfaceDeflections, Edge::same_step,
+                                                      Need::optional);
+  commands_in_ = ports.input<msg::ActuatorCommands>(topics::kActuatorCommands, Edge::same_step,
+                                                    Need::optional);
+  readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings, Edge::same_step,
+                                                  Need::optional);
+  faults_in_ = ports.input<msg::FaultTruth>(topics::kFaultTruth, Edge::same_step, Need::optional);
+
+  const auto& names = params_.surface_names;
+  state_csv_ = open("aircraft_state.csv",
+                    {"north_m", "east_m", "down_m", "u_mps", "v_mps", "w_mps", "qw", "qx", "qy",
+                     "qz", "p_radps", "q_radps", "r_radps", "roll_rad", "pitch_rad", "yaw_rad",
+                     "fx_B_mps2", "fy_B_mps2", "fz_B_mps2", "airspeed_mps", "alpha_rad",
+                     "beta_rad", "altitude_m"});
+  std::vector<std::string> columns = per_surface(names, "_rad");
+  columns.push_back("throttle");
+  surfaces_csv_ = open("surface_deflections.csv", columns);
+  columns = per_surface(names, "_cmd_rad");
+  columns.push_back("throttle_cmd");
+  commands_csv_ = open("actuator_commands.csv", columns);
+  readings_csv_ = open("sensor_readings.csv",
+                       {"gyro_p_radps", "gyro_q_radps", "gyro_r_radps", "accel_x_mps2",
+                        "accel_y_mps2", "accel_z_mps2", "airspeed_mps", "alpha_rad", "beta_rad",
+                        "roll_rad", "pitch_rad", "yaw_rad", "altitude_m"});
+  columns = per_surface(names, "_stuck");
+  columns.push_back("active_faults");
+  faults_csv_ = open("fault_truth.csv", columns);
+}
+
+void RecorderComponent::step(std::int64_t k) {
+  const std::int64_t t_ns = k * params_.dt_ns;
+  if (const msg::AircraftState* s = state_in_.at(k)) {
+    params_.metrics.add(t_ns, -s->position_N_m()[2], s->airspeed_mps(), s->euler_rad()[0],
+                        s->euler_rad()[2]);
+    if (state_csv_) {
+      CsvWriter& csv = *state_csv_;
+      csv.begin_row(t_ns, k);
+      add_all(csv, s->position_N_m());
+      add_all(csv, s->velocity_B_mps());
+      add_all(csv, s->q_NB());
+      add_all(csv, s->omega_B_radps());
+      add_all(csv, s->euler_rad());
+      add_all(csv, s->specific_force_B_mps2());
+      csv.add(s->airspeed_mps());
+      csv.add(s->alpha_rad());
+      csv.add(s->beta_rad());
+      csv.add(-s->position_N_m()[2]);
+      csv.end_row();
+    }
+  }
+  if (surfaces_csv_) {
+    if (const msg::SurfaceDeflections* d = surfaces_in_.at(k)) {
+      surfaces_csv_->begin_row(t_ns, k);
+      for (int i = 0; i < d->count(); ++i) surfaces_csv_->add(d->deflection_rad()[i]);
+      surfaces_csv_->add(d->throttle());
+      surfaces_csv_->end_row();
+    }
+  }
+  if (commands_csv_) {
+    if (const msg::ActuatorCommands* c = commands_in_.at(k)) {
+      commands_csv_->begin_row(t_ns, k);
+      for (int i = 0; i < c->count(); ++i) commands_csv_->add(c->command_rad()[i]);
+      commands_csv_->add(c->throttle_cmd());
+      commands_csv_->end_row();
+    }
+  }
+  if (readings_csv_) {
+    if (const msg::SensorReadings* r = readings_in_.at(k)) {
+      CsvWriter& csv = *readings_csv_;
+      csv.begin_row(t_ns, k);
+      add_all(csv, r->gyro_B_radps());
+      add_all(csv, r->accel_B_mps2());
+      csv.add(r->airspeed_mps());
+      csv.add(r->alpha_rad());
+      csv.add(r->beta_rad());
+      add_all(csv, r->euler_rad());
+      csv.add(r->altitude_m());
+      csv.end_row();
+    }
+  }
+  if (faults_csv_) {
+    if (const msg::FaultTruth* f = faults_in_.at(k)) {
+      faults_csv_->begin_row(t_ns, k);
+      for (int i = 0; i < f->count(); ++i) {
+        faults_csv_->add(static_cast<std::int64_t>(f->surface_stuck()[i] ? 1 : 0));
+      }
+      faults_csv_->add(static_cast<std::int64_t>(f->active_faults()));
+      faults_csv_->end_row();
+    }
+  }
+}
+
+void RecorderComponent::finish() {
+  for (auto* csv : {&state_csv_, &surfaces_csv_, &commands_csv_, &readings_csv_, &faults_csv_}) {
+    if (*csv) (*csv)->close();
+  }
+}
+
+}  // namespace fdisim::components

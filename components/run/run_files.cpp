@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+#include "components/run/run_files.h"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "components/runtime/run_fingerprint.h"
+#include "components/version.h"
+
+namespace fdisim::run {
+namespace {
+
+using nlohmann::ordered_json;
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+double deg(double rad) { return rad * 180.0 / M_PI; }
+
+}  // namespace
+
+void write_resolved_scenario(const std::string& dir, const config::Scenario& s) {
+  write_text(dir + "/scenario.yaml", config::to_yaml(s));
+}
+
+void write_manifest(const std::string& dir, const config::Scenario& s, const RunResult& r) {
+  ordered_json m;
+  m["fdisim_version"] = kVersion;
+  m["git_commit"] = kGitCommit;
+  m["compiler"] = kCompiler;
+  m["build_type"] = kBuildType;
+  m["scenario"] = s.name;
+  m["scenario_file"] = s.source_path;
+  m["aircraft_file"] = s.aircraft_path;
+  m["mode"] = "in-process";
+  m["seed"] = s.seed;
+  m["run_id"] = runtime::to_hex(r.run_id);
+  m["dt_ns"] = s.dt_ns;
+  m["steps"] = r.steps;
+  ordered_json components = ordered_json::array();
+  for (const std::string& name : r.schedule) components.push_back(name);
+  m["schedule"] = components;
+  m["membership_changes"] = ordered_json::array();
+  m["fingerprint"] = runtime::to_hex(r.fingerprint);
+  write_text(dir + "/manifest.json", m.dump(2) + "\n");
+}
+
+void write_summary(const std::string& dir, const config::Scenario& s, const RunResult& r) {
+  ordered_json j;
+  j["scenario"] = s.name;
+  j["steps"] = r.steps;
+  j["sim_time_s"] = seconds(r.steps * r.dt_ns);
+  j["wall_time_s"] = r.wall_time_s;
+  j["real_time_factor"] = r.wall_time_s > 0 ? seconds(r.steps * r.dt_ns) / r.wall_time_s : 0.0;
+  j["fingerprint"] = runtime::to_hex(r.fingerprint);
+  ordered_json trim;
+  trim["alpha_deg"] = deg(r.trim.alpha_rad);
+  trim["throttle"] = r.trim.throttle;
+  ordered_json deflections = ordered_json::object();
+  for (std::size_t i = 0; i < s.aircraft.surfaces.size(); ++i) {
+    deflections[s.aircraft.surfaces[i].name] = deg(r.trim.deflection_rad[static_cast<Eigen::Index>(i)]);
+  }
+  trim["deflection_deg"] = deflections;
+  j["trim"] = trim;
+  if (r.has_metrics) {
+    const record::FlightMetrics& f = r.metrics;
+    ordered_json flight;
+    flight["after_s"] = seconds(f.transient_ns);
+    flight["samples"] = f.samples;
+    flight["reference"] = {{"airspeed_mps", f.reference.airspeed_mps},
+                           {"altitude_m", f.reference.altitude_m},
+                           {"heading_deg", deg(f.reference.heading_rad)}};
+    flight["max_abs_altitude_error_m"] = f.max_abs_altitude_error_m;
+    flight["rms_altitude_error_m"] = f.rms_altitude_error_m();
+    flight["max_abs_airspeed_error_mps"] = f.max_abs_airspeed_error_mps;
+    flight["rms_airspeed_error_mps"] = f.rms_airspeed_error_mps();
+    flight["max_abs_heading_error_deg"] = deg(f.max_abs_heading_error_rad);
+    flight["max_abs_bank_deg"] = deg(f.max_abs_bank_rad);
+    flight["min_altitude_m"] = f.min_altitude_m;
+    flight["max_altitude_m"] = f.max_altitude_m;
+    j["flight"] = flight;
+  }
+  write_text(dir + "/summary.json", j.dump(2) + "\n");
+}
+
+}  // namespace fdisim::run

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "components/runtime/ports.h"
+
+namespace fdisim::runtime {
+
+/// A deployable component: a thin adapter that binds an algorithm block to topics.
+/// The runtime calls connect() once, then step(k) at every base step k with
+/// k % rate_divider() == 0, in an order where every same-step producer runs first.
+/// Components never look at clocks: k is the only time they know.
+class Component {
+ public:
+  Component(std::string name, int rate_divider);
+  virtual ~Component() = default;
+  Component(const Component&) = delete;
+  Component& operator=(const Component&) = delete;
+
+  const std::string& name() const { return name_; }
+  int rate_divider() const { return rate_divider_; }
+
+  /// Declares every input and output (one member per topic in the subclass).
+  virtual void connect(Ports& ports) = 0;
+  /// Computes step k from the inputs of the steps its edges declare, and publishes.
+  virtual void step(std::int64_t k) = 0;
+  /// Called once after the last step (flush files, close streams).
+  virtual void finish() {}
+
+ private:
+  std::string name_;
+  int rate_divider_;
+};
+
+}  // namespace fdisim::runtime

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+#include "components/sensors_component.h"
+
+#include <stdexcept>
+
+#include "components/msg_convert.h"
+#include "components/topics.h"
+
+namespace fdisim::components {
+
+SensorsComponent::SensorsComponent(const plant::SensorSuite::Params& params, int rate_divider)
+    : Component("sensors", rate_divider), sensors_(params) {}
+
+void SensorsComponent::connect(runtime::Ports& ports) {
+  state_in_ = ports.input<msg::AircraftState>(topics::kAircraftState, runtime::Edge::same_step);
+  readings_out_ = ports.output<msg::SensorReadings>(topics::kSensorReadings);
+}
+
+void SensorsComponent::step(std::int64_t k) {
+  const msg::AircraftState* state = state_in_.at(k);
+  if (!state) throw std::logic_error("sensors: no aircraft_state for step " + std::to_string(k));
+  convert::to_msg(sensors_.step(convert::truth_from_msg(*state)), readings_msg_);
+  readings_out_.publish(k, readings_msg_);
+}
+
+}  // namespace fdisim::components

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "components/config/scenario.h"
+#include "components/record/flight_metrics.h"
+#include "plant/trim.h"
+
+namespace fdisim {
+
+/// How to run a scenario in one process.
+struct RunOptions {
+  std::string record_dir;   ///< where the recorder writes its CSVs; empty: no files
+  bool with_recorder = true; ///< false: no recorder at all (benchmarks of the flight itself)
+  /// Called now and then with (steps done, steps in all), from the stepping thread.
+  std::function<void(std::int64_t, std::int64_t)> progress;
+};
+
+/// What a run gives back.
+struct RunResult {
+  std::int64_t steps = 0;            ///< base steps advanced: steps 0..steps were computed
+  std::int64_t dt_ns = 0;
+  std::uint64_t run_id = 0;
+  std::uint64_t fingerprint = 0;
+  double wall_time_s = 0.0;
+  std::vector<std::string> schedule;  ///< component names in run order
+  plant::TrimPoint trim;
+  bool has_metrics = false;
+  record::FlightMetrics metrics;
+};
+
+/// Builds the scenario's components, wires them over the in-process bus and runs every step
+/// 0..scenario.steps(). Throws runtime::WiringError, std::runtime_error.
+RunResult run_in_process(const config::Scenario& scenario, const RunOptions& options);
+
+}  // namespace fdisim

@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Every topic name, in one place. Types are in idl/fdisim_msgs.idl.
+namespace fdisim::topics {
+
+inline constexpr const char* kAircraftState = "aircraft_state";            // msg::AircraftState, plant
+inline constexpr const char* kSurfaceDeflections = "surface_deflections";  // msg::SurfaceDeflections, plant
+inline constexpr const char* kFaultTruth = "fault_truth";                  // msg::FaultTruth, plant
+inline constexpr const char* kSensorReadings = "sensor_readings";          // msg::SensorReadings, sensors
+inline constexpr const char* kActuatorCommands = "actuator_commands";      // msg::ActuatorCommands, autopilot
+
+}  // namespace fdisim::topics

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: MIT
+// The `fdisim` command line: a run directory appears whole, bad input exits 2 with one clear
+// message and leaves nothing behind.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+Result fdisim(const std::string& args) {
+  const std::string command = std::string(FDISIM_EXE) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+/// A scratch folder removed at the end of the test, whatever happens.
+struct ScratchDir {
+  fs::path path;
+  ScratchDir() : path(fs::temp_directory_path() / ("fdisim-cli-" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~ScratchDir() { fs::remove_all(path); }
+};
+
+std::string scenario(const char* name) {
+  return std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + name;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+SCENARIO("fdisim run writes a complete run directory") {
+  ScratchDir scratch;
+  const fs::path out = scratch.path / "run";
+  const Result r = fdisim("run " + scenario("straight-and-level.yaml") + " --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  for (const char* file : {"scenario.yaml", "manifest.json", "summary.json", "aircraft_state.csv",
+                           "surface_deflections.csv", "actuator_commands.csv",
+                           "sensor_readings.csv", "fault_truth.csv"}) {
+    CHECK(fs::exists(out / file));
+  }
+  const std::string summary = read(out / "summary.json");
+  for (const char* key : {"\"steps\": 60000", "\"sim_time_s\": 300", "\"wall_time_s\"", "\"fingerprint\""}) {
+    CHECK(summary.find(key) != std::string::npos);
+  }
+  CHECK(read(out / "aircraft_state.csv").rfind("t_s,step,", 0) == 0);
+  AND_WHEN("the resolved scenario is run again") {
+    const Result again = fdisim("run " + (out / "scenario.yaml").string() + " --out " +
+                                (scratch.path / "again").string());
+    REQUIRE(again.exit_code == 0);
+    THEN("it gives the same fingerprint") {
+      const auto fingerprint = [](const std::string& json) {
+        const auto at = json.find("\"fingerprint\"");
+        return json.substr(at, 40);
+      };
+      CHECK(fingerprint(read(scratch.path / "again" / "summary.json")) == fingerprint(summary));
+    }
+  }
+  AND_WHEN("the same --out is used again without --force") {
+    const Result again = fdisim("run " + scenario("straight-and-level.yaml") + " --out " + out.string());
+    THEN("it refuses with exit code 2") {
+      CHECK(again.exit_code == 2);
+      CHECK_THAT(again.output, Catch::Contains("already exists"));
+    }
+  }
+}
+
+SCENARIO("bad scenario input stops with exit code 2 and leaves no run directory") {
+  ScratchDir scratch;
+  const fs::path bad = scratch.path / "bad.yaml";
+  {
+    std::ofstream f(bad);
+    f << "name: bad\naircraft: " << FDISIM_SOURCE_DIR << "/deploy/aircraft/smac-fdi.yaml\n"
+      << "duration_s: 10\nbase_rate_hz: 200\nseed: 1\n"
+      << "initial: {trim: {airspeed_mps: 30, altitude_m: 100, heading_deg: 0}}\n"
+      << "components:\n  plant: {}\n  sensors: {nosie: true}\n";
+  }
+  const fs::path out = scratch.path / "run";
+  const Result r = fdisim("run " + bad.string() + " --out " + out.string());
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.output, Catch::Contains("bad.yaml:9") && Catch::Contains("nosie"));
+  CHECK_FALSE(fs::exists(out));
+  for (const auto& entry : fs::directory_iterator(scratch.path)) {
+    CHECK(entry.path().filename().string().find("partial") == std::string::npos);
+  }
+  WHEN("the scenario file does not exist") {
+    const Result missing = fdisim("run " + (scratch.path / "nope.yaml").string());
+    CHECK(missing.exit_code == 2);
+    CHECK_THAT(missing.output, Catch::Contains("nope.yaml"));
+  }
+}
+
+SCENARIO("every command has --help") {
+  for (const char* args : {"--help", "run --help", "bench --help"}) {
+    const Result r = fdisim(args);
+    INFO(args);
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.output, Catch::Contains("Usage"));
+  }
+}
