@@ -5,10 +5,12 @@ add_library(fdisim_plant STATIC
   aircraft_model.cpp
   aircraft_params.cpp
   aircraft_plant.cpp
+  dryden_filter.cpp
   random.cpp
   rigid_body_state.cpp
   sensor_suite.cpp
-  trim.cpp)
+  trim.cpp
+  wind_model.cpp)
 target_link_libraries(fdisim_plant PUBLIC Eigen3::Eigen PRIVATE fdisim_options)
 target_include_directories(fdisim_plant PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fdisim_plant PUBLIC EIGEN_DONT_VECTORIZE EIGEN_MAX_ALIGN_BYTES=0)
