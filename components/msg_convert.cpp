@@ -48,8 +48,14 @@ void to_msg(const plant::AircraftPlant::Output& truth, msg::SurfaceDeflections& 
 void to_msg(const plant::AircraftPlant::Output& truth, int active_faults, msg::FaultTruth& out) {
   const auto n = static_cast<std::size_t>(truth.deflection_rad.size());
   out.count(static_cast<std::uint16_t>(n));
-  for (std::size_t i = 0; i < out.surface_stuck().size(); ++i) {
-    out.surface_stuck()[i] = i < n && ((truth.stuck_mask >> i) & 1u) != 0;
+  for (std::size_t i = 0; i < out.surface_faulty().size(); ++i) {
+    const bool used = i < n;
+    out.surface_faulty()[i] = used && ((truth.stuck_mask >> i) & 1u) != 0;
+    out.surface_fault_kind()[i] = used ? static_cast<std::uint8_t>(truth.fault_kind[i]) : 0;
+    out.surface_effectiveness()[i] =
+        used && truth.effectiveness.size() == static_cast<Eigen::Index>(n)
+            ? truth.effectiveness[static_cast<Eigen::Index>(i)]
+            : 1.0;
   }
   out.active_faults(static_cast<std::uint32_t>(active_faults));
 }

@@ -58,7 +58,9 @@ void RecorderComponent::connect(runtime::Ports& ports) {
                        {"gyro_p_radps", "gyro_q_radps", "gyro_r_radps", "accel_x_mps2",
                         "accel_y_mps2", "accel_z_mps2", "airspeed_mps", "alpha_rad", "beta_rad",
                         "roll_rad", "pitch_rad", "yaw_rad", "altitude_m"});
-  columns = per_surface(names, "_stuck");
+  columns = per_surface(names, "_faulty");
+  for (const std::string& c : per_surface(names, "_fault_kind")) columns.push_back(c);
+  for (const std::string& c : per_surface(names, "_effectiveness")) columns.push_back(c);
   columns.push_back("active_faults");
   faults_csv_ = open("fault_truth.csv", columns);
 }
@@ -118,8 +120,12 @@ void RecorderComponent::step(std::int64_t k) {
     if (const msg::FaultTruth* f = faults_in_.at(k)) {
       faults_csv_->begin_row(t_ns, k);
       for (int i = 0; i < f->count(); ++i) {
-        faults_csv_->add(static_cast<std::int64_t>(f->surface_stuck()[i] ? 1 : 0));
+        faults_csv_->add(static_cast<std::int64_t>(f->surface_faulty()[i] ? 1 : 0));
       }
+      for (int i = 0; i < f->count(); ++i) {
+        faults_csv_->add(static_cast<std::int64_t>(f->surface_fault_kind()[i]));
+      }
+      for (int i = 0; i < f->count(); ++i) faults_csv_->add(f->surface_effectiveness()[i]);
       faults_csv_->add(static_cast<std::int64_t>(f->active_faults()));
       faults_csv_->end_row();
     }

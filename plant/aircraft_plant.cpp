@@ -2,6 +2,7 @@
 #include "plant/aircraft_plant.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -52,15 +53,47 @@ void validate(const AircraftPlant::Params& p) {
     fail("initial_state.q_NB", "a unit quaternion", "norm " + str(qn));
   if (!all_finite(p.wind_N_mps)) fail("wind_N_mps", "finite", "non-finite");
   for (std::size_t i = 0; i < p.faults.size(); ++i) {
-    const StuckSurfaceFault& f = p.faults[i];
+    const SurfaceFault& f = p.faults[i];
     const std::string field = "faults[" + str(i) + "]";
     if (f.surface < 0 || f.surface >= n) {
       fail(field + ".surface", "an index in [0, " + str(n) + ")", str(f.surface));
     }
-    if (!std::isfinite(f.angle_rad)) fail(field + ".angle_rad", "finite", str(f.angle_rad));
     if (f.start_step < 0) fail(field + ".start_step", ">= 0", str(f.start_step));
     if (f.end_step <= f.start_step) {
       fail(field + ".end_step", "> start_step (" + str(f.start_step) + ")", str(f.end_step));
+    }
+    switch (f.kind) {
+      case SurfaceFaultKind::stuck:
+        if (!std::isfinite(f.angle_rad)) fail(field + ".angle_rad", "finite", str(f.angle_rad));
+        break;
+      case SurfaceFaultKind::loss_of_effectiveness:
+        if (!(f.factor >= 0.0 && f.factor < 1.0)) {
+          fail(field + ".factor", "in [0, 1)", str(f.factor));
+        }
+        break;
+      case SurfaceFaultKind::oscillating:
+        if (!(f.amplitude_rad >= 0.0 && std::isfinite(f.amplitude_rad))) {
+          fail(field + ".amplitude_rad", "finite and >= 0", str(f.amplitude_rad));
+        }
+        if (!std::isfinite(f.offset_rad)) fail(field + ".offset_rad", "finite", str(f.offset_rad));
+        if (f.period_ns <= 0) fail(field + ".period_ns", "> 0", str(f.period_ns));
+        break;
+      case SurfaceFaultKind::lock_in_place:
+      case SurfaceFaultKind::floating:
+      case SurfaceFaultKind::hard_over:
+        break;
+      case SurfaceFaultKind::none:
+      default:
+        fail(field + ".kind", "a fault kind", "none");
+    }
+    // Two faults governing one surface at once would contradict each other.
+    for (std::size_t j = 0; j < i; ++j) {
+      const SurfaceFault& g = p.faults[j];
+      if (g.surface == f.surface && f.start_step < g.end_step && g.start_step < f.end_step) {
+        fail(field, "not overlapping faults[" + str(j) + "] on the same surface",
+             "steps [" + str(f.start_step) + ", " + str(f.end_step) + ") and [" +
+                 str(g.start_step) + ", " + str(g.end_step) + ")");
+      }
     }
   }
 }
@@ -71,18 +104,58 @@ AircraftPlant::Params validated(AircraftPlant::Params p) {
   return p;
 }
 
-std::uint32_t stuck_mask_at(const std::vector<StuckSurfaceFault>& faults, std::int64_t k) {
-  std::uint32_t mask = 0;
-  for (const StuckSurfaceFault& f : faults) {
-    if (f.active_at(k)) mask |= 1u << f.surface;
+/// The fault governing each surface at step k, or nullptr (validate() refuses overlaps).
+using ActiveFaults = std::array<const SurfaceFault*, kMaxSurfaces>;
+
+ActiveFaults active_faults(const std::vector<SurfaceFault>& faults, std::int64_t k) {
+  ActiveFaults active{};
+  for (const SurfaceFault& f : faults) {
+    if (f.active_at(k)) active[static_cast<std::size_t>(f.surface)] = &f;
   }
-  return mask;
+  return active;
 }
 
-void hold_stuck_surfaces(const std::vector<StuckSurfaceFault>& faults, std::int64_t k,
-                         std::vector<Actuator>& actuators) {
-  for (const StuckSurfaceFault& f : faults) {
-    if (f.active_at(k)) actuators[static_cast<std::size_t>(f.surface)].set_position(f.angle_rad);
+/// Rupp sec. 4.3: time-varying stuck position u_bar(t), t = (k - start_step) dt taken from
+/// integers (phase in ns modulo the period), so that nothing accumulates.
+double oscillating_position_rad(const SurfaceFault& f, std::int64_t k, std::int64_t dt_ns) {
+  const std::int64_t phase_ns = ((k - f.start_step) * dt_ns) % f.period_ns;
+  if (f.waveform == Waveform::square) {
+    // High for the first half period, low for the second.
+    return f.offset_rad + (2 * phase_ns < f.period_ns ? f.amplitude_rad : -f.amplitude_rad);
+  }
+  constexpr double kTwoPi = 6.28318530717958647692;
+  const double cycles = static_cast<double>(phase_ns) / static_cast<double>(f.period_ns);
+  return f.offset_rad + f.amplitude_rad * std::sin(kTwoPi * cycles);
+}
+
+/// The kinds that set the position outright (u_bar of Rupp Eq. 4.1 known at step k), also in
+/// the initial condition; the other kinds leave the actuator alone here.
+void force_position(const SurfaceFault& f, std::int64_t k, std::int64_t dt_ns, Actuator& actuator) {
+  if (f.kind == SurfaceFaultKind::stuck) {
+    actuator.set_position(f.angle_rad);  // Rupp Eq. 2.2, u_j = u_bar_j
+  } else if (f.kind == SurfaceFaultKind::oscillating) {
+    actuator.set_position(oscillating_position_rad(f, k, dt_ns));
+  }
+}
+
+/// Aerodynamic multiplier of a surface under fault f (ControlState::effectiveness).
+double effectiveness_of(const SurfaceFault* f) {
+  if (f == nullptr) return 1.0;
+  if (f->kind == SurfaceFaultKind::floating) return 0.0;
+  if (f->kind == SurfaceFaultKind::loss_of_effectiveness) return f->factor;
+  return 1.0;
+}
+
+void fill_fault_truth(const ActiveFaults& active, int n, AircraftPlant::Output& out) {
+  out.stuck_mask = 0;
+  out.fault_kind.fill(SurfaceFaultKind::none);
+  out.effectiveness.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const SurfaceFault* f = active[static_cast<std::size_t>(i)];
+    out.effectiveness[i] = effectiveness_of(f);
+    if (f == nullptr) continue;
+    out.stuck_mask |= 1u << i;
+    out.fault_kind[static_cast<std::size_t>(i)] = f->kind;
   }
 }
 
@@ -92,6 +165,7 @@ void fill_derived_outputs(const AircraftModel& model, const Eigen::Vector3d& win
   ControlState u;
   u.deflection_rad = out.deflection_rad;
   u.throttle = out.throttle;
+  u.effectiveness = out.effectiveness;
   out.air = model.air_data(out.state, wind_N_mps);
   out.specific_force_B_mps2 = model.specific_force_B(model.forces_moments(out.state, u, out.air));
   out.euler_rad = euler_321_rad(out.state.q_NB);
@@ -110,9 +184,15 @@ AircraftPlant::AircraftPlant(Params params)
                             params_.initial_deflection_rad[i]);
   }
   throttle_lag_gain_ = 1.0 - std::exp(-dt_s / params_.aircraft.thrust.time_constant_s);
+  dt_s_ = dt_s;
 
-  // A fault active from step 0 already holds its surface in the initial condition.
-  hold_stuck_surfaces(params_.faults, 0, actuators_);
+  // A stuck or oscillating fault active from step 0 already sets the initial position; the
+  // other kinds start moving (or not) over step 1.
+  const ActiveFaults active = active_faults(params_.faults, 0);
+  for (int i = 0; i < n; ++i) {
+    const std::size_t si = static_cast<std::size_t>(i);
+    if (active[si] != nullptr) force_position(*active[si], 0, params_.dt_ns, actuators_[si]);
+  }
   out_.step = 0;
   out_.state = params_.initial_state;
   out_.deflection_rad.resize(n);
@@ -120,7 +200,7 @@ AircraftPlant::AircraftPlant(Params params)
     out_.deflection_rad[i] = actuators_[static_cast<std::size_t>(i)].position();
   }
   out_.throttle = params_.initial_throttle;
-  out_.stuck_mask = stuck_mask_at(params_.faults, 0);
+  fill_fault_truth(active, n, out_);
   fill_derived_outputs(model_, params_.wind_N_mps, out_);
 }
 
@@ -138,11 +218,43 @@ const AircraftPlant::Output& AircraftPlant::step(std::int64_t k, const Input& in
   // Actuators: positions at t_k from the commands held over [t_{k-1}, t_k).
   const SurfaceVector deflection_prev = out_.deflection_rad;
   const double throttle_prev = out_.throttle;
-  const std::uint32_t stuck_mask = stuck_mask_at(params_.faults, k);
+  const ActiveFaults active = active_faults(params_.faults, k);
   for (int i = 0; i < n; ++i) {
-    if (!((stuck_mask >> i) & 1u)) actuators_[static_cast<std::size_t>(i)].step(in.command_rad[i]);
+    const std::size_t si = static_cast<std::size_t>(i);
+    Actuator& actuator = actuators_[si];
+    const SurfaceFault* fault = active[si];
+    if (fault == nullptr) {
+      actuator.step(in.command_rad[i]);
+      continue;
+    }
+    switch (fault->kind) {
+      case SurfaceFaultKind::loss_of_effectiveness:
+        actuator.step(in.command_rad[i]);  // moves as commanded, weaker (effectiveness)
+        break;
+      case SurfaceFaultKind::stuck:
+      case SurfaceFaultKind::oscillating:
+        force_position(*fault, k, params_.dt_ns, actuator);
+        break;
+      case SurfaceFaultKind::lock_in_place:
+        // Not stepped: it keeps its position of t_{k-1} (Rupp Eq. 2.2, u_bar_j = where the
+        // surface was when the fault began).
+        break;
+      case SurfaceFaultKind::floating:
+        // Free of its actuator it streamlines (zero deflection); the actuator's own lag and
+        // rate limit stand in for the hinge dynamics so that the position stays continuous.
+        actuator.step(0.0);
+        break;
+      case SurfaceFaultKind::hard_over: {
+        // Runaway: a full rate-limited step toward the stop per base step; set_position clamps.
+        const double max_step_rad = params_.aircraft.surfaces[si].rate_limit_radps * dt_s_;
+        actuator.set_position(fault->to == HardOverLimit::max ? actuator.position() + max_step_rad
+                                                              : actuator.position() - max_step_rad);
+        break;
+      }
+      case SurfaceFaultKind::none:
+        break;
+    }
   }
-  hold_stuck_surfaces(params_.faults, k, actuators_);
   SurfaceVector deflection(n);
   for (int i = 0; i < n; ++i) deflection[i] = actuators_[static_cast<std::size_t>(i)].position();
 
@@ -158,6 +270,10 @@ const AircraftPlant::Output& AircraftPlant::step(std::int64_t k, const Input& in
   const double h_s = static_cast<double>(params_.dt_ns) * 1e-9 / m;
   ControlState u;
   u.deflection_rad.resize(n);
+  // Effectiveness of step k over the whole step: a fault governs [t_{k-1}, t_k].
+  u.effectiveness.resize(n);
+  for (int i = 0; i < n; ++i)
+    u.effectiveness[i] = effectiveness_of(active[static_cast<std::size_t>(i)]);
   int j = 0;
   auto f = [&](const RigidBodyState& x, double tau) {
     const double t = (j + tau) / m;
@@ -172,7 +288,7 @@ const AircraftPlant::Output& AircraftPlant::step(std::int64_t k, const Input& in
   out_.state = x;
   out_.deflection_rad = deflection;
   out_.throttle = throttle;
-  out_.stuck_mask = stuck_mask;
+  fill_fault_truth(active, n, out_);
   fill_derived_outputs(model_, params_.wind_N_mps, out_);
   return out_;
 }

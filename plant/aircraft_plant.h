@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -11,6 +12,15 @@
 namespace fdisim::plant {
 
 /// The plant block: actuators with faults, then the rigid body integrated with fixed-step RK4.
+///
+/// Faults (plant/surface_fault.h; at most one per surface at any step): a fault active at
+/// step k governs the surface over [t_{k-1}, t_k] and its aerodynamic effectiveness over that
+/// step. Rupp Eq. 4.1, u_f = u + sigma_A (u_bar - u): stuck (u_bar = angle), lock_in_place
+/// (u_bar = the position at t_{start-1}, the last one reached under command), oscillating
+/// (u_bar(t) square or sine, t = (k - start_step) dt from integers) force the position; a
+/// hard_over surface moves one rate-limited step toward its limit per base step; a floating
+/// surface gets effectiveness 0 and trails toward 0 (streamlined) through the actuator's lag
+/// and rate limit; loss_of_effectiveness keeps the commanded motion with effectiveness factor.
 ///
 /// Step contract: output k is the state at t_k = k * dt. step(k, in) takes the commands of
 /// step k-1 (the plant's input is the loop's one delayed edge), advances the actuators by one
@@ -25,7 +35,7 @@ class AircraftPlant {
     RigidBodyState initial_state;
     SurfaceVector initial_deflection_rad;  ///< size = number of surfaces
     double initial_throttle = 0.0;
-    std::vector<StuckSurfaceFault> faults;
+    std::vector<SurfaceFault> faults;  ///< windows on one surface must not overlap
     Eigen::Vector3d wind_N_mps = Eigen::Vector3d::Zero();  ///< constant wind (later issues: turbulence)
   };
 
@@ -42,7 +52,10 @@ class AircraftPlant {
     AirData air;
     Eigen::Vector3d specific_force_B_mps2 = Eigen::Vector3d::Zero();
     Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();   ///< roll, pitch, yaw
-    std::uint32_t stuck_mask = 0;         ///< bit i set: surface i stuck at t_k (ground truth)
+    // Ground truth of the faults at step k (the fault that governed [t_{k-1}, t_k]).
+    std::uint32_t stuck_mask = 0;  ///< bit i set: some fault (any kind) on surface i
+    std::array<SurfaceFaultKind, kMaxSurfaces> fault_kind{};  ///< per surface; none if healthy
+    SurfaceVector effectiveness;  ///< aerodynamic multiplier per surface [-], 1 healthy
   };
 
   explicit AircraftPlant(Params params);  // validates; throws std::invalid_argument
@@ -60,6 +73,7 @@ class AircraftPlant {
   AircraftModel model_;
   std::vector<Actuator> actuators_;
   double throttle_lag_gain_;
+  double dt_s_;
   Output out_;
 };
 

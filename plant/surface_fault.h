@@ -2,20 +2,46 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
 namespace fdisim::plant {
 
-/// A surface that freezes at `angle_rad` for steps [start_step, end_step), then follows its
-/// command again. end_step = INT64_MAX means the fault never ends. Times are integer steps;
-/// the scenario reader converts seconds once.
-struct StuckSurfaceFault {
-  int surface = -1;              ///< index into AircraftParams::surfaces
-  double angle_rad = 0.0;        ///< [rad]
+/// What a faulty surface does. `none` only appears in the plant's ground truth.
+enum class SurfaceFaultKind : std::uint8_t {
+  none = 0,
+  stuck,                  ///< lock-in-place at angle_rad (Rupp Eq. 2.2 with a given u_bar)
+  lock_in_place,          ///< lock-in-place where it was when the fault began (Rupp Eq. 2.2)
+  floating,               ///< free, no aerodynamic effect, trails toward 0 (SMAC-FDI sec. 4)
+  hard_over,              ///< runs to a position limit at the rate limit, stays there
+  loss_of_effectiveness,  ///< follows its command, aerodynamic effect times factor
+  oscillating,            ///< time-varying stuck position u_bar(t) (Rupp sec. 4.3, Eq. 4.1)
+};
+
+enum class HardOverLimit : std::uint8_t { max, min };
+enum class Waveform : std::uint8_t { square, sine };
+
+/// One fault on one surface over the base steps [start_step, end_step); end_step = INT64_MAX
+/// means it never ends. Times are integer steps (the scenario reader converts seconds once).
+/// When a fault ends the surface follows its command again from where it is.
+///
+/// The first four members are those of the former StuckSurfaceFault, so `{surface, angle_rad,
+/// start_step, end_step}` still makes a stuck fault. Members a kind does not use are ignored.
+struct SurfaceFault {
+  int surface = -1;        ///< index into AircraftParams::surfaces
+  double angle_rad = 0.0;  ///< stuck: the locked angle [rad]
   std::int64_t start_step = 0;
   std::int64_t end_step = INT64_MAX;
+  SurfaceFaultKind kind = SurfaceFaultKind::stuck;
+  HardOverLimit to = HardOverLimit::max;  ///< hard_over: which limit
+  double factor = 1.0;                    ///< loss_of_effectiveness: in [0, 1) [-]
+  Waveform waveform = Waveform::square;   ///< oscillating
+  double amplitude_rad = 0.0;             ///< oscillating: >= 0 [rad]
+  std::int64_t period_ns = 0;             ///< oscillating: > 0 [ns]
+  double offset_rad = 0.0;                ///< oscillating: centre of the wave [rad]
 
   bool active_at(std::int64_t k) const { return k >= start_step && k < end_step; }
 };
+
+/// The name this type had when stuck was the only kind.
+using StuckSurfaceFault = SurfaceFault;
 
 }  // namespace fdisim::plant

@@ -15,13 +15,22 @@ namespace fdisim::config {
 
 inline constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 
-/// A scheduled fault, times already in integer nanoseconds.
+/// A scheduled fault on one surface, times already in integer nanoseconds. `kind` says which
+/// of the kind-specific members are meaningful (docs/SCENARIO.md, Faults); the others keep
+/// their defaults and are neither read nor written.
 struct FaultSpec {
-  std::string surface;            ///< surface name, checked against the aircraft
-  std::string kind = "stuck";     ///< only "stuck" in this version
-  double angle_rad = 0.0;         ///< stuck angle [rad] (file: angle_deg)
-  std::int64_t start_ns = 0;      ///< [ns]
-  std::int64_t end_ns = kNever;   ///< [ns]; kNever: the fault does not end
+  std::string surface;  ///< surface name, checked against the aircraft
+  /// stuck, lock_in_place, floating, hard_over, loss_of_effectiveness or oscillating
+  std::string kind = "stuck";
+  double angle_rad = 0.0;           ///< stuck: locked angle [rad] (file: angle_deg)
+  std::string to = "max";           ///< hard_over: "max" or "min", the limit it runs to
+  double factor = 0.0;              ///< loss_of_effectiveness: in [0, 1) [-]
+  std::string waveform = "square";  ///< oscillating: "square" or "sine"
+  double amplitude_rad = 0.0;       ///< oscillating [rad] (file: amplitude_deg)
+  std::int64_t period_ns = 0;       ///< oscillating [ns] (file: period_s)
+  double offset_rad = 0.0;          ///< oscillating: centre of the wave [rad] (file: offset_deg)
+  std::int64_t start_ns = 0;        ///< [ns]
+  std::int64_t end_ns = kNever;     ///< [ns]; kNever: the fault does not end
 };
 
 struct PlantConfig {

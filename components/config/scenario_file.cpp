@@ -167,6 +167,106 @@ std::string window_text(const FaultSpec& f) {
          (f.end_ns == kNever ? std::string("end") : format_seconds(f.end_ns)) + ") s";
 }
 
+// The keys each fault kind takes besides surface, kind, start_s and end_s (docs/SCENARIO.md).
+struct FaultKindKeys {
+  const char* kind;
+  std::vector<std::string> keys;
+};
+const FaultKindKeys kFaultKinds[] = {
+    {"stuck", {"angle_deg"}},
+    {"lock_in_place", {}},
+    {"floating", {}},
+    {"hard_over", {"to"}},
+    {"loss_of_effectiveness", {"factor"}},
+    {"oscillating", {"waveform", "amplitude_deg", "period_s", "offset_deg"}},
+};
+
+std::vector<std::string> fault_kind_names() {
+  std::vector<std::string> names;
+  for (const FaultKindKeys& k : kFaultKinds) names.push_back(k.kind);
+  return names;
+}
+
+const FaultKindKeys& fault_kind_keys(const std::string& kind) {
+  for (const FaultKindKeys& k : kFaultKinds) {
+    if (kind == k.kind) return k;
+  }
+  assert(false && "kind was checked against kFaultKinds");
+  return kFaultKinds[0];
+}
+
+// A key of another kind (angle_deg on a floating fault) is an unknown key; say whose it is,
+// which finish() alone cannot.
+void refuse_other_kinds_keys(const Value& item, const std::string& kind) {
+  const FaultKindKeys& own = fault_kind_keys(kind);
+  for (auto it = item.node().begin(); it != item.node().end(); ++it) {
+    if (!it->first.IsScalar()) continue;
+    const std::string key = it->first.Scalar();
+    if (std::find(own.keys.begin(), own.keys.end(), key) != own.keys.end()) continue;
+    for (const FaultKindKeys& other : kFaultKinds) {
+      if (std::find(other.keys.begin(), other.keys.end(), key) == other.keys.end()) continue;
+      std::vector<std::string> keys = {"surface", "kind"};
+      keys.insert(keys.end(), own.keys.begin(), own.keys.end());
+      keys.insert(keys.end(), {"start_s", "end_s"});
+      const YAML::Mark mark = it->first.Mark();
+      throw ConfigError(item.file(), mark.line + 1, mark.column + 1, item.path() + "." + key,
+                        "unknown key '" + key + "' for a fault of kind '" + kind +
+                            "' (it belongs to kind " + other.kind + "; known keys of " + kind +
+                            ": " + join(keys) + ")");
+    }
+  }
+}
+
+std::string degrees_text(double rad) { return format_number(to_file_units(rad, kDegToRad)); }
+
+std::string limits_text(const plant::SurfaceParams& params) {
+  return "[" + degrees_text(params.min_rad) + ", " + degrees_text(params.max_rad) + "] deg";
+}
+
+// The keys of f.kind, each checked; the caller reads the window.
+void read_fault_kind_keys(MapReader& map, const Value& item, const plant::SurfaceParams& params,
+                          const Scenario& s, FaultSpec& f) {
+  if (f.kind == "stuck") {
+    const std::optional<Value> angle = map.find("angle_deg");
+    if (!angle) {
+      item.fail(
+          "missing required key 'angle_deg' (a stuck fault needs its angle; kind "
+          "lock_in_place locks the surface where it is)");
+    }
+    f.angle_rad = from_file_units(angle->as<double>(in_range(-90.0, 90.0)), kDegToRad);
+    if (f.angle_rad < params.min_rad || f.angle_rad > params.max_rad) {
+      angle->fail("expected an angle within the limits of '" + f.surface + "' " +
+                  limits_text(params) + ", found " + angle->node().Scalar());
+    }
+  } else if (f.kind == "hard_over") {
+    f.to = map.value("to").as_choice({"max", "min"});
+  } else if (f.kind == "loss_of_effectiveness") {
+    // factor 1 would be no fault; 0 is floating with the surface still following its command.
+    f.factor = map.value("factor").as<double>(Bounds{0.0, 1.0, false, true});
+  } else if (f.kind == "oscillating") {
+    f.waveform = map.value("waveform").as_choice({"square", "sine"});
+    const Value amplitude = map.value("amplitude_deg");
+    f.amplitude_rad =
+        from_file_units(amplitude.as<double>(Bounds{0.0, 90.0, true, false}), kDegToRad);
+    const Value period = map.value("period_s");
+    f.period_ns = seconds_to_ns(period.as<double>(Bounds{0.0, kMaxTime_s, true, false}));
+    // Below two samples per period the wave aliases into something else.
+    if (f.period_ns < 2 * s.dt_ns) {
+      period.fail("expected a period of at least two base steps (" + format_seconds(2 * s.dt_ns) +
+                  " s), found " + period.node().Scalar());
+    }
+    if (const std::optional<Value> offset = map.find("offset_deg")) {
+      f.offset_rad = from_file_units(offset->as<double>(in_range(-90.0, 90.0)), kDegToRad);
+    }
+    if (f.offset_rad - f.amplitude_rad < params.min_rad ||
+        f.offset_rad + f.amplitude_rad > params.max_rad) {
+      amplitude.fail("expected offset_deg +- amplitude_deg within the limits of '" + f.surface +
+                     "' " + limits_text(params) + ", found " + degrees_text(f.offset_rad) + " +- " +
+                     amplitude.node().Scalar() + " deg");
+    }
+  }
+}
+
 void read_faults(const std::vector<Value>& items, Scenario& s) {
   std::vector<std::string> surface_names;
   for (const plant::SurfaceParams& surface : s.aircraft.surfaces) {
@@ -185,16 +285,8 @@ void read_faults(const std::vector<Value>& items, Scenario& s) {
     }
     const plant::SurfaceParams& params = s.aircraft.surfaces[found - surface_names.begin()];
 
-    f.kind = map.choice("kind", {"stuck"}, f.kind);
-
-    const Value angle = map.value("angle_deg");
-    f.angle_rad = from_file_units(angle.as<double>(in_range(-90.0, 90.0)), kDegToRad);
-    if (f.angle_rad < params.min_rad || f.angle_rad > params.max_rad) {
-      angle.fail("expected an angle within the limits of '" + f.surface + "' [" +
-                 format_number(to_file_units(params.min_rad, kDegToRad)) + ", " +
-                 format_number(to_file_units(params.max_rad, kDegToRad)) + "] deg, found " +
-                 angle.node().Scalar());
-    }
+    f.kind = map.choice("kind", fault_kind_names(), f.kind);
+    read_fault_kind_keys(map, items[i], params, s, f);
 
     const Value start = map.value("start_s");
     f.start_ns = seconds_to_ns(start.as<double>(kTime));
@@ -209,6 +301,7 @@ void read_faults(const std::vector<Value>& items, Scenario& s) {
                   end->node().Scalar());
       }
     }
+    refuse_other_kinds_keys(items[i], f.kind);
     map.finish();
 
     // Two faults on one surface at once would contradict each other (two stuck angles).
@@ -302,8 +395,19 @@ std::string to_yaml(const Scenario& s) {
     out << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "surface" << YAML::Value << YAML::DoubleQuoted << f.surface;
     out << YAML::Key << "kind" << YAML::Value << f.kind;
-    out << YAML::Key << "angle_deg" << YAML::Value
-        << format_number(to_file_units(f.angle_rad, kDegToRad));
+    // Only the keys of the kind, as the reader wants them.
+    if (f.kind == "stuck") {
+      out << YAML::Key << "angle_deg" << YAML::Value << degrees_text(f.angle_rad);
+    } else if (f.kind == "hard_over") {
+      out << YAML::Key << "to" << YAML::Value << f.to;
+    } else if (f.kind == "loss_of_effectiveness") {
+      out << YAML::Key << "factor" << YAML::Value << format_number(f.factor);
+    } else if (f.kind == "oscillating") {
+      out << YAML::Key << "waveform" << YAML::Value << f.waveform;
+      out << YAML::Key << "amplitude_deg" << YAML::Value << degrees_text(f.amplitude_rad);
+      out << YAML::Key << "period_s" << YAML::Value << format_seconds(f.period_ns);
+      out << YAML::Key << "offset_deg" << YAML::Value << degrees_text(f.offset_rad);
+    }
     out << YAML::Key << "start_s" << YAML::Value << format_seconds(f.start_ns);
     if (f.end_ns != kNever) out << YAML::Key << "end_s" << YAML::Value << format_seconds(f.end_ns);
     out << YAML::EndMap;

@@ -98,6 +98,12 @@ void check_same(const Scenario& a, const Scenario& b) {
     CHECK(a.faults[i].surface == b.faults[i].surface);
     CHECK(a.faults[i].kind == b.faults[i].kind);
     CHECK(a.faults[i].angle_rad == b.faults[i].angle_rad);
+    CHECK(a.faults[i].to == b.faults[i].to);
+    CHECK(a.faults[i].factor == b.faults[i].factor);
+    CHECK(a.faults[i].waveform == b.faults[i].waveform);
+    CHECK(a.faults[i].amplitude_rad == b.faults[i].amplitude_rad);
+    CHECK(a.faults[i].period_ns == b.faults[i].period_ns);
+    CHECK(a.faults[i].offset_rad == b.faults[i].offset_rad);
     CHECK(a.faults[i].start_ns == b.faults[i].start_ns);
     CHECK(a.faults[i].end_ns == b.faults[i].end_ns);
   }
@@ -207,6 +213,46 @@ SCENARIO("The shipped scenarios load with the expected values") {
   }
 }
 
+SCENARIO("The fault catalogue reads every fault kind with its keys") {
+  const Scenario s = load_scenario(deployed("fault-catalogue.yaml"));
+  REQUIRE(s.faults.size() == 7);
+  const auto& stuck = s.faults[0];
+  CHECK(stuck.surface == "aileron1");
+  CHECK(stuck.kind == "stuck");
+  CHECK(stuck.angle_rad == 1.0 * kDeg);
+  CHECK(stuck.start_ns == 10'000'000'000);
+  CHECK(stuck.end_ns == 40'000'000'000);
+  const auto& lock = s.faults[1];
+  CHECK(lock.surface == "aileron2");
+  CHECK(lock.kind == "lock_in_place");
+  CHECK(lock.angle_rad == 0.0);  // unused: it locks where the surface is
+  CHECK(s.faults[2].kind == "floating");
+  CHECK(s.faults[2].surface == "rudder");
+  const auto& loe = s.faults[3];
+  CHECK(loe.kind == "loss_of_effectiveness");
+  CHECK(loe.factor == 0.3);
+  const auto& square = s.faults[4];
+  CHECK(square.surface == "elevator2");
+  CHECK(square.kind == "oscillating");
+  CHECK(square.waveform == "square");
+  CHECK(square.amplitude_rad == 2.0 * kDeg);
+  CHECK(square.offset_rad == 2.0 * kDeg);
+  CHECK(square.period_ns == 4'000'000'000);
+  CHECK(square.start_ns == 250'000'000'000);
+  CHECK(square.end_ns == 280'000'000'000);
+  const auto& hard_over = s.faults[5];
+  CHECK(hard_over.kind == "hard_over");
+  CHECK(hard_over.to == "min");
+  const auto& sine = s.faults[6];
+  CHECK(sine.waveform == "sine");
+  CHECK(sine.offset_rad == 0.0);  // default
+  CHECK(sine.period_ns == 2'000'000'000);
+  // Consecutive faults use different surfaces.
+  for (std::size_t i = 1; i < s.faults.size(); ++i) {
+    CHECK(s.faults[i].surface != s.faults[i - 1].surface);
+  }
+}
+
 TEST_CASE("step_at_or_after rounds up to the next base step") {
   Scenario s;
   s.dt_ns = 5'000'000;
@@ -302,6 +348,58 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
     check_error("end_before_start.yaml", 15, "faults[0].end_s",
                 "expected end_s > start_s (5), found 5");
   }
+  SECTION("unknown fault kind") {
+    check_error("fault_unknown_kind.yaml", 12, "faults[1].kind",
+                "expected one of: stuck, lock_in_place, floating, hard_over, "
+                "loss_of_effectiveness, oscillating, found 'jammed'");
+  }
+  SECTION("hard_over without to") {
+    check_error("fault_hard_over_without_to.yaml", 11, "faults[0]", "missing required key 'to'");
+  }
+  SECTION("loss_of_effectiveness without factor") {
+    check_error("fault_factor_missing.yaml", 11, "faults[0]", "missing required key 'factor'");
+  }
+  SECTION("factor outside [0, 1)") {
+    check_error("fault_factor_out_of_range.yaml", 14, "faults[0].factor",
+                "expected a number in [0, 1), found '1.0'");
+  }
+  SECTION("a key of another fault kind is an unknown key") {
+    check_error("fault_key_of_other_kind.yaml", 14, "faults[1].angle_deg",
+                "unknown key 'angle_deg' for a fault of kind 'floating' (it belongs to kind "
+                "stuck; known keys of floating: surface, kind, start_s, end_s)");
+  }
+  SECTION("a misspelt fault key") {
+    check_error("fault_unknown_key.yaml", 15, "faults[0].ofset_deg",
+                "unknown key 'ofset_deg', did you mean 'offset_deg'? (known keys: surface, kind, "
+                "waveform, amplitude_deg, period_s, offset_deg, start_s, end_s)");
+  }
+  SECTION("stuck without angle_deg") {
+    check_error("fault_stuck_without_angle.yaml", 11, "faults[0]",
+                "missing required key 'angle_deg' (a stuck fault needs its angle; kind "
+                "lock_in_place locks the surface where it is)");
+  }
+  SECTION("unknown waveform") {
+    check_error("fault_unknown_waveform.yaml", 13, "faults[0].waveform",
+                "expected one of: square, sine, found 'triangle'");
+  }
+  SECTION("an oscillation beyond the surface's limits") {
+    check_error("fault_oscillating_beyond_limits.yaml", 14, "faults[0].amplitude_deg",
+                "expected offset_deg +- amplitude_deg within the limits of 'rudder' [-25, 25] "
+                "deg, found 10 +- 20 deg");
+  }
+  SECTION("a period shorter than two base steps") {
+    check_error("fault_period_too_short.yaml", 15, "faults[0].period_s",
+                "expected a period of at least two base steps (0.01 s), found 0.005");
+  }
+  SECTION("a fault starting before the run") {
+    check_error("fault_negative_start.yaml", 13, "faults[0].start_s",
+                "expected a number in [0, 1000000], found '-1'");
+  }
+  SECTION("overlapping faults of different kinds on one surface") {
+    check_error("fault_overlap_other_kind.yaml", 12, "faults[1]",
+                "this fault on 'aileron1' over [4.995, 8) s overlaps faults[0] (line 11) over "
+                "[1, 5) s");
+  }
   SECTION("YAML syntax error") {
     const ConfigError e = scenario_error(bad("syntax_error.yaml"));
     INFO(e.what());
@@ -317,6 +415,47 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
   GIVEN("the shipped scenarios") {
     check_round_trip(load_scenario(deployed("straight-and-level.yaml")));
     check_round_trip(load_scenario(deployed("stuck-elevator.yaml")));
+    check_round_trip(load_scenario(deployed("fault-catalogue.yaml")));
+  }
+  GIVEN("faults of every kind with values that are not round in binary") {
+    const TempDir dir;
+    const std::string path = dir.write(
+        "kinds.yaml",
+        "name: kinds\n"
+        "aircraft: " +
+            kSource +
+            "/deploy/aircraft/smac-fdi.yaml\n"
+            "duration_s: 20\n"
+            "components: {plant: {}}\n"
+            "seed: 3\n"
+            "faults:\n"
+            "  - {surface: rudder, kind: lock_in_place, start_s: 0.0123}\n"
+            "  - {surface: aileron1, kind: floating, start_s: 1.1, end_s: 2.2}\n"
+            "  - {surface: aileron1, kind: hard_over, to: min, start_s: 2.2, end_s: 3.3}\n"
+            "  - {surface: aileron2, kind: loss_of_effectiveness, factor: 0.1, start_s: 0}\n"
+            "  - {surface: elevator1, kind: oscillating, waveform: sine, amplitude_deg: 0.7,\n"
+            "     offset_deg: -1.3, period_s: 0.0173, start_s: 4.4, end_s: 5.5}\n"
+            "  - {surface: elevator2, kind: oscillating, waveform: square, amplitude_deg: 3,\n"
+            "     period_s: 1.7, start_s: 5}\n");
+    const Scenario s = load_scenario(path);
+    REQUIRE(s.faults.size() == 6);
+    CHECK(s.faults[2].to == "min");
+    CHECK(s.faults[3].factor == 0.1);
+    CHECK(s.faults[4].period_ns == 17'300'000);
+    CHECK(s.faults[4].offset_rad == -1.3 * kDeg);
+    CHECK(s.faults[4].amplitude_rad == 0.7 * kDeg);
+    CHECK(s.faults[5].offset_rad == 0.0);
+    check_round_trip(s);
+    THEN("each fault is written with its own keys only") {
+      const std::string text = to_yaml(s);
+      CHECK_THAT(text, Contains("{surface: \"rudder\", kind: lock_in_place, start_s: 0.0123}"));
+      CHECK_THAT(text,
+                 Contains("{surface: \"aileron1\", kind: floating, start_s: 1.1, end_s: 2.2}"));
+      CHECK_THAT(text, Contains("kind: hard_over, to: min,"));
+      CHECK_THAT(text, Contains("kind: loss_of_effectiveness, factor: 0.1,"));
+      CHECK_THAT(text, Contains("kind: oscillating, waveform: square, amplitude_deg: 3, "
+                                "period_s: 1.7, offset_deg: 0, start_s: 5}"));
+    }
   }
   GIVEN("a scenario with values that are not round in binary and components left out") {
     const TempDir dir;
