@@ -23,8 +23,8 @@ enum class Waveform : std::uint8_t { square, sine };
 /// means it never ends. Times are integer steps (the scenario reader converts seconds once).
 /// When a fault ends the surface follows its command again from where it is.
 ///
-/// The first four members are those of the former StuckSurfaceFault, so `{surface, angle_rad,
-/// start_step, end_step}` still makes a stuck fault. Members a kind does not use are ignored.
+/// `{surface, angle_rad, start_step, end_step}` makes a stuck fault. Members a kind does not use
+/// are ignored.
 struct SurfaceFault {
   int surface = -1;        ///< index into AircraftParams::surfaces
   double angle_rad = 0.0;  ///< stuck: the locked angle [rad]
@@ -40,8 +40,5 @@ struct SurfaceFault {
 
   bool active_at(std::int64_t k) const { return k >= start_step && k < end_step; }
 };
-
-/// The name this type had when stuck was the only kind.
-using StuckSurfaceFault = SurfaceFault;
 
 }  // namespace fdisim::plant

@@ -40,7 +40,6 @@ class InProcessRunner final : public Ports {
   std::uint64_t fingerprint() const { return fingerprint_.value(); }
   /// Component names in schedule order.
   std::vector<std::string> schedule() const;
-  const std::vector<std::unique_ptr<Component>>& components() const { return components_; }
 
  protected:
   TopicBinding& bind(std::string_view topic, std::type_index type, ChannelMaker make) override;

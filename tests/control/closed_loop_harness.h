@@ -36,7 +36,7 @@ struct ClosedLoopSetup {
   std::int64_t dt_ns = 5'000'000;
   bool noise = true;
   std::uint64_t seed = 1;
-  std::vector<plant::StuckSurfaceFault> faults;
+  std::vector<plant::SurfaceFault> faults;
   control::AutopilotGains gains;
 };
 

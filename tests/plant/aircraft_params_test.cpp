@@ -111,10 +111,10 @@ SCENARIO("Plant parameters are validated with the field named", "[plant][validat
       q.initial_throttle = 1.5;
       CHECK_THROWS_WITH(AircraftPlant(q), Contains("initial_throttle"));
       q = p;
-      q.faults = {StuckSurfaceFault{5, 0.0, 0, 10}};
+      q.faults = {SurfaceFault{5, 0.0, 0, 10}};
       CHECK_THROWS_WITH(AircraftPlant(q), Contains("faults[0].surface"));
       q = p;
-      q.faults = {StuckSurfaceFault{1, 0.0, 10, 10}};
+      q.faults = {SurfaceFault{1, 0.0, 10, 10}};
       CHECK_THROWS_WITH(AircraftPlant(q), Contains("faults[0].end_step"));
       q = p;
       q.aircraft.mass_kg = 0.0;

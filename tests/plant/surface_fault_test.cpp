@@ -129,7 +129,7 @@ SCENARIO("A stuck surface stays put for its fault window, then follows again", "
 
   GIVEN("a fault from step 0 at an angle beyond the surface's limit") {
     AircraftPlant::Params p = test::trimmed_smac_plant();
-    StuckSurfaceFault fault;  // the former name still works
+    SurfaceFault fault;
     fault.surface = 4;
     fault.angle_rad = 40.0 * kDeg;
     p.faults = {fault};
