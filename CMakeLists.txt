@@ -24,6 +24,7 @@ include(cmake/fastddsgen.cmake)
 add_subdirectory(idl)
 add_subdirectory(plant)
 add_subdirectory(control)
+add_subdirectory(diagnosis)
 add_subdirectory(components)
 
 if(FDISIM_BUILD_TESTS)

@@ -17,6 +17,7 @@ endfunction()
 
 add_subdirectory(plant)
 add_subdirectory(control)
+add_subdirectory(diagnosis)
 add_subdirectory(config)
 add_subdirectory(runtime)
 add_subdirectory(wind)
