@@ -26,6 +26,7 @@ add_library(fdisim_runtime STATIC
   record/flight_metrics.cpp
   run/run_directory.cpp
   run/run_files.cpp
+  assembly.cpp
   autopilot_component.cpp
   block_params.cpp
   msg_convert.cpp

@@ -3,12 +3,10 @@
 
 #include <chrono>
 
-#include "components/autopilot_component.h"
+#include "components/assembly.h"
 #include "components/block_params.h"
-#include "components/plant_component.h"
 #include "components/recorder_component.h"
 #include "components/runtime/in_process_runner.h"
-#include "components/sensors_component.h"
 
 namespace fdisim {
 
@@ -19,24 +17,11 @@ RunResult run_in_process(const config::Scenario& s, const RunOptions& options) {
   result.trim = setup::trim_for(s);
 
   runtime::InProcessRunner runner(result.run_id);
-  runner.add(std::make_unique<components::PlantComponent>(setup::plant_params(s, result.trim)));
-  if (s.sensors.enabled) {
-    runner.add(std::make_unique<components::SensorsComponent>(setup::sensor_params(s),
-                                                              s.sensors.rate_divider));
-  }
-  if (s.autopilot.enabled) {
-    runner.add(std::make_unique<components::AutopilotComponent>(
-        setup::autopilot_params(s, result.trim), s.autopilot.rate_divider));
-  }
+  const assembly::BuildContext context{result.trim, options.record_dir};
   components::RecorderComponent* recorder = nullptr;
-  if (s.recorder.enabled && options.with_recorder) {
-    components::RecorderComponent::Params p;
-    p.out_dir = options.record_dir;
-    p.dt_ns = s.dt_ns;
-    for (const auto& surface : s.aircraft.surfaces) p.surface_names.push_back(surface.name);
-    p.metrics.reference = s.autopilot.reference;
-    auto component = std::make_unique<components::RecorderComponent>(p, s.recorder.rate_divider);
-    recorder = component.get();
+  for (const std::string& name : assembly::component_names(s, options.with_recorder)) {
+    auto component = assembly::make_component(s, context, name);
+    if (name == "recorder") recorder = static_cast<components::RecorderComponent*>(component.get());
     runner.add(std::move(component));
   }
   runner.prepare();

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+#include "components/assembly.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "components/autopilot_component.h"
+#include "components/block_params.h"
+#include "components/plant_component.h"
+#include "components/recorder_component.h"
+#include "components/sensors_component.h"
+
+namespace fdisim::assembly {
+
+std::vector<std::string> component_names(const config::Scenario& s, bool with_recorder) {
+  std::vector<std::string> names{"plant"};
+  if (s.sensors.enabled) names.emplace_back("sensors");
+  if (s.autopilot.enabled) names.emplace_back("autopilot");
+  if (s.recorder.enabled && with_recorder) names.emplace_back("recorder");
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+namespace {
+
+std::unique_ptr<runtime::Component> make_recorder(const config::Scenario& s,
+                                                  const BuildContext& context) {
+  components::RecorderComponent::Params p;
+  p.out_dir = context.record_dir;
+  p.dt_ns = s.dt_ns;
+  for (const auto& surface : s.aircraft.surfaces) p.surface_names.push_back(surface.name);
+  p.metrics.reference = s.autopilot.reference;
+  return std::make_unique<components::RecorderComponent>(p, s.recorder.rate_divider);
+}
+
+}  // namespace
+
+std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
+                                                   const BuildContext& context,
+                                                   const std::string& name) {
+  const std::vector<std::string> known = component_names(s, true);
+  if (std::find(known.begin(), known.end(), name) == known.end()) {
+    std::string list;
+    for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("scenario '" + s.name + "' runs no component '" + name +
+                                "' (it runs: " + list + ")");
+  }
+  if (name == "plant") {
+    return std::make_unique<components::PlantComponent>(setup::plant_params(s, context.trim));
+  }
+  if (name == "sensors") {
+    return std::make_unique<components::SensorsComponent>(setup::sensor_params(s),
+                                                          s.sensors.rate_divider);
+  }
+  if (name == "autopilot") {
+    return std::make_unique<components::AutopilotComponent>(
+        setup::autopilot_params(s, context.trim), s.autopilot.rate_divider);
+  }
+  return make_recorder(s, context);
+}
+
+}  // namespace fdisim::assembly

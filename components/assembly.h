@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "components/config/scenario.h"
+#include "components/runtime/component.h"
+#include "plant/trim.h"
+
+// Which components a scenario runs and how each is built. The in-process runner and every
+// process of a launched run call these, so one process and many build identical components.
+namespace fdisim::assembly {
+
+/// What a component needs besides the scenario.
+struct BuildContext {
+  plant::TrimPoint trim;   ///< setup::trim_for(scenario), computed once by the caller
+  std::string record_dir;  ///< recorder output folder; empty: the recorder writes no files
+};
+
+/// Names of the components the scenario runs (the recorder only when `with_recorder` and the
+/// scenario enables it), in ascending name order.
+std::vector<std::string> component_names(const config::Scenario& scenario, bool with_recorder);
+
+/// Builds the component `name` of the scenario. Throws std::invalid_argument for a name the
+/// scenario does not run (the message lists the names it does).
+std::unique_ptr<runtime::Component> make_component(const config::Scenario& scenario,
+                                                   const BuildContext& context,
+                                                   const std::string& name);
+
+}  // namespace fdisim::assembly
