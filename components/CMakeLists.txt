@@ -4,8 +4,12 @@ add_library(fdisim_config STATIC
   config/config_error.cpp
   config/yaml_reader.cpp
   config/aircraft_file.cpp
-  config/scenario_file.cpp)
-target_link_libraries(fdisim_config PUBLIC fdisim_plant fdisim_control yaml-cpp PRIVATE fdisim_options)
+  config/scenario_file.cpp
+  config/diagnosers_file.cpp
+  config/diagnoser_kinds.cpp
+  config/diagnoser_builtin_kinds.cpp)
+target_link_libraries(fdisim_config
+  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api yaml-cpp PRIVATE fdisim_options)
 
 # Build facts for the manifest.
 execute_process(COMMAND git rev-parse --short=12 HEAD
@@ -23,12 +27,14 @@ add_library(fdisim_runtime STATIC
   runtime/in_process_runner.cpp
   runtime/run_fingerprint.cpp
   record/csv_writer.cpp
+  record/fdi_scoring.cpp
   record/flight_metrics.cpp
   run/run_directory.cpp
   run/run_files.cpp
   assembly.cpp
   autopilot_component.cpp
   block_params.cpp
+  diagnoser_component.cpp
   msg_convert.cpp
   plant_component.cpp
   recorder_component.cpp

@@ -6,6 +6,8 @@
 
 #include "components/autopilot_component.h"
 #include "components/block_params.h"
+#include "components/config/diagnoser_kinds.h"
+#include "components/diagnoser_component.h"
 #include "components/plant_component.h"
 #include "components/recorder_component.h"
 #include "components/sensors_component.h"
@@ -14,6 +16,7 @@ namespace fdisim::assembly {
 
 std::vector<std::string> component_names(const config::Scenario& s, bool with_recorder) {
   std::vector<std::string> names{"plant"};
+  for (const config::DiagnoserSpec& d : s.diagnosers) names.push_back(d.name);
   if (s.sensors.enabled) names.emplace_back("sensors");
   if (s.autopilot.enabled) names.emplace_back("autopilot");
   if (s.recorder.enabled && with_recorder) names.emplace_back("recorder");
@@ -23,14 +26,36 @@ std::vector<std::string> component_names(const config::Scenario& s, bool with_re
 
 namespace {
 
+const config::DiagnoserSpec* find_diagnoser(const config::Scenario& s, const std::string& name) {
+  for (const config::DiagnoserSpec& d : s.diagnosers) {
+    if (d.name == name) return &d;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> excitation_sources(const config::Scenario& s) {
+  std::vector<std::string> names;
+  for (const config::DiagnoserSpec& d : s.diagnosers) {
+    if (config::find_diagnoser_kind(d.kind)->excites) names.push_back(d.name);
+  }
+  return names;
+}
+
 std::unique_ptr<runtime::Component> make_recorder(const config::Scenario& s,
                                                   const BuildContext& context) {
   components::RecorderComponent::Params p;
   p.out_dir = context.record_dir;
   p.dt_ns = s.dt_ns;
+  p.record_divider = s.recorder.rate_divider;
   for (const auto& surface : s.aircraft.surfaces) p.surface_names.push_back(surface.name);
   p.metrics.reference = s.autopilot.reference;
-  return std::make_unique<components::RecorderComponent>(p, s.recorder.rate_divider);
+  for (const config::DiagnoserSpec& d : s.diagnosers) {
+    // Built only to learn its names; a diagnoser's names are fixed at construction.
+    const auto diagnoser = config::make_diagnoser(s, d, context.trim);
+    p.diagnosers.push_back({d.name, d.kind, diagnoser->target_names(), diagnoser->signal_names()});
+  }
+  p.faults = scored_faults(s);
+  return std::make_unique<components::RecorderComponent>(p);
 }
 
 }  // namespace
@@ -46,7 +71,13 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
                                 "' (it runs: " + list + ")");
   }
   if (name == "plant") {
-    return std::make_unique<components::PlantComponent>(setup::plant_params(s, context.trim));
+    return std::make_unique<components::PlantComponent>(setup::plant_params(s, context.trim), 1,
+                                                        excitation_sources(s));
+  }
+  if (const config::DiagnoserSpec* d = find_diagnoser(s, name)) {
+    return std::make_unique<components::DiagnoserComponent>(
+        d->name, d->rate_divider, s.dt_ns, config::make_diagnoser(s, *d, context.trim),
+        config::find_diagnoser_kind(d->kind)->excites);
   }
   if (name == "sensors") {
     return std::make_unique<components::SensorsComponent>(setup::sensor_params(s),
@@ -57,6 +88,15 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
         setup::autopilot_params(s, context.trim), s.autopilot.rate_divider);
   }
   return make_recorder(s, context);
+}
+
+std::vector<record::ScoredFault> scored_faults(const config::Scenario& s) {
+  std::vector<record::ScoredFault> faults;
+  for (std::size_t i = 0; i < s.faults.size(); ++i) {
+    const config::FaultSpec& f = s.faults[i];
+    faults.push_back({static_cast<int>(i), f.surface, f.kind, f.start_ns, f.end_ns});
+  }
+  return faults;
 }
 
 }  // namespace fdisim::assembly

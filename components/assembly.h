@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "components/config/scenario.h"
+#include "components/record/fdi_scoring.h"
 #include "components/runtime/component.h"
 #include "plant/trim.h"
 
@@ -28,5 +29,8 @@ std::vector<std::string> component_names(const config::Scenario& scenario, bool 
 std::unique_ptr<runtime::Component> make_component(const config::Scenario& scenario,
                                                    const BuildContext& context,
                                                    const std::string& name);
+
+/// The scenario's faults as the FDI scorer sees them (target, kind, window).
+std::vector<record::ScoredFault> scored_faults(const config::Scenario& scenario);
 
 }  // namespace fdisim::assembly

@@ -9,8 +9,11 @@
 
 namespace fdisim::components {
 
-PlantComponent::PlantComponent(plant::AircraftPlant::Params params, int rate_divider)
-    : Component("plant", rate_divider), plant_(std::move(params)) {
+PlantComponent::PlantComponent(plant::AircraftPlant::Params params, int rate_divider,
+                               std::vector<std::string> excitation_sources)
+    : Component("plant", rate_divider),
+      plant_(std::move(params)),
+      excitation_sources_(std::move(excitation_sources)) {
   held_.command_rad = plant_.params().initial_deflection_rad;
   held_.throttle_cmd = plant_.params().initial_throttle;
 }
@@ -22,6 +25,11 @@ void PlantComponent::connect(runtime::Ports& ports) {
   state_out_ = ports.output<msg::AircraftState>(topics::kAircraftState);
   surfaces_out_ = ports.output<msg::SurfaceDeflections>(topics::kSurfaceDeflections);
   faults_out_ = ports.output<msg::FaultTruth>(topics::kFaultTruth);
+  excitations_in_.clear();
+  for (const std::string& source : excitation_sources_) {
+    excitations_in_.push_back(ports.input<msg::Excitation>(topics::excitation(source),
+                                                           runtime::Edge::previous_step));
+  }
 }
 
 void PlantComponent::step(std::int64_t k) {
@@ -32,7 +40,16 @@ void PlantComponent::step(std::int64_t k) {
       throw std::logic_error("plant: no actuator_commands for step " + std::to_string(k));
     }
   }
-  const plant::AircraftPlant::Output& out = k == 0 ? plant_.initial_output() : plant_.step(k, held_);
+  applied_ = held_;
+  if (k > 0) {
+    for (const auto& input : excitations_in_) {
+      const msg::Excitation* e = input.at(k);
+      if (e && e->surface() >= 0 && e->surface() < applied_.command_rad.size()) {
+        applied_.command_rad[e->surface()] += e->value_rad();
+      }
+    }
+  }
+  const plant::AircraftPlant::Output& out = k == 0 ? plant_.initial_output() : plant_.step(k, applied_);
   convert::to_msg(out, state_msg_);
   convert::to_msg(out, surfaces_msg_);
   convert::to_msg(out, static_cast<int>(std::bitset<32>(out.stuck_mask).count()), faults_msg_);

@@ -2,6 +2,10 @@
 #pragma once
 
 #include "components/runtime/component.h"
+#include <string>
+#include <vector>
+
+#include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
 #include "plant/aircraft_plant.h"
 
@@ -9,23 +13,28 @@ namespace fdisim::components {
 
 /// The aircraft: actuators, faults, rigid body.
 /// Consumes actuator_commands (previous step: the loop's delayed edge; optional, the trim
-/// commands are held without an autopilot). Produces aircraft_state, surface_deflections,
-/// fault_truth at every step it runs.
+/// commands are held without an autopilot) and excitation.<name> of each exciting diagnoser
+/// (previous step), added to the named surface's command. Produces aircraft_state,
+/// surface_deflections, fault_truth at every step it runs.
 class PlantComponent final : public runtime::Component {
  public:
-  PlantComponent(plant::AircraftPlant::Params params, int rate_divider = 1);
+  PlantComponent(plant::AircraftPlant::Params params, int rate_divider = 1,
+                 std::vector<std::string> excitation_sources = {});
 
   void connect(runtime::Ports& ports) override;
   void step(std::int64_t k) override;
 
  private:
   runtime::Input<msg::ActuatorCommands> commands_in_;
+  std::vector<runtime::Input<msg::Excitation>> excitations_in_;
   runtime::Output<msg::AircraftState> state_out_;
   runtime::Output<msg::SurfaceDeflections> surfaces_out_;
   runtime::Output<msg::FaultTruth> faults_out_;
 
   plant::AircraftPlant plant_;
-  plant::AircraftPlant::Input held_;  // the command in force (zero-order hold)
+  std::vector<std::string> excitation_sources_;
+  plant::AircraftPlant::Input held_;     // the command in force (zero-order hold)
+  plant::AircraftPlant::Input applied_;  // held_ plus the excitations in force
   msg::AircraftState state_msg_;
   msg::SurfaceDeflections surfaces_msg_;
   msg::FaultTruth faults_msg_;

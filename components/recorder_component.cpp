@@ -21,8 +21,10 @@ std::vector<std::string> per_surface(const std::vector<std::string>& names, cons
 
 }  // namespace
 
-RecorderComponent::RecorderComponent(Params params, int rate_divider)
-    : Component("recorder", rate_divider), params_(std::move(params)) {}
+RecorderComponent::RecorderComponent(Params params)
+    : Component("recorder", 1), params_(std::move(params)) {
+  for (const Params::Diagnoser& d : params_.diagnosers) scorers_.emplace_back(params_.faults, d.targets);
+}
 
 std::unique_ptr<CsvWriter> RecorderComponent::open(const char* file,
                                                    std::vector<std::string> columns) {
@@ -63,10 +65,37 @@ void RecorderComponent::connect(runtime::Ports& ports) {
   for (const std::string& c : per_surface(names, "_effectiveness")) columns.push_back(c);
   columns.push_back("active_faults");
   faults_csv_ = open("fault_truth.csv", columns);
+
+  diagnoses_in_.clear();
+  diagnosis_csvs_.clear();
+  for (const Params::Diagnoser& d : params_.diagnosers) {
+    diagnoses_in_.push_back(ports.input<msg::Diagnosis>(topics::diagnosis(d.name), Edge::same_step));
+    columns = {"fault_detected", "isolated", "under_test"};
+    columns.insert(columns.end(), d.signals.begin(), d.signals.end());
+    diagnosis_csvs_.push_back(open(("diagnosis_" + d.name + ".csv").c_str(), columns));
+  }
+}
+
+void RecorderComponent::record_diagnoses(std::int64_t k, std::int64_t t_ns) {
+  for (std::size_t i = 0; i < diagnoses_in_.size(); ++i) {
+    const msg::Diagnosis* d = diagnoses_in_[i].at(k);
+    if (!d || static_cast<std::int64_t>(d->header().step()) != k) continue;  // not a step of its own
+    scorers_[i].add(t_ns, d->fault_detected(), d->isolated_target());
+    if (CsvWriter* csv = diagnosis_csvs_[i].get()) {
+      csv->begin_row(t_ns, k);
+      csv->add(static_cast<std::int64_t>(d->fault_detected() ? 1 : 0));
+      csv->add(static_cast<std::int64_t>(d->isolated_target()));
+      csv->add(static_cast<std::int64_t>(d->under_test()));
+      for (std::size_t j = 0; j < params_.diagnosers[i].signals.size(); ++j) csv->add(d->signals()[j]);
+      csv->end_row();
+    }
+  }
 }
 
 void RecorderComponent::step(std::int64_t k) {
   const std::int64_t t_ns = k * params_.dt_ns;
+  record_diagnoses(k, t_ns);
+  if (k % params_.record_divider != 0) return;
   if (const msg::AircraftState* s = state_in_.at(k)) {
     params_.metrics.add(t_ns, -s->position_N_m()[2], s->airspeed_mps(), s->euler_rad()[0],
                         s->euler_rad()[2]);
@@ -135,6 +164,9 @@ void RecorderComponent::step(std::int64_t k) {
 void RecorderComponent::finish() {
   for (auto* csv : {&state_csv_, &surfaces_csv_, &commands_csv_, &readings_csv_, &faults_csv_}) {
     if (*csv) (*csv)->close();
+  }
+  for (auto& csv : diagnosis_csvs_) {
+    if (csv) csv->close();
   }
 }
 

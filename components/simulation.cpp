@@ -44,6 +44,9 @@ RunResult run_in_process(const config::Scenario& s, const RunOptions& options) {
   if (recorder) {
     result.has_metrics = true;
     result.metrics = recorder->metrics();
+    for (std::size_t i = 0; i < s.diagnosers.size(); ++i) {
+      result.diagnosers.push_back({s.diagnosers[i].name, s.diagnosers[i].kind, recorder->scores()[i]});
+    }
   }
   return result;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "components/config/scenario.h"
+#include "components/record/fdi_scoring.h"
 #include "components/record/flight_metrics.h"
 #include "plant/trim.h"
 
@@ -31,6 +32,13 @@ struct RunResult {
   plant::TrimPoint trim;
   bool has_metrics = false;
   record::FlightMetrics metrics;
+  /// FDI scores per diagnoser (scenario order), when the recorder ran.
+  struct DiagnoserScores {
+    std::string name;
+    std::string kind;
+    record::FdiScorer scorer;
+  };
+  std::vector<DiagnoserScores> diagnosers;
 };
 
 /// Builds the scenario's components, wires them over the in-process bus and runs every step

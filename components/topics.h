@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Every topic name, in one place. Types are in idl/fdisim_msgs.idl.
+#include <string>
+
+// Every topic name, in one place. Types are in idl/fdisim_msgs.idl and idl/fdisim_diagnosis.idl.
 namespace fdisim::topics {
 
 inline constexpr const char* kAircraftState = "aircraft_state";            // msg::AircraftState, plant
@@ -9,5 +11,10 @@ inline constexpr const char* kSurfaceDeflections = "surface_deflections";  // ms
 inline constexpr const char* kFaultTruth = "fault_truth";                  // msg::FaultTruth, plant
 inline constexpr const char* kSensorReadings = "sensor_readings";          // msg::SensorReadings, sensors
 inline constexpr const char* kActuatorCommands = "actuator_commands";      // msg::ActuatorCommands, autopilot
+
+/// msg::Diagnosis of the diagnoser instance `name` (scenario `diagnosers[].name`).
+inline std::string diagnosis(const std::string& name) { return "diagnosis." + name; }
+/// msg::Excitation of the diagnoser instance `name`, consumed by the plant.
+inline std::string excitation(const std::string& name) { return "excitation." + name; }
 
 }  // namespace fdisim::topics

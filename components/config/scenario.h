@@ -56,6 +56,17 @@ struct RecorderConfig {
   int rate_divider = 4;  ///< record every Nth base step
 };
 
+/// One diagnoser instance of the scenario (docs/SCENARIO.md, Diagnosers). Its kind-specific
+/// `params` map is kept as YAML text, read and validated by the kind's reader
+/// (components/config/diagnoser_kinds.h) at load time and again when the diagnoser is built.
+struct DiagnoserSpec {
+  std::string name;          ///< instance name: topic diagnosis.<name>, diagnosis_<name>.csv
+  std::string kind;          ///< a registered kind (smac_fdi, ...)
+  int rate_divider = 1;      ///< runs at base steps k with k % rate_divider == 0
+  std::string params_yaml;   ///< the params map as YAML text ("{}" when not given)
+  int params_line = 0;       ///< where params began in the scenario file (for messages)
+};
+
 /// A whole scenario: one struct, read from one YAML file (deploy/scenarios/*.yaml).
 struct Scenario {
   std::string name;
@@ -73,6 +84,7 @@ struct Scenario {
   AutopilotConfig autopilot;
   RecorderConfig recorder;
   std::vector<FaultSpec> faults;
+  std::vector<DiagnoserSpec> diagnosers;  ///< in file order; names unique
 
   /// Number of base steps after step 0: the run computes steps 0..steps().
   std::int64_t steps() const { return duration_ns / dt_ns; }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "components/config/diagnoser_kinds.h"
 #include "components/config/scenario.h"
 #include "components/config/yaml_reader.h"
 
@@ -339,6 +340,7 @@ Scenario load_scenario(const std::string& path) {
   }
   read_components(root.map("components"), s);
   read_faults(root.sequence("faults"), s);
+  detail::read_diagnosers(root.sequence("diagnosers"), s);
   root.finish();
   return s;
 }
@@ -413,6 +415,8 @@ std::string to_yaml(const Scenario& s) {
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
+  // Left out when empty, so that scenarios without diagnosers keep their text (and run id).
+  if (!s.diagnosers.empty()) detail::write_diagnosers(out, s);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -25,6 +25,44 @@ void write_text(const std::string& path, const std::string& text) {
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 double deg(double rad) { return rad * 180.0 / M_PI; }
 
+ordered_json optional_seconds(const std::optional<std::int64_t>& ns) {
+  return ns ? ordered_json(seconds(*ns)) : ordered_json(nullptr);
+}
+
+// Per diagnoser: its false alarms and, per fault, the delays (README, "Scoring").
+ordered_json diagnosis_summary(const RunResult& r) {
+  ordered_json all = ordered_json::object();
+  for (const RunResult::DiagnoserScores& d : r.diagnosers) {
+    const record::FdiScorer& scorer = d.scorer;
+    ordered_json j;
+    j["kind"] = d.kind;
+    j["false_alarms"] = scorer.false_alarm_times_ns().size();
+    ordered_json times = ordered_json::array();
+    for (std::int64_t t : scorer.false_alarm_times_ns()) times.push_back(seconds(t));
+    j["false_alarm_times_s"] = times;
+    ordered_json faults = ordered_json::array();
+    for (std::size_t i = 0; i < scorer.faults().size(); ++i) {
+      const record::ScoredFault& f = scorer.faults()[i];
+      const record::FaultScore& score = scorer.scores()[i];
+      ordered_json fj;
+      fj["fault"] = f.index;
+      fj["target"] = f.target;
+      fj["kind"] = f.kind;
+      fj["start_s"] = seconds(f.start_ns);
+      fj["end_s"] = f.end_ns == config::kNever ? ordered_json(nullptr) : ordered_json(seconds(f.end_ns));
+      fj["detection_delay_s"] = optional_seconds(score.detection_delay_ns);
+      fj["isolation_delay_s"] = optional_seconds(score.isolation_delay_ns);
+      fj["isolated_as"] = score.isolated_as.empty() ? ordered_json(nullptr) : ordered_json(score.isolated_as);
+      fj["isolation_correct"] = score.isolated_as == f.target;
+      fj["removal_delay_s"] = optional_seconds(score.removal_delay_ns);
+      faults.push_back(fj);
+    }
+    j["faults"] = faults;
+    all[d.name] = j;
+  }
+  return all;
+}
+
 }  // namespace
 
 void write_resolved_scenario(const std::string& dir, const config::Scenario& s) {
@@ -88,6 +126,7 @@ void write_summary(const std::string& dir, const config::Scenario& s, const RunR
     flight["max_altitude_m"] = f.max_altitude_m;
     j["flight"] = flight;
   }
+  if (!r.diagnosers.empty()) j["diagnosis"] = diagnosis_summary(r);
   write_text(dir + "/summary.json", j.dump(2) + "\n");
 }
 

@@ -1,11 +1,11 @@
 # SPDX-License-Identifier: MIT
 fdisim_add_test(test_runtime
-  SOURCES test_ports.cpp test_in_process_runner.cpp test_csv_writer.cpp
+  SOURCES test_ports.cpp test_in_process_runner.cpp test_csv_writer.cpp test_fdi_scoring.cpp
   LIBS fdisim_runtime)
 
 # End to end: whole scenarios in one process, and the `fdisim` command line.
 fdisim_add_test(test_run
-  SOURCES test_run_scenario.cpp test_cli.cpp
+  SOURCES test_run_scenario.cpp test_cli.cpp test_diagnosers.cpp
   LIBS fdisim_runtime
   LABELS e2e)
 add_dependencies(test_run fdisim)

@@ -1,0 +1,11 @@
+// SPDX-License-Identifier: MIT
+// The FDI schemes that come with fdisim, one reader file each (components/config/diagnosers/).
+#include "components/config/diagnoser_kinds.h"
+
+namespace fdisim::config::detail {
+
+void add_builtin_diagnoser_kinds(std::vector<DiagnoserKind>& kinds) {
+  (void)kinds;  // the schemes register here as they land
+}
+
+}  // namespace fdisim::config::detail

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+#include "components/diagnoser_component.h"
+
+#include <stdexcept>
+
+#include "components/topics.h"
+
+namespace fdisim::components {
+namespace {
+
+constexpr std::size_t kMaxSignals = 48;  // msg::Diagnosis::signals
+
+template <class Array>
+Eigen::Vector3d vec3(const Array& a) {
+  return {a[0], a[1], a[2]};
+}
+
+void fill_sensors(const msg::SensorReadings& r, diagnosis::Observation& o) {
+  o.gyro_B_radps = vec3(r.gyro_B_radps());
+  o.accel_B_mps2 = vec3(r.accel_B_mps2());
+  o.airspeed_mps = r.airspeed_mps();
+  o.alpha_rad = r.alpha_rad();
+  o.beta_rad = r.beta_rad();
+  o.euler_rad = vec3(r.euler_rad());
+  o.altitude_m = r.altitude_m();
+}
+
+}  // namespace
+
+DiagnoserComponent::DiagnoserComponent(std::string name, int rate_divider,
+                                       std::int64_t base_dt_ns,
+                                       std::unique_ptr<diagnosis::Diagnoser> diagnoser,
+                                       bool excites)
+    : Component(std::move(name), rate_divider),
+      diagnoser_(std::move(diagnoser)),
+      excites_(excites),
+      dt_ns_(base_dt_ns) {
+  if (diagnoser_->signal_names().size() > kMaxSignals) {
+    throw std::invalid_argument("diagnoser '" + this->name() + "': " +
+                                std::to_string(diagnoser_->signal_names().size()) +
+                                " signals, at most " + std::to_string(kMaxSignals) + " fit a sample");
+  }
+}
+
+void DiagnoserComponent::connect(runtime::Ports& ports) {
+  using runtime::Edge;
+  using runtime::Need;
+  readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings, Edge::same_step);
+  commands_in_ = ports.input<msg::ActuatorCommands>(topics::kActuatorCommands,
+                                                    Edge::previous_step, Need::optional);
+  surfaces_in_ = ports.input<msg::SurfaceDeflections>(topics::kSurfaceDeflections,
+                                                      Edge::same_step, Need::optional);
+  diagnosis_out_ = ports.output<msg::Diagnosis>(topics::diagnosis(name()));
+  if (excites_) excitation_out_ = ports.output<msg::Excitation>(topics::excitation(name()));
+}
+
+void DiagnoserComponent::step(std::int64_t k) {
+  const msg::SensorReadings* readings = readings_in_.at(k);
+  if (!readings) throw std::logic_error(name() + ": no sensor_readings for step " + std::to_string(k));
+  diagnosis::Observation& o = observation_;
+  o.step = k;
+  // Exact for any k: the header's step times the base period, not an accumulated sum.
+  o.t_s = static_cast<double>(k) * 1e-9 * static_cast<double>(dt_ns_);
+  fill_sensors(*readings, o);
+  const msg::ActuatorCommands* c = commands_in_.at(k);
+  o.has_commands = c != nullptr;
+  if (c) {
+    o.command_rad.resize(c->count());
+    for (int i = 0; i < c->count(); ++i) o.command_rad[i] = c->command_rad()[static_cast<std::size_t>(i)];
+    o.throttle_cmd = c->throttle_cmd();
+  }
+  const msg::SurfaceDeflections* d = surfaces_in_.at(k);
+  o.has_deflections = d != nullptr;
+  if (d) {
+    o.deflection_rad.resize(d->count());
+    for (int i = 0; i < d->count(); ++i) o.deflection_rad[i] = d->deflection_rad()[static_cast<std::size_t>(i)];
+    o.throttle = d->throttle();
+  }
+
+  verdict_.signals.assign(diagnoser_->signal_names().size(), 0.0);
+  diagnoser_->step(o, verdict_);
+
+  diagnosis_msg_.fault_detected(verdict_.fault_detected);
+  diagnosis_msg_.isolated_target(static_cast<std::int16_t>(verdict_.isolated));
+  diagnosis_msg_.under_test(static_cast<std::int16_t>(verdict_.under_test));
+  const std::size_t n = std::min(verdict_.signals.size(), kMaxSignals);
+  diagnosis_msg_.signal_count(static_cast<std::uint16_t>(n));
+  for (std::size_t i = 0; i < kMaxSignals; ++i) {
+    diagnosis_msg_.signals()[i] = i < n ? verdict_.signals[i] : 0.0;
+  }
+  diagnosis_out_.publish(k, diagnosis_msg_);
+  if (excites_) {
+    excitation_msg_.surface(static_cast<std::int16_t>(verdict_.excite_surface));
+    excitation_msg_.value_rad(verdict_.excite_surface >= 0 ? verdict_.excitation_rad : 0.0);
+    excitation_out_.publish(k, excitation_msg_);
+  }
+}
+
+}  // namespace fdisim::components

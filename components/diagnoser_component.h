@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "components/runtime/component.h"
+#include "diagnosis/diagnoser.h"
+#include "fdisim_diagnosis.h"
+#include "fdisim_msgs.h"
+
+namespace fdisim::components {
+
+/// Any FDI scheme (diagnosis::Diagnoser) as a component named after its scenario instance.
+/// Consumes sensor_readings (same step), actuator_commands (previous step, optional),
+/// surface_deflections (same step, optional). Produces diagnosis.<name> at every step it runs
+/// and, when the scheme excites, excitation.<name> (consumed by the plant, previous step).
+class DiagnoserComponent final : public runtime::Component {
+ public:
+  DiagnoserComponent(std::string name, int rate_divider, std::int64_t base_dt_ns,
+                     std::unique_ptr<diagnosis::Diagnoser> diagnoser, bool excites);
+
+  void connect(runtime::Ports& ports) override;
+  void step(std::int64_t k) override;
+
+  const diagnosis::Diagnoser& diagnoser() const { return *diagnoser_; }
+
+ private:
+  runtime::Input<msg::SensorReadings> readings_in_;
+  runtime::Input<msg::ActuatorCommands> commands_in_;
+  runtime::Input<msg::SurfaceDeflections> surfaces_in_;
+  runtime::Output<msg::Diagnosis> diagnosis_out_;
+  runtime::Output<msg::Excitation> excitation_out_;
+
+  std::unique_ptr<diagnosis::Diagnoser> diagnoser_;
+  bool excites_;
+  std::int64_t dt_ns_ = 0;
+  diagnosis::Observation observation_;
+  diagnosis::Verdict verdict_;
+  msg::Diagnosis diagnosis_msg_;
+  msg::Excitation excitation_msg_;
+};
+
+}  // namespace fdisim::components

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#include "components/record/fdi_scoring.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace fdisim::record {
+
+FdiScorer::FdiScorer(std::vector<ScoredFault> faults, std::vector<std::string> targets)
+    : faults_(std::move(faults)), targets_(std::move(targets)) {
+  std::stable_sort(faults_.begin(), faults_.end(),
+                   [](const ScoredFault& a, const ScoredFault& b) { return a.start_ns < b.start_ns; });
+  for (std::size_t f = 0; f < faults_.size(); ++f) {
+    std::int64_t end = std::numeric_limits<std::int64_t>::max();
+    for (std::size_t g = f + 1; g < faults_.size(); ++g) {
+      if (faults_[g].start_ns > faults_[f].start_ns) {
+        end = faults_[g].start_ns;
+        break;
+      }
+    }
+    window_end_ns_.push_back(end);
+  }
+  scores_.resize(faults_.size());
+}
+
+bool FdiScorer::in_window(std::size_t f, std::int64_t t_ns) const {
+  return t_ns >= faults_[f].start_ns && t_ns < window_end_ns_[f];
+}
+
+void FdiScorer::add(std::int64_t t_ns, bool fault_detected, int isolated) {
+  const bool isolating = isolated >= 0 && isolated < static_cast<int>(targets_.size());
+  bool quiet = true;
+  for (std::size_t f = 0; f < faults_.size(); ++f) {
+    const ScoredFault& fault = faults_[f];
+    FaultScore& score = scores_[f];
+    const bool active = t_ns >= fault.start_ns && t_ns < fault.end_ns;
+    if (active) quiet = false;
+    if (!in_window(f, t_ns)) continue;
+    if (fault_detected && !score.detection_delay_ns) score.detection_delay_ns = t_ns - fault.start_ns;
+    if (isolating && !score.isolation_delay_ns) {
+      score.isolation_delay_ns = t_ns - fault.start_ns;
+      score.isolated_as = targets_[static_cast<std::size_t>(isolated)];
+    }
+    const bool noticed = score.detection_delay_ns || score.isolation_delay_ns;
+    if (t_ns >= fault.end_ns && noticed && !score.removal_delay_ns) {
+      const bool still_isolated = isolating && targets_[static_cast<std::size_t>(isolated)] == fault.target;
+      if (!fault_detected && !still_isolated) {
+        score.removal_delay_ns = t_ns - fault.end_ns;
+      } else {
+        quiet = false;  // awaiting removal: an alarm now is the old fault's, not a false one
+      }
+    }
+  }
+  const bool alarm = fault_detected || isolating;
+  if (alarm && !previous_alarm_ && quiet) false_alarms_.push_back(t_ns);
+  previous_alarm_ = alarm;
+}
+
+}  // namespace fdisim::record

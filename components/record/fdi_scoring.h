@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+// Scores one diagnoser's verdicts against the scenario's faults: the detection, isolation and
+// removal delays and the false alarms of the run summary. Definitions (README, "Scoring"):
+// - A fault f is active over [start_f, end_f). Its window runs from start_f to the next
+//   fault's start (or the end of the run).
+// - detection_delay_s: first diagnoser step t in the window with fault_detected, minus start_f.
+// - isolation_delay_s: first step t in the window that isolates any target, minus start_f;
+//   isolated_as: that target (isolation_correct: it is f's target).
+// - removal_delay_s (faults that end, and were detected or isolated): first step t >= end_f in
+//   the window with no detection and f's target not isolated, minus end_f.
+// - false alarm: a step at which the diagnoser raises an alarm (detection or an isolation, where
+//   there was neither at its previous step) while no fault is active and no ended fault still
+//   awaits its removal.
+namespace fdisim::record {
+
+struct ScoredFault {
+  int index = 0;            ///< position in the scenario's fault list
+  std::string target;       ///< surface or sensor name
+  std::string kind;
+  std::int64_t start_ns = 0;
+  std::int64_t end_ns = 0;  ///< INT64_MAX: the fault does not end
+};
+
+struct FaultScore {
+  std::optional<std::int64_t> detection_delay_ns;
+  std::optional<std::int64_t> isolation_delay_ns;
+  std::string isolated_as;  ///< empty: not isolated
+  std::optional<std::int64_t> removal_delay_ns;
+};
+
+class FdiScorer {
+ public:
+  FdiScorer(std::vector<ScoredFault> faults, std::vector<std::string> targets);
+
+  /// One diagnoser step at t_ns (ascending); isolated indexes the target list, -1 none.
+  void add(std::int64_t t_ns, bool fault_detected, int isolated);
+
+  const std::vector<ScoredFault>& faults() const { return faults_; }
+  const std::vector<FaultScore>& scores() const { return scores_; }
+  const std::vector<std::int64_t>& false_alarm_times_ns() const { return false_alarms_; }
+  const std::vector<std::string>& targets() const { return targets_; }
+
+ private:
+  bool in_window(std::size_t f, std::int64_t t_ns) const;
+
+  std::vector<ScoredFault> faults_;  // sorted by start
+  std::vector<std::int64_t> window_end_ns_;
+  std::vector<std::string> targets_;
+  std::vector<FaultScore> scores_;
+  std::vector<std::int64_t> false_alarms_;
+  bool previous_alarm_ = false;
+};
+
+}  // namespace fdisim::record
