@@ -45,8 +45,15 @@ target_link_libraries(fdisim_runtime
   PRIVATE fdisim_options nlohmann_json::nlohmann_json)
 target_include_directories(fdisim_runtime PUBLIC ${PROJECT_BINARY_DIR}/generated)
 
+# Figures of a run directory (gnuplot draws them from the CSVs).
+add_library(fdisim_plot STATIC
+  plot/gnuplot_figure.cpp
+  plot/run_plots.cpp)
+target_link_libraries(fdisim_plot PUBLIC fdisim_config PRIVATE fdisim_options)
+
 add_executable(fdisim
   cli/fdisim_main.cpp
+  cli/plot_command.cpp
   cli/progress.cpp)
-target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_options CLI11::CLI11)
+target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_plot fdisim_options CLI11::CLI11)
 target_compile_definitions(fdisim PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

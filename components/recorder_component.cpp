@@ -70,7 +70,7 @@ void RecorderComponent::connect(runtime::Ports& ports) {
   diagnosis_csvs_.clear();
   for (const Params::Diagnoser& d : params_.diagnosers) {
     diagnoses_in_.push_back(ports.input<msg::Diagnosis>(topics::diagnosis(d.name), Edge::same_step));
-    columns = {"fault_detected", "isolated", "under_test"};
+    columns = {"fault_detected", "isolated", "under_test", "truth_target"};
     columns.insert(columns.end(), d.signals.begin(), d.signals.end());
     diagnosis_csvs_.push_back(open(("diagnosis_" + d.name + ".csv").c_str(), columns));
   }
@@ -86,6 +86,7 @@ void RecorderComponent::record_diagnoses(std::int64_t k, std::int64_t t_ns) {
       csv->add(static_cast<std::int64_t>(d->fault_detected() ? 1 : 0));
       csv->add(static_cast<std::int64_t>(d->isolated_target()));
       csv->add(static_cast<std::int64_t>(d->under_test()));
+      csv->add(static_cast<std::int64_t>(scorers_[i].truth_target(t_ns)));
       for (std::size_t j = 0; j < params_.diagnosers[i].signals.size(); ++j) csv->add(d->signals()[j]);
       csv->end_row();
     }

@@ -15,6 +15,7 @@ packages=(
   catch2                   # Catch2 v2 unit tests
   libcli11-dev             # command-line parsing (subcommands, --help)
   nlohmann-json3-dev       # manifest.json / summary.json
+  gnuplot-nox              # `fdisim plot`: PNG figures drawn from the run's CSVs
 )
 
 missing=()

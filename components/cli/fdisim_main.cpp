@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include "components/cli/plot_command.h"
 #include "components/cli/progress.h"
 #include "components/config/config_error.h"
 #include "components/config/scenario.h"
@@ -43,7 +44,8 @@ config::Scenario load(const std::string& path) {
   }
 }
 
-int run_command(const std::string& scenario_path, std::string out, bool force, bool quiet) {
+int run_command(const std::string& scenario_path, std::string out, bool force, bool quiet,
+                bool plots) {
   const config::Scenario scenario = load(scenario_path);
   if (out.empty()) out = run::default_run_path(scenario.name);
 
@@ -68,6 +70,7 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
   run::write_manifest(dir->staging(), scenario, result);
   run::write_summary(dir->staging(), scenario, result);
   dir->commit();
+  if (plots) cli::run_plot_command(out, quiet);
 
   if (!quiet) {
     const double sim_s = static_cast<double>(result.steps * result.dt_ns) * 1e-9;
@@ -155,6 +158,11 @@ int main(int argc, char** argv) {
   run->add_option("--out", out, "Run directory to write (default: runs/<scenario>-<UTC time>)");
   run->add_flag("--force", force, "Replace the run directory if it exists");
   run->add_flag("-q,--quiet", quiet, "No progress and no result lines");
+  bool plots = false;
+  run->add_flag("--plots", plots, "Also draw the standard figures into RUN_DIR/plots (as `fdisim plot`)");
+
+  std::string plot_dir;
+  CLI::App* plot = cli::add_plot_command(app, plot_dir);
 
   std::string bench_scenario = std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/straight-and-level.yaml";
   int repeat = 5;
@@ -170,9 +178,13 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return run_command(scenario_path, out, force, quiet);
+    if (*run) return run_command(scenario_path, out, force, quiet, plots);
+    if (*plot) return cli::run_plot_command(plot_dir, false);
     if (*bench) return bench_command(bench_scenario, repeat);
   } catch (const BadInput& e) {
+    std::fprintf(stderr, "fdisim: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "fdisim: %s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {

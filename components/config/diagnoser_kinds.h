@@ -26,6 +26,13 @@ struct DiagnoserContext {
   std::int64_t dt_ns() const { return spec.rate_divider * scenario.dt_ns; }
 };
 
+/// A panel of the diagnoser's figure (`fdisim plot`): some of its signals on one axis.
+struct DiagnoserPlot {
+  std::string ylabel;
+  std::vector<std::string> signals;  ///< names from Diagnoser::signal_names()
+  double scale = 1.0;                ///< e.g. 180/pi to show radians in degrees
+};
+
 struct DiagnoserKind {
   std::string kind;         ///< the name scenarios use
   std::string description;  ///< one line, shown when a kind is unknown
@@ -35,6 +42,8 @@ struct DiagnoserKind {
   std::function<std::unique_ptr<diagnosis::Diagnoser>(MapReader& params,
                                                       const DiagnoserContext& context)>
       make;
+  /// The figure's panels after the verdict panels; empty: one panel per signal (at most 8).
+  std::vector<DiagnoserPlot> plots;
 };
 
 /// Adds a kind (a user's own scheme: docs/EXTENDING.md). Throws std::invalid_argument if the

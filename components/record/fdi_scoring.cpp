@@ -27,6 +27,15 @@ bool FdiScorer::in_window(std::size_t f, std::int64_t t_ns) const {
   return t_ns >= faults_[f].start_ns && t_ns < window_end_ns_[f];
 }
 
+int FdiScorer::truth_target(std::int64_t t_ns) const {
+  for (const ScoredFault& f : faults_) {
+    if (t_ns < f.start_ns || t_ns >= f.end_ns) continue;
+    const auto it = std::find(targets_.begin(), targets_.end(), f.target);
+    return it == targets_.end() ? -2 : static_cast<int>(it - targets_.begin());
+  }
+  return -1;
+}
+
 void FdiScorer::add(std::int64_t t_ns, bool fault_detected, int isolated) {
   const bool isolating = isolated >= 0 && isolated < static_cast<int>(targets_.size());
   bool quiet = true;

@@ -42,6 +42,10 @@ class FdiScorer {
   /// One diagnoser step at t_ns (ascending); isolated indexes the target list, -1 none.
   void add(std::int64_t t_ns, bool fault_detected, int isolated);
 
+  /// The index in the target list of the fault active at t_ns (the earliest-started one),
+  /// -1 when no fault is active, -2 when its target is not one this diagnoser can isolate.
+  int truth_target(std::int64_t t_ns) const;
+
   const std::vector<ScoredFault>& faults() const { return faults_; }
   const std::vector<FaultScore>& scores() const { return scores_; }
   const std::vector<std::int64_t>& false_alarm_times_ns() const { return false_alarms_; }

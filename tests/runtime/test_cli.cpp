@@ -116,10 +116,36 @@ SCENARIO("bad scenario input stops with exit code 2 and leaves no run directory"
 }
 
 SCENARIO("every command has --help") {
-  for (const char* args : {"--help", "run --help", "bench --help"}) {
+  for (const char* args : {"--help", "run --help", "bench --help", "plot --help"}) {
     const Result r = fdisim(args);
     INFO(args);
     CHECK(r.exit_code == 0);
     CHECK_THAT(r.output, Catch::Contains("Usage"));
+  }
+}
+
+SCENARIO("fdisim plot draws the standard figures of a run directory") {
+  ScratchDir scratch;
+  const fs::path short_run = scratch.path / "short.yaml";
+  {
+    std::ofstream f(short_run);
+    f << "name: short\naircraft: " << FDISIM_SOURCE_DIR << "/deploy/aircraft/smac-fdi.yaml\n"
+      << "duration_s: 5\nbase_rate_hz: 200\nseed: 1\n"
+      << "components:\n  plant: {}\n  sensors: {}\n  autopilot: {}\n  recorder: {}\n"
+      << "faults: [{surface: rudder, kind: stuck, angle_deg: 1, start_s: 2}]\n";
+  }
+  const fs::path out = scratch.path / "run";
+  const Result r = fdisim("run " + short_run.string() + " -q --plots --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  for (const char* png : {"flight.png", "surfaces.png"}) {
+    const std::string bytes = read(out / "plots" / png);
+    CHECK(bytes.size() > 10000);
+    CHECK(bytes.rfind("\x89PNG", 0) == 0);
+  }
+  WHEN("the directory is not a run") {
+    const Result bad = fdisim("plot " + scratch.path.string());
+    CHECK(bad.exit_code == 2);
+    CHECK_THAT(bad.output, Catch::Contains("not a run directory"));
   }
 }

@@ -91,7 +91,8 @@ void register_test_kinds() {
            if (!c.trim) return nullptr;
            return std::make_unique<TrackingResidual>(surface_names(c.scenario), threshold * kDeg,
                                                      confirm);
-         }});
+         },
+         {}});
     config::register_diagnoser_kind(
         {"test_constant_excitation", "adds a constant to one surface", true,
          [](config::MapReader& p, const config::DiagnoserContext& c)
@@ -103,7 +104,8 @@ void register_test_kinds() {
            if (!c.trim) return nullptr;
            return std::make_unique<ConstantExcitation>(surface_names(c.scenario), surface,
                                                        value * kDeg, start);
-         }});
+         },
+         {}});
     return true;
   }();
   (void)once;
