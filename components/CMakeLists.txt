@@ -45,6 +45,10 @@ target_link_libraries(fdisim_runtime
   PRIVATE fdisim_options nlohmann_json::nlohmann_json)
 target_include_directories(fdisim_runtime PUBLIC ${PROJECT_BINARY_DIR}/generated)
 
+# The test harness for users' integration tests (docs/EXTENDING.md).
+add_library(fdisim_harness STATIC harness/harness.cpp)
+target_link_libraries(fdisim_harness PUBLIC fdisim_runtime PRIVATE fdisim_options)
+
 # Figures of a run directory (gnuplot draws them from the CSVs).
 add_library(fdisim_plot STATIC
   plot/gnuplot_figure.cpp

@@ -91,7 +91,7 @@ void write_manifest(const std::string& dir, const config::Scenario& s, const Run
   write_text(dir + "/manifest.json", m.dump(2) + "\n");
 }
 
-void write_summary(const std::string& dir, const config::Scenario& s, const RunResult& r) {
+std::string summary_json(const config::Scenario& s, const RunResult& r) {
   ordered_json j;
   j["scenario"] = s.name;
   j["steps"] = r.steps;
@@ -127,7 +127,11 @@ void write_summary(const std::string& dir, const config::Scenario& s, const RunR
     j["flight"] = flight;
   }
   if (!r.diagnosers.empty()) j["diagnosis"] = diagnosis_summary(r);
-  write_text(dir + "/summary.json", j.dump(2) + "\n");
+  return j.dump(2) + "\n";
+}
+
+void write_summary(const std::string& dir, const config::Scenario& s, const RunResult& r) {
+  write_text(dir + "/summary.json", summary_json(s, r));
 }
 
 }  // namespace fdisim::run

@@ -13,7 +13,10 @@ void write_resolved_scenario(const std::string& dir, const config::Scenario& sce
 /// manifest.json: versions, seed, time base, components, membership changes, fingerprint.
 void write_manifest(const std::string& dir, const config::Scenario& scenario,
                     const RunResult& result);
-/// summary.json: steps, sim_time_s, wall_time_s, fingerprint, and the flight metrics.
+/// The text of summary.json: steps, sim_time_s, wall_time_s, fingerprint, the flight metrics
+/// and the FDI scores (README, "What a run writes").
+std::string summary_json(const config::Scenario& scenario, const RunResult& result);
+/// summary.json: summary_json() written into dir.
 void write_summary(const std::string& dir, const config::Scenario& scenario,
                    const RunResult& result);
 
