@@ -4,3 +4,4 @@ add_library(fdisim_control STATIC
   autopilot.cpp
   autopilot_setup.cpp)
 target_link_libraries(fdisim_control PUBLIC fdisim_plant PRIVATE fdisim_options)
+add_subdirectory(mrac)
