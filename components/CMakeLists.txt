@@ -40,6 +40,7 @@ target_include_directories(fdisim_runtime PUBLIC ${PROJECT_BINARY_DIR}/generated
 
 add_executable(fdisim
   cli/fdisim_main.cpp
+  cli/mrac_design_command.cpp
   cli/progress.cpp)
-target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_options CLI11::CLI11)
+target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_mrac fdisim_options CLI11::CLI11)
 target_compile_definitions(fdisim PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include "components/cli/mrac_design_command.h"
 #include "components/cli/progress.h"
 #include "components/config/config_error.h"
 #include "components/config/scenario.h"
@@ -161,6 +162,7 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "Print steps per second and real-time factor of a scenario in one process");
   bench->add_option("scenario", bench_scenario, "Scenario file (default: the default scenario)");
   bench->add_option("--repeat", repeat, "Runs per mode")->check(CLI::Range(1, 1000));
+  cli::add_mrac_design_command(app);
 
   try {
     app.parse(argc, argv);

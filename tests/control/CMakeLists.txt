@@ -10,3 +10,4 @@ fdisim_add_test(test_control
 add_executable(autopilot_excitation_lag EXCLUDE_FROM_ALL autopilot_excitation_lag.cpp)
 target_link_libraries(autopilot_excitation_lag PRIVATE fdisim_control fdisim_plant fdisim_config fdisim_options)
 target_compile_definitions(autopilot_excitation_lag PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_subdirectory(mrac)
