@@ -38,8 +38,7 @@ void print_design(const MatchingProblem& pb) {
               pb.plant.relative_degree(), pb.plant.high_frequency_gain());
   print_vector("theta1*", m.theta1);
   print_vector("theta2*", m.theta2);
-  std::printf("  theta0*  = %.6g\n  k*       = %.6g\n  theta4*  = %.6g\n", m.theta0, m.k,
-              m.theta4);
+  std::printf("  theta0*  = %.6g\n  k*       = %.6g\n  theta4*  = %.6g\n", m.theta0, m.k, m.theta4);
   std::printf("  relative residual of Eq. 2.29: %.2e\n", m.relative_residual);
 }
 
@@ -54,19 +53,20 @@ void print_thesis_cases() {
   const TransferFunction reduced_tf = to_transfer_function(reduced);
   const TransferFunction channel1 = to_transfer_function(bt.reduced, 0);
 
-  std::printf("Rupp ch. 2: linear pitch model (Eq. 2.63), three elevators, c_u = 1, 0.9, 1.1,\n"
-              "equal actuation (the MRAC sees the sum of the three channels).\n\n");
+  std::printf(
+      "Rupp ch. 2: linear pitch model (Eq. 2.63), three elevators, c_u = 1, 0.9, 1.1,\n"
+      "equal actuation (the MRAC sees the sum of the three channels).\n\n");
   std::printf("Balanced truncation of Eq. 2.63 to order 2 (compare Eq. 2.68, 2.69):\n");
   print_vector("HSV", bt.hankel_singular_values);
   std::printf("  G_red,1(s) = (%s) / (%s)\n\n", channel1.num.to_string(7).c_str(),
               channel1.den.to_string(7).c_str());
 
   std::printf("Case 1: reduced plant, Gm = 1/(s+1), Lambda = s+1 (compare Eq. 2.71)\n");
-  print_design({reduced_tf, Polynomial::from_real_roots({-1.0}),
-                Polynomial::from_real_roots({-1.0})});
+  print_design(
+      {reduced_tf, Polynomial::from_real_roots({-1.0}), Polynomial::from_real_roots({-1.0})});
   std::printf("\nCase 2: reduced plant, Gm = 1/(s+1), Lambda = s+10 (compare Eq. 2.74)\n");
-  print_design({reduced_tf, Polynomial::from_real_roots({-1.0}),
-                Polynomial::from_real_roots({-10.0})});
+  print_design(
+      {reduced_tf, Polynomial::from_real_roots({-1.0}), Polynomial::from_real_roots({-10.0})});
   std::printf("\nCase 3: full plant, Gm = 1/(s+50)^2, Lambda = (s+10)^3 (compare Eq. 2.66)\n");
   print_design({to_transfer_function(full), Polynomial::from_real_roots({-50.0, -50.0}),
                 Polynomial::from_real_roots({-10.0, -10.0, -10.0})});
@@ -118,8 +118,7 @@ void add_mrac_design_command(CLI::App& app) {
       "  fdisim mrac-design --num 4.5564 0.697 --den 1 0.1523 0.002546 --model 1 1 --lambda 1 10");
   cmd->add_option("--num", opts->num, "Plant numerator k_p Z_a(s), descending powers")
       ->delimiter(',');
-  cmd->add_option("--den", opts->den, "Plant denominator P(s), descending powers")
-      ->delimiter(',');
+  cmd->add_option("--den", opts->den, "Plant denominator P(s), descending powers")->delimiter(',');
   cmd->add_option("--model", opts->model, "Reference model denominator P_m(s), monic, Hurwitz")
       ->delimiter(',');
   cmd->add_option("--lambda", opts->lambda, "ASG denominator Lambda(s), monic, Hurwitz")

@@ -9,9 +9,10 @@
 namespace fdisim::control::mrac {
 
 struct BalancedTruncation {
-  StateSpace balanced;               ///< full-order balanced realisation
-  StateSpace reduced;                ///< its first `order` states
-  Eigen::VectorXd hankel_singular_values;  ///< diagonal of Wc = Wo of the balanced model, descending
+  StateSpace balanced;  ///< full-order balanced realisation
+  StateSpace reduced;   ///< its first `order` states
+  Eigen::VectorXd
+      hankel_singular_values;  ///< diagonal of Wc = Wo of the balanced model, descending
 };
 
 /// Solves A X + X A^T + Q = 0 by the Kronecker form (fine for the orders used here).

@@ -91,10 +91,10 @@ Mrac::Output Mrac::step(const Input& in) {
   Eigen::VectorXd theta_dot = Eigen::VectorXd::Zero(len);
   double k1_dot = 0.0;
   if (extended_) {
-    const Eigen::VectorXd zeta = zeta_.first_row();                   // Eq. 2.56
-    out.e2 = theta_.dot(zeta) - model_v0_.first_row()(0);             // Eq. 2.57
-    out.epsilon = out.e + k1_ * out.e2;                               // Eq. 2.51
-    const double m2 = 1.0 + zeta.squaredNorm() + out.e2 * out.e2;     // Eq. 2.59 normalisation
+    const Eigen::VectorXd zeta = zeta_.first_row();                // Eq. 2.56
+    out.e2 = theta_.dot(zeta) - model_v0_.first_row()(0);          // Eq. 2.57
+    out.epsilon = out.e + k1_ * out.e2;                            // Eq. 2.51
+    const double m2 = 1.0 + zeta.squaredNorm() + out.e2 * out.e2;  // Eq. 2.59 normalisation
     theta_dot = -p_.sign_kp * p_.Gamma_diag.cwiseProduct(zeta) * out.epsilon / m2;  // Eq. 2.59
     // Eq. 2.59, second line (garbled in the text extraction as "rho' = k1' (...)"): since
     // k* is constant, rho' = k1' = -gamma e2 eps / m2.

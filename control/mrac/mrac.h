@@ -38,21 +38,21 @@ enum class AdaptationLaw {
 class Mrac {
  public:
   struct Params {
-    Polynomial Lambda;     ///< monic Hurwitz, degree n - 1 (n: design plant order)
-    Polynomial P_m;        ///< monic Hurwitz, degree n* (design plant relative degree)
+    Polynomial Lambda;  ///< monic Hurwitz, degree n - 1 (n: design plant order)
+    Polynomial P_m;     ///< monic Hurwitz, degree n* (design plant relative degree)
     /// Initial [theta1; theta2; theta0; k; theta4], length 2n+1 (e.g. the matching theta*).
     Eigen::VectorXd theta_initial;
     Eigen::VectorXd Gamma_diag;  ///< adaptation gains, length 2n+1, each >= 0
     double gamma = 1.0;          ///< gain of the k1 law (Eq. 2.59), >= 0
     /// Initial k1, the estimate of 1/k* (Eq. 2.52); NaN: 1/k of theta_initial.
     double k1_initial = std::numeric_limits<double>::quiet_NaN();
-    double sign_kp = 1.0;        ///< sign of the plant's high-frequency gain, +1 or -1
+    double sign_kp = 1.0;  ///< sign of the plant's high-frequency gain, +1 or -1
     AdaptationLaw law = AdaptationLaw::kAuto;
-    bool adapt = true;           ///< false: fixed theta (the "without adaptation" runs)
+    bool adapt = true;  ///< false: fixed theta (the "without adaptation" runs)
     /// Static prefilter (Eq. 2.12-2.13 with k_m Zbar_m/Pbar_m = P_m(0)/P_m(s)): the input r
     /// is multiplied by P_m(0) so that y_m follows it with unit DC gain. false: r used as is.
     bool unit_dc_reference = true;
-    double dt_s = 0.005;         ///< the fixed step the filters and the law are discretised at
+    double dt_s = 0.005;  ///< the fixed step the filters and the law are discretised at
   };
 
   struct Input {
@@ -61,15 +61,15 @@ class Mrac {
   };
 
   struct Output {
-    double v0 = 0.0;          ///< common command of the actuator group (Eq. 2.19)
-    Eigen::VectorXd theta;    ///< parameters used for this step's v0 (Eq. 2.38)
-    Eigen::VectorXd omega;    ///< regressor (Eq. 2.38)
-    double y_m = 0.0;         ///< reference model output
-    double e = 0.0;           ///< matching error y - y_m (Eq. 2.42)
-    double epsilon = 0.0;     ///< extended error (Eq. 2.51); = e for the SPR law
-    double e2 = 0.0;          ///< auxiliary error (Eq. 2.57); 0 for the SPR law
-    double k1 = 0.0;          ///< estimate of 1/k* (Eq. 2.52)
-    bool valid = true;        ///< false: non-finite input, command held, no state change
+    double v0 = 0.0;        ///< common command of the actuator group (Eq. 2.19)
+    Eigen::VectorXd theta;  ///< parameters used for this step's v0 (Eq. 2.38)
+    Eigen::VectorXd omega;  ///< regressor (Eq. 2.38)
+    double y_m = 0.0;       ///< reference model output
+    double e = 0.0;         ///< matching error y - y_m (Eq. 2.42)
+    double epsilon = 0.0;   ///< extended error (Eq. 2.51); = e for the SPR law
+    double e2 = 0.0;        ///< auxiliary error (Eq. 2.57); 0 for the SPR law
+    double k1 = 0.0;        ///< estimate of 1/k* (Eq. 2.52)
+    bool valid = true;      ///< false: non-finite input, command held, no state change
   };
 
   explicit Mrac(Params params);
@@ -100,10 +100,10 @@ class Mrac {
   Eigen::VectorXd theta_;
   double k1_ = 0.0;
   double last_v0_ = 0.0;
-  ZohFilterBank asg_v0_;  // omega1
-  ZohFilterBank asg_y_;   // omega2
-  ZohFilterBank model_;   // y_m = G_m r
-  ZohFilterBank zeta_;    // G_m omega, channel by channel (Eq. 2.56)
+  ZohFilterBank asg_v0_;    // omega1
+  ZohFilterBank asg_y_;     // omega2
+  ZohFilterBank model_;     // y_m = G_m r
+  ZohFilterBank zeta_;      // G_m omega, channel by channel (Eq. 2.56)
   ZohFilterBank model_v0_;  // G_m [theta^T omega] = G_m v0 (Eq. 2.57)
 };
 

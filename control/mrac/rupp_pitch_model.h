@@ -15,7 +15,7 @@ struct RuppPitchModel {
   Eigen::Matrix4d A;
   Eigen::Matrix<double, 4, 3> B;  ///< columns already scaled by the efficiencies c_ui (Eq. 2.61)
   Eigen::RowVector4d C;
-  Eigen::Vector3d efficiencies;   ///< c_u1, c_u2, c_u3 = 1, 0.9, 1.1
+  Eigen::Vector3d efficiencies;  ///< c_u1, c_u2, c_u3 = 1, 0.9, 1.1
 };
 
 /// Rupp Eq. 2.63 as printed.

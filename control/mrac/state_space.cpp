@@ -24,8 +24,7 @@ Polynomial characteristic_polynomial(const Eigen::MatrixXd& A) {
 TransferFunction to_transfer_function(const StateSpace& ss, int input, double rel_tol) {
   if (input < 0 || input >= ss.inputs()) {
     throw std::invalid_argument("to_transfer_function: input: expected 0.." +
-                                std::to_string(ss.inputs() - 1) + ", got " +
-                                std::to_string(input));
+                                std::to_string(ss.inputs() - 1) + ", got " + std::to_string(input));
   }
   const Polynomial den = characteristic_polynomial(ss.A);
   const Polynomial closed = characteristic_polynomial(ss.A - ss.B.col(input) * ss.C);

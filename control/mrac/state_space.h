@@ -40,8 +40,7 @@ Polynomial characteristic_polynomial(const Eigen::MatrixXd& A);
 /// (+ D det(sI-A)); numerator coefficients below rel_tol * max|coefficient| are dropped from
 /// the top so that the relative degree is what the Markov parameters say. With several inputs,
 /// `input` picks the column of B (D is then taken as 0).
-TransferFunction to_transfer_function(const StateSpace& ss, int input = 0,
-                                      double rel_tol = 1e-12);
+TransferFunction to_transfer_function(const StateSpace& ss, int input = 0, double rel_tol = 1e-12);
 
 /// Controllable canonical realisation of num/den (den monic, deg num < deg den, or equal with
 /// a direct feedthrough D).

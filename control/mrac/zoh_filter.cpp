@@ -23,8 +23,6 @@ ZohFilterBank::ZohFilterBank(const Polynomial& den, int channels, double dt_s) {
   x_ = Eigen::MatrixXd::Zero(den.degree(), channels);
 }
 
-void ZohFilterBank::advance(const Eigen::VectorXd& u) {
-  x_ = Ad_ * x_ + Bd_ * u.transpose();
-}
+void ZohFilterBank::advance(const Eigen::VectorXd& u) { x_ = Ad_ * x_ + Bd_ * u.transpose(); }
 
 }  // namespace fdisim::control::mrac

@@ -19,8 +19,8 @@
 namespace fdisim::testing {
 
 struct LockFailure {
-  int elevator = 0;          ///< 0-based
-  std::int64_t step = 0;     ///< first step at which it no longer follows its command
+  int elevator = 0;       ///< 0-based
+  std::int64_t step = 0;  ///< first step at which it no longer follows its command
   /// Stuck position (rad, deviation from trim); NaN: where it is at the failure step.
   double position_rad = std::numeric_limits<double>::quiet_NaN();
 };

@@ -94,7 +94,7 @@ SCENARIO("Non-SPR reference model: extended error and normalised law (Eq. 2.51-2
       CHECK(o.omega(3) == 3.0 * r_in[k]);  // prefilter P_m(0) = 3: unit DC gain from r to y_m
       const Eigen::VectorXd z = zeta.first_row();
       const double e2 = theta.dot(z) - gm_v0.first_row()(0);  // Eq. 2.57
-      const double eps = o.e + k1 * e2;                        // Eq. 2.51
+      const double eps = o.e + k1 * e2;                       // Eq. 2.51
       const double m2 = 1.0 + z.squaredNorm() + e2 * e2;
       CHECK(o.e2 == Approx(e2).margin(1e-15));
       CHECK(o.epsilon == Approx(eps).margin(1e-15));

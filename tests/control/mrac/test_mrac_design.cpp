@@ -38,7 +38,7 @@ TransferFunction printed_reduced_group_plant() {
 }  // namespace
 
 TEST_CASE("Polynomial arithmetic and evaluation") {
-  const Polynomial p = Polynomial::descending({1.0, 2.0, 3.0});  // s^2 + 2s + 3
+  const Polynomial p = Polynomial::descending({1.0, 2.0, 3.0});    // s^2 + 2s + 3
   const Polynomial q = Polynomial::from_real_roots({-1.0, -4.0});  // s^2 + 5s + 4
   CHECK(p.degree() == 2);
   CHECK(p.coeff(0) == 3.0);
@@ -66,9 +66,11 @@ TEST_CASE("State space to transfer function of Eq. 2.63 gives Eq. 2.64") {
   // The transfer function agrees with C (sI - A)^-1 B at complex frequencies.
   for (double w : {0.01, 1.0, 30.0}) {
     const std::complex<double> s(0.0, w);
-    const Eigen::MatrixXcd sIA = s * Eigen::MatrixXcd::Identity(4, 4) - m.A.cast<std::complex<double>>();
+    const Eigen::MatrixXcd sIA =
+        s * Eigen::MatrixXcd::Identity(4, 4) - m.A.cast<std::complex<double>>();
     const std::complex<double> g =
-        (m.C.cast<std::complex<double>>() * sIA.partialPivLu().solve(m.B.col(0).cast<std::complex<double>>()))(0);
+        (m.C.cast<std::complex<double>>() *
+         sIA.partialPivLu().solve(m.B.col(0).cast<std::complex<double>>()))(0);
     CHECK(std::abs(tf(s) - g) < 1e-10 * std::abs(g));
   }
   // Round trip through the controllable canonical form.
@@ -83,9 +85,10 @@ TEST_CASE("Balanced truncation of Eq. 2.63 gives Eq. 2.68 and Eq. 2.69") {
   for (int i = 0; i < 4; ++i) check_rel("HSV", bt.hankel_singular_values(i), hsv[i], 0.01);
   check_rel("HSV 1", bt.hankel_singular_values(0), hsv[0], 1e-5);
   // The balanced realisation's Gramians are equal and diagonal.
-  const Eigen::MatrixXd Wc = solve_lyapunov(bt.balanced.A, bt.balanced.B * bt.balanced.B.transpose());
-  const Eigen::MatrixXd Wo = solve_lyapunov(bt.balanced.A.transpose(),
-                                            bt.balanced.C.transpose() * bt.balanced.C);
+  const Eigen::MatrixXd Wc =
+      solve_lyapunov(bt.balanced.A, bt.balanced.B * bt.balanced.B.transpose());
+  const Eigen::MatrixXd Wo =
+      solve_lyapunov(bt.balanced.A.transpose(), bt.balanced.C.transpose() * bt.balanced.C);
   CHECK((Wc - Eigen::MatrixXd(bt.hankel_singular_values.asDiagonal())).norm() < 1e-8);
   CHECK((Wo - Eigen::MatrixXd(bt.hankel_singular_values.asDiagonal())).norm() < 1e-8);
 
@@ -102,9 +105,9 @@ TEST_CASE("Balanced truncation of Eq. 2.63 gives Eq. 2.68 and Eq. 2.69") {
 }
 
 TEST_CASE("Matching parameters of the full plant (Eq. 2.63) reproduce Eq. 2.66 within 0.01%") {
-  const MatchingParameters m = solve_matching(
-      {to_transfer_function(rupp_equal_actuation_plant()), Polynomial::from_real_roots({-50, -50}),
-       Polynomial::from_real_roots({-10, -10, -10})});
+  const MatchingParameters m = solve_matching({to_transfer_function(rupp_equal_actuation_plant()),
+                                               Polynomial::from_real_roots({-50, -50}),
+                                               Polynomial::from_real_roots({-10, -10, -10})});
   REQUIRE(m.theta1.size() == 3);
   const double tol = 1e-4;
   check_rel("theta1_0", m.theta1(0), 954.512, tol);

@@ -49,7 +49,8 @@ TEST_CASE("Reference model 1/(s+50)^2: frequency response is the continuous one 
     const std::complex<double> z = std::exp(std::complex<double>(0.0, w * dt));
     const Eigen::MatrixXcd zI_A =
         z * Eigen::MatrixXcd::Identity(2, 2) - gm.Ad().cast<std::complex<double>>();
-    const std::complex<double> hd = zI_A.partialPivLu().solve(gm.Bd().cast<std::complex<double>>())(0);
+    const std::complex<double> hd =
+        zI_A.partialPivLu().solve(gm.Bd().cast<std::complex<double>>())(0);
     const std::complex<double> gc = 1.0 / Pm(std::complex<double>(0.0, w));
     const double wdt = w * dt;
     INFO("w = " << w);

@@ -28,11 +28,11 @@ using fdisim::testing::run_linear_pitch;
 namespace {
 
 constexpr double kDt = 0.005;
-constexpr double kA = 0.0873;            // rad
-constexpr std::int64_t kSteps = 12000;   // 60 s
-constexpr std::int64_t kFail1 = 4000;    // 20 s
-constexpr std::int64_t kFail2 = 8000;    // 40 s
-constexpr double kJam_rad = 0.0349;      // 2 deg
+constexpr double kA = 0.0873;           // rad
+constexpr std::int64_t kSteps = 12000;  // 60 s
+constexpr std::int64_t kFail1 = 4000;   // 20 s
+constexpr std::int64_t kFail2 = 8000;   // 40 s
+constexpr double kJam_rad = 0.0349;     // 2 deg
 
 double step_ref(std::int64_t k) { return k >= 200 ? kA : 0.0; }
 double sine_ref(std::int64_t k) { return kA * std::sin(0.1 * kDt * static_cast<double>(k)); }
@@ -74,10 +74,11 @@ Mrac reduced_design(double initial_factor) {
 }
 
 void print(const char* label, const PitchTrace& t) {
-  std::printf("%-44s max|y-ym| [1.5,20) %.2e  [20,25) %.2e  [25,40) %.2e  [40,45) %.2e  "
-              "[45,60] %.2e  [55,60] %.2e rad\n",
-              label, t.max_abs_error(1.5, 20), t.max_abs_error(20, 25), t.max_abs_error(25, 40),
-              t.max_abs_error(40, 45), t.max_abs_error(45, 61), t.max_abs_error(55, 61));
+  std::printf(
+      "%-44s max|y-ym| [1.5,20) %.2e  [20,25) %.2e  [25,40) %.2e  [40,45) %.2e  "
+      "[45,60] %.2e  [55,60] %.2e rad\n",
+      label, t.max_abs_error(1.5, 20), t.max_abs_error(20, 25), t.max_abs_error(25, 40),
+      t.max_abs_error(40, 45), t.max_abs_error(45, 61), t.max_abs_error(55, 61));
 }
 
 }  // namespace
