@@ -57,7 +57,8 @@ target_link_libraries(fdisim_plot PUBLIC fdisim_config PRIVATE fdisim_options)
 
 add_executable(fdisim
   cli/fdisim_main.cpp
+  cli/mrac_design_command.cpp
   cli/plot_command.cpp
   cli/progress.cpp)
-target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_plot fdisim_options CLI11::CLI11)
+target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_plot fdisim_mrac fdisim_options CLI11::CLI11)
 target_compile_definitions(fdisim PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
