@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+#include "diagnosis/smac_fdi/actuator_health_evaluator.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace fdisim::diagnosis::smac_fdi {
+
+ActuatorHealthEvaluator::ActuatorHealthEvaluator(Params params) : params_(std::move(params)) {
+  if (!(params_.dt_s > 0.0)) {
+    throw std::invalid_argument("ActuatorHealthEvaluator.dt_s: expected > 0");
+  }
+  n_ = static_cast<int>(params_.channels.size());
+  if (n_ < 1 || n_ > plant::kMaxSurfaces) {
+    throw std::invalid_argument("ActuatorHealthEvaluator.channels: expected 1.." +
+                                std::to_string(plant::kMaxSurfaces) + " channels");
+  }
+  for (int i = 0; i < n_; ++i) {
+    Channel& c = params_.channels[static_cast<std::size_t>(i)];
+    const std::string name = "ActuatorHealthEvaluator.channels[" + std::to_string(i) + "]";
+    if (c.lambda_steps < 1 || c.lambda_steps > kMaxLambda) {
+      throw std::invalid_argument(name + ".lambda_steps: expected 1.." +
+                                  std::to_string(kMaxLambda));
+    }
+    if (c.weights.size() == 0) {
+      c.weights = plant::SurfaceVector::Zero(n_);
+      c.weights[i] = 1.0;
+    }
+    if (c.weights.size() != n_ || !c.weights.allFinite()) {
+      throw std::invalid_argument(name + ".weights: expected " + std::to_string(n_) +
+                                  " finite values");
+    }
+    lp1_.emplace_back(params_.f1_hz, params_.dt_s, "ActuatorHealthEvaluator.f1_hz");
+    lp3_.emplace_back(params_.f3_hz, params_.dt_s, "ActuatorHealthEvaluator.f3_hz");
+  }
+  history_.assign(kMaxLambda + 1, plant::SurfaceVector::Zero(n_));
+  mean_ = plant::SurfaceVector::Zero(n_);
+}
+
+ActuatorHealthEvaluator::Output ActuatorHealthEvaluator::step(const Input& in) {
+  Output out;
+  out.lambda_rad = plant::SurfaceVector::Zero(n_);
+  const bool ok = in.command_rad.size() == n_ && in.excitation_rad.size() == n_ &&
+                  in.command_rad.allFinite() && in.excitation_rad.allFinite();
+  if (!ok) {  // hold on bad data
+    for (int i = 0; i < n_; ++i) out.lambda_rad[i] = lp3_[static_cast<std::size_t>(i)].value();
+    return out;
+  }
+  head_ = (head_ + 1) % (kMaxLambda + 1);
+  history_[static_cast<std::size_t>(head_)] = in.excitation_rad;
+  for (int i = 0; i < n_; ++i) {
+    const auto si = static_cast<std::size_t>(i);
+    const Channel& c = params_.channels[si];
+    const double watched = c.weights.dot(in.command_rad);
+    // The mean tracker starts at the first sample, not at zero: trim deflections are not zero.
+    if (!seeded_) lp1_[si].reset(watched);
+    mean_[i] = lp1_[si].step(watched);
+    const int slot = (head_ - c.lambda_steps + 2 * (kMaxLambda + 1)) % (kMaxLambda + 1);
+    const double delayed = history_[static_cast<std::size_t>(slot)][i];
+    // SMAC-FDI Eq. (17).
+    out.lambda_rad[i] = lp3_[si].step(std::abs(delayed + (watched - mean_[i])));
+  }
+  seeded_ = true;
+  return out;
+}
+
+}  // namespace fdisim::diagnosis::smac_fdi

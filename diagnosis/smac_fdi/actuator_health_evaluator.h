@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <vector>
+
+#include "diagnosis/smac_fdi/low_pass.h"
+#include "plant/surface_vector.h"
+
+namespace fdisim::diagnosis::smac_fdi {
+
+/// SMAC-FDI actuator health evaluator (Sec. 3.4, Fig. 5), one channel per surface i:
+///   Lambda_i(k) = LP_i3( | delta_s,i(k - lambda_i) + [c_i - cbar_i](k) | )      Eq. (17)
+/// with cbar_i = LP_i1(c_i) the mean-tracking filter (Eqs. 18-19) and c_i the control signal the
+/// channel watches. In the paper c_i = delta_c,i, the flight controller's command of surface i.
+/// Here c_i = sum_j w_ij delta_c,j (`weights`): w = e_i is the paper's choice; the
+/// group-equivalent choice (smac_fdi_setup.h) adds the other surfaces of i's group, each
+/// weighted by its effectiveness relative to i's, because this project's autopilot spreads its
+/// reaction to the excitation over the whole group (see docs in the README of this folder).
+class ActuatorHealthEvaluator {
+ public:
+  static constexpr int kMaxLambda = 100;  ///< steps of excitation history kept
+
+  struct Channel {
+    int lambda_steps = 1;             ///< lambda, 1..kMaxLambda (found experimentally)
+    plant::SurfaceVector weights;     ///< w_i, one per surface; empty means e_i (the paper)
+  };
+
+  struct Params {
+    double dt_s = 0.02;           ///< [s], > 0
+    double f1_hz = 0.5;           ///< f_i1, Eq. (19) with epsilon 5%, Delta T ~ 1 s [Hz]
+    double f3_hz = 0.5;           ///< f_i3 [Hz]
+    std::vector<Channel> channels;  ///< one per surface, aircraft order
+  };
+
+  struct Input {
+    plant::SurfaceVector command_rad;     ///< delta_c, flight-controller commands [rad]
+    plant::SurfaceVector excitation_rad;  ///< delta_s(k) per surface (0 if not excited) [rad]
+  };
+
+  struct Output {
+    plant::SurfaceVector lambda_rad;  ///< Lambda_i(k) [rad]
+  };
+
+  explicit ActuatorHealthEvaluator(Params params);  // validates; throws std::invalid_argument
+
+  Output step(const Input& in);
+
+  const Params& params() const { return params_; }
+  int surface_count() const { return n_; }
+  /// cbar_i, the tracked mean of each watched signal [rad].
+  const plant::SurfaceVector& mean_rad() const { return mean_; }
+
+ private:
+  Params params_;
+  int n_ = 0;
+  std::vector<LowPass> lp1_, lp3_;
+  std::vector<plant::SurfaceVector> history_;  ///< ring of delta_s, kMaxLambda + 1 deep
+  int head_ = 0;                               ///< slot of delta_s(k)
+  bool seeded_ = false;
+  plant::SurfaceVector mean_;
+};
+
+}  // namespace fdisim::diagnosis::smac_fdi

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+#include "diagnosis/smac_fdi/excitation_generator.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace fdisim::diagnosis::smac_fdi {
+
+ExcitationGenerator::ExcitationGenerator(const Params& params) : params_(params) {
+  if (!(params_.dt_s > 0.0)) throw std::invalid_argument("ExcitationGenerator.dt_s: expected > 0");
+  if (!(params_.amplitude_rad >= 0.0) || !std::isfinite(params_.amplitude_rad)) {
+    throw std::invalid_argument("ExcitationGenerator.amplitude_rad: expected a finite value >= 0");
+  }
+  if (!(params_.omega_radps > 0.0) || !std::isfinite(params_.omega_radps)) {
+    throw std::invalid_argument("ExcitationGenerator.omega_radps: expected a finite value > 0");
+  }
+}
+
+ExcitationGenerator::Output ExcitationGenerator::step(const Input& in) {
+  if (in.surface != surface_) {
+    surface_ = in.surface;
+    n_ = 0;
+  }
+  Output out;
+  out.surface = surface_;
+  if (surface_ >= 0) {
+    // SMAC-FDI Eq. (14); t from an integer step count.
+    const double t_s = static_cast<double>(n_) * params_.dt_s;
+    out.excitation_rad = params_.amplitude_rad * std::sin(params_.omega_radps * t_s);
+    ++n_;
+  }
+  return out;
+}
+
+}  // namespace fdisim::diagnosis::smac_fdi

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+
+namespace fdisim::diagnosis::smac_fdi {
+
+/// SMAC-FDI excitation signals generator (Sec. 3.3): delta_s(t) = A sin(omega t), Eq. (14),
+/// on the surface the isolator selects, t counted in steps from the start of that surface's
+/// test (so every test starts at zero phase, without a jump).
+class ExcitationGenerator {
+ public:
+  struct Params {
+    double dt_s = 0.02;                                        ///< [s], > 0
+    double amplitude_rad = 2.0 * 3.14159265358979323846 / 180.0;  ///< A (Remark 2) [rad], >= 0
+    double omega_radps = 2.0 * 3.14159265358979323846;         ///< omega (Remark 2) [rad/s], > 0
+  };
+
+  struct Input {
+    int surface = -1;  ///< surface to excite, -1 none
+  };
+
+  struct Output {
+    int surface = -1;            ///< surface excited, -1 none
+    double excitation_rad = 0.0;  ///< delta_s to add to that surface's command [rad]
+  };
+
+  explicit ExcitationGenerator(const Params& params);  // validates
+
+  Output step(const Input& in);
+
+  const Params& params() const { return params_; }
+  /// Steps since the current surface's excitation began.
+  std::int64_t steps_into_test() const { return n_; }
+
+ private:
+  Params params_;
+  int surface_ = -1;
+  std::int64_t n_ = 0;
+};
+
+}  // namespace fdisim::diagnosis::smac_fdi

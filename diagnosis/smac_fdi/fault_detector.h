@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "diagnosis/smac_fdi/low_pass.h"
+
+namespace fdisim::diagnosis::smac_fdi {
+
+/// SMAC-FDI fault detector (Sec. 3.2, Fig. 4): LP1 on each residual, Gamma1 of Eq. (5),
+/// LP2 on Gamma1 gives Gamma2, ThereIsaFault = Gamma2 > Gamma2_thresh.
+class FaultDetector {
+ public:
+  struct Params {
+    double dt_s = 0.02;                 ///< [s], > 0
+    double f1_hz = 0.4;                 ///< LP1 cut-off (Sec. 3.2.2) [Hz]
+    double f2_hz = 0.4;                 ///< LP2 cut-off (Sec. 3.2.2) [Hz]
+    double gamma2_threshold_radps = 0.025;  ///< Gamma2,thresh (Remark 1) [rad/s], > 0
+    /// ThereIsaFault is held low for this long after start while the EKF gain converges from
+    /// Sigma_0 = I (not in the paper) [s], >= 0
+    double arm_s = 2.0;
+  };
+
+  struct Input {
+    Eigen::Vector3d residual_radps = Eigen::Vector3d::Zero();  ///< omega~ [rad/s]
+  };
+
+  struct Output {
+    Eigen::Vector3d lp1_residual_radps = Eigen::Vector3d::Zero();  ///< LP1(p~, q~, r~) [rad/s]
+    double gamma1_radps = 0.0;  ///< Eq. (5) [rad/s]
+    double gamma2_radps = 0.0;  ///< LP2(Gamma1) [rad/s]
+    bool fault_detected = false;  ///< "ThereIsaFault"
+  };
+
+  explicit FaultDetector(const Params& params);  // validates; throws std::invalid_argument
+
+  Output step(const Input& in);
+
+  const Params& params() const { return params_; }
+  const Output& last() const { return last_; }
+
+ private:
+  Params params_;
+  std::array<LowPass, 3> lp1_;
+  LowPass lp2_;
+  Output last_;
+  long long steps_ = 0;
+  long long arm_steps_ = 0;
+};
+
+}  // namespace fdisim::diagnosis::smac_fdi

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "plant/surface_vector.h"
+
+namespace fdisim::diagnosis::smac_fdi {
+
+/// SMAC-FDI fault isolator (Sec. 3.5; Fig. 6 is missing from the text, so the state machine is
+/// reconstructed from Sec. 3.4-3.5 and 5):
+///  - idle: nothing excited. When ThereIsaFault rises, the groups are put in test order: the
+///    groups whose axis residual |LP1(p~)|, |LP1(q~)|, |LP1(r~)| exceeds its threshold (p~ for
+///    the aileron group, q~ elevator, r~ rudder) first, by decreasing ratio residual/threshold,
+///    then the others by the same ratio (systematic testing: every surface is eventually tried).
+///  - testing s: surface s is excited (Sec. 3.3). After `settle_s` of its test, Lambda_s above
+///    its threshold for `confirm_s` declares s failed; after `test_s` without, s is healthy and
+///    the next surface (the rest of the group, then the next group) is tested; after the last,
+///    the order is rebuilt and testing starts again. ThereIsaFault low for `abort_s` ends the
+///    search (idle).
+///  - declared s: s is isolated and stays excited (the scheme keeps tracking the fault, Sec. 5).
+///    The fault is cleared (idle) when ThereIsaFault has been low for `clear_s`, or (optional)
+///    when Lambda_s stays below clear_ratio x threshold for `clear_s` (the surface answers again).
+class FaultIsolator {
+ public:
+  enum class Mode : std::uint8_t { idle = 0, testing = 1, declared = 2 };
+
+  struct SurfaceSpec {
+    int axis = 0;                  ///< 0 roll (aileron group), 1 pitch (elevator), 2 yaw (rudder)
+    double lambda_threshold_rad = 0.01;  ///< Lambda_i,thresh (Sec. 3.4.4) [rad], > 0
+  };
+
+  struct Params {
+    double dt_s = 0.02;  ///< [s], > 0
+    /// p~, q~, r~ thresholds of Sec. 3.5 (paper: 0.03, 0.2, 0.5) on |LP1| [rad/s], > 0
+    Eigen::Vector3d axis_threshold_radps = Eigen::Vector3d(0.03, 0.2, 0.5);
+    std::vector<SurfaceSpec> surfaces;  ///< aircraft order
+    double settle_s = 0.6;   ///< no failed verdict earlier in a test [s]
+    double confirm_s = 0.1;  ///< Lambda above threshold this long declares the fault [s]
+    double test_s = 1.6;     ///< a surface passes after this long [s], > settle_s
+    double abort_s = 0.4;    ///< ThereIsaFault low this long ends a search [s]
+    double clear_s = 0.2;    ///< evidence of recovery this long clears a declared fault [s]
+    bool clear_on_lambda = true;  ///< also clear when Lambda_s < clear_ratio x threshold
+    double clear_ratio = 0.5;     ///< (0, 1]
+  };
+
+  struct Input {
+    bool fault_detected = false;                                     ///< ThereIsaFault
+    Eigen::Vector3d lp1_residual_radps = Eigen::Vector3d::Zero();   ///< LP1(p~, q~, r~)
+    plant::SurfaceVector lambda_rad;                                 ///< Lambda_i [rad]
+  };
+
+  struct Output {
+    Mode mode = Mode::idle;
+    int surface_under_test = -1;  ///< surface to excite (testing or declared), -1 none
+    int isolated_surface = -1;    ///< declared faulty, -1 none
+    bool declared_now = false;    ///< the fault was declared at this step
+    bool cleared_now = false;     ///< a declared fault was cleared at this step
+  };
+
+  explicit FaultIsolator(Params params);  // validates; throws std::invalid_argument
+
+  Output step(const Input& in);
+
+  const Params& params() const { return params_; }
+  Mode mode() const { return mode_; }
+  /// The current test order (surfaces) and the position in it.
+  const std::vector<int>& test_order() const { return order_; }
+  int test_position() const { return position_; }
+  std::int64_t steps_in_test() const { return in_test_; }
+
+ private:
+  void build_order(const Eigen::Vector3d& lp1_residual_radps);
+  void start_test(int position);
+
+  Params params_;
+  int n_ = 0;
+  std::int64_t settle_steps_ = 0, confirm_steps_ = 0, test_steps_ = 0, abort_steps_ = 0,
+               clear_steps_ = 0;
+  Mode mode_ = Mode::idle;
+  std::vector<int> order_;  ///< reserved at construction
+  int position_ = -1;
+  int surface_ = -1;
+  std::int64_t in_test_ = 0;   ///< steps since the current test began
+  std::int64_t above_ = 0;     ///< consecutive steps Lambda above threshold
+  std::int64_t quiet_ = 0;     ///< consecutive steps ThereIsaFault low
+  std::int64_t recovered_ = 0; ///< consecutive steps Lambda below the clear level
+};
+
+}  // namespace fdisim::diagnosis::smac_fdi

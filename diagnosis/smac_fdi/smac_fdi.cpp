@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: MIT
+#include "diagnosis/smac_fdi/smac_fdi.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace fdisim::diagnosis::smac_fdi {
+
+SmacFdi::Params SmacFdi::with_dt(Params p) {
+  if (!(p.dt_s > 0.0)) throw std::invalid_argument("SmacFdi.dt_s: expected > 0");
+  p.residual.dt_s = p.detector.dt_s = p.excitation.dt_s = p.health.dt_s = p.isolator.dt_s =
+      p.dt_s;
+  return p;
+}
+
+SmacFdi::SmacFdi(Params params)
+    : params_(with_dt(std::move(params))),
+      n_(static_cast<int>(params_.residual.model.aircraft.surfaces.size())),
+      residual_(params_.residual),
+      detector_(params_.detector),
+      excitation_(params_.excitation),
+      health_(params_.health),
+      isolator_(params_.isolator) {
+  if (health_.surface_count() != n_) {
+    throw std::invalid_argument("SmacFdi.health.channels: expected one per aircraft surface (" +
+                                std::to_string(n_) + ")");
+  }
+  if (static_cast<int>(params_.isolator.surfaces.size()) != n_) {
+    throw std::invalid_argument("SmacFdi.isolator.surfaces: expected one per aircraft surface (" +
+                                std::to_string(n_) + ")");
+  }
+  last_.lambda_rad = plant::SurfaceVector::Zero(n_);
+  last_.excitation_rad = plant::SurfaceVector::Zero(n_);
+}
+
+SmacFdi::Output SmacFdi::step(const Input& in) {
+  Output out;
+  out.valid = in.command_rad.size() == n_ && in.command_rad.allFinite() &&
+              in.gyro_B_radps.allFinite() && std::isfinite(in.air.airspeed_mps) &&
+              std::isfinite(in.air.alpha_rad) && std::isfinite(in.air.beta_rad);
+  if (!out.valid) {
+    // Step contract: report and hold; the excitation in progress goes on (a jump to zero
+    // would itself disturb the aircraft), the filters do not move.
+    out = last_;
+    out.valid = false;
+    return out;
+  }
+
+  // Isolator on the evidence of step k-1 (Sec. 3.5).
+  FaultIsolator::Input iso_in;
+  iso_in.fault_detected = last_.fault_detected;
+  iso_in.lp1_residual_radps = last_.lp1_residual_radps;
+  iso_in.lambda_rad = last_.lambda_rad;
+  const FaultIsolator::Output iso = isolator_.step(iso_in);
+
+  // ESG (Sec. 3.3), Eq. (14).
+  const ExcitationGenerator::Output esg = excitation_.step({iso.surface_under_test});
+  out.excitation_rad = plant::SurfaceVector::Zero(n_);
+  if (esg.surface >= 0) out.excitation_rad[esg.surface] = esg.excitation_rad;
+
+  // AHE (Sec. 3.4), Eq. (17).
+  const ActuatorHealthEvaluator::Output ahe = health_.step({in.command_rad, out.excitation_rad});
+
+  // Residual generator (Sec. 3.1) with what the actuators are sent: delta_c + delta_s.
+  ResidualGenerator::Input rg_in;
+  rg_in.gyro_B_radps = in.gyro_B_radps;
+  rg_in.air = in.air;
+  rg_in.deflection_cmd_rad = in.command_rad + out.excitation_rad;
+  const ResidualGenerator::Output rg = residual_.step(rg_in);
+
+  // Fault detector (Sec. 3.2).
+  const FaultDetector::Output det = detector_.step({rg.residual_radps});
+
+  out.fault_detected = det.fault_detected;
+  out.isolated_surface = iso.isolated_surface;
+  out.surface_under_test = iso.surface_under_test;
+  out.mode = iso.mode;
+  out.gamma1_radps = det.gamma1_radps;
+  out.gamma2_radps = det.gamma2_radps;
+  out.residual_radps = rg.residual_radps;
+  out.lp1_residual_radps = det.lp1_residual_radps;
+  out.lambda_rad = ahe.lambda_rad;
+  out.excitation_value_rad = esg.excitation_rad;
+  last_ = out;
+  return out;
+}
+
+std::vector<std::string> SmacFdi::signal_names() const {
+  std::vector<std::string> names = {"fault_detected",      "isolated_surface",
+                                    "surface_under_test",  "isolator_mode",
+                                    "gamma1_radps",        "gamma2_radps",
+                                    "residual_p_radps",    "residual_q_radps",
+                                    "residual_r_radps",    "lp1_residual_p_radps",
+                                    "lp1_residual_q_radps", "lp1_residual_r_radps",
+                                    "excitation_rad"};
+  for (const plant::SurfaceParams& s : params_.residual.model.aircraft.surfaces) {
+    names.push_back("lambda_" + s.name + "_rad");
+  }
+  names.push_back("valid");
+  return names;
+}
+
+std::vector<double> SmacFdi::signal_values(const Output& o) const {
+  std::vector<double> v = {o.fault_detected ? 1.0 : 0.0,
+                           static_cast<double>(o.isolated_surface),
+                           static_cast<double>(o.surface_under_test),
+                           static_cast<double>(static_cast<int>(o.mode)),
+                           o.gamma1_radps,
+                           o.gamma2_radps,
+                           o.residual_radps.x(),
+                           o.residual_radps.y(),
+                           o.residual_radps.z(),
+                           o.lp1_residual_radps.x(),
+                           o.lp1_residual_radps.y(),
+                           o.lp1_residual_radps.z(),
+                           o.excitation_value_rad};
+  for (int i = 0; i < n_; ++i) v.push_back(i < o.lambda_rad.size() ? o.lambda_rad[i] : 0.0);
+  v.push_back(o.valid ? 1.0 : 0.0);
+  return v;
+}
+
+}  // namespace fdisim::diagnosis::smac_fdi

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// SMAC-FDI: single-model active fault detection and isolation.
+// G. J. J. Ducard, "SMAC-FDI: a single model active fault detection and isolation system for
+// unmanned aircraft", Int. J. Appl. Math. Comput. Sci. 25(1), 2015 (../shared/papers/smac-fdi.txt).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "diagnosis/smac_fdi/actuator_health_evaluator.h"
+#include "diagnosis/smac_fdi/excitation_generator.h"
+#include "diagnosis/smac_fdi/fault_detector.h"
+#include "diagnosis/smac_fdi/fault_isolator.h"
+#include "diagnosis/smac_fdi/residual_generator.h"
+
+namespace fdisim::diagnosis::smac_fdi {
+
+/// The whole diagnoser (Fig. 3) as one block stepped at its own rate (Sec. 4: 50 Hz).
+/// Order within step k: the isolator decides on the detector's and the AHE's outputs of step
+/// k-1 (one diagnoser step of reaction time); the ESG gives delta_s(k) on the surface under
+/// test; the AHE takes delta_c(k) and delta_s(k); the EKF takes y_k and predicts with
+/// u_k = delta_c(k) + delta_s(k), what the actuators are sent until the next diagnoser step;
+/// the detector takes the residual. The caller adds `excitation_rad` to the commands it sends
+/// to the actuators until the next step.
+class SmacFdi {
+ public:
+  /// Every sub-block's dt_s is overwritten by `dt_s`; the AHE and the isolator must have one
+  /// entry per aircraft surface. Build a consistent set with smac_fdi_params() (smac_fdi_setup.h).
+  struct Params {
+    double dt_s = 0.02;  ///< diagnoser step [s], > 0
+    ResidualGenerator::Params residual;
+    FaultDetector::Params detector;
+    ExcitationGenerator::Params excitation;
+    ActuatorHealthEvaluator::Params health;
+    FaultIsolator::Params isolator;
+  };
+
+  struct Input {
+    Eigen::Vector3d gyro_B_radps = Eigen::Vector3d::Zero();  ///< measured p, q, r [rad/s]
+    AirInput air;                                            ///< measured V_T, alpha, beta
+    plant::SurfaceVector command_rad;  ///< delta_c, flight-controller commands [rad]
+  };
+
+  struct Output {
+    bool fault_detected = false;   ///< ThereIsaFault (Gamma2 > threshold)
+    int isolated_surface = -1;     ///< declared faulty, -1 none
+    int surface_under_test = -1;   ///< excited surface, -1 none
+    FaultIsolator::Mode mode = FaultIsolator::Mode::idle;
+    double gamma1_radps = 0.0;     ///< Eq. (5) [rad/s]
+    double gamma2_radps = 0.0;     ///< LP2(Gamma1) [rad/s]
+    Eigen::Vector3d residual_radps = Eigen::Vector3d::Zero();      ///< p~, q~, r~ [rad/s]
+    Eigen::Vector3d lp1_residual_radps = Eigen::Vector3d::Zero();  ///< LP1 of them [rad/s]
+    plant::SurfaceVector lambda_rad;      ///< Lambda_i, Eq. (17) [rad]
+    double excitation_value_rad = 0.0;    ///< delta_s(k) on surface_under_test [rad]
+    plant::SurfaceVector excitation_rad;  ///< the same per surface: add to the commands [rad]
+    bool valid = true;  ///< false: a non-finite or mis-sized input this step (state held)
+  };
+
+  explicit SmacFdi(Params params);  // validates; throws std::invalid_argument
+
+  Output step(const Input& in);
+
+  const Params& params() const { return params_; }
+  int surface_count() const { return n_; }
+  const ResidualGenerator& residual_generator() const { return residual_; }
+  const FaultDetector& detector() const { return detector_; }
+  const ActuatorHealthEvaluator& health_evaluator() const { return health_; }
+  const FaultIsolator& isolator() const { return isolator_; }
+  const Output& last() const { return last_; }
+
+  /// Names (with units) of the values signal_values() returns, in the same order.
+  std::vector<std::string> signal_names() const;
+  std::vector<double> signal_values(const Output& out) const;
+
+ private:
+  static Params with_dt(Params p);
+
+  Params params_;
+  int n_ = 0;
+  ResidualGenerator residual_;
+  FaultDetector detector_;
+  ExcitationGenerator excitation_;
+  ActuatorHealthEvaluator health_;
+  FaultIsolator isolator_;
+  Output last_;
+};
+
+}  // namespace fdisim::diagnosis::smac_fdi

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include "diagnosis/smac_fdi/smac_fdi.h"
+#include "plant/aircraft_params.h"
+
+namespace fdisim::diagnosis::smac_fdi {
+
+/// Which control signal an AHE channel watches (ActuatorHealthEvaluator::Channel::weights).
+enum class AheSignal {
+  /// c_i = delta_c,i, as in the paper (Eq. 17).
+  own_command,
+  /// c_i = sum over i's group of (dC_j / dC_i) delta_c,j, dC the group's axis effectiveness
+  /// (dCl for ailerons, dCm elevators, dCn rudder): the group's reaction expressed as a
+  /// deflection of surface i. An allocator that spreads the compensation of delta_s,i over the
+  /// group (this project's autopilot) then shows all of it, not i's share only. Not the
+  /// default: when the other surface of the group is the failed one, a healthy tested surface
+  /// then reads as failed (the group's command doubles while only i acts).
+  group_equivalent,
+};
+
+/// AHE delay and threshold of the surfaces of one group.
+struct GroupTuning {
+  int lambda_steps = 1;                ///< [diagnoser steps]
+  double lambda_threshold_rad = 0.01;  ///< [rad]
+  /// Multiplies the watched signal: 1/(how much of delta_s the loop's reaction cancels at
+  /// omega), for a loop that compensates the excitation only partially [-], > 0.
+  double signal_gain = 1.0;
+};
+
+/// Tuning that depends on the flight controller, per surface group. The defaults are measured
+/// with this project's autopilot on the SMAC-FDI aircraft at 30 m/s, 50 Hz diagnoser, Table 1
+/// noise, by `smac_fdi_lambda` (tests/diagnosis/smac_fdi/); see the README in this folder.
+struct ControllerTuning {
+  AheSignal signal = AheSignal::own_command;
+  double f3_hz = 0.25;         ///< f_i3 of the AHE [Hz]
+  double air_filter_hz = 0.5;  ///< ResidualGenerator::Params::air_filter_hz [Hz]
+  /// Gamma2,thresh [rad/s]. The paper's 0.025 is below this loop's fault-free Gamma2 (mean
+  /// 0.015, maxima 0.035-0.037 over 300 s, gyro noise through the model's damping): the lower
+  /// bound of Eq. (12) measured here puts it at 0.04.
+  double gamma2_threshold_radps = 0.04;
+  /// p~, q~, r~ group-selection thresholds [rad/s]. The paper's 0.03/0.2/0.5 never point at
+  /// the elevator or rudder group here (a 2 deg elevator fault gives |LP1(q~)| ~ 0.06, a
+  /// -1 deg rudder fault |LP1(r~)| ~ 0.013); these are about half the measured signatures.
+  Eigen::Vector3d axis_threshold_radps = Eigen::Vector3d(0.03, 0.03, 0.012);
+  // lambda and thresholds measured by `smac_fdi_lambda 2 0.25 1` (own command): healthy
+  // Lambda mean 0.0105 / 0.0113, max 0.0134 / 0.0144; failed min 0.0189 / 0.0177. Rudder with
+  // signal gain 2.5 (its loop cancels only ~40% of delta_s at 1 Hz): healthy max 0.0101,
+  // failed min 0.0172.
+  GroupTuning aileron{4, 0.016, 1.0};
+  GroupTuning elevator{7, 0.016, 1.0};
+  GroupTuning rudder{2, 0.0135, 2.5};
+};
+
+/// The paper's parameters (Sec. 3-4) for this aircraft: Table A1 model with torque factor 0.75,
+/// Rv 0.1 I, Rw 2 I, x0 0, Sigma0 I, LP1/LP2 0.4 Hz, A = 2 deg, omega = 2 pi rad/s, 50 Hz;
+/// what depends on the flight controller and the noise it leaves (Gamma2 and group-selection
+/// thresholds, AHE lambda, thresholds and signal) from `tuning`.
+/// Surfaces are grouped by plant::SurfaceParams::group ("aileron" roll, "elevator" pitch,
+/// "rudder" yaw); throws std::invalid_argument for another group name.
+SmacFdi::Params smac_fdi_params(const plant::AircraftParams& aircraft,
+                                const ControllerTuning& tuning = ControllerTuning{});
+
+/// The axis (0 roll, 1 pitch, 2 yaw) of a surface group name; throws for an unknown one.
+int group_axis(const std::string& group);
+
+}  // namespace fdisim::diagnosis::smac_fdi

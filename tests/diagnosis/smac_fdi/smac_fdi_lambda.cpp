@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: MIT
+// Finds the AHE delay lambda of every surface experimentally (SMAC-FDI Sec. 3.4: "the delay
+// lambda is determined experimentally"), and what Lambda_i (Eq. 17) then is for a healthy and
+// for a failed (stuck) excited surface, for both AHE signals (the paper's own command, and the
+// group-equivalent command of smac_fdi_setup.h), with the AHE filters of the default params.
+//
+// Method: the closed loop of smac_loop.h at 30 m/s with Table 1 noise; from t = 20 s the
+// excitation delta_s = A sin(omega t) (Eq. 14, Remark 2) is forced on one surface (the
+// diagnoser's own excitation is not used); delta_c of every surface and delta_s are recorded at
+// the diagnoser's 50 Hz. Offline, the real ActuatorHealthEvaluator runs over the record for
+// every lambda in 1..40; lambda is the one with the smallest mean Lambda over [24, 60] s on the
+// healthy surface. The failed case repeats the run with the surface stuck at its trim angle.
+//
+//   cmake --build build --target smac_fdi_lambda && build/tests/diagnosis/smac_fdi/smac_fdi_lambda [seeds]
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "smac_loop.h"
+
+namespace {
+
+using namespace fdisim;
+using diagnosis::smac_fdi::ActuatorHealthEvaluator;
+using diagnosis::smac_fdi::AheSignal;
+
+struct Record {
+  std::vector<plant::SurfaceVector> command, excitation;
+  std::vector<double> t_s;
+};
+
+Record fly(int surface, bool stuck, std::uint64_t seed) {
+  testing::SmacLoopSetup setup;
+  setup.seed = seed;
+  const double trim_rad = testing::SmacLoop(setup).truth().deflection_rad[surface];
+  if (stuck) {
+    plant::SurfaceFault f;
+    f.surface = surface;
+    f.angle_rad = trim_rad;
+    f.start_step = 1;
+    setup.faults.push_back(f);
+  }
+  testing::SmacLoop loop(setup);
+  const double A = 2.0 * testing::kPi / 180.0, w = 2.0 * testing::kPi;
+  plant::SurfaceVector ex = plant::SurfaceVector::Zero(5);
+  Record r;
+  std::int64_t n = 0;  // diagnoser steps into the excitation
+  for (std::int64_t k = 1; k <= 60 * 200; ++k) {
+    loop.step(&ex);
+    if (!loop.fdi_stepped()) continue;
+    // As SmacFdi does: delta_s(k) is computed at the diagnoser step, sent from the next step.
+    ex[surface] = loop.t_s() >= 20.0 ? A * std::sin(w * static_cast<double>(n++) * 0.02) : 0.0;
+    r.command.push_back(loop.command().command_rad);
+    r.excitation.push_back(ex);
+    r.t_s.push_back(loop.t_s());
+  }
+  return r;
+}
+
+struct LambdaStats {
+  double mean = 0.0, max = 0.0, min = 1e9, early_max = 0.0;
+};
+
+double g_f3_hz = 0.5;
+
+LambdaStats evaluate(const Record& r, int surface, int lambda, AheSignal signal,
+                     double gain = 1.0) {
+  diagnosis::smac_fdi::ControllerTuning tuning;
+  tuning.signal = signal;
+  auto p = diagnosis::smac_fdi::smac_fdi_params(testing::smac_aircraft(), tuning).health;
+  p.f3_hz = g_f3_hz;
+  auto& ch = p.channels[static_cast<std::size_t>(surface)];
+  ch.lambda_steps = lambda;
+  ch.weights *= gain;
+  ActuatorHealthEvaluator ahe(p);
+  LambdaStats s;
+  int count = 0;
+  for (std::size_t j = 0; j < r.t_s.size(); ++j) {
+    const double L = ahe.step({r.command[j], r.excitation[j]}).lambda_rad[surface];
+    if (r.t_s[j] >= 20.6 && r.t_s[j] < 24.0) s.early_max = std::max(s.early_max, L);
+    if (r.t_s[j] < 24.0) continue;
+    s.mean += L;
+    s.max = std::max(s.max, L);
+    s.min = std::min(s.min, L);
+    ++count;
+  }
+  s.mean /= count;
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int seeds = argc > 1 ? std::atoi(argv[1]) : 1;
+  if (argc > 2) g_f3_hz = std::atof(argv[2]);
+  const bool search_gain = argc > 3 && std::atoi(argv[3]) != 0;
+  const char* names[] = {"aileron1", "aileron2", "elevator1", "elevator2", "rudder"};
+  for (AheSignal signal : {AheSignal::own_command, AheSignal::group_equivalent}) {
+    std::printf("\nAHE signal: %s (A = 2 deg, 1 Hz, f_i3 %.2f Hz; Lambda over [24, 60] s, "
+                "early = max over [20.6, 24) s; %d seed(s))\n",
+                signal == AheSignal::own_command ? "own command (paper)" : "group equivalent",
+                g_f3_hz, seeds);
+    std::printf("%-10s %6s %5s | healthy mean  max   early | failed mean  min   | midpoint\n",
+                "surface", "lambda", "gain");
+    for (int s = 0; s < 5; ++s) {
+      std::vector<Record> healthy, failed;
+      for (int seed = 1; seed <= seeds; ++seed) {
+        healthy.push_back(fly(s, false, static_cast<std::uint64_t>(seed)));
+        failed.push_back(fly(s, true, static_cast<std::uint64_t>(seed)));
+      }
+      // lambda: the smallest healthy mean Lambda (the paper's opposite-phase condition).
+      // With search_gain, the gain on the watched signal too, by the best healthy/failed ratio.
+      int best = 1;
+      double best_gain = 1.0, best_score = 1e9;
+      for (int lambda = 1; lambda <= 40; ++lambda) {
+        for (double gain = 1.0; gain <= (search_gain ? 4.01 : 1.0); gain += 0.25) {
+          double h = 0.0, f = 0.0;
+          for (const Record& r : healthy) h += evaluate(r, s, lambda, signal, gain).mean;
+          if (search_gain) {
+            for (const Record& r : failed) f += evaluate(r, s, lambda, signal, gain).mean;
+          }
+          const double score = search_gain ? h / f : h;
+          if (score < best_score) {
+            best_score = score;
+            best = lambda;
+            best_gain = gain;
+          }
+        }
+      }
+      LambdaStats h{0.0, 0.0, 1e9, 0.0}, f{0.0, 0.0, 1e9, 0.0};
+      for (std::size_t i = 0; i < healthy.size(); ++i) {
+        const LambdaStats a = evaluate(healthy[i], s, best, signal, best_gain);
+        const LambdaStats b = evaluate(failed[i], s, best, signal, best_gain);
+        h.mean += a.mean / seeds;
+        h.max = std::max(h.max, a.max);
+        h.early_max = std::max(h.early_max, a.early_max);
+        f.mean += b.mean / seeds;
+        f.min = std::min(f.min, b.min);
+      }
+      std::printf("%-10s %6d %5.2f | %.4f  %.4f  %.4f | %.4f  %.4f | %.4f\n", names[s], best,
+                  best_gain, h.mean, h.max, h.early_max, f.mean, f.min, 0.5 * (h.max + f.min));
+    }
+  }
+  return 0;
+}
