@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "diagnosis/smac_fdi/actuator_health_evaluator.h"
+
+using fdisim::diagnosis::smac_fdi::ActuatorHealthEvaluator;
+using fdisim::plant::SurfaceVector;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kA = 2.0 * kPi / 180.0;  // Remark 2
+constexpr int kLambda = 5;
+
+ActuatorHealthEvaluator::Params params() {
+  ActuatorHealthEvaluator::Params p;
+  p.f1_hz = 0.1;  // mean tracker well below the 1 Hz excitation
+  p.f3_hz = 0.25;
+  ActuatorHealthEvaluator::Channel c;
+  c.lambda_steps = kLambda;
+  p.channels.assign(2, c);
+  return p;
+}
+
+double delta_s(int k) { return k < 0 ? 0.0 : kA * std::sin(2.0 * kPi * k * 0.02); }
+
+// Mean of Lambda_0 over the last 5 s of 30 s of excitation on surface 0, whose command is
+// `command(k)`.
+template <class Command>
+double steady_lambda(ActuatorHealthEvaluator& ahe, Command command) {
+  double sum = 0.0;
+  int n = 0;
+  for (int k = 0; k < 1500; ++k) {
+    SurfaceVector cmd(2), ex(2);
+    cmd << command(k), 0.03;
+    ex << delta_s(k), 0.0;
+    const double L = ahe.step({cmd, ex}).lambda_rad[0];
+    if (k >= 1250) {
+      sum += L;
+      ++n;
+    }
+  }
+  return sum / n;
+}
+
+}  // namespace
+
+SCENARIO("AHE on a failed surface: the controller does not answer (Sec. 3.4.1)") {
+  ActuatorHealthEvaluator ahe(params());
+  const double L = steady_lambda(ahe, [](int) { return -0.04; });  // stuck: command at trim
+  THEN("Lambda tends to 2A/pi (Eq. 20)") { CHECK(L == Approx(2.0 * kA / kPi).epsilon(0.05)); }
+}
+
+SCENARIO("AHE on a healthy surface: the command answers in opposite phase (Sec. 3.4.2)") {
+  ActuatorHealthEvaluator ahe(params());
+  const double L = steady_lambda(ahe, [](int k) { return -0.04 - delta_s(k - kLambda); });
+  THEN("Lambda stays far below the failed value and the 0.01 rad threshold") {
+    CHECK(L < 0.2 * 2.0 * kA / kPi);
+    CHECK(L < 0.01);
+  }
+  AND_WHEN("lambda is wrong by a quarter period") {
+    ActuatorHealthEvaluator wrong(params());
+    const double Lw = steady_lambda(wrong, [](int k) { return -0.04 - delta_s(k - kLambda - 12); });
+    THEN("the cancellation is lost") { CHECK(Lw > 0.01); }
+  }
+}
+
+SCENARIO("An AHE channel can watch a weighted sum of commands (group-equivalent signal)") {
+  auto p = params();
+  SurfaceVector w = SurfaceVector::Zero(2);
+  w[1] = -1.0;
+  w[0] = 1.0;
+  p.channels[0].weights = w;  // surface 1 acts with the opposite sign
+  ActuatorHealthEvaluator ahe(p);
+  // Each surface takes half of the compensation, as the autopilot's allocator does.
+  double sum = 0.0;
+  for (int k = 0; k < 1500; ++k) {
+    SurfaceVector cmd(2), ex(2);
+    cmd << -0.5 * delta_s(k - kLambda), 0.5 * delta_s(k - kLambda);
+    ex << delta_s(k), 0.0;
+    const double L = ahe.step({cmd, ex}).lambda_rad[0];
+    if (k >= 1250) sum += L / 250.0;
+  }
+  CHECK(sum < 0.2 * 2.0 * kA / kPi);
+}
+
+SCENARIO("AHE parameters are validated") {
+  auto p = params();
+  p.channels[1].lambda_steps = 0;
+  CHECK_THROWS_WITH(ActuatorHealthEvaluator(p), Catch::Contains("lambda_steps"));
+  p = params();
+  p.channels[0].weights = SurfaceVector::Zero(3);
+  CHECK_THROWS_WITH(ActuatorHealthEvaluator(p), Catch::Contains("weights"));
+}

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "diagnosis/smac_fdi/excitation_generator.h"
+
+using fdisim::diagnosis::smac_fdi::ExcitationGenerator;
+
+SCENARIO("The ESG gives A sin(omega t) on the selected surface (Eq. 14, Remark 2)") {
+  ExcitationGenerator esg(ExcitationGenerator::Params{});
+  const double A = 2.0 * 3.14159265358979323846 / 180.0;
+  CHECK(esg.step({-1}).surface == -1);
+  for (int n = 0; n < 60; ++n) {
+    const auto o = esg.step({2});
+    CHECK(o.surface == 2);
+    CHECK(o.excitation_rad == Approx(A * std::sin(2.0 * 3.14159265358979323846 * n * 0.02)).margin(1e-15));
+  }
+  WHEN("another surface is selected, its excitation starts at zero phase") {
+    const auto o = esg.step({4});
+    CHECK(o.surface == 4);
+    CHECK(o.excitation_rad == 0.0);
+    CHECK(esg.step({4}).excitation_rad == Approx(A * std::sin(2.0 * 3.14159265358979323846 * 0.02)));
+  }
+  WHEN("none is selected") {
+    const auto o = esg.step({-1});
+    CHECK(o.surface == -1);
+    CHECK(o.excitation_rad == 0.0);
+  }
+}

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "diagnosis/smac_fdi/fault_detector.h"
+
+using fdisim::diagnosis::smac_fdi::FaultDetector;
+
+SCENARIO("LP1, Eq. (5) and LP2 of the fault detector (Sec. 3.2)") {
+  FaultDetector::Params p;
+  p.arm_s = 0.0;
+  FaultDetector det(p);
+  const double a = 1.0 - std::exp(-2.0 * 3.14159265358979323846 * 0.4 * 0.02);
+  GIVEN("a step of residuals (0.1, -0.05, 0.02) rad/s") {
+    const Eigen::Vector3d res(0.1, -0.05, 0.02);
+    auto o = det.step({res});
+    THEN("the first sample is one low-pass gain of it, and Gamma1 the sum of magnitudes") {
+      CHECK((o.lp1_residual_radps - a * res).norm() < 1e-15);
+      CHECK(o.gamma1_radps == Approx(a * 0.17).epsilon(1e-12));
+      CHECK(o.gamma2_radps == Approx(a * a * 0.17).epsilon(1e-12));
+    }
+    THEN("after one time constant (0.4 s) LP1 reaches 1 - e^-1 of the step") {
+      for (int i = 1; i < 20; ++i) o = det.step({res});
+      CHECK(o.lp1_residual_radps.x() == Approx(0.1 * (1.0 - std::pow(1.0 - a, 20))));
+      CHECK(1.0 - std::pow(1.0 - a, 20) == Approx(1.0 - std::exp(-2.0 * 3.14159265 * 0.4 * 0.4)));
+    }
+    THEN("ThereIsaFault rises when Gamma2 passes 0.025 rad/s, and only then") {
+      int first = -1;
+      for (int i = 1; i < 200; ++i) {
+        o = det.step({res});
+        if (o.fault_detected && first < 0) first = i;
+        CHECK(o.fault_detected == (o.gamma2_radps > 0.025));
+      }
+      CHECK(first > 0);
+      CHECK(o.gamma2_radps == Approx(0.17).epsilon(1e-3));
+    }
+  }
+  GIVEN("a 1 Hz residual of zero mean (an excitation on a healthy surface)") {
+    double peak = 0.0;
+    for (int i = 0; i < 500; ++i) {
+      const double s = 0.02 * std::sin(2.0 * 3.14159265358979323846 * i * 0.02);
+      peak = std::max(peak, det.step({Eigen::Vector3d(s, 0.0, 0.0)}).gamma2_radps);
+    }
+    THEN("LP1 and LP2 keep Gamma2 well under the threshold") { CHECK(peak < 0.01); }
+  }
+}
+
+SCENARIO("The detector is held low while it arms") {
+  FaultDetector::Params p;
+  p.arm_s = 1.0;
+  FaultDetector det(p);
+  for (int i = 0; i < 50; ++i) CHECK_FALSE(det.step({Eigen::Vector3d(1.0, 1.0, 1.0)}).fault_detected);
+  CHECK(det.step({Eigen::Vector3d(1.0, 1.0, 1.0)}).fault_detected);
+  p.f1_hz = 0.0;
+  CHECK_THROWS_WITH(FaultDetector(p), Catch::Contains("f1_hz"));
+}
