@@ -32,6 +32,3 @@ target_compile_definitions(bench_smac_fdi PRIVATE FDISIM_SOURCE_DIR="${PROJECT_S
 add_executable(smac_fdi_paper_scenario smac_fdi_paper_scenario.cpp)
 target_link_libraries(smac_fdi_paper_scenario PRIVATE ${SMAC_LIBS} fdisim_options)
 target_compile_definitions(smac_fdi_paper_scenario PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_executable(probe_tmp probe_tmp.cpp)
-target_link_libraries(probe_tmp PRIVATE ${SMAC_LIBS} fdisim_options)
-target_compile_definitions(probe_tmp PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,1 +1,48 @@
-int main(){return 0;}
+// SPDX-License-Identifier: MIT
+// Cost of one SmacFdi::step (the paper's point, Sec. 5.1: it fits a microcontroller).
+// Inputs are recorded from the closed loop of the Sec. 4 scenario (so the isolator and the
+// excitation run too), then the diagnoser is timed alone on them; prints the median over
+// batches of the per-step cost in ns.
+//   build/tests/diagnosis/smac_fdi/bench_smac_fdi
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "smac_loop.h"
+
+int main() {
+  using namespace fdisim;
+  testing::SmacLoopSetup setup;
+  setup.faults = testing::paper_faults();
+  testing::SmacLoop loop(setup);
+  std::vector<diagnosis::smac_fdi::SmacFdi::Input> inputs;
+  for (std::int64_t k = 0; k < 300 * 200; ++k) {
+    loop.step();
+    if (!loop.fdi_stepped()) continue;
+    diagnosis::smac_fdi::SmacFdi::Input in;
+    in.gyro_B_radps = loop.readings().gyro_B_radps;
+    in.air = {loop.readings().airspeed_mps, loop.readings().alpha_rad, loop.readings().beta_rad};
+    in.command_rad = loop.command().command_rad;
+    inputs.push_back(in);
+  }
+  const auto params = loop.fdi().params();
+  const std::size_t batch = 1000;
+  std::vector<double> ns_per_step;
+  double sink = 0.0;
+  for (int repeat = 0; repeat < 5; ++repeat) {
+    diagnosis::smac_fdi::SmacFdi fdi(params);
+    for (std::size_t start = 0; start + batch <= inputs.size(); start += batch) {
+      const auto t0 = std::chrono::steady_clock::now();
+      for (std::size_t j = start; j < start + batch; ++j) sink += fdi.step(inputs[j]).gamma2_radps;
+      const auto t1 = std::chrono::steady_clock::now();
+      ns_per_step.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / batch);
+    }
+  }
+  std::sort(ns_per_step.begin(), ns_per_step.end());
+  std::printf("SmacFdi::step: median %.1f ns per step (%zu batches of %zu steps; min %.1f, max "
+              "%.1f) [sink %g]\n",
+              ns_per_step[ns_per_step.size() / 2], ns_per_step.size(), batch, ns_per_step.front(),
+              ns_per_step.back(), sink);
+  return 0;
+}
