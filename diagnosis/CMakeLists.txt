@@ -5,3 +5,5 @@
 # The step contract shared by every scheme (header only).
 add_library(fdisim_diagnosis_api INTERFACE)
 target_link_libraries(fdisim_diagnosis_api INTERFACE fdisim_plant)
+
+add_subdirectory(smac_fdi)
