@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "diagnosis/mmae/declaration.h"
+#include "diagnosis/mmae/failure_ekf.h"
+#include "diagnosis/mmae/hypothesis_probabilities.h"
+#include "diagnosis/mmae/kalman_filter.h"
+#include "diagnosis/mmae/scaled_model.h"
+
+namespace fdisim::diagnosis {
+
+/// Extended multiple model adaptive estimation, Rupp ch. 4: the MMAE bank (ch. 3) whose
+/// failure hypotheses are EKFs with the failure parameter in the state: the locked position of
+/// an actuator (Eq. 4.38-4.47) or the output of a failed sensor (Eq. 4.48-4.58), each with the
+/// pseudo-noise of Eq. 4.60 (Q_p per hypothesis) and the parameters of Eq. 4.61. The
+/// no-failure hypothesis stays a Kalman filter (Eq. 3.12-3.17). Probabilities, floor,
+/// declaration and the weighted estimate as in Mmae.
+class Emmae {
+ public:
+  struct Monitored {
+    int index = 0;      ///< model input (actuator) or output (sensor) index
+    double Qp = 0.001;  ///< pseudo-noise intensity, normalised units per step (Eq. 4.60-4.61)
+  };
+
+  struct Params {
+    LinearModel model;            ///< physical units, with operating point
+    Normalization normalization;  ///< empty = identity
+    std::vector<Monitored> actuators;
+    std::vector<Monitored> sensors;
+    double ts_s = 0.005;
+    double sigma10 = 1.0;  ///< Sigma_10 = sigma10 I_n, Rupp Eq. 4.61 (normalised)
+    double sigma30 = 0.1;  ///< Sigma_30, Rupp Eq. 4.61 (normalised)
+    double rv = 0.001;     ///< Rv = rv I_m, Rupp Eq. 4.61
+    double rr = 1.0;       ///< Rr = rr I_p, Rupp Eq. 4.61
+    double p_floor = 0.001;
+    double p_initial_failure = 0.001;
+    DeclarationParams declaration;
+  };
+
+  struct Input {
+    Eigen::VectorXd u;  ///< physical, model.input_names order
+    Eigen::VectorXd y;  ///< physical, model.output_names order
+  };
+
+  struct Output {
+    bool valid = false;
+    Eigen::VectorXd probabilities;  ///< per hypothesis_names()
+    int declared = -1;              ///< index into hypothesis_names(), -1 none
+    bool fault_detected = false;
+    Eigen::VectorXd x_hat;  ///< Rupp Eq. 3.1, physical absolute
+    /// Per hypothesis: the estimated locked actuator position [input unit] or failed sensor
+    /// output [output unit], physical absolute; NaN for no failure.
+    Eigen::VectorXd parameter;
+  };
+
+  explicit Emmae(Params params);
+
+  Output step(const Input& in);
+
+  const std::vector<std::string>& hypothesis_names() const { return names_; }
+  /// p:<hypothesis>..., param:<hypothesis>..., xhat:<state>..., declared, fault_detected
+  std::vector<std::string> signal_names() const;
+  Eigen::VectorXd signals(const Output& out) const;
+
+  const Params& params() const { return params_; }
+  const ScaledModel& scaled_model() const { return model_; }
+  const KalmanFilter& no_failure_filter() const { return nf_; }
+  /// EKF of failure hypothesis k (1 .. hypotheses-1).
+  const FailureEkf& ekf(int k) const { return ekfs_.at(static_cast<std::size_t>(k - 1)); }
+
+ private:
+  Params params_;
+  ScaledModel model_;
+  std::vector<std::string> names_;
+  KalmanFilter nf_;
+  std::vector<FailureEkf> ekfs_;
+  HypothesisProbabilities probabilities_;
+  Declaration declaration_;
+  Output last_;
+};
+
+}  // namespace fdisim::diagnosis

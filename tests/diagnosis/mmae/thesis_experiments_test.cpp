@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+// The thesis experiments (Rupp Sec. 3.5 and 4.3) with the A.8 linear model as the truth.
+#include <catch2/catch.hpp>
+
+#include "thesis_setup.h"
+
+using namespace fdisim::diagnosis;
+using namespace fdisim::diagnosis::testing;
+
+namespace {
+
+RunMetrics run_mmae(const Experiment& ex) {
+  Mmae bank(thesis_mmae_params());
+  const RunMetrics r = run_experiment(bank, rupp_a8_model(), ex);
+  print_metrics("MMAE  " + ex.name, r);
+  return r;
+}
+
+RunMetrics run_emmae(const Experiment& ex, Emmae::Params params = thesis_emmae_params()) {
+  Emmae bank(params);
+  const RunMetrics r = run_experiment(bank, rupp_a8_model(), ex);
+  print_metrics("EMMAE " + ex.name, r);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("MMAE Fig. 24 (brief): hard failure of aileron 1, inputs 0.0873 sin t") {
+  Experiment ex;
+  ex.name = "aileron 1 hard, 0.0873 sin t";
+  ex.command = sine_inputs(0.0873, 1.0, false);
+  ex.actuator_fault = hard_actuator(rupp::kAileron1);
+  ex.true_hypothesis = kHypAileron1;
+  const RunMetrics r = run_mmae(ex);
+  CHECK(r.false_alarms == 0);
+}
+
+TEST_CASE("MMAE Fig. 23-24 (thesis): hard failure of aileron 2, inputs 0.0873 sin t") {
+  Experiment ex;
+  ex.name = "aileron 2 hard, 0.0873 sin t";
+  ex.command = sine_inputs(0.0873, 1.0, false);
+  ex.actuator_fault = hard_actuator(rupp::kAileron2);
+  ex.true_hypothesis = kHypAileron2;
+  const RunMetrics r = run_mmae(ex);
+  CHECK(r.false_alarms == 0);
+}
+
+TEST_CASE("MMAE Fig. 21-22: hard failure of aileron 1, inputs 0.0873 sin 0.5t") {
+  Experiment ex;
+  ex.name = "aileron 1 hard, 0.0873 sin 0.5t";
+  ex.command = sine_inputs(0.0873, 0.5, false);
+  ex.actuator_fault = hard_actuator(rupp::kAileron1);
+  ex.true_hypothesis = kHypAileron1;
+  const RunMetrics r = run_mmae(ex);
+  CHECK(r.false_alarms == 0);
+}
+
+TEST_CASE("MMAE Fig. 25-26: hard failure of roll-rate sensor 1") {
+  Experiment ex;
+  ex.name = "roll-rate sensor 1 hard";
+  ex.command = sine_inputs(0.0873, 1.0, true);
+  ex.sensor_fault = hard_sensor(rupp::kRollRate1, 99);
+  ex.true_hypothesis = kHypRollRate1;
+  const RunMetrics r = run_mmae(ex);
+  CHECK(r.false_alarms == 0);
+}
+
+TEST_CASE("MMAE Fig. 27-28: lock-in-place of aileron 2 (the thesis's limitation)") {
+  Experiment ex;
+  ex.name = "aileron 2 lock-in-place";
+  ex.command = sine_inputs(0.0873, 1.0, true);
+  ex.actuator_fault = locked_actuator(rupp::kAileron2);
+  ex.true_hypothesis = kHypAileron2;
+  const RunMetrics r = run_mmae(ex);
+  CHECK(r.false_alarms == 0);
+}
+
+TEST_CASE("EMMAE Fig. 33-34: lock-in-place of aileron 2, inputs 0.2618 sin t") {
+  Experiment ex;
+  ex.name = "aileron 2 lock-in-place";
+  ex.command = sine_inputs(0.2618, 1.0, true);
+  ex.actuator_fault = locked_actuator(rupp::kAileron2);
+  ex.true_hypothesis = kHypAileron2;
+  const RunMetrics r = run_emmae(ex);
+  CHECK(r.false_alarms == 0);
+}
+
+TEST_CASE("EMMAE Fig. 35-36: aileron 2 jumps to 10 deg and locks") {
+  Experiment ex;
+  ex.name = "aileron 2 jump to 0.1745 rad";
+  ex.command = sine_inputs(0.2618, 1.0, true);
+  ex.actuator_fault = jumped_actuator(rupp::kAileron2, 0.1745);
+  ex.true_hypothesis = kHypAileron2;
+  const RunMetrics r = run_emmae(ex);
+  CHECK(r.false_alarms == 0);
+}
+
+TEST_CASE("EMMAE Fig. 37-38: aileron 2 square wave from 5 s, Qp 0.0005") {
+  Experiment ex;
+  ex.name = "aileron 2 square wave +-0.1745 rad, 4 s";
+  ex.duration_s = 20.0;
+  ex.fault_time_s = 5.0;
+  ex.command = sine_inputs(0.2618, 1.0, true);
+  ex.actuator_fault = square_actuator(rupp::kAileron2, 0.1745, 4.0, 5.0);
+  ex.true_hypothesis = kHypAileron2;
+  const RunMetrics r = run_emmae(ex, thesis_emmae_params(0.0005));
+  CHECK(r.false_alarms == 0);
+}
+
+TEST_CASE("EMMAE Fig. 39-40: roll-rate sensor 1 emits 0.5 + 0.5 sin 2t, Qp 0.01") {
+  Experiment ex;
+  ex.name = "roll-rate sensor 1 = 0.5 + 0.5 sin 2t";
+  ex.command = sine_inputs(0.2618, 1.0, true);
+  auto rng = std::make_shared<fdisim::plant::RandomStream>(77);
+  ex.sensor_fault = [rng](double t, Eigen::VectorXd& y) {
+    y(rupp::kRollRate1) = 0.5 + 0.5 * std::sin(2.0 * t) + 0.02 * rng->normal();
+  };
+  ex.true_hypothesis = kHypRollRate1;
+  const RunMetrics r = run_emmae(ex, thesis_emmae_params(0.001, 0.01));
+  CHECK(r.false_alarms == 0);
+}
