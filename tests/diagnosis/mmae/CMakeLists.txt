@@ -1,5 +1,17 @@
 # SPDX-License-Identifier: MIT
-fdisim_add_test(test_mmae_thesis
-  SOURCES thesis_experiments_test.cpp
+fdisim_add_test(test_mmae
+  SOURCES
+    bank_test.cpp
+    failure_ekf_test.cpp
+    kalman_filter_test.cpp
+    linear_model_test.cpp
+    probabilities_test.cpp
+  LIBS fdisim_mmae fdisim_plant)
+
+# The thesis experiments and the dual-failure bank on the linear truth (a few seconds each).
+fdisim_add_test(test_mmae_e2e
+  SOURCES
+    hierarchy_test.cpp
+    thesis_experiments_test.cpp
   LIBS fdisim_mmae fdisim_plant
   LABELS e2e)

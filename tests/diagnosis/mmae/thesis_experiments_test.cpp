@@ -119,3 +119,20 @@ TEST_CASE("EMMAE Fig. 39-40: roll-rate sensor 1 emits 0.5 + 0.5 sin 2t, Qp 0.01"
   const RunMetrics r = run_emmae(ex, thesis_emmae_params(0.001, 0.01));
   CHECK(r.false_alarms == 0);
 }
+
+TEST_CASE("MMAE: isolation of an aileron 1 hard failure depends on the phase of the excitation") {
+  // Not in the thesis (which fails at 4.5 s, near a peak of sin t): the same failure at other
+  // times. Printed for the report; asserted only that each is isolated in the end.
+  for (double tf = 3.0; tf <= 6.01; tf += 0.5) {
+    Experiment ex;
+    ex.name = "aileron 1 hard at " + std::to_string(tf).substr(0, 4) + " s, 0.0873 sin t";
+    ex.fault_time_s = tf;
+    ex.duration_s = tf + 8.0;
+    ex.command = sine_inputs(0.0873, 1.0, false);
+    ex.actuator_fault = hard_actuator(rupp::kAileron1);
+    ex.true_hypothesis = kHypAileron1;
+    const RunMetrics r = run_mmae(ex);
+    CHECK(r.isolation_delay_s >= 0.0);
+    CHECK(r.false_alarms == 0);
+  }
+}

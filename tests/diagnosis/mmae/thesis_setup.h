@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <memory>
 
 #include "diagnosis/mmae/emmae.h"
 #include "diagnosis/mmae/mmae.h"

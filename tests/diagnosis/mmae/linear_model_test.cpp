@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+
+#include "diagnosis/mmae/hypothesis.h"
+#include "diagnosis/mmae/linear_model.h"
+#include "diagnosis/mmae/rupp_model.h"
+
+using namespace fdisim::diagnosis;
+
+TEST_CASE("Rupp A.8 equals A.7 without q0 and q3, and matches the legible A.8 entries") {
+  const LinearModel full = rupp_a7_model();
+  // q0 and q3 (states 3 and 6) influence nothing (App. A.3).
+  CHECK(full.A.col(3).isZero());
+  CHECK(full.A.col(6).isZero());
+  CHECK(full.C.col(3).isZero());
+  CHECK(full.C.col(6).isZero());
+  const LinearModel m = rupp_a8_model();
+  Eigen::MatrixXd A(8, 8);  // Rupp Eq. A.8, transcribed separately from A.7
+  A << -88.0302, 0, 24.5158, 0, 0, 0, -2.47149, 0,  //
+      0, -30.4133, 0, 0, 0, 0.0223235, 0, -0.791409,  //
+      6.90975, 0, -32.3376, 0, 0, 0, 0.985719, 0,     //
+      0.5, 0, 0, 0, 0, 0, 0, 0,                       //
+      0, 0.5, 0, 0, 0, 0, 0, 0,                       //
+      0, -1.08312, 0, 0, -19.62, -0.0933396, 0, 0.0117212,  //
+      1.08312, 0, -38.3988, 19.62, 0, 0, -2.05497, 0,       //
+      0, 38.3988, 0, 0, 0, -0.255015, 0, -9.07353;
+  CHECK(m.A.isApprox(A, 0.0));
+  CHECK(m.B(0, 0) == 88.0302);
+  CHECK(m.B(5, 5) == 0.03571);
+  // Aileron 2 and rudder 2 are clones with efficiency 0.6 (Eq. 5.16) to the printed digits.
+  CHECK(m.B.col(1).isApprox(0.6 * m.B.col(0), 1e-5));
+  CHECK(m.B.col(4).isApprox(0.6 * m.B.col(3), 1e-5));
+  CHECK(m.C(0, 0) == 1.0);
+  CHECK(m.C(1, 0) == 1.0);
+  CHECK(m.C(4, 2) == 1.0);
+  CHECK(m.C(7, 7) == 1.0);
+  CHECK(m.C.sum() == 8.0);
+  CHECK(m.y_op(5) == Approx(38.3988));
+  CHECK(m.u_op(5) == 50.0);
+}
+
+TEST_CASE("Hard failures zero one column of B or one row of C (Rupp Sec. 3.4)") {
+  const LinearModel m = rupp_a8_model();
+  const LinearModel a = with_failed_actuator(m, rupp::kAileron2);
+  CHECK(a.B.col(rupp::kAileron2).isZero());
+  CHECK(a.B.col(rupp::kAileron1) == m.B.col(rupp::kAileron1));
+  CHECK(a.A == m.A);
+  CHECK(a.C == m.C);
+  const LinearModel s = with_failed_sensor(m, rupp::kRollRate1);
+  CHECK(s.C.row(rupp::kRollRate1).isZero());
+  CHECK(s.C.row(rupp::kRollRate2) == m.C.row(rupp::kRollRate2));
+  CHECK(s.B == m.B);
+  const LinearModel dual = hard_failure_model(m, Hypothesis{{rupp::kAileron1}, {rupp::kYawRate2}});
+  CHECK(dual.B.col(rupp::kAileron1).isZero());
+  CHECK(dual.C.row(rupp::kYawRate2).isZero());
+  CHECK_THROWS_AS(with_failed_actuator(m, 6), std::invalid_argument);
+  CHECK_THROWS_AS(with_failed_sensor(m, -1), std::invalid_argument);
+}
+
+TEST_CASE("Normalisation x = T_x x_n keeps the input/output map (Rupp App. A.9)") {
+  const LinearModel m = rupp_a8_model();
+  const Normalization T = rupp_a9_normalization();
+  const LinearModel n = normalized(m, T);
+  // A_n = T_x^-1 A T_x: p' from v scales by 2 / 0.1.
+  CHECK(n.A(0, 6) == Approx(m.A(0, 6) * 2.0 / 0.1));
+  CHECK(n.B(0, 0) == Approx(m.B(0, 0) * 0.1 / 0.1));
+  CHECK(n.B(5, 5) == Approx(m.B(5, 5) * 1.0 / 5.0));
+  // Same physical response: y = T_y C_n T_x^-1 x and x' = T_x A_n T_x^-1 x + T_x B_n T_u^-1 u.
+  Eigen::VectorXd x(8), u(6);
+  x << 0.1, -0.05, 0.02, 0.01, -0.02, 1.5, -0.7, 0.3;
+  u << 0.05, -0.02, 0.01, 0.03, 0.0, 2.0;
+  const Eigen::VectorXd x_n = x.cwiseQuotient(T.x_scale);
+  const Eigen::VectorXd u_n = u.cwiseQuotient(T.u_scale);
+  CHECK((T.y_scale.cwiseProduct(n.C * x_n)).isApprox(m.C * x, 1e-12));
+  CHECK((T.x_scale.cwiseProduct(n.A * x_n + n.B * u_n)).isApprox(m.A * x + m.B * u, 1e-12));
+}
+
+TEST_CASE("Euler discretisation F = t_s A + I, G = t_s B, H = C (Rupp Eq. 3.37)") {
+  const LinearModel m = rupp_a8_model();
+  const DiscreteModel d = euler_discretize(m, 0.005);
+  CHECK(d.F(0, 0) == Approx(1.0 - 0.005 * 88.0302));
+  CHECK(d.F(3, 0) == Approx(0.0025));
+  CHECK(d.G(0, 0) == Approx(0.005 * 88.0302));
+  CHECK(d.H == m.C);
+  CHECK_THROWS_WITH(euler_discretize(m, 0.0), Catch::Contains("ts_s"));
+}
+
+TEST_CASE("A LinearModel with inconsistent sizes is refused, naming the field") {
+  LinearModel m = rupp_a8_model();
+  m.B = Eigen::MatrixXd::Zero(7, 6);
+  CHECK_THROWS_WITH(validated(m, "test"), Catch::Contains("B"));
+  m = rupp_a8_model();
+  m.output_names.pop_back();
+  CHECK_THROWS_WITH(validated(m, "test"), Catch::Contains("output_names"));
+  Normalization T = rupp_a9_normalization();
+  T.u_scale(2) = 0.0;
+  CHECK_THROWS_WITH(normalized(rupp_a8_model(), T), Catch::Contains("u_scale"));
+}
