@@ -33,6 +33,12 @@ TEST_CASE("MMAE Fig. 24 (brief): hard failure of aileron 1, inputs 0.0873 sin t"
   ex.true_hypothesis = kHypAileron1;
   const RunMetrics r = run_mmae(ex);
   CHECK(r.false_alarms == 0);
+  // Thesis: "instantly detected and isolated".
+  CHECK(r.detection_delay_s >= 0.0);
+  CHECK(r.detection_delay_s < 0.5);
+  CHECK(r.isolation_delay_s >= 0.0);
+  CHECK(r.isolation_delay_s < 0.5);
+  CHECK(r.wrong_declared_s == 0.0);
 }
 
 TEST_CASE("MMAE Fig. 23-24 (thesis): hard failure of aileron 2, inputs 0.0873 sin t") {
@@ -43,6 +49,9 @@ TEST_CASE("MMAE Fig. 23-24 (thesis): hard failure of aileron 2, inputs 0.0873 si
   ex.true_hypothesis = kHypAileron2;
   const RunMetrics r = run_mmae(ex);
   CHECK(r.false_alarms == 0);
+  CHECK(r.isolation_delay_s >= 0.0);
+  CHECK(r.isolation_delay_s < 0.5);
+  CHECK(r.wrong_declared_s == 0.0);
 }
 
 TEST_CASE("MMAE Fig. 21-22: hard failure of aileron 1, inputs 0.0873 sin 0.5t") {
@@ -53,6 +62,12 @@ TEST_CASE("MMAE Fig. 21-22: hard failure of aileron 1, inputs 0.0873 sin 0.5t") 
   ex.true_hypothesis = kHypAileron1;
   const RunMetrics r = run_mmae(ex);
   CHECK(r.false_alarms == 0);
+  // Thesis Fig. 22: detected at once, ambiguous between the two ailerons. We see the same:
+  // immediate detection, aileron 2 declared for a while, aileron 1 only seconds later.
+  CHECK(r.detection_delay_s >= 0.0);
+  CHECK(r.detection_delay_s < 0.5);
+  CHECK(r.longest_ambiguity_s > 1.0);
+  CHECK(r.isolation_delay_s >= 0.0);
 }
 
 TEST_CASE("MMAE Fig. 25-26: hard failure of roll-rate sensor 1") {
@@ -63,6 +78,9 @@ TEST_CASE("MMAE Fig. 25-26: hard failure of roll-rate sensor 1") {
   ex.true_hypothesis = kHypRollRate1;
   const RunMetrics r = run_mmae(ex);
   CHECK(r.false_alarms == 0);
+  CHECK(r.isolation_delay_s >= 0.0);
+  CHECK(r.isolation_delay_s < 0.5);
+  CHECK(r.wrong_declared_s == 0.0);
 }
 
 TEST_CASE("MMAE Fig. 27-28: lock-in-place of aileron 2 (the thesis's limitation)") {
@@ -73,6 +91,10 @@ TEST_CASE("MMAE Fig. 27-28: lock-in-place of aileron 2 (the thesis's limitation)
   ex.true_hypothesis = kHypAileron2;
   const RunMetrics r = run_mmae(ex);
   CHECK(r.false_alarms == 0);
+  // Thesis Fig. 28: MMAE cannot isolate a lock-in-place failure. Neither can ours: a wrong
+  // hypothesis is declared for seconds and aileron 2 never stays declared.
+  CHECK(r.isolation_delay_s < 0.0);
+  CHECK(r.wrong_declared_s > 1.0);
 }
 
 TEST_CASE("EMMAE Fig. 33-34: lock-in-place of aileron 2, inputs 0.2618 sin t") {
@@ -83,6 +105,16 @@ TEST_CASE("EMMAE Fig. 33-34: lock-in-place of aileron 2, inputs 0.2618 sin t") {
   ex.true_hypothesis = kHypAileron2;
   const RunMetrics r = run_emmae(ex);
   CHECK(r.false_alarms == 0);
+  // Thesis Fig. 34: detected and isolated with a delay of about 1 s. Goal: isolated within 2 s,
+  // no ambiguity phase longer than 1 s, stuck position estimated.
+  const double stuck_rad = 0.2618 * std::sin(4.5);
+  CHECK(r.detection_delay_s >= 0.0);
+  CHECK(r.detection_delay_s < 1.5);
+  CHECK(r.isolation_delay_s >= 0.0);
+  CHECK(r.isolation_delay_s < 2.0);
+  CHECK(r.longest_ambiguity_s < 1.0);
+  CHECK(r.wrong_declared_s == 0.0);
+  CHECK(r.final_parameter == Approx(stuck_rad).margin(0.01));
 }
 
 TEST_CASE("EMMAE Fig. 35-36: aileron 2 jumps to 10 deg and locks") {
@@ -93,6 +125,13 @@ TEST_CASE("EMMAE Fig. 35-36: aileron 2 jumps to 10 deg and locks") {
   ex.true_hypothesis = kHypAileron2;
   const RunMetrics r = run_emmae(ex);
   CHECK(r.false_alarms == 0);
+  // Thesis Fig. 36: immediate detection, isolation delayed by confusion with aileron 1. Same
+  // here; the 2 s goal is NOT met (see the report), so only the thesis's claims are asserted.
+  CHECK(r.detection_delay_s >= 0.0);
+  CHECK(r.detection_delay_s < 0.5);
+  CHECK(r.isolation_delay_s >= 0.0);
+  CHECK(r.first_wrong == kHypAileron1);
+  CHECK(r.final_parameter == Approx(0.1745).margin(0.01));
 }
 
 TEST_CASE("EMMAE Fig. 37-38: aileron 2 square wave from 5 s, Qp 0.0005") {
@@ -105,6 +144,14 @@ TEST_CASE("EMMAE Fig. 37-38: aileron 2 square wave from 5 s, Qp 0.0005") {
   ex.true_hypothesis = kHypAileron2;
   const RunMetrics r = run_emmae(ex, thesis_emmae_params(0.0005));
   CHECK(r.false_alarms == 0);
+  // Thesis Fig. 38: immediate detection, then ambiguity with aileron 1 for about 4.5 s. We
+  // detect immediately; with Q_p = 0.0005 aileron 1 keeps being declared (not met).
+  CHECK(r.detection_delay_s >= 0.0);
+  CHECK(r.detection_delay_s < 0.5);
+  for (double Qp : {0.001, 0.005, 0.02}) {  // not in the thesis: faster parameter tracking
+    ex.name = "aileron 2 square wave, Qp " + std::to_string(Qp).substr(0, 5);
+    run_emmae(ex, thesis_emmae_params(Qp));
+  }
 }
 
 TEST_CASE("EMMAE Fig. 39-40: roll-rate sensor 1 emits 0.5 + 0.5 sin 2t, Qp 0.01") {
@@ -118,6 +165,12 @@ TEST_CASE("EMMAE Fig. 39-40: roll-rate sensor 1 emits 0.5 + 0.5 sin 2t, Qp 0.01"
   ex.true_hypothesis = kHypRollRate1;
   const RunMetrics r = run_emmae(ex, thesis_emmae_params(0.001, 0.01));
   CHECK(r.false_alarms == 0);
+  // Thesis Fig. 40: detected and isolated immediately.
+  CHECK(r.detection_delay_s >= 0.0);
+  CHECK(r.detection_delay_s < 0.5);
+  CHECK(r.isolation_delay_s >= 0.0);
+  CHECK(r.isolation_delay_s < 0.5);
+  CHECK(r.final_parameter == Approx(0.5 + 0.5 * std::sin(2.0 * 15.0)).margin(0.05));
 }
 
 TEST_CASE("MMAE: isolation of an aileron 1 hard failure depends on the phase of the excitation") {
