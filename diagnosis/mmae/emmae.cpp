@@ -22,8 +22,7 @@ const Emmae::Params& checked(const Emmae::Params& p) {
   require(p.rv >= 0.0, "rv", ">= 0", p.rv);
   require(p.rr > 0.0, "rr", "> 0", p.rr);
   require(p.p_floor >= 0.0 && p.p_floor < 0.1, "p_floor", "in [0, 0.1)", p.p_floor);
-  require(p.p_initial_failure >= p.p_floor, "p_initial_failure", ">= p_floor",
-          p.p_initial_failure);
+  require(p.p_initial_failure >= p.p_floor, "p_initial_failure", ">= p_floor", p.p_initial_failure);
   const double hypotheses = static_cast<double>(p.actuators.size() + p.sensors.size());
   require(hypotheses > 0, "actuators/sensors", "at least one monitored component", 0);
   require(p.p_initial_failure * hypotheses < 1.0, "p_initial_failure",
@@ -56,11 +55,11 @@ FailureEkf make_ekf(const Emmae::Params& p, const ScaledModel& model, FailurePar
   const LinearModel& m = model.normalized();
   FailureParameterModel fm(euler_discretize(m, p.ts_s), kind, monitored.index);
   FailureEkf::Params ekf;
-  ekf.Rv = p.rv * Eigen::MatrixXd::Identity(fm.Gv().cols(), fm.Gv().cols());  // Eq. 4.61
-  ekf.Rr = p.rr * Eigen::MatrixXd::Identity(m.outputs(), m.outputs());         // Eq. 4.61
-  ekf.Sigma10 = p.sigma10 * Eigen::MatrixXd::Identity(m.states(), m.states()); // Eq. 4.61
-  ekf.Sigma30 = p.sigma30;                                                     // Eq. 4.61
-  ekf.Qp = monitored.Qp;                                                       // Eq. 4.60
+  ekf.Rv = p.rv * Eigen::MatrixXd::Identity(fm.Gv().cols(), fm.Gv().cols());    // Eq. 4.61
+  ekf.Rr = p.rr * Eigen::MatrixXd::Identity(m.outputs(), m.outputs());          // Eq. 4.61
+  ekf.Sigma10 = p.sigma10 * Eigen::MatrixXd::Identity(m.states(), m.states());  // Eq. 4.61
+  ekf.Sigma30 = p.sigma30;                                                      // Eq. 4.61
+  ekf.Qp = monitored.Qp;                                                        // Eq. 4.60
   // The parameter starts at the operating point (deviation 0): a surface at trim, a sensor
   // reading its trim value.
   return FailureEkf(std::move(fm), std::move(ekf));
@@ -73,8 +72,8 @@ Emmae::Emmae(Params params)
       model_(params_.model, params_.normalization, "Emmae"),
       nf_(make_nf(params_, model_)),
       probabilities_(initial_probabilities(
-                         static_cast<int>(1 + params_.actuators.size() + params_.sensors.size()),
-                         0, params_.p_initial_failure),
+                         static_cast<int>(1 + params_.actuators.size() + params_.sensors.size()), 0,
+                         params_.p_initial_failure),
                      params_.p_floor),
       declaration_(params_.declaration, 0) {
   ScaledModel::check_indices(indices(params_.actuators), model_.physical().inputs(), "Emmae",

@@ -18,14 +18,13 @@ void require(bool ok, const char* where, const char* field, const std::string& e
 
 }  // namespace
 
-FailureParameterModel::FailureParameterModel(DiscreteModel d, FailureParameterKind kind,
-                                             int index)
+FailureParameterModel::FailureParameterModel(DiscreteModel d, FailureParameterKind kind, int index)
     : kind_(kind), index_(index) {
   const Eigen::Index n = d.F.rows();
   const Eigen::Index m = d.G.cols();
   const Eigen::Index p = d.H.rows();
-  require(n > 0 && d.F.cols() == n && d.G.rows() == n && d.H.cols() == n,
-          "FailureParameterModel", "model", "consistent F, G, H");
+  require(n > 0 && d.F.cols() == n && d.G.rows() == n && d.H.cols() == n, "FailureParameterModel",
+          "model", "consistent F, G, H");
   if (d.D.size() == 0) d.D = Eigen::MatrixXd::Zero(p, m);
   const Eigen::Index limit = kind == FailureParameterKind::actuator_position ? m : p;
   require(index >= 0 && index < limit, "FailureParameterModel", "index",
@@ -39,23 +38,22 @@ FailureParameterModel::FailureParameterModel(DiscreteModel d, FailureParameterKi
   if (kind == FailureParameterKind::actuator_position) {
     F_z_.block(0, n, n, 1) = d.G.col(index);  // Rupp Eq. 4.44: M = G_u^(i)
     G_z_.topRows(n) = d.G;
-    G_z_.col(index).setZero();  // Rupp Eq. 4.45: (0,i) G_u
-    H_z_.leftCols(n) = d.H;     // Rupp Eq. 4.46: C_x = H
+    G_z_.col(index).setZero();     // Rupp Eq. 4.45: (0,i) G_u
+    H_z_.leftCols(n) = d.H;        // Rupp Eq. 4.46: C_x = H
     H_z_.col(n) = d.D.col(index);  // C_theta = 0 for D = 0 (Eq. 4.46)
     D_z_.col(index).setZero();
     Gv_ = G_z_.topRows(n);
   } else {
-    G_z_.topRows(n) = d.G;        // Rupp Eq. 4.56
+    G_z_.topRows(n) = d.G;  // Rupp Eq. 4.56
     H_z_.leftCols(n) = d.H;
-    H_z_.row(index).setZero();    // Rupp Eq. 4.57: C_x = (i,0) H
-    H_z_(index, n) = 1.0;         // Rupp Eq. 4.57: C_theta = e_i
+    H_z_.row(index).setZero();  // Rupp Eq. 4.57: C_x = (i,0) H
+    H_z_(index, n) = 1.0;       // Rupp Eq. 4.57: C_theta = e_i
     D_z_.row(index).setZero();
     Gv_ = d.G;
   }
 }
 
-Eigen::VectorXd FailureParameterModel::f(const Eigen::VectorXd& z,
-                                         const Eigen::VectorXd& u) const {
+Eigen::VectorXd FailureParameterModel::f(const Eigen::VectorXd& z, const Eigen::VectorXd& u) const {
   const Eigen::Index n = F_z_.rows() - 1;
   const Eigen::VectorXd x = z.head(n);
   const double theta = z(n);
@@ -72,8 +70,7 @@ Eigen::VectorXd FailureParameterModel::f(const Eigen::VectorXd& z,
   return out;
 }
 
-Eigen::VectorXd FailureParameterModel::h(const Eigen::VectorXd& z,
-                                         const Eigen::VectorXd& u) const {
+Eigen::VectorXd FailureParameterModel::h(const Eigen::VectorXd& z, const Eigen::VectorXd& u) const {
   const Eigen::Index n = F_z_.rows() - 1;
   // Rupp Eq. 4.46 / 4.49: both are linear in z
   return H_z_.leftCols(n) * z.head(n) + H_z_.col(n) * z(n) + D_z_ * u;
@@ -115,7 +112,7 @@ void FailureEkf::update(const Eigen::VectorXd& y, const Eigen::VectorXd& u) {
   const Eigen::MatrixXd L = llt.solve(HS).transpose();  // Rupp Eq. 4.19
   r_ = y - model_.h(z_pred_, u);
   log_density_ = gaussian_log_density(r_, llt);  // Rupp Eq. 3.31
-  z_filt_ = z_pred_ + L * r_;  // Rupp Eq. 4.17
+  z_filt_ = z_pred_ + L * r_;                    // Rupp Eq. 4.17
   const Eigen::Index nz = z_pred_.size();
   const Eigen::MatrixXd I_LH = Eigen::MatrixXd::Identity(nz, nz) - L * Hz;
   // Rupp Eq. 4.18 (Joseph form); its parameter block is Eq. 4.60 without Q_p

@@ -52,12 +52,12 @@ class FailureParameterModel {
 class FailureEkf {
  public:
   struct Params {
-    Eigen::MatrixXd Rv;      ///< system noise covariance (size of model.Gv() columns)
-    Eigen::MatrixXd Rr;      ///< measurement noise covariance, > 0
-    Eigen::MatrixXd Sigma10; ///< n x n initial state error covariance (Eq. 4.61)
-    double Sigma30 = 0.1;    ///< initial parameter error variance (Eq. 4.61), > 0
-    double Qp = 0.001;       ///< pseudo-noise intensity per step (Eq. 4.60-4.61), >= 0
-    Eigen::VectorXd z0;      ///< zhat(0|-1); empty = 0
+    Eigen::MatrixXd Rv;       ///< system noise covariance (size of model.Gv() columns)
+    Eigen::MatrixXd Rr;       ///< measurement noise covariance, > 0
+    Eigen::MatrixXd Sigma10;  ///< n x n initial state error covariance (Eq. 4.61)
+    double Sigma30 = 0.1;     ///< initial parameter error variance (Eq. 4.61), > 0
+    double Qp = 0.001;        ///< pseudo-noise intensity per step (Eq. 4.60-4.61), >= 0
+    Eigen::VectorXd z0;       ///< zhat(0|-1); empty = 0
   };
 
   FailureEkf(FailureParameterModel model, Params params);
@@ -76,7 +76,7 @@ class FailureEkf {
   const Eigen::MatrixXd& Sigma_filtered() const { return S_filt_; }
   const Eigen::VectorXd& residual() const { return r_; }
   const Eigen::MatrixXd& residual_covariance() const { return Q_; }
-  double log_density() const { return log_density_; }  ///< ln f of Eq. 3.31
+  double log_density() const { return log_density_; }               ///< ln f of Eq. 3.31
   double parameter() const { return z_filt_(z_filt_.size() - 1); }  ///< theta(t|t)
 
  private:

@@ -7,9 +7,8 @@ namespace fdisim::diagnosis {
 
 bool Hypothesis::contains(const Hypothesis& single) const {
   const auto has = [](const std::vector<int>& set, const std::vector<int>& sub) {
-    return std::all_of(sub.begin(), sub.end(), [&set](int i) {
-      return std::find(set.begin(), set.end(), i) != set.end();
-    });
+    return std::all_of(sub.begin(), sub.end(),
+                       [&set](int i) { return std::find(set.begin(), set.end(), i) != set.end(); });
   };
   return has(failed_actuators, single.failed_actuators) &&
          has(failed_sensors, single.failed_sensors);

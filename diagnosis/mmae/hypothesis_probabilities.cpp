@@ -86,8 +86,7 @@ const Eigen::VectorXd& HypothesisProbabilities::update(const Eigen::VectorXd& lo
 }
 
 Eigen::VectorXd initial_probabilities(int size, int nf, double p_failure) {
-  if (size < 1 || nf < 0 || nf >= size || !(p_failure >= 0.0) ||
-      !(p_failure * (size - 1) < 1.0)) {
+  if (size < 1 || nf < 0 || nf >= size || !(p_failure >= 0.0) || !(p_failure * (size - 1) < 1.0)) {
     std::ostringstream msg;
     msg << "initial_probabilities: expected 0 <= nf < size and (size - 1) * p_failure < 1, "
         << "found size " << size << " nf " << nf << " p_failure " << p_failure;

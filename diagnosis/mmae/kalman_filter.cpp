@@ -43,7 +43,7 @@ KalmanFilter::KalmanFilter(Params params) : params_(std::move(params)) {
   if (params_.x0.size() == 0) params_.x0 = Eigen::VectorXd::Zero(n);
   require(params_.x0.size() == n, "x0", std::to_string(n) + " entries");
   GvRvGvT_ = params_.Gv * params_.Rv * params_.Gv.transpose();
-  x_pred_ = params_.x0;  // Rupp Eq. 3.12: xhat(0|-1) = xi_bar
+  x_pred_ = params_.x0;      // Rupp Eq. 3.12: xhat(0|-1) = xi_bar
   S_pred_ = params_.Sigma0;  // Rupp Eq. 3.13: Sigma(0|-1) = Sigma0
   x_filt_ = x_pred_;
   S_filt_ = S_pred_;
@@ -60,7 +60,7 @@ void KalmanFilter::update(const Eigen::VectorXd& y, const Eigen::VectorXd& u) {
   L_ = llt.solve(HS).transpose();  // Rupp Eq. 3.14: L = Sigma H^T Q^-1 (Sigma, Q symmetric)
   r_ = y - d.H * x_pred_ - d.D * u;
   log_density_ = gaussian_log_density(r_, llt);  // Rupp Eq. 3.31
-  x_filt_ = x_pred_ + L_ * r_;  // Rupp Eq. 3.12
+  x_filt_ = x_pred_ + L_ * r_;                   // Rupp Eq. 3.12
   const Eigen::Index n = d.F.rows();
   const Eigen::MatrixXd I_LH = Eigen::MatrixXd::Identity(n, n) - L_ * d.H;
   // Rupp Eq. 3.13 (Joseph form)
@@ -69,7 +69,7 @@ void KalmanFilter::update(const Eigen::VectorXd& y, const Eigen::VectorXd& u) {
 
 void KalmanFilter::predict(const Eigen::VectorXd& u) {
   const DiscreteModel& d = params_.model;
-  x_pred_ = d.F * x_filt_ + d.G * u;  // Rupp Eq. 3.16 with R_vr = 0
+  x_pred_ = d.F * x_filt_ + d.G * u;                     // Rupp Eq. 3.16 with R_vr = 0
   S_pred_ = d.F * S_filt_ * d.F.transpose() + GvRvGvT_;  // Rupp Eq. 3.17 with R_vr = 0
 }
 

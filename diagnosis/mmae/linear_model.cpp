@@ -14,8 +14,8 @@ namespace {
   throw std::invalid_argument(msg.str());
 }
 
-void check_names(const std::string& what, const char* field,
-                 const std::vector<std::string>& names, int expected) {
+void check_names(const std::string& what, const char* field, const std::vector<std::string>& names,
+                 int expected) {
   if (static_cast<int>(names.size()) != expected) {
     fail(what, field, std::to_string(expected) + " names", static_cast<long>(names.size()));
   }
@@ -48,7 +48,8 @@ LinearModel validated(const LinearModel& model, const std::string& what) {
   m.u_op = or_zero(m.u_op, inputs);
   m.y_op = or_zero(m.y_op, outputs);
   if (m.x_op.size() != n) fail(what, "x_op", std::to_string(n) + " entries", m.x_op.size());
-  if (m.u_op.size() != inputs) fail(what, "u_op", std::to_string(inputs) + " entries", m.u_op.size());
+  if (m.u_op.size() != inputs)
+    fail(what, "u_op", std::to_string(inputs) + " entries", m.u_op.size());
   if (m.y_op.size() != outputs) {
     fail(what, "y_op", std::to_string(outputs) + " entries", m.y_op.size());
   }

@@ -14,16 +14,16 @@ namespace fdisim::diagnosis {
 /// Any source of matrices (the thesis appendix, a numerical linearisation at trim) fills it.
 /// Empty operating-point vectors mean zero.
 struct LinearModel {
-  Eigen::MatrixXd A;  ///< n x n
-  Eigen::MatrixXd B;  ///< n x m
-  Eigen::MatrixXd C;  ///< p x n
-  Eigen::MatrixXd D;  ///< p x m (empty = zero)
+  Eigen::MatrixXd A;                      ///< n x n
+  Eigen::MatrixXd B;                      ///< n x m
+  Eigen::MatrixXd C;                      ///< p x n
+  Eigen::MatrixXd D;                      ///< p x m (empty = zero)
   std::vector<std::string> state_names;   ///< n names, with units (e.g. "p_radps")
   std::vector<std::string> input_names;   ///< m names
   std::vector<std::string> output_names;  ///< p names
-  Eigen::VectorXd x_op;  ///< operating-point state (empty = 0)
-  Eigen::VectorXd u_op;  ///< operating-point input (empty = 0)
-  Eigen::VectorXd y_op;  ///< operating-point output (empty = 0)
+  Eigen::VectorXd x_op;                   ///< operating-point state (empty = 0)
+  Eigen::VectorXd u_op;                   ///< operating-point input (empty = 0)
+  Eigen::VectorXd y_op;                   ///< operating-point output (empty = 0)
 
   int states() const { return static_cast<int>(A.rows()); }
   int inputs() const { return static_cast<int>(B.cols()); }

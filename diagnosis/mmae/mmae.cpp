@@ -22,8 +22,7 @@ const Mmae::Params& checked(const Mmae::Params& p) {
   require(p.rv >= 0.0, "rv", ">= 0", p.rv);
   require(p.rr > 0.0, "rr", "> 0", p.rr);
   require(p.p_floor >= 0.0 && p.p_floor < 0.1, "p_floor", "in [0, 0.1)", p.p_floor);
-  require(p.p_initial_failure >= p.p_floor, "p_initial_failure", ">= p_floor",
-          p.p_initial_failure);
+  require(p.p_initial_failure >= p.p_floor, "p_initial_failure", ">= p_floor", p.p_initial_failure);
   require(!p.monitored_actuators.empty() || !p.monitored_sensors.empty(),
           "monitored_actuators/monitored_sensors", "at least one monitored component", 0);
   validate(p.declaration);

@@ -32,16 +32,16 @@ namespace fdisim::diagnosis {
 class Mmae {
  public:
   struct Params {
-    LinearModel model;            ///< physical units, with operating point
-    Normalization normalization;  ///< empty = identity
+    LinearModel model;                     ///< physical units, with operating point
+    Normalization normalization;           ///< empty = identity
     std::vector<int> monitored_actuators;  ///< model input indices
     std::vector<int> monitored_sensors;    ///< model output indices
-    double ts_s = 0.005;               ///< Rupp Sec. 3.5
-    double sigma0 = 1.0;               ///< Sigma0 = sigma0 I_n, Rupp Eq. 3.38 (normalised)
-    double rv = 0.01;                  ///< Rv = rv I_m, Rupp Eq. 3.38 (normalised)
-    double rr = 1.0;                   ///< Rr = rr I_p, Rupp Eq. 3.38 (normalised)
-    double p_floor = 0.001;            ///< lower limit, Rupp Sec. 3.5
-    double p_initial_failure = 0.001;  ///< Rupp Eq. 3.39
+    double ts_s = 0.005;                   ///< Rupp Sec. 3.5
+    double sigma0 = 1.0;                   ///< Sigma0 = sigma0 I_n, Rupp Eq. 3.38 (normalised)
+    double rv = 0.01;                      ///< Rv = rv I_m, Rupp Eq. 3.38 (normalised)
+    double rr = 1.0;                       ///< Rr = rr I_p, Rupp Eq. 3.38 (normalised)
+    double p_floor = 0.001;                ///< lower limit, Rupp Sec. 3.5
+    double p_initial_failure = 0.001;      ///< Rupp Eq. 3.39
     DeclarationParams declaration;
     bool dual_failures = false;  ///< hierarchical bank of Sec. 3.6
   };

@@ -18,8 +18,7 @@ std::vector<std::string> input_names() {
 }
 
 std::vector<std::string> output_names() {
-  return {"p_1_radps", "p_2_radps", "q_radps", "r_1_radps",
-          "r_2_radps", "u_mps",     "v_mps",   "w_mps"};
+  return {"p_1_radps", "p_2_radps", "q_radps", "r_1_radps", "r_2_radps", "u_mps", "v_mps", "w_mps"};
 }
 
 }  // namespace
@@ -28,15 +27,15 @@ LinearModel rupp_a7_model() {
   LinearModel m;
   m.A.resize(10, 10);
   // Rupp Eq. A.7, dynamic matrix (rows p', q', r', q0'..q3', u', v', w').
-  m.A << -88.0302, 0, 24.5158, 0, 0, 0, 0, 0, -2.47149, 0,         //
-      0, -30.4133, 0, 0, 0, 0, 0, 0.0223235, 0, -0.791409,         //
-      6.90975, 0, -32.3376, 0, 0, 0, 0, 0, 0.985719, 0,            //
-      0, 0, 0, 0, 0, 0, 0, 0, 0, 0,                                //
-      0.5, 0, 0, 0, 0, 0, 0, 0, 0, 0,                              //
-      0, 0.5, 0, 0, 0, 0, 0, 0, 0, 0,                              //
-      0, 0, 0.5, 0, 0, 0, 0, 0, 0, 0,                              //
-      0, -1.08312, 0, 0, 0, -19.62, 0, -0.0933396, 0, 0.0117212,   //
-      1.08312, 0, -38.3988, 0, 19.62, 0, 0, 0, -2.05497, 0,        //
+  m.A << -88.0302, 0, 24.5158, 0, 0, 0, 0, 0, -2.47149, 0,        //
+      0, -30.4133, 0, 0, 0, 0, 0, 0.0223235, 0, -0.791409,        //
+      6.90975, 0, -32.3376, 0, 0, 0, 0, 0, 0.985719, 0,           //
+      0, 0, 0, 0, 0, 0, 0, 0, 0, 0,                               //
+      0.5, 0, 0, 0, 0, 0, 0, 0, 0, 0,                             //
+      0, 0.5, 0, 0, 0, 0, 0, 0, 0, 0,                             //
+      0, 0, 0.5, 0, 0, 0, 0, 0, 0, 0,                             //
+      0, -1.08312, 0, 0, 0, -19.62, 0, -0.0933396, 0, 0.0117212,  //
+      1.08312, 0, -38.3988, 0, 19.62, 0, 0, 0, -2.05497, 0,       //
       0, 38.3988, 0, 0, 0, 0, 0, -0.255015, 0, -9.07353;
   m.B = Eigen::MatrixXd::Zero(10, 6);
   // Rupp Eq. A.7, input matrix: aileron 2 and rudder 2 are aileron 1 and rudder 1 scaled by
@@ -48,8 +47,8 @@ LinearModel rupp_a7_model() {
   m.C = Eigen::MatrixXd::Zero(8, 10);
   const int c_state[8] = {0, 0, 1, 2, 2, 7, 8, 9};  // Rupp Eq. A.7, measurement matrix
   for (int i = 0; i < 8; ++i) m.C(i, c_state[i]) = 1.0;
-  m.state_names = {"p_radps", "q_radps", "r_radps", "q0", "q1", "q2", "q3",
-                   "u_mps",   "v_mps",   "w_mps"};
+  m.state_names = {"p_radps", "q_radps", "r_radps", "q0",    "q1",
+                   "q2",      "q3",      "u_mps",   "v_mps", "w_mps"};
   m.input_names = input_names();
   m.output_names = output_names();
   m.x_op = Eigen::VectorXd::Zero(10);

@@ -21,8 +21,8 @@ Normalization rupp_a9_normalization();
 namespace rupp {
 inline constexpr int kAileron1 = 0, kAileron2 = 1, kElevator = 2, kRudder1 = 3, kRudder2 = 4,
                      kThrust = 5;
-inline constexpr int kRollRate1 = 0, kRollRate2 = 1, kPitchRate = 2, kYawRate1 = 3,
-                     kYawRate2 = 4, kSpeedU = 5, kSpeedV = 6, kSpeedW = 7;
+inline constexpr int kRollRate1 = 0, kRollRate2 = 1, kPitchRate = 2, kYawRate1 = 3, kYawRate2 = 4,
+                     kSpeedU = 5, kSpeedV = 6, kSpeedW = 7;
 }  // namespace rupp
 
 }  // namespace fdisim::diagnosis

@@ -38,16 +38,16 @@ bool ScaledModel::accepts(const Eigen::VectorXd& u, const Eigen::VectorXd& y) co
          y.allFinite();
 }
 
-void ScaledModel::check_indices(const std::vector<int>& indices, int limit,
-                                const std::string& what, const char* field) {
+void ScaledModel::check_indices(const std::vector<int>& indices, int limit, const std::string& what,
+                                const char* field) {
   for (std::size_t a = 0; a < indices.size(); ++a) {
     const int i = indices[a];
     const bool repeated = std::find(indices.begin(), indices.begin() + static_cast<long>(a), i) !=
                           indices.begin() + static_cast<long>(a);
     if (i < 0 || i >= limit || repeated) {
       std::ostringstream msg;
-      msg << what << ": " << field << ": expected distinct indices below " << limit
-          << ", found " << i;
+      msg << what << ": " << field << ": expected distinct indices below " << limit << ", found "
+          << i;
       throw std::invalid_argument(msg.str());
     }
   }

@@ -8,9 +8,9 @@ using namespace fdisim::diagnosis::testing;
 
 TEST_CASE("MMAE bank: hypotheses, signals and initial probabilities of Eq. 3.39") {
   Mmae bank(thesis_mmae_params());
-  const std::vector<std::string> expected{
-      "no_failure", "aileron_1_rad", "aileron_2_rad", "rudder_1_rad", "rudder_2_rad",
-      "p_1_radps",  "p_2_radps",     "r_1_radps",     "r_2_radps"};
+  const std::vector<std::string> expected{"no_failure",   "aileron_1_rad", "aileron_2_rad",
+                                          "rudder_1_rad", "rudder_2_rad",  "p_1_radps",
+                                          "p_2_radps",    "r_1_radps",     "r_2_radps"};
   CHECK(bank.hypothesis_names() == expected);
   const LinearModel m = rupp_a8_model();
   const Mmae::Output out = bank.step({m.u_op, m.y_op});

@@ -32,8 +32,8 @@ double steady_prediction_variance(double a, double q, double R) {
 }  // namespace
 
 TEST_CASE("Scalar Kalman filter reaches the closed-form steady-state gain") {
-  for (const auto& [a, q, R] : {std::tuple{0.95, 0.1, 0.5}, std::tuple{1.0, 0.01, 1.0},
-                                std::tuple{0.5, 2.0, 0.1}}) {
+  for (const auto& [a, q, R] :
+       {std::tuple{0.95, 0.1, 0.5}, std::tuple{1.0, 0.01, 1.0}, std::tuple{0.5, 2.0, 0.1}}) {
     KalmanFilter kf = scalar_filter(a, q, R);
     const Eigen::VectorXd y = Eigen::VectorXd::Zero(1), u = Eigen::VectorXd::Zero(1);
     for (int k = 0; k < 2000; ++k) {
@@ -43,8 +43,8 @@ TEST_CASE("Scalar Kalman filter reaches the closed-form steady-state gain") {
     const double P = steady_prediction_variance(a, q, R);
     kf.update(y, u);
     CHECK(kf.Sigma_predicted()(0, 0) == Approx(P).epsilon(1e-9));
-    CHECK(kf.gain()(0, 0) == Approx(P / (P + R)).epsilon(1e-9));  // Eq. 3.14
-    CHECK(kf.residual_covariance()(0, 0) == Approx(P + R).epsilon(1e-9));  // Eq. 3.15
+    CHECK(kf.gain()(0, 0) == Approx(P / (P + R)).epsilon(1e-9));                // Eq. 3.14
+    CHECK(kf.residual_covariance()(0, 0) == Approx(P + R).epsilon(1e-9));       // Eq. 3.15
     CHECK(kf.Sigma_filtered()(0, 0) == Approx(P * R / (P + R)).epsilon(1e-9));  // Eq. 3.13
   }
 }

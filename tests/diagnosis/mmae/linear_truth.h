@@ -117,11 +117,11 @@ inline void record_parameter(const Emmae::Output& out, int k, RunMetrics& r) {
 }
 
 inline void print_metrics(const std::string& name, const RunMetrics& r) {
-  std::printf("%-44s detect %6.3f s  isolate %6.3f s (first %6.3f)  ambiguity %5.2f s  "
-              "wrong %5.2f s  false alarms %d  p_true(end) %.3f",
-              name.c_str(), r.detection_delay_s, r.isolation_delay_s, r.first_isolation_s,
-              r.longest_ambiguity_s, r.wrong_declared_s, r.false_alarms,
-              r.final_true_probability);
+  std::printf(
+      "%-44s detect %6.3f s  isolate %6.3f s (first %6.3f)  ambiguity %5.2f s  "
+      "wrong %5.2f s  false alarms %d  p_true(end) %.3f",
+      name.c_str(), r.detection_delay_s, r.isolation_delay_s, r.first_isolation_s,
+      r.longest_ambiguity_s, r.wrong_declared_s, r.false_alarms, r.final_true_probability);
   if (!std::isnan(r.final_parameter)) std::printf("  param(end) %.4f", r.final_parameter);
   std::printf("\n");
 }

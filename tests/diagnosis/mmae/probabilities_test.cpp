@@ -35,9 +35,8 @@ TEST_CASE("Gaussian log density of Eq. 3.31 in two dimensions") {
   Q << 2.0, 0.5, 0.5, 1.0;
   Eigen::VectorXd r(2);
   r << 0.3, -1.2;
-  const double expected =
-      std::log(1.0 / (2.0 * M_PI * std::sqrt(Q.determinant())) *
-               std::exp(-0.5 * r.dot(Q.inverse() * r)));
+  const double expected = std::log(1.0 / (2.0 * M_PI * std::sqrt(Q.determinant())) *
+                                   std::exp(-0.5 * r.dot(Q.inverse() * r)));
   CHECK(gaussian_log_density(r, Q) == Approx(expected).epsilon(1e-12));
 }
 
@@ -55,12 +54,13 @@ TEST_CASE("Bayes update of Eq. 3.30 on hand-made residuals") {
   CHECK(hp.p().isApprox(w, 1e-12));
   // A hypothesis with the larger residual covariance wins when the residual is large.
   HypothesisProbabilities two(Eigen::Vector2d(0.5, 0.5), 0.0);
-  Eigen::Vector2d ld(gaussian_log_density(Eigen::VectorXd::Constant(1, 3.0),
-                                          Eigen::MatrixXd::Constant(1, 1, 1.0)),
-                     gaussian_log_density(Eigen::VectorXd::Constant(1, 3.0),
-                                          Eigen::MatrixXd::Constant(1, 1, 9.0)));
+  Eigen::Vector2d ld(
+      gaussian_log_density(Eigen::VectorXd::Constant(1, 3.0), Eigen::MatrixXd::Constant(1, 1, 1.0)),
+      gaussian_log_density(Eigen::VectorXd::Constant(1, 3.0),
+                           Eigen::MatrixXd::Constant(1, 1, 9.0)));
   two.update(ld);
-  const double f1 = std::exp(-4.5) / std::sqrt(2 * M_PI), f2 = std::exp(-0.5) / std::sqrt(18 * M_PI);
+  const double f1 = std::exp(-4.5) / std::sqrt(2 * M_PI),
+               f2 = std::exp(-0.5) / std::sqrt(18 * M_PI);
   CHECK(two.p()(1) == Approx(f2 / (f1 + f2)));
 }
 

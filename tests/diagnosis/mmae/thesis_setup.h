@@ -34,7 +34,8 @@ inline Emmae::Params thesis_emmae_params(double Qp_actuators = 0.001, double Qp_
     p.actuators.push_back({i, Qp_actuators});
   }
   p.sensors.push_back({rupp::kRollRate1, Qp_p1});
-  for (int i : {rupp::kRollRate2, rupp::kYawRate1, rupp::kYawRate2}) p.sensors.push_back({i, 0.001});
+  for (int i : {rupp::kRollRate2, rupp::kYawRate1, rupp::kYawRate2})
+    p.sensors.push_back({i, 0.001});
   return p;  // Sigma10, Sigma30, Rv, Rr: the defaults are Eq. 4.61
 }
 
