@@ -6,4 +6,5 @@
 add_library(fdisim_diagnosis_api INTERFACE)
 target_link_libraries(fdisim_diagnosis_api INTERFACE fdisim_plant)
 
+add_subdirectory(mmae)
 add_subdirectory(smac_fdi)
