@@ -29,6 +29,18 @@ std::unique_ptr<runtime::Component> make_recorder(const config::Scenario& s,
   p.out_dir = context.record_dir;
   p.dt_ns = s.dt_ns;
   for (const auto& surface : s.aircraft.surfaces) p.surface_names.push_back(surface.name);
+  for (const auto& name : plant::kSensorChannelNames) p.sensor_names.emplace_back(name);
+  for (const auto& extra : s.sensors.extra) {
+    p.sensor_names.push_back(extra.name);
+    const int channel = plant::sensor_index({}, extra.channel);
+    p.redundant_columns.push_back(
+        extra.name + "_" + plant::sensor_channel_unit(static_cast<plant::SensorChannel>(channel)));
+  }
+  p.has_redundant_sensors = s.sensors.enabled && !s.sensors.extra.empty();
+  p.has_sensor_faults = std::any_of(s.faults.begin(), s.faults.end(),
+                                    [](const config::FaultSpec& f) { return f.is_sensor_fault(); });
+  p.has_fault_events = !s.faults.empty();
+  p.has_wind = false;  // set with the wind section
   p.metrics.reference = s.autopilot.reference;
   return std::make_unique<components::RecorderComponent>(p, s.recorder.rate_divider);
 }
@@ -46,7 +58,8 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
                                 "' (it runs: " + list + ")");
   }
   if (name == "plant") {
-    return std::make_unique<components::PlantComponent>(setup::plant_params(s, context.trim));
+    return std::make_unique<components::PlantComponent>(setup::plant_params(s, context.trim), 1,
+                                                        setup::fault_schedule_params(s));
   }
   if (name == "sensors") {
     return std::make_unique<components::SensorsComponent>(setup::sensor_params(s),

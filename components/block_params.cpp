@@ -40,6 +40,54 @@ plant::SurfaceFault surface_fault(const config::Scenario& s, const config::Fault
   return fault;
 }
 
+plant::SensorFaultKind sensor_fault_kind(const std::string& kind) {
+  using K = plant::SensorFaultKind;
+  if (kind == "bias") return K::bias;
+  if (kind == "drift") return K::drift;
+  if (kind == "stuck") return K::stuck;
+  if (kind == "hard_failure") return K::hard_failure;
+  if (kind == "signal") return K::signal;
+  throw std::invalid_argument("sensor fault kind '" + kind + "' is not known to the sensors");
+}
+
+std::vector<plant::ExtraSensor> extra_sensors(const config::Scenario& s) {
+  std::vector<plant::ExtraSensor> extra;
+  for (const config::ExtraSensorSpec& e : s.sensors.extra) {
+    plant::ExtraSensor x;
+    x.name = e.name;
+    const int channel = plant::sensor_index({}, e.channel);
+    if (channel < 0) throw std::invalid_argument("unknown sensor channel '" + e.channel + "'");
+    x.channel = static_cast<plant::SensorChannel>(channel);
+    x.sigma = e.sigma;
+    x.seed = plant::derive_seed(s.seed, "sensors/" + e.name);
+    extra.push_back(x);
+  }
+  return extra;
+}
+
+int sensor_of(const config::Scenario& s, const config::FaultSpec& f) {
+  const int sensor = plant::sensor_index(extra_sensors(s), f.sensor);
+  if (sensor < 0) throw std::invalid_argument("unknown sensor '" + f.sensor + "'");
+  return sensor;
+}
+
+plant::SensorFault sensor_fault(const config::Scenario& s, const config::FaultSpec& f) {
+  plant::SensorFault fault;
+  fault.sensor = sensor_of(s, f);
+  fault.kind = sensor_fault_kind(f.kind);
+  fault.value = f.value;
+  fault.rate_per_s = f.rate_per_s;
+  fault.sigma = f.sigma;
+  fault.offset = f.offset;
+  fault.amplitude = f.amplitude;
+  fault.omega_radps = f.frequency_radps;
+  fault.phase_rad = f.phase_rad;
+  fault.mode = f.mode == "replace" ? plant::SignalMode::replace : plant::SignalMode::add;
+  fault.start_step = s.step_at_or_after(f.start_ns);
+  fault.end_step = f.end_ns == config::kNever ? INT64_MAX : s.step_at_or_after(f.end_ns);
+  return fault;
+}
+
 }  // namespace
 
 plant::TrimPoint trim_for(const config::Scenario& s) {
@@ -55,7 +103,9 @@ plant::AircraftPlant::Params plant_params(const config::Scenario& s, const plant
   p.initial_state = trim.state;
   p.initial_deflection_rad = trim.deflection_rad;
   p.initial_throttle = trim.throttle;
-  for (const config::FaultSpec& f : s.faults) p.faults.push_back(surface_fault(s, f));
+  for (const config::FaultSpec& f : s.faults) {
+    if (!f.is_sensor_fault()) p.faults.push_back(surface_fault(s, f));
+  }
   return p;
 }
 
@@ -64,6 +114,38 @@ plant::SensorSuite::Params sensor_params(const config::Scenario& s) {
   p.noise_enabled = s.sensors.noise;
   p.noise = s.sensors.sigma;
   p.seed = plant::derive_seed(s.seed, "sensors");
+  p.dt_ns = s.dt_ns;
+  p.extra = extra_sensors(s);
+  for (const config::FaultSpec& f : s.faults) {
+    if (f.is_sensor_fault()) p.faults.push_back(sensor_fault(s, f));
+  }
+  p.fault_seed = plant::derive_seed(s.seed, "sensors/faults");
+  return p;
+}
+
+plant::FaultEventSchedule::Params fault_schedule_params(const config::Scenario& s) {
+  plant::FaultEventSchedule::Params p;
+  for (std::size_t i = 0; i < s.faults.size(); ++i) {
+    const config::FaultSpec& f = s.faults[i];
+    plant::FaultWindow w;
+    w.index = static_cast<int>(i);
+    if (f.is_sensor_fault()) {
+      const plant::SensorFault fault = sensor_fault(s, f);
+      w.target = plant::FaultTarget::sensor;
+      w.target_index = fault.sensor;
+      w.kind = static_cast<std::uint8_t>(fault.kind);
+      w.start_step = fault.start_step;
+      w.end_step = fault.end_step;
+    } else {
+      const plant::SurfaceFault fault = surface_fault(s, f);
+      w.target = plant::FaultTarget::surface;
+      w.target_index = fault.surface;
+      w.kind = static_cast<std::uint8_t>(fault.kind);
+      w.start_step = fault.start_step;
+      w.end_step = fault.end_step;
+    }
+    p.windows.push_back(w);
+  }
   return p;
 }
 

@@ -4,6 +4,7 @@
 #include "components/config/scenario.h"
 #include "control/autopilot.h"
 #include "plant/aircraft_plant.h"
+#include "plant/fault_events.h"
 #include "plant/sensor_suite.h"
 #include "plant/trim.h"
 
@@ -17,6 +18,8 @@ plant::TrimPoint trim_for(const config::Scenario& scenario);
 plant::AircraftPlant::Params plant_params(const config::Scenario& scenario,
                                           const plant::TrimPoint& trim);
 plant::SensorSuite::Params sensor_params(const config::Scenario& scenario);
+/// The schedule of every fault (surface and sensor) in the scenario's list order.
+plant::FaultEventSchedule::Params fault_schedule_params(const config::Scenario& scenario);
 control::Autopilot::Params autopilot_params(const config::Scenario& scenario,
                                             const plant::TrimPoint& trim);
 

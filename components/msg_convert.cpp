@@ -6,6 +6,9 @@
 namespace fdisim::convert {
 
 static_assert(plant::kMaxSurfaces == msg::MAX_SURFACES, "idl and plant disagree on surfaces");
+static_assert(plant::kMaxExtraSensors == msg::MAX_EXTRA_SENSORS, "idl and plant disagree");
+static_assert(plant::kMaxSensors == msg::MAX_SENSORS, "idl and plant disagree on sensors");
+static_assert(plant::kMaxFaultEventsPerStep == msg::MAX_FAULT_EVENTS, "idl and plant disagree");
 
 namespace {
 
@@ -73,6 +76,54 @@ void to_msg(const plant::SensorReadings& r, msg::SensorReadings& out) {
 void to_msg(const control::Autopilot::Output& command, msg::ActuatorCommands& out) {
   out.count(put_surfaces(out.command_rad(), command.command_rad));
   out.throttle_cmd(command.throttle_cmd);
+}
+
+void to_msg(const plant::SensorReadings& r, const std::vector<plant::ExtraSensor>& extra,
+            msg::RedundantSensorReadings& out) {
+  const std::size_t n = static_cast<std::size_t>(r.extra_count);
+  if (n > out.value().size() || n != extra.size()) throw std::length_error("redundant sensors");
+  out.count(static_cast<std::uint16_t>(n));
+  out.channel().fill(0);
+  out.value().fill(0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.channel()[i] = static_cast<std::uint8_t>(extra[i].channel);
+    out.value()[i] = r.extra_value[i];
+  }
+}
+
+void to_msg(const plant::SensorFaultTruth& t, msg::SensorFaultTruth& out) {
+  out.count(static_cast<std::uint16_t>(t.sensor_count));
+  for (std::size_t i = 0; i < out.fault_kind().size(); ++i) {
+    out.fault_kind()[i] = static_cast<std::uint8_t>(t.kind[i]);
+    out.fault_error()[i] = t.error[i];
+  }
+  out.active_faults(static_cast<std::uint32_t>(t.active));
+}
+
+void to_msg(const std::vector<plant::FaultEvent>& events, msg::FaultEvents& out) {
+  if (events.size() > out.began().size()) throw std::length_error("too many fault events");
+  out.count(static_cast<std::uint16_t>(events.size()));
+  out.fault_index().fill(0);
+  out.target().fill(0);
+  out.target_index().fill(0);
+  out.kind().fill(0);
+  out.began().fill(false);
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const plant::FaultEvent& e = events[i];
+    out.fault_index()[i] = static_cast<std::uint16_t>(e.index);
+    out.target()[i] = static_cast<std::uint8_t>(e.target);
+    out.target_index()[i] = static_cast<std::uint16_t>(e.target_index);
+    out.kind()[i] = e.kind;
+    out.began()[i] = e.began;
+  }
+}
+
+void to_msg(const plant::WindSample& w, msg::Wind& out) {
+  put(out.wind_N_mps(), w.wind_N_mps);
+  put(out.gust_N_mps(), w.gust_N_mps);
+  put(out.linear_turbulence_B_mps(), w.linear_turbulence_B_mps);
+  put(out.turbulence_rates_B_radps(), w.turbulence_rates_B_radps);
+  out.inputs_valid(w.inputs_valid);
 }
 
 plant::AircraftPlant::Output truth_from_msg(const msg::AircraftState& s) {

@@ -9,8 +9,11 @@
 
 namespace fdisim::components {
 
-PlantComponent::PlantComponent(plant::AircraftPlant::Params params, int rate_divider)
-    : Component("plant", rate_divider), plant_(std::move(params)) {
+PlantComponent::PlantComponent(plant::AircraftPlant::Params params, int rate_divider,
+                               plant::FaultEventSchedule::Params fault_schedule)
+    : Component("plant", rate_divider),
+      plant_(std::move(params)),
+      schedule_(std::move(fault_schedule)) {
   held_.command_rad = plant_.params().initial_deflection_rad;
   held_.throttle_cmd = plant_.params().initial_throttle;
 }
@@ -22,6 +25,10 @@ void PlantComponent::connect(runtime::Ports& ports) {
   state_out_ = ports.output<msg::AircraftState>(topics::kAircraftState);
   surfaces_out_ = ports.output<msg::SurfaceDeflections>(topics::kSurfaceDeflections);
   faults_out_ = ports.output<msg::FaultTruth>(topics::kFaultTruth);
+  if (!schedule_.params().windows.empty()) {
+    events_out_ = ports.output<msg::FaultEvents>(topics::kFaultEvents);
+  }
+  if (plant_.params().wind) wind_out_ = ports.output<msg::Wind>(topics::kWind);
 }
 
 void PlantComponent::step(std::int64_t k) {
@@ -39,6 +46,14 @@ void PlantComponent::step(std::int64_t k) {
   state_out_.publish(k, state_msg_);
   surfaces_out_.publish(k, surfaces_msg_);
   faults_out_.publish(k, faults_msg_);
+  if (!schedule_.params().windows.empty()) {
+    convert::to_msg(schedule_.step(k), events_msg_);
+    events_out_.publish(k, events_msg_);
+  }
+  if (plant_.params().wind) {
+    convert::to_msg(out.wind, wind_msg_);
+    wind_out_.publish(k, wind_msg_);
+  }
 }
 
 }  // namespace fdisim::components

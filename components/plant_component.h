@@ -4,16 +4,20 @@
 #include "components/runtime/component.h"
 #include "fdisim_msgs.h"
 #include "plant/aircraft_plant.h"
+#include "plant/fault_events.h"
 
 namespace fdisim::components {
 
 /// The aircraft: actuators, faults, rigid body.
 /// Consumes actuator_commands (previous step: the loop's delayed edge; optional, the trim
 /// commands are held without an autopilot). Produces aircraft_state, surface_deflections,
-/// fault_truth at every step it runs.
+/// fault_truth at every step it runs; fault_events at every step when the scenario has faults
+/// (surface or sensor: the whole schedule), wind when it has wind (neither is declared
+/// otherwise, so that a plain run's fingerprint is unchanged).
 class PlantComponent final : public runtime::Component {
  public:
-  PlantComponent(plant::AircraftPlant::Params params, int rate_divider = 1);
+  PlantComponent(plant::AircraftPlant::Params params, int rate_divider = 1,
+                 plant::FaultEventSchedule::Params fault_schedule = {});
 
   void connect(runtime::Ports& ports) override;
   void step(std::int64_t k) override;
@@ -23,8 +27,13 @@ class PlantComponent final : public runtime::Component {
   runtime::Output<msg::AircraftState> state_out_;
   runtime::Output<msg::SurfaceDeflections> surfaces_out_;
   runtime::Output<msg::FaultTruth> faults_out_;
+  runtime::Output<msg::FaultEvents> events_out_;
+  runtime::Output<msg::Wind> wind_out_;
 
   plant::AircraftPlant plant_;
+  plant::FaultEventSchedule schedule_;
+  msg::FaultEvents events_msg_;
+  msg::Wind wind_msg_;
   plant::AircraftPlant::Input held_;  // the command in force (zero-order hold)
   msg::AircraftState state_msg_;
   msg::SurfaceDeflections surfaces_msg_;

@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "components/recorder_component.h"
 
+#include <stdexcept>
+
 #include "components/topics.h"
+#include "plant/fault_events.h"
+#include "plant/sensor_fault.h"
+#include "plant/surface_fault.h"
 
 namespace fdisim::components {
 namespace {
@@ -22,7 +27,9 @@ std::vector<std::string> per_surface(const std::vector<std::string>& names, cons
 }  // namespace
 
 RecorderComponent::RecorderComponent(Params params, int rate_divider)
-    : Component("recorder", rate_divider), params_(std::move(params)) {}
+    : Component("recorder", 1), params_(std::move(params)), record_divider_(rate_divider) {
+  if (record_divider_ < 1) throw std::invalid_argument("recorder.rate_divider must be >= 1");
+}
 
 std::unique_ptr<CsvWriter> RecorderComponent::open(const char* file,
                                                    std::vector<std::string> columns) {
@@ -41,6 +48,12 @@ void RecorderComponent::connect(runtime::Ports& ports) {
   readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings, Edge::same_step,
                                                   Need::optional);
   faults_in_ = ports.input<msg::FaultTruth>(topics::kFaultTruth, Edge::same_step, Need::optional);
+  redundant_in_ = ports.input<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings,
+                                                            Edge::same_step, Need::optional);
+  sensor_faults_in_ = ports.input<msg::SensorFaultTruth>(topics::kSensorFaultTruth,
+                                                         Edge::same_step, Need::optional);
+  events_in_ = ports.input<msg::FaultEvents>(topics::kFaultEvents, Edge::same_step, Need::optional);
+  wind_in_ = ports.input<msg::Wind>(topics::kWind, Edge::same_step, Need::optional);
 
   const auto& names = params_.surface_names;
   state_csv_ = open("aircraft_state.csv",
@@ -63,10 +76,57 @@ void RecorderComponent::connect(runtime::Ports& ports) {
   for (const std::string& c : per_surface(names, "_effectiveness")) columns.push_back(c);
   columns.push_back("active_faults");
   faults_csv_ = open("fault_truth.csv", columns);
+  // The files of the optional topics exist only when the scenario produces them.
+  if (params_.has_redundant_sensors) {
+    redundant_csv_ = open("redundant_sensor_readings.csv", params_.redundant_columns);
+  }
+  if (params_.has_sensor_faults) {
+    columns = per_surface(params_.sensor_names, "_fault_kind");
+    for (const std::string& c : per_surface(params_.sensor_names, "_fault_error")) {
+      columns.push_back(c);
+    }
+    columns.push_back("active_faults");
+    sensor_faults_csv_ = open("sensor_fault_truth.csv", columns);
+  }
+  if (params_.has_fault_events) {
+    events_csv_ = open("fault_events.csv",
+                       {"fault_index", "target_type", "target", "kind", "event"});
+  }
+  if (params_.has_wind) {
+    wind_csv_ = open("wind.csv", {"wind_north_mps", "wind_east_mps", "wind_down_mps",
+                                  "gust_north_mps", "gust_east_mps", "gust_down_mps", "ug_B_mps",
+                                  "vg_B_mps", "wg_B_mps", "pg_B_radps", "qg_B_radps",
+                                  "rg_B_radps", "inputs_valid"});
+  }
 }
 
 void RecorderComponent::step(std::int64_t k) {
   const std::int64_t t_ns = k * params_.dt_ns;
+  record_events(k, t_ns);
+  if (k % record_divider_ == 0) record_periodic(k, t_ns);
+}
+
+void RecorderComponent::record_events(std::int64_t k, std::int64_t t_ns) {
+  if (!events_csv_) return;
+  const msg::FaultEvents* e = events_in_.at(k);
+  if (e == nullptr) return;
+  for (std::size_t i = 0; i < e->count(); ++i) {
+    const bool sensor = e->target()[i] == static_cast<std::uint8_t>(plant::FaultTarget::sensor);
+    const std::size_t target = e->target_index()[i];
+    const std::vector<std::string>& names = sensor ? params_.sensor_names : params_.surface_names;
+    events_csv_->begin_row(t_ns, k);
+    events_csv_->add(static_cast<std::int64_t>(e->fault_index()[i]));
+    events_csv_->add(std::string(sensor ? "sensor" : "surface"));
+    events_csv_->add(target < names.size() ? names[target] : std::to_string(target));
+    events_csv_->add(std::string(
+        sensor ? plant::sensor_fault_kind_name(static_cast<plant::SensorFaultKind>(e->kind()[i]))
+               : plant::surface_fault_kind_name(static_cast<plant::SurfaceFaultKind>(e->kind()[i]))));
+    events_csv_->add(std::string(e->began()[i] ? "began" : "ended"));
+    events_csv_->end_row();
+  }
+}
+
+void RecorderComponent::record_periodic(std::int64_t k, std::int64_t t_ns) {
   if (const msg::AircraftState* s = state_in_.at(k)) {
     params_.metrics.add(t_ns, -s->position_N_m()[2], s->airspeed_mps(), s->euler_rad()[0],
                         s->euler_rad()[2]);
@@ -130,10 +190,41 @@ void RecorderComponent::step(std::int64_t k) {
       faults_csv_->end_row();
     }
   }
+  if (redundant_csv_) {
+    if (const msg::RedundantSensorReadings* r = redundant_in_.at(k)) {
+      redundant_csv_->begin_row(t_ns, k);
+      for (std::size_t i = 0; i < r->count(); ++i) redundant_csv_->add(r->value()[i]);
+      redundant_csv_->end_row();
+    }
+  }
+  if (sensor_faults_csv_) {
+    if (const msg::SensorFaultTruth* f = sensor_faults_in_.at(k)) {
+      sensor_faults_csv_->begin_row(t_ns, k);
+      for (std::size_t i = 0; i < f->count(); ++i) {
+        sensor_faults_csv_->add(static_cast<std::int64_t>(f->fault_kind()[i]));
+      }
+      for (std::size_t i = 0; i < f->count(); ++i) sensor_faults_csv_->add(f->fault_error()[i]);
+      sensor_faults_csv_->add(static_cast<std::int64_t>(f->active_faults()));
+      sensor_faults_csv_->end_row();
+    }
+  }
+  if (wind_csv_) {
+    if (const msg::Wind* w = wind_in_.at(k)) {
+      CsvWriter& csv = *wind_csv_;
+      csv.begin_row(t_ns, k);
+      add_all(csv, w->wind_N_mps());
+      add_all(csv, w->gust_N_mps());
+      add_all(csv, w->linear_turbulence_B_mps());
+      add_all(csv, w->turbulence_rates_B_radps());
+      csv.add(static_cast<std::int64_t>(w->inputs_valid() ? 1 : 0));
+      csv.end_row();
+    }
+  }
 }
 
 void RecorderComponent::finish() {
-  for (auto* csv : {&state_csv_, &surfaces_csv_, &commands_csv_, &readings_csv_, &faults_csv_}) {
+  for (auto* csv : {&state_csv_, &surfaces_csv_, &commands_csv_, &readings_csv_, &faults_csv_,
+                    &redundant_csv_, &sensor_faults_csv_, &events_csv_, &wind_csv_}) {
     if (*csv) (*csv)->close();
   }
 }

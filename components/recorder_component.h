@@ -14,7 +14,10 @@ namespace fdisim::components {
 
 /// Writes every topic to one CSV per topic (header row; t_s and step first) and keeps the
 /// flight metrics of the summary. Consumes, all at the same step and all optional:
-/// aircraft_state, surface_deflections, actuator_commands, sensor_readings, fault_truth.
+/// aircraft_state, surface_deflections, actuator_commands, sensor_readings, fault_truth,
+/// redundant_sensor_readings, sensor_fault_truth, wind (every rate_divider-th step) and
+/// fault_events (every step with an event: one row per event, so none is lost to the
+/// divider; the component therefore runs at every base step).
 /// Produces nothing (it does not enter the fingerprint).
 class RecorderComponent final : public runtime::Component {
  public:
@@ -22,6 +25,14 @@ class RecorderComponent final : public runtime::Component {
     std::string out_dir;                  ///< empty: keep metrics only, write no files
     std::int64_t dt_ns = 5'000'000;       ///< base step [ns]
     std::vector<std::string> surface_names;
+    /// Sensor names by sensor index: the 13 channel names, then the redundant sensors.
+    std::vector<std::string> sensor_names;
+    std::vector<std::string> redundant_columns;  ///< "<name>_<unit>" per redundant sensor
+    // Which optional topics the scenario produces (their files are written only then).
+    bool has_redundant_sensors = false;
+    bool has_sensor_faults = false;
+    bool has_fault_events = false;
+    bool has_wind = false;
     record::FlightMetrics metrics;        ///< reference and transient set by the caller
   };
 
@@ -41,10 +52,18 @@ class RecorderComponent final : public runtime::Component {
   runtime::Input<msg::ActuatorCommands> commands_in_;
   runtime::Input<msg::SensorReadings> readings_in_;
   runtime::Input<msg::FaultTruth> faults_in_;
+  runtime::Input<msg::RedundantSensorReadings> redundant_in_;
+  runtime::Input<msg::SensorFaultTruth> sensor_faults_in_;
+  runtime::Input<msg::FaultEvents> events_in_;
+  runtime::Input<msg::Wind> wind_in_;
+
+  void record_periodic(std::int64_t k, std::int64_t t_ns);
+  void record_events(std::int64_t k, std::int64_t t_ns);
 
   Params params_;
+  int record_divider_;
   std::unique_ptr<record::CsvWriter> state_csv_, surfaces_csv_, commands_csv_, readings_csv_,
-      faults_csv_;
+      faults_csv_, redundant_csv_, sensor_faults_csv_, events_csv_, wind_csv_;
 };
 
 }  // namespace fdisim::components

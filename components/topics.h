@@ -9,5 +9,10 @@ inline constexpr const char* kSurfaceDeflections = "surface_deflections";  // ms
 inline constexpr const char* kFaultTruth = "fault_truth";                  // msg::FaultTruth, plant
 inline constexpr const char* kSensorReadings = "sensor_readings";          // msg::SensorReadings, sensors
 inline constexpr const char* kActuatorCommands = "actuator_commands";      // msg::ActuatorCommands, autopilot
+// Declared only when the scenario has what they carry (so a plain scenario keeps its fingerprint):
+inline constexpr const char* kRedundantSensorReadings = "redundant_sensor_readings";  // msg::RedundantSensorReadings, sensors
+inline constexpr const char* kSensorFaultTruth = "sensor_fault_truth";     // msg::SensorFaultTruth, sensors
+inline constexpr const char* kFaultEvents = "fault_events";                // msg::FaultEvents, plant
+inline constexpr const char* kWind = "wind";                               // msg::Wind, plant
 
 }  // namespace fdisim::topics

@@ -57,14 +57,16 @@ AirData AircraftModel::air_data(const RigidBodyState& x, const Eigen::Vector3d& 
 }
 
 ForcesMoments AircraftModel::forces_moments(const RigidBodyState& x, const ControlState& u,
-                                            const AirData& air) const {
+                                            const AirData& air,
+                                            const Eigen::Vector3d& turbulence_rates_B_radps) const {
   const AircraftParams& P = params_;
   const int n = static_cast<int>(P.surfaces.size());
   assert(u.deflection_rad.size() == n);
   assert(u.effectiveness.size() == 0 || u.effectiveness.size() == n);
 
   const double V = air.airspeed_mps;
-  const Eigen::Vector3d& w = x.omega_B_radps;
+  // Rates relative to the air mass in the damping terms (omega - omega_g; exact for zero).
+  const Eigen::Vector3d w = x.omega_B_radps - turbulence_rates_B_radps;
   const double alpha = air.alpha_rad, beta = air.beta_rad;
   CoefficientArgs args{alpha,
                        alpha * alpha,
@@ -128,14 +130,15 @@ ForcesMoments AircraftModel::forces_moments(const RigidBodyState& x, const Contr
 }
 
 RigidBodyDerivative AircraftModel::derivative(const RigidBodyState& x, const ControlState& u,
-                                              const Eigen::Vector3d& wind_N_mps) const {
+                                              const Eigen::Vector3d& wind_N_mps,
+                                              const Eigen::Vector3d& turbulence_rates_B_radps) const {
   const AircraftParams& P = params_;
   const Eigen::Matrix3d R_NB = rotation_NB(x.q_NB);
   const Eigen::Vector3d& v = x.velocity_B_mps;
   const Eigen::Vector3d& w = x.omega_B_radps;
   // v_air = v - wind, both in B.
   const AirData air = air_data_from(v - R_NB.transpose() * wind_N_mps, P.air_density_kgpm3);
-  const ForcesMoments fm = forces_moments(x, u, air);
+  const ForcesMoments fm = forces_moments(x, u, air, turbulence_rates_B_radps);
 
   // Gravity m g along N-down, in B: the third row of R_NB.
   const Eigen::Vector3d gravity_B = (P.mass_kg * P.gravity_mps2) * R_NB.row(2).transpose();

@@ -42,10 +42,14 @@ class AircraftModel {
   const AircraftParams& params() const { return params_; }
 
   AirData air_data(const RigidBodyState& x, const Eigen::Vector3d& wind_N_mps) const;
-  ForcesMoments forces_moments(const RigidBodyState& x, const ControlState& u,
-                               const AirData& air) const;
-  RigidBodyDerivative derivative(const RigidBodyState& x, const ControlState& u,
-                                 const Eigen::Vector3d& wind_N_mps) const;
+  /// turbulence_rates_B_radps: the rotational turbulence p_g, q_g, r_g (MIL-F-8785C); the
+  /// rate-damping terms see omega - omega_g, the rigid body omega. Zero: still air.
+  ForcesMoments forces_moments(
+      const RigidBodyState& x, const ControlState& u, const AirData& air,
+      const Eigen::Vector3d& turbulence_rates_B_radps = Eigen::Vector3d::Zero()) const;
+  RigidBodyDerivative derivative(
+      const RigidBodyState& x, const ControlState& u, const Eigen::Vector3d& wind_N_mps,
+      const Eigen::Vector3d& turbulence_rates_B_radps = Eigen::Vector3d::Zero()) const;
   /// Specific force (non-gravitational acceleration) in B, what an accelerometer at the
   /// centre of gravity measures [m/s^2].
   Eigen::Vector3d specific_force_B(const ForcesMoments& fm) const;

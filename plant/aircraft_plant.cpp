@@ -51,7 +51,9 @@ void validate(const AircraftPlant::Params& p) {
   const double qn = x.q_NB.norm();
   if (!(std::abs(qn - 1.0) <= 1e-6))
     fail("initial_state.q_NB", "a unit quaternion", "norm " + str(qn));
-  if (!all_finite(p.wind_N_mps)) fail("wind_N_mps", "finite", "non-finite");
+  if (p.wind && p.wind->dt_ns != p.dt_ns) {
+    fail("wind.dt_ns", "equal to dt_ns (" + str(p.dt_ns) + ")", str(p.wind->dt_ns));
+  }
   for (std::size_t i = 0; i < p.faults.size(); ++i) {
     const SurfaceFault& f = p.faults[i];
     const std::string field = "faults[" + str(i) + "]";
@@ -160,14 +162,14 @@ void fill_fault_truth(const ActiveFaults& active, int n, AircraftPlant::Output& 
 }
 
 /// Air data, specific force and attitude of `out.state` with the controls at that instant.
-void fill_derived_outputs(const AircraftModel& model, const Eigen::Vector3d& wind_N_mps,
-                          AircraftPlant::Output& out) {
+void fill_derived_outputs(const AircraftModel& model, AircraftPlant::Output& out) {
   ControlState u;
   u.deflection_rad = out.deflection_rad;
   u.throttle = out.throttle;
   u.effectiveness = out.effectiveness;
-  out.air = model.air_data(out.state, wind_N_mps);
-  out.specific_force_B_mps2 = model.specific_force_B(model.forces_moments(out.state, u, out.air));
+  out.air = model.air_data(out.state, out.wind.wind_N_mps);
+  out.specific_force_B_mps2 = model.specific_force_B(
+      model.forces_moments(out.state, u, out.air, out.wind.turbulence_rates_B_radps));
   out.euler_rad = euler_321_rad(out.state.q_NB);
 }
 
@@ -176,6 +178,7 @@ void fill_derived_outputs(const AircraftModel& model, const Eigen::Vector3d& win
 AircraftPlant::AircraftPlant(Params params)
     : params_(validated(std::move(params))), model_(params_.aircraft) {
   params_.initial_state.q_NB.normalize();
+  if (params_.wind) wind_ = std::make_unique<WindModel>(*params_.wind);
   const double dt_s = static_cast<double>(params_.dt_ns) * 1e-9;
   const int n = static_cast<int>(params_.aircraft.surfaces.size());
   actuators_.reserve(static_cast<std::size_t>(n));
@@ -201,7 +204,13 @@ AircraftPlant::AircraftPlant(Params params)
   }
   out_.throttle = params_.initial_throttle;
   fill_fault_truth(active, n, out_);
-  fill_derived_outputs(model_, params_.wind_N_mps, out_);
+  // The initial air data need the initial air speed, so step 0's wind comes from the
+  // still-air airspeed of the initial state.
+  if (wind_) {
+    const AirData still = model_.air_data(out_.state, Eigen::Vector3d::Zero());
+    out_.wind = wind_->step(0, -out_.state.position_N_m.z(), still.airspeed_mps, out_.state.q_NB);
+  }
+  fill_derived_outputs(model_, out_);
 }
 
 const AircraftPlant::Output& AircraftPlant::step(std::int64_t k, const Input& in) {
@@ -265,6 +274,14 @@ const AircraftPlant::Output& AircraftPlant::step(std::int64_t k, const Input& in
     throttle = std::clamp(throttle_prev + throttle_lag_gain_ * (cmd - throttle_prev), 0.0, 1.0);
   }
 
+  // Wind held over the step, from the state at t_{k-1}.
+  if (wind_) {
+    out_.wind = wind_->step(k, -out_.state.position_N_m.z(), out_.air.airspeed_mps,
+                            out_.state.q_NB);
+  }
+  const Eigen::Vector3d wind_N_mps = out_.wind.wind_N_mps;
+  const Eigen::Vector3d omega_g_B_radps = out_.wind.turbulence_rates_B_radps;
+
   // Rigid body from t_{k-1} to t_k, controls linear in time across the base step.
   const int m = params_.substeps;
   const double h_s = static_cast<double>(params_.dt_ns) * 1e-9 / m;
@@ -279,7 +296,7 @@ const AircraftPlant::Output& AircraftPlant::step(std::int64_t k, const Input& in
     const double t = (j + tau) / m;
     u.deflection_rad = (1.0 - t) * deflection_prev + t * deflection;
     u.throttle = (1.0 - t) * throttle_prev + t * throttle;
-    return model_.derivative(x, u, params_.wind_N_mps);
+    return model_.derivative(x, u, wind_N_mps, omega_g_B_radps);
   };
   RigidBodyState x = out_.state;
   for (j = 0; j < m; ++j) x = rk4_step(x, h_s, f);
@@ -289,7 +306,7 @@ const AircraftPlant::Output& AircraftPlant::step(std::int64_t k, const Input& in
   out_.deflection_rad = deflection;
   out_.throttle = throttle;
   fill_fault_truth(active, n, out_);
-  fill_derived_outputs(model_, params_.wind_N_mps, out_);
+  fill_derived_outputs(model_, out_);
   return out_;
 }
 

@@ -3,11 +3,14 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "plant/actuator.h"
 #include "plant/aircraft_model.h"
 #include "plant/surface_fault.h"
+#include "plant/wind_model.h"
 
 namespace fdisim::plant {
 
@@ -26,6 +29,13 @@ namespace fdisim::plant {
 /// step k-1 (the plant's input is the loop's one delayed edge), advances the actuators by one
 /// base step, and integrates the rigid body from t_{k-1} to t_k in `substeps` RK4 substeps
 /// with each surface moving linearly from its position at t_{k-1} to its position at t_k.
+///
+/// Wind (optional, plant/wind_model.h): the wind sample of step k is the WindModel stepped
+/// to k from the state at t_{k-1} (altitude, airspeed, attitude); it is held over
+/// [t_{k-1}, t_k] and also gives the air data of output k. Step 0's sample comes from the
+/// initial state. Its translational wind enters through v_air = v_B - R_BN wind_N (airspeed,
+/// alpha, beta; SFDI Eq. 1), its rates p_g, q_g, r_g through the damping terms
+/// (omega - omega_g). Without wind no WindModel exists and nothing is drawn.
 class AircraftPlant {
  public:
   struct Params {
@@ -36,7 +46,8 @@ class AircraftPlant {
     SurfaceVector initial_deflection_rad;  ///< size = number of surfaces
     double initial_throttle = 0.0;
     std::vector<SurfaceFault> faults;  ///< windows on one surface must not overlap
-    Eigen::Vector3d wind_N_mps = Eigen::Vector3d::Zero();  ///< constant wind (later issues: turbulence)
+    /// Wind model (constant, Dryden, gusts); nullopt: still air. Its dt_ns must equal dt_ns.
+    std::optional<WindParams> wind;
   };
 
   struct Input {
@@ -56,6 +67,7 @@ class AircraftPlant {
     std::uint32_t stuck_mask = 0;  ///< bit i set: some fault (any kind) on surface i
     std::array<SurfaceFaultKind, kMaxSurfaces> fault_kind{};  ///< per surface; none if healthy
     SurfaceVector effectiveness;  ///< aerodynamic multiplier per surface [-], 1 healthy
+    WindSample wind;  ///< the wind held over [t_{k-1}, t_k] (zero without a wind model)
   };
 
   explicit AircraftPlant(Params params);  // validates; throws std::invalid_argument
@@ -71,6 +83,7 @@ class AircraftPlant {
  private:
   Params params_;
   AircraftModel model_;
+  std::unique_ptr<WindModel> wind_;
   std::vector<Actuator> actuators_;
   double throttle_lag_gain_;
   double dt_s_;

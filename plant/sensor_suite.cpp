@@ -27,6 +27,58 @@ const SensorSuite::Params& validated(const SensorSuite::Params& p) {
   require_sigma("beta_rad", n.beta_rad);
   require_sigma("attitude_rad", n.attitude_rad);
   require_sigma("altitude_m", n.altitude_m);
+  if (p.dt_ns <= 0) {
+    throw std::invalid_argument("sensors.dt_ns must be > 0, found " + std::to_string(p.dt_ns));
+  }
+  if (p.extra.size() > static_cast<std::size_t>(kMaxExtraSensors)) {
+    throw std::invalid_argument("sensors.extra must have at most " +
+                                std::to_string(kMaxExtraSensors) + " sensors, found " +
+                                std::to_string(p.extra.size()));
+  }
+  for (std::size_t i = 0; i < p.extra.size(); ++i) {
+    const ExtraSensor& e = p.extra[i];
+    const std::string field = "sensors.extra[" + std::to_string(i) + "]";
+    if (e.name.empty()) throw std::invalid_argument(field + ".name must not be empty");
+    if (sensor_index({p.extra.begin(), p.extra.begin() + static_cast<std::ptrdiff_t>(i)},
+                     e.name) >= 0) {
+      throw std::invalid_argument(field + ".name must differ from the channel names and the " +
+                                  "other sensors, found '" + e.name + "'");
+    }
+    if (static_cast<int>(e.channel) >= kSensorChannelCount) {
+      throw std::invalid_argument(field + ".channel must be a channel");
+    }
+    require_sigma(("extra[" + std::to_string(i) + "].sigma").c_str(), e.sigma);
+  }
+  const int n_sensors = kSensorChannelCount + static_cast<int>(p.extra.size());
+  for (std::size_t i = 0; i < p.faults.size(); ++i) {
+    const SensorFault& f = p.faults[i];
+    std::ostringstream field;
+    field << "sensors.faults[" << i << "]";
+    auto bad = [&](const std::string& what) {
+      throw std::invalid_argument(field.str() + "." + what);
+    };
+    if (f.sensor < 0 || f.sensor >= n_sensors) {
+      bad("sensor must be an index in [0, " + std::to_string(n_sensors) + "), found " +
+          std::to_string(f.sensor));
+    }
+    if (f.start_step < 0) bad("start_step must be >= 0, found " + std::to_string(f.start_step));
+    if (f.end_step <= f.start_step) bad("end_step must be > start_step");
+    const bool finite = std::isfinite(f.value) && std::isfinite(f.rate_per_s) &&
+                        std::isfinite(f.offset) && std::isfinite(f.amplitude) &&
+                        std::isfinite(f.omega_radps) && std::isfinite(f.phase_rad);
+    if (!finite) bad("magnitudes must be finite");
+    if (f.kind == SensorFaultKind::none) bad("kind must be a fault kind, found none");
+    if (f.kind == SensorFaultKind::hard_failure && !(f.sigma >= 0.0 && std::isfinite(f.sigma))) {
+      bad("sigma must be >= 0 and finite");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const SensorFault& g = p.faults[j];
+      if (g.sensor == f.sensor && f.start_step < g.end_step && g.start_step < f.end_step) {
+        bad("window must not overlap sensors.faults[" + std::to_string(j) +
+            "] on the same sensor");
+      }
+    }
+  }
   return p;
 }
 
@@ -39,7 +91,94 @@ double wrap_pi(double angle_rad) {
 
 }  // namespace
 
-SensorSuite::SensorSuite(const Params& params) : params_(validated(params)), rng_(params.seed) {}
+double channel_value(const SensorReadings& r, SensorChannel channel) {
+  switch (channel) {
+    case SensorChannel::airspeed: return r.airspeed_mps;
+    case SensorChannel::alpha: return r.alpha_rad;
+    case SensorChannel::beta: return r.beta_rad;
+    case SensorChannel::p: return r.gyro_B_radps.x();
+    case SensorChannel::q: return r.gyro_B_radps.y();
+    case SensorChannel::r: return r.gyro_B_radps.z();
+    case SensorChannel::ax: return r.accel_B_mps2.x();
+    case SensorChannel::ay: return r.accel_B_mps2.y();
+    case SensorChannel::az: return r.accel_B_mps2.z();
+    case SensorChannel::roll: return r.euler_rad.x();
+    case SensorChannel::pitch: return r.euler_rad.y();
+    case SensorChannel::yaw: return r.euler_rad.z();
+    case SensorChannel::altitude: return r.altitude_m;
+  }
+  return 0.0;
+}
+
+void set_channel_value(SensorReadings& r, SensorChannel channel, double value) {
+  switch (channel) {
+    case SensorChannel::airspeed: r.airspeed_mps = value; return;
+    case SensorChannel::alpha: r.alpha_rad = value; return;
+    case SensorChannel::beta: r.beta_rad = value; return;
+    case SensorChannel::p: r.gyro_B_radps.x() = value; return;
+    case SensorChannel::q: r.gyro_B_radps.y() = value; return;
+    case SensorChannel::r: r.gyro_B_radps.z() = value; return;
+    case SensorChannel::ax: r.accel_B_mps2.x() = value; return;
+    case SensorChannel::ay: r.accel_B_mps2.y() = value; return;
+    case SensorChannel::az: r.accel_B_mps2.z() = value; return;
+    case SensorChannel::roll: r.euler_rad.x() = value; return;
+    case SensorChannel::pitch: r.euler_rad.y() = value; return;
+    case SensorChannel::yaw: r.euler_rad.z() = value; return;
+    case SensorChannel::altitude: r.altitude_m = value; return;
+  }
+}
+
+int sensor_index(const std::vector<ExtraSensor>& extra, std::string_view name) {
+  for (int i = 0; i < kSensorChannelCount; ++i) {
+    if (kSensorChannelNames[static_cast<std::size_t>(i)] == name) return i;
+  }
+  for (std::size_t i = 0; i < extra.size(); ++i) {
+    if (extra[i].name == name) return kSensorChannelCount + static_cast<int>(i);
+  }
+  return -1;
+}
+
+SensorSuite::SensorSuite(const Params& params)
+    : params_(validated(params)), rng_(params.seed), fault_rng_(params.fault_seed) {
+  extra_rng_.reserve(params_.extra.size());
+  for (const ExtraSensor& e : params_.extra) extra_rng_.emplace_back(e.seed);
+  truth_.sensor_count = sensor_count();
+}
+
+SensorChannel SensorSuite::channel_of(int sensor) const {
+  if (sensor < kSensorChannelCount) return static_cast<SensorChannel>(sensor);
+  return params_.extra[static_cast<std::size_t>(sensor - kSensorChannelCount)].channel;
+}
+
+double SensorSuite::apply_fault(const SensorFault& f, int sensor, double healthy,
+                                std::int64_t k) {
+  const std::size_t si = static_cast<std::size_t>(sensor);
+  switch (f.kind) {
+    case SensorFaultKind::bias:
+      return healthy + f.value;  // SFDI Table 3, bias step
+    case SensorFaultKind::drift: {
+      // SFDI Table 3, drift ramp; time since the start from integers.
+      const double since_s = static_cast<double>((k - f.start_step) * params_.dt_ns) * 1e-9;
+      return healthy + f.rate_per_s * since_s;
+    }
+    case SensorFaultKind::stuck:
+      if (latched_[si] != &f) {
+        latched_[si] = &f;
+        held_[si] = has_last_ ? last_output_[si] : healthy;
+      }
+      return held_[si];
+    case SensorFaultKind::hard_failure:
+      return f.sigma * fault_rng_.normal();  // Rupp sec. 3.4: unbiased white noise only
+    case SensorFaultKind::signal: {
+      const double t_s = static_cast<double>(k * params_.dt_ns) * 1e-9;
+      const double s = f.offset + f.amplitude * std::sin(f.omega_radps * t_s + f.phase_rad);
+      return f.mode == SignalMode::replace ? s : healthy + s;  // Rupp Eq. 4.4 for replace
+    }
+    case SensorFaultKind::none:
+      break;
+  }
+  return healthy;
+}
 
 SensorReadings SensorSuite::step(const AircraftPlant::Output& truth) {
   SensorReadings r;
@@ -50,6 +189,7 @@ SensorReadings SensorSuite::step(const AircraftPlant::Output& truth) {
   r.beta_rad = truth.air.beta_rad;
   r.euler_rad = truth.euler_rad;
   r.altitude_m = -truth.state.position_N_m.z();
+  const SensorReadings ideal = r;
 
   if (params_.noise_enabled) {
     // Draw order fixed by the header: gyro xyz, accel xyz, airspeed, alpha, beta, roll,
@@ -63,7 +203,60 @@ SensorReadings SensorSuite::step(const AircraftPlant::Output& truth) {
     for (int i = 0; i < 3; ++i) r.euler_rad[i] += s.attitude_rad * rng_.normal();
     r.altitude_m += s.altitude_m * rng_.normal();
   }
+  const int n_extra = static_cast<int>(params_.extra.size());
+  r.extra_count = n_extra;
+  for (int i = 0; i < n_extra; ++i) {
+    const ExtraSensor& e = params_.extra[static_cast<std::size_t>(i)];
+    double v = channel_value(ideal, e.channel);
+    if (params_.noise_enabled) v += e.sigma * extra_rng_[static_cast<std::size_t>(i)].normal();
+    r.extra_value[static_cast<std::size_t>(i)] = v;
+  }
+
+  const std::int64_t k = truth.step;
+  truth_.kind.fill(SensorFaultKind::none);
+  truth_.error.fill(0.0);
+  truth_.active = 0;
+  if (!params_.faults.empty()) {
+    std::array<const SensorFault*, kMaxSensors> active{};
+    for (const SensorFault& f : params_.faults) {
+      if (f.active_at(k)) active[static_cast<std::size_t>(f.sensor)] = &f;
+    }
+    for (int i = 0; i < sensor_count(); ++i) {
+      const std::size_t si = static_cast<std::size_t>(i);
+      const SensorFault* f = active[si];
+      if (f == nullptr) {
+        latched_[si] = nullptr;
+        continue;
+      }
+      const bool primary = i < kSensorChannelCount;
+      const std::size_t xi = si - static_cast<std::size_t>(kSensorChannelCount);
+      const double healthy = primary ? channel_value(r, channel_of(i)) : r.extra_value[xi];
+      const double faulty = apply_fault(*f, i, healthy, k);
+      if (primary) {
+        set_channel_value(r, channel_of(i), faulty);
+      } else {
+        r.extra_value[xi] = faulty;
+      }
+      truth_.kind[si] = f->kind;
+      truth_.error[si] = faulty - healthy;
+      ++truth_.active;
+    }
+  }
+
   r.euler_rad[2] = wrap_pi(r.euler_rad[2]);
+  for (int i = 0; i < n_extra; ++i) {
+    const std::size_t xi = static_cast<std::size_t>(i);
+    if (params_.extra[xi].channel == SensorChannel::yaw) {
+      r.extra_value[xi] = wrap_pi(r.extra_value[xi]);
+    }
+  }
+  for (int i = 0; i < sensor_count(); ++i) {
+    const std::size_t si = static_cast<std::size_t>(i);
+    last_output_[si] = i < kSensorChannelCount
+                           ? channel_value(r, channel_of(i))
+                           : r.extra_value[si - static_cast<std::size_t>(kSensorChannelCount)];
+  }
+  has_last_ = true;
   return r;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace fdisim::plant {
@@ -15,6 +16,14 @@ enum class SurfaceFaultKind : std::uint8_t {
   loss_of_effectiveness,  ///< follows its command, aerodynamic effect times factor
   oscillating,            ///< time-varying stuck position u_bar(t) (Rupp sec. 4.3, Eq. 4.1)
 };
+
+/// The scenario file's name of a kind ("none" for none).
+inline const char* surface_fault_kind_name(SurfaceFaultKind kind) {
+  constexpr const char* kNames[] = {"none",     "stuck",     "lock_in_place",        "floating",
+                                    "hard_over", "loss_of_effectiveness", "oscillating"};
+  const auto i = static_cast<std::size_t>(kind);
+  return i < sizeof(kNames) / sizeof(kNames[0]) ? kNames[i] : "unknown";
+}
 
 enum class HardOverLimit : std::uint8_t { max, min };
 enum class Waveform : std::uint8_t { square, sine };

@@ -15,12 +15,16 @@ namespace fdisim::config {
 
 inline constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 
-/// A scheduled fault on one surface, times already in integer nanoseconds. `kind` says which
-/// of the kind-specific members are meaningful (docs/SCENARIO.md, Faults); the others keep
-/// their defaults and are neither read nor written.
+/// A scheduled fault on one surface or one sensor, times already in integer nanoseconds.
+/// Exactly one of `surface` and `sensor` is set. `kind` says which of the kind-specific
+/// members are meaningful (docs/SCENARIO.md, Faults); the others keep their defaults and are
+/// neither read nor written.
 struct FaultSpec {
-  std::string surface;  ///< surface name, checked against the aircraft
-  /// stuck, lock_in_place, floating, hard_over, loss_of_effectiveness or oscillating
+  std::string surface;  ///< surface name, checked against the aircraft; empty for a sensor fault
+  /// Sensor fault: a channel name (plant::kSensorChannelNames) or a redundant sensor's name.
+  std::string sensor;
+  /// Surface: stuck, lock_in_place, floating, hard_over, loss_of_effectiveness, oscillating.
+  /// Sensor: bias, drift, stuck, hard_failure, signal.
   std::string kind = "stuck";
   double angle_rad = 0.0;           ///< stuck: locked angle [rad] (file: angle_deg)
   std::string to = "max";           ///< hard_over: "max" or "min", the limit it runs to
@@ -29,8 +33,26 @@ struct FaultSpec {
   double amplitude_rad = 0.0;       ///< oscillating [rad] (file: amplitude_deg)
   std::int64_t period_ns = 0;       ///< oscillating [ns] (file: period_s)
   double offset_rad = 0.0;          ///< oscillating: centre of the wave [rad] (file: offset_deg)
+  // Sensor kinds, SI inside (the file gives them in the channel's file units).
+  double value = 0.0;            ///< bias [SI]
+  double rate_per_s = 0.0;       ///< drift [SI/s]
+  double sigma = 0.0;            ///< hard_failure: noise standard deviation [SI]
+  double offset = 0.0;           ///< signal [SI]
+  double amplitude = 0.0;        ///< signal [SI]
+  double frequency_radps = 0.0;  ///< signal angular frequency [rad/s]
+  double phase_rad = 0.0;        ///< signal [rad] (file: phase_deg)
+  std::string mode = "add";      ///< signal: "add" or "replace"
   std::int64_t start_ns = 0;        ///< [ns]
   std::int64_t end_ns = kNever;     ///< [ns]; kNever: the fault does not end
+
+  bool is_sensor_fault() const { return !sensor.empty(); }
+};
+
+/// A redundant sensor (components.sensors.extra).
+struct ExtraSensorSpec {
+  std::string name;                  ///< not a channel name; faults name it
+  std::string channel = "p";         ///< one of plant::kSensorChannelNames
+  double sigma = 0.0;                ///< [SI] (file: channel units); default the channel's sigma
 };
 
 struct PlantConfig {
@@ -42,6 +64,7 @@ struct SensorsConfig {
   int rate_divider = 1;
   bool noise = true;
   plant::SensorNoise sigma;  ///< per-channel standard deviations
+  std::vector<ExtraSensorSpec> extra;  ///< redundant sensors, at most plant::kMaxExtraSensors
 };
 
 struct AutopilotConfig {

@@ -12,6 +12,7 @@
 
 #include "components/config/scenario.h"
 #include "components/config/yaml_reader.h"
+#include "plant/fault_events.h"
 
 namespace fdisim::config {
 
@@ -116,6 +117,73 @@ void read_duration(const Value& v, Scenario& s) {
   }
 }
 
+// Sensor channels: file units (faults' magnitudes, redundant sensors' sigma) and defaults.
+struct ChannelInfo {
+  const char* name;
+  double scale;      ///< file value * scale = SI
+  const char* unit;  ///< of the file value
+  double plant::SensorNoise::*sigma;
+};
+const ChannelInfo kChannels[] = {
+    {"airspeed", 1.0, "m/s", &plant::SensorNoise::airspeed_mps},
+    {"alpha", kDegToRad, "deg", &plant::SensorNoise::alpha_rad},
+    {"beta", kDegToRad, "deg", &plant::SensorNoise::beta_rad},
+    {"p", kDegToRad, "deg/s", &plant::SensorNoise::gyro_radps},
+    {"q", kDegToRad, "deg/s", &plant::SensorNoise::gyro_radps},
+    {"r", kDegToRad, "deg/s", &plant::SensorNoise::gyro_radps},
+    {"ax", 1.0, "m/s^2", &plant::SensorNoise::accel_mps2},
+    {"ay", 1.0, "m/s^2", &plant::SensorNoise::accel_mps2},
+    {"az", 1.0, "m/s^2", &plant::SensorNoise::accel_mps2},
+    {"roll", kDegToRad, "deg", &plant::SensorNoise::attitude_rad},
+    {"pitch", kDegToRad, "deg", &plant::SensorNoise::attitude_rad},
+    {"yaw", kDegToRad, "deg", &plant::SensorNoise::attitude_rad},
+    {"altitude", 1.0, "m", &plant::SensorNoise::altitude_m},
+};
+static_assert(sizeof(kChannels) / sizeof(kChannels[0]) == plant::kSensorChannelCount);
+
+std::vector<std::string> channel_names() {
+  std::vector<std::string> names;
+  for (const ChannelInfo& c : kChannels) names.emplace_back(c.name);
+  return names;
+}
+
+const ChannelInfo& channel_info(const std::string& channel) {
+  for (const ChannelInfo& c : kChannels) {
+    if (channel == c.name) return c;
+  }
+  assert(false && "channel was checked against kChannels");
+  return kChannels[0];
+}
+
+void read_extra_sensors(const std::vector<Value>& items, Scenario& s) {
+  for (const Value& item : items) {
+    MapReader map = item.as_map();
+    ExtraSensorSpec e;
+    const Value name = map.value("name");
+    e.name = name.as_name();
+    const std::vector<std::string> channels = channel_names();
+    if (std::find(channels.begin(), channels.end(), e.name) != channels.end()) {
+      name.fail("expected a name that is not a channel name (" + join(channels) + "), found '" +
+                e.name + "'");
+    }
+    for (const ExtraSensorSpec& other : s.sensors.extra) {
+      if (other.name == e.name) name.fail("duplicate sensor name '" + e.name + "'");
+    }
+    e.channel = map.value("channel").as_choice(channels);
+    const ChannelInfo& c = channel_info(e.channel);
+    e.sigma = s.sensors.sigma.*c.sigma;
+    if (const std::optional<Value> sigma = map.find("sigma")) {
+      e.sigma = from_file_units(sigma->as<double>(non_negative()), c.scale);
+    }
+    map.finish();
+    if (s.sensors.extra.size() >= static_cast<std::size_t>(plant::kMaxExtraSensors)) {
+      item.fail("expected at most " + std::to_string(plant::kMaxExtraSensors) +
+                " redundant sensors, this is one more");
+    }
+    s.sensors.extra.push_back(e);
+  }
+}
+
 void read_components(MapReader components, Scenario& s) {
   MapReader plant = components.map("plant");
   s.plant.substeps = plant.optional<int>("substeps", s.plant.substeps, in_range(1, 1000));
@@ -134,6 +202,7 @@ void read_components(MapReader components, Scenario& s) {
       }
       sigma->finish();
     }
+    read_extra_sensors(sensors->sequence("extra"), s);
     sensors->finish();
   }
 
@@ -187,25 +256,43 @@ std::vector<std::string> fault_kind_names() {
   return names;
 }
 
-const FaultKindKeys& fault_kind_keys(const std::string& kind) {
-  for (const FaultKindKeys& k : kFaultKinds) {
+// The keys of each sensor fault kind besides sensor, kind, start_s and end_s.
+const FaultKindKeys kSensorFaultKinds[] = {
+    {"bias", {"value"}},
+    {"drift", {"rate"}},
+    {"stuck", {}},
+    {"hard_failure", {"sigma"}},
+    {"signal", {"offset", "amplitude", "frequency_radps", "phase_deg", "mode"}},
+};
+
+std::vector<std::string> sensor_fault_kind_names() {
+  std::vector<std::string> names;
+  for (const FaultKindKeys& k : kSensorFaultKinds) names.push_back(k.kind);
+  return names;
+}
+
+template <std::size_t N>
+const FaultKindKeys& kind_keys(const FaultKindKeys (&table)[N], const std::string& kind) {
+  for (const FaultKindKeys& k : table) {
     if (kind == k.kind) return k;
   }
-  assert(false && "kind was checked against kFaultKinds");
-  return kFaultKinds[0];
+  assert(false && "kind was checked against the table");
+  return table[0];
 }
 
 // A key of another kind (angle_deg on a floating fault) is an unknown key; say whose it is,
 // which finish() alone cannot.
-void refuse_other_kinds_keys(const Value& item, const std::string& kind) {
-  const FaultKindKeys& own = fault_kind_keys(kind);
+template <std::size_t N>
+void refuse_other_kinds_keys(const Value& item, const std::string& kind,
+                             const FaultKindKeys (&table)[N], const char* target_key) {
+  const FaultKindKeys& own = kind_keys(table, kind);
   for (auto it = item.node().begin(); it != item.node().end(); ++it) {
     if (!it->first.IsScalar()) continue;
     const std::string key = it->first.Scalar();
     if (std::find(own.keys.begin(), own.keys.end(), key) != own.keys.end()) continue;
-    for (const FaultKindKeys& other : kFaultKinds) {
+    for (const FaultKindKeys& other : table) {
       if (std::find(other.keys.begin(), other.keys.end(), key) == other.keys.end()) continue;
-      std::vector<std::string> keys = {"surface", "kind"};
+      std::vector<std::string> keys = {target_key, "kind"};
       keys.insert(keys.end(), own.keys.begin(), own.keys.end());
       keys.insert(keys.end(), {"start_s", "end_s"});
       const YAML::Mark mark = it->first.Mark();
@@ -267,55 +354,184 @@ void read_fault_kind_keys(MapReader& map, const Value& item, const plant::Surfac
   }
 }
 
-void read_faults(const std::vector<Value>& items, Scenario& s) {
-  std::vector<std::string> surface_names;
-  for (const plant::SurfaceParams& surface : s.aircraft.surfaces) {
-    surface_names.push_back(surface.name);
+// The keys of a sensor fault's kind, in the channel's file units.
+void read_sensor_fault_kind_keys(MapReader& map, const Value& item, const ChannelInfo& c,
+                                 FaultSpec& f) {
+  const std::string units = std::string(" (channel '") + c.name + "', in " + c.unit;
+  if (f.kind == "bias") {
+    f.value = from_file_units(map.value("value").as<double>(), c.scale);
+  } else if (f.kind == "drift") {
+    f.rate_per_s = from_file_units(map.value("rate").as<double>(), c.scale);
+  } else if (f.kind == "hard_failure") {
+    f.sigma = from_file_units(map.value("sigma").as<double>(non_negative()), c.scale);
+  } else if (f.kind == "signal") {
+    const std::optional<Value> offset = map.find("offset");
+    const std::optional<Value> amplitude = map.find("amplitude");
+    if (!offset && !amplitude) {
+      item.fail("a signal fault needs 'offset' or 'amplitude' (or both)" + units + ")");
+    }
+    if (offset) f.offset = from_file_units(offset->as<double>(), c.scale);
+    if (amplitude) f.amplitude = from_file_units(amplitude->as<double>(non_negative()), c.scale);
+    f.frequency_radps = map.optional<double>("frequency_radps", 0.0, non_negative());
+    if (const std::optional<Value> phase = map.find("phase_deg")) {
+      f.phase_rad = from_file_units(phase->as<double>(in_range(-360.0, 360.0)), kDegToRad);
+    }
+    f.mode = map.choice("mode", {"add", "replace"}, f.mode);
   }
+}
+
+void read_window(MapReader& map, const Scenario& s, FaultSpec& f) {
+  const Value start = map.value("start_s");
+  f.start_ns = seconds_to_ns(start.as<double>(kTime));
+  if (f.start_ns > s.duration_ns) {
+    start.fail("expected a start within the run (duration_s " + format_seconds(s.duration_ns) +
+               "), found " + start.node().Scalar());
+  }
+  if (const std::optional<Value> end = map.find("end_s")) {
+    f.end_ns = seconds_to_ns(end->as<double>(kTime));
+    if (f.end_ns <= f.start_ns) {
+      end->fail("expected end_s > start_s (" + format_seconds(f.start_ns) + "), found " +
+                end->node().Scalar());
+    }
+  }
+}
+
+std::vector<std::string> sensor_names(const Scenario& s) {
+  std::vector<std::string> names = channel_names();
+  for (const ExtraSensorSpec& e : s.sensors.extra) names.push_back(e.name);
+  return names;
+}
+
+const std::string& channel_of_sensor(const Scenario& s, const std::string& sensor) {
+  for (const ExtraSensorSpec& e : s.sensors.extra) {
+    if (e.name == sensor) return e.channel;
+  }
+  return sensor;
+}
+
+FaultSpec read_surface_fault(MapReader& map, const Value& item, const Value& surface,
+                             const Scenario& s) {
+  std::vector<std::string> surface_names;
+  for (const plant::SurfaceParams& p : s.aircraft.surfaces) surface_names.push_back(p.name);
+  FaultSpec f;
+  f.surface = surface.as<std::string>();
+  const auto found = std::find(surface_names.begin(), surface_names.end(), f.surface);
+  if (found == surface_names.end()) {
+    surface.fail("unknown surface '" + f.surface + "' (surfaces of aircraft '" + s.aircraft.name +
+                 "': " + join(surface_names) + ")");
+  }
+  const plant::SurfaceParams& params = s.aircraft.surfaces[found - surface_names.begin()];
+  f.kind = map.choice("kind", fault_kind_names(), f.kind);
+  read_fault_kind_keys(map, item, params, s, f);
+  read_window(map, s, f);
+  refuse_other_kinds_keys(item, f.kind, kFaultKinds, "surface");
+  return f;
+}
+
+FaultSpec read_sensor_fault(MapReader& map, const Value& item, const Value& sensor,
+                            const Scenario& s) {
+  FaultSpec f;
+  f.sensor = sensor.as<std::string>();
+  const std::vector<std::string> names = sensor_names(s);
+  if (std::find(names.begin(), names.end(), f.sensor) == names.end()) {
+    sensor.fail("unknown sensor '" + f.sensor + "' (channels: " + join(channel_names()) +
+                (s.sensors.extra.empty() ? std::string("; no redundant sensors")
+                                         : "; redundant sensors: " +
+                                               join({names.begin() + plant::kSensorChannelCount,
+                                                     names.end()})) +
+                ")");
+  }
+  if (!s.sensors.enabled) sensor.fail("a sensor fault needs the sensors component (components.sensors)");
+  // No default kind: a sensor fault says what it is.
+  f.kind = map.value("kind").as_choice(sensor_fault_kind_names());
+  read_sensor_fault_kind_keys(map, item, channel_info(channel_of_sensor(s, f.sensor)), f);
+  read_window(map, s, f);
+  refuse_other_kinds_keys(item, f.kind, kSensorFaultKinds, "sensor");
+  return f;
+}
+
+// At most plant::kMaxFaultEventsPerStep faults may begin or end at one base step.
+void check_events_per_step(const std::vector<Value>& items, const Scenario& s) {
+  std::vector<std::int64_t> steps;
+  for (const FaultSpec& f : s.faults) {
+    steps.push_back(s.step_at_or_after(f.start_ns));
+    if (f.end_ns != kNever) steps.push_back(s.step_at_or_after(f.end_ns));
+  }
+  for (std::size_t i = 0; i < s.faults.size(); ++i) {
+    const std::int64_t k = s.step_at_or_after(s.faults[i].start_ns);
+    const auto n = std::count(steps.begin(), steps.end(), k);
+    if (n > plant::kMaxFaultEventsPerStep) {
+      items[i].fail("more than " + std::to_string(plant::kMaxFaultEventsPerStep) +
+                    " faults begin or end at step " + std::to_string(k) + " (" +
+                    std::to_string(n) + "); spread them over more steps");
+    }
+  }
+}
+
+void read_faults(const std::vector<Value>& items, Scenario& s) {
   for (std::size_t i = 0; i < items.size(); ++i) {
     MapReader map = items[i].as_map();
-    FaultSpec f;
-
-    const Value surface = map.value("surface");
-    f.surface = surface.as<std::string>();
-    const auto found = std::find(surface_names.begin(), surface_names.end(), f.surface);
-    if (found == surface_names.end()) {
-      surface.fail("unknown surface '" + f.surface + "' (surfaces of aircraft '" + s.aircraft.name +
-                   "': " + join(surface_names) + ")");
+    // Asked only when present, so that an unknown-key error lists the keys of its target.
+    const YAML::Node& node = items[i].node();
+    const bool is_map = node.IsMap();
+    const bool has_sensor = is_map && static_cast<bool>(node["sensor"]);
+    const bool has_surface = is_map && static_cast<bool>(node["surface"]);
+    const std::optional<Value> surface =
+        has_surface || !has_sensor ? map.find("surface") : std::nullopt;
+    const std::optional<Value> sensor = has_sensor ? map.find("sensor") : std::nullopt;
+    if (surface && sensor) {
+      sensor->fail("a fault acts on a surface or on a sensor, not both (surface '" +
+                   surface->node().Scalar() + "', sensor '" + sensor->node().Scalar() + "')");
     }
-    const plant::SurfaceParams& params = s.aircraft.surfaces[found - surface_names.begin()];
-
-    f.kind = map.choice("kind", fault_kind_names(), f.kind);
-    read_fault_kind_keys(map, items[i], params, s, f);
-
-    const Value start = map.value("start_s");
-    f.start_ns = seconds_to_ns(start.as<double>(kTime));
-    if (f.start_ns > s.duration_ns) {
-      start.fail("expected a start within the run (duration_s " + format_seconds(s.duration_ns) +
-                 "), found " + start.node().Scalar());
+    if (!surface && !sensor) {
+      items[i].fail("missing required key 'surface' or 'sensor' (what the fault acts on)");
     }
-    if (const std::optional<Value> end = map.find("end_s")) {
-      f.end_ns = seconds_to_ns(end->as<double>(kTime));
-      if (f.end_ns <= f.start_ns) {
-        end->fail("expected end_s > start_s (" + format_seconds(f.start_ns) + "), found " +
-                  end->node().Scalar());
-      }
-    }
-    refuse_other_kinds_keys(items[i], f.kind);
+    const FaultSpec f = surface ? read_surface_fault(map, items[i], *surface, s)
+                                : read_sensor_fault(map, items[i], *sensor, s);
     map.finish();
 
-    // Two faults on one surface at once would contradict each other (two stuck angles).
+    // Two faults on one target at once would contradict each other (two stuck angles).
+    const std::string& target = f.is_sensor_fault() ? f.sensor : f.surface;
     for (std::size_t j = 0; j < s.faults.size(); ++j) {
       const FaultSpec& other = s.faults[j];
-      if (other.surface == f.surface && f.start_ns < other.end_ns && other.start_ns < f.end_ns) {
-        items[i].fail("this fault on '" + f.surface + "' over " + window_text(f) +
-                      " overlaps faults[" + std::to_string(j) + "] (line " +
-                      std::to_string(items[j].line()) + ") over " + window_text(other) +
-                      "; faults on one surface must not overlap");
+      const bool same = other.is_sensor_fault() == f.is_sensor_fault() &&
+                        (f.is_sensor_fault() ? other.sensor : other.surface) == target;
+      if (same && f.start_ns < other.end_ns && other.start_ns < f.end_ns) {
+        items[i].fail("this fault on " + std::string(f.is_sensor_fault() ? "sensor " : "") +
+                      "'" + target + "' over " + window_text(f) + " overlaps faults[" +
+                      std::to_string(j) + "] (line " + std::to_string(items[j].line()) +
+                      ") over " + window_text(other) + "; faults on one " +
+                      (f.is_sensor_fault() ? "sensor" : "surface") + " must not overlap");
       }
     }
     s.faults.push_back(f);
   }
+  check_events_per_step(items, s);
+}
+
+// The keys of a sensor fault, in the file units of its channel (the map is open).
+void write_sensor_fault(YAML::Emitter& out, const Scenario& s, const FaultSpec& f) {
+  const double scale = channel_info(channel_of_sensor(s, f.sensor)).scale;
+  auto number = [&](const char* key, double si) {
+    out << YAML::Key << key << YAML::Value << format_number(to_file_units(si, scale));
+  };
+  out << YAML::Key << "sensor" << YAML::Value << f.sensor;
+  out << YAML::Key << "kind" << YAML::Value << f.kind;
+  if (f.kind == "bias") {
+    number("value", f.value);
+  } else if (f.kind == "drift") {
+    number("rate", f.rate_per_s);
+  } else if (f.kind == "hard_failure") {
+    number("sigma", f.sigma);
+  } else if (f.kind == "signal") {
+    number("offset", f.offset);
+    number("amplitude", f.amplitude);
+    out << YAML::Key << "frequency_radps" << YAML::Value << format_number(f.frequency_radps);
+    out << YAML::Key << "phase_deg" << YAML::Value << degrees_text(f.phase_rad);
+    out << YAML::Key << "mode" << YAML::Value << f.mode;
+  }
+  out << YAML::Key << "start_s" << YAML::Value << format_seconds(f.start_ns);
+  if (f.end_ns != kNever) out << YAML::Key << "end_s" << YAML::Value << format_seconds(f.end_ns);
 }
 
 }  // namespace
@@ -372,7 +588,21 @@ std::string to_yaml(const Scenario& s) {
     for (const SigmaKey& k : kSigmas) {
       out << YAML::Key << k.key << YAML::Value << format_number(s.sensors.sigma.*k.member);
     }
-    out << YAML::EndMap << YAML::EndMap;
+    out << YAML::EndMap;
+    // Only when there are any, so that a scenario without them keeps its text (and run id).
+    if (!s.sensors.extra.empty()) {
+      out << YAML::Key << "extra" << YAML::Value << YAML::BeginSeq;
+      for (const ExtraSensorSpec& e : s.sensors.extra) {
+        out << YAML::Flow << YAML::BeginMap;
+        out << YAML::Key << "name" << YAML::Value << e.name;
+        out << YAML::Key << "channel" << YAML::Value << e.channel;
+        out << YAML::Key << "sigma" << YAML::Value
+            << format_number(to_file_units(e.sigma, channel_info(e.channel).scale));
+        out << YAML::EndMap;
+      }
+      out << YAML::EndSeq;
+    }
+    out << YAML::EndMap;
   }
   if (s.autopilot.enabled) {
     out << YAML::Key << "autopilot" << YAML::Value << YAML::BeginMap;
@@ -393,6 +623,11 @@ std::string to_yaml(const Scenario& s) {
   out << YAML::Key << "faults" << YAML::Value << YAML::BeginSeq;
   for (const FaultSpec& f : s.faults) {
     out << YAML::Flow << YAML::BeginMap;
+    if (f.is_sensor_fault()) {
+      write_sensor_fault(out, s, f);
+      out << YAML::EndMap;
+      continue;
+    }
     out << YAML::Key << "surface" << YAML::Value << YAML::DoubleQuoted << f.surface;
     out << YAML::Key << "kind" << YAML::Value << f.kind;
     // Only the keys of the kind, as the reader wants them.

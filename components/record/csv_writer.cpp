@@ -58,6 +58,11 @@ void CsvWriter::add(std::int64_t value) {
   line_ += std::to_string(value);
 }
 
+void CsvWriter::add(const std::string& text) {
+  line_ += ',';
+  line_ += text;
+}
+
 void CsvWriter::end_row() {
   line_ += '\n';
   std::fwrite(line_.data(), 1, line_.size(), file_);

@@ -22,6 +22,8 @@ class CsvWriter {
   void begin_row(std::int64_t t_ns, std::int64_t step);
   void add(double value);
   void add(std::int64_t value);
+  /// A text field as is: for names (letters, digits, '_' and '-'), which need no quoting.
+  void add(const std::string& text);
   void end_row();
   /// Flushes and closes; throws if anything failed to reach the disk.
   void close();

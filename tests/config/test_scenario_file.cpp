@@ -85,6 +85,12 @@ void check_same(const Scenario& a, const Scenario& b) {
   CHECK(a.sensors.sigma.beta_rad == b.sensors.sigma.beta_rad);
   CHECK(a.sensors.sigma.attitude_rad == b.sensors.sigma.attitude_rad);
   CHECK(a.sensors.sigma.altitude_m == b.sensors.sigma.altitude_m);
+  REQUIRE(a.sensors.extra.size() == b.sensors.extra.size());
+  for (std::size_t i = 0; i < a.sensors.extra.size(); ++i) {
+    CHECK(a.sensors.extra[i].name == b.sensors.extra[i].name);
+    CHECK(a.sensors.extra[i].channel == b.sensors.extra[i].channel);
+    CHECK(a.sensors.extra[i].sigma == b.sensors.extra[i].sigma);
+  }
   CHECK(a.autopilot.enabled == b.autopilot.enabled);
   CHECK(a.autopilot.rate_divider == b.autopilot.rate_divider);
   CHECK(a.autopilot.reference_given == b.autopilot.reference_given);
@@ -104,6 +110,15 @@ void check_same(const Scenario& a, const Scenario& b) {
     CHECK(a.faults[i].amplitude_rad == b.faults[i].amplitude_rad);
     CHECK(a.faults[i].period_ns == b.faults[i].period_ns);
     CHECK(a.faults[i].offset_rad == b.faults[i].offset_rad);
+    CHECK(a.faults[i].sensor == b.faults[i].sensor);
+    CHECK(a.faults[i].value == b.faults[i].value);
+    CHECK(a.faults[i].rate_per_s == b.faults[i].rate_per_s);
+    CHECK(a.faults[i].sigma == b.faults[i].sigma);
+    CHECK(a.faults[i].offset == b.faults[i].offset);
+    CHECK(a.faults[i].amplitude == b.faults[i].amplitude);
+    CHECK(a.faults[i].frequency_radps == b.faults[i].frequency_radps);
+    CHECK(a.faults[i].phase_rad == b.faults[i].phase_rad);
+    CHECK(a.faults[i].mode == b.faults[i].mode);
     CHECK(a.faults[i].start_ns == b.faults[i].start_ns);
     CHECK(a.faults[i].end_ns == b.faults[i].end_ns);
   }
@@ -281,7 +296,7 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
   SECTION("unknown key in a component") {
     check_error("unknown_key_nested.yaml", 10, "components.sensors.nosie",
                 "unknown key 'nosie', did you mean 'noise'? (known keys: rate_divider, noise, "
-                "sigma)");
+                "sigma, extra)");
   }
   SECTION("wrong type") {
     check_error("wrong_type.yaml", 12, "components.sensors.noise",
@@ -416,6 +431,8 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
     check_round_trip(load_scenario(deployed("straight-and-level.yaml")));
     check_round_trip(load_scenario(deployed("stuck-elevator.yaml")));
     check_round_trip(load_scenario(deployed("fault-catalogue.yaml")));
+    check_round_trip(load_scenario(deployed("sensor-faults.yaml")));
+    check_round_trip(load_scenario(deployed("redundant-gyros.yaml")));
   }
   GIVEN("faults of every kind with values that are not round in binary") {
     const TempDir dir;

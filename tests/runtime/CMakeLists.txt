@@ -5,7 +5,7 @@ fdisim_add_test(test_runtime
 
 # End to end: whole scenarios in one process, and the `fdisim` command line.
 fdisim_add_test(test_run
-  SOURCES test_run_scenario.cpp test_cli.cpp
+  SOURCES test_run_scenario.cpp test_cli.cpp test_run_plant_fidelity.cpp
   LIBS fdisim_runtime
   LABELS e2e)
 add_dependencies(test_run fdisim)

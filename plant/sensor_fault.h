@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+namespace fdisim::plant {
+
+/// The measured channels, in the fixed order diagnosers isolate to (names below). Sensor index
+/// i < kSensorChannelCount is the primary sensor of channel i; redundant sensors follow.
+enum class SensorChannel : std::uint8_t {
+  airspeed = 0,  ///< pitot [m/s]
+  alpha,         ///< flow vane, angle of attack [rad]
+  beta,          ///< flow vane, sideslip [rad]
+  p,             ///< roll-rate gyro [rad/s]
+  q,             ///< pitch-rate gyro [rad/s]
+  r,             ///< yaw-rate gyro [rad/s]
+  ax,            ///< accelerometer x, specific force [m/s^2]
+  ay,            ///< accelerometer y [m/s^2]
+  az,            ///< accelerometer z [m/s^2]
+  roll,          ///< attitude [rad]
+  pitch,         ///< attitude [rad]
+  yaw,           ///< attitude [rad], wrapped to (-pi, pi]
+  altitude,      ///< [m]
+};
+inline constexpr int kSensorChannelCount = 13;
+/// Redundant sensors a suite may have besides the primary ones.
+inline constexpr int kMaxExtraSensors = 8;
+/// Primary plus redundant sensors.
+inline constexpr int kMaxSensors = kSensorChannelCount + kMaxExtraSensors;
+
+/// The channel names, fixed: "airspeed", "alpha", "beta", "p", "q", "r", "ax", "ay", "az",
+/// "roll", "pitch", "yaw", "altitude".
+inline constexpr std::array<std::string_view, kSensorChannelCount> kSensorChannelNames = {
+    "airspeed", "alpha", "beta", "p", "q", "r", "ax", "ay", "az", "roll", "pitch", "yaw",
+    "altitude"};
+
+/// What a faulty sensor does. `none` only appears in ground truth. Codes are published.
+enum class SensorFaultKind : std::uint8_t {
+  none = 0,
+  bias,          ///< y = y_healthy + value (SFDI Table 3, bias step)
+  drift,         ///< y = y_healthy + rate (t - t_start) (SFDI Table 3, drift ramp)
+  stuck,         ///< y = the sensor's last output before the fault began
+  hard_failure,  ///< y = sigma n, n ~ N(0, 1): zero-mean white noise only (Rupp sec. 3.4)
+  signal,        ///< y = y_healthy + s(t) (add) or y = s(t) (replace, Rupp Eq. 4.4), see below
+};
+
+/// The scenario file's name of a kind ("none" for none).
+inline const char* sensor_fault_kind_name(SensorFaultKind kind) {
+  constexpr const char* kNames[] = {"none", "bias", "drift", "stuck", "hard_failure", "signal"};
+  const auto i = static_cast<std::size_t>(kind);
+  return i < sizeof(kNames) / sizeof(kNames[0]) ? kNames[i] : "unknown";
+}
+
+/// SI unit suffix of a channel's values, for column names ("mps", "rad", "radps", "mps2", "m").
+inline const char* sensor_channel_unit(SensorChannel channel) {
+  constexpr const char* kUnits[] = {"mps",  "rad",  "rad",  "radps", "radps", "radps", "mps2",
+                                    "mps2", "mps2", "rad",  "rad",   "rad",   "m"};
+  return kUnits[static_cast<std::size_t>(channel)];
+}
+
+enum class SignalMode : std::uint8_t {
+  add,      ///< the signal is added to the healthy reading
+  replace,  ///< the sensor outputs the signal alone (Rupp Eq. 4.4 with y_bar = s(t))
+};
+
+/// One fault on one sensor over the base steps [start_step, end_step) (end_step = INT64_MAX:
+/// never ends). Magnitudes in SI units of the channel (rad, rad/s, m/s, m/s^2, m). Members a
+/// kind does not use are ignored.
+///
+/// signal: s(t) = offset + amplitude sin(omega t + phase), t = k dt the run time at the step
+/// (absolute, not since the start: Rupp's h_f(t) = 0.5 + 0.5 sin(2t) from 4.5 s is then
+/// offset 0.5, amplitude 0.5, omega 2, mode replace).
+struct SensorFault {
+  int sensor = -1;  ///< sensor index: channel for a primary sensor, 13 + i for redundant sensor i
+  SensorFaultKind kind = SensorFaultKind::bias;
+  std::int64_t start_step = 0;
+  std::int64_t end_step = INT64_MAX;
+  double value = 0.0;          ///< bias [SI]
+  double rate_per_s = 0.0;     ///< drift [SI/s]
+  double sigma = 0.0;          ///< hard_failure: noise standard deviation, >= 0 [SI]
+  double offset = 0.0;         ///< signal [SI]
+  double amplitude = 0.0;      ///< signal [SI]
+  double omega_radps = 0.0;    ///< signal angular frequency [rad/s]
+  double phase_rad = 0.0;      ///< signal [rad]
+  SignalMode mode = SignalMode::add;
+
+  bool active_at(std::int64_t k) const { return k >= start_step && k < end_step; }
+};
+
+}  // namespace fdisim::plant

@@ -1,0 +1,254 @@
+// SPDX-License-Identifier: MIT
+// Sensor faults and redundant sensors in the scenario file: values, units, bad inputs.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "components/config/config_error.h"
+#include "components/config/scenario.h"
+
+using Catch::Matchers::Contains;
+using fdisim::config::ConfigError;
+using fdisim::config::kNever;
+using fdisim::config::load_scenario;
+using fdisim::config::Scenario;
+using fdisim::config::to_yaml;
+
+namespace {
+
+const std::string kSource = FDISIM_SOURCE_DIR;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+struct TempDir {
+  std::filesystem::path path;
+  TempDir() {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "fdisim-sensor-faults-XXXXXX").string();
+    REQUIRE(mkdtemp(pattern.data()) != nullptr);
+    path = pattern;
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::string file = (path / name).string();
+    std::ofstream(file) << text;
+    return file;
+  }
+};
+
+// Lines 1-9 of every test scenario; what follows starts on line 10.
+std::string scenario_head(const std::string& sensors) {
+  return "name: t\n"
+         "aircraft: " + kSource + "/deploy/aircraft/smac-fdi.yaml\n"
+         "duration_s: 20\n"
+         "seed: 3\n"
+         "components:\n"
+         "  plant: {}\n"
+         "  sensors:\n"
+         "    " + sensors + "\n"
+         "faults:\n";
+}
+
+Scenario load_text(const TempDir& dir, const std::string& text) {
+  return load_scenario(dir.write("s.yaml", text));
+}
+
+// The error of a scenario with these lines after the head (line 10 on).
+ConfigError error_of(const std::string& faults, const std::string& sensors = "noise: true") {
+  const TempDir dir;
+  const std::string path = dir.write("s.yaml", scenario_head(sensors) + faults);
+  try {
+    (void)load_scenario(path);
+  } catch (const ConfigError& e) {
+    CHECK_THAT(e.what(), Contains(path + ":" + std::to_string(e.line()) + ":"));
+    return e;
+  }
+  FAIL("no ConfigError for\n" << faults);
+  throw std::logic_error("unreachable");
+}
+
+void check_round_trip(const Scenario& s) {
+  const TempDir dir;
+  const std::string text = to_yaml(s);
+  INFO(text);
+  CHECK(to_yaml(load_scenario(dir.write("resolved.yaml", text))) == text);
+}
+
+}  // namespace
+
+SCENARIO("Sensor faults are read in the channel's file units and kept in SI") {
+  const TempDir dir;
+  const Scenario s = load_text(
+      dir, scenario_head("extra: [{name: p2, channel: p}, {name: r2, channel: r, sigma: 2}]") +
+               "  - {sensor: p, kind: bias, value: 5, start_s: 10}\n"
+               "  - {sensor: az, kind: bias, value: 1, start_s: 5, end_s: 6}\n"
+               "  - {sensor: q, kind: drift, rate: 2, start_s: 1}\n"
+               "  - {sensor: airspeed, kind: stuck, start_s: 2, end_s: 3}\n"
+               "  - {sensor: r2, kind: hard_failure, sigma: 4.58, start_s: 0.0123}\n"
+               "  - {sensor: p2, kind: signal, mode: replace, offset: 28.64788975654116,\n"
+               "     amplitude: 28.64788975654116, frequency_radps: 2, start_s: 4.5}\n"
+               "  - {sensor: altitude, kind: signal, amplitude: 0.7, frequency_radps: 0.3,\n"
+               "     phase_deg: 90, start_s: 7}\n"
+               "  - {sensor: alpha, kind: bias, value: -1.5, start_s: 0}\n");
+  REQUIRE(s.faults.size() == 8);
+  CHECK(s.faults[0].sensor == "p");
+  CHECK(s.faults[0].surface.empty());
+  CHECK(s.faults[0].value == 5 * kDeg);  // deg/s in the file
+  CHECK(s.faults[1].value == 1.0);       // m/s^2
+  CHECK(s.faults[2].rate_per_s == 2 * kDeg);
+  CHECK(s.faults[3].kind == "stuck");
+  CHECK(s.faults[4].sigma == 4.58 * kDeg);
+  CHECK(s.faults[5].mode == "replace");
+  CHECK(s.faults[5].offset == Approx(0.5).epsilon(1e-15));  // Rupp's 0.5 rad/s
+  CHECK(s.faults[5].frequency_radps == 2.0);
+  CHECK(s.faults[6].mode == "add");
+  CHECK(s.faults[6].offset == 0.0);
+  CHECK(s.faults[6].amplitude == 0.7);  // m
+  CHECK(s.faults[6].phase_rad == 90 * kDeg);
+  CHECK(s.faults[7].value == -1.5 * kDeg);
+  REQUIRE(s.sensors.extra.size() == 2);
+  CHECK(s.sensors.extra[0].sigma == s.sensors.sigma.gyro_radps);  // the channel's default
+  CHECK(s.sensors.extra[1].sigma == 2 * kDeg);
+  CHECK(s.faults[4].end_ns == kNever);
+  check_round_trip(s);
+  THEN("the resolved text writes each sensor fault with its own keys") {
+    const std::string text = to_yaml(s);
+    CHECK_THAT(text, Contains("{sensor: p, kind: bias, value: 5, start_s: 10}"));
+    CHECK_THAT(text, Contains("{sensor: airspeed, kind: stuck, start_s: 2, end_s: 3}"));
+    CHECK_THAT(text, Contains("extra:"));
+  }
+}
+
+SCENARIO("A scenario without redundant sensors writes no extra key (its run id holds)") {
+  const Scenario s = load_scenario(kSource + "/deploy/scenarios/straight-and-level.yaml");
+  CHECK_THAT(to_yaml(s), !Contains("extra"));
+}
+
+TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key") {
+  SECTION("unknown sensor") {
+    const ConfigError e = error_of("  - {sensor: gyro_p, kind: bias, value: 1, start_s: 1}\n");
+    CHECK(e.line() == 10);
+    CHECK(e.key() == "faults[0].sensor");
+    CHECK_THAT(e.message(), Contains("unknown sensor 'gyro_p' (channels: airspeed, alpha, beta, "
+                                     "p, q, r, ax, ay, az, roll, pitch, yaw, altitude"));
+  }
+  SECTION("unknown redundant sensor lists the redundant ones") {
+    const ConfigError e = error_of("  - {sensor: p3, kind: stuck, start_s: 1}\n",
+                                   "extra: [{name: p2, channel: p}]");
+    CHECK_THAT(e.message(), Contains("redundant sensors: p2"));
+  }
+  SECTION("both a surface and a sensor") {
+    const ConfigError e =
+        error_of("  - {surface: rudder, sensor: r, kind: stuck, start_s: 1}\n");
+    CHECK(e.key() == "faults[0].sensor");
+    CHECK_THAT(e.message(), Contains("not both"));
+  }
+  SECTION("neither a surface nor a sensor") {
+    const ConfigError e = error_of("  - {kind: stuck, start_s: 1}\n");
+    CHECK(e.key() == "faults[0]");
+    CHECK_THAT(e.message(), Contains("missing required key 'surface' or 'sensor'"));
+  }
+  SECTION("a sensor fault without its kind") {
+    const ConfigError e = error_of("  - {sensor: p, value: 1, start_s: 1}\n");
+    CHECK_THAT(e.message(), Contains("missing required key 'kind'"));
+  }
+  SECTION("unknown kind") {
+    const ConfigError e = error_of("  - {sensor: p, kind: floating, start_s: 1}\n");
+    CHECK(e.key() == "faults[0].kind");
+    CHECK_THAT(e.message(), Contains("bias, drift, stuck, hard_failure, signal"));
+  }
+  SECTION("a key of another kind") {
+    const ConfigError e = error_of("  - {sensor: p, kind: bias, value: 1, rate: 2, start_s: 1}\n");
+    CHECK(e.key() == "faults[0].rate");
+    CHECK_THAT(e.message(), Contains("it belongs to kind drift"));
+  }
+  SECTION("a surface key on a sensor fault") {
+    const ConfigError e =
+        error_of("  - {sensor: p, kind: stuck, angle_deg: 1, start_s: 1}\n");
+    CHECK(e.key() == "faults[0].angle_deg");
+    CHECK_THAT(e.message(), Contains("unknown key 'angle_deg'"));
+  }
+  SECTION("bias without value") {
+    const ConfigError e = error_of("  - {sensor: p, kind: bias, start_s: 1}\n");
+    CHECK_THAT(e.message(), Contains("missing required key 'value'"));
+  }
+  SECTION("negative noise sigma") {
+    const ConfigError e = error_of("  - {sensor: p, kind: hard_failure, sigma: -1, start_s: 1}\n");
+    CHECK(e.key() == "faults[0].sigma");
+    CHECK_THAT(e.message(), Contains(">= 0"));
+  }
+  SECTION("a signal with neither offset nor amplitude") {
+    const ConfigError e =
+        error_of("  - {sensor: ax, kind: signal, frequency_radps: 1, start_s: 1}\n");
+    CHECK_THAT(e.message(), Contains("needs 'offset' or 'amplitude'"));
+    CHECK_THAT(e.message(), Contains("in m/s^2"));
+  }
+  SECTION("unknown signal mode") {
+    const ConfigError e =
+        error_of("  - {sensor: ax, kind: signal, offset: 1, mode: multiply, start_s: 1}\n");
+    CHECK(e.key() == "faults[0].mode");
+  }
+  SECTION("negative start and end before start") {
+    CHECK(error_of("  - {sensor: p, kind: stuck, start_s: -1}\n").key() == "faults[0].start_s");
+    const ConfigError e = error_of("  - {sensor: p, kind: stuck, start_s: 5, end_s: 4}\n");
+    CHECK(e.key() == "faults[0].end_s");
+    CHECK_THAT(e.message(), Contains("expected end_s > start_s"));
+  }
+  SECTION("overlapping faults on one sensor") {
+    const ConfigError e = error_of(
+        "  - {sensor: q, kind: bias, value: 1, start_s: 1, end_s: 5}\n"
+        "  - {sensor: q, kind: drift, rate: 1, start_s: 4}\n");
+    CHECK(e.line() == 11);
+    CHECK(e.key() == "faults[1]");
+    CHECK_THAT(e.message(), Contains("this fault on sensor 'q' over [4, end) s overlaps "
+                                     "faults[0] (line 10) over [1, 5) s"));
+  }
+  SECTION("a sensor and a surface may share a window; one sensor's faults may abut") {
+    const TempDir dir;
+    const Scenario s = load_text(dir, scenario_head("noise: true") +
+                                          "  - {sensor: q, kind: bias, value: 1, start_s: 1, "
+                                          "end_s: 5}\n"
+                                          "  - {sensor: q, kind: stuck, start_s: 5}\n"
+                                          "  - {surface: rudder, kind: floating, start_s: 1}\n");
+    CHECK(s.faults.size() == 3);
+  }
+  SECTION("sensor faults need the sensors component") {
+    const TempDir dir;
+    const std::string path = dir.write(
+        "s.yaml", "name: t\naircraft: " + kSource +
+                      "/deploy/aircraft/smac-fdi.yaml\nduration_s: 20\nseed: 3\n"
+                      "components: {plant: {}}\nfaults:\n"
+                      "  - {sensor: p, kind: stuck, start_s: 1}\n");
+    CHECK_THROWS_WITH(load_scenario(path), Contains("needs the sensors component"));
+  }
+  SECTION("a redundant sensor named like a channel, twice, or on an unknown channel") {
+    CHECK_THAT(error_of("", "extra: [{name: q, channel: p}]").message(),
+               Contains("not a channel name"));
+    CHECK_THAT(error_of("", "extra: [{name: p2, channel: p}, {name: p2, channel: p}]").message(),
+               Contains("duplicate sensor name 'p2'"));
+    CHECK(error_of("", "extra: [{name: p2, channel: gyro}]").key() ==
+          "components.sensors.extra[0].channel");
+    CHECK(error_of("", "extra: [{name: p2, channel: p, sigma: -1}]").key() ==
+          "components.sensors.extra[0].sigma");
+  }
+  SECTION("more than 8 redundant sensors") {
+    std::string extra = "extra: [";
+    for (int i = 0; i < 9; ++i) extra += (i ? ", " : "") + std::string("{name: s") +
+                                         std::to_string(i) + ", channel: q}";
+    CHECK_THAT(error_of("", extra + "]").message(), Contains("at most 8 redundant sensors"));
+  }
+  SECTION("more than 16 faults beginning at one step") {
+    std::string faults;
+    const char* channels[] = {"airspeed", "alpha", "beta", "p",   "q",     "r",   "ax",
+                              "ay",       "az",    "roll", "pitch", "yaw", "altitude"};
+    for (const char* c : channels) {
+      faults += std::string("  - {sensor: ") + c + ", kind: stuck, start_s: 1}\n";
+    }
+    for (const char* s : {"aileron1", "aileron2", "elevator1", "rudder"}) {
+      faults += std::string("  - {surface: ") + s + ", kind: floating, start_s: 1}\n";
+    }
+    CHECK_THAT(error_of(faults).message(), Contains("more than 16 faults begin or end at step 200"));
+  }
+}

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: MIT
+// Whole scenarios with sensor faults, redundant sensors, fault events (and the default
+// scenario's fingerprint, which they must not change), in one process.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "components/config/scenario.h"
+#include "components/simulation.h"
+
+using namespace fdisim;
+
+namespace {
+
+config::Scenario scenario(const std::string& file) {
+  return config::load_scenario(std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + file);
+}
+
+struct TempDir {
+  std::filesystem::path path;
+  TempDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "fdisim-pf-XXXXXX").string();
+    REQUIRE(mkdtemp(pattern.data()) != nullptr);
+    path = pattern;
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+};
+
+std::vector<std::string> lines_of(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+SCENARIO("the default scenario keeps its fingerprint") {
+  // A regression anchor for the whole team: no wind, no sensor faults, no redundant sensors
+  // and no faults must leave every published sample (and the run id) as they were.
+  RunOptions options;
+  const RunResult r = run_in_process(scenario("straight-and-level.yaml"), options);
+  CHECK(r.fingerprint == 0x30fd9ff1a7beeaefull);
+}
+
+SCENARIO("sensor faults and redundant gyros are recorded with their ground truth") {
+  const TempDir dir;
+  RunOptions options;
+  options.record_dir = dir.path.string();
+  const RunResult r = run_in_process(scenario("redundant-gyros.yaml"), options);
+  CHECK(r.metrics.max_abs_altitude_error_m < 3.0);  // the faults are on redundant gyros only
+
+  const std::vector<std::string> events = lines_of(dir.path / "fault_events.csv");
+  REQUIRE(events.size() == 3);
+  CHECK(events[0] == "t_s,step,fault_index,target_type,target,kind,event");
+  CHECK(events[1] == "4.5,900,0,sensor,p2,signal,began");
+  CHECK(events[2] == "30,6000,1,sensor,r2,hard_failure,began");
+
+  const std::vector<std::string> redundant = lines_of(dir.path / "redundant_sensor_readings.csv");
+  REQUIRE(redundant.size() > 100);
+  CHECK(redundant[0] == "t_s,step,p2_radps,r2_radps");
+  // Rupp's h_f(t) = 0.5 + 0.5 sin(2t) replaces p2 from 4.5 s: at t = 10 s exactly.
+  for (const std::string& line : redundant) {
+    if (line.rfind("10,2000,", 0) != 0) continue;
+    std::stringstream fields(line.substr(8));
+    double p2 = 0.0;
+    fields >> p2;
+    CHECK(p2 == Approx(0.5 + 0.5 * std::sin(20.0)).epsilon(1e-12));
+  }
+  const std::vector<std::string> truth = lines_of(dir.path / "sensor_fault_truth.csv");
+  REQUIRE(truth.size() > 100);
+  CHECK_THAT(truth[0], Catch::Contains("p2_fault_kind,r2_fault_kind,airspeed_fault_error"));
+}
+
+SCENARIO("the sensor-fault catalogue flies through its faults") {
+  const RunResult r = run_in_process(scenario("sensor-faults.yaml"), RunOptions{});
+  // The last fault, an endless altitude drift of 0.5 m/s from 210 s, takes the aircraft
+  // 15 m down by the end; the others hardly move it.
+  CHECK(r.metrics.max_abs_altitude_error_m < 20.0);
+  CHECK(r.metrics.max_abs_airspeed_error_mps < 3.0);
+}
