@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "components/runtime/component.h"
 #include <string>
 #include <vector>
 
+#include "components/runtime/component.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
 #include "plant/aircraft_plant.h"
+#include "plant/fault_events.h"
 
 namespace fdisim::components {
 
@@ -15,10 +16,13 @@ namespace fdisim::components {
 /// Consumes actuator_commands (previous step: the loop's delayed edge; optional, the trim
 /// commands are held without an autopilot) and excitation.<name> of each exciting diagnoser
 /// (previous step), added to the named surface's command. Produces aircraft_state,
-/// surface_deflections, fault_truth at every step it runs.
+/// surface_deflections, fault_truth at every step it runs; fault_events at every step when the
+/// scenario has faults (surface or sensor: the whole schedule), wind when it has wind (neither
+/// is declared otherwise, so that a plain run's fingerprint is unchanged).
 class PlantComponent final : public runtime::Component {
  public:
   PlantComponent(plant::AircraftPlant::Params params, int rate_divider = 1,
+                 plant::FaultEventSchedule::Params fault_schedule = {},
                  std::vector<std::string> excitation_sources = {});
 
   void connect(runtime::Ports& ports) override;
@@ -30,9 +34,14 @@ class PlantComponent final : public runtime::Component {
   runtime::Output<msg::AircraftState> state_out_;
   runtime::Output<msg::SurfaceDeflections> surfaces_out_;
   runtime::Output<msg::FaultTruth> faults_out_;
+  runtime::Output<msg::FaultEvents> events_out_;
+  runtime::Output<msg::Wind> wind_out_;
 
   plant::AircraftPlant plant_;
+  plant::FaultEventSchedule schedule_;
   std::vector<std::string> excitation_sources_;
+  msg::FaultEvents events_msg_;
+  msg::Wind wind_msg_;
   plant::AircraftPlant::Input held_;     // the command in force (zero-order hold)
   plant::AircraftPlant::Input applied_;  // held_ plus the excitations in force
   msg::AircraftState state_msg_;
