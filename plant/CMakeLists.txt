@@ -6,6 +6,7 @@ add_library(fdisim_plant STATIC
   aircraft_params.cpp
   aircraft_plant.cpp
   dryden_filter.cpp
+  linearize.cpp
   random.cpp
   rigid_body_state.cpp
   sensor_suite.cpp

@@ -4,6 +4,7 @@ fdisim_add_test(test_plant
     actuator_test.cpp
     aircraft_model_test.cpp
     aircraft_params_test.cpp
+    linearize_test.cpp
     random_test.cpp
     rigid_body_test.cpp
     sensor_suite_test.cpp
