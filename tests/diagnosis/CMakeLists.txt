@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: MIT
 # Unit tests of the FDI schemes, one subfolder per scheme, without middleware.
+add_subdirectory(sfdi)

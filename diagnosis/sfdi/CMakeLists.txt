@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: MIT
+# SFDI observer (Ariola et al., AMCS 2015). Eigen and plant/ only.
+add_library(fdisim_sfdi STATIC
+  dare.cpp
+  decimator.cpp
+  decision.cpp
+  discretize.cpp
+  model_uncertainty.cpp
+  observer_gain.cpp
+  observer_model.cpp
+  sfdi_observer.cpp
+  weight_tuner.cpp
+  weights_file.cpp)
+target_link_libraries(fdisim_sfdi PUBLIC fdisim_plant Eigen3::Eigen PRIVATE fdisim_options)
+target_include_directories(fdisim_sfdi PUBLIC ${PROJECT_SOURCE_DIR})

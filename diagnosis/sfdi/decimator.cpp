@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+#include "diagnosis/sfdi/decimator.h"
+
+#include <stdexcept>
+
+namespace fdisim::diagnosis::sfdi {
+
+Decimator::Decimator(int factor) : factor_(factor) {
+  if (factor < 1) throw std::invalid_argument("sfdi.decimation_factor must be >= 1");
+}
+
+bool Decimator::add(const SfdiObserver::Input& s) {
+  if (count_ == 0) {
+    sum_ = s;
+  } else {
+    sum_.y_m += s.y_m;
+    if (sum_.deflection_rad.size() == s.deflection_rad.size()) {
+      sum_.deflection_rad += s.deflection_rad;
+    } else {
+      // A malformed sample poisons the period; the observer reports it as invalid.
+      sum_.deflection_rad.resize(0);
+    }
+    sum_.throttle += s.throttle;
+  }
+  if (++count_ < factor_) return false;
+  const double inv = 1.0 / factor_;
+  out_.y_m = sum_.y_m * inv;
+  out_.deflection_rad = sum_.deflection_rad * inv;
+  out_.throttle = sum_.throttle * inv;
+  count_ = 0;
+  return true;
+}
+
+}  // namespace fdisim::diagnosis::sfdi

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+#include "diagnosis/sfdi/decision.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace fdisim::diagnosis::sfdi {
+
+MovingAverage::MovingAverage(int window) : window_(window) {
+  if (window < 1 || window > kMaxWindow) {
+    std::ostringstream msg;
+    msg << "sfdi.moving_average_window must be in [1, " << kMaxWindow << "], found " << window;
+    throw std::invalid_argument(msg.str());
+  }
+}
+
+OutputVector MovingAverage::step(const OutputVector& x) {
+  buffer_[static_cast<std::size_t>(next_)] = x;
+  next_ = (next_ + 1) % window_;
+  if (count_ < window_) ++count_;
+  OutputVector sum = OutputVector::Zero();
+  for (int i = 0; i < count_; ++i) sum += buffer_[static_cast<std::size_t>(i)];
+  return sum / static_cast<double>(count_);
+}
+
+DecisionLogic::DecisionLogic(Params params) : params_(std::move(params)) {
+  if (!(params_.threshold > 0.0) || !std::isfinite(params_.threshold)) {
+    throw std::invalid_argument("sfdi.threshold must be > 0 and finite");
+  }
+  if (params_.consecutive < 1) throw std::invalid_argument("sfdi.consecutive must be >= 1");
+  if (!((params_.weights.L.array() > 0.0).all() && params_.weights.L.allFinite())) {
+    throw std::invalid_argument("sfdi.weights.L must be > 0 and finite (SFDI Eq. 10: L_i > 0)");
+  }
+}
+
+const DecisionLogic::Output& DecisionLogic::step(const OutputVector& filtered_residual) {
+  out_.weighted = params_.weights.L.cwiseProduct(filtered_residual);
+  int fired = -1;
+  for (int i = 0; i < kOutputs; ++i) {
+    int& run = out_.run_length[static_cast<std::size_t>(i)];
+    // A NaN residual never counts as an exceedance (and breaks a run).
+    run = std::abs(out_.weighted[i]) > params_.threshold ? run + 1 : 0;
+    if (run >= params_.consecutive &&
+        (fired < 0 || std::abs(out_.weighted[i]) > std::abs(out_.weighted[fired]))) {
+      fired = i;
+    }
+  }
+  if (params_.latch && out_.fault_detected) return out_;
+  out_.fault_detected = fired >= 0;
+  out_.isolated = fired;
+  return out_;
+}
+
+}  // namespace fdisim::diagnosis::sfdi

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "diagnosis/sfdi/observer_model.h"
+
+namespace fdisim::diagnosis::sfdi {
+
+/// Weights L_i = 1 / gamma_i of SFDI Eq. (10), one per output channel in y order.
+struct SfdiWeights {
+  OutputVector L = OutputVector::Ones();
+};
+
+/// Moving average over the last `window` samples of each channel (SFDI Sec. 5.1). Until the
+/// window is full, the mean of the samples seen so far. Kept as a ring buffer with a running
+/// sum recomputed from the buffer each step (no drift of a running sum over long runs).
+class MovingAverage {
+ public:
+  static constexpr int kMaxWindow = 64;
+  explicit MovingAverage(int window);  // 1 <= window <= kMaxWindow
+  OutputVector step(const OutputVector& x);
+  int window() const { return window_; }
+
+ private:
+  int window_;
+  int count_ = 0;
+  int next_ = 0;
+  std::array<OutputVector, kMaxWindow> buffer_{};
+};
+
+/// SFDI Sec. 5.1 decision making: weighted residual w_i = L_i r_bar_i against the threshold 1;
+/// a channel fires when |w_i| > threshold for `consecutive` samples in a row; the fault is
+/// isolated to the channel that fires (of several at once, the larger |w_i|). With `latch`,
+/// detection and isolation hold once declared (a drifting fault would otherwise, through the
+/// closed loop, make other channels fire later).
+class DecisionLogic {
+ public:
+  struct Params {
+    SfdiWeights weights;
+    double threshold = 1.0;  ///< SFDI Sec. 5.2: set to 1
+    int consecutive = 5;     ///< SFDI Sec. 5.1: five consecutive samples
+    bool latch = true;
+  };
+  struct Output {
+    OutputVector weighted = OutputVector::Zero();  ///< L_i r_bar_i
+    std::array<int, kOutputs> run_length{};        ///< consecutive samples above threshold
+    bool fault_detected = false;
+    int isolated = -1;  ///< channel index in y order, -1 none
+  };
+
+  explicit DecisionLogic(Params params);  // validates
+  const Output& step(const OutputVector& filtered_residual);
+  const Output& output() const { return out_; }
+  const Params& params() const { return params_; }
+
+ private:
+  Params params_;
+  Output out_;
+};
+
+}  // namespace fdisim::diagnosis::sfdi

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+#include "diagnosis/sfdi/observer_model.h"
+
+#include <utility>
+
+namespace fdisim::diagnosis::sfdi {
+
+using plant::EulerState;
+
+ObserverModel::ObserverModel(plant::AircraftParams params, const plant::TrimPoint& trim)
+    : model_(std::move(params)), trim_(trim), trim_full_(plant::euler_state_of(trim.state)) {}
+
+ObserverState ObserverModel::trim_state() const { return trim_full_.head<kObserverStates>(); }
+
+plant::ControlState ObserverModel::trim_controls() const {
+  plant::ControlState u;
+  u.deflection_rad = trim_.deflection_rad;
+  u.throttle = trim_.throttle;
+  return u;
+}
+
+plant::EulerStateVector ObserverModel::full_state(const ObserverState& x) const {
+  plant::EulerStateVector z = trim_full_;
+  z.head<kObserverStates>() = x;
+  return z;
+}
+
+ObserverState ObserverModel::derivative(const ObserverState& x, const plant::ControlState& u) const {
+  return plant::euler_state_derivative(model_, full_state(x), u, Eigen::Vector3d::Zero())
+      .head<kObserverStates>();
+}
+
+OutputVector ObserverModel::output(const ObserverState& x, const plant::ControlState& u) const {
+  const plant::EulerStateVector z = full_state(x);
+  const plant::RigidBodyState rb = plant::rigid_body_state_of(z);
+  const plant::AirData air = model_.air_data(rb, Eigen::Vector3d::Zero());  // SFDI Eq. (1)
+  const Eigen::Vector3d f = model_.specific_force_B(model_.forces_moments(rb, u, air));
+  OutputVector y;
+  y << air.airspeed_mps, air.alpha_rad, air.beta_rad, x[3], x[4], x[5], f.x(), f.y(), f.z();
+  return y;
+}
+
+ObserverState ObserverModel::propagate(const ObserverState& x, const plant::ControlState& u,
+                                       double dt_s, int substeps) const {
+  const double h = dt_s / substeps;
+  ObserverState y = x;
+  for (int i = 0; i < substeps; ++i) {
+    const ObserverState k1 = derivative(y, u);
+    const ObserverState k2 = derivative(y + 0.5 * h * k1, u);
+    const ObserverState k3 = derivative(y + 0.5 * h * k2, u);
+    const ObserverState k4 = derivative(y + h * k3, u);
+    y = y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  return y;
+}
+
+plant::LinearModel ObserverModel::linearize() const {
+  plant::LinearizationOptions opt;
+  opt.states = {EulerState::u, EulerState::v, EulerState::w,   EulerState::p,
+                EulerState::q, EulerState::r, EulerState::phi, EulerState::theta};
+  opt.outputs = plant::sfdi_outputs();
+  return plant::linearize(model_, trim_.state, trim_controls(), opt);
+}
+
+}  // namespace fdisim::diagnosis::sfdi

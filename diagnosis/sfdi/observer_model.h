@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <Eigen/Core>
+
+#include "plant/aircraft_model.h"
+#include "plant/linearize.h"
+#include "plant/trim.h"
+
+namespace fdisim::diagnosis::sfdi {
+
+inline constexpr int kObserverStates = 8;  ///< u v w p q r phi theta
+inline constexpr int kOutputs = 9;         ///< SFDI Eq. (5): V alpha beta p q r ax ay az
+using ObserverState = Eigen::Matrix<double, kObserverStates, 1>;
+using OutputVector = Eigen::Matrix<double, kOutputs, 1>;
+
+/// The diagnoser's nonlinear model f, h of SFDI Eq. (6) with w = 0, on the states the outputs
+/// see: (u v w p q r phi theta). Heading and position are held at the trim values: without
+/// wind the forces do not depend on them (and they are unobservable from y, so a Kalman
+/// design on the 12 states would carry undamped modes).
+class ObserverModel {
+ public:
+  ObserverModel(plant::AircraftParams params, const plant::TrimPoint& trim);
+
+  const plant::AircraftModel& aircraft() const { return model_; }
+  const plant::TrimPoint& trim() const { return trim_; }
+  ObserverState trim_state() const;
+  plant::ControlState trim_controls() const;
+
+  /// SFDI Eq. (6a) with w = 0 (Eq. 2a-2c).
+  ObserverState derivative(const ObserverState& x, const plant::ControlState& u) const;
+  /// SFDI Eq. (6b)/(5).
+  OutputVector output(const ObserverState& x, const plant::ControlState& u) const;
+  /// x(t + dt) by `substeps` RK4 steps with u held.
+  ObserverState propagate(const ObserverState& x, const plant::ControlState& u, double dt_s,
+                          int substeps) const;
+  /// SFDI Eq. (7) at the trim point, inputs: every surface then throttle.
+  plant::LinearModel linearize() const;
+
+ private:
+  plant::EulerStateVector full_state(const ObserverState& x) const;
+
+  plant::AircraftModel model_;
+  plant::TrimPoint trim_;
+  plant::EulerStateVector trim_full_;
+};
+
+}  // namespace fdisim::diagnosis::sfdi

@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: MIT
+#include "diagnosis/sfdi/sfdi_observer.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "diagnosis/sfdi/model_uncertainty.h"
+
+namespace fdisim::diagnosis::sfdi {
+namespace {
+
+constexpr double kMaxAttitude_rad = 1.2;  // about 69 deg
+
+[[noreturn]] void fail(const std::string& field, const std::string& expected) {
+  throw std::invalid_argument("sfdi." + field + " must be " + expected);
+}
+
+SfdiObserver::Params validated(SfdiObserver::Params p) {
+  p.aircraft.validate();
+  if (!(p.dt_s > 0.0) || !std::isfinite(p.dt_s)) fail("dt_s", "> 0 and finite");
+  if (p.substeps < 1) fail("substeps", ">= 1");
+  if (p.warmup_steps < 0) fail("warmup_steps", ">= 0");
+  if (!(p.model_uncertainty > -1.0 && p.model_uncertainty < 1.0)) {
+    fail("model_uncertainty", "in (-1, 1)");
+  }
+  if (p.gain.process_std.size() == 0 && p.gain.integrator_std.size() == 0 &&
+      p.gain.measurement_std.size() == 0) {
+    p.gain = default_gain_design(p.dt_s);
+  }
+  return p;
+}
+
+ObserverModel make_model(const SfdiObserver::Params& p) {
+  plant::AircraftParams diag = with_derivative_error(p.aircraft, p.model_uncertainty);
+  const plant::AircraftModel m(diag);
+  const plant::TrimPoint trim = plant::trim_straight_and_level(m, p.trim);
+  return ObserverModel(std::move(diag), trim);
+}
+
+DecisionLogic::Params decision_params(const SfdiObserver::Params& p) {
+  DecisionLogic::Params d;
+  d.weights = p.weights;
+  d.threshold = p.threshold;
+  d.consecutive = p.consecutive;
+  d.latch = p.latch;
+  return d;
+}
+
+}  // namespace
+
+GainDesign default_gain_design(double dt_s) {
+  const plant::SensorNoise noise;
+  GainDesign g;
+  g.measurement_std.resize(kOutputs);
+  g.measurement_std << noise.airspeed_mps, noise.alpha_rad, noise.beta_rad, noise.gyro_radps,
+      noise.gyro_radps, noise.gyro_radps, noise.accel_mps2, noise.accel_mps2, noise.accel_mps2;
+  // Process noise: turbulence and model error act as unknown forces and moments. Chosen
+  // small, so that the model (driven by the measured deflections) rather than the states
+  // explains the outputs and a sensor fault charges its own integrator (less coupling);
+  // tuned with the offline experiments of tests/diagnosis/sfdi (README there).
+  g.process_std.resize(kObserverStates);
+  g.process_std << 0.3, 0.3, 0.3, 0.015, 0.015, 0.015, 0.001, 0.001;
+  Eigen::VectorXd T_s(kOutputs);  // bias time constants [s]
+  T_s << 8.0, 1.0, 2.0, 1.0, 0.5, 1.0, 0.3, 0.3, 0.2;
+  g.integrator_std = g.measurement_std.cwiseProduct(
+      (std::sqrt(dt_s) * T_s.cwiseInverse()));
+  return g;
+}
+
+OutputVector measured_outputs(const plant::SensorReadings& r) {
+  OutputVector y;
+  y << r.airspeed_mps, r.alpha_rad, r.beta_rad, r.gyro_B_radps, r.accel_B_mps2;
+  return y;
+}
+
+std::vector<std::string> SfdiObserver::channel_names() {
+  std::vector<std::string> names;
+  for (plant::OutputChannel c : plant::sfdi_outputs()) names.push_back(plant::name_of(c));
+  return names;
+}
+
+SfdiObserver::SfdiObserver(Params params)
+    : params_(validated(std::move(params))),
+      model_(make_model(params_)),
+      gain_(design_observer_gain(model_.linearize(), params_.dt_s, params_.gain, params_.variant)),
+      average_(params_.moving_average_window),
+      decision_(decision_params(params_)),
+      x_hat_(model_.trim_state()) {
+  if (!(gain_.closed_loop_radius < 1.0)) {
+    std::ostringstream msg;
+    msg << "sfdi.gain: the designed observer is not stable (spectral radius "
+        << gain_.closed_loop_radius << ")";
+    throw std::invalid_argument(msg.str());
+  }
+}
+
+const SfdiObserver::Output& SfdiObserver::step(const Input& in) {
+  const int n_surfaces = static_cast<int>(params_.aircraft.surfaces.size());
+  ++out_.steps;
+  out_.valid = !out_.diverged && in.y_m.allFinite() && in.deflection_rad.size() == n_surfaces &&
+               in.deflection_rad.allFinite() && std::isfinite(in.throttle);
+  if (!out_.valid) return out_;  // hold everything; the step is reported as invalid
+
+  plant::ControlState u;
+  u.deflection_rad = in.deflection_rad;
+  u.throttle = in.throttle;
+  const ObserverState x_prior = model_.propagate(x_hat_, u, params_.dt_s, params_.substeps);
+  out_.y_hat = model_.output(x_prior, u);  // SFDI Eq. (9c)
+  const bool kfi = params_.variant == ObserverVariant::kfi;
+  // Innovation: y_m - (y_hat + y_I), minus the bracket of SFDI Eq. (9e) / (8c).
+  const OutputVector e = kfi ? OutputVector(in.y_m - out_.y_hat - x_I_) : OutputVector(in.y_m - out_.y_hat);
+  const Eigen::VectorXd dz = gain_.K * e;
+  const ObserverState x_next = x_prior + dz.head<kObserverStates>();  // SFDI Eq. (9a) / (8a)
+  // Past +-kMaxAttitude_rad in roll or pitch the linear gain no longer describes the model
+  // (and Eq. 2c nears its singularity): the estimate has diverged. Report it and hold.
+  if (!(x_next.allFinite() && dz.allFinite() && std::abs(x_next[6]) < kMaxAttitude_rad &&
+        std::abs(x_next[7]) < kMaxAttitude_rad)) {
+    out_.diverged = true;
+    out_.valid = false;
+    return out_;
+  }
+  x_hat_ = x_next;
+  if (kfi) {
+    x_I_ += dz.tail<kOutputs>();  // SFDI Eq. (9b)
+    out_.residual = x_I_;         // SFDI Eq. (9d): y_I is the residual
+  } else {
+    out_.residual = -e;  // SFDI Sec. 3: e = y_hat - y_m
+  }
+
+  out_.filtered = average_.step(out_.residual);  // SFDI Sec. 5.1
+  if (out_.steps <= params_.warmup_steps) return out_;
+  const DecisionLogic::Output& d = decision_.step(out_.filtered);
+  out_.weighted = d.weighted;
+  out_.fault_detected = d.fault_detected;
+  out_.isolated = d.isolated;
+  return out_;
+}
+
+std::vector<std::string> SfdiObserver::signal_names() const {
+  std::vector<std::string> names;
+  const std::vector<std::string> ch = channel_names();
+  for (const char* group : {"y_hat", "residual", "filtered", "weighted"}) {
+    for (const std::string& c : ch) names.push_back(std::string(group) + "." + c);
+  }
+  names.push_back("fault_detected");
+  names.push_back("isolated");
+  names.push_back("valid");
+  names.push_back("diverged");
+  return names;
+}
+
+std::vector<double> SfdiObserver::values() const {
+  std::vector<double> v;
+  for (const OutputVector* x : {&out_.y_hat, &out_.residual, &out_.filtered, &out_.weighted}) {
+    for (int i = 0; i < kOutputs; ++i) v.push_back((*x)[i]);
+  }
+  v.push_back(out_.fault_detected ? 1.0 : 0.0);
+  v.push_back(static_cast<double>(out_.isolated));
+  v.push_back(out_.valid ? 1.0 : 0.0);
+  v.push_back(out_.diverged ? 1.0 : 0.0);
+  return v;
+}
+
+}  // namespace fdisim::diagnosis::sfdi

@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// SFDI observer of Ariola, Mattei, Notaro, Corraro, Sollazzo, "An SFDI observer-based scheme
+// for a general aviation aircraft" (AMCS 2015): one extended observer on the nominal nonlinear
+// model, augmented with an integrator per output (Eq. 9; Eq. 8 without them as the KF
+// variant), a constant steady-state Kalman gain designed on the model linearised at trim
+// (Eq. 7), and the decision making of Sec. 5.1 (10-point moving average, weights of Eq. 10,
+// threshold 1, five consecutive samples).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "diagnosis/sfdi/decision.h"
+#include "diagnosis/sfdi/observer_gain.h"
+#include "diagnosis/sfdi/observer_model.h"
+#include "plant/sensor_suite.h"
+
+namespace fdisim::diagnosis::sfdi {
+
+/// Gain design defaults for the SMAC-FDI aircraft and the sensor noise of SMAC-FDI Table 1
+/// (plant::SensorNoise defaults), for an observer step dt_s. The integrator random walk of
+/// output i is sigma_i sqrt(dt) / T_i, which gives the bias estimate a time constant of about
+/// T_i when the other states are well known.
+GainDesign default_gain_design(double dt_s);
+
+/// y_m of SFDI Eq. (5) from one step of sensor readings: (V alpha beta p q r ax ay az).
+OutputVector measured_outputs(const plant::SensorReadings& readings);
+
+/// The whole diagnoser, stepped at its own dt.
+///
+/// Step (a discrete steady-state EKF with constant gain, the sampled form of Eq. 9):
+///   x_hat^-  = x_hat_{k-1} propagated by the nominal model over dt with u_k held    (9a)
+///   e_k      = y_m,k - (h(x_hat^-, u_k) + y_I,k-1)                                 (9c, 9e)
+///   x_hat_k  = x_hat^- + K1 e_k,  y_I,k = y_I,k-1 + K2 e_k                         (9a, 9b, 9d)
+/// (K = minus the paper's K: the paper's correction multiplies y_hat + y_I - y_m.)
+/// KF variant (Eq. 8): no y_I; the residual is y_hat - y_m = -e_k.
+/// The residual r_k (y_I or y_hat - y_m) goes through the decision logic.
+class SfdiObserver {
+ public:
+  struct Params {
+    plant::AircraftParams aircraft;  ///< the nominal aircraft
+    /// Relative error on the diagnoser's stability and control derivatives (its model copy).
+    double model_uncertainty = 0.0;
+    plant::TrimRequest trim;  ///< where the model is linearised and the observer starts
+    double dt_s = 0.1;        ///< SFDI Sec. 5.1: 0.1 s
+    int substeps = 2;         ///< RK4 steps per dt for the model propagation
+    ObserverVariant variant = ObserverVariant::kfi;
+    GainDesign gain;  ///< empty vectors: default_gain_design(dt_s)
+    SfdiWeights weights;
+    int moving_average_window = 10;  ///< SFDI Sec. 5.1
+    double threshold = 1.0;
+    int consecutive = 5;
+    bool latch = true;
+    /// Observer steps before the decision logic is armed: the start-up transient (observer
+    /// started at the diagnoser's own trim) is neither tuned on nor judged.
+    int warmup_steps = 100;
+  };
+
+  struct Input {
+    OutputVector y_m = OutputVector::Zero();  ///< measured outputs, Eq. (5)
+    /// Measured surface deflections [rad] and throttle [-] over the step just ended (their
+    /// mean over (t_{k-1}, t_k] when decimated, else the sample at t_k); the model is
+    /// propagated over that interval with them held.
+    plant::SurfaceVector deflection_rad;
+    double throttle = 0.0;
+  };
+
+  struct Output {
+    std::int64_t steps = 0;
+    bool valid = true;  ///< false when this step's input was unusable (state held)
+    /// The estimate left the range the constant gain was designed for (roll or pitch beyond
+    /// about 69 deg, or not finite); latched, every later step is invalid. A large lateral
+    /// fault (ay, beta) can cause it after it has been detected.
+    bool diverged = false;
+    bool fault_detected = false;
+    int isolated = -1;  ///< channel in y order, -1 none
+    OutputVector y_hat = OutputVector::Zero();     ///< h(x_hat^-, u_k)
+    OutputVector residual = OutputVector::Zero();  ///< y_I (KFI) or y_hat - y_m (KF)
+    OutputVector filtered = OutputVector::Zero();  ///< moving average of residual
+    OutputVector weighted = OutputVector::Zero();  ///< L_i * filtered
+  };
+
+  explicit SfdiObserver(Params params);  // validates, trims, linearises, designs the gain
+
+  const Output& step(const Input& in);
+
+  /// Names of the signals, in the order of values(): y_hat.*, residual.*, filtered.*,
+  /// weighted.* per channel, then fault_detected, isolated, valid, diverged.
+  std::vector<std::string> signal_names() const;
+  std::vector<double> values() const;
+  /// Channel names in y order (V alpha beta p q r ax ay az).
+  static std::vector<std::string> channel_names();
+
+  const Params& params() const { return params_; }
+  const ObserverModel& model() const { return model_; }
+  const ObserverGain& gain() const { return gain_; }
+  const ObserverState& state_estimate() const { return x_hat_; }
+  const OutputVector& integrators() const { return x_I_; }
+  const Output& output() const { return out_; }
+
+ private:
+  Params params_;
+  ObserverModel model_;
+  ObserverGain gain_;
+  MovingAverage average_;
+  DecisionLogic decision_;
+  ObserverState x_hat_;
+  OutputVector x_I_ = OutputVector::Zero();
+  Output out_;
+};
+
+}  // namespace fdisim::diagnosis::sfdi

@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+
+#include <sstream>
+
+#include "diagnosis/sfdi/decimator.h"
+#include "diagnosis/sfdi/decision.h"
+#include "diagnosis/sfdi/weight_tuner.h"
+#include "diagnosis/sfdi/weights_file.h"
+#include "plant/random.h"
+
+using namespace fdisim::diagnosis::sfdi;
+
+namespace {
+
+OutputVector on_channel(int i, double value) {
+  OutputVector x = OutputVector::Zero();
+  x[i] = value;
+  return x;
+}
+
+}  // namespace
+
+SCENARIO("The moving average covers the last ten samples", "[sfdi][decision]") {
+  MovingAverage avg(10);
+  OutputVector last;
+  for (int k = 1; k <= 15; ++k) last = avg.step(OutputVector::Constant(k));
+  CHECK(last[0] == Approx((6.0 + 15.0) / 2.0));  // mean of 6..15
+  MovingAverage fresh(10);
+  CHECK(fresh.step(OutputVector::Constant(4.0))[3] == Approx(4.0));
+  CHECK_THROWS_AS(MovingAverage(0), std::invalid_argument);
+}
+
+SCENARIO("A fault is declared after five consecutive samples above the threshold",
+         "[sfdi][decision]") {
+  DecisionLogic::Params p;
+  p.weights.L = OutputVector::Constant(2.0);  // threshold 1 on L r: r > 0.5 exceeds
+  GIVEN("channel q above threshold for four samples, one below, then five") {
+    DecisionLogic d(p);
+    for (int k = 0; k < 4; ++k) CHECK_FALSE(d.step(on_channel(4, 0.6)).fault_detected);
+    CHECK(d.output().run_length[4] == 4);
+    CHECK_FALSE(d.step(on_channel(4, 0.4)).fault_detected);
+    CHECK(d.output().run_length[4] == 0);
+    for (int k = 0; k < 4; ++k) CHECK_FALSE(d.step(on_channel(4, -0.6)).fault_detected);
+    THEN("the fifth consecutive sample declares it, isolated to q") {
+      const DecisionLogic::Output& o = d.step(on_channel(4, -0.6));
+      CHECK(o.fault_detected);
+      CHECK(o.isolated == 4);
+      CHECK(o.weighted[4] == Approx(-1.2));
+    }
+    AND_THEN("it is latched: later samples on another channel do not change it") {
+      for (int k = 0; k < 5; ++k) d.step(on_channel(4, -0.6));
+      for (int k = 0; k < 10; ++k) d.step(on_channel(7, 3.0));
+      CHECK(d.output().isolated == 4);
+    }
+  }
+  GIVEN("exactly the threshold") {
+    DecisionLogic d(p);
+    for (int k = 0; k < 10; ++k) d.step(on_channel(0, 0.5));
+    THEN("it does not exceed it") { CHECK_FALSE(d.output().fault_detected); }
+  }
+  GIVEN("two channels firing on the same sample") {
+    DecisionLogic d(p);
+    OutputVector x = OutputVector::Zero();
+    x[1] = 0.7;
+    x[8] = -0.9;
+    for (int k = 0; k < 5; ++k) d.step(x);
+    THEN("the larger weighted residual is isolated") { CHECK(d.output().isolated == 8); }
+  }
+  GIVEN("no latch") {
+    p.latch = false;
+    DecisionLogic d(p);
+    for (int k = 0; k < 5; ++k) d.step(on_channel(2, 0.6));
+    CHECK(d.output().fault_detected);
+    d.step(on_channel(2, 0.0));
+    CHECK_FALSE(d.output().fault_detected);
+    CHECK(d.output().isolated == -1);
+  }
+  p.weights.L[3] = 0.0;
+  CHECK_THROWS_AS(DecisionLogic(p), std::invalid_argument);
+}
+
+SCENARIO("The LP weights of Eq. (10) on synthetic residuals", "[sfdi][lp]") {
+  GIVEN("residuals with a known peak on each channel") {
+    WeightTuner t;
+    fdisim::plant::RandomStream rng(3);
+    OutputVector peak;
+    peak << 2.0, 0.05, 0.04, 0.01, 0.02, 0.03, 0.5, 0.25, 0.125;
+    for (int k = 0; k < 1000; ++k) {
+      OutputVector r;
+      for (int i = 0; i < kOutputs; ++i) r[i] = peak[i] * (2.0 * rng.uniform() - 1.0) * 0.9;
+      t.add(r);
+    }
+    t.add(-peak);  // the worst sample, negative
+    const SfdiWeights w = t.solve(1.0);
+    THEN("L_i is the supremum 1 / max |r_i| and every sample is feasible") {
+      for (int i = 0; i < kOutputs; ++i) CHECK(w.L[i] == Approx(1.0 / peak[i]));
+      CHECK(t.samples() == 1001);
+    }
+    THEN("a margin scales the weights into the open feasible set") {
+      const SfdiWeights m = t.solve(0.8);
+      for (int i = 0; i < kOutputs; ++i) {
+        CHECK(m.L[i] * peak[i] == Approx(0.8));
+        CHECK(m.L[i] * peak[i] < 1.0);
+      }
+    }
+    THEN("merging another run takes the larger peaks") {
+      WeightTuner other;
+      other.add(2.0 * peak);
+      t.merge(other);
+      CHECK(t.solve(1.0).L[0] == Approx(0.25));
+    }
+  }
+  GIVEN("a channel that never moved") {
+    WeightTuner t;
+    t.add(on_channel(0, 1.0));
+    THEN("Eq. (10) is unbounded and the tuner says so") { CHECK_THROWS_AS(t.solve(0.9), std::logic_error); }
+  }
+  CHECK_THROWS_AS(WeightTuner().solve(0.9), std::logic_error);
+}
+
+SCENARIO("The weights file round-trips and rejects bad input", "[sfdi][lp]") {
+  SfdiWeights w;
+  for (int i = 0; i < kOutputs; ++i) w.L[i] = 1.0 / (3.0 + i);
+  std::stringstream s;
+  write_weights(s, w, "tuned on\ntwo runs");
+  const SfdiWeights r = read_weights(s);
+  for (int i = 0; i < kOutputs; ++i) CHECK(r.L[i] == w.L[i]);
+  std::istringstream wrong_name("sfdi-weights 1\nV 1\nbeta 2\n");
+  CHECK_THROWS_WITH(read_weights(wrong_name), Catch::Contains("line 3") && Catch::Contains("alpha"));
+  std::istringstream short_file("sfdi-weights 1\nV 1\n");
+  CHECK_THROWS_AS(read_weights(short_file), std::runtime_error);
+  std::istringstream no_header("V 1\n");
+  CHECK_THROWS_AS(read_weights(no_header), std::runtime_error);
+}
+
+SCENARIO("The decimator averages each observer period", "[sfdi][decision]") {
+  Decimator d(4);
+  SfdiObserver::Input in;
+  in.deflection_rad = fdisim::plant::SurfaceVector::Zero(2);
+  for (int k = 1; k <= 3; ++k) {
+    in.y_m = OutputVector::Constant(k);
+    in.throttle = k;
+    CHECK_FALSE(d.add(in));
+  }
+  in.y_m = OutputVector::Constant(10.0);
+  in.throttle = 10.0;
+  REQUIRE(d.add(in));
+  CHECK(d.output().y_m[5] == Approx(4.0));
+  CHECK(d.output().throttle == Approx(4.0));
+  in.y_m = OutputVector::Constant(1.0);
+  CHECK_FALSE(d.add(in));  // a new period starts
+}
