@@ -12,9 +12,8 @@ namespace {
 
 constexpr std::array<const char*, kEulerStates> kStateNames = {
     "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "north", "east", "down"};
-constexpr std::array<const char*, 13> kOutputNames = {"V",  "alpha", "beta", "p",     "q",
-                                                      "r",  "ax",    "ay",   "az",    "phi",
-                                                      "theta", "psi", "altitude"};
+constexpr std::array<const char*, 13> kOutputNames = {
+    "V", "alpha", "beta", "p", "q", "r", "ax", "ay", "az", "phi", "theta", "psi", "altitude"};
 
 int index_of(EulerState s) { return static_cast<int>(s); }
 
@@ -78,22 +77,32 @@ double output_value(const AircraftModel& model, const EulerStateVector& z, const
   const RigidBodyState x = rigid_body_state_of(z);
   const AirData air = model.air_data(x, wind_N_mps);  // SFDI Eq. (1a)-(1c)
   switch (channel) {
-    case OutputChannel::airspeed: return air.airspeed_mps;
-    case OutputChannel::alpha: return air.alpha_rad;
-    case OutputChannel::beta: return air.beta_rad;
-    case OutputChannel::p: return z[3];
-    case OutputChannel::q: return z[4];
-    case OutputChannel::r: return z[5];
+    case OutputChannel::airspeed:
+      return air.airspeed_mps;
+    case OutputChannel::alpha:
+      return air.alpha_rad;
+    case OutputChannel::beta:
+      return air.beta_rad;
+    case OutputChannel::p:
+      return z[3];
+    case OutputChannel::q:
+      return z[4];
+    case OutputChannel::r:
+      return z[5];
     case OutputChannel::ax:
     case OutputChannel::ay:
     case OutputChannel::az: {
       const Eigen::Vector3d f = model.specific_force_B(model.forces_moments(x, u, air));
       return f[static_cast<int>(channel) - static_cast<int>(OutputChannel::ax)];
     }
-    case OutputChannel::phi: return z[6];
-    case OutputChannel::theta: return z[7];
-    case OutputChannel::psi: return z[8];
-    case OutputChannel::altitude: return -z[11];
+    case OutputChannel::phi:
+      return z[6];
+    case OutputChannel::theta:
+      return z[7];
+    case OutputChannel::psi:
+      return z[8];
+    case OutputChannel::altitude:
+      return -z[11];
   }
   return 0.0;
 }
@@ -149,8 +158,8 @@ LinearModel linearize(const AircraftModel& model, const RigidBodyState& x0, cons
     Eigen::VectorXd out(n + p);
     for (int i = 0; i < n; ++i) out[i] = dz[index_of(options.states[static_cast<std::size_t>(i)])];
     for (int k = 0; k < p; ++k) {
-      out[n + k] =
-          output_value(model, z, u, options.wind_N_mps, options.outputs[static_cast<std::size_t>(k)]);
+      out[n + k] = output_value(model, z, u, options.wind_N_mps,
+                                options.outputs[static_cast<std::size_t>(k)]);
     }
     return out;
   };

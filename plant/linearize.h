@@ -52,10 +52,10 @@ struct LinearModel {
 /// psi and the position, which the aerodynamics do not see without wind). Inputs: every
 /// surface deflection in aircraft order [rad], then the throttle [-] if `throttle_input`.
 struct LinearizationOptions {
-  std::vector<EulerState> states = {EulerState::u,   EulerState::v,     EulerState::w,
-                                    EulerState::p,   EulerState::q,     EulerState::r,
-                                    EulerState::phi, EulerState::theta, EulerState::psi,
-                                    EulerState::north, EulerState::east, EulerState::down};
+  std::vector<EulerState> states = {EulerState::u,     EulerState::v,     EulerState::w,
+                                    EulerState::p,     EulerState::q,     EulerState::r,
+                                    EulerState::phi,   EulerState::theta, EulerState::psi,
+                                    EulerState::north, EulerState::east,  EulerState::down};
   std::vector<OutputChannel> outputs = sfdi_outputs();
   bool throttle_input = true;
   /// Central-difference step, relative: h_j = step * max(1, |z_j|).

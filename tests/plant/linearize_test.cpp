@@ -92,8 +92,8 @@ SCENARIO("The linearisation at trim matches the analytic derivatives", "[plant][
 SCENARIO("The linear model predicts a small nonlinear excursion", "[plant][linearize]") {
   const Trimmed t;
   LinearizationOptions opt;
-  opt.states = {EulerState::u, EulerState::v,   EulerState::w,    EulerState::p,
-                EulerState::q, EulerState::r,   EulerState::phi, EulerState::theta};
+  opt.states = {EulerState::u, EulerState::v, EulerState::w,   EulerState::p,
+                EulerState::q, EulerState::r, EulerState::phi, EulerState::theta};
   const LinearModel lm = linearize(t.model, t.trim.state, t.controls(), opt);
   REQUIRE(lm.A.rows() == 8);
   GIVEN("a perturbation of every kept state") {
@@ -102,7 +102,8 @@ SCENARIO("The linear model predicts a small nonlinear excursion", "[plant][linea
     const EulerStateVector z0 = euler_state_of(t.trim.state);
     EulerStateVector z = z0;
     for (int i = 0; i < 8; ++i) z[i] += dx[i];
-    const EulerStateVector dz = euler_state_derivative(t.model, z, t.controls(), Eigen::Vector3d::Zero());
+    const EulerStateVector dz =
+        euler_state_derivative(t.model, z, t.controls(), Eigen::Vector3d::Zero());
     THEN("A dx matches the nonlinear derivative to second order") {
       const Eigen::VectorXd lin = lm.A * dx;
       CHECK((dz.head<8>() - lin).cwiseAbs().maxCoeff() < 1e-3 * lin.cwiseAbs().maxCoeff() + 1e-6);
