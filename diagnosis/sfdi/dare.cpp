@@ -13,10 +13,14 @@ void check_sizes(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen
                  const Eigen::MatrixXd& R) {
   const auto n = A.rows();
   std::ostringstream msg;
-  if (A.cols() != n) msg << "A must be square, found " << A.rows() << "x" << A.cols();
-  else if (B.rows() != n) msg << "B must have " << n << " rows, found " << B.rows();
-  else if (Q.rows() != n || Q.cols() != n) msg << "Q must be " << n << "x" << n;
-  else if (R.rows() != B.cols() || R.cols() != B.cols()) msg << "R must be " << B.cols() << "x" << B.cols();
+  if (A.cols() != n)
+    msg << "A must be square, found " << A.rows() << "x" << A.cols();
+  else if (B.rows() != n)
+    msg << "B must have " << n << " rows, found " << B.rows();
+  else if (Q.rows() != n || Q.cols() != n)
+    msg << "Q must be " << n << "x" << n;
+  else if (R.rows() != B.cols() || R.cols() != B.cols())
+    msg << "R must be " << B.cols() << "x" << B.cols();
   if (!msg.str().empty()) throw std::invalid_argument("solve_dare: " + msg.str());
 }
 
@@ -39,8 +43,8 @@ DareSolution solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
   DareSolution out;
   for (int k = 0; k < max_iterations; ++k) {
     const Eigen::PartialPivLU<Eigen::MatrixXd> W(I + Gk * Hk);
-    const Eigen::MatrixXd W_A = W.solve(Ak);                  // W^-1 A_k
-    const Eigen::MatrixXd W_G = W.solve(Gk);                  // W^-1 G_k
+    const Eigen::MatrixXd W_A = W.solve(Ak);  // W^-1 A_k
+    const Eigen::MatrixXd W_G = W.solve(Gk);  // W^-1 G_k
     const Eigen::MatrixXd H_next = Hk + Ak.transpose() * Hk * W_A;
     const Eigen::MatrixXd G_next = Gk + Ak * W_G * Ak.transpose();
     Ak = Ak * W_A;

@@ -7,10 +7,10 @@ namespace fdisim::diagnosis::sfdi {
 
 /// Result of a discrete algebraic Riccati solve.
 struct DareSolution {
-  Eigen::MatrixXd X;        ///< the stabilising solution
-  int iterations = 0;       ///< doubling steps taken
-  double residual = 0.0;    ///< max |DARE(X)| entry, see dare_residual()
-  bool converged = false;   ///< relative change below the tolerance within the iteration cap
+  Eigen::MatrixXd X;       ///< the stabilising solution
+  int iterations = 0;      ///< doubling steps taken
+  double residual = 0.0;   ///< max |DARE(X)| entry, see dare_residual()
+  bool converged = false;  ///< relative change below the tolerance within the iteration cap
 };
 
 /// Solves X = A'XA - A'XB (R + B'XB)^-1 B'XA + Q (control form; the filter Riccati equation is
@@ -21,8 +21,8 @@ struct DareSolution {
 /// H_k -> X quadratically when (A, B) is stabilisable and (A, Q^1/2) detectable.
 /// Throws std::invalid_argument on inconsistent sizes or a singular R.
 DareSolution solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                        const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
-                        int max_iterations = 60, double tolerance = 1e-13);
+                        const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, int max_iterations = 60,
+                        double tolerance = 1e-13);
 
 /// Largest entry of |A'XA - X - A'XB (R + B'XB)^-1 B'XA + Q|.
 double dare_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,

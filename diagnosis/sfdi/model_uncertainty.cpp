@@ -28,8 +28,8 @@ plant::AircraftParams with_derivative_error(plant::AircraftParams params, double
     throw std::invalid_argument("sfdi.model_uncertainty must be in (-1, 1)");
   }
   const double s = 1.0 + factor;
-  for (plant::CoefficientTerms* c : {&params.CX, &params.CY, &params.CZ, &params.Cl, &params.Cm,
-                                     &params.Cn}) {
+  for (plant::CoefficientTerms* c :
+       {&params.CX, &params.CY, &params.CZ, &params.Cl, &params.Cm, &params.Cn}) {
     scale(*c, s);
   }
   for (plant::SurfaceParams& surface : params.surfaces) {

@@ -61,8 +61,7 @@ ObserverGain design_observer_gain(const plant::LinearModel& model, double dt_s,
   g.P_prior = g.dare.X;
   const Eigen::MatrixXd S = Ca * g.P_prior * Ca.transpose() + R;
   g.K = S.partialPivLu().solve(Ca * g.P_prior).transpose();  // P C' S^-1 (S symmetric)
-  const Eigen::MatrixXd closed =
-      (Eigen::MatrixXd::Identity(na, na) - g.K * Ca) * dm.Phi;
+  const Eigen::MatrixXd closed = (Eigen::MatrixXd::Identity(na, na) - g.K * Ca) * dm.Phi;
   g.closed_loop_radius = closed.eigenvalues().cwiseAbs().maxCoeff();
   return g;
 }

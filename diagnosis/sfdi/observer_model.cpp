@@ -25,7 +25,8 @@ plant::EulerStateVector ObserverModel::full_state(const ObserverState& x) const 
   return z;
 }
 
-ObserverState ObserverModel::derivative(const ObserverState& x, const plant::ControlState& u) const {
+ObserverState ObserverModel::derivative(const ObserverState& x,
+                                        const plant::ControlState& u) const {
   return plant::euler_state_derivative(model_, full_state(x), u, Eigen::Vector3d::Zero())
       .head<kObserverStates>();
 }

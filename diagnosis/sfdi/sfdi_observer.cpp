@@ -63,9 +63,8 @@ GainDesign default_gain_design(double dt_s) {
   g.process_std.resize(kObserverStates);
   g.process_std << 0.3, 0.3, 0.3, 0.015, 0.015, 0.015, 0.001, 0.001;
   Eigen::VectorXd T_s(kOutputs);  // bias time constants [s]
-  T_s << 8.0, 1.0, 2.0, 1.0, 0.5, 1.0, 0.3, 0.3, 0.2;
-  g.integrator_std = g.measurement_std.cwiseProduct(
-      (std::sqrt(dt_s) * T_s.cwiseInverse()));
+  T_s << 8.0, 1.0, 2.0, 1.0, 0.5, 1.0, 0.3, 0.1, 0.2;
+  g.integrator_std = g.measurement_std.cwiseProduct((std::sqrt(dt_s) * T_s.cwiseInverse()));
   return g;
 }
 
@@ -110,7 +109,8 @@ const SfdiObserver::Output& SfdiObserver::step(const Input& in) {
   out_.y_hat = model_.output(x_prior, u);  // SFDI Eq. (9c)
   const bool kfi = params_.variant == ObserverVariant::kfi;
   // Innovation: y_m - (y_hat + y_I), minus the bracket of SFDI Eq. (9e) / (8c).
-  const OutputVector e = kfi ? OutputVector(in.y_m - out_.y_hat - x_I_) : OutputVector(in.y_m - out_.y_hat);
+  const OutputVector e =
+      kfi ? OutputVector(in.y_m - out_.y_hat - x_I_) : OutputVector(in.y_m - out_.y_hat);
   const Eigen::VectorXd dz = gain_.K * e;
   const ObserverState x_next = x_prior + dz.head<kObserverStates>();  // SFDI Eq. (9a) / (8a)
   // Past +-kMaxAttitude_rad in roll or pitch the linear gain no longer describes the model

@@ -75,7 +75,7 @@ class SfdiObserver {
     /// fault (ay, beta) can cause it after it has been detected.
     bool diverged = false;
     bool fault_detected = false;
-    int isolated = -1;  ///< channel in y order, -1 none
+    int isolated = -1;                             ///< channel in y order, -1 none
     OutputVector y_hat = OutputVector::Zero();     ///< h(x_hat^-, u_k)
     OutputVector residual = OutputVector::Zero();  ///< y_I (KFI) or y_hat - y_m (KF)
     OutputVector filtered = OutputVector::Zero();  ///< moving average of residual

@@ -5,3 +5,17 @@ fdisim_add_test(test_sfdi
     decision_test.cpp
     observer_test.cpp
   LIBS fdisim_sfdi fdisim_plant fdisim_config)
+
+fdisim_add_test(test_sfdi_e2e
+  SOURCES
+    table4_test.cpp
+  LIBS fdisim_sfdi fdisim_control fdisim_plant fdisim_config
+  LABELS e2e)
+
+# Tools (built with the tests): the threshold tuning of SFDI Sec. 5.1 and the experiments.
+add_executable(sfdi_tune sfdi_tune.cpp)
+target_link_libraries(sfdi_tune PRIVATE fdisim_sfdi fdisim_control fdisim_plant fdisim_config fdisim_options)
+target_compile_definitions(sfdi_tune PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(sfdi_experiments sfdi_experiments.cpp)
+target_link_libraries(sfdi_experiments PRIVATE fdisim_sfdi fdisim_control fdisim_plant fdisim_config fdisim_options)
+target_compile_definitions(sfdi_experiments PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,10 +17,9 @@ SCENARIO("The DARE solver matches the scalar closed form", "[sfdi][dare]") {
     const double b = 0.8, q = 0.3, r = 2.0;
     const double B = r * (1.0 - a * a) - q * b * b;
     const double expected = (-B + std::sqrt(B * B + 4.0 * b * b * q * r)) / (2.0 * b * b);
-    const DareSolution s = solve_dare(Eigen::MatrixXd::Constant(1, 1, a),
-                                      Eigen::MatrixXd::Constant(1, 1, b),
-                                      Eigen::MatrixXd::Constant(1, 1, q),
-                                      Eigen::MatrixXd::Constant(1, 1, r));
+    const DareSolution s =
+        solve_dare(Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b),
+                   Eigen::MatrixXd::Constant(1, 1, q), Eigen::MatrixXd::Constant(1, 1, r));
     CHECK(s.converged);
     CHECK(s.X(0, 0) == Approx(expected).epsilon(1e-12));
   }
@@ -52,9 +51,9 @@ SCENARIO("The DARE solution of a coupled system has a vanishing residual", "[sfd
 SCENARIO("Zero-order-hold discretisation", "[sfdi][dare]") {
   GIVEN("the scalar x' = a x + b u + w") {
     const double a = -2.0, b = 3.0, qc = 0.5, dt = 0.1;
-    const DiscreteModel d = discretize(Eigen::MatrixXd::Constant(1, 1, a),
-                                       Eigen::MatrixXd::Constant(1, 1, b),
-                                       Eigen::MatrixXd::Constant(1, 1, qc), dt);
+    const DiscreteModel d =
+        discretize(Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b),
+                   Eigen::MatrixXd::Constant(1, 1, qc), dt);
     THEN("Phi, Gamma and Qd are the closed forms") {
       CHECK(d.Phi(0, 0) == Approx(std::exp(a * dt)).epsilon(1e-14));
       CHECK(d.Gamma(0, 0) == Approx(b * (std::exp(a * dt) - 1.0) / a).epsilon(1e-13));

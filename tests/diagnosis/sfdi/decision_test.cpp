@@ -114,7 +114,9 @@ SCENARIO("The LP weights of Eq. (10) on synthetic residuals", "[sfdi][lp]") {
   GIVEN("a channel that never moved") {
     WeightTuner t;
     t.add(on_channel(0, 1.0));
-    THEN("Eq. (10) is unbounded and the tuner says so") { CHECK_THROWS_AS(t.solve(0.9), std::logic_error); }
+    THEN("Eq. (10) is unbounded and the tuner says so") {
+      CHECK_THROWS_AS(t.solve(0.9), std::logic_error);
+    }
   }
   CHECK_THROWS_AS(WeightTuner().solve(0.9), std::logic_error);
 }
@@ -127,7 +129,8 @@ SCENARIO("The weights file round-trips and rejects bad input", "[sfdi][lp]") {
   const SfdiWeights r = read_weights(s);
   for (int i = 0; i < kOutputs; ++i) CHECK(r.L[i] == w.L[i]);
   std::istringstream wrong_name("sfdi-weights 1\nV 1\nbeta 2\n");
-  CHECK_THROWS_WITH(read_weights(wrong_name), Catch::Contains("line 3") && Catch::Contains("alpha"));
+  CHECK_THROWS_WITH(read_weights(wrong_name),
+                    Catch::Contains("line 3") && Catch::Contains("alpha"));
   std::istringstream short_file("sfdi-weights 1\nV 1\n");
   CHECK_THROWS_AS(read_weights(short_file), std::runtime_error);
   std::istringstream no_header("V 1\n");

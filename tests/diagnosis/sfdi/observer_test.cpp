@@ -85,16 +85,18 @@ SCENARIO("KFI's steady state on a constant bias equals the bias (SFDI Appendix, 
     }
   }
   GIVEN("the nonlinear observer fed the trim outputs plus a bias on one channel") {
-    // Small enough for the linear design to hold: the nonlinear observer loses its lateral
-    // estimate (phi) beyond about 0.4 m/s^2 of ay bias held with trim inputs.
+    // Small enough for the linear design to hold. Held with trim inputs, larger lateral
+    // biases (r ~0.05 rad/s, ay ~0.4 m/s^2) read to the observer as a turn: its roll estimate
+    // runs away and it reports `diverged` (see README.md).
     OutputVector bias;
-    bias << 2.0, 0.03, 0.03, 0.05, 0.05, 0.05, 0.5, 0.2, 0.5;
+    bias << 2.0, 0.03, 0.03, 0.05, 0.05, 0.02, 0.5, 0.2, 0.5;
     for (int ch = 0; ch < kOutputs; ++ch) {
       SfdiObserver o(smac_params());
       SfdiObserver::Input in = trim_input(o);
       in.y_m[ch] += bias[ch];
-      // The slowest observer mode (airspeed vs ax bias, V noise 5 m/s) has a ~90 s time constant.
-      for (int k = 0; k < 15000; ++k) o.step(in);
+      // The slowest mode of the observer error (airspeed against the ax bias, the pitot
+      // noise being 5 m/s) has a time constant of about 33 s: 500 s to settle.
+      for (int k = 0; k < 5000; ++k) o.step(in);
       THEN("y_I converges to the bias on that channel, zero elsewhere: channel " << ch) {
         OutputVector expected = OutputVector::Zero();
         expected[ch] = bias[ch];
@@ -117,6 +119,18 @@ SCENARIO("The KF variant reports its output error instead", "[sfdi][observer]") 
     CHECK(o.integrators().cwiseAbs().maxCoeff() == 0.0);
     CHECK(o.output().residual[3] < -0.01);  // y_hat - y_m
   }
+}
+
+SCENARIO("A lateral bias beyond the linear range is reported as divergence", "[sfdi][observer]") {
+  SfdiObserver o(smac_params());
+  SfdiObserver::Input in = trim_input(o);
+  in.y_m[5] += 0.1;  // 5.7 deg/s on r, no input to explain it
+  bool diverged = false;
+  for (int k = 0; k < 2000 && !diverged; ++k) diverged = o.step(in).diverged;
+  CHECK(diverged);
+  CHECK_FALSE(o.output().valid);
+  CHECK(o.state_estimate().allFinite());
+  CHECK(std::abs(o.state_estimate()[6]) < 1.2);
 }
 
 SCENARIO("The observer's contract", "[sfdi][observer]") {
@@ -149,7 +163,8 @@ SCENARIO("The observer's contract", "[sfdi][observer]") {
   CHECK_THROWS_AS(SfdiObserver(bad), std::invalid_argument);
 }
 
-SCENARIO("Model uncertainty scales the derivatives of the diagnoser's copy only", "[sfdi][observer]") {
+SCENARIO("Model uncertainty scales the derivatives of the diagnoser's copy only",
+         "[sfdi][observer]") {
   const plant::AircraftParams a = testing::smac_aircraft();
   const plant::AircraftParams b = with_derivative_error(a, 0.1);
   CHECK(b.CZ.alpha == Approx(1.1 * a.CZ.alpha));
