@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // sfdi_experiments: the offline experiments of the SFDI observer (no middleware).
-//   sfdi_experiments table4 [WEIGHTS_FILE [SEED]]   detection delays of the 15 faults vs Table 4
+//   sfdi_experiments table4 [WEIGHTS_FILE [SEED [W20]]]   detection delays of the 15 faults vs
+//                                                         Table 4 (W20: Dryden intensity, m/s)
 //   sfdi_experiments fault-free [WEIGHTS_FILE] [DURATION_S] [SEED]
 //   sfdi_experiments kf-vs-kfi [CSV_OUT|-] [PROCESS_NOISE_SCALE]   Fig. 6: 5 deg/s step on p at 10
 //   s
@@ -29,6 +30,7 @@ sfdi::SfdiWeights weights_from(int argc, char** argv, int index, const sfdi_test
 
 int table4(int argc, char** argv) {
   sfdi_test::RunSetup s = sfdi_test::default_setup();
+  if (argc > 4) s.turbulence_w20_mps = std::stod(argv[4]);
   s.observer.weights = weights_from(argc, argv, 2, s);
   std::printf("%-12s %10s %10s %10s %12s %s\n", "fault", "delay_s", "paper_s", "isolated",
               "diverged_s", "ok");
@@ -38,7 +40,8 @@ int table4(int argc, char** argv) {
     s.duration_s = f.start_s + 40.0;
     s.seed = argc > 3 ? std::stoull(argv[3]) : 7;
     const sfdi_test::RunResult r = sfdi_test::run(s);
-    const double delay = static_cast<double>(sfdi_test::detection_delay_ns(s, r)) * 1e-9;
+    const double delay =
+        r.detected ? static_cast<double>(sfdi_test::detection_delay_ns(s, r)) * 1e-9 : std::nan("");
     const bool ok = r.detected && !r.false_alarm && r.isolated == f.channel;
     const std::string iso =
         r.isolated >= 0 ? sfdi::SfdiObserver::channel_names()[static_cast<std::size_t>(r.isolated)]
