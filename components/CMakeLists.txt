@@ -44,3 +44,31 @@ add_executable(fdisim
   cli/progress.cpp)
 target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_options CLI11::CLI11)
 target_compile_definitions(fdisim PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The multi-process runtime over Fast DDS: DDS ports, member processes, coordinator, launch.
+# (The only targets that include the DCPS headers; kept apart so the rest compiles fast.)
+add_library(fdisim_dds STATIC
+  dds/component_process.cpp
+  dds/control.cpp
+  dds/dds_ports.cpp
+  dds/participant.cpp
+  dds/wiring.cpp
+  coordinator/coordinator.cpp
+  coordinator/ledger.cpp
+  launch/launch.cpp
+  launch/shm_cleanup.cpp)
+target_link_libraries(fdisim_dds
+  PUBLIC fdisim_runtime fdisim_msgs_pubsub fdisim_run_control_pubsub fastrtps
+  PRIVATE fdisim_options nlohmann_json::nlohmann_json CLI11::CLI11)
+
+target_sources(fdisim PRIVATE cli/bench_modes.cpp)
+target_link_libraries(fdisim PRIVATE fdisim_dds)
+
+# One executable per deployable component (thin mains over run_component_process).
+foreach(component plant sensors autopilot recorder)
+  add_executable(fdisim-${component} cli/component_main.cpp)
+  target_compile_definitions(fdisim-${component} PRIVATE FDISIM_COMPONENT="${component}")
+  target_link_libraries(fdisim-${component} PRIVATE fdisim_dds fdisim_options)
+endforeach()
+add_executable(fdisim-coordinator cli/coordinator_main.cpp)
+target_link_libraries(fdisim-coordinator PRIVATE fdisim_dds fdisim_options)

@@ -13,7 +13,11 @@
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include "components/cli/bench_modes.h"
 #include "components/cli/progress.h"
+#include "components/coordinator/coordinator.h"
+#include "components/dds/component_process.h"
+#include "components/launch/launch.h"
 #include "components/config/config_error.h"
 #include "components/config/scenario.h"
 #include "components/run/run_directory.h"
@@ -141,6 +145,14 @@ int bench_command(const std::string& scenario_path, int repeat) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The multi-process commands parse their own options (components/launch, dds, coordinator).
+  if (argc >= 2 && std::string(argv[1]) == "launch") return launch::run_process(argc - 1, argv + 1);
+  if (argc >= 2 && std::string(argv[1]) == "coordinator") {
+    return coordinator::run_process(argc - 1, argv + 1);
+  }
+  if (argc >= 3 && std::string(argv[1]) == "component" && argv[2][0] != '-') {
+    return fdisim::dds::run_component_process(argv[2], argc - 2, argv + 2);
+  }
   CLI::App app{"fdisim: fault detection and isolation lab for small unmanned aircraft"};
   app.set_version_flag("--version", std::string("fdisim ") + kVersion + " (" + kGitCommit + ")");
   app.require_subcommand(1);
@@ -161,6 +173,17 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "Print steps per second and real-time factor of a scenario in one process");
   bench->add_option("scenario", bench_scenario, "Scenario file (default: the default scenario)");
   bench->add_option("--repeat", repeat, "Runs per mode")->check(CLI::Range(1, 1000));
+  bool modes = false;
+  int window = 256;
+  bench->add_flag("--modes", modes, "Compare one process, launched over shared memory and over UDP, and a pipe");
+  bench->add_option("--window", window, "Grant window of the launched runs [steps]")->check(CLI::Range(1, 512));
+  // Listed for --help; dispatched above.
+  app.add_subcommand("launch", "Run a scenario as one process per component over Fast DDS (see launch --help)")
+      ->allow_extras();
+  app.add_subcommand("component", "Run one component NAME of a launched run (component NAME SCENARIO --domain D)")
+      ->allow_extras();
+  app.add_subcommand("coordinator", "Run the coordinator of a launched run (see coordinator --help)")
+      ->allow_extras();
 
   try {
     app.parse(argc, argv);
@@ -171,6 +194,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) return run_command(scenario_path, out, force, quiet);
+    if (*bench && modes) return cli::bench_modes(bench_scenario, repeat == 5 ? 3 : repeat, window);
     if (*bench) return bench_command(bench_scenario, repeat);
   } catch (const BadInput& e) {
     std::fprintf(stderr, "fdisim: %s\n", e.what());

@@ -36,7 +36,9 @@ template <class T>
 std::uint64_t sample_digest(const T& sample) {
   constexpr std::size_t kCapacity = 2048;
   static_assert(sizeof(T) < kCapacity / 2, "sample type too large for the digest buffer");
-  char buffer[kCapacity];
+  // Zeroed: CDR alignment skips padding bytes without writing them, and the digest must not
+  // hash whatever the stack held there (it differed between processes).
+  char buffer[kCapacity] = {};
   eprosima::fastcdr::FastBuffer fast_buffer(buffer, kCapacity);
   eprosima::fastcdr::Cdr cdr(fast_buffer, eprosima::fastcdr::Cdr::LITTLE_ENDIANNESS,
                              eprosima::fastcdr::Cdr::DDS_CDR);

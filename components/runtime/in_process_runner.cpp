@@ -175,4 +175,25 @@ std::vector<std::string> InProcessRunner::schedule() const {
   return names;
 }
 
+std::vector<InProcessRunner::TopicInfo> InProcessRunner::topic_infos() const {
+  std::vector<TopicInfo> infos;
+  for (const auto& [name, binding] : topics_) {
+    TopicInfo info;
+    info.name = name;
+    if (binding->producer >= 0) {
+      info.producer = components_[static_cast<std::size_t>(binding->producer)]->name();
+      info.producer_divider = binding->producer_divider;
+    }
+    std::set<std::string> consumers;
+    for (const Consumer& c : consumers_) {
+      if (c.binding == binding.get()) {
+        consumers.insert(components_[static_cast<std::size_t>(c.component)]->name());
+      }
+    }
+    info.consumers.assign(consumers.begin(), consumers.end());
+    infos.push_back(std::move(info));
+  }
+  return infos;
+}
+
 }  // namespace fdisim::runtime

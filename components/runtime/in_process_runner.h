@@ -41,6 +41,17 @@ class InProcessRunner final : public Ports {
   /// Component names in schedule order.
   std::vector<std::string> schedule() const;
 
+  /// One topic of the prepared dataflow (what a multi-process runtime needs to know of the
+  /// components it does not run itself).
+  struct TopicInfo {
+    std::string name;
+    std::string producer;        ///< empty: no component publishes it
+    int producer_divider = 1;
+    std::vector<std::string> consumers;  ///< component names, ascending, no duplicates
+  };
+  /// Every topic, in ascending name order (after prepare()).
+  std::vector<TopicInfo> topic_infos() const;
+
  protected:
   TopicBinding& bind(std::string_view topic, std::type_index type, ChannelMaker make) override;
   void declare_output(TopicBinding& binding) override;

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+namespace fdisim::dds {
+
+/// Which transports a participant uses. All the built-in choices stay on this host.
+enum class Transport {
+  localhost,  ///< shared memory (data-sharing where possible) + UDP bound to 127.0.0.1: default
+  shm,        ///< shared memory only
+  udp,        ///< UDP on 127.0.0.1 only, no shared memory, no data-sharing
+  profile,    ///< the XML profile "fdisim_participant" from FASTRTPS_DEFAULT_PROFILES_FILE
+};
+
+Transport parse_transport(const std::string& text);  ///< throws std::invalid_argument
+const char* to_string(Transport transport);
+
+/// What every endpoint of one run shares.
+struct RunChannel {
+  int domain = 0;               ///< 0..232 (Fast DDS exits above 232)
+  std::uint64_t token = 0;      ///< run token: the partition "fdisim-<token>"
+  Transport transport = Transport::localhost;
+};
+
+/// Highest usable domain id (port 7400 + 250 * domain must fit).
+inline constexpr int kMaxDomain = 232;
+
+/// Creates a participant (Fast DDS log tamed to errors). Throws std::runtime_error.
+eprosima::fastdds::dds::DomainParticipant* make_participant(const RunChannel& run,
+                                                            const std::string& name);
+/// Deletes every entity of the participant, then the participant (null is fine).
+void delete_participant(eprosima::fastdds::dds::DomainParticipant* participant);
+
+/// The partition name of the run.
+std::string partition_of(const RunChannel& run);
+
+/// Data topics: RELIABLE, KEEP_ALL bounded at `depth` samples, VOLATILE (the start-up
+/// handshake makes sure every reader matched before step 0).
+eprosima::fastdds::dds::DataWriterQos data_writer_qos(const RunChannel& run, int depth);
+eprosima::fastdds::dds::DataReaderQos data_reader_qos(const RunChannel& run, int depth);
+/// Reports: RELIABLE, KEEP_ALL, AUTOMATIC liveliness with a short lease (crash detection).
+eprosima::fastdds::dds::DataWriterQos report_writer_qos();
+eprosima::fastdds::dds::DataReaderQos report_reader_qos();
+/// Grants: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 (grants are cumulative; a late joiner
+/// gets the latest).
+eprosima::fastdds::dds::DataWriterQos grant_writer_qos();
+eprosima::fastdds::dds::DataReaderQos grant_reader_qos();
+
+/// Liveliness lease of a member's report writer [ms].
+inline constexpr int kLivelinessLeaseMs = 800;
+
+inline constexpr const char* kReportTopic = "fdisim.report";
+inline constexpr const char* kGrantTopic = "fdisim.grant";
+
+}  // namespace fdisim::dds
