@@ -91,6 +91,7 @@ class ReportListener final : public fd::DataReaderListener {
 
 struct MemberState {
   bool ready = false;
+  bool seen = false;  ///< reported at least once (present, maybe still matching)
   bool finished = false;
   long long pid = 0;
   std::string host;
@@ -186,6 +187,7 @@ class Coordinator {
     m.host = e.report.host().to_string();
     m.detail = e.report.detail().to_string();
     m.stopped_noted = false;
+    m.seen = true;
     const auto kind = e.report.kind();
     if (kind == ctl::REPORT_READY) {
       if (!m.ready) {
@@ -256,10 +258,18 @@ class Coordinator {
         return false;
       }
       if (Clock::now() > deadline) {
-        fail(kJoinTimeout, "join_timeout", waiting, -1,
-             "member(s) " + waiting + " did not join within " + fmt(o_.join_timeout_s) +
-                 " s (domain " + std::to_string(o_.run.domain) + ", token " +
-                 std::to_string(o_.run.token) + ")");
+        std::string absent, unready;
+        for (const auto& [name, m] : members_) {
+          if (!m.seen) absent += (absent.empty() ? "" : ", ") + name;
+          else if (!m.ready) unready += (unready.empty() ? "" : "; ") + name + ": " + m.detail;
+        }
+        const std::string where = " (domain " + std::to_string(o_.run.domain) + ", token " +
+                                  std::to_string(o_.run.token) + ")";
+        fail(kJoinTimeout, "join_timeout", absent.empty() ? waiting : absent, -1,
+             absent.empty() ? "member(s) " + waiting + " joined but did not become ready within " +
+                                  fmt(o_.join_timeout_s) + " s (" + unready + ")" + where
+                            : "member(s) " + absent + " did not join within " +
+                                  fmt(o_.join_timeout_s) + " s" + where);
         return false;
       }
       if (!hinted && Clock::now() > deadline - std::chrono::milliseconds(static_cast<long long>(
@@ -292,6 +302,8 @@ class Coordinator {
     grant(ctl::GRANT_RUN, std::min(ledger_.grant(), paced_limit(start)));
     const std::int64_t step_of_grant = std::max<std::int64_t>(1, o_.window / 4);
     const auto tick = std::chrono::milliseconds(o_.speed > 0 ? 5 : 50);
+    std::int64_t progress_step = -1;
+    auto progress_at = Clock::now();
     std::unique_lock<std::mutex> lock(queue_.mutex);
     for (;;) {
       if (!drain(lock)) return;
@@ -314,6 +326,18 @@ class Coordinator {
                  std::to_string(ledger_.complete_through()));
         return;
       }
+      // Crash: on this host the member's pid tells at once (DDS liveliness covers other hosts).
+      for (const auto& [name, m] : members_) {
+        if (m.finished || m.host != host_) continue;
+        if (!dds::process_state(m.pid).alive) {
+          const std::int64_t c = ledger_.completed(name);
+          fail(kFailed, "failed", name, c + 1,
+               "component '" + name + "' crashed (process " + std::to_string(m.pid) +
+                   " gone) at step " + std::to_string(c + 1) + "; last complete step " +
+                   std::to_string(ledger_.complete_through()));
+          return;
+        }
+      }
       for (const auto& [name, m] : members_) {
         if (m.finished) continue;
         const double silent = std::chrono::duration<double>(Clock::now() - m.last_seen).count();
@@ -326,6 +350,23 @@ class Coordinator {
           return;
         }
       }
+      // No report can also hide a run that no longer moves (every member alive and waiting):
+      // blame the member furthest behind, with what it says it waits for.
+      if (ledger_.complete_through() != progress_step) {
+        progress_step = ledger_.complete_through();
+        progress_at = Clock::now();
+      } else if (since(progress_at) > o_.stall_timeout_s) {
+        std::string who = members_.begin()->first;
+        for (const auto& [name, m] : members_) {
+          if (ledger_.completed(name) < ledger_.completed(who)) who = name;
+        }
+        const std::int64_t c = ledger_.completed(who);
+        fail(kFailed, "failed", who, c + 1,
+             "component '" + who + "' stalled: no progress for " + fmt(since(progress_at)) +
+                 " s at step " + std::to_string(c + 1) + " (" + members_[who].detail +
+                 "); last complete step " + std::to_string(ledger_.complete_through()));
+        return;
+      }
       queue_.cv.wait_for(lock, tick);
     }
   }
@@ -334,7 +375,9 @@ class Coordinator {
     if (wall_s_ == 0) wall_s_ = run_start_ == Clock::time_point{} ? 0.0 : since(run_start_);
     const bool ok = verdict_.code == kOk;
     grant(ok ? ctl::GRANT_END : ctl::GRANT_ABORT, granted_, ok ? "end of run" : verdict_.error);
-    writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+    // Dead members never acknowledge: do not wait long for them after a failure.
+    writer_->wait_for_acknowledgments(ok ? eprosima::fastrtps::Duration_t(1, 0)
+                                         : eprosima::fastrtps::Duration_t(0, 300'000'000));
     if (!o_.run_dir.empty()) write_files(since(started));
     const double sim_s = static_cast<double>(std::max<std::int64_t>(0, ledger_.complete_through()) *
                                              s_.dt_ns) * 1e-9;
@@ -418,6 +461,7 @@ class Coordinator {
   Queue queue_;
   Verdict verdict_;
   std::int64_t granted_ = -1;
+  std::string host_ = dds::host_name();
   double wall_s_ = 0;
   Clock::time_point run_start_{};
   fd::DomainParticipant* participant_ = nullptr;

@@ -146,8 +146,18 @@ class Member {
                                              static_cast<long long>(options_.join_timeout_s * 1000));
     std::string missing;
     std::unique_lock<std::mutex> lock(inbox_.mutex);
+    auto announced = Clock::now() - std::chrono::seconds(1);
     while (!(ports_->all_matched(&missing) && control_matched(&missing))) {
       if (stop_requested()) return interrupted();
+      if (grant_.state != ctl::GRANT_RUN) return ended_early();
+      std::string control;
+      if (control_matched(&control) && Clock::now() - announced > std::chrono::milliseconds(200)) {
+        // Present but not ready: tell the coordinator what is missing (its join message).
+        announced = Clock::now();
+        lock.unlock();
+        send(ctl::REPORT_WAITING, "matching: " + missing);
+        lock.lock();
+      }
       if (Clock::now() > deadline) {
         std::fprintf(stderr, "%s: gave up after %.0f s waiting for %s\n", name_.c_str(),
                      options_.join_timeout_s, missing.c_str());
@@ -162,6 +172,7 @@ class Member {
       lock.lock();
       inbox_.cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return grant_.seen; });
       if (stop_requested()) return interrupted();
+      if (grant_.state != ctl::GRANT_RUN) return ended_early();
       if (Clock::now() > deadline) {
         std::fprintf(stderr, "%s: no grant from the coordinator within %.0f s\n", name_.c_str(),
                      options_.join_timeout_s);
@@ -170,6 +181,14 @@ class Member {
       }
     }
     return true;
+  }
+
+  bool ended_early() {
+    std::fprintf(stderr, "%s: the run ended before it started: %s\n", name_.c_str(),
+                 grant_.reason.c_str());
+    result_ = kComponentFailed;
+    component_->finish();
+    return false;
   }
 
   bool interrupted() {

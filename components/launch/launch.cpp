@@ -192,6 +192,7 @@ Result run(const Options& o) {
   int coordinator_code = -1;
   const Clock::time_point never = Clock::time_point::max();
   Clock::time_point term_at = never, kill_at = never;
+  std::chrono::milliseconds kill_grace{2000};
   auto alive = [&] {
     int n = 0;
     for (const auto& c : children) n += c.reaped ? 0 : 1;
@@ -244,8 +245,12 @@ Result run(const Options& o) {
           if (!WIFEXITED(status)) {
             std::fprintf(stderr, "[launch] coordinator %s\n", describe(status).c_str());
           }
-          // The members got END or ABORT; give them a moment to flush and leave.
-          if (term_at == never) term_at = Clock::now() + std::chrono::seconds(3);
+          // The members got END or ABORT and leave by themselves; after a failure one of them
+          // may be stopped or hung, so wait less before SIGTERM (with SIGCONT) and SIGKILL.
+          const bool ok = coordinator_code == coordinator::kOk;
+          const auto grace = std::chrono::milliseconds(ok ? 3000 : 400);
+          if (term_at == never || term_at > Clock::now() + grace) term_at = Clock::now() + grace;
+          kill_grace = std::chrono::milliseconds(ok ? 2000 : 400);
         } else if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
           std::fprintf(stderr, "[launch] %s %s\n", c.name.c_str(), describe(status).c_str());
         }
@@ -257,8 +262,9 @@ Result run(const Options& o) {
         if (!c.reaped) std::fprintf(stderr, "[launch] terminating %s\n", c.name.c_str());
       }
       ::kill(-pgid, SIGTERM);
+      ::kill(-pgid, SIGCONT);  // a stopped child handles SIGTERM only once continued
       term_at = never;
-      kill_at = now + std::chrono::seconds(2);
+      kill_at = now + kill_grace;
     }
     if (now >= kill_at && alive() > 0) {
       ::kill(-pgid, SIGKILL);

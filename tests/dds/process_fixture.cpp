@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT
+#include "process_fixture.h"
+
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include "components/launch/shm_cleanup.h"
+
+namespace fdisim::testing {
+
+Process::Process(const std::vector<std::string>& args, const std::string& log_path)
+    : log_path_(log_path) {
+  pid_ = ::fork();
+  if (pid_ == 0) {
+    ::setpgid(0, 0);
+    const int fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::setpgid(pid_, pid_);
+}
+
+Process::~Process() {
+  ::kill(-pid_, SIGCONT);
+  ::kill(-pid_, SIGKILL);
+  if (!reaped_) ::waitpid(pid_, nullptr, 0);
+}
+
+int Process::wait(double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!reaped_) {
+    int status = 0;
+    const pid_t r = ::waitpid(pid_, &status, WNOHANG);
+    if (r == pid_) {
+      reaped_ = true;
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    if (std::chrono::steady_clock::now() > deadline) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // test polling, not timing
+  }
+  return -2;
+}
+
+std::string Process::log() const {
+  std::ifstream in(log_path_);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool wait_for_log(Process& p, const std::string& text, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (p.log().find(text) != std::string::npos) return true;
+    if (::waitpid(p.pid(), nullptr, WNOHANG | WNOWAIT) == p.pid()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+namespace {
+
+std::vector<std::string> cmdline(const std::filesystem::path& proc) {
+  std::ifstream in(proc / "cmdline", std::ios::binary);
+  std::vector<std::string> args;
+  std::string arg;
+  while (std::getline(in, arg, '\0')) args.push_back(arg);
+  return args;
+}
+
+}  // namespace
+
+std::vector<pid_t> processes_with_arg(const std::string& needle, const std::string& value) {
+  std::vector<pid_t> pids;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator("/proc", ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.empty() || !std::isdigit(static_cast<unsigned char>(name[0]))) continue;
+    const auto args = cmdline(e.path());
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+      if (args[i] == needle && args[i + 1] == value) {
+        pids.push_back(static_cast<pid_t>(std::stol(name)));
+        break;
+      }
+    }
+  }
+  return pids;
+}
+
+pid_t member_pid(const std::string& member, int domain) {
+  for (pid_t pid : processes_with_arg("--domain", std::to_string(domain))) {
+    const auto args = cmdline("/proc/" + std::to_string(pid));
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+      if (args[i] == "component" && args[i + 1] == member) return pid;
+    }
+  }
+  return -1;
+}
+
+std::set<std::string> stale_shm(const std::set<std::string>& before) {
+  const std::set<std::string> used = launch::shm_files_in_use();
+  std::set<std::string> stale;
+  for (const auto& f : launch::fastdds_shm_files()) {
+    if (!before.count(f) && !used.count(f)) stale.insert(f);
+  }
+  return stale;
+}
+
+std::string fdisim_exe() { return std::string(FDISIM_BINARY_DIR) + "/components/fdisim"; }
+std::string source_path(const std::string& relative) {
+  return std::string(FDISIM_SOURCE_DIR) + "/" + relative;
+}
+std::string scratch_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("fdisim-dds-test-" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+}  // namespace fdisim::testing

@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: MIT
+// Launched runs: one process per component over Fast DDS (localhost profile), each test on its
+// own domain. Every child is killed by the fixture even when a check fails.
+#include <catch2/catch.hpp>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "components/launch/shm_cleanup.h"
+#include "process_fixture.h"
+
+using namespace fdisim::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kShort = source_path("tests/dds/short-straight-and-level.yaml");
+const std::string kShortStuck = source_path("tests/dds/short-stuck-elevator.yaml");
+const std::string kLong = source_path("deploy/scenarios/straight-and-level.yaml");
+
+nlohmann::json summary(const std::string& dir) {
+  std::ifstream in(dir + "/summary.json");
+  REQUIRE(in);
+  return nlohmann::json::parse(in);
+}
+
+std::string in_process_fingerprint(const std::string& scenario, const std::string& dir) {
+  Process run({fdisim_exe(), "run", scenario, "--out", dir + "/run", "-q"}, dir + "/run.log");
+  REQUIRE(run.wait(60) == 0);
+  return summary(dir + "/run")["fingerprint"];
+}
+
+std::vector<std::string> launch_args(const std::string& scenario, const std::string& out,
+                                     int domain, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a{fdisim_exe(), "launch", scenario, "--out", out,
+                             "--domain", std::to_string(domain)};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+void check_clean(int domain, const std::set<std::string>& shm_before) {
+  CHECK(processes_with_arg("--domain", std::to_string(domain)).empty());
+  CHECK(stale_shm(shm_before).empty());
+}
+
+std::size_t csv_rows(const std::string& path) {
+  std::ifstream in(path);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("fdisim launch gives the fingerprint of fdisim run, across repeats and with pacing") {
+  const auto shm = fdisim::launch::fastdds_shm_files();
+  const std::string dir = scratch_dir("fingerprints");
+  const int domain = 201;
+  for (const std::string& scenario : {kShort, kShortStuck}) {
+    const std::string expected = in_process_fingerprint(scenario, dir);
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      const std::string out = dir + "/launch" + std::to_string(repeat);
+      std::vector<std::string> extra{"-q", "--force"};
+      if (repeat == 1) extra.insert(extra.end(), {"--speed", "40", "--window", "16"});
+      Process launch(launch_args(scenario, out, domain, extra), dir + "/launch.log");
+      INFO(scenario << " repeat " << repeat);
+      REQUIRE(launch.wait(60) == 0);
+      const auto s = summary(out);
+      CHECK(s["verdict"] == "ok");
+      CHECK(s["fingerprint"] == expected);
+      for (const char* csv : {"aircraft_state", "actuator_commands", "sensor_readings"}) {
+        CHECK(csv_rows(out + "/" + csv + ".csv") == csv_rows(dir + "/run/" + csv + ".csv"));
+      }
+      check_clean(domain, shm);
+    }
+    fs::remove_all(dir + "/run");
+  }
+}
+
+TEST_CASE("a SIGKILLed component ends the launched run with its name and step") {
+  const auto shm = fdisim::launch::fastdds_shm_files();
+  const std::string dir = scratch_dir("sigkill");
+  const int domain = 202;
+  const double stall = 3.0;
+  Process launch(launch_args(kLong, dir + "/out", domain, {"--stall-timeout", "3"}), dir + "/log");
+  REQUIRE(wait_for_log(launch, "autopilot ready", 30));
+  REQUIRE(wait_for_log(launch, "plant ready", 30));
+  const pid_t plant = member_pid("plant", domain);
+  REQUIRE(plant > 0);
+  ::usleep(700'000);  // let the run get going
+  ::kill(plant, SIGKILL);
+  const int code = launch.wait(stall + 1.0);
+  INFO(launch.log());
+  REQUIRE(code != -1);  // exited within the stall timeout plus a second
+  CHECK(code != 0);
+  CHECK(launch.log().find("component 'plant' crashed") != std::string::npos);
+  const auto s = summary(dir + "/out");
+  CHECK(s["verdict"] == "failed");
+  CHECK(s["failed_component"] == "plant");
+  const std::int64_t last = s["last_complete_step"];
+  CHECK(last > 0);
+  CHECK(s["failed_step"].get<std::int64_t>() > last - 1);
+  // Recorded up to the last complete step (the recorder records every 4th step).
+  CHECK(csv_rows(dir + "/out/aircraft_state.csv") >= static_cast<std::size_t>(last / 4));
+  check_clean(domain, shm);
+}
+
+TEST_CASE("a stopped (SIGSTOP) component makes the stall timeout fire") {
+  const auto shm = fdisim::launch::fastdds_shm_files();
+  const std::string dir = scratch_dir("sigstop");
+  const int domain = 203;
+  const double stall = 2.0;
+  Process launch(launch_args(kLong, dir + "/out", domain, {"--stall-timeout", "2"}), dir + "/log");
+  REQUIRE(wait_for_log(launch, "sensors ready", 30));
+  const pid_t sensors = member_pid("sensors", domain);
+  REQUIRE(sensors > 0);
+  ::usleep(700'000);
+  ::kill(sensors, SIGSTOP);
+  const int code = launch.wait(stall + 1.0 + 0.5);
+  INFO(launch.log());
+  REQUIRE(code != -1);
+  CHECK(code != 0);
+  CHECK(launch.log().find("component 'sensors' stalled") != std::string::npos);
+  const auto s = summary(dir + "/out");
+  CHECK(s["verdict"] == "failed");
+  CHECK(s["failed_component"] == "sensors");
+  check_clean(domain, shm);
+}
+
+TEST_CASE("a component started by hand joins a launched run that waits for it") {
+  const auto shm = fdisim::launch::fastdds_shm_files();
+  const std::string dir = scratch_dir("external");
+  const int domain = 204;
+  const std::string expected = in_process_fingerprint(kShort, dir);
+  Process launch(launch_args(kShort, dir + "/out", domain, {"--external", "sensors"}), dir + "/log");
+  REQUIRE(wait_for_log(launch, "sensors is external", 30));
+  ::usleep(500'000);  // the others are up and waiting (not needed, but the realistic order)
+  Process sensors({std::string(FDISIM_BINARY_DIR) + "/components/fdisim-sensors", kShort,
+                   "--domain", std::to_string(domain)},
+                  dir + "/sensors.log");
+  INFO(launch.log());
+  REQUIRE(launch.wait(60) == 0);
+  CHECK(sensors.wait(10) == 0);
+  CHECK(summary(dir + "/out")["fingerprint"] == expected);
+  check_clean(domain, shm);
+}
+
+TEST_CASE("a member that never joins ends the launch with a clear message") {
+  const auto shm = fdisim::launch::fastdds_shm_files();
+  const std::string dir = scratch_dir("join-timeout");
+  const int domain = 205;
+  Process launch(launch_args(kShort, dir + "/out", domain,
+                             {"--external", "autopilot", "--join-timeout", "2"}),
+                 dir + "/log");
+  const int code = launch.wait(30);
+  INFO(launch.log());
+  CHECK(code == 3);
+  CHECK(launch.log().find("member(s) autopilot did not join within 2.0 s") != std::string::npos);
+  check_clean(domain, shm);
+}
+
+TEST_CASE("Ctrl-C stops every process, flushes the files and says interrupted") {
+  const auto shm = fdisim::launch::fastdds_shm_files();
+  const std::string dir = scratch_dir("sigint");
+  const int domain = 206;
+  Process launch(launch_args(kLong, dir + "/out", domain), dir + "/log");
+  REQUIRE(wait_for_log(launch, "recorder ready", 30));
+  ::usleep(700'000);
+  ::kill(launch.pid(), SIGINT);
+  const int code = launch.wait(10);
+  INFO(launch.log());
+  CHECK(code == 130);
+  const auto s = summary(dir + "/out");
+  CHECK(s["verdict"] == "interrupted");
+  CHECK(csv_rows(dir + "/out/aircraft_state.csv") > 10);
+  check_clean(domain, shm);
+}
