@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "components/dds/participant.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -90,7 +91,8 @@ void reliable_keep_all(Qos& qos, int depth) {
   qos.resource_limits().max_samples = depth;
   qos.resource_limits().max_instances = 1;
   qos.resource_limits().max_samples_per_instance = depth;
-  qos.resource_limits().allocated_samples = depth;
+  // Grow on demand up to the limit: preallocating 4096 reports (8 KiB each) cost 35 MB.
+  qos.resource_limits().allocated_samples = std::min(depth, 64);
   qos.durability().kind = fd::VOLATILE_DURABILITY_QOS;
 }
 

@@ -33,6 +33,12 @@ Process::Process(const std::vector<std::string>& args, const std::string& log_pa
 }
 
 Process::~Process() {
+  // A test that failed half-way: let the launch stop its children and clean up first.
+  if (!reaped_ && wait(0) == -1) {
+    ::kill(pid_, SIGINT);
+    ::kill(pid_, SIGINT);  // the second Ctrl-C: the launch SIGKILLs its children at once
+    wait(5);
+  }
   ::kill(-pid_, SIGCONT);
   ::kill(-pid_, SIGKILL);
   if (!reaped_) ::waitpid(pid_, nullptr, 0);

@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: MIT
+# The default scenario with the autopilot at 50 Hz (rate_divider 4): the multi-process
+# benchmark measures it next to the default (fewer hops per base step on the feedback loop).
+name: straight-and-level-autopilot-50hz
+aircraft: ../../deploy/aircraft/smac-fdi.yaml
+duration_s: 300
+base_rate_hz: 200                     # base step 5 ms
+seed: 1
+initial:
+  trim: {airspeed_mps: 30.0, altitude_m: 100.0, heading_deg: 0.0}
+components:
+  plant: {substeps: 1}
+  sensors: {noise: true}
+  autopilot: {rate_divider: 4, reference: {airspeed_mps: 30.0, altitude_m: 100.0, heading_deg: 0.0}}
+  recorder: {rate_divider: 4}         # 50 Hz records
+faults: []
