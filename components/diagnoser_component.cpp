@@ -46,6 +46,8 @@ void DiagnoserComponent::connect(runtime::Ports& ports) {
   using runtime::Edge;
   using runtime::Need;
   readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings, Edge::same_step);
+  redundant_in_ = ports.input<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings,
+                                                            Edge::same_step, Need::optional);
   commands_in_ = ports.input<msg::ActuatorCommands>(topics::kActuatorCommands,
                                                     Edge::previous_step, Need::optional);
   surfaces_in_ = ports.input<msg::SurfaceDeflections>(topics::kSurfaceDeflections,
@@ -62,6 +64,11 @@ void DiagnoserComponent::step(std::int64_t k) {
   // Exact for any k: the header's step times the base period, not an accumulated sum.
   o.t_s = static_cast<double>(k) * 1e-9 * static_cast<double>(dt_ns_);
   fill_sensors(*readings, o);
+  o.redundant_count = 0;
+  if (const msg::RedundantSensorReadings* r = redundant_in_.at(k)) {
+    o.redundant_count = std::min<int>(r->count(), diagnosis::kMaxRedundantSensors);
+    for (int i = 0; i < o.redundant_count; ++i) o.redundant[static_cast<std::size_t>(i)] = r->value()[static_cast<std::size_t>(i)];
+  }
   const msg::ActuatorCommands* c = commands_in_.at(k);
   o.has_commands = c != nullptr;
   if (c) {

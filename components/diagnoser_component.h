@@ -12,8 +12,8 @@
 namespace fdisim::components {
 
 /// Any FDI scheme (diagnosis::Diagnoser) as a component named after its scenario instance.
-/// Consumes sensor_readings (same step), actuator_commands (previous step, optional),
-/// surface_deflections (same step, optional). Produces diagnosis.<name> at every step it runs
+/// Consumes sensor_readings (same step), redundant_sensor_readings (same step, optional),
+/// actuator_commands (previous step, optional), surface_deflections (same step, optional). Produces diagnosis.<name> at every step it runs
 /// and, when the scheme excites, excitation.<name> (consumed by the plant, previous step).
 class DiagnoserComponent final : public runtime::Component {
  public:
@@ -27,6 +27,7 @@ class DiagnoserComponent final : public runtime::Component {
 
  private:
   runtime::Input<msg::SensorReadings> readings_in_;
+  runtime::Input<msg::RedundantSensorReadings> redundant_in_;
   runtime::Input<msg::ActuatorCommands> commands_in_;
   runtime::Input<msg::SurfaceDeflections> surfaces_in_;
   runtime::Output<msg::Diagnosis> diagnosis_out_;

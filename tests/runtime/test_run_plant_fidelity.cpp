@@ -46,7 +46,8 @@ SCENARIO("the default scenario keeps its fingerprint") {
   // and no faults must leave every published sample (and the run id) as they were.
   RunOptions options;
   const RunResult r = run_in_process(scenario("straight-and-level.yaml"), options);
-  CHECK(r.fingerprint == 0x30fd9ff1a7beeaefull);
+  // 53d014c0a2b29ca6 since the digest zeroes its CDR buffer (the padding bytes were stack garbage).
+  CHECK(r.fingerprint == 0x53d014c0a2b29ca6ull);
 }
 
 SCENARIO("sensor faults and redundant gyros are recorded with their ground truth") {
