@@ -40,7 +40,7 @@ std::unique_ptr<runtime::Component> make_recorder(const config::Scenario& s,
   p.has_sensor_faults = std::any_of(s.faults.begin(), s.faults.end(),
                                     [](const config::FaultSpec& f) { return f.is_sensor_fault(); });
   p.has_fault_events = !s.faults.empty();
-  p.has_wind = false;  // set with the wind section
+  p.has_wind = s.wind.enabled;
   p.metrics.reference = s.autopilot.reference;
   return std::make_unique<components::RecorderComponent>(p, s.recorder.rate_divider);
 }

@@ -90,6 +90,32 @@ plant::SensorFault sensor_fault(const config::Scenario& s, const config::FaultSp
 
 }  // namespace
 
+plant::WindParams wind_params(const config::Scenario& s) {
+  const config::WindConfig& w = s.wind;
+  plant::WindParams p;
+  p.constant_N_mps = w.constant_N_mps;
+  p.dryden.enabled = w.dryden;
+  p.dryden.wind_speed_20ft_mps = w.wind_speed_20ft_mps;
+  p.dryden.explicit_intensity = w.explicit_intensity;
+  p.dryden.sigma_mps = w.sigma_mps;
+  p.dryden.scale_length_m = w.scale_length_m;
+  p.dryden.wingspan_m = s.aircraft.span_m;
+  for (const config::GustSpec& g : w.gusts) {
+    plant::GustParams gust;
+    gust.amplitude_mps = g.amplitude_mps;
+    gust.length_m = g.length_m;
+    // WindModel converts back with llround(start_s 1e9): exact for times below 10^6 s.
+    gust.start_s = static_cast<double>(g.start_ns) * 1e-9;
+    gust.frame = g.frame == "ned" ? plant::GustFrame::kNed : plant::GustFrame::kBody;
+    gust.shape = g.shape == "full_cosine" ? plant::GustShape::kFullCosine
+                                          : plant::GustShape::kRampHold;
+    p.gusts.push_back(gust);
+  }
+  p.dt_ns = s.dt_ns;
+  p.seed = plant::derive_seed(s.seed, "wind");
+  return p;
+}
+
 plant::TrimPoint trim_for(const config::Scenario& s) {
   const plant::AircraftModel model(s.aircraft);
   return plant::trim_straight_and_level(model, s.trim);
@@ -105,6 +131,14 @@ plant::AircraftPlant::Params plant_params(const config::Scenario& s, const plant
   p.initial_throttle = trim.throttle;
   for (const config::FaultSpec& f : s.faults) {
     if (!f.is_sensor_fault()) p.faults.push_back(surface_fault(s, f));
+  }
+  if (s.wind.enabled) {
+    p.wind = wind_params(s);
+    // Trimmed in the air mass: the forces depend on the air-relative velocity only, so the
+    // still-air trim moved with a uniform constant wind is an exact trim (the aircraft
+    // crabs; a vertical wind carries it up or down). Turbulence and gusts are not trimmed.
+    p.initial_state.velocity_B_mps +=
+        p.initial_state.q_NB.normalized().conjugate() * s.wind.constant_N_mps;
   }
   return p;
 }

@@ -18,6 +18,9 @@ plant::TrimPoint trim_for(const config::Scenario& scenario);
 plant::AircraftPlant::Params plant_params(const config::Scenario& scenario,
                                           const plant::TrimPoint& trim);
 plant::SensorSuite::Params sensor_params(const config::Scenario& scenario);
+/// The wind block of the scenario's wind: section (call only when s.wind.enabled); its
+/// stream is derive_seed(seed, "wind").
+plant::WindParams wind_params(const config::Scenario& scenario);
 /// The schedule of every fault (surface and sensor) in the scenario's list order.
 plant::FaultEventSchedule::Params fault_schedule_params(const config::Scenario& scenario);
 control::Autopilot::Params autopilot_params(const config::Scenario& scenario,

@@ -55,6 +55,27 @@ struct ExtraSensorSpec {
   double sigma = 0.0;                ///< [SI] (file: channel units); default the channel's sigma
 };
 
+/// A discrete 1-cosine gust (wind.gusts), plant::GustParams with the start in ns.
+struct GustSpec {
+  Eigen::Vector3d amplitude_mps = Eigen::Vector3d::Zero();  ///< V_m per axis, in `frame` [m/s]
+  Eigen::Vector3d length_m{120.0, 120.0, 80.0};             ///< d_m per axis, > 0 [m]
+  std::int64_t start_ns = 0;                                ///< [ns] (file: start_s)
+  std::string frame = "body";                               ///< "body" or "ned"
+  std::string shape = "ramp_hold";                          ///< "ramp_hold" or "full_cosine"
+};
+
+/// The wind: section (docs/WIND.md). Absent: still air, no wind model, nothing drawn.
+struct WindConfig {
+  bool enabled = false;
+  Eigen::Vector3d constant_N_mps = Eigen::Vector3d::Zero();  ///< mean wind, NED [m/s]
+  bool dryden = false;                     ///< turbulence on (wind.dryden present)
+  double wind_speed_20ft_mps = 15.4;       ///< W20 (file: wind_speed_20ft_mps or intensity)
+  bool explicit_intensity = false;         ///< sigma_mps and scale_length_m given instead
+  Eigen::Vector3d sigma_mps{1.0, 1.0, 1.0};
+  Eigen::Vector3d scale_length_m{200.0, 200.0, 50.0};
+  std::vector<GustSpec> gusts;
+};
+
 struct PlantConfig {
   int substeps = 1;  ///< RK4 substeps per base step
 };
@@ -96,6 +117,7 @@ struct Scenario {
   AutopilotConfig autopilot;
   RecorderConfig recorder;
   std::vector<FaultSpec> faults;
+  WindConfig wind;
 
   /// Number of base steps after step 0: the run computes steps 0..steps().
   std::int64_t steps() const { return duration_ns / dt_ns; }

@@ -534,6 +534,121 @@ void write_sensor_fault(YAML::Emitter& out, const Scenario& s, const FaultSpec& 
   if (f.end_ns != kNever) out << YAML::Key << "end_s" << YAML::Value << format_seconds(f.end_ns);
 }
 
+// Exactly three numbers, each within bounds.
+Eigen::Vector3d read_vector3(const Value& v, const Bounds& bounds = Bounds{}) {
+  const std::vector<Value> items = v.as_sequence();
+  if (items.size() != 3) {
+    v.fail("expected a list of 3 numbers, found " + std::to_string(items.size()) + " items");
+  }
+  return {items[0].as<double>(bounds), items[1].as<double>(bounds), items[2].as<double>(bounds)};
+}
+
+void write_vector3(YAML::Emitter& out, const Eigen::Vector3d& v) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < 3; ++i) out << format_number(v[i]);
+  out << YAML::EndSeq;
+}
+
+// MIL-F-8785C 3.7.2.3: light, moderate, severe = W20 of 15, 30, 45 kt.
+struct IntensityLevel {
+  const char* name;
+  double wind_speed_20ft_mps;
+};
+const IntensityLevel kIntensityLevels[] = {{"light", 7.7}, {"moderate", 15.4}, {"severe", 23.2}};
+
+void read_dryden(MapReader map, WindConfig& w) {
+  w.dryden = true;
+  const std::optional<Value> level = map.find("intensity");
+  const std::optional<Value> w20 = map.find("wind_speed_20ft_mps");
+  const std::optional<Value> sigma = map.find("sigma_mps");
+  const int given = (level ? 1 : 0) + (w20 ? 1 : 0) + (sigma ? 1 : 0);
+  if (given != 1) {
+    map.fail(
+        "expected exactly one of 'intensity' (light, moderate, severe), "
+        "'wind_speed_20ft_mps' (W20, MIL-F-8785C) or 'sigma_mps' (with 'scale_length_m'), "
+        "found " + std::to_string(given));
+  }
+  if (level) {
+    const std::string name = level->as_choice({"light", "moderate", "severe"});
+    for (const IntensityLevel& l : kIntensityLevels) {
+      if (name == l.name) w.wind_speed_20ft_mps = l.wind_speed_20ft_mps;
+    }
+  } else if (w20) {
+    w.wind_speed_20ft_mps = w20->as<double>(in_range(0.0, 100.0));
+  } else {
+    w.explicit_intensity = true;
+    w.sigma_mps = read_vector3(*sigma, in_range(0.0, 100.0));
+    w.scale_length_m = read_vector3(map.value("scale_length_m"), Bounds{0.0, 1e6, true, false});
+  }
+  if (!sigma) {
+    if (const std::optional<Value> lengths = map.find("scale_length_m")) {
+      lengths->fail("scale_length_m goes with sigma_mps only (the low-altitude model takes the "
+                    "scale lengths from the altitude)");
+    }
+  }
+  map.finish();
+}
+
+void read_wind(MapReader map, Scenario& s) {
+  WindConfig& w = s.wind;
+  w.enabled = true;
+  if (const std::optional<Value> c = map.find("constant_N_mps")) {
+    w.constant_N_mps = read_vector3(*c, in_range(-100.0, 100.0));
+  }
+  if (std::optional<MapReader> dryden = map.optional_map("dryden")) read_dryden(*dryden, w);
+  for (const Value& item : map.sequence("gusts")) {
+    MapReader g = item.as_map();
+    GustSpec gust;
+    gust.amplitude_mps = read_vector3(g.value("amplitude_mps"), in_range(-100.0, 100.0));
+    if (const std::optional<Value> length = g.find("length_m")) {
+      gust.length_m = read_vector3(*length, Bounds{0.0, 1e6, true, false});
+    }
+    const Value start = g.value("start_s");
+    gust.start_ns = seconds_to_ns(start.as<double>(kTime));
+    if (gust.start_ns > s.duration_ns) {
+      start.fail("expected a start within the run (duration_s " + format_seconds(s.duration_ns) +
+                 "), found " + start.node().Scalar());
+    }
+    gust.frame = g.choice("frame", {"body", "ned"}, gust.frame);
+    gust.shape = g.choice("shape", {"ramp_hold", "full_cosine"}, gust.shape);
+    g.finish();
+    w.gusts.push_back(gust);
+  }
+  map.finish();
+}
+
+void write_wind(YAML::Emitter& out, const WindConfig& w) {
+  out << YAML::Key << "wind" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "constant_N_mps" << YAML::Value;
+  write_vector3(out, w.constant_N_mps);
+  if (w.dryden) {
+    out << YAML::Key << "dryden" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    if (w.explicit_intensity) {
+      out << YAML::Key << "sigma_mps" << YAML::Value;
+      write_vector3(out, w.sigma_mps);
+      out << YAML::Key << "scale_length_m" << YAML::Value;
+      write_vector3(out, w.scale_length_m);
+    } else {
+      out << YAML::Key << "wind_speed_20ft_mps" << YAML::Value
+          << format_number(w.wind_speed_20ft_mps);
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::Key << "gusts" << YAML::Value << YAML::BeginSeq;
+  for (const GustSpec& g : w.gusts) {
+    out << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "amplitude_mps" << YAML::Value;
+    write_vector3(out, g.amplitude_mps);
+    out << YAML::Key << "length_m" << YAML::Value;
+    write_vector3(out, g.length_m);
+    out << YAML::Key << "start_s" << YAML::Value << format_seconds(g.start_ns);
+    out << YAML::Key << "frame" << YAML::Value << g.frame;
+    out << YAML::Key << "shape" << YAML::Value << g.shape;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
@@ -555,6 +670,7 @@ Scenario load_scenario(const std::string& path) {
   }
   read_components(root.map("components"), s);
   read_faults(root.sequence("faults"), s);
+  if (std::optional<MapReader> wind = root.optional_map("wind")) read_wind(*wind, s);
   root.finish();
   return s;
 }
@@ -648,6 +764,8 @@ std::string to_yaml(const Scenario& s) {
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
+  // Only when given, so that a scenario without wind keeps its text (and run id).
+  if (s.wind.enabled) write_wind(out, s.wind);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

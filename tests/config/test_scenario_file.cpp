@@ -97,6 +97,21 @@ void check_same(const Scenario& a, const Scenario& b) {
   CHECK(a.autopilot.reference.airspeed_mps == b.autopilot.reference.airspeed_mps);
   CHECK(a.autopilot.reference.altitude_m == b.autopilot.reference.altitude_m);
   CHECK(a.autopilot.reference.heading_rad == b.autopilot.reference.heading_rad);
+  CHECK(a.wind.enabled == b.wind.enabled);
+  CHECK(a.wind.constant_N_mps == b.wind.constant_N_mps);
+  CHECK(a.wind.dryden == b.wind.dryden);
+  CHECK(a.wind.wind_speed_20ft_mps == b.wind.wind_speed_20ft_mps);
+  CHECK(a.wind.explicit_intensity == b.wind.explicit_intensity);
+  CHECK(a.wind.sigma_mps == b.wind.sigma_mps);
+  CHECK(a.wind.scale_length_m == b.wind.scale_length_m);
+  REQUIRE(a.wind.gusts.size() == b.wind.gusts.size());
+  for (std::size_t i = 0; i < a.wind.gusts.size(); ++i) {
+    CHECK(a.wind.gusts[i].amplitude_mps == b.wind.gusts[i].amplitude_mps);
+    CHECK(a.wind.gusts[i].length_m == b.wind.gusts[i].length_m);
+    CHECK(a.wind.gusts[i].start_ns == b.wind.gusts[i].start_ns);
+    CHECK(a.wind.gusts[i].frame == b.wind.gusts[i].frame);
+    CHECK(a.wind.gusts[i].shape == b.wind.gusts[i].shape);
+  }
   CHECK(a.recorder.enabled == b.recorder.enabled);
   CHECK(a.recorder.rate_divider == b.recorder.rate_divider);
   REQUIRE(a.faults.size() == b.faults.size());
@@ -291,7 +306,7 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
     check_error("unknown_key_top.yaml", 8, "descripton", "unknown key 'descripton'");
     CHECK_THAT(scenario_error(bad("unknown_key_top.yaml")).message(),
                Contains("(known keys: name, aircraft, base_rate_hz, duration_s, seed, initial, "
-                        "components, faults)"));
+                        "components, faults, wind)"));
   }
   SECTION("unknown key in a component") {
     check_error("unknown_key_nested.yaml", 10, "components.sensors.nosie",
@@ -433,6 +448,8 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
     check_round_trip(load_scenario(deployed("fault-catalogue.yaml")));
     check_round_trip(load_scenario(deployed("sensor-faults.yaml")));
     check_round_trip(load_scenario(deployed("redundant-gyros.yaml")));
+    check_round_trip(load_scenario(deployed("wind-dryden.yaml")));
+    check_round_trip(load_scenario(deployed("wind-gust-sfdi.yaml")));
   }
   GIVEN("faults of every kind with values that are not round in binary") {
     const TempDir dir;

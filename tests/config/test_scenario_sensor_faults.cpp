@@ -252,3 +252,100 @@ TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key")
     CHECK_THAT(error_of(faults).message(), Contains("more than 16 faults begin or end at step 200"));
   }
 }
+
+namespace {
+
+// A scenario with this wind: section (from line 10 on).
+std::string wind_scenario(const std::string& wind) {
+  return "name: t\n"
+         "aircraft: " + kSource + "/deploy/aircraft/smac-fdi.yaml\n"
+         "duration_s: 20\n"
+         "seed: 3\n"
+         "components:\n"
+         "  plant: {}\n"
+         "  sensors: {}\n"
+         "faults: []\n"
+         "wind:\n" + wind;
+}
+
+ConfigError wind_error(const std::string& wind) {
+  const TempDir dir;
+  try {
+    (void)load_scenario(dir.write("w.yaml", wind_scenario(wind)));
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  FAIL("no ConfigError for\n" << wind);
+  throw std::logic_error("unreachable");
+}
+
+}  // namespace
+
+SCENARIO("The wind section: constant, Dryden by level, W20 or sigmas, and the papers' gusts") {
+  const TempDir dir;
+  GIVEN("the SFDI gust and moderate turbulence") {
+    const Scenario s = load_scenario(dir.write(
+        "w.yaml", wind_scenario("  constant_N_mps: [1, -2, 0.5]\n"
+                                "  dryden: {intensity: moderate}\n"
+                                "  gusts:\n"
+                                "    - {amplitude_mps: [3.5, 3.5, 3.0], length_m: [120, 120, 80],"
+                                " start_s: 10}\n")));
+    CHECK(s.wind.enabled);
+    CHECK(s.wind.constant_N_mps == Eigen::Vector3d(1, -2, 0.5));
+    CHECK(s.wind.dryden);
+    CHECK(s.wind.wind_speed_20ft_mps == 15.4);
+    REQUIRE(s.wind.gusts.size() == 1);
+    CHECK(s.wind.gusts[0].amplitude_mps == Eigen::Vector3d(3.5, 3.5, 3.0));
+    CHECK(s.wind.gusts[0].length_m == Eigen::Vector3d(120, 120, 80));
+    CHECK(s.wind.gusts[0].start_ns == 10'000'000'000);
+    CHECK(s.wind.gusts[0].frame == "body");
+    CHECK(s.wind.gusts[0].shape == "ramp_hold");
+    check_round_trip(s);
+  }
+  GIVEN("explicit sigmas and scale lengths, and a 25 %-of-cruise gust in NED") {
+    const Scenario s = load_scenario(dir.write(
+        "w.yaml", wind_scenario("  dryden: {sigma_mps: [2.5, 2.5, 1.81], scale_length_m: "
+                                "[200, 200, 50]}\n"
+                                "  gusts: [{amplitude_mps: [0, 7.5, 0], length_m: [60, 60, 60],"
+                                " start_s: 5, frame: ned, shape: full_cosine}]\n")));
+    CHECK(s.wind.explicit_intensity);
+    CHECK(s.wind.sigma_mps == Eigen::Vector3d(2.5, 2.5, 1.81));
+    CHECK(s.wind.gusts[0].frame == "ned");
+    check_round_trip(s);
+  }
+  GIVEN("W20 given directly") {
+    const Scenario s = load_scenario(
+        dir.write("w.yaml", wind_scenario("  dryden: {wind_speed_20ft_mps: 18.1}\n")));
+    CHECK(s.wind.wind_speed_20ft_mps == 18.1);
+    CHECK(s.wind.constant_N_mps == Eigen::Vector3d::Zero());
+    check_round_trip(s);
+  }
+  GIVEN("no wind section") {
+    const Scenario s = load_scenario(kSource + "/deploy/scenarios/straight-and-level.yaml");
+    CHECK_FALSE(s.wind.enabled);
+    CHECK_THAT(to_yaml(s), !Contains("wind"));
+  }
+}
+
+TEST_CASE("Bad wind sections name the line and the key") {
+  CHECK(wind_error("  constant_N_mps: [1, 2]\n").key() == "wind.constant_N_mps");
+  CHECK_THAT(wind_error("  constant_N_mps: [1, 2]\n").message(),
+             Contains("expected a list of 3 numbers, found 2 items"));
+  const ConfigError both = wind_error("  dryden: {intensity: light, wind_speed_20ft_mps: 3}\n");
+  CHECK(both.key() == "wind.dryden");
+  CHECK_THAT(both.message(), Contains("exactly one of 'intensity'"));
+  CHECK(wind_error("  dryden: {intensity: stormy}\n").key() == "wind.dryden.intensity");
+  CHECK(wind_error("  dryden: {sigma_mps: [1, 1, 1]}\n").message().find(
+            "missing required key 'scale_length_m'") != std::string::npos);
+  CHECK(wind_error("  dryden: {intensity: light, scale_length_m: [1, 1, 1]}\n").key() ==
+        "wind.dryden.scale_length_m");
+  CHECK(wind_error("  gusts: [{amplitude_mps: [1, 1, 1], length_m: [0, 1, 1], start_s: 1}]\n")
+            .key() == "wind.gusts[0].length_m[0]");
+  CHECK(wind_error("  gusts: [{amplitude_mps: [1, 1, 1], start_s: -2}]\n").key() ==
+        "wind.gusts[0].start_s");
+  CHECK(wind_error("  gusts: [{amplitude_mps: [1, 1, 1], start_s: 30}]\n").key() ==
+        "wind.gusts[0].start_s");
+  CHECK(wind_error("  gusts: [{amplitude_mps: [1, 1, 1], start_s: 1, frame: wind}]\n").key() ==
+        "wind.gusts[0].frame");
+  CHECK(wind_error("  turbulence: {}\n").key() == "wind.turbulence");
+}

@@ -85,3 +85,27 @@ SCENARIO("the sensor-fault catalogue flies through its faults") {
   CHECK(r.metrics.max_abs_altitude_error_m < 20.0);
   CHECK(r.metrics.max_abs_airspeed_error_mps < 3.0);
 }
+
+SCENARIO("the SFDI gust is flown through and recorded on the wind topic") {
+  const TempDir dir;
+  RunOptions options;
+  options.record_dir = dir.path.string();
+  const RunResult r = run_in_process(scenario("wind-gust-sfdi.yaml"), options);
+  CHECK(r.metrics.max_abs_altitude_error_m < 10.0);
+  CHECK(r.metrics.max_abs_airspeed_error_mps < 8.0);
+  const std::vector<std::string> wind = lines_of(dir.path / "wind.csv");
+  REQUIRE(wind.size() > 100);
+  CHECK(wind[0].rfind("t_s,step,wind_north_mps,wind_east_mps,wind_down_mps,gust_north_mps", 0) ==
+        0);
+  bool seen = false;
+  for (const std::string& line : wind) {
+    if (line.rfind("20,4000,", 0) != 0) continue;  // 10 s after the gust began: held at its peak
+    std::stringstream fields(line);
+    std::vector<double> v;
+    for (std::string cell; std::getline(fields, cell, ',');) v.push_back(std::stod(cell));
+    const double gust_norm = std::sqrt(v[5] * v[5] + v[6] * v[6] + v[7] * v[7]);
+    CHECK(gust_norm == Approx(std::sqrt(3.5 * 3.5 + 3.5 * 3.5 + 3.0 * 3.0)).epsilon(1e-9));
+    seen = true;
+  }
+  CHECK(seen);
+}
