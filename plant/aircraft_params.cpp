@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -154,6 +156,23 @@ int AircraftParams::surface_index(const std::string& surface_name) const {
     if (surfaces[i].name == surface_name) return static_cast<int>(i);
   }
   return -1;
+}
+
+SurfaceParams cloned_surface(const SurfaceParams& source, std::string name, double efficiency) {
+  if (!(efficiency > 0.0 && std::isfinite(efficiency))) {
+    throw std::invalid_argument("surface clone efficiency must be finite and > 0, found " +
+                                std::to_string(efficiency));
+  }
+  SurfaceParams s = source;
+  s.name = std::move(name);
+  // Rupp Eq. 5.16: the clone's effect is c_i times the source's.
+  s.dCX *= efficiency;
+  s.dCY *= efficiency;
+  s.dCZ *= efficiency;
+  s.dCl *= efficiency;
+  s.dCm *= efficiency;
+  s.dCn *= efficiency;
+  return s;
 }
 
 }  // namespace fdisim::plant

@@ -57,6 +57,10 @@ struct ThrustParams {
   double time_constant_s = 0.2;   ///< [s]
 };
 
+/// A redundant copy of a surface (Rupp sec. 5.2, Eq. 5.15-5.16: xi_red = c_1 xi_1 + ... +
+/// c_m xi_m): same group and actuator, every dC* term times `efficiency` (c_i > 0).
+SurfaceParams cloned_surface(const SurfaceParams& source, std::string name, double efficiency);
+
 /// Everything the plant needs to know about one aircraft. Filled from a file in deploy/aircraft/.
 struct AircraftParams {
   std::string name;

@@ -13,6 +13,7 @@
 #include "components/config/scenario.h"
 #include "components/config/yaml_reader.h"
 #include "plant/fault_events.h"
+#include "plant/surface_vector.h"
 
 namespace fdisim::config {
 
@@ -90,6 +91,37 @@ void read_aircraft_entry(const Value& v, Scenario& s) {
            "' (named relative to the scenario's folder): " + std::strerror(errno));
   }
   s.aircraft = load_aircraft(s.aircraft_path);
+}
+
+// surfaces: redundant copies of the aircraft's surfaces (Rupp sec. 5.2), appended in order.
+void read_surface_clones(const std::vector<Value>& items, Scenario& s) {
+  for (const Value& item : items) {
+    MapReader map = item.as_map();
+    const Value name = map.value("name");
+    const std::string clone_name = name.as_name();
+    std::vector<std::string> names;
+    for (const plant::SurfaceParams& p : s.aircraft.surfaces) names.push_back(p.name);
+    if (std::find(names.begin(), names.end(), clone_name) != names.end()) {
+      name.fail("expected a new surface name, found '" + clone_name +
+                "', which the aircraft already has (surfaces: " + join(names) + ")");
+    }
+    const Value source = map.value("clone_of");
+    const std::string source_name = source.as<std::string>();
+    const auto found = std::find(names.begin(), names.end(), source_name);
+    if (found == names.end()) {
+      source.fail("unknown surface '" + source_name + "' (surfaces of aircraft '" +
+                  s.aircraft.name + "': " + join(names) + ")");
+    }
+    const double efficiency = map.optional<double>("efficiency", 1.0, Bounds{0.0, 100.0, true, false});
+    map.finish();
+    if (s.aircraft.surfaces.size() >= static_cast<std::size_t>(plant::kMaxSurfaces)) {
+      item.fail("expected at most " + std::to_string(plant::kMaxSurfaces) +
+                " surfaces in all, this clone is one more");
+    }
+    s.aircraft.surfaces.push_back(plant::cloned_surface(
+        s.aircraft.surfaces[static_cast<std::size_t>(found - names.begin())], clone_name,
+        efficiency));
+  }
 }
 
 void read_base_rate(MapReader& root, Scenario& s) {
@@ -658,6 +690,7 @@ Scenario load_scenario(const std::string& path) {
   s.source_path = path;
   s.name = root.value("name").as_name();
   read_aircraft_entry(root.value("aircraft"), s);
+  read_surface_clones(root.sequence("surfaces"), s);
   read_base_rate(root, s);
   read_duration(root.value("duration_s"), s);
   s.seed = root.required<std::uint64_t>("seed");

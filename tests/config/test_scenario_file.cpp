@@ -305,7 +305,7 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
   SECTION("unknown key at the top level") {
     check_error("unknown_key_top.yaml", 8, "descripton", "unknown key 'descripton'");
     CHECK_THAT(scenario_error(bad("unknown_key_top.yaml")).message(),
-               Contains("(known keys: name, aircraft, base_rate_hz, duration_s, seed, initial, "
+               Contains("(known keys: name, aircraft, surfaces, base_rate_hz, duration_s, seed, initial, "
                         "components, faults, wind)"));
   }
   SECTION("unknown key in a component") {
@@ -450,6 +450,9 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
     check_round_trip(load_scenario(deployed("redundant-gyros.yaml")));
     check_round_trip(load_scenario(deployed("wind-dryden.yaml")));
     check_round_trip(load_scenario(deployed("wind-gust-sfdi.yaml")));
+    check_round_trip(load_scenario(deployed("rupp-straight-and-level.yaml")));
+    check_round_trip(load_scenario(deployed("rupp-mrac-elevators.yaml")));
+    check_round_trip(load_scenario(deployed("rupp-mmae-redundant.yaml")));
   }
   GIVEN("faults of every kind with values that are not round in binary") {
     const TempDir dir;

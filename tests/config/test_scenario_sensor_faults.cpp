@@ -349,3 +349,65 @@ TEST_CASE("Bad wind sections name the line and the key") {
         "wind.gusts[0].frame");
   CHECK(wind_error("  turbulence: {}\n").key() == "wind.turbulence");
 }
+
+namespace {
+
+std::string clone_scenario(const std::string& surfaces, const std::string& faults = "") {
+  return "name: t\n"
+         "aircraft: " + kSource + "/deploy/aircraft/rupp.yaml\n"
+         "duration_s: 20\n"
+         "seed: 3\n"
+         "components: {plant: {}}\n"
+         "surfaces:\n" + surfaces + "faults:\n" + faults;
+}
+
+ConfigError clone_error(const std::string& surfaces) {
+  const TempDir dir;
+  try {
+    (void)load_scenario(dir.write("c.yaml", clone_scenario(surfaces)));
+  } catch (const ConfigError& e) {
+    CHECK(e.line() == 7);
+    return e;
+  }
+  FAIL("no ConfigError for\n" << surfaces);
+  throw std::logic_error("unreachable");
+}
+
+}  // namespace
+
+SCENARIO("Redundant surfaces are clones with efficiencies, appended to the aircraft's") {
+  const TempDir dir;
+  const Scenario s = load_scenario(dir.write(
+      "c.yaml", clone_scenario("  - {name: elevator2, clone_of: elevator, efficiency: 0.9}\n"
+                               "  - {name: elevator3, clone_of: elevator, efficiency: 1.1}\n",
+                               "  - {surface: elevator3, kind: lock_in_place, start_s: 1}\n")));
+  REQUIRE(s.aircraft.surfaces.size() == 5);
+  CHECK(s.aircraft.surfaces[3].name == "elevator2");
+  CHECK(s.aircraft.surfaces[3].group == "elevator");
+  CHECK(s.aircraft.surfaces[3].dCm == 0.162 * 0.9);
+  CHECK(s.aircraft.surfaces[4].dCm == 0.162 * 1.1);
+  CHECK(s.faults[0].surface == "elevator3");
+  // The resolved scenario inlines the aircraft with its clones and has no surfaces: section.
+  const std::string text = to_yaml(s);
+  CHECK_THAT(text, !Contains("clone_of"));
+  check_round_trip(s);
+  CHECK(load_scenario(dir.write("r.yaml", text)).aircraft.surfaces.size() == 5);
+}
+
+TEST_CASE("Bad surface clones name the line and the key") {
+  CHECK_THAT(clone_error("  - {name: e2, clone_of: elevon}\n").message(),
+             Contains("unknown surface 'elevon' (surfaces of aircraft 'rupp': aileron, "
+                      "elevator, rudder)"));
+  CHECK(clone_error("  - {name: rudder, clone_of: elevator}\n").key() == "surfaces[0].name");
+  CHECK(clone_error("  - {name: e2, clone_of: elevator, efficiency: 0}\n").key() ==
+        "surfaces[0].efficiency");
+  CHECK(clone_error("  - {name: e2, clone_of: elevator, factor: 2}\n").key() ==
+        "surfaces[0].factor");
+  std::string many;
+  for (int i = 0; i < 10; ++i) {
+    many += "  - {name: e" + std::to_string(i) + ", clone_of: elevator}\n";
+  }
+  const TempDir dir;
+  CHECK_THROWS_WITH(load_scenario(dir.write("m.yaml", clone_scenario(many))),
+                    Contains("at most 12 surfaces"));
+}

@@ -109,3 +109,24 @@ SCENARIO("the SFDI gust is flown through and recorded on the wind topic") {
   }
   CHECK(seen);
 }
+
+SCENARIO("the Rupp aircraft trims and flies straight and level") {
+  const RunResult r = run_in_process(scenario("rupp-straight-and-level.yaml"), RunOptions{});
+  INFO("max |dh| " << r.metrics.max_abs_altitude_error_m << " m, max |dV| "
+                   << r.metrics.max_abs_airspeed_error_mps << " m/s");
+  // Trim at Rupp's set point: u = 38.3988, w = 1.08312 m/s (sec. 3.5).
+  CHECK(r.trim.state.velocity_B_mps.x() == Approx(38.3988).epsilon(1e-3));
+  CHECK(r.trim.state.velocity_B_mps.z() == Approx(1.08312).epsilon(1e-2));
+  CHECK(r.metrics.max_abs_altitude_error_m < 1.0);
+  CHECK(r.metrics.max_abs_airspeed_error_mps < 1.0);
+  CHECK(r.metrics.max_abs_bank_rad < 5.0 * M_PI / 180.0);
+}
+
+SCENARIO("redundant surfaces: three elevators with one locked, and the MMAE set-up") {
+  for (const char* file : {"rupp-mrac-elevators.yaml", "rupp-mmae-redundant.yaml"}) {
+    const RunResult r = run_in_process(scenario(file), RunOptions{});
+    INFO(file << ": max |dh| " << r.metrics.max_abs_altitude_error_m);
+    CHECK(r.metrics.max_abs_altitude_error_m < 2.0);
+    CHECK(r.metrics.max_abs_airspeed_error_mps < 1.0);
+  }
+}
