@@ -34,8 +34,8 @@ inline constexpr int kMaxSensors = kSensorChannelCount + kMaxExtraSensors;
 /// The channel names, fixed: "airspeed", "alpha", "beta", "p", "q", "r", "ax", "ay", "az",
 /// "roll", "pitch", "yaw", "altitude".
 inline constexpr std::array<std::string_view, kSensorChannelCount> kSensorChannelNames = {
-    "airspeed", "alpha", "beta", "p", "q", "r", "ax", "ay", "az", "roll", "pitch", "yaw",
-    "altitude"};
+    "airspeed", "alpha", "beta", "p",     "q",   "r",       "ax",
+    "ay",       "az",    "roll", "pitch", "yaw", "altitude"};
 
 /// What a faulty sensor does. `none` only appears in ground truth. Codes are published.
 enum class SensorFaultKind : std::uint8_t {
@@ -56,8 +56,8 @@ inline const char* sensor_fault_kind_name(SensorFaultKind kind) {
 
 /// SI unit suffix of a channel's values, for column names ("mps", "rad", "radps", "mps2", "m").
 inline const char* sensor_channel_unit(SensorChannel channel) {
-  constexpr const char* kUnits[] = {"mps",  "rad",  "rad",  "radps", "radps", "radps", "mps2",
-                                    "mps2", "mps2", "rad",  "rad",   "rad",   "m"};
+  constexpr const char* kUnits[] = {"mps",  "rad",  "rad", "radps", "radps", "radps", "mps2",
+                                    "mps2", "mps2", "rad", "rad",   "rad",   "m"};
   return kUnits[static_cast<std::size_t>(channel)];
 }
 
@@ -78,13 +78,13 @@ struct SensorFault {
   SensorFaultKind kind = SensorFaultKind::bias;
   std::int64_t start_step = 0;
   std::int64_t end_step = INT64_MAX;
-  double value = 0.0;          ///< bias [SI]
-  double rate_per_s = 0.0;     ///< drift [SI/s]
-  double sigma = 0.0;          ///< hard_failure: noise standard deviation, >= 0 [SI]
-  double offset = 0.0;         ///< signal [SI]
-  double amplitude = 0.0;      ///< signal [SI]
-  double omega_radps = 0.0;    ///< signal angular frequency [rad/s]
-  double phase_rad = 0.0;      ///< signal [rad]
+  double value = 0.0;        ///< bias [SI]
+  double rate_per_s = 0.0;   ///< drift [SI/s]
+  double sigma = 0.0;        ///< hard_failure: noise standard deviation, >= 0 [SI]
+  double offset = 0.0;       ///< signal [SI]
+  double amplitude = 0.0;    ///< signal [SI]
+  double omega_radps = 0.0;  ///< signal angular frequency [rad/s]
+  double phase_rad = 0.0;    ///< signal [rad]
   SignalMode mode = SignalMode::add;
 
   bool active_at(std::int64_t k) const { return k >= start_step && k < end_step; }

@@ -39,8 +39,8 @@ const SensorSuite::Params& validated(const SensorSuite::Params& p) {
     const ExtraSensor& e = p.extra[i];
     const std::string field = "sensors.extra[" + std::to_string(i) + "]";
     if (e.name.empty()) throw std::invalid_argument(field + ".name must not be empty");
-    if (sensor_index({p.extra.begin(), p.extra.begin() + static_cast<std::ptrdiff_t>(i)},
-                     e.name) >= 0) {
+    if (sensor_index({p.extra.begin(), p.extra.begin() + static_cast<std::ptrdiff_t>(i)}, e.name) >=
+        0) {
       throw std::invalid_argument(field + ".name must differ from the channel names and the " +
                                   "other sensors, found '" + e.name + "'");
     }
@@ -74,8 +74,7 @@ const SensorSuite::Params& validated(const SensorSuite::Params& p) {
     for (std::size_t j = 0; j < i; ++j) {
       const SensorFault& g = p.faults[j];
       if (g.sensor == f.sensor && f.start_step < g.end_step && g.start_step < f.end_step) {
-        bad("window must not overlap sensors.faults[" + std::to_string(j) +
-            "] on the same sensor");
+        bad("window must not overlap sensors.faults[" + std::to_string(j) + "] on the same sensor");
       }
     }
   }
@@ -93,38 +92,77 @@ double wrap_pi(double angle_rad) {
 
 double channel_value(const SensorReadings& r, SensorChannel channel) {
   switch (channel) {
-    case SensorChannel::airspeed: return r.airspeed_mps;
-    case SensorChannel::alpha: return r.alpha_rad;
-    case SensorChannel::beta: return r.beta_rad;
-    case SensorChannel::p: return r.gyro_B_radps.x();
-    case SensorChannel::q: return r.gyro_B_radps.y();
-    case SensorChannel::r: return r.gyro_B_radps.z();
-    case SensorChannel::ax: return r.accel_B_mps2.x();
-    case SensorChannel::ay: return r.accel_B_mps2.y();
-    case SensorChannel::az: return r.accel_B_mps2.z();
-    case SensorChannel::roll: return r.euler_rad.x();
-    case SensorChannel::pitch: return r.euler_rad.y();
-    case SensorChannel::yaw: return r.euler_rad.z();
-    case SensorChannel::altitude: return r.altitude_m;
+    case SensorChannel::airspeed:
+      return r.airspeed_mps;
+    case SensorChannel::alpha:
+      return r.alpha_rad;
+    case SensorChannel::beta:
+      return r.beta_rad;
+    case SensorChannel::p:
+      return r.gyro_B_radps.x();
+    case SensorChannel::q:
+      return r.gyro_B_radps.y();
+    case SensorChannel::r:
+      return r.gyro_B_radps.z();
+    case SensorChannel::ax:
+      return r.accel_B_mps2.x();
+    case SensorChannel::ay:
+      return r.accel_B_mps2.y();
+    case SensorChannel::az:
+      return r.accel_B_mps2.z();
+    case SensorChannel::roll:
+      return r.euler_rad.x();
+    case SensorChannel::pitch:
+      return r.euler_rad.y();
+    case SensorChannel::yaw:
+      return r.euler_rad.z();
+    case SensorChannel::altitude:
+      return r.altitude_m;
   }
   return 0.0;
 }
 
 void set_channel_value(SensorReadings& r, SensorChannel channel, double value) {
   switch (channel) {
-    case SensorChannel::airspeed: r.airspeed_mps = value; return;
-    case SensorChannel::alpha: r.alpha_rad = value; return;
-    case SensorChannel::beta: r.beta_rad = value; return;
-    case SensorChannel::p: r.gyro_B_radps.x() = value; return;
-    case SensorChannel::q: r.gyro_B_radps.y() = value; return;
-    case SensorChannel::r: r.gyro_B_radps.z() = value; return;
-    case SensorChannel::ax: r.accel_B_mps2.x() = value; return;
-    case SensorChannel::ay: r.accel_B_mps2.y() = value; return;
-    case SensorChannel::az: r.accel_B_mps2.z() = value; return;
-    case SensorChannel::roll: r.euler_rad.x() = value; return;
-    case SensorChannel::pitch: r.euler_rad.y() = value; return;
-    case SensorChannel::yaw: r.euler_rad.z() = value; return;
-    case SensorChannel::altitude: r.altitude_m = value; return;
+    case SensorChannel::airspeed:
+      r.airspeed_mps = value;
+      return;
+    case SensorChannel::alpha:
+      r.alpha_rad = value;
+      return;
+    case SensorChannel::beta:
+      r.beta_rad = value;
+      return;
+    case SensorChannel::p:
+      r.gyro_B_radps.x() = value;
+      return;
+    case SensorChannel::q:
+      r.gyro_B_radps.y() = value;
+      return;
+    case SensorChannel::r:
+      r.gyro_B_radps.z() = value;
+      return;
+    case SensorChannel::ax:
+      r.accel_B_mps2.x() = value;
+      return;
+    case SensorChannel::ay:
+      r.accel_B_mps2.y() = value;
+      return;
+    case SensorChannel::az:
+      r.accel_B_mps2.z() = value;
+      return;
+    case SensorChannel::roll:
+      r.euler_rad.x() = value;
+      return;
+    case SensorChannel::pitch:
+      r.euler_rad.y() = value;
+      return;
+    case SensorChannel::yaw:
+      r.euler_rad.z() = value;
+      return;
+    case SensorChannel::altitude:
+      r.altitude_m = value;
+      return;
   }
 }
 
@@ -150,8 +188,7 @@ SensorChannel SensorSuite::channel_of(int sensor) const {
   return params_.extra[static_cast<std::size_t>(sensor - kSensorChannelCount)].channel;
 }
 
-double SensorSuite::apply_fault(const SensorFault& f, int sensor, double healthy,
-                                std::int64_t k) {
+double SensorSuite::apply_fault(const SensorFault& f, int sensor, double healthy, std::int64_t k) {
   const std::size_t si = static_cast<std::size_t>(sensor);
   switch (f.kind) {
     case SensorFaultKind::bias:

@@ -41,13 +41,17 @@ struct TempDir {
 // Lines 1-9 of every test scenario; what follows starts on line 10.
 std::string scenario_head(const std::string& sensors) {
   return "name: t\n"
-         "aircraft: " + kSource + "/deploy/aircraft/smac-fdi.yaml\n"
+         "aircraft: " +
+         kSource +
+         "/deploy/aircraft/smac-fdi.yaml\n"
          "duration_s: 20\n"
          "seed: 3\n"
          "components:\n"
          "  plant: {}\n"
          "  sensors:\n"
-         "    " + sensors + "\n"
+         "    " +
+         sensors +
+         "\n"
          "faults:\n";
 }
 
@@ -135,13 +139,12 @@ TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key")
                                      "p, q, r, ax, ay, az, roll, pitch, yaw, altitude"));
   }
   SECTION("unknown redundant sensor lists the redundant ones") {
-    const ConfigError e = error_of("  - {sensor: p3, kind: stuck, start_s: 1}\n",
-                                   "extra: [{name: p2, channel: p}]");
+    const ConfigError e =
+        error_of("  - {sensor: p3, kind: stuck, start_s: 1}\n", "extra: [{name: p2, channel: p}]");
     CHECK_THAT(e.message(), Contains("redundant sensors: p2"));
   }
   SECTION("both a surface and a sensor") {
-    const ConfigError e =
-        error_of("  - {surface: rudder, sensor: r, kind: stuck, start_s: 1}\n");
+    const ConfigError e = error_of("  - {surface: rudder, sensor: r, kind: stuck, start_s: 1}\n");
     CHECK(e.key() == "faults[0].sensor");
     CHECK_THAT(e.message(), Contains("not both"));
   }
@@ -165,8 +168,7 @@ TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key")
     CHECK_THAT(e.message(), Contains("it belongs to kind drift"));
   }
   SECTION("a surface key on a sensor fault") {
-    const ConfigError e =
-        error_of("  - {sensor: p, kind: stuck, angle_deg: 1, start_s: 1}\n");
+    const ConfigError e = error_of("  - {sensor: p, kind: stuck, angle_deg: 1, start_s: 1}\n");
     CHECK(e.key() == "faults[0].angle_deg");
     CHECK_THAT(e.message(), Contains("unknown key 'angle_deg'"));
   }
@@ -216,11 +218,11 @@ TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key")
   }
   SECTION("sensor faults need the sensors component") {
     const TempDir dir;
-    const std::string path = dir.write(
-        "s.yaml", "name: t\naircraft: " + kSource +
-                      "/deploy/aircraft/smac-fdi.yaml\nduration_s: 20\nseed: 3\n"
-                      "components: {plant: {}}\nfaults:\n"
-                      "  - {sensor: p, kind: stuck, start_s: 1}\n");
+    const std::string path =
+        dir.write("s.yaml", "name: t\naircraft: " + kSource +
+                                "/deploy/aircraft/smac-fdi.yaml\nduration_s: 20\nseed: 3\n"
+                                "components: {plant: {}}\nfaults:\n"
+                                "  - {sensor: p, kind: stuck, start_s: 1}\n");
     CHECK_THROWS_WITH(load_scenario(path), Contains("needs the sensors component"));
   }
   SECTION("a redundant sensor named like a channel, twice, or on an unknown channel") {
@@ -235,13 +237,13 @@ TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key")
   }
   SECTION("more than 8 redundant sensors") {
     std::string extra = "extra: [";
-    for (int i = 0; i < 9; ++i) extra += (i ? ", " : "") + std::string("{name: s") +
-                                         std::to_string(i) + ", channel: q}";
+    for (int i = 0; i < 9; ++i)
+      extra += (i ? ", " : "") + std::string("{name: s") + std::to_string(i) + ", channel: q}";
     CHECK_THAT(error_of("", extra + "]").message(), Contains("at most 8 redundant sensors"));
   }
   SECTION("more than 16 faults beginning at one step") {
     std::string faults;
-    const char* channels[] = {"airspeed", "alpha", "beta", "p",   "q",     "r",   "ax",
+    const char* channels[] = {"airspeed", "alpha", "beta", "p",     "q",   "r",       "ax",
                               "ay",       "az",    "roll", "pitch", "yaw", "altitude"};
     for (const char* c : channels) {
       faults += std::string("  - {sensor: ") + c + ", kind: stuck, start_s: 1}\n";
@@ -249,7 +251,8 @@ TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key")
     for (const char* s : {"aileron1", "aileron2", "elevator1", "rudder"}) {
       faults += std::string("  - {surface: ") + s + ", kind: floating, start_s: 1}\n";
     }
-    CHECK_THAT(error_of(faults).message(), Contains("more than 16 faults begin or end at step 200"));
+    CHECK_THAT(error_of(faults).message(),
+               Contains("more than 16 faults begin or end at step 200"));
   }
 }
 
@@ -258,14 +261,17 @@ namespace {
 // A scenario with this wind: section (from line 10 on).
 std::string wind_scenario(const std::string& wind) {
   return "name: t\n"
-         "aircraft: " + kSource + "/deploy/aircraft/smac-fdi.yaml\n"
+         "aircraft: " +
+         kSource +
+         "/deploy/aircraft/smac-fdi.yaml\n"
          "duration_s: 20\n"
          "seed: 3\n"
          "components:\n"
          "  plant: {}\n"
          "  sensors: {}\n"
          "faults: []\n"
-         "wind:\n" + wind;
+         "wind:\n" +
+         wind;
 }
 
 ConfigError wind_error(const std::string& wind) {
@@ -335,8 +341,9 @@ TEST_CASE("Bad wind sections name the line and the key") {
   CHECK(both.key() == "wind.dryden");
   CHECK_THAT(both.message(), Contains("exactly one of 'intensity'"));
   CHECK(wind_error("  dryden: {intensity: stormy}\n").key() == "wind.dryden.intensity");
-  CHECK(wind_error("  dryden: {sigma_mps: [1, 1, 1]}\n").message().find(
-            "missing required key 'scale_length_m'") != std::string::npos);
+  CHECK(wind_error("  dryden: {sigma_mps: [1, 1, 1]}\n")
+            .message()
+            .find("missing required key 'scale_length_m'") != std::string::npos);
   CHECK(wind_error("  dryden: {intensity: light, scale_length_m: [1, 1, 1]}\n").key() ==
         "wind.dryden.scale_length_m");
   CHECK(wind_error("  gusts: [{amplitude_mps: [1, 1, 1], length_m: [0, 1, 1], start_s: 1}]\n")
@@ -354,11 +361,14 @@ namespace {
 
 std::string clone_scenario(const std::string& surfaces, const std::string& faults = "") {
   return "name: t\n"
-         "aircraft: " + kSource + "/deploy/aircraft/rupp.yaml\n"
+         "aircraft: " +
+         kSource +
+         "/deploy/aircraft/rupp.yaml\n"
          "duration_s: 20\n"
          "seed: 3\n"
          "components: {plant: {}}\n"
-         "surfaces:\n" + surfaces + "faults:\n" + faults;
+         "surfaces:\n" +
+         surfaces + "faults:\n" + faults;
 }
 
 ConfigError clone_error(const std::string& surfaces) {

@@ -46,8 +46,7 @@ TEST_CASE("Turbulence rates enter the damping terms as omega - omega_g", "[plant
         rotating.moment_B_Nm);
 }
 
-TEST_CASE("Without a wind model the plant is as in still air and draws nothing",
-          "[plant][wind]") {
+TEST_CASE("Without a wind model the plant is as in still air and draws nothing", "[plant][wind]") {
   const AircraftPlant::Params p = test::trimmed_smac_plant();
   AircraftPlant::Params calm = p;
   calm.wind = WindParams{};
@@ -96,8 +95,8 @@ TEST_CASE("Dryden turbulence moves the aircraft, from its own seed, reproducibly
     const AircraftPlant::Output& os = still.step(k, in);
     same_ab = same_ab && test::stacked(oa.state) == test::stacked(ob.state);
     same_ac = same_ac && test::stacked(oa.state) == test::stacked(oc.state);
-    max_rate_diff = std::max(max_rate_diff,
-                             (oa.state.omega_B_radps - os.state.omega_B_radps).norm());
+    max_rate_diff =
+        std::max(max_rate_diff, (oa.state.omega_B_radps - os.state.omega_B_radps).norm());
     // The wind of step k comes from the state at t_{k-1}: its airspeed is held in the sample
     // and the air data of output k use that very sample.
     CHECK(oa.wind.step == k);

@@ -54,8 +54,8 @@ std::vector<double> run(SensorSuite& s, SensorChannel c, int n) {
 }  // namespace
 
 TEST_CASE("Channel names are the fixed list diagnosers isolate to", "[plant][sensor_faults]") {
-  const std::vector<std::string> expected = {"airspeed", "alpha", "beta", "p",     "q",
-                                             "r",        "ax",    "ay",   "az",    "roll",
+  const std::vector<std::string> expected = {"airspeed", "alpha", "beta",    "p",  "q",
+                                             "r",        "ax",    "ay",      "az", "roll",
                                              "pitch",    "yaw",   "altitude"};
   REQUIRE(kSensorChannelNames.size() == expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
