@@ -41,13 +41,17 @@ struct TempDir {
 // Lines 1-9 of every test scenario; what follows starts on line 10.
 std::string scenario_head(const std::string& sensors) {
   return "name: t\n"
-         "aircraft: " + kSource + "/deploy/aircraft/smac-fdi.yaml\n"
+         "aircraft: " +
+         kSource +
+         "/deploy/aircraft/smac-fdi.yaml\n"
          "duration_s: 20\n"
          "seed: 3\n"
          "components:\n"
          "  plant: {}\n"
          "  sensors:\n"
-         "    " + sensors + "\n"
+         "    " +
+         sensors +
+         "\n"
          "faults:\n";
 }
 
@@ -135,13 +139,12 @@ TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key")
                                      "p, q, r, ax, ay, az, roll, pitch, yaw, altitude"));
   }
   SECTION("unknown redundant sensor lists the redundant ones") {
-    const ConfigError e = error_of("  - {sensor: p3, kind: stuck, start_s: 1}\n",
-                                   "extra: [{name: p2, channel: p}]");
+    const ConfigError e =
+        error_of("  - {sensor: p3, kind: stuck, start_s: 1}\n", "extra: [{name: p2, channel: p}]");
     CHECK_THAT(e.message(), Contains("redundant sensors: p2"));
   }
   SECTION("both a surface and a sensor") {
-    const ConfigError e =
-        error_of("  - {surface: rudder, sensor: r, kind: stuck, start_s: 1}\n");
+    const ConfigError e = error_of("  - {surface: rudder, sensor: r, kind: stuck, start_s: 1}\n");
     CHECK(e.key() == "faults[0].sensor");
     CHECK_THAT(e.message(), Contains("not both"));
   }
@@ -165,8 +168,7 @@ TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key")
     CHECK_THAT(e.message(), Contains("it belongs to kind drift"));
   }
   SECTION("a surface key on a sensor fault") {
-    const ConfigError e =
-        error_of("  - {sensor: p, kind: stuck, angle_deg: 1, start_s: 1}\n");
+    const ConfigError e = error_of("  - {sensor: p, kind: stuck, angle_deg: 1, start_s: 1}\n");
     CHECK(e.key() == "faults[0].angle_deg");
     CHECK_THAT(e.message(), Contains("unknown key 'angle_deg'"));
   }
@@ -216,11 +218,11 @@ TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key")
   }
   SECTION("sensor faults need the sensors component") {
     const TempDir dir;
-    const std::string path = dir.write(
-        "s.yaml", "name: t\naircraft: " + kSource +
-                      "/deploy/aircraft/smac-fdi.yaml\nduration_s: 20\nseed: 3\n"
-                      "components: {plant: {}}\nfaults:\n"
-                      "  - {sensor: p, kind: stuck, start_s: 1}\n");
+    const std::string path =
+        dir.write("s.yaml", "name: t\naircraft: " + kSource +
+                                "/deploy/aircraft/smac-fdi.yaml\nduration_s: 20\nseed: 3\n"
+                                "components: {plant: {}}\nfaults:\n"
+                                "  - {sensor: p, kind: stuck, start_s: 1}\n");
     CHECK_THROWS_WITH(load_scenario(path), Contains("needs the sensors component"));
   }
   SECTION("a redundant sensor named like a channel, twice, or on an unknown channel") {
@@ -235,13 +237,13 @@ TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key")
   }
   SECTION("more than 8 redundant sensors") {
     std::string extra = "extra: [";
-    for (int i = 0; i < 9; ++i) extra += (i ? ", " : "") + std::string("{name: s") +
-                                         std::to_string(i) + ", channel: q}";
+    for (int i = 0; i < 9; ++i)
+      extra += (i ? ", " : "") + std::string("{name: s") + std::to_string(i) + ", channel: q}";
     CHECK_THAT(error_of("", extra + "]").message(), Contains("at most 8 redundant sensors"));
   }
   SECTION("more than 16 faults beginning at one step") {
     std::string faults;
-    const char* channels[] = {"airspeed", "alpha", "beta", "p",   "q",     "r",   "ax",
+    const char* channels[] = {"airspeed", "alpha", "beta", "p",     "q",   "r",       "ax",
                               "ay",       "az",    "roll", "pitch", "yaw", "altitude"};
     for (const char* c : channels) {
       faults += std::string("  - {sensor: ") + c + ", kind: stuck, start_s: 1}\n";
@@ -249,6 +251,173 @@ TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key")
     for (const char* s : {"aileron1", "aileron2", "elevator1", "rudder"}) {
       faults += std::string("  - {surface: ") + s + ", kind: floating, start_s: 1}\n";
     }
-    CHECK_THAT(error_of(faults).message(), Contains("more than 16 faults begin or end at step 200"));
+    CHECK_THAT(error_of(faults).message(),
+               Contains("more than 16 faults begin or end at step 200"));
   }
+}
+
+namespace {
+
+// A scenario with this wind: section (from line 10 on).
+std::string wind_scenario(const std::string& wind) {
+  return "name: t\n"
+         "aircraft: " +
+         kSource +
+         "/deploy/aircraft/smac-fdi.yaml\n"
+         "duration_s: 20\n"
+         "seed: 3\n"
+         "components:\n"
+         "  plant: {}\n"
+         "  sensors: {}\n"
+         "faults: []\n"
+         "wind:\n" +
+         wind;
+}
+
+ConfigError wind_error(const std::string& wind) {
+  const TempDir dir;
+  try {
+    (void)load_scenario(dir.write("w.yaml", wind_scenario(wind)));
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  FAIL("no ConfigError for\n" << wind);
+  throw std::logic_error("unreachable");
+}
+
+}  // namespace
+
+SCENARIO("The wind section: constant, Dryden by level, W20 or sigmas, and the papers' gusts") {
+  const TempDir dir;
+  GIVEN("the SFDI gust and moderate turbulence") {
+    const Scenario s = load_scenario(dir.write(
+        "w.yaml", wind_scenario("  constant_N_mps: [1, -2, 0.5]\n"
+                                "  dryden: {intensity: moderate}\n"
+                                "  gusts:\n"
+                                "    - {amplitude_mps: [3.5, 3.5, 3.0], length_m: [120, 120, 80],"
+                                " start_s: 10}\n")));
+    CHECK(s.wind.enabled);
+    CHECK(s.wind.constant_N_mps == Eigen::Vector3d(1, -2, 0.5));
+    CHECK(s.wind.dryden);
+    CHECK(s.wind.wind_speed_20ft_mps == 15.4);
+    REQUIRE(s.wind.gusts.size() == 1);
+    CHECK(s.wind.gusts[0].amplitude_mps == Eigen::Vector3d(3.5, 3.5, 3.0));
+    CHECK(s.wind.gusts[0].length_m == Eigen::Vector3d(120, 120, 80));
+    CHECK(s.wind.gusts[0].start_ns == 10'000'000'000);
+    CHECK(s.wind.gusts[0].frame == "body");
+    CHECK(s.wind.gusts[0].shape == "ramp_hold");
+    check_round_trip(s);
+  }
+  GIVEN("explicit sigmas and scale lengths, and a 25 %-of-cruise gust in NED") {
+    const Scenario s = load_scenario(dir.write(
+        "w.yaml", wind_scenario("  dryden: {sigma_mps: [2.5, 2.5, 1.81], scale_length_m: "
+                                "[200, 200, 50]}\n"
+                                "  gusts: [{amplitude_mps: [0, 7.5, 0], length_m: [60, 60, 60],"
+                                " start_s: 5, frame: ned, shape: full_cosine}]\n")));
+    CHECK(s.wind.explicit_intensity);
+    CHECK(s.wind.sigma_mps == Eigen::Vector3d(2.5, 2.5, 1.81));
+    CHECK(s.wind.gusts[0].frame == "ned");
+    check_round_trip(s);
+  }
+  GIVEN("W20 given directly") {
+    const Scenario s = load_scenario(
+        dir.write("w.yaml", wind_scenario("  dryden: {wind_speed_20ft_mps: 18.1}\n")));
+    CHECK(s.wind.wind_speed_20ft_mps == 18.1);
+    CHECK(s.wind.constant_N_mps == Eigen::Vector3d::Zero());
+    check_round_trip(s);
+  }
+  GIVEN("no wind section") {
+    const Scenario s = load_scenario(kSource + "/deploy/scenarios/straight-and-level.yaml");
+    CHECK_FALSE(s.wind.enabled);
+    CHECK_THAT(to_yaml(s), !Contains("wind"));
+  }
+}
+
+TEST_CASE("Bad wind sections name the line and the key") {
+  CHECK(wind_error("  constant_N_mps: [1, 2]\n").key() == "wind.constant_N_mps");
+  CHECK_THAT(wind_error("  constant_N_mps: [1, 2]\n").message(),
+             Contains("expected a list of 3 numbers, found 2 items"));
+  const ConfigError both = wind_error("  dryden: {intensity: light, wind_speed_20ft_mps: 3}\n");
+  CHECK(both.key() == "wind.dryden");
+  CHECK_THAT(both.message(), Contains("exactly one of 'intensity'"));
+  CHECK(wind_error("  dryden: {intensity: stormy}\n").key() == "wind.dryden.intensity");
+  CHECK(wind_error("  dryden: {sigma_mps: [1, 1, 1]}\n")
+            .message()
+            .find("missing required key 'scale_length_m'") != std::string::npos);
+  CHECK(wind_error("  dryden: {intensity: light, scale_length_m: [1, 1, 1]}\n").key() ==
+        "wind.dryden.scale_length_m");
+  CHECK(wind_error("  gusts: [{amplitude_mps: [1, 1, 1], length_m: [0, 1, 1], start_s: 1}]\n")
+            .key() == "wind.gusts[0].length_m[0]");
+  CHECK(wind_error("  gusts: [{amplitude_mps: [1, 1, 1], start_s: -2}]\n").key() ==
+        "wind.gusts[0].start_s");
+  CHECK(wind_error("  gusts: [{amplitude_mps: [1, 1, 1], start_s: 30}]\n").key() ==
+        "wind.gusts[0].start_s");
+  CHECK(wind_error("  gusts: [{amplitude_mps: [1, 1, 1], start_s: 1, frame: wind}]\n").key() ==
+        "wind.gusts[0].frame");
+  CHECK(wind_error("  turbulence: {}\n").key() == "wind.turbulence");
+}
+
+namespace {
+
+std::string clone_scenario(const std::string& surfaces, const std::string& faults = "") {
+  return "name: t\n"
+         "aircraft: " +
+         kSource +
+         "/deploy/aircraft/rupp.yaml\n"
+         "duration_s: 20\n"
+         "seed: 3\n"
+         "components: {plant: {}}\n"
+         "surfaces:\n" +
+         surfaces + "faults:\n" + faults;
+}
+
+ConfigError clone_error(const std::string& surfaces) {
+  const TempDir dir;
+  try {
+    (void)load_scenario(dir.write("c.yaml", clone_scenario(surfaces)));
+  } catch (const ConfigError& e) {
+    CHECK(e.line() == 7);
+    return e;
+  }
+  FAIL("no ConfigError for\n" << surfaces);
+  throw std::logic_error("unreachable");
+}
+
+}  // namespace
+
+SCENARIO("Redundant surfaces are clones with efficiencies, appended to the aircraft's") {
+  const TempDir dir;
+  const Scenario s = load_scenario(dir.write(
+      "c.yaml", clone_scenario("  - {name: elevator2, clone_of: elevator, efficiency: 0.9}\n"
+                               "  - {name: elevator3, clone_of: elevator, efficiency: 1.1}\n",
+                               "  - {surface: elevator3, kind: lock_in_place, start_s: 1}\n")));
+  REQUIRE(s.aircraft.surfaces.size() == 5);
+  CHECK(s.aircraft.surfaces[3].name == "elevator2");
+  CHECK(s.aircraft.surfaces[3].group == "elevator");
+  CHECK(s.aircraft.surfaces[3].dCm == 0.162 * 0.9);
+  CHECK(s.aircraft.surfaces[4].dCm == 0.162 * 1.1);
+  CHECK(s.faults[0].surface == "elevator3");
+  // The resolved scenario inlines the aircraft with its clones and has no surfaces: section.
+  const std::string text = to_yaml(s);
+  CHECK_THAT(text, !Contains("clone_of"));
+  check_round_trip(s);
+  CHECK(load_scenario(dir.write("r.yaml", text)).aircraft.surfaces.size() == 5);
+}
+
+TEST_CASE("Bad surface clones name the line and the key") {
+  CHECK_THAT(clone_error("  - {name: e2, clone_of: elevon}\n").message(),
+             Contains("unknown surface 'elevon' (surfaces of aircraft 'rupp': aileron, "
+                      "elevator, rudder)"));
+  CHECK(clone_error("  - {name: rudder, clone_of: elevator}\n").key() == "surfaces[0].name");
+  CHECK(clone_error("  - {name: e2, clone_of: elevator, efficiency: 0}\n").key() ==
+        "surfaces[0].efficiency");
+  CHECK(clone_error("  - {name: e2, clone_of: elevator, factor: 2}\n").key() ==
+        "surfaces[0].factor");
+  std::string many;
+  for (int i = 0; i < 10; ++i) {
+    many += "  - {name: e" + std::to_string(i) + ", clone_of: elevator}\n";
+  }
+  const TempDir dir;
+  CHECK_THROWS_WITH(load_scenario(dir.write("m.yaml", clone_scenario(many))),
+                    Contains("at most 12 surfaces"));
 }
