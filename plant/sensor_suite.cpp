@@ -181,6 +181,7 @@ SensorSuite::SensorSuite(const Params& params)
   extra_rng_.reserve(params_.extra.size());
   for (const ExtraSensor& e : params_.extra) extra_rng_.emplace_back(e.seed);
   truth_.sensor_count = sensor_count();
+  latched_.fill(-1);
 }
 
 SensorChannel SensorSuite::channel_of(int sensor) const {
@@ -188,7 +189,8 @@ SensorChannel SensorSuite::channel_of(int sensor) const {
   return params_.extra[static_cast<std::size_t>(sensor - kSensorChannelCount)].channel;
 }
 
-double SensorSuite::apply_fault(const SensorFault& f, int sensor, double healthy, std::int64_t k) {
+double SensorSuite::apply_fault(int fault, int sensor, double healthy, std::int64_t k) {
+  const SensorFault& f = params_.faults[static_cast<std::size_t>(fault)];
   const std::size_t si = static_cast<std::size_t>(sensor);
   switch (f.kind) {
     case SensorFaultKind::bias:
@@ -199,8 +201,8 @@ double SensorSuite::apply_fault(const SensorFault& f, int sensor, double healthy
       return healthy + f.rate_per_s * since_s;
     }
     case SensorFaultKind::stuck:
-      if (latched_[si] != &f) {
-        latched_[si] = &f;
+      if (latched_[si] != fault) {
+        latched_[si] = fault;
         held_[si] = has_last_ ? last_output_[si] : healthy;
       }
       return held_[si];
@@ -254,21 +256,23 @@ SensorReadings SensorSuite::step(const AircraftPlant::Output& truth) {
   truth_.error.fill(0.0);
   truth_.active = 0;
   if (!params_.faults.empty()) {
-    std::array<const SensorFault*, kMaxSensors> active{};
-    for (const SensorFault& f : params_.faults) {
-      if (f.active_at(k)) active[static_cast<std::size_t>(f.sensor)] = &f;
+    std::array<int, kMaxSensors> active;
+    active.fill(-1);
+    for (std::size_t j = 0; j < params_.faults.size(); ++j) {
+      const SensorFault& f = params_.faults[j];
+      if (f.active_at(k)) active[static_cast<std::size_t>(f.sensor)] = static_cast<int>(j);
     }
     for (int i = 0; i < sensor_count(); ++i) {
       const std::size_t si = static_cast<std::size_t>(i);
-      const SensorFault* f = active[si];
-      if (f == nullptr) {
-        latched_[si] = nullptr;
+      if (active[si] < 0) {
+        latched_[si] = -1;
         continue;
       }
+      const SensorFault* f = &params_.faults[static_cast<std::size_t>(active[si])];
       const bool primary = i < kSensorChannelCount;
       const std::size_t xi = si - static_cast<std::size_t>(kSensorChannelCount);
       const double healthy = primary ? channel_value(r, channel_of(i)) : r.extra_value[xi];
-      const double faulty = apply_fault(*f, i, healthy, k);
+      const double faulty = apply_fault(active[si], i, healthy, k);
       if (primary) {
         set_channel_value(r, channel_of(i), faulty);
       } else {

@@ -100,7 +100,7 @@ class SensorSuite {
   SensorChannel channel_of(int sensor) const;
 
  private:
-  double apply_fault(const SensorFault& f, int sensor, double healthy, std::int64_t k);
+  double apply_fault(int fault, int sensor, double healthy, std::int64_t k);
 
   Params params_;
   RandomStream rng_;
@@ -109,7 +109,7 @@ class SensorSuite {
   SensorFaultTruth truth_;
   std::array<double, kMaxSensors> last_output_{};
   bool has_last_ = false;
-  std::array<const SensorFault*, kMaxSensors> latched_{};  // the stuck fault holding a value
+  std::array<int, kMaxSensors> latched_;  // index of the stuck fault holding a value, or -1
   std::array<double, kMaxSensors> held_{};                 // its held value
 };
 

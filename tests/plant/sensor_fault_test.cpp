@@ -272,3 +272,19 @@ TEST_CASE("Fault events: each fault's begin and end at its steps, ended first",
   }
   CHECK_THROWS_AS(FaultEventSchedule(crowded), std::invalid_argument);
 }
+
+TEST_CASE("A copy of a suite in the middle of a stuck fault continues like the original",
+          "[plant][sensor_faults]") {
+  SensorSuite::Params p;
+  p.seed = 9;
+  p.dt_ns = kDt_ns;
+  p.faults = {fault(SensorChannel::q, SensorFaultKind::stuck, 5, 50)};
+  SensorSuite a(p);
+  for (int k = 0; k < 10; ++k) a.step(truth_at(k));
+  SensorSuite b = a;
+  for (int k = 10; k < 60; ++k) {
+    const SensorReadings ra = a.step(truth_at(k));
+    const SensorReadings rb = b.step(truth_at(k));
+    REQUIRE(ra.gyro_B_radps == rb.gyro_B_radps);
+  }
+}
