@@ -26,6 +26,7 @@ add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(diagnosis)
 add_subdirectory(components)
+add_subdirectory(examples)
 
 if(FDISIM_BUILD_TESTS)
   enable_testing()

@@ -7,9 +7,11 @@ add_library(fdisim_config STATIC
   config/scenario_file.cpp
   config/diagnosers_file.cpp
   config/diagnoser_kinds.cpp
-  config/diagnoser_builtin_kinds.cpp)
+  config/diagnoser_builtin_kinds.cpp
+  config/plugins.cpp)
 target_link_libraries(fdisim_config
-  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api yaml-cpp PRIVATE fdisim_options)
+  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api yaml-cpp ${CMAKE_DL_LIBS}
+  PRIVATE fdisim_options)
 
 # Build facts for the manifest.
 execute_process(COMMAND git rev-parse --short=12 HEAD
@@ -62,6 +64,8 @@ add_executable(fdisim
   cli/progress.cpp)
 target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_plot fdisim_mrac fdisim_options CLI11::CLI11)
 target_compile_definitions(fdisim PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Plugins (components/config/plugins.h) resolve fdisim's own symbols against the executable.
+set_target_properties(fdisim PROPERTIES ENABLE_EXPORTS ON)
 
 # The multi-process runtime over Fast DDS: DDS ports, member processes, coordinator, launch.
 # (The only targets that include the DCPS headers; kept apart so the rest compiles fast.)

@@ -116,6 +116,7 @@ struct Scenario {
   std::string name;
   std::string source_path;     ///< the scenario file as given
   std::string aircraft_path;   ///< resolved path of the aircraft file
+  std::vector<std::string> plugins;  ///< as given in `plugins:` (docs/EXTENDING.md)
   plant::AircraftParams aircraft;
 
   std::int64_t dt_ns = 5'000'000;       ///< base step [ns] (file: base_rate_hz, 1e9 divisible by it)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "components/config/diagnoser_kinds.h"
+#include "components/config/plugins.h"
 #include "components/config/scenario.h"
 #include "components/config/yaml_reader.h"
 #include "plant/fault_events.h"
@@ -690,6 +691,9 @@ Scenario load_scenario(const std::string& path) {
   Scenario s;
   s.source_path = path;
   s.name = root.value("name").as_name();
+  // First, so that the kinds they register are known when the diagnosers are read.
+  load_plugins(root.sequence("plugins"),
+               std::filesystem::path(path).parent_path().string(), s.plugins);
   read_aircraft_entry(root.value("aircraft"), s);
   read_surface_clones(root.sequence("surfaces"), s);
   read_base_rate(root, s);
@@ -717,6 +721,11 @@ std::string to_yaml(const Scenario& s) {
   out << YAML::Comment("Resolved scenario (fdisim): every default filled in, aircraft inlined");
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << s.name;
+  if (!s.plugins.empty()) {
+    out << YAML::Key << "plugins" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const std::string& p : s.plugins) out << YAML::DoubleQuoted << p;
+    out << YAML::EndSeq;
+  }
   out << YAML::Key << "aircraft" << YAML::Value;
   detail::write_aircraft(out, s.aircraft);
   out << YAML::Key << "duration_s" << YAML::Value << format_seconds(s.duration_ns);

@@ -74,6 +74,7 @@ void render(const Figure& figure, const std::string& png) {
        << " font 'sans,9'\n";
     gp << "set output " << quoted(png) << "\n";
     gp << "set datafile separator ','\n";
+    gp << "set termoption noenhanced\n";  // names with '_' stay as they are
     gp << "set grid\nset key outside right top\nset lmargin 12\nset rmargin 28\n";
     gp << "set multiplot layout " << figure.panels.size() << ",1 title " << quoted(figure.title)
        << "\n";

@@ -59,11 +59,8 @@ Figure diagnosis_figure(const std::string& run_dir, const config::Scenario& s,
   const std::string csv = need(run_dir, "diagnosis_" + d.name + ".csv");
   Figure f;
   f.title = s.name + ": diagnoser " + d.name + " (" + d.kind + ")";
-  f.panels.push_back({"detection",
-                      {{csv, "fault_detected", "fault detected", 1.0, true},
-                       {csv, "truth_target", "truth target (-1 none)", 1.0, true}},
-                      {}});
-  f.panels.push_back({"target index",
+  f.panels.push_back({"detection", {{csv, "fault_detected", "fault detected", 1.0, true}}, {}});
+  f.panels.push_back({"target index (-1 none)",
                       {{csv, "isolated", "isolated", 1.0, true},
                        {csv, "under_test", "under test", 1.0, true},
                        {csv, "truth_target", "truth", 1.0, true}},

@@ -22,7 +22,8 @@ void write_text(const std::string& path, const std::string& text) {
   if (!out) throw std::runtime_error(path + ": write failed");
 }
 
-double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+// Division, not * 1e-9: 860000000 ns gives 0.86, not 0.8600000000000001.
+double seconds(std::int64_t ns) { return static_cast<double>(ns) / 1e9; }
 double deg(double rad) { return rad * 180.0 / M_PI; }
 
 ordered_json optional_seconds(const std::optional<std::int64_t>& ns) {

@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+# Examples of extending fdisim from outside its source tree (docs/EXTENDING.md).
+add_subdirectory(residual_threshold)
