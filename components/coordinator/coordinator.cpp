@@ -5,6 +5,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <fstream>
 #include <map>
@@ -447,7 +448,29 @@ class Coordinator {
     ordered_json done = ordered_json::object();
     for (const auto& name : w_.members) done[name] = ledger_.completed(name);
     j["completed_step"] = done;
+    merge_recorder_part(j);
     std::ofstream(o_.run_dir + "/summary.json") << j.dump(2) << "\n";
+  }
+
+  // The recorder process left trim, flight metrics and FDI scores (run::write_recorder_part)
+  // before it reported FINISHED; after a failure it may not have (it was aborted or crashed,
+  // and its metrics would not cover the complete steps only), so they are merged after a
+  // complete run only. The part file is removed: the run directory looks as in-process.
+  void merge_recorder_part(nlohmann::ordered_json& j) const {
+    const std::string path = o_.run_dir + "/" + run::kRecorderPartFile;
+    if (verdict_.code == kOk && members_.count("recorder")) {
+      std::ifstream in(path);
+      const auto part = nlohmann::ordered_json::parse(in, nullptr, false);
+      if (part.is_discarded() || !part.is_object()) {
+        std::fprintf(stderr, "coordinator: %s missing or unreadable: no flight metrics in the "
+                             "summary\n", path.c_str());
+      } else {
+        for (const char* key : {"trim", "flight", "diagnosis"}) {
+          if (part.contains(key)) j[key] = part[key];
+        }
+      }
+    }
+    std::remove(path.c_str());
   }
 
   Options o_;

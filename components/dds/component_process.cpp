@@ -18,6 +18,8 @@
 #include "components/dds/control.h"
 #include "components/dds/dds_ports.h"
 #include "components/dds/wiring.h"
+#include "components/recorder_component.h"
+#include "components/run/run_files.h"
 #include "fdisim_run_controlPubSubTypes.h"
 
 namespace fdisim::dds {
@@ -75,10 +77,10 @@ class Member {
   ~Member() { delete_participant(participant_); }
 
   int run() {
-    const plant::TrimPoint trim = setup::trim_for(scenario_);
-    const Wiring wiring = wiring_of(scenario_, trim);
+    trim_ = setup::trim_for(scenario_);
+    const Wiring wiring = wiring_of(scenario_, trim_);
     component_ = assembly::make_component(
-        scenario_, assembly::BuildContext{trim, name_ == "recorder" ? options_.record_dir : ""},
+        scenario_, assembly::BuildContext{trim_, name_ == "recorder" ? options_.record_dir : ""},
         name_);
     participant_ = make_participant(options_.run, name_);
     open_control();
@@ -248,6 +250,7 @@ class Member {
       }
     }
     component_->finish();
+    write_recorder_summary();
     send(ctl::REPORT_FINISHED);
     ports_->wait_for_acknowledgments(5.0);
     report_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
@@ -256,6 +259,26 @@ class Member {
     inbox_.cv.wait_for(lock, std::chrono::seconds(5),
                        [&] { return grant_.state != ctl::GRANT_RUN || stop_requested(); });
     return kComponentOk;
+  }
+
+  // The recorder's part of summary.json (trim, flight metrics, FDI scores), written before
+  // FINISHED is reported, so the coordinator finds it when every member has finished and
+  // merges it into the summary: a launched run's summary then equals the in-process one.
+  void write_recorder_summary() const {
+    if (name_ != "recorder" || options_.record_dir.empty()) return;
+    const auto* recorder = static_cast<const components::RecorderComponent*>(component_.get());
+    RunResult r;
+    r.steps = scenario_.steps();
+    r.dt_ns = scenario_.dt_ns;
+    r.run_id = run_id_;
+    r.trim = trim_;
+    r.has_metrics = true;
+    r.metrics = recorder->metrics();
+    for (std::size_t i = 0; i < scenario_.diagnosers.size(); ++i) {
+      r.diagnosers.push_back(
+          {scenario_.diagnosers[i].name, scenario_.diagnosers[i].kind, recorder->scores()[i]});
+    }
+    run::write_recorder_part(options_.record_dir, scenario_, r);
   }
 
   int leave(std::uint8_t state, const std::string& reason) {
@@ -270,6 +293,7 @@ class Member {
   ComponentOptions options_;
   const config::Scenario& scenario_;
   std::uint64_t run_id_;
+  plant::TrimPoint trim_;
   Inbox inbox_;
   GrantState grant_;
   fd::DomainParticipant* participant_ = nullptr;

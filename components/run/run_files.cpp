@@ -2,6 +2,7 @@
 #include "components/run/run_files.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
@@ -132,6 +133,14 @@ std::string summary_json(const config::Scenario& s, const RunResult& r) {
 
 void write_summary(const std::string& dir, const config::Scenario& s, const RunResult& r) {
   write_text(dir + "/summary.json", summary_json(s, r));
+}
+
+void write_recorder_part(const std::string& dir, const config::Scenario& s, const RunResult& r) {
+  const std::string path = dir + "/" + kRecorderPartFile;
+  write_text(path + ".tmp", summary_json(s, r));
+  if (std::rename((path + ".tmp").c_str(), path.c_str()) != 0) {
+    throw std::runtime_error(path + ": rename failed");
+  }
 }
 
 }  // namespace fdisim::run

@@ -20,6 +20,7 @@ namespace {
 const std::string kShort = source_path("tests/dds/short-straight-and-level.yaml");
 const std::string kShortStuck = source_path("tests/dds/short-stuck-elevator.yaml");
 const std::string kLong = source_path("deploy/scenarios/straight-and-level.yaml");
+const std::string kSensorsWind = source_path("tests/dds/short-sensor-faults-wind.yaml");
 
 nlohmann::json summary(const std::string& dir) {
   std::ifstream in(dir + "/summary.json");
@@ -27,10 +28,24 @@ nlohmann::json summary(const std::string& dir) {
   return nlohmann::json::parse(in);
 }
 
-std::string in_process_fingerprint(const std::string& scenario, const std::string& dir) {
+nlohmann::json in_process_summary(const std::string& scenario, const std::string& dir) {
   Process run({fdisim_exe(), "run", scenario, "--out", dir + "/run", "-q"}, dir + "/run.log");
   REQUIRE(run.wait(60) == 0);
-  return summary(dir + "/run")["fingerprint"];
+  return summary(dir + "/run");
+}
+
+std::string in_process_fingerprint(const std::string& scenario, const std::string& dir) {
+  return in_process_summary(scenario, dir)["fingerprint"];
+}
+
+// A launched run's summary holds what fdisim run's does (wall time and mode aside).
+void check_same_summary(const nlohmann::json& launched, const nlohmann::json& in_process) {
+  for (const char* key : {"scenario", "steps", "sim_time_s", "fingerprint", "trim", "flight",
+                          "diagnosis"}) {
+    INFO(key);
+    CHECK(launched.contains(key) == in_process.contains(key));
+    if (in_process.contains(key)) CHECK(launched[key] == in_process[key]);
+  }
 }
 
 std::vector<std::string> launch_args(const std::string& scenario, const std::string& out,
@@ -60,7 +75,9 @@ TEST_CASE("fdisim launch gives the fingerprint of fdisim run, across repeats and
   const std::string dir = scratch_dir("fingerprints");
   const int domain = 201;
   for (const std::string& scenario : {kShort, kShortStuck}) {
-    const std::string expected = in_process_fingerprint(scenario, dir);
+    const nlohmann::json reference = in_process_summary(scenario, dir);
+    const std::string expected = reference["fingerprint"];
+    REQUIRE(reference.contains("flight"));
     for (int repeat = 0; repeat < 2; ++repeat) {
       const std::string out = dir + "/launch" + std::to_string(repeat);
       std::vector<std::string> extra{"-q", "--force"};
@@ -71,6 +88,8 @@ TEST_CASE("fdisim launch gives the fingerprint of fdisim run, across repeats and
       const auto s = summary(out);
       CHECK(s["verdict"] == "ok");
       CHECK(s["fingerprint"] == expected);
+      check_same_summary(s, reference);
+      CHECK_FALSE(fs::exists(out + "/recorder-summary.json"));
       for (const char* csv : {"aircraft_state", "actuator_commands", "sensor_readings"}) {
         CHECK(csv_rows(out + "/" + csv + ".csv") == csv_rows(dir + "/run/" + csv + ".csv"));
       }
@@ -78,6 +97,30 @@ TEST_CASE("fdisim launch gives the fingerprint of fdisim run, across repeats and
     }
     fs::remove_all(dir + "/run");
   }
+}
+
+// Every topic a diagnoser consumes (sensor_readings, redundant_sensor_readings,
+// actuator_commands, surface_deflections) and the plant's wind and fault paths, launched.
+// No diagnoser kind is built in on this branch yet (the members are the fdisim binary, so the
+// toy kinds of tests/runtime cannot be used): add a diagnoser case here once smac_fdi lands.
+TEST_CASE("fdisim launch with sensor faults, redundant sensors and wind gives fdisim run's result") {
+  const auto shm = fdisim::launch::fastdds_shm_files();
+  const std::string dir = scratch_dir("sensors-wind");
+  const int domain = 207;
+  const nlohmann::json reference = in_process_summary(kSensorsWind, dir);
+  const std::string out = dir + "/launch";
+  Process launch(launch_args(kSensorsWind, out, domain, {"-q", "--force"}), dir + "/launch.log");
+  INFO(launch.log());
+  REQUIRE(launch.wait(60) == 0);
+  const auto s = summary(out);
+  CHECK(s["verdict"] == "ok");
+  check_same_summary(s, reference);
+  for (const char* csv : {"aircraft_state", "sensor_readings", "redundant_sensor_readings",
+                          "surface_deflections"}) {
+    INFO(csv);
+    CHECK(csv_rows(out + "/" + csv + ".csv") == csv_rows(dir + "/run/" + csv + ".csv"));
+  }
+  check_clean(domain, shm);
 }
 
 TEST_CASE("a SIGKILLed component ends the launched run with its name and step") {
