@@ -212,8 +212,14 @@ class Member {
           if (grant_.state != ctl::GRANT_RUN || stop_requested()) break;
           std::string missing;
           const bool grant_ok = granted >= k;
-          if (grant_ok && ports_->inputs_ready(k, &missing)) break;
-          if (inbox_.cv.wait_for(lock, kKeepAlive) == std::cv_status::timeout) {
+          const void* channel = nullptr;
+          std::int64_t step = 0;
+          if (grant_ok && ports_->inputs_ready(k, &missing, &channel, &step)) break;
+          inbox_.wanted = grant_ok ? channel : Inbox::kGrantOnly;
+          inbox_.wanted_step = step;
+          const auto woke = inbox_.cv.wait_for(lock, kKeepAlive);
+          inbox_.wanted = nullptr;
+          if (woke == std::cv_status::timeout) {
             const std::string what = grant_ok ? missing : "grant of step " + std::to_string(k);
             lock.unlock();
             send(batch_.empty() ? ctl::REPORT_WAITING : ctl::REPORT_PROGRESS, "waiting for " + what);

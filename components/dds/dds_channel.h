@@ -22,9 +22,26 @@ namespace fdisim::dds {
 
 /// Where listeners hand samples over: one mutex and condition variable per process, shared by
 /// every reader, so the stepping thread waits for "all inputs of step k AND grant k" at once.
+///
+/// The stepping thread names what it waits for (`wanted`, `wanted_step`) before it waits, and a
+/// listener wakes it only for that sample (or a later one of the same topic): a member with
+/// several inputs would otherwise be woken once per sample and find its step still blocked,
+/// which costs a context switch per sample on a 2-core machine. The grant listener always
+/// wakes it. No wake-up is lost: the name is set and the sample queued under `mutex`.
 struct Inbox {
   std::mutex mutex;
   std::condition_variable cv;
+  /// The channel (DdsChannelBase) whose sample the stepping thread waits for; nullptr: any
+  /// sample wakes it; kGrantOnly: only the grant does.
+  const void* wanted = nullptr;
+  std::int64_t wanted_step = 0;
+  static inline const char kGrantOnlyTag = 0;
+  static constexpr const void* kGrantOnly = &kGrantOnlyTag;
+
+  /// Whether a sample of `channel` at `step` should wake the stepping thread (mutex held).
+  bool wakes(const void* channel, std::int64_t step) const {
+    return wanted == nullptr || (wanted == channel && step >= wanted_step);
+  }
 };
 
 /// The type-erased side of a DDS-backed channel (not a ChannelBase itself: the binding owns the
@@ -95,14 +112,16 @@ class DdsChannel final : public runtime::Channel<T>, public DdsChannelBase {
   // Middleware thread: take, filter by run id, hand over. No other work here.
   void take_all(eprosima::fastdds::dds::DataReader* reader) {
     eprosima::fastdds::dds::SampleInfo info;
-    bool any = false;
+    bool wake = false;
+    const void* self = static_cast<const DdsChannelBase*>(this);
     while (reader->take_next_sample(&scratch_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || scratch_.header().run_id() != run_id_) continue;
+      const auto step = static_cast<std::int64_t>(scratch_.header().step());
       std::lock_guard<std::mutex> lock(inbox_->mutex);
-      pending_.emplace_back(static_cast<std::int64_t>(scratch_.header().step()), scratch_);
-      any = true;
+      pending_.emplace_back(step, scratch_);
+      wake = wake || inbox_->wakes(self, step);
     }
-    if (any) inbox_->cv.notify_all();
+    if (wake) inbox_->cv.notify_one();
   }
 
   Listener listener_;

@@ -162,13 +162,16 @@ void DdsPorts::absorb() {
   }
 }
 
-bool DdsPorts::inputs_ready(std::int64_t k, std::string* missing) const {
+bool DdsPorts::inputs_ready(std::int64_t k, std::string* missing, const void** missing_channel,
+                            std::int64_t* missing_step) const {
   for (const InputPort& in : inputs_) {
     const runtime::TopicBinding& b = in.state->binding;
     if (b.producer < 0 || in.state->reader == nullptr) continue;
     const std::int64_t s = runtime::required_step(k, in.edge, b.producer_divider);
     if (s >= 0 && !in.state->channel->has(s)) {
       if (missing) *missing = b.name + " of step " + std::to_string(s);
+      if (missing_channel) *missing_channel = static_cast<const DdsChannelBase*>(in.state->channel);
+      if (missing_step) *missing_step = s;
       return false;
     }
   }

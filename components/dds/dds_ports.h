@@ -31,7 +31,10 @@ class DdsPorts final : public runtime::Ports {
   /// Moves handed-over samples into the stores (caller holds the inbox mutex).
   void absorb();
   /// Whether every input of step k is present (after absorb()); else names the first missing.
-  bool inputs_ready(std::int64_t k, std::string* missing) const;
+  /// `missing_channel` (optional) receives the first missing input's channel (for Inbox::wanted)
+  /// and `missing_step` its step.
+  bool inputs_ready(std::int64_t k, std::string* missing, const void** missing_channel = nullptr,
+                    std::int64_t* missing_step = nullptr) const;
   /// After step k: drops samples no later step needs.
   void prune(std::int64_t k);
   /// Waits until every sample written was acknowledged by every matched reader.
