@@ -376,9 +376,10 @@ class Coordinator {
     if (wall_s_ == 0) wall_s_ = run_start_ == Clock::time_point{} ? 0.0 : since(run_start_);
     const bool ok = verdict_.code == kOk;
     grant(ok ? ctl::GRANT_END : ctl::GRANT_ABORT, granted_, ok ? "end of run" : verdict_.error);
-    // Dead members never acknowledge: do not wait long for them after a failure.
+    // Dead or stopped members never acknowledge: do not wait long for them after a failure
+    // (the launch's SIGTERM also makes a member flush and leave).
     writer_->wait_for_acknowledgments(ok ? eprosima::fastrtps::Duration_t(1, 0)
-                                         : eprosima::fastrtps::Duration_t(0, 300'000'000));
+                                         : eprosima::fastrtps::Duration_t(0, 100'000'000));
     if (!o_.run_dir.empty()) write_files(since(started));
     const double sim_s = static_cast<double>(std::max<std::int64_t>(0, ledger_.complete_through()) *
                                              s_.dt_ns) * 1e-9;

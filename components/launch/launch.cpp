@@ -246,11 +246,14 @@ Result run(const Options& o) {
             std::fprintf(stderr, "[launch] coordinator %s\n", describe(status).c_str());
           }
           // The members got END or ABORT and leave by themselves; after a failure one of them
-          // may be stopped or hung, so wait less before SIGTERM (with SIGCONT) and SIGKILL.
+          // may be stopped or hung, so wait less before SIGTERM (with SIGCONT) and SIGKILL:
+          // the stall verdict must reach the user within the stall timeout plus a second, and
+          // on a loaded machine the coordinator's own exit already takes part of that second.
+          // SIGTERM still lets every member flush its files.
           const bool ok = coordinator_code == coordinator::kOk;
-          const auto grace = std::chrono::milliseconds(ok ? 3000 : 400);
+          const auto grace = std::chrono::milliseconds(ok ? 3000 : 150);
           if (term_at == never || term_at > Clock::now() + grace) term_at = Clock::now() + grace;
-          kill_grace = std::chrono::milliseconds(ok ? 2000 : 400);
+          kill_grace = std::chrono::milliseconds(ok ? 2000 : 300);
         } else if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
           std::fprintf(stderr, "[launch] %s %s\n", c.name.c_str(), describe(status).c_str());
         }

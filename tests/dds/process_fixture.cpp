@@ -115,11 +115,33 @@ pid_t member_pid(const std::string& member, int domain) {
   return -1;
 }
 
-std::set<std::string> stale_shm(const std::set<std::string>& before) {
+namespace {
+
+std::set<std::string> unused_new_shm(const std::set<std::string>& before) {
   const std::set<std::string> used = launch::shm_files_in_use();
   std::set<std::string> stale;
   for (const auto& f : launch::fastdds_shm_files()) {
     if (!before.count(f) && !used.count(f)) stale.insert(f);
+  }
+  return stale;
+}
+
+}  // namespace
+
+std::set<std::string> stale_shm(const std::set<std::string>& before) {
+  // /dev/shm is shared with every other Fast DDS user of the machine: another run's SIGKILLed
+  // child (the crash tests of every worktree) leaves unmapped files for a second or two until
+  // its own launch removes them, which this check would blame on our run. Our run has ended
+  // and nobody removes its leftovers any more, so a file of ours stays: keep only what is
+  // still stale after up to 3 s.
+  std::set<std::string> stale = unused_new_shm(before);
+  for (int i = 0; i < 6 && !stale.empty(); ++i) {
+    ::usleep(500'000);
+    std::set<std::string> still;
+    for (const auto& f : unused_new_shm(before)) {
+      if (stale.count(f)) still.insert(f);
+    }
+    stale = std::move(still);
   }
   return stale;
 }
