@@ -156,7 +156,13 @@ TEST_CASE("a stopped (SIGSTOP) component makes the stall timeout fire") {
   const std::string dir = scratch_dir("sigstop");
   const int domain = 203;
   const double stall = 2.0;
-  Process launch(launch_args(kLong, dir + "/out", domain, {"--stall-timeout", "2"}), dir + "/log");
+  // Over UDP: over shared memory a member stopped while it holds a Fast DDS interprocess
+  // mutex (inside a write) makes its reader abort after the mutex timeout ("Interprocess
+  // mutex timeout when locking", seen here under load), and the run then ends as that
+  // reader's crash, not as the stall this test is about.
+  Process launch(launch_args(kLong, dir + "/out", domain,
+                             {"--stall-timeout", "2", "--transport", "udp"}),
+                 dir + "/log");
   REQUIRE(wait_for_log(launch, "sensors ready", 30));
   const pid_t sensors = member_pid("sensors", domain);
   REQUIRE(sensors > 0);
