@@ -5,6 +5,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <fstream>
 #include <map>
@@ -375,9 +376,10 @@ class Coordinator {
     if (wall_s_ == 0) wall_s_ = run_start_ == Clock::time_point{} ? 0.0 : since(run_start_);
     const bool ok = verdict_.code == kOk;
     grant(ok ? ctl::GRANT_END : ctl::GRANT_ABORT, granted_, ok ? "end of run" : verdict_.error);
-    // Dead members never acknowledge: do not wait long for them after a failure.
+    // Dead or stopped members never acknowledge: do not wait long for them after a failure
+    // (the launch's SIGTERM also makes a member flush and leave).
     writer_->wait_for_acknowledgments(ok ? eprosima::fastrtps::Duration_t(1, 0)
-                                         : eprosima::fastrtps::Duration_t(0, 300'000'000));
+                                         : eprosima::fastrtps::Duration_t(0, 100'000'000));
     if (!o_.run_dir.empty()) write_files(since(started));
     const double sim_s = static_cast<double>(std::max<std::int64_t>(0, ledger_.complete_through()) *
                                              s_.dt_ns) * 1e-9;
@@ -447,7 +449,29 @@ class Coordinator {
     ordered_json done = ordered_json::object();
     for (const auto& name : w_.members) done[name] = ledger_.completed(name);
     j["completed_step"] = done;
+    merge_recorder_part(j);
     std::ofstream(o_.run_dir + "/summary.json") << j.dump(2) << "\n";
+  }
+
+  // The recorder process left trim, flight metrics and FDI scores (run::write_recorder_part)
+  // before it reported FINISHED; after a failure it may not have (it was aborted or crashed,
+  // and its metrics would not cover the complete steps only), so they are merged after a
+  // complete run only. The part file is removed: the run directory looks as in-process.
+  void merge_recorder_part(nlohmann::ordered_json& j) const {
+    const std::string path = o_.run_dir + "/" + run::kRecorderPartFile;
+    if (verdict_.code == kOk && members_.count("recorder")) {
+      std::ifstream in(path);
+      const auto part = nlohmann::ordered_json::parse(in, nullptr, false);
+      if (part.is_discarded() || !part.is_object()) {
+        std::fprintf(stderr, "coordinator: %s missing or unreadable: no flight metrics in the "
+                             "summary\n", path.c_str());
+      } else {
+        for (const char* key : {"trim", "flight", "diagnosis"}) {
+          if (part.contains(key)) j[key] = part[key];
+        }
+      }
+    }
+    std::remove(path.c_str());
   }
 
   Options o_;
