@@ -33,6 +33,7 @@ add_library(fdisim_runtime STATIC
   run/run_files.cpp
   assembly.cpp
   autopilot_component.cpp
+  mrac_component.cpp
   block_params.cpp
   diagnoser_component.cpp
   msg_convert.cpp
@@ -41,7 +42,7 @@ add_library(fdisim_runtime STATIC
   sensors_component.cpp
   simulation.cpp)
 target_link_libraries(fdisim_runtime
-  PUBLIC fdisim_config fdisim_plant fdisim_control fdisim_msgs
+  PUBLIC fdisim_config fdisim_plant fdisim_control fdisim_mrac fdisim_msgs
   PRIVATE fdisim_options nlohmann_json::nlohmann_json)
 target_include_directories(fdisim_runtime PUBLIC ${PROJECT_BINARY_DIR}/generated)
 
@@ -58,6 +59,7 @@ target_link_libraries(fdisim_plot PUBLIC fdisim_config PRIVATE fdisim_options)
 add_executable(fdisim
   cli/fdisim_main.cpp
   cli/mrac_design_command.cpp
+  cli/mrac_plot_command.cpp
   cli/plot_command.cpp
   cli/progress.cpp)
 target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_plot fdisim_mrac fdisim_options CLI11::CLI11)

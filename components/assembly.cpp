@@ -8,9 +8,12 @@
 #include "components/block_params.h"
 #include "components/config/diagnoser_kinds.h"
 #include "components/diagnoser_component.h"
+#include "components/mrac_component.h"
 #include "components/plant_component.h"
 #include "components/recorder_component.h"
 #include "components/sensors_component.h"
+#include "control/mrac/pitch_design.h"
+#include "plant/rigid_body_state.h"
 
 namespace fdisim::assembly {
 
@@ -19,6 +22,7 @@ std::vector<std::string> component_names(const config::Scenario& s, bool with_re
   for (const config::DiagnoserSpec& d : s.diagnosers) names.push_back(d.name);
   if (s.sensors.enabled) names.emplace_back("sensors");
   if (s.autopilot.enabled) names.emplace_back("autopilot");
+  if (s.mrac.enabled) names.emplace_back("mrac");
   if (s.recorder.enabled && with_recorder) names.emplace_back("recorder");
   std::sort(names.begin(), names.end());
   return names;
@@ -39,6 +43,35 @@ std::vector<std::string> excitation_sources(const config::Scenario& s) {
     if (config::find_diagnoser_kind(d.kind)->excites) names.push_back(d.name);
   }
   return names;
+}
+
+std::unique_ptr<components::MracComponent> make_mrac(const config::Scenario& s,
+                                                     const plant::TrimPoint& trim) {
+  const config::MracConfig& m = s.mrac;
+  components::MracComponent::Params p;
+  p.group_surfaces = mrac_surfaces(s);
+  const control::mrac::PitchDesign design = control::mrac::design_pitch_mrac(
+      plant::AircraftModel(s.aircraft), trim, {p.group_surfaces, m.P_m_roots, m.Lambda_roots, m.reduce_order});
+  control::mrac::Mrac::Params& mp = p.mrac;
+  mp.P_m = design.problem.P_m;
+  mp.Lambda = design.problem.Lambda;
+  mp.theta_initial = design.matching.theta() * (1.0 + m.initial_error);  // Rupp Fig. 11: +50 %
+  mp.Gamma_diag = Eigen::VectorXd::Constant(mp.theta_initial.size(), m.Gamma);
+  mp.gamma = m.gamma;
+  mp.sign_kp = design.design_tf.high_frequency_gain() >= 0.0 ? 1.0 : -1.0;
+  mp.adapt = m.adapt;
+  mp.dt_s = static_cast<double>(s.dt_ns * m.rate_divider) * 1e-9;
+  for (int i = 0; i < trim.deflection_rad.size(); ++i) p.trim_deflection_rad.push_back(trim.deflection_rad[i]);
+  p.trim_pitch_rad = plant::euler_321_rad(trim.state.q_NB).y();
+  p.reference = m.reference;
+  p.amplitude_rad = m.amplitude_rad;
+  p.start_s = m.start_s;
+  p.omega_radps = m.omega_radps;
+  p.dt_ns = s.dt_ns;
+  const auto& first = s.aircraft.surfaces[static_cast<std::size_t>(p.group_surfaces.front())];
+  p.min_rad = first.min_rad;
+  p.max_rad = first.max_rad;
+  return std::make_unique<components::MracComponent>(std::move(p), m.rate_divider);
 }
 
 std::unique_ptr<runtime::Component> make_recorder(const config::Scenario& s,
@@ -65,6 +98,10 @@ std::unique_ptr<runtime::Component> make_recorder(const config::Scenario& s,
     const auto diagnoser = config::make_diagnoser(s, d, context.trim);
     p.diagnosers.push_back({d.name, d.kind, diagnoser->target_names(), diagnoser->signal_names()});
   }
+  if (s.mrac.enabled) {
+    // The MRAC's signals travel as a verdict-less diagnosis.mrac, written to diagnosis_mrac.csv.
+    p.diagnosers.push_back({"mrac", "mrac", {}, make_mrac(s, context.trim)->signal_names()});
+  }
   p.faults = scored_faults(s);
   return std::make_unique<components::RecorderComponent>(p, s.recorder.rate_divider);
 }
@@ -84,7 +121,7 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
   if (name == "plant") {
     return std::make_unique<components::PlantComponent>(setup::plant_params(s, context.trim), 1,
                                                         setup::fault_schedule_params(s),
-                                                        excitation_sources(s));
+                                                        excitation_sources(s), mrac_surfaces(s));
   }
   if (const config::DiagnoserSpec* d = find_diagnoser(s, name)) {
     return std::make_unique<components::DiagnoserComponent>(
@@ -95,11 +132,25 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
     return std::make_unique<components::SensorsComponent>(setup::sensor_params(s),
                                                           s.sensors.rate_divider);
   }
+  if (name == "mrac") return make_mrac(s, context.trim);
   if (name == "autopilot") {
     return std::make_unique<components::AutopilotComponent>(
         setup::autopilot_params(s, context.trim), s.autopilot.rate_divider);
   }
   return make_recorder(s, context);
+}
+
+std::vector<int> mrac_surfaces(const config::Scenario& s) {
+  std::vector<int> group;
+  if (!s.mrac.enabled) return group;
+  for (std::size_t i = 0; i < s.aircraft.surfaces.size(); ++i) {
+    if (s.aircraft.surfaces[i].group == s.mrac.group) group.push_back(static_cast<int>(i));
+  }
+  if (group.empty()) {
+    throw std::invalid_argument("scenario '" + s.name + "': components.mrac.group: no surface of group '" +
+                                s.mrac.group + "'");
+  }
+  return group;
 }
 
 std::vector<record::ScoredFault> scored_faults(const config::Scenario& s) {

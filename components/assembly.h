@@ -30,6 +30,10 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& scena
                                                    const BuildContext& context,
                                                    const std::string& name);
 
+/// Indices (aircraft order) of the surfaces the scenario's mrac component drives; empty
+/// without one. Throws std::invalid_argument when its group has no surface.
+std::vector<int> mrac_surfaces(const config::Scenario& scenario);
+
 /// The scenario's faults as the FDI scorer sees them (target, kind, window).
 std::vector<record::ScoredFault> scored_faults(const config::Scenario& scenario);
 

@@ -11,11 +11,13 @@ namespace fdisim::components {
 
 PlantComponent::PlantComponent(plant::AircraftPlant::Params params, int rate_divider,
                                plant::FaultEventSchedule::Params fault_schedule,
-                               std::vector<std::string> excitation_sources)
+                               std::vector<std::string> excitation_sources,
+                               std::vector<int> mrac_surfaces)
     : Component("plant", rate_divider),
       plant_(std::move(params)),
       schedule_(std::move(fault_schedule)),
-      excitation_sources_(std::move(excitation_sources)) {
+      excitation_sources_(std::move(excitation_sources)),
+      mrac_surfaces_(std::move(mrac_surfaces)) {
   held_.command_rad = plant_.params().initial_deflection_rad;
   held_.throttle_cmd = plant_.params().initial_throttle;
 }
@@ -24,6 +26,9 @@ void PlantComponent::connect(runtime::Ports& ports) {
   commands_in_ = ports.input<msg::ActuatorCommands>(topics::kActuatorCommands,
                                                     runtime::Edge::previous_step,
                                                     runtime::Need::optional);
+  if (!mrac_surfaces_.empty()) {
+    mrac_in_ = ports.input<msg::ActuatorCommands>(topics::kMracCommands, runtime::Edge::previous_step);
+  }
   state_out_ = ports.output<msg::AircraftState>(topics::kAircraftState);
   surfaces_out_ = ports.output<msg::SurfaceDeflections>(topics::kSurfaceDeflections);
   faults_out_ = ports.output<msg::FaultTruth>(topics::kFaultTruth);
@@ -45,6 +50,11 @@ void PlantComponent::step(std::int64_t k) {
     } else if (commands_in_.connected()) {
       throw std::logic_error("plant: no actuator_commands for step " + std::to_string(k));
     }
+  }
+  if (k > 0 && !mrac_surfaces_.empty()) {
+    const msg::ActuatorCommands* mrac = mrac_in_.at(k);
+    if (!mrac) throw std::logic_error("plant: no mrac_commands for step " + std::to_string(k));
+    for (int s : mrac_surfaces_) held_.command_rad[s] = mrac->command_rad()[static_cast<std::size_t>(s)];
   }
   applied_ = held_;
   if (k > 0) {

@@ -19,17 +19,22 @@ namespace fdisim::components {
 /// surface_deflections, fault_truth at every step it runs; fault_events at every step when the
 /// scenario has faults (surface or sensor: the whole schedule), wind when it has wind (neither
 /// is declared otherwise, so that a plain run's fingerprint is unchanged).
+/// With `mrac_surfaces` (the scenario has an mrac component) it also consumes mrac_commands
+/// (previous step) and takes those surfaces' commands from it instead of actuator_commands.
 class PlantComponent final : public runtime::Component {
  public:
   PlantComponent(plant::AircraftPlant::Params params, int rate_divider = 1,
                  plant::FaultEventSchedule::Params fault_schedule = {},
-                 std::vector<std::string> excitation_sources = {});
+                 std::vector<std::string> excitation_sources = {},
+                 std::vector<int> mrac_surfaces = {});
 
   void connect(runtime::Ports& ports) override;
   void step(std::int64_t k) override;
 
  private:
   runtime::Input<msg::ActuatorCommands> commands_in_;
+  runtime::Input<msg::ActuatorCommands> mrac_in_;
+  std::vector<int> mrac_surfaces_;
   std::vector<runtime::Input<msg::Excitation>> excitations_in_;
   runtime::Output<msg::AircraftState> state_out_;
   runtime::Output<msg::SurfaceDeflections> surfaces_out_;

@@ -16,6 +16,7 @@ inline constexpr const char* kRedundantSensorReadings = "redundant_sensor_readin
 inline constexpr const char* kSensorFaultTruth = "sensor_fault_truth";     // msg::SensorFaultTruth, sensors
 inline constexpr const char* kFaultEvents = "fault_events";                // msg::FaultEvents, plant
 inline constexpr const char* kWind = "wind";                               // msg::Wind, plant
+inline constexpr const char* kMracCommands = "mrac_commands";  // msg::ActuatorCommands, mrac (its group only)
 
 /// msg::Diagnosis of the diagnoser instance `name` (scenario `diagnosers[].name`).
 inline std::string diagnosis(const std::string& name) { return "diagnosis." + name; }

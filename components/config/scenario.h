@@ -95,6 +95,27 @@ struct AutopilotConfig {
   bool reference_given = false;
 };
 
+/// The MRAC reconfiguration of one surface group (Rupp ch. 2; docs/SCENARIO.md, MRAC). Absent:
+/// no `mrac` component, every surface follows the autopilot.
+struct MracConfig {
+  bool enabled = false;
+  int rate_divider = 1;
+  std::string group = "elevator";  ///< surface group it takes over (equal actuation)
+  /// Pitch attitude reference r, a deviation from the trim pitch [rad]: hold (r = 0),
+  /// step (amplitude from start_s on) or sine (amplitude sin(omega t), Rupp Fig. 17).
+  std::string reference = "hold";
+  double amplitude_rad = 0.0;
+  double start_s = 0.0;
+  double omega_radps = 0.1;
+  std::vector<double> P_m_roots{-1.0};      ///< reference model poles, Rupp Eq. 2.70
+  std::vector<double> Lambda_roots{-10.0};  ///< ASG poles, Rupp Eq. 2.73
+  int reduce_order = 2;                     ///< balanced truncation order; 0: full model
+  double Gamma = 0.2;                       ///< adaptation gain, every diagonal entry (Eq. 2.75)
+  double gamma = 1.0;                       ///< k1 law gain (Eq. 2.59), extended error only
+  double initial_error = 0.0;               ///< theta(0) = (1 + initial_error) theta* (Fig. 11)
+  bool adapt = true;
+};
+
 struct RecorderConfig {
   bool enabled = true;
   int rate_divider = 4;  ///< record every Nth base step
@@ -126,6 +147,7 @@ struct Scenario {
   PlantConfig plant;
   SensorsConfig sensors;
   AutopilotConfig autopilot;
+  MracConfig mrac;
   RecorderConfig recorder;
   std::vector<FaultSpec> faults;
   WindConfig wind;

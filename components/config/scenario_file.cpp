@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "components/config/diagnoser_kinds.h"
@@ -217,6 +219,38 @@ void read_extra_sensors(const std::vector<Value>& items, Scenario& s) {
   }
 }
 
+std::vector<double> read_roots(MapReader& map, const std::string& key, std::vector<double> fallback) {
+  const std::optional<Value> v = map.find(key);
+  if (!v) return fallback;
+  std::vector<double> roots;
+  for (const Value& item : v->as_sequence()) {
+    roots.push_back(item.as<double>(Bounds{-std::numeric_limits<double>::infinity(), 0.0, false, true}));
+  }
+  if (roots.empty()) v->fail("expected a non-empty list of negative real roots");
+  return roots;
+}
+
+// components.mrac (docs/SCENARIO.md, MRAC).
+void read_mrac(std::optional<MapReader> mrac, Scenario& s) {
+  s.mrac.enabled = mrac.has_value();
+  if (!mrac) return;
+  MracConfig& m = s.mrac;
+  m.rate_divider = mrac->optional<int>("rate_divider", m.rate_divider, kRateDivider);
+  m.group = mrac->choice("group", {"aileron", "elevator", "rudder"}, m.group);
+  m.reference = mrac->choice("reference", {"hold", "step", "sine"}, m.reference);
+  m.amplitude_rad = mrac->optional<double>("amplitude_rad", m.amplitude_rad, in_range(-0.5, 0.5));
+  m.start_s = mrac->optional<double>("start_s", m.start_s, non_negative());
+  m.omega_radps = mrac->optional<double>("omega_radps", m.omega_radps, positive());
+  m.P_m_roots = read_roots(*mrac, "P_m_roots", m.P_m_roots);
+  m.Lambda_roots = read_roots(*mrac, "Lambda_roots", m.Lambda_roots);
+  m.reduce_order = mrac->optional<int>("reduce_order", m.reduce_order, in_range(0, 3));
+  m.Gamma = mrac->optional<double>("Gamma", m.Gamma, non_negative());
+  m.gamma = mrac->optional<double>("gamma", m.gamma, non_negative());
+  m.initial_error = mrac->optional<double>("initial_error", m.initial_error, in_range(-0.9, 10.0));
+  m.adapt = mrac->optional<bool>("adapt", m.adapt);
+  mrac->finish();
+}
+
 void read_components(MapReader components, Scenario& s) {
   MapReader plant = components.map("plant");
   s.plant.substeps = plant.optional<int>("substeps", s.plant.substeps, in_range(1, 1000));
@@ -253,6 +287,8 @@ void read_components(MapReader components, Scenario& s) {
     }
     autopilot->finish();
   }
+
+  read_mrac(components.optional_map("mrac"), s);
 
   std::optional<MapReader> recorder = components.optional_map("recorder");
   s.recorder.enabled = recorder.has_value();
@@ -763,6 +799,28 @@ std::string to_yaml(const Scenario& s) {
       out << YAML::Key << "reference" << YAML::Value;
       write_flight_point(out, s.autopilot.reference);
     }
+    out << YAML::EndMap;
+  }
+  if (s.mrac.enabled) {
+    const MracConfig& m = s.mrac;
+    out << YAML::Key << "mrac" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "rate_divider" << YAML::Value << m.rate_divider;
+    out << YAML::Key << "group" << YAML::Value << m.group;
+    out << YAML::Key << "reference" << YAML::Value << m.reference;
+    out << YAML::Key << "amplitude_rad" << YAML::Value << format_number(m.amplitude_rad);
+    out << YAML::Key << "start_s" << YAML::Value << format_number(m.start_s);
+    out << YAML::Key << "omega_radps" << YAML::Value << format_number(m.omega_radps);
+    for (const auto& [key, roots] : {std::pair<const char*, const std::vector<double>*>{"P_m_roots", &m.P_m_roots},
+                                     {"Lambda_roots", &m.Lambda_roots}}) {
+      out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (double r : *roots) out << format_number(r);
+      out << YAML::EndSeq;
+    }
+    out << YAML::Key << "reduce_order" << YAML::Value << m.reduce_order;
+    out << YAML::Key << "Gamma" << YAML::Value << format_number(m.Gamma);
+    out << YAML::Key << "gamma" << YAML::Value << format_number(m.gamma);
+    out << YAML::Key << "initial_error" << YAML::Value << format_number(m.initial_error);
+    out << YAML::Key << "adapt" << YAML::Value << m.adapt;
     out << YAML::EndMap;
   }
   if (s.recorder.enabled) {

@@ -11,3 +11,9 @@ fdisim_add_test(test_mrac_linear
   SOURCES test_mrac_linear_experiments.cpp
   LIBS fdisim_mrac
   LABELS e2e)
+
+# The MRAC inside the full simulation: the mrac-*.yaml scenarios through the harness.
+fdisim_add_test(test_mrac_scenarios
+  SOURCES test_mrac_scenarios.cpp
+  LIBS fdisim_harness
+  LABELS e2e)

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+#include "components/cli/mrac_plot_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "components/plot/gnuplot_figure.h"
+
+namespace fdisim::cli {
+
+namespace {
+
+constexpr double kDeg = 57.29577951308232;
+
+struct Options {
+  std::string run_dir;
+  std::string compare_dir;
+  std::string out;
+};
+
+void draw(const Options& o) {
+  const std::string mrac_csv = o.run_dir + "/diagnosis_mrac.csv";
+  if (!std::filesystem::exists(mrac_csv)) {
+    throw std::invalid_argument(o.run_dir + ": no diagnosis_mrac.csv (not a run with an mrac component)");
+  }
+  const std::string state = o.run_dir + "/aircraft_state.csv";
+  plot::Figure f;
+  f.title = "MRAC: " + std::filesystem::path(o.run_dir).filename().string();
+  plot::Panel pitch{"pitch attitude [deg]", {{state, "pitch_rad", "pitch, MRAC", kDeg}}, {}};
+  if (!o.compare_dir.empty()) {
+    pitch.series.push_back({o.compare_dir + "/aircraft_state.csv", "pitch_rad",
+                            "pitch, " + std::filesystem::path(o.compare_dir).filename().string(), kDeg});
+  }
+  f.panels.push_back(pitch);
+  f.panels.push_back({"MRAC, deviation from trim [deg]",
+                      {{mrac_csv, "r", "r", kDeg}, {mrac_csv, "y_m", "y_m", kDeg}, {mrac_csv, "y", "y", kDeg}},
+                      {}});
+  f.panels.push_back({"tracking error y - y_m [deg]", {{mrac_csv, "e", "e", kDeg}}, {}});
+  plot::Panel surfaces{"elevators [deg]", {}, {}};
+  for (const std::string& c : plot::csv_columns(o.run_dir + "/surface_deflections.csv")) {
+    if (c.rfind("elevator", 0) == 0) surfaces.series.push_back({o.run_dir + "/surface_deflections.csv", c, c, kDeg});
+  }
+  surfaces.series.push_back({mrac_csv, "v0", "v0 (common command - trim)", kDeg});
+  f.panels.push_back(surfaces);
+  plot::Panel theta{"adapting parameters", {}, {}};
+  for (const std::string& c : plot::csv_columns(mrac_csv)) {
+    if (c.rfind("theta_", 0) == 0 || c == "k") theta.series.push_back({mrac_csv, c, c, 1.0});
+  }
+  f.panels.push_back(theta);
+  const std::string png = o.out.empty() ? o.run_dir + "/plots/mrac.png" : o.out;
+  std::filesystem::create_directories(std::filesystem::absolute(png).parent_path());
+  plot::render(f, png);
+  std::printf("wrote %s\n", png.c_str());
+}
+
+}  // namespace
+
+void add_mrac_plot_command(CLI::App& app) {
+  auto opts = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "mrac-plot", "Draw the MRAC figure of a run (pitch, reference model, elevators, parameters)");
+  cmd->add_option("run_dir", opts->run_dir, "A run directory of a scenario with an mrac component")->required();
+  cmd->add_option("--compare", opts->compare_dir, "A second run whose pitch attitude goes on the first panel");
+  cmd->add_option("--out", opts->out, "PNG to write (default RUN_DIR/plots/mrac.png)");
+  cmd->callback([opts]() { draw(*opts); });
+}
+
+}  // namespace fdisim::cli

@@ -1,0 +1,26 @@
+# SPDX-License-Identifier: MIT
+# Lock-in-place failures of two of three elevators in the full simulation (6-DOF Rupp
+# aircraft, sensor noise of SMAC-FDI Table 1, autopilot for throttle and lateral axes):
+# elevator locks at 2.1 deg (2 deg above its trim position 0.107 deg) at 20 s, elevator2 2 deg above trim at 40 s
+# (Rupp Eq. 2.2 with a position unknown to the controller; the "stuck" kind puts it there).
+# The plain-autopilot twin of mrac-jam-mrac: the autopilot allocates the pitch demand over the
+# three elevators (no reconfiguration beyond its integrators), same failures, same noise.
+# Twin: mrac-jam-mrac.yaml (the comparison of README "MRAC").
+name: mrac-jam-autopilot
+aircraft: ../aircraft/rupp.yaml
+surfaces:
+  - {name: elevator2, clone_of: elevator, efficiency: 0.9}
+  - {name: elevator3, clone_of: elevator, efficiency: 1.1}
+duration_s: 60
+base_rate_hz: 200
+seed: 1
+initial:
+  trim: {airspeed_mps: 67.72, altitude_m: 100.0, heading_deg: 0.0}
+components:
+  plant: {}
+  sensors: {noise: true}
+  autopilot: {}
+  recorder: {rate_divider: 4}
+faults:
+  - {surface: elevator, kind: stuck, angle_deg: 2.1, start_s: 20}
+  - {surface: elevator2, kind: stuck, angle_deg: 2.1, start_s: 40}
