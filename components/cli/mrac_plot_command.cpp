@@ -17,6 +17,15 @@ namespace {
 
 constexpr double kDeg = 57.29577951308232;
 
+// gnuplot's enhanced text turns '_' into a subscript: legends use spaces.
+std::string label(std::string column) {
+  if (column.size() > 4 && column.compare(column.size() - 4, 4, "_rad") == 0) column.resize(column.size() - 4);
+  for (char& c : column) {
+    if (c == '_') c = ' ';
+  }
+  return column;
+}
+
 struct Options {
   std::string run_dir;
   std::string compare_dir;
@@ -38,18 +47,18 @@ void draw(const Options& o) {
   }
   f.panels.push_back(pitch);
   f.panels.push_back({"MRAC, deviation from trim [deg]",
-                      {{mrac_csv, "r", "r", kDeg}, {mrac_csv, "y_m", "y_m", kDeg}, {mrac_csv, "y", "y", kDeg}},
+                      {{mrac_csv, "r", "r", kDeg}, {mrac_csv, "y_m", "y m (reference model)", kDeg}, {mrac_csv, "y", "y", kDeg}},
                       {}});
   f.panels.push_back({"tracking error y - y_m [deg]", {{mrac_csv, "e", "e", kDeg}}, {}});
-  plot::Panel surfaces{"elevators [deg]", {}, {}};
+  // v0 first, so that the positions of the surfaces that follow it are drawn on top.
+  plot::Panel surfaces{"elevators [deg]", {{mrac_csv, "v0", "v0 (common command - trim)", kDeg}}, {}};
   for (const std::string& c : plot::csv_columns(o.run_dir + "/surface_deflections.csv")) {
-    if (c.rfind("elevator", 0) == 0) surfaces.series.push_back({o.run_dir + "/surface_deflections.csv", c, c, kDeg});
+    if (c.rfind("elevator", 0) == 0) surfaces.series.push_back({o.run_dir + "/surface_deflections.csv", c, label(c), kDeg});
   }
-  surfaces.series.push_back({mrac_csv, "v0", "v0 (common command - trim)", kDeg});
   f.panels.push_back(surfaces);
   plot::Panel theta{"adapting parameters", {}, {}};
   for (const std::string& c : plot::csv_columns(mrac_csv)) {
-    if (c.rfind("theta_", 0) == 0 || c == "k") theta.series.push_back({mrac_csv, c, c, 1.0});
+    if (c.rfind("theta_", 0) == 0 || c == "k") theta.series.push_back({mrac_csv, c, label(c), 1.0});
   }
   f.panels.push_back(theta);
   const std::string png = o.out.empty() ? o.run_dir + "/plots/mrac.png" : o.out;
@@ -67,7 +76,15 @@ void add_mrac_plot_command(CLI::App& app) {
   cmd->add_option("run_dir", opts->run_dir, "A run directory of a scenario with an mrac component")->required();
   cmd->add_option("--compare", opts->compare_dir, "A second run whose pitch attitude goes on the first panel");
   cmd->add_option("--out", opts->out, "PNG to write (default RUN_DIR/plots/mrac.png)");
-  cmd->callback([opts]() { draw(*opts); });
+  // As mrac-design: runs in the callback; errors become a CLI error (exit 2), success exit 0.
+  cmd->callback([opts]() {
+    try {
+      draw(*opts);
+    } catch (const std::exception& e) {
+      throw CLI::ValidationError("mrac-plot", e.what());
+    }
+    throw CLI::Success();
+  });
 }
 
 }  // namespace fdisim::cli
