@@ -361,7 +361,7 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
   }
   SECTION("unknown component") {
     check_error("unknown_component.yaml", 10, "components.smac-fdi",
-                "unknown component 'smac-fdi' (known components: plant, sensors, autopilot, "
+                "unknown component 'smac-fdi' (known components: plant, sensors, autopilot, mrac, "
                 "recorder)");
   }
   SECTION("unknown surface in a fault") {
