@@ -7,9 +7,10 @@ add_library(fdisim_config STATIC
   config/scenario_file.cpp
   config/diagnosers_file.cpp
   config/diagnoser_kinds.cpp
-  config/diagnoser_builtin_kinds.cpp)
+  config/diagnoser_builtin_kinds.cpp
+  config/diagnosers/sfdi_kind.cpp)
 target_link_libraries(fdisim_config
-  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api yaml-cpp PRIVATE fdisim_options)
+  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api fdisim_sfdi yaml-cpp PRIVATE fdisim_options)
 
 # Build facts for the manifest.
 execute_process(COMMAND git rev-parse --short=12 HEAD
@@ -59,8 +60,9 @@ add_executable(fdisim
   cli/fdisim_main.cpp
   cli/mrac_design_command.cpp
   cli/plot_command.cpp
-  cli/progress.cpp)
-target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_plot fdisim_mrac fdisim_options CLI11::CLI11)
+  cli/progress.cpp
+  cli/sfdi_tune_command.cpp)
+target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_harness fdisim_plot fdisim_mrac fdisim_options CLI11::CLI11)
 target_compile_definitions(fdisim PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The multi-process runtime over Fast DDS: DDS ports, member processes, coordinator, launch.

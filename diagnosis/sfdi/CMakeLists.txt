@@ -8,8 +8,9 @@ add_library(fdisim_sfdi STATIC
   model_uncertainty.cpp
   observer_gain.cpp
   observer_model.cpp
+  sfdi_diagnoser.cpp
   sfdi_observer.cpp
   weight_tuner.cpp
   weights_file.cpp)
-target_link_libraries(fdisim_sfdi PUBLIC fdisim_plant Eigen3::Eigen PRIVATE fdisim_options)
+target_link_libraries(fdisim_sfdi PUBLIC fdisim_plant fdisim_diagnosis_api Eigen3::Eigen PRIVATE fdisim_options)
 target_include_directories(fdisim_sfdi PUBLIC ${PROJECT_SOURCE_DIR})
