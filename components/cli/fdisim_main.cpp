@@ -17,6 +17,7 @@
 #include "components/cli/mrac_design_command.h"
 #include "components/cli/plot_command.h"
 #include "components/cli/progress.h"
+#include "components/cli/sfdi_tune_command.h"
 #include "components/coordinator/coordinator.h"
 #include "components/dds/component_process.h"
 #include "components/launch/launch.h"
@@ -183,6 +184,7 @@ int main(int argc, char** argv) {
   bench->add_option("scenario", bench_scenario, "Scenario file (default: the default scenario)");
   bench->add_option("--repeat", repeat, "Runs per mode")->check(CLI::Range(1, 1000));
   cli::add_mrac_design_command(app);
+  cli::add_sfdi_tune_command(app);
   bool modes = false;
   int window = 256;
   bench->add_flag("--modes", modes, "Compare one process, launched over shared memory and over UDP, and a pipe");
