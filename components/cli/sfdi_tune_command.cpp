@@ -42,7 +42,8 @@ void add_run(const harness::Result& r, const SfdiTuneOptions& o, const std::stri
   }
   const std::vector<double> armed = table->second.column("armed");
   std::vector<std::vector<double>> filtered;
-  for (const char* c : kChannels) filtered.push_back(table->second.column(std::string("filtered.") + c));
+  for (const char* c : kChannels)
+    filtered.push_back(table->second.column(std::string("filtered.") + c));
   for (std::size_t k = 0; k < armed.size(); ++k) {
     if (armed[k] < 0.5) continue;  // warm-up: neither tuned on nor judged
     sfdi::OutputVector x;
@@ -74,8 +75,8 @@ std::string sfdi_tune(const SfdiTuneOptions& o,
   }
   const sfdi::SfdiWeights w = tuner.solve(o.margin);  // SFDI Eq. (10), exact (weight_tuner.h)
   std::ostringstream comment;
-  comment << runs.str() << "fdisim sfdi-tune: " << total << " fault-free runs, margin " << o.margin << ", "
-          << tuner.samples() << " samples\nmax |r_bar_i|:";
+  comment << runs.str() << "fdisim sfdi-tune: " << total << " fault-free runs, margin " << o.margin
+          << ", " << tuner.samples() << " samples\nmax |r_bar_i|:";
   for (int i = 0; i < sfdi::kOutputs; ++i) comment << " " << tuner.max_abs()[i];
   std::ostringstream text;
   sfdi::write_weights(text, w, comment.str());

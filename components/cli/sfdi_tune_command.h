@@ -15,9 +15,9 @@ struct SfdiTuneOptions {
   std::vector<std::string> scenarios;  ///< fault-free scenarios with an `sfdi` diagnoser
   int runs = 2;                        ///< runs per scenario, seeds seed, seed + 1, ...
   std::uint64_t seed = 1000;
-  double margin = 0.8;                 ///< L_i = margin / max_k |r_bar_i(k)|
-  std::string diagnoser = "sfdi";      ///< instance name in the scenarios
-  std::string out;                     ///< weights file to write
+  double margin = 0.8;             ///< L_i = margin / max_k |r_bar_i(k)|
+  std::string diagnoser = "sfdi";  ///< instance name in the scenarios
+  std::string out;                 ///< weights file to write
 };
 
 /// Runs the fault-free scenarios in this process, collects the moving-averaged residuals

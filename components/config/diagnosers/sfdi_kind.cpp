@@ -27,14 +27,14 @@ std::unique_ptr<diagnosis::Diagnoser> make_sfdi(MapReader& p, const DiagnoserCon
   const std::string variant = p.choice("variant", {"kfi", "kf"}, "kfi");
   const std::optional<Value> weights = p.find("weights");
   const std::string weights_name = weights ? weights->as<std::string>() : std::string();
-  const double uncertainty =
-      p.optional<double>("model_uncertainty", 0.05, in_range(-0.5, 0.5));
+  const double uncertainty = p.optional<double>("model_uncertainty", 0.05, in_range(-0.5, 0.5));
   const double warmup_s = p.optional<double>("warmup_s", 10.0, non_negative());
   const double process_scale = p.optional<double>("process_noise_scale", 1.0, positive());
   p.finish();
   if (c.spec.rate_divider != 1) {
-    p.fail("sfdi runs at the base rate (rate_hz = base_rate_hz) and decimates to its 0.1 s "
-           "step itself");
+    p.fail(
+        "sfdi runs at the base rate (rate_hz = base_rate_hz) and decimates to its 0.1 s "
+        "step itself");
   }
   if (kObserverDt_ns % c.scenario.dt_ns != 0) {
     p.fail("sfdi needs a base step that divides its 0.1 s observer step");
@@ -74,13 +74,17 @@ DiagnoserKind sfdi_kind() {
   k.make = make_sfdi;
   k.plots = {
       {"weighted residual, air data [-]",
-       {"weighted.airspeed", "weighted.alpha", "weighted.beta", "threshold"}, 1.0},
-      {"weighted residual, gyros [-]", {"weighted.p", "weighted.q", "weighted.r", "threshold"},
+       {"weighted.airspeed", "weighted.alpha", "weighted.beta", "threshold"},
+       1.0},
+      {"weighted residual, gyros [-]",
+       {"weighted.p", "weighted.q", "weighted.r", "threshold"},
        1.0},
       {"weighted residual, accelerometers [-]",
-       {"weighted.ax", "weighted.ay", "weighted.az", "threshold"}, 1.0},
+       {"weighted.ax", "weighted.ay", "weighted.az", "threshold"},
+       1.0},
       {"integrators, air data [m/s, rad]",
-       {"residual.airspeed", "residual.alpha", "residual.beta"}, 1.0},
+       {"residual.airspeed", "residual.alpha", "residual.beta"},
+       1.0},
       {"integrators, gyros [deg/s]", {"residual.p", "residual.q", "residual.r"}, 180.0 / M_PI},
       {"integrators, accelerometers [m/s^2]", {"residual.ax", "residual.ay", "residual.az"}, 1.0},
   };

@@ -37,7 +37,8 @@ std::string scenario_text(const std::string& diagnoser) {
   return "name: sfdi-kind\naircraft: " + std::string(FDISIM_SOURCE_DIR) +
          "/deploy/aircraft/smac-fdi.yaml\nduration_s: 5\nbase_rate_hz: 200\nseed: 1\n"
          "components:\n  plant: {}\n  sensors: {noise: true}\n  autopilot: {}\n"
-         "diagnosers:\n  - " + diagnoser + "\n";
+         "diagnosers:\n  - " +
+         diagnoser + "\n";
 }
 
 std::unique_ptr<diagnosis::Diagnoser> build(const config::Scenario& s) {
@@ -51,7 +52,8 @@ std::unique_ptr<diagnosis::Diagnoser> build(const config::Scenario& s) {
 TEST_CASE("sfdi kind reads the weights file relative to the scenario", "[sfdi][unit]") {
   TempDir dir;
   std::filesystem::create_directory(dir.path / "w");
-  dir.write("w/weights.txt", "sfdi-weights 1\nV 2\nalpha 3\nbeta 4\np 5\nq 6\nr 7\nax 8\nay 9\naz 10\n");
+  dir.write("w/weights.txt",
+            "sfdi-weights 1\nV 2\nalpha 3\nbeta 4\np 5\nq 6\nr 7\nax 8\nay 9\naz 10\n");
   const config::Scenario s = config::load_scenario(dir.write(
       "s.yaml", scenario_text("{name: sfdi, kind: sfdi, params: {weights: w/weights.txt}}")));
   const auto d = build(s);
@@ -63,8 +65,8 @@ TEST_CASE("sfdi kind reads the weights file relative to the scenario", "[sfdi][u
 
 TEST_CASE("sfdi kind names a missing weights file", "[sfdi][unit]") {
   TempDir dir;
-  const config::Scenario s = config::load_scenario(dir.write(
-      "s.yaml", scenario_text("{name: sfdi, kind: sfdi, params: {weights: nope.txt}}")));
+  const config::Scenario s = config::load_scenario(
+      dir.write("s.yaml", scenario_text("{name: sfdi, kind: sfdi, params: {weights: nope.txt}}")));
   CHECK_THROWS_WITH(build(s), Catch::Contains("nope.txt"));
 }
 
@@ -77,8 +79,7 @@ TEST_CASE("sfdi kind rejects unknown keys, bad variants and a rate below the bas
   CHECK_THROWS_AS(config::load_scenario(dir.write(
                       "b.yaml", scenario_text("{name: sfdi, kind: sfdi, params: {variant: ekf}}"))),
                   config::ConfigError);
-  CHECK_THROWS_WITH(
-      config::load_scenario(
-          dir.write("c.yaml", scenario_text("{name: sfdi, kind: sfdi, rate_hz: 10}"))),
-      Catch::Contains("base rate"));
+  CHECK_THROWS_WITH(config::load_scenario(dir.write(
+                        "c.yaml", scenario_text("{name: sfdi, kind: sfdi, rate_hz: 10}"))),
+                    Catch::Contains("base rate"));
 }

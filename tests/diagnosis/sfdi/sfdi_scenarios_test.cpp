@@ -39,8 +39,8 @@ void check_fault(const std::string& name, const std::string& channel, double pap
   INFO(name << ": detection delay " << detect_s << " s (Table 4: " << paper_delay_s
             << " s), isolated as '" << f.isolated_as << "', false alarms "
             << s.false_alarm_times_ns().size());
-  std::cout << "sfdi " << name << ": detection " << detect_s << " s, isolated as '"
-            << f.isolated_as << "' (Table 4 " << paper_delay_s << " s)\n";
+  std::cout << "sfdi " << name << ": detection " << detect_s << " s, isolated as '" << f.isolated_as
+            << "' (Table 4 " << paper_delay_s << " s)\n";
   REQUIRE(f.detection_delay_ns.has_value());
   CHECK(s.false_alarm_times_ns().empty());
   CHECK(f.isolated_as == channel);
@@ -55,18 +55,42 @@ void check_fault(const std::string& name, const std::string& channel, double pap
 // drifts (V integrator first) and reports `diverged` about 35 s into the flight, before the
 // faults at 60 s; nothing is detected. Fault-free and without model error it stays put
 // (README "SFDI observer", Not met). Remove [!shouldfail] when a row passes.
-TEST_CASE("sfdi table4 p step 5 deg/s", "[sfdi][e2e][!shouldfail]") { check_fault("sfdi-table4-p-step", "p", 4.5); }
-TEST_CASE("sfdi table4 p drift 5 deg/s^2", "[sfdi][e2e][!shouldfail]") { check_fault("sfdi-table4-p-drift", "p", 2.8); }
-TEST_CASE("sfdi table4 q step 5 deg/s", "[sfdi][e2e][!shouldfail]") { check_fault("sfdi-table4-q-step", "q", 1.1); }
-TEST_CASE("sfdi table4 q drift 5 deg/s^2", "[sfdi][e2e][!shouldfail]") { check_fault("sfdi-table4-q-drift", "q", 2.9); }
-TEST_CASE("sfdi table4 r step 5 deg/s", "[sfdi][e2e][!shouldfail]") { check_fault("sfdi-table4-r-step", "r", 1.3); }
-TEST_CASE("sfdi table4 r drift 5 deg/s^2", "[sfdi][e2e][!shouldfail]") { check_fault("sfdi-table4-r-drift", "r", 1.7); }
-TEST_CASE("sfdi table4 ax step 5 m/s^2", "[sfdi][e2e][!shouldfail]") { check_fault("sfdi-table4-ax-step", "ax", 6.5); }
-TEST_CASE("sfdi table4 ax drift 2 m/s^3", "[sfdi][e2e][!shouldfail]") { check_fault("sfdi-table4-ax-drift", "ax", 6.2); }
-TEST_CASE("sfdi table4 ay step 5 m/s^2", "[sfdi][e2e][!shouldfail]") { check_fault("sfdi-table4-ay-step", "ay", 6.5); }
-TEST_CASE("sfdi table4 ay drift 2 m/s^3", "[sfdi][e2e][!shouldfail]") { check_fault("sfdi-table4-ay-drift", "ay", 6.1); }
-TEST_CASE("sfdi table4 az step 5 m/s^2", "[sfdi][e2e][!shouldfail]") { check_fault("sfdi-table4-az-step", "az", 3.6); }
-TEST_CASE("sfdi table4 az drift 2 m/s^3", "[sfdi][e2e][!shouldfail]") { check_fault("sfdi-table4-az-drift", "az", 4.5); }
+TEST_CASE("sfdi table4 p step 5 deg/s", "[sfdi][e2e][!shouldfail]") {
+  check_fault("sfdi-table4-p-step", "p", 4.5);
+}
+TEST_CASE("sfdi table4 p drift 5 deg/s^2", "[sfdi][e2e][!shouldfail]") {
+  check_fault("sfdi-table4-p-drift", "p", 2.8);
+}
+TEST_CASE("sfdi table4 q step 5 deg/s", "[sfdi][e2e][!shouldfail]") {
+  check_fault("sfdi-table4-q-step", "q", 1.1);
+}
+TEST_CASE("sfdi table4 q drift 5 deg/s^2", "[sfdi][e2e][!shouldfail]") {
+  check_fault("sfdi-table4-q-drift", "q", 2.9);
+}
+TEST_CASE("sfdi table4 r step 5 deg/s", "[sfdi][e2e][!shouldfail]") {
+  check_fault("sfdi-table4-r-step", "r", 1.3);
+}
+TEST_CASE("sfdi table4 r drift 5 deg/s^2", "[sfdi][e2e][!shouldfail]") {
+  check_fault("sfdi-table4-r-drift", "r", 1.7);
+}
+TEST_CASE("sfdi table4 ax step 5 m/s^2", "[sfdi][e2e][!shouldfail]") {
+  check_fault("sfdi-table4-ax-step", "ax", 6.5);
+}
+TEST_CASE("sfdi table4 ax drift 2 m/s^3", "[sfdi][e2e][!shouldfail]") {
+  check_fault("sfdi-table4-ax-drift", "ax", 6.2);
+}
+TEST_CASE("sfdi table4 ay step 5 m/s^2", "[sfdi][e2e][!shouldfail]") {
+  check_fault("sfdi-table4-ay-step", "ay", 6.5);
+}
+TEST_CASE("sfdi table4 ay drift 2 m/s^3", "[sfdi][e2e][!shouldfail]") {
+  check_fault("sfdi-table4-ay-drift", "ay", 6.1);
+}
+TEST_CASE("sfdi table4 az step 5 m/s^2", "[sfdi][e2e][!shouldfail]") {
+  check_fault("sfdi-table4-az-step", "az", 3.6);
+}
+TEST_CASE("sfdi table4 az drift 2 m/s^3", "[sfdi][e2e][!shouldfail]") {
+  check_fault("sfdi-table4-az-drift", "az", 4.5);
+}
 
 TEST_CASE("sfdi airdata airspeed step 10 m/s", "[sfdi][e2e][!shouldfail]") {
   check_fault("sfdi-airdata-airspeed-step", "airspeed", 0.0);
@@ -87,8 +111,8 @@ TEST_CASE("sfdi fault-free 1800 s in turbulence: no false alarm, observer valid 
   REQUIRE(r.scenario.duration_ns >= 1800'000'000'000LL);
   const record::FdiScorer& s = sfdi_scorer(r);
   const std::vector<double> diverged = r.signals.at("diagnosis_sfdi").column("diverged");
-  INFO("false alarms: " << s.false_alarm_times_ns().size() << ", diverged at the end: "
-                        << diverged.back());
+  INFO("false alarms: " << s.false_alarm_times_ns().size()
+                        << ", diverged at the end: " << diverged.back());
   CHECK(s.false_alarm_times_ns().empty());
   CHECK(diverged.back() == 0.0);
 }
@@ -155,7 +179,7 @@ TEST_CASE("sfdi dump signals", "[.debug]") {
       }
       std::cout << " |";
     }
-    std::cout << " armed " << d.column("armed")[k] << " valid " << d.column("valid")[k]
-              << " div " << d.column("diverged")[k] << "\n";
+    std::cout << " armed " << d.column("armed")[k] << " valid " << d.column("valid")[k] << " div "
+              << d.column("diverged")[k] << "\n";
   }
 }
