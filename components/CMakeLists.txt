@@ -8,9 +8,10 @@ add_library(fdisim_config STATIC
   config/diagnosers_file.cpp
   config/diagnoser_kinds.cpp
   config/diagnoser_builtin_kinds.cpp
-  config/plugins.cpp)
+  config/plugins.cpp
+  config/diagnosers/sfdi_kind.cpp)
 target_link_libraries(fdisim_config
-  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api yaml-cpp ${CMAKE_DL_LIBS}
+  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api fdisim_sfdi yaml-cpp ${CMAKE_DL_LIBS}
   PRIVATE fdisim_options)
 
 # Build facts for the manifest.
@@ -63,8 +64,9 @@ add_executable(fdisim
   cli/mrac_design_command.cpp
   cli/mrac_plot_command.cpp
   cli/plot_command.cpp
-  cli/progress.cpp)
-target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_plot fdisim_mrac fdisim_options CLI11::CLI11)
+  cli/progress.cpp
+  cli/sfdi_tune_command.cpp)
+target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_harness fdisim_plot fdisim_mrac fdisim_options CLI11::CLI11)
 target_compile_definitions(fdisim PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Plugins (components/config/plugins.h) resolve fdisim's own symbols against the executable.
 set_target_properties(fdisim PROPERTIES ENABLE_EXPORTS ON)
