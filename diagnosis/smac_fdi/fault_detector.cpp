@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "diagnosis/smac_fdi/fault_detector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -12,6 +13,11 @@ FaultDetector::FaultDetector(const Params& params) : params_(params) {
     throw std::invalid_argument("FaultDetector.gamma2_threshold_radps: expected > 0");
   }
   if (!(params_.arm_s >= 0.0)) throw std::invalid_argument("FaultDetector.arm_s: expected >= 0");
+  if (!(params_.adaptive_gain >= 0.0)) {
+    throw std::invalid_argument("FaultDetector.adaptive_gain: expected >= 0");
+  }
+  level_ = LowPass(params_.adaptive_f_hz, params_.dt_s, "FaultDetector.adaptive_f_hz");
+  threshold_radps_ = params_.gamma2_threshold_radps;
   arm_steps_ = std::llround(params_.arm_s / params_.dt_s);
   for (LowPass& lp : lp1_) lp = LowPass(params_.f1_hz, params_.dt_s, "FaultDetector.f1_hz");
   lp2_ = LowPass(params_.f2_hz, params_.dt_s, "FaultDetector.f2_hz");
@@ -29,7 +35,16 @@ FaultDetector::Output FaultDetector::step(const Input& in) {
   out.gamma1_radps = out.lp1_residual_radps.cwiseAbs().sum();
   out.gamma2_radps = lp2_.step(out.gamma1_radps);
   ++steps_;
-  out.fault_detected = steps_ > arm_steps_ && out.gamma2_radps > params_.gamma2_threshold_radps;
+  out.threshold_radps = threshold_radps_;
+  out.fault_detected = steps_ > arm_steps_ && out.gamma2_radps > threshold_radps_;
+  if (params_.adaptive_gain > 0.0 && !out.fault_detected) {
+    // Remark 1: Eq. (12)'s lower bound on-line. The level learns from the first step (while
+    // armed it learns the flight condition it starts in) and is frozen while a fault is
+    // flagged, so that the fault's own residual does not raise the threshold that detects it.
+    if (steps_ == 1) level_.reset(out.gamma2_radps);
+    const double level = level_.step(out.gamma2_radps);
+    threshold_radps_ = std::max(params_.gamma2_threshold_radps, params_.adaptive_gain * level);
+  }
   last_ = out;
   return out;
 }

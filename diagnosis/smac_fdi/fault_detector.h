@@ -21,6 +21,13 @@ class FaultDetector {
     /// ThereIsaFault is held low for this long after start while the EKF gain converges from
     /// Sigma_0 = I (not in the paper) [s], >= 0
     double arm_s = 2.0;
+    /// Adaptive Gamma2,thresh (Remark 1, Sec. 3.2.3), 0 = off (the fixed threshold of Sec. 4):
+    /// the threshold becomes max(gamma2_threshold_radps, adaptive_gain x level), level a slow
+    /// low-pass of Gamma2 updated only while ThereIsaFault is low - an on-line estimate of the
+    /// left side of Eq. (12) (the residual the current model uncertainty and disturbance leave)
+    /// [-], >= 0
+    double adaptive_gain = 0.0;
+    double adaptive_f_hz = 0.01;  ///< cut-off of the level filter [Hz], > 0
   };
 
   struct Input {
@@ -32,6 +39,7 @@ class FaultDetector {
     double gamma1_radps = 0.0;  ///< Eq. (5) [rad/s]
     double gamma2_radps = 0.0;  ///< LP2(Gamma1) [rad/s]
     bool fault_detected = false;  ///< "ThereIsaFault"
+    double threshold_radps = 0.0;  ///< Gamma2,thresh in force this step [rad/s]
   };
 
   explicit FaultDetector(const Params& params);  // validates; throws std::invalid_argument
@@ -40,11 +48,15 @@ class FaultDetector {
 
   const Params& params() const { return params_; }
   const Output& last() const { return last_; }
+  /// Gamma2,thresh in force (the fixed value until the first step) [rad/s].
+  double threshold_radps() const { return threshold_radps_; }
 
  private:
   Params params_;
   std::array<LowPass, 3> lp1_;
   LowPass lp2_;
+  LowPass level_;
+  double threshold_radps_ = 0.0;
   Output last_;
   long long steps_ = 0;
   long long arm_steps_ = 0;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "diagnosis/smac_fdi/fault_detector.h"
@@ -54,4 +55,42 @@ SCENARIO("The detector is held low while it arms") {
   CHECK(det.step({Eigen::Vector3d(1.0, 1.0, 1.0)}).fault_detected);
   p.f1_hz = 0.0;
   CHECK_THROWS_WITH(FaultDetector(p), Catch::Contains("f1_hz"));
+}
+
+SCENARIO("The adaptive threshold (Remark 1) follows the fault-free residual level") {
+  FaultDetector::Params p;
+  p.arm_s = 0.0;
+  p.adaptive_gain = 1.5;
+  p.adaptive_f_hz = 0.05;
+  FaultDetector det(p);
+  CHECK(det.threshold_radps() == p.gamma2_threshold_radps);
+  GIVEN("a residual level that rises from quiet to windy") {
+    // 0.005 rad/s on each axis: Gamma2 settles at 0.015, under the fixed 0.025.
+    for (int i = 0; i < 2000; ++i) det.step({Eigen::Vector3d::Constant(0.005)});
+    THEN("in quiet air the fixed value is the floor") {
+      CHECK(det.threshold_radps() == p.gamma2_threshold_radps);
+    }
+    // 0.01 rad/s: Gamma2 0.03 would alarm with the fixed value; the slow level rises first
+    // only if the rise is slower than LP2. A step is not: it alarms and freezes the level.
+    FaultDetector slow(p);
+    double level = 0.0;
+    bool alarm = false;
+    for (int i = 0; i < 20000; ++i) {
+      level = std::min(0.01, 0.005 + 0.005 * i / 15000.0);  // over 300 s
+      alarm = slow.step({Eigen::Vector3d::Constant(level)}).fault_detected || alarm;
+    }
+    THEN("a slowly growing disturbance raises the threshold without an alarm") {
+      CHECK_FALSE(alarm);
+      CHECK(slow.threshold_radps() == Approx(1.5 * 0.03).epsilon(0.02));
+    }
+    const double before = det.threshold_radps();
+    int alarms = 0;
+    for (int i = 0; i < 500; ++i) alarms += det.step({Eigen::Vector3d::Constant(0.02)}).fault_detected;
+    THEN("a fault-sized step alarms, and the threshold stays frozen while it does") {
+      CHECK(alarms > 400);
+      CHECK(det.threshold_radps() == Approx(before).margin(0.002));
+    }
+  }
+  p.adaptive_gain = -1.0;
+  CHECK_THROWS_WITH(FaultDetector(p), Catch::Contains("adaptive_gain"));
 }
