@@ -7,9 +7,11 @@ add_library(fdisim_config STATIC
   config/scenario_file.cpp
   config/diagnosers_file.cpp
   config/diagnoser_kinds.cpp
-  config/diagnoser_builtin_kinds.cpp)
+  config/diagnoser_builtin_kinds.cpp
+  config/diagnosers/smac_fdi_kind.cpp)
 target_link_libraries(fdisim_config
   PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api yaml-cpp PRIVATE fdisim_options)
+target_link_libraries(fdisim_config PRIVATE fdisim_smac_fdi)
 
 # Build facts for the manifest.
 execute_process(COMMAND git rev-parse --short=12 HEAD

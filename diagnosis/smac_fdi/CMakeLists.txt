@@ -9,6 +9,7 @@ add_library(fdisim_smac_fdi STATIC
   process_noise.cpp
   residual_generator.cpp
   smac_fdi.cpp
+  smac_fdi_diagnoser.cpp
   smac_fdi_setup.cpp
   turn_rate_model.cpp)
-target_link_libraries(fdisim_smac_fdi PUBLIC fdisim_plant PRIVATE fdisim_options)
+target_link_libraries(fdisim_smac_fdi PUBLIC fdisim_plant fdisim_diagnosis_api PRIVATE fdisim_options)

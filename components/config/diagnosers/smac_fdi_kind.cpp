@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: MIT
+// Kind `smac_fdi`: the single-model active FDI of Ducard (2015), diagnosis/smac_fdi/.
+// Defaults are those of smac_fdi_params() (the paper's where this loop allows them; the
+// deviations are measured in diagnosis/smac_fdi/README.md).
+#include "components/config/diagnosers/smac_fdi_kind.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "components/config/config_error.h"
+#include "diagnosis/smac_fdi/smac_fdi_diagnoser.h"
+#include "diagnosis/smac_fdi/smac_fdi_setup.h"
+
+namespace fdisim::config {
+namespace {
+
+namespace sf = diagnosis::smac_fdi;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+sf::GroupTuning read_group(MapReader& params, const std::string& key, sf::GroupTuning g) {
+  std::optional<MapReader> m = params.optional_map(key);
+  if (!m) return g;
+  g.lambda_steps = m->optional<int>("lambda_steps", g.lambda_steps, at_least(1));
+  g.lambda_threshold_rad =
+      m->optional<double>("lambda_threshold_rad", g.lambda_threshold_rad, positive());
+  g.signal_gain = m->optional<double>("signal_gain", g.signal_gain, positive());
+  m->finish();
+  return g;
+}
+
+std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
+                                                    const DiagnoserContext& context) {
+  sf::ControllerTuning tuning;
+  const double torque_factor = params.optional<double>("torque_factor", 0.75, positive());
+  tuning.gamma2_threshold_radps =
+      params.optional<double>("gamma2_threshold_radps", tuning.gamma2_threshold_radps, positive());
+  const double adaptive_gain = params.optional<double>("adaptive_threshold_gain", 0.0, at_least(0));
+  const double adaptive_hz = params.optional<double>("adaptive_threshold_hz", 0.01, positive());
+  if (const std::vector<Value> axis = params.sequence("axis_threshold_radps"); !axis.empty()) {
+    if (axis.size() != 3) params.value("axis_threshold_radps").fail("expected [p, q, r]");
+    for (int i = 0; i < 3; ++i) {
+      tuning.axis_threshold_radps[i] = axis[static_cast<std::size_t>(i)].as<double>(positive());
+    }
+  }
+  tuning.air_filter_hz = params.optional<double>("air_filter_hz", tuning.air_filter_hz, at_least(0));
+  tuning.f3_hz = params.optional<double>("ahe_f3_hz", tuning.f3_hz, positive());
+  tuning.signal = params.choice("ahe_signal", {"own_command", "group_equivalent"}, "own_command") ==
+                          "group_equivalent"
+                      ? sf::AheSignal::group_equivalent
+                      : sf::AheSignal::own_command;
+  tuning.aileron = read_group(params, "aileron", tuning.aileron);
+  tuning.elevator = read_group(params, "elevator", tuning.elevator);
+  tuning.rudder = read_group(params, "rudder", tuning.rudder);
+  const double f1_hz = params.optional<double>("lp1_hz", 0.4, positive());
+  const double f2_hz = params.optional<double>("lp2_hz", 0.4, positive());
+  const double arm_s = params.optional<double>("arm_s", 2.0, at_least(0));
+  const double amplitude_deg = params.optional<double>("excitation_amplitude_deg", 2.0, at_least(0));
+  const double frequency_hz = params.optional<double>("excitation_frequency_hz", 1.0, positive());
+  sf::FaultIsolator::Params iso_defaults;
+  const double settle_s = params.optional<double>("settle_s", iso_defaults.settle_s, at_least(0));
+  const double confirm_s = params.optional<double>("confirm_s", iso_defaults.confirm_s, at_least(0));
+  const double test_s = params.optional<double>("test_s", iso_defaults.test_s, positive());
+  const double abort_s = params.optional<double>("abort_s", iso_defaults.abort_s, at_least(0));
+  const double clear_s = params.optional<double>("clear_s", iso_defaults.clear_s, at_least(0));
+  params.finish();
+
+  sf::SmacFdi::Params p;
+  try {
+    p = sf::smac_fdi_params(context.scenario.aircraft, tuning);
+  } catch (const std::invalid_argument& e) {
+    params.fail(e.what());  // e.g. a surface group SMAC-FDI does not know
+  }
+  p.dt_s = static_cast<double>(context.dt_ns()) * 1e-9;
+  p.residual.model.torque_factor = torque_factor;
+  p.detector.f1_hz = f1_hz;
+  p.detector.f2_hz = f2_hz;
+  p.detector.arm_s = arm_s;
+  p.detector.adaptive_gain = adaptive_gain;
+  p.detector.adaptive_f_hz = adaptive_hz;
+  p.excitation.amplitude_rad = amplitude_deg * kDeg;
+  p.excitation.omega_radps = 2.0 * kPi * frequency_hz;
+  p.isolator.settle_s = settle_s;
+  p.isolator.confirm_s = confirm_s;
+  p.isolator.test_s = test_s;
+  p.isolator.abort_s = abort_s;
+  p.isolator.clear_s = clear_s;
+  plant::SurfaceVector initial = plant::SurfaceVector::Zero(
+      static_cast<int>(context.scenario.aircraft.surfaces.size()));
+  if (context.trim != nullptr) initial = context.trim->deflection_rad;
+  try {
+    // Built at validation time too, so that inconsistent values fail when the file is loaded.
+    auto d = std::make_unique<sf::SmacFdiDiagnoser>(std::move(p), initial);
+    if (context.trim == nullptr) return nullptr;
+    return d;
+  } catch (const std::invalid_argument& e) {
+    params.fail(e.what());
+  }
+}
+
+}  // namespace
+
+DiagnoserKind smac_fdi_kind() {
+  DiagnoserKind k;
+  k.kind = "smac_fdi";
+  k.description = "SMAC-FDI (Ducard 2015): single-model EKF residuals, active actuator isolation";
+  k.excites = true;
+  k.make = make_smac_fdi;
+  // Figs. 7-10: Gamma2 with its threshold (the fault flag and the isolator's verdict against
+  // the truth are the framework's panels), the Lambda_i with their thresholds, the residuals
+  // and the excitation. The five control signals are in surfaces.png.
+  k.plots = {
+      {"Gamma2 [rad/s]", {"gamma2_radps", "gamma2_threshold_radps"}, 1.0},
+      {"Lambda ailerons [deg]",
+       {"lambda_aileron1_rad", "lambda_aileron2_rad", "lambda_threshold_aileron1_rad"},
+       180.0 / kPi},
+      {"Lambda elevators [deg]",
+       {"lambda_elevator1_rad", "lambda_elevator2_rad", "lambda_threshold_elevator1_rad"},
+       180.0 / kPi},
+      {"Lambda rudder [deg]", {"lambda_rudder_rad", "lambda_threshold_rudder_rad"}, 180.0 / kPi},
+      {"LP1 residuals [rad/s]",
+       {"lp1_residual_p_radps", "lp1_residual_q_radps", "lp1_residual_r_radps"},
+       1.0},
+      {"excitation [deg]", {"excitation_rad"}, 180.0 / kPi},
+  };
+  return k;
+}
+
+}  // namespace fdisim::config

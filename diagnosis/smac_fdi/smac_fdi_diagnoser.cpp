@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+#include "diagnosis/smac_fdi/smac_fdi_diagnoser.h"
+
+#include <stdexcept>
+#include <utility>
+
+namespace fdisim::diagnosis::smac_fdi {
+
+SmacFdiDiagnoser::SmacFdiDiagnoser(SmacFdi::Params params, plant::SurfaceVector initial_command_rad)
+    : fdi_(std::move(params)), initial_command_rad_(std::move(initial_command_rad)) {
+  if (initial_command_rad_.size() != fdi_.surface_count()) {
+    throw std::invalid_argument(
+        "SmacFdiDiagnoser.initial_command_rad: expected one entry per aircraft surface");
+  }
+  // The verdict's own columns (fault_detected, isolated, under_test) are recorded by the
+  // framework; the signals are what the paper's Figs. 7-10 draw besides them.
+  signals_ = {"isolator_mode",        "gamma1_radps",         "gamma2_radps",
+              "gamma2_threshold_radps", "residual_p_radps",   "residual_q_radps",
+              "residual_r_radps",     "lp1_residual_p_radps", "lp1_residual_q_radps",
+              "lp1_residual_r_radps", "excitation_rad"};
+  const auto& surfaces = fdi_.params().residual.model.aircraft.surfaces;
+  for (const auto& s : surfaces) {
+    targets_.push_back(s.name);
+    signals_.push_back("lambda_" + s.name + "_rad");
+  }
+  for (const auto& s : surfaces) signals_.push_back("lambda_threshold_" + s.name + "_rad");
+  signals_.push_back("valid");
+}
+
+void SmacFdiDiagnoser::step(const Observation& in, Verdict& out) {
+  SmacFdi::Input d;
+  d.gyro_B_radps = in.gyro_B_radps;
+  d.air = {in.airspeed_mps, in.alpha_rad, in.beta_rad};
+  d.command_rad = in.has_commands ? in.command_rad : initial_command_rad_;
+  const SmacFdi::Output o = fdi_.step(d);
+
+  out.fault_detected = o.fault_detected;
+  out.isolated = o.isolated_surface;
+  out.under_test = o.surface_under_test;
+  out.excite_surface = o.surface_under_test;
+  out.excitation_rad = o.excitation_value_rad;
+
+  const int n = fdi_.surface_count();
+  std::size_t i = 0;
+  out.signals[i++] = static_cast<double>(static_cast<int>(o.mode));
+  out.signals[i++] = o.gamma1_radps;
+  out.signals[i++] = o.gamma2_radps;
+  out.signals[i++] = fdi_.detector().threshold_radps();
+  for (int a = 0; a < 3; ++a) out.signals[i++] = o.residual_radps[a];
+  for (int a = 0; a < 3; ++a) out.signals[i++] = o.lp1_residual_radps[a];
+  out.signals[i++] = o.excitation_value_rad;
+  for (int s = 0; s < n; ++s) out.signals[i++] = o.lambda_rad[s];
+  for (int s = 0; s < n; ++s) {
+    out.signals[i++] =
+        fdi_.params().isolator.surfaces[static_cast<std::size_t>(s)].lambda_threshold_rad;
+  }
+  out.signals[i++] = o.valid ? 1.0 : 0.0;
+}
+
+}  // namespace fdisim::diagnosis::smac_fdi

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: MIT
+// Kind smac_fdi: strict params, defaults of smac_fdi_params(), the adapter's targets, signals
+// and excitation (no whole run: those are test_smac_fdi_scenarios.cpp).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "components/config/config_error.h"
+#include "components/config/diagnoser_kinds.h"
+#include "components/config/scenario.h"
+#include "diagnosis/smac_fdi/smac_fdi_diagnoser.h"
+#include "plant/aircraft_model.h"
+#include "plant/trim.h"
+#include "smac_scenario_run.h"
+
+using namespace fdisim;
+
+namespace {
+
+struct Paper {
+  config::Scenario scenario = config::load_scenario(testing::smac_scenario_path("smac-fdi-paper"));
+  plant::TrimPoint trim =
+      plant::trim_straight_and_level(plant::AircraftModel(scenario.aircraft), scenario.trim);
+
+  std::unique_ptr<diagnosis::Diagnoser> make(const std::string& params_yaml) {
+    config::DiagnoserSpec spec = scenario.diagnosers.at(0);
+    spec.params_yaml = params_yaml;
+    return config::make_diagnoser(scenario, spec, trim);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("smac_fdi kind: the paper scenario's diagnoser is SMAC-FDI at 50 Hz") {
+  Paper p;
+  REQUIRE(p.scenario.diagnosers.size() == 1);
+  CHECK(p.scenario.diagnosers[0].kind == "smac_fdi");
+  CHECK(p.scenario.diagnosers[0].rate_divider == 4);
+  const config::DiagnoserKind* kind = config::find_diagnoser_kind("smac_fdi");
+  REQUIRE(kind != nullptr);
+  CHECK(kind->excites);
+  auto d = p.make("{}");
+  auto* smac = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser*>(d.get());
+  REQUIRE(smac != nullptr);
+  const auto& params = smac->fdi().params();
+  CHECK(params.dt_s == Approx(0.02));
+  CHECK(params.residual.model.torque_factor == 0.75);
+  CHECK(params.detector.gamma2_threshold_radps == 0.04);
+  CHECK(params.detector.adaptive_gain == 0.0);
+  CHECK(params.excitation.omega_radps == Approx(2.0 * M_PI));
+  CHECK(params.excitation.amplitude_rad == Approx(2.0 * M_PI / 180.0));
+  const std::vector<std::string> targets = {"aileron1", "aileron2", "elevator1", "elevator2",
+                                            "rudder"};
+  CHECK(d->target_names() == targets);
+  CHECK(d->signal_names().size() <= 48);
+  // Every signal the figure names exists.
+  for (const auto& plot : kind->plots) {
+    for (const auto& s : plot.signals) {
+      INFO(s);
+      CHECK(std::find(d->signal_names().begin(), d->signal_names().end(), s) !=
+            d->signal_names().end());
+    }
+  }
+}
+
+TEST_CASE("smac_fdi kind: params are read strictly and validated") {
+  Paper p;
+  CHECK_THROWS_AS(p.make("{torque_factr: 0.75}"), config::ConfigError);
+  CHECK_THROWS_AS(p.make("{gamma2_threshold_radps: -1}"), config::ConfigError);
+  CHECK_THROWS_AS(p.make("{axis_threshold_radps: [0.03, 0.03]}"), config::ConfigError);
+  CHECK_THROWS_AS(p.make("{aileron: {lambda_step: 4}}"), config::ConfigError);
+  CHECK_THROWS_AS(p.make("{ahe_signal: mine}"), config::ConfigError);
+  // Consistent only as a whole: a test shorter than its settle time is refused at load.
+  CHECK_THROWS_AS(p.make("{test_s: 0.5, settle_s: 0.6}"), config::ConfigError);
+  auto d = p.make(
+      "{torque_factor: 1.0, adaptive_threshold_gain: 2.5, rudder: {lambda_steps: 3},"
+      " axis_threshold_radps: [0.03, 0.2, 0.5]}");
+  const auto& params = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*d).fdi().params();
+  CHECK(params.residual.model.torque_factor == 1.0);
+  CHECK(params.detector.adaptive_gain == 2.5);
+  CHECK(params.health.channels[4].lambda_steps == 3);
+  CHECK(params.isolator.axis_threshold_radps.z() == 0.5);
+}
+
+TEST_CASE("smac_fdi adapter: trim commands before the autopilot's first, verdict and signals") {
+  Paper p;
+  auto d = p.make("{}");
+  diagnosis::Observation in;
+  in.airspeed_mps = 30.0;
+  in.alpha_rad = p.trim.alpha_rad;
+  in.has_commands = false;
+  diagnosis::Verdict out;
+  out.signals.assign(d->signal_names().size(), -99.0);
+  for (int k = 0; k < 50; ++k) {
+    in.step = 4 * k;
+    in.t_s = 0.02 * k;
+    if (k > 0) {
+      in.has_commands = true;
+      in.command_rad = p.trim.deflection_rad;
+    }
+    d->step(in, out);
+  }
+  CHECK_FALSE(out.fault_detected);
+  CHECK(out.isolated == -1);
+  CHECK(out.excite_surface == -1);
+  for (double v : out.signals) CHECK(std::isfinite(v));
+  CHECK(std::count(out.signals.begin(), out.signals.end(), -99.0) == 0);
+  const auto& names = d->signal_names();
+  const auto at = [&](const std::string& n) {
+    return out.signals[static_cast<std::size_t>(std::find(names.begin(), names.end(), n) -
+                                                names.begin())];
+  };
+  CHECK(at("gamma2_threshold_radps") == 0.04);
+  CHECK(at("lambda_threshold_rudder_rad") == 0.0135);
+  CHECK(at("valid") == 1.0);
+}
