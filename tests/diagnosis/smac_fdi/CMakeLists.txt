@@ -13,10 +13,15 @@ fdisim_add_test(test_smac_fdi
     test_smac_fdi.cpp
   LIBS ${SMAC_LIBS})
 
-# The paper's Sec. 4 scenario and a fault-free run in the closed loop, no middleware.
+# The kind smac_fdi: its params reader and the adapter (no whole run).
+fdisim_add_test(test_smac_fdi_kind
+  SOURCES test_smac_fdi_kind.cpp
+  LIBS ${SMAC_LIBS} fdisim_harness)
+
+# The smac-fdi-* scenarios through the harness and the project's scorer.
 fdisim_add_test(test_smac_fdi_e2e
-  SOURCES test_smac_fdi_paper.cpp
-  LIBS ${SMAC_LIBS}
+  SOURCES test_smac_fdi_scenarios.cpp
+  LIBS fdisim_harness
   LABELS e2e)
 
 # Tools, not tests: the AHE delay lambda found experimentally, and the cost of one step.
@@ -28,7 +33,7 @@ add_executable(bench_smac_fdi bench_smac_fdi.cpp)
 target_link_libraries(bench_smac_fdi PRIVATE ${SMAC_LIBS} fdisim_options)
 target_compile_definitions(bench_smac_fdi PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Scratch: the paper scenario with its numbers printed (what the e2e test asserts).
-add_executable(smac_fdi_paper_scenario smac_fdi_paper_scenario.cpp)
-target_link_libraries(smac_fdi_paper_scenario PRIVATE ${SMAC_LIBS} fdisim_options)
-target_compile_definitions(smac_fdi_paper_scenario PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The smac-fdi scenarios over seeds, params replaceable (the README's measurements).
+add_executable(smac_fdi_scenarios smac_fdi_scenarios.cpp)
+target_link_libraries(smac_fdi_scenarios PRIVATE fdisim_harness fdisim_options)
+target_compile_definitions(smac_fdi_scenarios PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

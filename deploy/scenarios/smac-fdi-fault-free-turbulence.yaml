@@ -1,0 +1,27 @@
+# SPDX-License-Identifier: MIT
+# SMAC-FDI (Ducard 2015) fault-free for 600 s in the turbulence of smac-fdi-wind.yaml
+# (Dryden, W20 = 18.1 m/s: sigma_u = sigma_v = 2.5 m/s at 100 m, 3-sigma = 25 % of the
+# 30 m/s cruise speed): the diagnoser must not raise an alarm.
+name: smac-fdi-fault-free-turbulence
+aircraft: ../aircraft/smac-fdi.yaml
+duration_s: 600
+base_rate_hz: 200
+seed: 1
+initial:
+  trim: {airspeed_mps: 30.0, altitude_m: 100.0, heading_deg: 0.0}
+components:
+  plant: {}
+  sensors: {noise: true}   # Table 1
+  autopilot: {}
+  recorder: {rate_divider: 4}
+faults: []
+wind:
+  dryden: {wind_speed_20ft_mps: 18.1}
+diagnosers:
+  - name: smac
+    kind: smac_fdi
+    rate_hz: 50
+    # Remark 1: adaptive Gamma2 threshold (README, SMAC-FDI); with the fixed one this flight
+    # has ~300 false alarms.
+    params: {torque_factor: 0.75, adaptive_threshold_gain: 3.0, adaptive_threshold_hz: 0.05,
+             arm_s: 10}

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+// The smac-fdi-* scenarios through the harness, scored by the project's scorer (the run
+// summary's diagnosis.smac section). The paper (Sec. 4) reports detection within 1 s,
+// isolation within about 4 s, removal within 2 s and no false alarm. What this project's
+// loop meets is asserted; what it does not is bounded by what was measured and said so
+// (README, section SMAC-FDI).
+#include <catch2/catch.hpp>
+
+#include "smac_scenario_run.h"
+
+using namespace fdisim;
+
+namespace {
+
+double seconds(const std::optional<std::int64_t>& ns) {
+  REQUIRE(ns.has_value());
+  return static_cast<double>(*ns) * 1e-9;
+}
+
+harness::Result run(const std::string& stem) {
+  harness::Overrides o;
+  o.record = false;
+  harness::Result r = harness::run_scenario(testing::smac_scenario_path(stem), o);
+  testing::print_scores(stem, testing::scorer_of(r));
+  return r;
+}
+
+}  // namespace
+
+SCENARIO("smac-fdi-paper: the five stuck surfaces of Sec. 4", "[e2e]") {
+  static const harness::Result r = run("smac-fdi-paper");  // once, not once per THEN
+  const record::FdiScorer& s = testing::scorer_of(r);
+  REQUIRE(s.scores().size() == 5);
+  CHECK(r.summary_json.find("\"smac\"") != std::string::npos);
+  THEN("there is no false alarm") { CHECK(s.false_alarm_times_ns().empty()); }
+  THEN("every fault's removal is seen within 2 s") {
+    for (std::size_t i = 0; i < 5; ++i) {
+      INFO(s.faults()[i].target);
+      CHECK(seconds(s.scores()[i].removal_delay_ns) < 2.0);
+    }
+  }
+  THEN("aileron1, aileron2, rudder, elevator1 are isolated as themselves") {
+    // elevator2 is isolated as elevator1 at this seed: not met (README, SMAC-FDI).
+    for (std::size_t i : {0u, 1u, 2u, 3u}) {
+      INFO(s.faults()[i].target);
+      CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
+    }
+  }
+  THEN("aileron1 and both elevators are detected within 1 s") {
+    // aileron2: 1.12 s measured, not met.
+    for (std::size_t i : {0u, 3u, 4u}) {
+      INFO(s.faults()[i].target);
+      CHECK(seconds(s.scores()[i].detection_delay_ns) < 1.0);
+    }
+  }
+  THEN("aileron and elevator faults lead to an isolation within 4 s") {
+    for (std::size_t i : {0u, 1u, 3u, 4u}) {
+      INFO(s.faults()[i].target);
+      CHECK(seconds(s.scores()[i].isolation_delay_ns) < 4.0);
+    }
+  }
+  THEN("the -1 deg rudder fault is found before it ends (paper 1 s / 4 s: not met)") {
+    // Measured 9.40 s detection, 10.12 s isolation.
+    CHECK(seconds(s.scores()[2].isolation_delay_ns) < 30.0);
+  }
+}
+
+SCENARIO("smac-fdi-fault-free-turbulence: 600 s of turbulence, no alarm", "[e2e]") {
+  // The adaptive threshold (Remark 1) is on in this scenario; with the fixed one there are
+  // ~300 false alarms (README, SMAC-FDI).
+  const harness::Result r = run("smac-fdi-fault-free-turbulence");
+  CHECK(testing::scorer_of(r).false_alarm_times_ns().empty());
+}
+
+SCENARIO("smac-fdi-wind-adaptive: no false alarm, no misisolation (seed 1)", "[e2e]") {
+  // What holds at the scenario's seed; the faults it misses and seed 4's misisolation are
+  // in the README.
+  const harness::Result r = run("smac-fdi-wind-adaptive");
+  const record::FdiScorer& s = testing::scorer_of(r);
+  CHECK(s.false_alarm_times_ns().empty());
+  for (std::size_t i = 0; i < s.scores().size(); ++i) {
+    INFO(s.faults()[i].target);
+    if (!s.scores()[i].isolated_as.empty()) CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
+  }
+  CHECK(s.scores()[0].isolated_as == "aileron1");
+}
