@@ -32,6 +32,11 @@ sf::GroupTuning read_group(MapReader& params, const std::string& key, sf::GroupT
 std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
                                                     const DiagnoserContext& context) {
   sf::ControllerTuning tuning;
+  // The framework's Observation carries the autopilot's command of the previous base step, one
+  // base step older than the phase-1 loop the AHE delays were found with: the elevators' lambda
+  // grows from 7 to 8 diagnoser steps (smac_fdi_scenarios smac-fdi-paper 1 5: with 7, elevator2
+  // is misisolated as elevator1 at seeds 1, 2, 4; with 8 right at all five). Ailerons: 4-6 alike.
+  tuning.elevator.lambda_steps = 8;
   const double torque_factor = params.optional<double>("torque_factor", 0.75, positive());
   tuning.gamma2_threshold_radps =
       params.optional<double>("gamma2_threshold_radps", tuning.gamma2_threshold_radps, positive());

@@ -50,6 +50,8 @@ TEST_CASE("smac_fdi kind: the paper scenario's diagnoser is SMAC-FDI at 50 Hz") 
   CHECK(params.detector.gamma2_threshold_radps == 0.04);
   CHECK(params.detector.adaptive_gain == 0.0);
   CHECK(params.excitation.omega_radps == Approx(2.0 * M_PI));
+  CHECK(params.health.channels[2].lambda_steps == 8);  // elevators: the framework's timing
+  CHECK(params.health.channels[0].lambda_steps == 4);
   CHECK(params.excitation.amplitude_rad == Approx(2.0 * M_PI / 180.0));
   const std::vector<std::string> targets = {"aileron1", "aileron2", "elevator1", "elevator2",
                                             "rudder"};

@@ -39,9 +39,8 @@ SCENARIO("smac-fdi-paper: the five stuck surfaces of Sec. 4", "[e2e]") {
       CHECK(seconds(s.scores()[i].removal_delay_ns) < 2.0);
     }
   }
-  THEN("aileron1, aileron2, rudder, elevator1 are isolated as themselves") {
-    // elevator2 is isolated as elevator1 at this seed: not met (README, SMAC-FDI).
-    for (std::size_t i : {0u, 1u, 2u, 3u}) {
+  THEN("every fault is isolated as its own surface") {
+    for (std::size_t i = 0; i < 5; ++i) {
       INFO(s.faults()[i].target);
       CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
     }
