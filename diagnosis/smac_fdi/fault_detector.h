@@ -14,9 +14,9 @@ namespace fdisim::diagnosis::smac_fdi {
 class FaultDetector {
  public:
   struct Params {
-    double dt_s = 0.02;                 ///< [s], > 0
-    double f1_hz = 0.4;                 ///< LP1 cut-off (Sec. 3.2.2) [Hz]
-    double f2_hz = 0.4;                 ///< LP2 cut-off (Sec. 3.2.2) [Hz]
+    double dt_s = 0.02;                     ///< [s], > 0
+    double f1_hz = 0.4;                     ///< LP1 cut-off (Sec. 3.2.2) [Hz]
+    double f2_hz = 0.4;                     ///< LP2 cut-off (Sec. 3.2.2) [Hz]
     double gamma2_threshold_radps = 0.025;  ///< Gamma2,thresh (Remark 1) [rad/s], > 0
     /// ThereIsaFault is held low for this long after start while the EKF gain converges from
     /// Sigma_0 = I (not in the paper) [s], >= 0
@@ -36,9 +36,9 @@ class FaultDetector {
 
   struct Output {
     Eigen::Vector3d lp1_residual_radps = Eigen::Vector3d::Zero();  ///< LP1(p~, q~, r~) [rad/s]
-    double gamma1_radps = 0.0;  ///< Eq. (5) [rad/s]
-    double gamma2_radps = 0.0;  ///< LP2(Gamma1) [rad/s]
-    bool fault_detected = false;  ///< "ThereIsaFault"
+    double gamma1_radps = 0.0;                                     ///< Eq. (5) [rad/s]
+    double gamma2_radps = 0.0;                                     ///< LP2(Gamma1) [rad/s]
+    bool fault_detected = false;                                   ///< "ThereIsaFault"
     double threshold_radps = 0.0;  ///< Gamma2,thresh in force this step [rad/s]
   };
 

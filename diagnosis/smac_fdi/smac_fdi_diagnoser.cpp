@@ -14,10 +14,10 @@ SmacFdiDiagnoser::SmacFdiDiagnoser(SmacFdi::Params params, plant::SurfaceVector 
   }
   // The verdict's own columns (fault_detected, isolated, under_test) are recorded by the
   // framework; the signals are what the paper's Figs. 7-10 draw besides them.
-  signals_ = {"isolator_mode",        "gamma1_radps",         "gamma2_radps",
-              "gamma2_threshold_radps", "residual_p_radps",   "residual_q_radps",
-              "residual_r_radps",     "lp1_residual_p_radps", "lp1_residual_q_radps",
-              "lp1_residual_r_radps", "excitation_rad"};
+  signals_ = {"isolator_mode",          "gamma1_radps",         "gamma2_radps",
+              "gamma2_threshold_radps", "residual_p_radps",     "residual_q_radps",
+              "residual_r_radps",       "lp1_residual_p_radps", "lp1_residual_q_radps",
+              "lp1_residual_r_radps",   "excitation_rad"};
   const auto& surfaces = fdi_.params().residual.model.aircraft.surfaces;
   for (const auto& s : surfaces) {
     targets_.push_back(s.name);

@@ -48,7 +48,8 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
       tuning.axis_threshold_radps[i] = axis[static_cast<std::size_t>(i)].as<double>(positive());
     }
   }
-  tuning.air_filter_hz = params.optional<double>("air_filter_hz", tuning.air_filter_hz, at_least(0));
+  tuning.air_filter_hz =
+      params.optional<double>("air_filter_hz", tuning.air_filter_hz, at_least(0));
   tuning.f3_hz = params.optional<double>("ahe_f3_hz", tuning.f3_hz, positive());
   tuning.signal = params.choice("ahe_signal", {"own_command", "group_equivalent"}, "own_command") ==
                           "group_equivalent"
@@ -60,11 +61,13 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
   const double f1_hz = params.optional<double>("lp1_hz", 0.4, positive());
   const double f2_hz = params.optional<double>("lp2_hz", 0.4, positive());
   const double arm_s = params.optional<double>("arm_s", 2.0, at_least(0));
-  const double amplitude_deg = params.optional<double>("excitation_amplitude_deg", 2.0, at_least(0));
+  const double amplitude_deg =
+      params.optional<double>("excitation_amplitude_deg", 2.0, at_least(0));
   const double frequency_hz = params.optional<double>("excitation_frequency_hz", 1.0, positive());
   sf::FaultIsolator::Params iso_defaults;
   const double settle_s = params.optional<double>("settle_s", iso_defaults.settle_s, at_least(0));
-  const double confirm_s = params.optional<double>("confirm_s", iso_defaults.confirm_s, at_least(0));
+  const double confirm_s =
+      params.optional<double>("confirm_s", iso_defaults.confirm_s, at_least(0));
   const double test_s = params.optional<double>("test_s", iso_defaults.test_s, positive());
   const double abort_s = params.optional<double>("abort_s", iso_defaults.abort_s, at_least(0));
   const double clear_s = params.optional<double>("clear_s", iso_defaults.clear_s, at_least(0));
@@ -90,8 +93,8 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
   p.isolator.test_s = test_s;
   p.isolator.abort_s = abort_s;
   p.isolator.clear_s = clear_s;
-  plant::SurfaceVector initial = plant::SurfaceVector::Zero(
-      static_cast<int>(context.scenario.aircraft.surfaces.size()));
+  plant::SurfaceVector initial =
+      plant::SurfaceVector::Zero(static_cast<int>(context.scenario.aircraft.surfaces.size()));
   if (context.trim != nullptr) initial = context.trim->deflection_rad;
   try {
     // Built at validation time too, so that inconsistent values fail when the file is loaded.

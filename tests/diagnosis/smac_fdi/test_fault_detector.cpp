@@ -51,7 +51,8 @@ SCENARIO("The detector is held low while it arms") {
   FaultDetector::Params p;
   p.arm_s = 1.0;
   FaultDetector det(p);
-  for (int i = 0; i < 50; ++i) CHECK_FALSE(det.step({Eigen::Vector3d(1.0, 1.0, 1.0)}).fault_detected);
+  for (int i = 0; i < 50; ++i)
+    CHECK_FALSE(det.step({Eigen::Vector3d(1.0, 1.0, 1.0)}).fault_detected);
   CHECK(det.step({Eigen::Vector3d(1.0, 1.0, 1.0)}).fault_detected);
   p.f1_hz = 0.0;
   CHECK_THROWS_WITH(FaultDetector(p), Catch::Contains("f1_hz"));
@@ -85,7 +86,8 @@ SCENARIO("The adaptive threshold (Remark 1) follows the fault-free residual leve
     }
     const double before = det.threshold_radps();
     int alarms = 0;
-    for (int i = 0; i < 500; ++i) alarms += det.step({Eigen::Vector3d::Constant(0.02)}).fault_detected;
+    for (int i = 0; i < 500; ++i)
+      alarms += det.step({Eigen::Vector3d::Constant(0.02)}).fault_detected;
     THEN("a fault-sized step alarms, and the threshold stays frozen while it does") {
       CHECK(alarms > 400);
       CHECK(det.threshold_radps() == Approx(before).margin(0.002));

@@ -79,7 +79,8 @@ SCENARIO("smac-fdi-wind-adaptive: no false alarm, no misisolation (seed 1)", "[e
   CHECK(s.false_alarm_times_ns().empty());
   for (std::size_t i = 0; i < s.scores().size(); ++i) {
     INFO(s.faults()[i].target);
-    if (!s.scores()[i].isolated_as.empty()) CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
+    if (!s.scores()[i].isolated_as.empty())
+      CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
   }
   CHECK(s.scores()[0].isolated_as == "aileron1");
 }
