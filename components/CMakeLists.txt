@@ -9,9 +9,11 @@ add_library(fdisim_config STATIC
   config/diagnoser_kinds.cpp
   config/diagnoser_builtin_kinds.cpp
   config/plugins.cpp
-  config/diagnosers/sfdi_kind.cpp)
+  config/diagnosers/sfdi_kind.cpp
+  config/diagnosers/smac_fdi_kind.cpp)
 target_link_libraries(fdisim_config
-  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api fdisim_sfdi yaml-cpp ${CMAKE_DL_LIBS}
+  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api fdisim_sfdi fdisim_smac_fdi yaml-cpp
+         ${CMAKE_DL_LIBS}
   PRIVATE fdisim_options)
 
 # Build facts for the manifest.

@@ -34,7 +34,6 @@ class PlantComponent final : public runtime::Component {
  private:
   runtime::Input<msg::ActuatorCommands> commands_in_;
   runtime::Input<msg::ActuatorCommands> mrac_in_;
-  std::vector<int> mrac_surfaces_;
   std::vector<runtime::Input<msg::Excitation>> excitations_in_;
   runtime::Output<msg::AircraftState> state_out_;
   runtime::Output<msg::SurfaceDeflections> surfaces_out_;
@@ -45,6 +44,7 @@ class PlantComponent final : public runtime::Component {
   plant::AircraftPlant plant_;
   plant::FaultEventSchedule schedule_;
   std::vector<std::string> excitation_sources_;
+  std::vector<int> mrac_surfaces_;  // surfaces whose command comes from mrac_commands
   msg::FaultEvents events_msg_;
   msg::Wind wind_msg_;
   plant::AircraftPlant::Input held_;     // the command in force (zero-order hold)
