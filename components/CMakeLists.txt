@@ -7,9 +7,12 @@ add_library(fdisim_config STATIC
   config/scenario_file.cpp
   config/diagnosers_file.cpp
   config/diagnoser_kinds.cpp
-  config/diagnoser_builtin_kinds.cpp)
+  config/diagnoser_builtin_kinds.cpp
+  config/diagnosers/mmae_setup.cpp
+  config/diagnosers/mmae_kind.cpp
+  config/diagnosers/emmae_kind.cpp)
 target_link_libraries(fdisim_config
-  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api yaml-cpp PRIVATE fdisim_options)
+  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api fdisim_mmae yaml-cpp PRIVATE fdisim_options)
 
 # Build facts for the manifest.
 execute_process(COMMAND git rev-parse --short=12 HEAD

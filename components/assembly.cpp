@@ -84,7 +84,8 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
   if (name == "plant") {
     return std::make_unique<components::PlantComponent>(setup::plant_params(s, context.trim), 1,
                                                         setup::fault_schedule_params(s),
-                                                        excitation_sources(s));
+                                                        excitation_sources(s), s.test_inputs,
+                                                        s.dt_ns);
   }
   if (const config::DiagnoserSpec* d = find_diagnoser(s, name)) {
     return std::make_unique<components::DiagnoserComponent>(

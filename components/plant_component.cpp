@@ -11,11 +11,14 @@ namespace fdisim::components {
 
 PlantComponent::PlantComponent(plant::AircraftPlant::Params params, int rate_divider,
                                plant::FaultEventSchedule::Params fault_schedule,
-                               std::vector<std::string> excitation_sources)
+                               std::vector<std::string> excitation_sources,
+                               std::vector<config::TestInputSpec> test_inputs, std::int64_t dt_ns)
     : Component("plant", rate_divider),
       plant_(std::move(params)),
       schedule_(std::move(fault_schedule)),
-      excitation_sources_(std::move(excitation_sources)) {
+      excitation_sources_(std::move(excitation_sources)),
+      test_inputs_(std::move(test_inputs)),
+      dt_ns_(dt_ns) {
   held_.command_rad = plant_.params().initial_deflection_rad;
   held_.throttle_cmd = plant_.params().initial_throttle;
 }
@@ -52,6 +55,11 @@ void PlantComponent::step(std::int64_t k) {
       const msg::Excitation* e = input.at(k);
       if (e && e->surface() >= 0 && e->surface() < applied_.command_rad.size()) {
         applied_.command_rad[e->surface()] += e->value_rad();
+      }
+    }
+    for (const config::TestInputSpec& input : test_inputs_) {
+      if (input.surface_index >= 0 && input.surface_index < applied_.command_rad.size()) {
+        applied_.command_rad[input.surface_index] += config::test_input_rad(input, k * dt_ns_);
       }
     }
   }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "components/config/scenario.h"
 #include "components/runtime/component.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
@@ -18,12 +19,14 @@ namespace fdisim::components {
 /// (previous step), added to the named surface's command. Produces aircraft_state,
 /// surface_deflections, fault_truth at every step it runs; fault_events at every step when the
 /// scenario has faults (surface or sensor: the whole schedule), wind when it has wind (neither
-/// is declared otherwise, so that a plain run's fingerprint is unchanged).
+/// is declared otherwise, so that a plain run's fingerprint is unchanged). The scenario's
+/// test inputs are added to their surfaces' commands at every step k > 0 (value at t = k dt).
 class PlantComponent final : public runtime::Component {
  public:
   PlantComponent(plant::AircraftPlant::Params params, int rate_divider = 1,
                  plant::FaultEventSchedule::Params fault_schedule = {},
-                 std::vector<std::string> excitation_sources = {});
+                 std::vector<std::string> excitation_sources = {},
+                 std::vector<config::TestInputSpec> test_inputs = {}, std::int64_t dt_ns = 0);
 
   void connect(runtime::Ports& ports) override;
   void step(std::int64_t k) override;
@@ -40,6 +43,8 @@ class PlantComponent final : public runtime::Component {
   plant::AircraftPlant plant_;
   plant::FaultEventSchedule schedule_;
   std::vector<std::string> excitation_sources_;
+  std::vector<config::TestInputSpec> test_inputs_;
+  std::int64_t dt_ns_;
   msg::FaultEvents events_msg_;
   msg::Wind wind_msg_;
   plant::AircraftPlant::Input held_;     // the command in force (zero-order hold)

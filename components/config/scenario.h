@@ -100,6 +100,20 @@ struct RecorderConfig {
   int rate_divider = 4;  ///< record every Nth base step
 };
 
+/// A prescribed test input (docs/SCENARIO.md, Test inputs): amplitude sin(omega (t - start))
+/// added to one surface's command by the plant from start on (Rupp Sec. 3.5 drives the
+/// ailerons with 0.0873 sin t). Deterministic in the step k.
+struct TestInputSpec {
+  std::string surface;           ///< surface name, checked against the aircraft
+  int surface_index = 0;         ///< its index in aircraft order
+  double amplitude_rad = 0.0;    ///< [rad] (file: amplitude_deg)
+  double frequency_radps = 0.0;  ///< omega [rad/s]
+  std::int64_t start_ns = 0;     ///< [ns] (file: start_s)
+};
+
+/// The value of a test input at time t [rad]: 0 before its start.
+double test_input_rad(const TestInputSpec& input, std::int64_t t_ns);
+
 /// One diagnoser instance of the scenario (docs/SCENARIO.md, Diagnosers). Its kind-specific
 /// `params` map is kept as YAML text, read and validated by the kind's reader
 /// (components/config/diagnoser_kinds.h) at load time and again when the diagnoser is built.
@@ -130,6 +144,7 @@ struct Scenario {
   std::vector<FaultSpec> faults;
   WindConfig wind;
   std::vector<DiagnoserSpec> diagnosers;  ///< in file order; names unique
+  std::vector<TestInputSpec> test_inputs;  ///< empty: none (and not written by to_yaml)
 
   /// Number of base steps after step 0: the run computes steps 0..steps().
   std::int64_t steps() const { return duration_ns / dt_ns; }

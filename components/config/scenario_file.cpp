@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -17,6 +18,13 @@
 #include "plant/surface_vector.h"
 
 namespace fdisim::config {
+
+double test_input_rad(const TestInputSpec& input, std::int64_t t_ns) {
+  if (t_ns < input.start_ns) return 0.0;
+  // The elapsed time in integer ns first, so that every step's value is the same on any run.
+  const double elapsed_s = static_cast<double>(t_ns - input.start_ns) * 1e-9;
+  return input.amplitude_rad * std::sin(input.frequency_radps * elapsed_s);
+}
 
 std::int64_t Scenario::step_at_or_after(std::int64_t t_ns) const {
   assert(dt_ns > 0);
@@ -682,6 +690,41 @@ void write_wind(YAML::Emitter& out, const WindConfig& w) {
   out << YAML::EndSeq << YAML::EndMap;
 }
 
+void read_test_inputs(const std::vector<Value>& items, Scenario& s) {
+  for (const Value& item : items) {
+    MapReader map = item.as_map();
+    TestInputSpec in;
+    const Value surface = map.value("surface");
+    in.surface = surface.as<std::string>();
+    std::vector<std::string> names;
+    for (const plant::SurfaceParams& p : s.aircraft.surfaces) names.push_back(p.name);
+    const auto found = std::find(names.begin(), names.end(), in.surface);
+    if (found == names.end()) {
+      surface.fail("unknown surface '" + in.surface + "' (surfaces of aircraft '" +
+                   s.aircraft.name + "': " + join(names) + ")");
+    }
+    in.surface_index = static_cast<int>(found - names.begin());
+    in.amplitude_rad = map.required<double>("amplitude_deg", in_range(-90.0, 90.0)) * kDegToRad;
+    in.frequency_radps = map.required<double>("frequency_radps", non_negative());
+    in.start_ns = seconds_to_ns(map.optional<double>("start_s", 0.0, kTime));
+    map.finish();
+    s.test_inputs.push_back(in);
+  }
+}
+
+void write_test_inputs(YAML::Emitter& out, const Scenario& s) {
+  out << YAML::Key << "test_inputs" << YAML::Value << YAML::BeginSeq;
+  for (const TestInputSpec& in : s.test_inputs) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "surface" << YAML::Value << in.surface;
+    out << YAML::Key << "amplitude_deg" << YAML::Value << degrees_text(in.amplitude_rad);
+    out << YAML::Key << "frequency_radps" << YAML::Value << format_number(in.frequency_radps);
+    out << YAML::Key << "start_s" << YAML::Value << format_seconds(in.start_ns);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
@@ -705,6 +748,7 @@ Scenario load_scenario(const std::string& path) {
   read_components(root.map("components"), s);
   read_faults(root.sequence("faults"), s);
   if (std::optional<MapReader> wind = root.optional_map("wind")) read_wind(*wind, s);
+  read_test_inputs(root.sequence("test_inputs"), s);
   detail::read_diagnosers(root.sequence("diagnosers"), s);
   root.finish();
   return s;
@@ -801,6 +845,8 @@ std::string to_yaml(const Scenario& s) {
   out << YAML::EndSeq;
   // Only when given, so that a scenario without wind keeps its text (and run id).
   if (s.wind.enabled) write_wind(out, s.wind);
+  // Left out when empty, so that scenarios without test inputs keep their text (and run id).
+  if (!s.test_inputs.empty()) write_test_inputs(out, s);
   // Left out when empty, so that scenarios without diagnosers keep their text (and run id).
   if (!s.diagnosers.empty()) detail::write_diagnosers(out, s);
   out << YAML::EndMap;

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+// Kind `mmae`: Rupp ch. 3, the bank of Kalman filters with Bayesian hypothesis testing
+// (diagnosis/mmae, README section "MMAE and EMMAE").
+#include "components/config/diagnosers/mmae_kind.h"
+
+#include "components/config/diagnosers/mmae_setup.h"
+#include "diagnosis/mmae/mmae_diagnoser.h"
+
+namespace fdisim::config {
+
+DiagnoserKind mmae_kind() {
+  DiagnoserKind kind;
+  kind.kind = "mmae";
+  kind.description = "MMAE: Kalman filter bank, hard actuator/sensor failures (Rupp ch. 3)";
+  kind.make = [](MapReader& params,
+                 const DiagnoserContext& context) -> std::unique_ptr<diagnosis::Diagnoser> {
+    const mmae_setup::Selection sel = mmae_setup::read_selection(params, context);
+    diagnosis::Mmae::Params p;
+    p.sigma0 = params.optional<double>("sigma0", p.sigma0, positive());
+    p.rv = params.optional<double>("rv", p.rv, positive());
+    p.rr = params.optional<double>("rr", p.rr, positive());
+    p.p_floor = params.optional<double>("p_floor", p.p_floor, Bounds{0.0, 0.1, false, false});
+    p.p_initial_failure = params.optional<double>("p_initial_failure", p.p_initial_failure,
+                                                  Bounds{0.0, 0.1, true, false});
+    p.dual_failures = params.optional<bool>("dual_failures", false);
+    params.finish();
+    if (!context.trim) return nullptr;
+    mmae_setup::Bank bank = mmae_setup::build_bank(sel, context);
+    p.model = bank.model;
+    p.normalization = bank.normalization;
+    p.monitored_actuators = bank.actuator_inputs;
+    p.monitored_sensors = bank.sensor_outputs;
+    p.ts_s = static_cast<double>(context.dt_ns()) * 1e-9;
+    p.declaration = sel.declaration;
+    return std::make_unique<diagnosis::MmaeDiagnoser>(std::move(p), std::move(bank.map),
+                                                      std::move(bank.targets));
+  };
+  return kind;
+}
+
+}  // namespace fdisim::config

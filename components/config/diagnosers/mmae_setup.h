@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "components/config/diagnoser_kinds.h"
+#include "diagnosis/mmae/declaration.h"
+#include "diagnosis/mmae/linear_model.h"
+#include "diagnosis/mmae/mmae_diagnoser.h"
+
+// What the mmae and emmae kinds share: the monitored components, the bank's outputs, the
+// linear model (the scenario's aircraft linearised at its trim) and the observation map.
+namespace fdisim::config::mmae_setup {
+
+struct Selection {
+  std::vector<std::string> actuators;  ///< monitored surface names
+  std::vector<std::string> sensors;    ///< monitored sensor names
+  std::vector<std::string> outputs;    ///< the bank's y, sensor names (monitored ones included)
+  std::string model = "linearized";
+  diagnosis::DeclarationParams declaration;
+};
+
+/// Reads actuators, sensors, outputs, model and the declaration keys (not finish()).
+Selection read_selection(MapReader& params, const DiagnoserContext& context);
+
+struct Bank {
+  diagnosis::LinearModel model;  ///< inputs: every surface then throttle; outputs: Selection
+  diagnosis::Normalization normalization;
+  diagnosis::MmaeObservationMap map;
+  std::vector<int> actuator_inputs;  ///< model input index per monitored actuator
+  std::vector<int> sensor_outputs;   ///< model output index per monitored sensor
+  std::vector<std::string> targets;  ///< actuators then sensors
+};
+
+/// The scenario's aircraft linearised at the trim with plant/linearize (states u v w p q r phi
+/// theta), normalised with the scales of Rupp App. A.9 carried over to these coordinates.
+Bank build_bank(const Selection& selection, const DiagnoserContext& context);
+
+}  // namespace fdisim::config::mmae_setup

@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: MIT
+# MMAE, Rupp Fig. 25-26: roll-rate sensor 1 fails hard at 4.5 s: it outputs its white noise only (Sec. 3.4; sigma 0.02 rad/s = 1.146 deg/s, the thesis's variance 0.0004).
+name: mmae-rollrate-hard
+aircraft: ../aircraft/rupp.yaml
+surfaces:
+  - {name: aileron2, clone_of: aileron, efficiency: 0.6}
+  - {name: rudder2, clone_of: rudder, efficiency: 0.6}
+duration_s: 10
+base_rate_hz: 200
+seed: 1
+initial:
+  trim: {airspeed_mps: 38.4, altitude_m: 100.0, heading_deg: 0.0}
+components:
+  plant: {}
+  sensors:
+    noise: true
+    extra:
+      - {name: p2, channel: p}
+      - {name: r2, channel: r}
+  autopilot: {}
+  recorder: {rate_divider: 4}
+# Rupp Sec. 3.5 / 4.3 inputs: both ailerons a sin(w t), rudder 1 a sin(w t + pi), added to the
+# autopilot's commands (the autopilot holds the set point; the banks see the sum).
+test_inputs:
+  - {surface: aileron, amplitude_deg: 5.0, frequency_radps: 1.0}
+  - {surface: aileron2, amplitude_deg: 5.0, frequency_radps: 1.0}
+  - {surface: rudder, amplitude_deg: -5.0, frequency_radps: 1.0}
+diagnosers:
+  - name: mmae
+    kind: mmae
+    rate_hz: 200
+    params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}
+faults:
+  - {sensor: p, kind: hard_failure, sigma: 1.1459, start_s: 4.5}
