@@ -15,3 +15,9 @@ fdisim_add_test(test_mmae_e2e
     thesis_experiments_test.cpp
   LIBS fdisim_mmae fdisim_plant
   LABELS e2e)
+
+# The thesis experiments as simulator scenarios (deploy/scenarios/mmae-*, emmae-*).
+fdisim_add_test(test_mmae_scenarios
+  SOURCES scenarios_test.cpp
+  LIBS fdisim_harness
+  LABELS e2e)

@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: MIT
+// The thesis experiments (Rupp Sec. 3.5, 4.3) on the simulator: deploy/scenarios/mmae-*.yaml
+// and emmae-*.yaml run in-process through the harness, scored by the project's scorer. The
+// assertions state what the measured runs show (README, "MMAE and EMMAE"), including the
+// limitations.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "components/harness/harness.h"
+
+using namespace fdisim;
+
+namespace {
+
+harness::Result run(const std::string& stem) {
+  return harness::run_scenario(std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + stem +
+                               ".yaml");
+}
+
+const record::FaultScore& score(const harness::Result& r) {
+  REQUIRE(r.run.diagnosers.size() == 1);
+  REQUIRE(r.run.diagnosers[0].scorer.scores().size() == 1);
+  return r.run.diagnosers[0].scorer.scores()[0];
+}
+
+double seconds(const std::optional<std::int64_t>& ns) {
+  REQUIRE(ns.has_value());
+  return static_cast<double>(*ns) * 1e-9;
+}
+
+const harness::Table& diagnosis(const harness::Result& r, const std::string& name) {
+  return r.signals.at("diagnosis_" + name);
+}
+
+// Share of the diagnoser's steps at or after t0_s with `isolated` == target.
+double share_isolated(const harness::Table& t, double t0_s, int target) {
+  const std::vector<double> time = t.column("t_s");
+  const std::vector<double> isolated = t.column("isolated");
+  int n = 0, hit = 0;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (time[i] < t0_s) continue;
+    ++n;
+    if (static_cast<int>(isolated[i]) == target) ++hit;
+  }
+  REQUIRE(n > 0);
+  return static_cast<double>(hit) / n;
+}
+
+// Targets of the scenarios: aileron, aileron2, rudder, rudder2, p, p2, r, r2.
+constexpr int kAileron = 0, kAileron2 = 1;
+
+}  // namespace
+
+TEST_CASE("mmae scenario: aileron 1 hard failure, sin t (Rupp Fig. 24)", "[mmae][e2e]") {
+  const harness::Result r = run("mmae-aileron-hard");
+  const record::FaultScore& s = score(r);
+  INFO("detection " << seconds(s.detection_delay_ns) << " s, first isolated as " << s.isolated_as);
+  CHECK(seconds(s.detection_delay_ns) < 0.3);
+  CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+  // First declared as aileron 2 for 0.1 s (the fault starts near a zero of the input), then
+  // aileron 1 for the rest of the run.
+  CHECK(share_isolated(diagnosis(r, "mmae"), 5.0, kAileron) > 0.8);
+}
+
+TEST_CASE("mmae scenario: roll-rate sensor 1 hard failure (Rupp Fig. 26)", "[mmae][e2e]") {
+  const harness::Result r = run("mmae-rollrate-hard");
+  const record::FaultScore& s = score(r);
+  CHECK(s.isolated_as == "p");
+  CHECK(seconds(s.isolation_delay_ns) < 0.3);
+  CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+}
+
+TEST_CASE("mmae scenario: lock-in-place of aileron 2 is not isolated (Rupp Fig. 28)",
+          "[mmae][e2e]") {
+  const harness::Result r = run("mmae-aileron2-lock");
+  const record::FaultScore& s = score(r);
+  // The limitation the thesis shows: hard-failure hypotheses cannot explain a locked surface;
+  // the bank wanders between the other hypotheses.
+  CHECK(s.isolated_as != "aileron2");
+  CHECK(share_isolated(diagnosis(r, "mmae"), 5.0, kAileron2) < 0.5);
+}
+
+TEST_CASE("emmae scenario: lock-in-place of aileron 2, position estimate (Rupp Fig. 34)",
+          "[emmae][e2e]") {
+  const harness::Result r = run("emmae-aileron2-lock");
+  const record::FaultScore& s = score(r);
+  CHECK(s.isolated_as == "aileron2");
+  CHECK(seconds(s.isolation_delay_ns) < 2.5);
+  CHECK(share_isolated(diagnosis(r, "emmae"), 7.0, kAileron2) > 0.95);
+  // The estimated stuck position against the surface's position, over the last 2 s.
+  const harness::Table& d = diagnosis(r, "emmae");
+  const harness::Table& surfaces = r.signals.at("surface_deflections");
+  const std::vector<double> t = d.column("t_s");
+  const std::vector<double> estimate = d.column("param_aileron2");
+  const double truth_rad = surfaces.column("aileron2_rad").back();
+  double worst = 0.0, sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < 8.0) continue;
+    worst = std::max(worst, std::abs(estimate[i] - truth_rad));
+    sum += std::abs(estimate[i] - truth_rad);
+    ++n;
+  }
+  REQUIRE(n > 0);
+  INFO("stuck at " << truth_rad << " rad, estimate error mean " << sum / n << " worst " << worst);
+  CHECK(sum / n < 0.015);  // 0.9 deg
+  CHECK(worst < 0.04);     // 2.3 deg (measured 0.031)
+}
+
+TEST_CASE("emmae scenario: roll-rate sensor emitting 0.5 + 0.5 sin 2t (Rupp Fig. 40)",
+          "[emmae][e2e]") {
+  const harness::Result r = run("emmae-rollrate-signal");
+  const record::FaultScore& s = score(r);
+  CHECK(s.isolated_as == "p");
+  CHECK(seconds(s.isolation_delay_ns) < 0.2);
+  CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+}
+
+TEST_CASE("emmae scenario: jump and square-wave failures of aileron 2 (Rupp Fig. 36, 38)",
+          "[emmae][e2e]") {
+  const harness::Result jump = run("emmae-aileron2-jump");
+  const record::FaultScore& j = score(jump);
+  CHECK(seconds(j.detection_delay_ns) < 0.2);
+  // First declared as aileron 1 (the jump looks like aileron 1 locked), aileron 2 from ~6.8 s.
+  CHECK(share_isolated(diagnosis(jump, "emmae"), 7.0, kAileron2) > 0.8);
+  const harness::Result square = run("emmae-aileron2-square");
+  CHECK(seconds(score(square).detection_delay_ns) < 0.2);
+}
