@@ -37,6 +37,8 @@ DiagnoserKind emmae_kind() {
     return std::make_unique<diagnosis::EmmaeDiagnoser>(std::move(p), std::move(bank.map),
                                                        std::move(bank.targets));
   };
+  kind.plots = mmae_setup::probability_plots();
+  for (const DiagnoserPlot& p : mmae_setup::parameter_plots()) kind.plots.push_back(p);
   return kind;
 }
 

@@ -35,6 +35,7 @@ DiagnoserKind mmae_kind() {
     return std::make_unique<diagnosis::MmaeDiagnoser>(std::move(p), std::move(bank.map),
                                                       std::move(bank.targets));
   };
+  kind.plots = mmae_setup::probability_plots();
   return kind;
 }
 

@@ -190,4 +190,33 @@ Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
   return bank;
 }
 
+namespace {
+const std::vector<std::string> kSurfaces = {"aileron", "aileron1", "aileron2", "elevator",
+                                            "elevator1", "elevator2", "rudder", "rudder1",
+                                            "rudder2"};
+const std::vector<std::string> kRates = {"p", "p2", "q", "q2", "r", "r2"};
+const std::vector<std::string> kAirData = {"airspeed", "alpha", "beta"};
+
+std::vector<std::string> prefixed(const std::string& prefix, const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (const std::string& n : names) out.push_back(prefix + n);
+  return out;
+}
+}  // namespace
+
+std::vector<DiagnoserPlot> probability_plots() {
+  std::vector<std::string> actuators = prefixed("p_", kSurfaces);
+  actuators.insert(actuators.begin(), "p_no_failure");
+  std::vector<std::string> sensors = prefixed("p_", kRates);
+  for (const std::string& n : prefixed("p_", kAirData)) sensors.push_back(n);
+  sensors.insert(sensors.begin(), "p_no_failure");
+  return {{"P (actuator hypotheses)", actuators, 1.0}, {"P (sensor hypotheses)", sensors, 1.0}};
+}
+
+std::vector<DiagnoserPlot> parameter_plots() {
+  constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+  return {{"stuck position [deg]", prefixed("param_", kSurfaces), kDegPerRad},
+          {"failed rate sensor output [deg/s]", prefixed("param_", kRates), kDegPerRad}};
+}
+
 }  // namespace fdisim::config::mmae_setup

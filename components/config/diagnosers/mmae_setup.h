@@ -37,4 +37,10 @@ struct Bank {
 /// theta), normalised with the scales of Rupp App. A.9 carried over to these coordinates.
 Bank build_bank(const Selection& selection, const DiagnoserContext& context);
 
+/// Panels of the hypothesis probabilities (actuators, sensors) for the usual names (surfaces
+/// of the Rupp set-up and the channels; `fdisim plot` skips the columns a run does not have).
+std::vector<DiagnoserPlot> probability_plots();
+/// EMMAE's parameter estimates: stuck positions [deg], failed sensor outputs [deg/s or SI].
+std::vector<DiagnoserPlot> parameter_plots();
+
 }  // namespace fdisim::config::mmae_setup
