@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 fdisim_add_test(test_mmae
   SOURCES
+    adapter_test.cpp
     bank_test.cpp
     failure_ekf_test.cpp
     kalman_filter_test.cpp

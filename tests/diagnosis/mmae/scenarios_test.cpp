@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "components/config/scenario.h"
 #include "components/harness/harness.h"
 
 using namespace fdisim;
@@ -128,4 +129,20 @@ TEST_CASE("emmae scenario: jump and square-wave failures of aileron 2 (Rupp Fig.
   CHECK(share_isolated(diagnosis(jump, "emmae"), 7.0, kAileron2) > 0.8);
   const harness::Result square = run("emmae-aileron2-square");
   CHECK(seconds(score(square).detection_delay_ns) < 0.2);
+}
+
+TEST_CASE("scenario test_inputs: read, resolved only when given", "[mmae]") {
+  const std::string dir = std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/";
+  const config::Scenario s = config::load_scenario(dir + "emmae-aileron2-lock.yaml");
+  REQUIRE(s.test_inputs.size() == 3);
+  CHECK(s.test_inputs[1].surface == "aileron2");
+  CHECK(s.test_inputs[1].surface_index == 3);  // aileron, elevator, rudder, aileron2, rudder2
+  CHECK(s.test_inputs[2].amplitude_rad == Approx(-15.0 * M_PI / 180.0));
+  CHECK(config::test_input_rad(s.test_inputs[0], 500'000'000) ==
+        Approx(s.test_inputs[0].amplitude_rad * std::sin(0.5)));
+  const std::string text = config::to_yaml(s);
+  CHECK(text.find("test_inputs") != std::string::npos);
+  const config::Scenario plain = config::load_scenario(dir + "rupp-mmae-redundant.yaml");
+  CHECK(plain.test_inputs.empty());
+  CHECK(config::to_yaml(plain).find("test_inputs") == std::string::npos);
 }
