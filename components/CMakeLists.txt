@@ -10,10 +10,13 @@ add_library(fdisim_config STATIC
   config/diagnoser_builtin_kinds.cpp
   config/plugins.cpp
   config/diagnosers/sfdi_kind.cpp
-  config/diagnosers/smac_fdi_kind.cpp)
+  config/diagnosers/smac_fdi_kind.cpp
+  config/diagnosers/mmae_setup.cpp
+  config/diagnosers/mmae_kind.cpp
+  config/diagnosers/emmae_kind.cpp)
 target_link_libraries(fdisim_config
-  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api fdisim_sfdi fdisim_smac_fdi yaml-cpp
-         ${CMAKE_DL_LIBS}
+  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api fdisim_sfdi fdisim_smac_fdi fdisim_mmae
+         yaml-cpp ${CMAKE_DL_LIBS}
   PRIVATE fdisim_options)
 
 # Build facts for the manifest.

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "components/config/scenario.h"
 #include "components/runtime/component.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
@@ -21,12 +22,15 @@ namespace fdisim::components {
 /// is declared otherwise, so that a plain run's fingerprint is unchanged).
 /// With `mrac_surfaces` (the scenario has an mrac component) it also consumes mrac_commands
 /// (previous step) and takes those surfaces' commands from it instead of actuator_commands.
+/// The scenario's test inputs are added to their surfaces' commands at every step k > 0
+/// (value at t = k dt).
 class PlantComponent final : public runtime::Component {
  public:
   PlantComponent(plant::AircraftPlant::Params params, int rate_divider = 1,
                  plant::FaultEventSchedule::Params fault_schedule = {},
                  std::vector<std::string> excitation_sources = {},
-                 std::vector<int> mrac_surfaces = {});
+                 std::vector<int> mrac_surfaces = {},
+                 std::vector<config::TestInputSpec> test_inputs = {}, std::int64_t dt_ns = 0);
 
   void connect(runtime::Ports& ports) override;
   void step(std::int64_t k) override;
@@ -45,6 +49,8 @@ class PlantComponent final : public runtime::Component {
   plant::FaultEventSchedule schedule_;
   std::vector<std::string> excitation_sources_;
   std::vector<int> mrac_surfaces_;  // surfaces whose command comes from mrac_commands
+  std::vector<config::TestInputSpec> test_inputs_;
+  std::int64_t dt_ns_;
   msg::FaultEvents events_msg_;
   msg::Wind wind_msg_;
   plant::AircraftPlant::Input held_;     // the command in force (zero-order hold)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 fdisim_add_test(test_mmae
   SOURCES
+    adapter_test.cpp
     bank_test.cpp
     failure_ekf_test.cpp
     kalman_filter_test.cpp
@@ -14,4 +15,10 @@ fdisim_add_test(test_mmae_e2e
     hierarchy_test.cpp
     thesis_experiments_test.cpp
   LIBS fdisim_mmae fdisim_plant
+  LABELS e2e)
+
+# The thesis experiments as simulator scenarios (deploy/scenarios/mmae-*, emmae-*).
+fdisim_add_test(test_mmae_scenarios
+  SOURCES scenarios_test.cpp
+  LIBS fdisim_harness
   LABELS e2e)
