@@ -2,6 +2,8 @@
 // The scenario file: the shipped scenarios, bad inputs (tests/config/bad), and to_yaml.
 #include <catch2/catch.hpp>
 
+#include "tests/support/temp_dir.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -49,22 +51,7 @@ void check_error(const std::string& fixture, int line, const std::string& key,
   CHECK_THAT(e.message(), Contains(message_part));
 }
 
-// A fresh folder under the system's temp folder, removed with the object.
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "fdisim-config-XXXXXX").string();
-    REQUIRE(mkdtemp(pattern.data()) != nullptr);
-    path = pattern;
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string file = (path / name).string();
-    std::ofstream(file) << text;
-    return file;
-  }
-};
+using fdisim::testing::TempDir;
 
 void check_same(const Scenario& a, const Scenario& b) {
   CHECK(a.name == b.name);

@@ -2,6 +2,8 @@
 // Sensor faults and redundant sensors in the scenario file: values, units, bad inputs.
 #include <catch2/catch.hpp>
 
+#include "tests/support/temp_dir.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,21 +24,7 @@ namespace {
 const std::string kSource = FDISIM_SOURCE_DIR;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "fdisim-sensor-faults-XXXXXX").string();
-    REQUIRE(mkdtemp(pattern.data()) != nullptr);
-    path = pattern;
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string file = (path / name).string();
-    std::ofstream(file) << text;
-    return file;
-  }
-};
+using fdisim::testing::TempDir;
 
 // Lines 1-9 of every test scenario; what follows starts on line 10.
 std::string scenario_head(const std::string& sensors) {

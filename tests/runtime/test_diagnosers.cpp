@@ -4,6 +4,8 @@
 // summary's scores.
 #include <catch2/catch.hpp>
 
+#include "tests/support/temp_dir.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -111,20 +113,7 @@ void register_test_kinds() {
   (void)once;
 }
 
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "fdisim-diag-XXXXXX").string();
-    REQUIRE(mkdtemp(pattern.data()) != nullptr);
-    path = pattern;
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string file = (path / name).string();
-    std::ofstream(file) << text;
-    return file;
-  }
-};
+using fdisim::testing::TempDir;
 
 const std::string kAircraft = std::string(FDISIM_SOURCE_DIR) + "/deploy/aircraft/smac-fdi.yaml";
 

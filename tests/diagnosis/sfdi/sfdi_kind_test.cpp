@@ -3,6 +3,8 @@
 // scenario, with an error naming the file when it is not there.
 #include <catch2/catch.hpp>
 
+#include "tests/support/temp_dir.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,20 +20,7 @@ using namespace fdisim;
 
 namespace {
 
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "fdisim-sfdi-XXXXXX").string();
-    REQUIRE(mkdtemp(pattern.data()) != nullptr);
-    path = pattern;
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string file = (path / name).string();
-    std::ofstream(file) << text;
-    return file;
-  }
-};
+using fdisim::testing::TempDir;
 
 std::string scenario_text(const std::string& diagnoser) {
   return "name: sfdi-kind\naircraft: " + std::string(FDISIM_SOURCE_DIR) +
