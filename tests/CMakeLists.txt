@@ -12,7 +12,14 @@ function(fdisim_add_test name)
   if(ARG_LABELS)
     set(labels ${ARG_LABELS})
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${labels}")
+  # Launched runs share the host's shared memory and two cores: run them one at a time, or a
+  # loaded machine turns their timeouts into failures.
+  if("dds" IN_LIST labels)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: "
+      PROPERTIES LABELS "${labels}" RESOURCE_LOCK fdisim_dds_host)
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${labels}")
+  endif()
 endfunction()
 
 add_subdirectory(plant)
