@@ -233,6 +233,22 @@ class Coordinator {
     return false;
   }
 
+  /// Ends the run naming the first local member found stopped (SIGSTOP, a debugger), if any,
+  /// with `consequence` (what the coordinator saw first) in the message. False when none is.
+  bool blame_stopped_member(const std::string& consequence) {
+    for (const auto& [name, m] : members_) {
+      if (m.finished || m.host != host_) continue;
+      if (!dds::process_state(m.pid).stopped) continue;
+      const std::int64_t c = ledger_.completed(name);
+      fail(kFailed, "failed", name, c + 1,
+           "component '" + name + "' stalled: process " + std::to_string(m.pid) +
+               " is stopped at step " + std::to_string(c + 1) + " (" + consequence +
+               "); last complete step " + std::to_string(ledger_.complete_through()));
+      return true;
+    }
+    return false;
+  }
+
   void fail(int code, const std::string& status, const std::string& who, std::int64_t step,
             const std::string& error) {
     verdict_.code = code;
@@ -331,6 +347,12 @@ class Coordinator {
       for (const auto& [name, m] : members_) {
         if (m.finished || m.host != host_) continue;
         if (!dds::process_state(m.pid).alive) {
+          // A stopped member holding a shared-memory lock makes a healthy peer abort
+          // ("Interprocess mutex timeout"): blame the stopped one, the cause.
+          if (blame_stopped_member("'" + name + "' exited (process " + std::to_string(m.pid) +
+                                   " gone)")) {
+            return;
+          }
           const std::int64_t c = ledger_.completed(name);
           fail(kFailed, "failed", name, c + 1,
                "component '" + name + "' crashed (process " + std::to_string(m.pid) +
@@ -343,6 +365,8 @@ class Coordinator {
         if (m.finished) continue;
         const double silent = std::chrono::duration<double>(Clock::now() - m.last_seen).count();
         if (silent > o_.stall_timeout_s) {
+          // Peers waiting on a stopped member fall silent too: name the stopped one.
+          if (blame_stopped_member("'" + name + "' silent for " + fmt(silent) + " s")) return;
           const std::int64_t c = ledger_.completed(name);
           fail(kFailed, "failed", name, c + 1,
                "component '" + name + "' stalled: no report for " + fmt(silent) + " s at step " +

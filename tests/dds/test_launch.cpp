@@ -179,6 +179,33 @@ TEST_CASE("a stopped (SIGSTOP) component makes the stall timeout fire") {
   check_clean(domain, shm);
 }
 
+TEST_CASE("a stopped component over shared memory is named, not the peer it blocks") {
+  const auto shm = fdisim::launch::fastdds_shm_files();
+  const std::string dir = scratch_dir("sigstop-shm");
+  const int domain = 230;
+  const double stall = 2.0;
+  // A member stopped inside a write holds a Fast DDS interprocess mutex; its reader may abort
+  // after the mutex timeout before the stall timeout fires. Either way the stopped one is the
+  // cause, and the coordinator checks for stopped members before it blames a dead or silent one.
+  Process launch(launch_args(kLong, dir + "/out", domain,
+                             {"--stall-timeout", "2", "--transport", "shm"}),
+                 dir + "/log");
+  REQUIRE(wait_for_log(launch, "sensors ready", 30));
+  const pid_t sensors = member_pid("sensors", domain);
+  REQUIRE(sensors > 0);
+  ::usleep(700'000);
+  ::kill(sensors, SIGSTOP);
+  const int code = launch.wait(stall + 15.0);
+  INFO(launch.log());
+  REQUIRE(code != -1);
+  CHECK(code != 0);
+  CHECK(launch.log().find("component 'sensors' stalled") != std::string::npos);
+  const auto s = summary(dir + "/out");
+  CHECK(s["verdict"] == "failed");
+  CHECK(s["failed_component"] == "sensors");
+  check_clean(domain, shm);
+}
+
 TEST_CASE("a component started by hand joins a launched run that waits for it") {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("external");
