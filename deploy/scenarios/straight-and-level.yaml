@@ -11,6 +11,6 @@ initial:
 components:
   plant: {substeps: 1}
   sensors: {noise: true}
-  autopilot: {reference: {airspeed_mps: 30.0, altitude_m: 100.0, heading_deg: 0.0}}
+  autopilot: {rate_divider: 4, reference: {airspeed_mps: 30.0, altitude_m: 100.0, heading_deg: 0.0}}  # 50 Hz
   recorder: {rate_divider: 4}         # 50 Hz records
 faults: []

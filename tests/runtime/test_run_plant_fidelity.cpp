@@ -46,8 +46,9 @@ SCENARIO("the default scenario keeps its fingerprint") {
   // and no faults must leave every published sample (and the run id) as they were.
   RunOptions options;
   const RunResult r = run_in_process(scenario("straight-and-level.yaml"), options);
-  // 53d014c0a2b29ca6 since the digest zeroes its CDR buffer (the padding bytes were stack garbage).
-  CHECK(r.fingerprint == 0x53d014c0a2b29ca6ull);
+  // cc0935380bd2e70f since the default autopilot runs at 50 Hz (53d014c0a2b29ca6 at 200 Hz;
+  // 30fd9ff1a7beeaef before the digest zeroed its CDR buffer's padding bytes).
+  CHECK(r.fingerprint == 0xcc0935380bd2e70full);
 }
 
 SCENARIO("sensor faults and redundant gyros are recorded with their ground truth") {
