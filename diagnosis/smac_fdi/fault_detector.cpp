@@ -19,7 +19,11 @@ FaultDetector::FaultDetector(const Params& params) : params_(params) {
   level_ = LowPass(params_.adaptive_f_hz, params_.dt_s, "FaultDetector.adaptive_f_hz");
   threshold_radps_ = params_.gamma2_threshold_radps;
   arm_steps_ = std::llround(params_.arm_s / params_.dt_s);
+  if (params_.lp1_order != 1 && params_.lp1_order != 2) {
+    throw std::invalid_argument("FaultDetector.lp1_order: expected 1 or 2");
+  }
   for (LowPass& lp : lp1_) lp = LowPass(params_.f1_hz, params_.dt_s, "FaultDetector.f1_hz");
+  lp1b_ = lp1_;
   lp2_ = LowPass(params_.f2_hz, params_.dt_s, "FaultDetector.f2_hz");
 }
 
@@ -29,7 +33,9 @@ FaultDetector::Output FaultDetector::step(const Input& in) {
     return last_;  // hold on bad data
   }
   for (int i = 0; i < 3; ++i) {
-    out.lp1_residual_radps[i] = lp1_[static_cast<std::size_t>(i)].step(in.residual_radps[i]);
+    const auto si = static_cast<std::size_t>(i);
+    const double y = lp1_[si].step(in.residual_radps[i]);
+    out.lp1_residual_radps[i] = params_.lp1_order == 2 ? lp1b_[si].step(y) : y;
   }
   // SMAC-FDI Eq. (5).
   out.gamma1_radps = out.lp1_residual_radps.cwiseAbs().sum();

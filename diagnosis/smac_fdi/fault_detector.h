@@ -17,6 +17,10 @@ class FaultDetector {
     double dt_s = 0.02;                     ///< [s], > 0
     double f1_hz = 0.4;                     ///< LP1 cut-off (Sec. 3.2.2) [Hz]
     double f2_hz = 0.4;                     ///< LP2 cut-off (Sec. 3.2.2) [Hz]
+    /// Order of LP1: 1 is the paper's first-order filter; 2 cascades two of them at f1 (not in
+    /// the paper: the innovation is nearly white above ~4 Hz, and what a first-order LP1 lets
+    /// through is rectified by |.| in Eq. (5) into a bias of Gamma2 that hides small faults).
+    int lp1_order = 1;
     double gamma2_threshold_radps = 0.025;  ///< Gamma2,thresh (Remark 1) [rad/s], > 0
     /// ThereIsaFault is held low for this long after start while the EKF gain converges from
     /// Sigma_0 = I (not in the paper) [s], >= 0
@@ -54,6 +58,7 @@ class FaultDetector {
  private:
   Params params_;
   std::array<LowPass, 3> lp1_;
+  std::array<LowPass, 3> lp1b_;  ///< second stage (lp1_order 2)
   LowPass lp2_;
   LowPass level_;
   double threshold_radps_ = 0.0;

@@ -40,7 +40,9 @@ class FaultIsolator {
     Eigen::Vector3d axis_threshold_radps = Eigen::Vector3d(0.03, 0.2, 0.5);
     std::vector<SurfaceSpec> surfaces;  ///< aircraft order
     double settle_s = 0.6;   ///< no failed verdict earlier in a test [s]
-    double confirm_s = 0.1;  ///< Lambda above threshold this long declares the fault [s]
+    /// Lambda above threshold this long declares the fault [s]. 0.3 s: with 0.1 s a healthy
+    /// elevator1's Lambda peak while elevator2 is stuck declared elevator1 (seed 2).
+    double confirm_s = 0.3;
     double test_s = 1.6;     ///< a surface passes after this long [s], > settle_s
     double abort_s = 0.4;    ///< ThereIsaFault low this long ends a search [s]
     double clear_s = 0.2;    ///< evidence of recovery this long clears a declared fault [s]

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "diagnosis/smac_fdi/residual_generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -16,7 +17,7 @@ namespace {
 bool finite(const ResidualGenerator::Input& in) {
   return in.gyro_B_radps.allFinite() && std::isfinite(in.air.airspeed_mps) &&
          std::isfinite(in.air.alpha_rad) && std::isfinite(in.air.beta_rad) &&
-         in.deflection_cmd_rad.allFinite();
+         in.deflection_cmd_rad.allFinite() && in.accel_B_mps2.allFinite();
 }
 
 }  // namespace
@@ -39,6 +40,10 @@ ResidualGenerator::ResidualGenerator(Params params)
   if (!(params_.air_filter_hz >= 0.0)) {
     throw std::invalid_argument("ResidualGenerator.air_filter_hz: expected >= 0 (0: no filter)");
   }
+  if (params_.beta_from_accel && params_.model.aircraft.CY.beta == 0.0) {
+    throw std::invalid_argument(
+        "ResidualGenerator.beta_from_accel: the aircraft's C_Ybeta is 0, sideslip is not observable");
+  }
   if (params_.air_filter_hz > 0.0) {
     for (LowPass& lp : air_lp_) {
       lp = LowPass(params_.air_filter_hz, params_.dt_s, "ResidualGenerator.air_filter_hz");
@@ -46,6 +51,18 @@ ResidualGenerator::ResidualGenerator(Params params)
   }
   state_.x_pred = params_.x0;
   state_.P_pred = params_.P0;
+}
+
+double ResidualGenerator::beta_from_accel(double airspeed_mps, const Input& in) const {
+  const plant::AircraftParams& P = params_.model.aircraft;
+  const double V = std::max(airspeed_mps, params_.model.min_airspeed_mps);
+  const double qbar_S = 0.5 * P.air_density_kgpm3 * V * V * P.wing_area_m2;
+  // Side force C_Y = C_Y,rest + C_Ybeta beta = m a_y / (qbar S), solved for beta.
+  double cy_rest = P.CY.constant;
+  for (int i = 0; i < model_.surface_count(); ++i) {
+    cy_rest += P.surfaces[static_cast<std::size_t>(i)].dCY * in.deflection_cmd_rad[i];
+  }
+  return (P.mass_kg * in.accel_B_mps2.y() / qbar_S - cy_rest) / P.CY.beta;
 }
 
 ResidualGenerator::Output ResidualGenerator::step(const Input& in) {
@@ -63,12 +80,15 @@ ResidualGenerator::Output ResidualGenerator::step(const Input& in) {
     if (!air_seeded_) {
       air_lp_[0].reset(air.airspeed_mps);
       air_lp_[1].reset(air.alpha_rad);
-      air_lp_[2].reset(air.beta_rad);
-      air_seeded_ = true;
     }
     air.airspeed_mps = air_lp_[0].step(air.airspeed_mps);
     air.alpha_rad = air_lp_[1].step(air.alpha_rad);
+  }
+  if (params_.beta_from_accel) air.beta_rad = beta_from_accel(air.airspeed_mps, in);
+  if (params_.air_filter_hz > 0.0) {
+    if (!air_seeded_) air_lp_[2].reset(air.beta_rad);
     air.beta_rad = air_lp_[2].step(air.beta_rad);
+    air_seeded_ = true;
   }
   state_.air_filtered = air;
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();

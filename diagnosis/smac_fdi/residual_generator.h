@@ -33,12 +33,21 @@ class ResidualGenerator {
     /// straight in, C_Nbeta and C_Lbeta turn it into a residual that alone nearly reaches
     /// Gamma2,thresh (see the README of this folder).
     double air_filter_hz = 0.0;
+    /// Sideslip for the model from the lateral specific force instead of the vane (not in the
+    /// paper): beta = (m a_y / (qbar S) - C_Y,rest) / C_Ybeta with qbar from the (filtered)
+    /// airspeed and C_Y,rest the side-force terms other than beta (constant, surfaces). With
+    /// Table 1's vane (0.049 rad) beta is the largest noise of the yaw axis, the axis of the
+    /// rudder fault; a 0.1 m/s^2 accelerometer gives about 0.007 rad. The air filter applies
+    /// to the result. Needs C_Ybeta != 0.
+    bool beta_from_accel = false;
   };
 
   struct Input {
     Eigen::Vector3d gyro_B_radps = Eigen::Vector3d::Zero();  ///< y_k = measured p, q, r
     AirInput air;                                            ///< measured V_T, alpha, beta
     plant::SurfaceVector deflection_cmd_rad;                 ///< u_k, one per surface [rad]
+    /// Measured specific force (used only with beta_from_accel) [m/s^2]
+    Eigen::Vector3d accel_B_mps2 = Eigen::Vector3d::Zero();
   };
 
   struct Output {
@@ -66,6 +75,8 @@ class ResidualGenerator {
   const TurnRateModel& model() const { return model_; }
 
  private:
+  double beta_from_accel(double airspeed_mps, const Input& in) const;
+
   Params params_;
   TurnRateModel model_;
   State state_;

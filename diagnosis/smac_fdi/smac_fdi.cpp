@@ -38,7 +38,7 @@ SmacFdi::SmacFdi(Params params)
 SmacFdi::Output SmacFdi::step(const Input& in) {
   Output out;
   out.valid = in.command_rad.size() == n_ && in.command_rad.allFinite() &&
-              in.gyro_B_radps.allFinite() && std::isfinite(in.air.airspeed_mps) &&
+              in.gyro_B_radps.allFinite() && in.accel_B_mps2.allFinite() && std::isfinite(in.air.airspeed_mps) &&
               std::isfinite(in.air.alpha_rad) && std::isfinite(in.air.beta_rad);
   if (!out.valid) {
     // Step contract: report and hold; the excitation in progress goes on (a jump to zero
@@ -68,6 +68,7 @@ SmacFdi::Output SmacFdi::step(const Input& in) {
   rg_in.gyro_B_radps = in.gyro_B_radps;
   rg_in.air = in.air;
   rg_in.deflection_cmd_rad = in.command_rad + out.excitation_rad;
+  rg_in.accel_B_mps2 = in.accel_B_mps2;
   const ResidualGenerator::Output rg = residual_.step(rg_in);
 
   // Fault detector (Sec. 3.2).

@@ -42,6 +42,8 @@ class SmacFdi {
     Eigen::Vector3d gyro_B_radps = Eigen::Vector3d::Zero();  ///< measured p, q, r [rad/s]
     AirInput air;                                            ///< measured V_T, alpha, beta
     plant::SurfaceVector command_rad;  ///< delta_c, flight-controller commands [rad]
+    /// Measured specific force [m/s^2] (the model's sideslip with beta_from_accel)
+    Eigen::Vector3d accel_B_mps2 = Eigen::Vector3d::Zero();
   };
 
   struct Output {

@@ -31,6 +31,7 @@ void SmacFdiDiagnoser::step(const Observation& in, Verdict& out) {
   SmacFdi::Input d;
   d.gyro_B_radps = in.gyro_B_radps;
   d.air = {in.airspeed_mps, in.alpha_rad, in.beta_rad};
+  d.accel_B_mps2 = in.accel_B_mps2;
   d.command_rad = in.has_commands ? in.command_rad : initial_command_rad_;
   const SmacFdi::Output o = fdi_.step(d);
 

@@ -29,6 +29,7 @@ SmacFdi::Params smac_fdi_params(const plant::AircraftParams& aircraft,
   p.residual.model.torque_factor = 0.75;  // Sec. 4: torques reduced by 25%
   p.health.f3_hz = tuning.f3_hz;
   p.residual.air_filter_hz = tuning.air_filter_hz;
+  p.residual.beta_from_accel = tuning.beta_from_accel;
   p.detector.gamma2_threshold_radps = tuning.gamma2_threshold_radps;
   p.isolator.axis_threshold_radps = tuning.axis_threshold_radps;
   const int n = static_cast<int>(aircraft.surfaces.size());

@@ -35,10 +35,15 @@ struct ControllerTuning {
   AheSignal signal = AheSignal::own_command;
   double f3_hz = 0.25;         ///< f_i3 of the AHE [Hz]
   double air_filter_hz = 0.5;  ///< ResidualGenerator::Params::air_filter_hz [Hz]
-  /// Gamma2,thresh [rad/s]. The paper's 0.025 is below this loop's fault-free Gamma2 (mean
-  /// 0.015, maxima 0.035-0.037 over 300 s, gyro noise through the model's damping): the lower
-  /// bound of Eq. (12) measured here puts it at 0.04.
-  double gamma2_threshold_radps = 0.04;
+  /// The model's sideslip from the lateral accelerometer (ResidualGenerator::Params::
+  /// beta_from_accel), not the vane. Measured (smac-fdi-paper, fault-free, seed 1, 300 s):
+  /// Table 1's vane noise alone puts Gamma2 up to 0.021 rad/s and is the largest noise of r~;
+  /// with the accelerometer the fault-free Gamma2 drops from mean 0.0145 / max 0.035 to
+  /// 0.0125 / 0.021, and the paper's Gamma2,thresh 0.025 holds (seeds 1-5, no false alarm).
+  bool beta_from_accel = true;
+  /// Gamma2,thresh [rad/s]: the paper's 0.025 (Remark 1). With the vane's beta it must be 0.04
+  /// (fault-free maxima 0.035-0.037 per 300 s, 8-14 false alarms with 0.025).
+  double gamma2_threshold_radps = 0.025;
   /// p~, q~, r~ group-selection thresholds [rad/s]. The paper's 0.03/0.2/0.5 never point at
   /// the elevator or rudder group here (a 2 deg elevator fault gives |LP1(q~)| ~ 0.06, a
   /// -1 deg rudder fault |LP1(r~)| ~ 0.013); these are about half the measured signatures.

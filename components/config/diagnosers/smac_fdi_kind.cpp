@@ -59,6 +59,10 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
   tuning.elevator = read_group(params, "elevator", tuning.elevator);
   tuning.rudder = read_group(params, "rudder", tuning.rudder);
   const double f1_hz = params.optional<double>("lp1_hz", 0.4, positive());
+  const int lp1_order = params.optional<int>("lp1_order", 1, at_least(1));
+  tuning.beta_from_accel =
+      params.choice("beta_source", {"vane", "accelerometer"},
+                    tuning.beta_from_accel ? "accelerometer" : "vane") == "accelerometer";
   const double f2_hz = params.optional<double>("lp2_hz", 0.4, positive());
   const double arm_s = params.optional<double>("arm_s", 2.0, at_least(0));
   const double amplitude_deg =
@@ -82,6 +86,7 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
   p.dt_s = static_cast<double>(context.dt_ns()) * 1e-9;
   p.residual.model.torque_factor = torque_factor;
   p.detector.f1_hz = f1_hz;
+  p.detector.lp1_order = lp1_order;
   p.detector.f2_hz = f2_hz;
   p.detector.arm_s = arm_s;
   p.detector.adaptive_gain = adaptive_gain;

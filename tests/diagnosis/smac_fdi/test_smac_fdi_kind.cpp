@@ -47,7 +47,9 @@ TEST_CASE("smac_fdi kind: the paper scenario's diagnoser is SMAC-FDI at 50 Hz") 
   const auto& params = smac->fdi().params();
   CHECK(params.dt_s == Approx(0.02));
   CHECK(params.residual.model.torque_factor == 0.75);
-  CHECK(params.detector.gamma2_threshold_radps == 0.04);
+  CHECK(params.detector.gamma2_threshold_radps == 0.025);  // the paper's, with beta from a_y
+  CHECK(params.residual.beta_from_accel);
+  CHECK(params.detector.lp1_order == 1);
   CHECK(params.detector.adaptive_gain == 0.0);
   CHECK(params.excitation.omega_radps == Approx(2.0 * M_PI));
   CHECK(params.health.channels[2].lambda_steps == 8);  // elevators: the framework's timing
@@ -74,6 +76,14 @@ TEST_CASE("smac_fdi kind: params are read strictly and validated") {
   CHECK_THROWS_AS(p.make("{axis_threshold_radps: [0.03, 0.03]}"), config::ConfigError);
   CHECK_THROWS_AS(p.make("{aileron: {lambda_step: 4}}"), config::ConfigError);
   CHECK_THROWS_AS(p.make("{ahe_signal: mine}"), config::ConfigError);
+  CHECK_THROWS_AS(p.make("{beta_source: gps}"), config::ConfigError);
+  CHECK_THROWS_AS(p.make("{lp1_order: 3}"), config::ConfigError);
+  {
+    auto v = p.make("{beta_source: vane, lp1_order: 2}");
+    const auto& vp = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*v).fdi().params();
+    CHECK_FALSE(vp.residual.beta_from_accel);
+    CHECK(vp.detector.lp1_order == 2);
+  }
   // Consistent only as a whole: a test shorter than its settle time is refused at load.
   CHECK_THROWS_AS(p.make("{test_s: 0.5, settle_s: 0.6}"), config::ConfigError);
   auto d = p.make(
@@ -114,7 +124,7 @@ TEST_CASE("smac_fdi adapter: trim commands before the autopilot's first, verdict
     return out.signals[static_cast<std::size_t>(std::find(names.begin(), names.end(), n) -
                                                 names.begin())];
   };
-  CHECK(at("gamma2_threshold_radps") == 0.04);
+  CHECK(at("gamma2_threshold_radps") == 0.025);
   CHECK(at("lambda_threshold_rudder_rad") == 0.0135);
   CHECK(at("valid") == 1.0);
 }
