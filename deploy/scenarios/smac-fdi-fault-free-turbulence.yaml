@@ -25,3 +25,8 @@ diagnosers:
     # has ~300 false alarms.
     params: {torque_factor: 0.75, adaptive_threshold_gain: 3.0, adaptive_threshold_hz: 0.05,
              arm_s: 10}
+  - name: smac_norm
+    kind: smac_fdi
+    rate_hz: 50
+    # The normalised detector of smac-fdi-wind-normalized.yaml, side by side (README, SMAC-FDI).
+    params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10}

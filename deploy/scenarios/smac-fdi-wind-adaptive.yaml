@@ -25,7 +25,7 @@ diagnosers:
     kind: smac_fdi
     rate_hz: 50
     # Remark 1: adaptive Gamma2 threshold (README, SMAC-FDI): 3 x a 0.05 Hz low-pass of the
-    # fault-free Gamma2, never under 0.04 rad/s; 10 s to learn the flight condition.
+    # fault-free Gamma2, never under 0.025 rad/s; 10 s to learn the flight condition.
     params: {torque_factor: 0.75, adaptive_threshold_gain: 3.0, adaptive_threshold_hz: 0.05,
              arm_s: 10}
 # Sec. 4's wind: "a Dryden wind model ... gusts with velocities up to 25 % of the cruising

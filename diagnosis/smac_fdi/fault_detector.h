@@ -32,6 +32,23 @@ class FaultDetector {
     /// [-], >= 0
     double adaptive_gain = 0.0;
     double adaptive_f_hz = 0.01;  ///< cut-off of the level filter [Hz], > 0
+    /// Normalised statistic (not in the paper; Remark 1's "current flight conditions" per
+    /// axis): Gamma1 = sum_i |LP1(x~_i)| / s_i with s_i the running RMS of LP1(x~_i), never
+    /// under norm_floor_radps; Gamma2 = LP2(Gamma1) is then in units of the fault-free spread
+    /// (about 2.4 without a fault) and is compared with norm_threshold. Turbulence that
+    /// shakes one axis (roll) no longer hides a bias on another (pitch). s_i^2 is a running
+    /// mean of min(LP1^2, (norm_clip s_i)^2) with weight max(1/n, 1 - exp(-2 pi f dt)),
+    /// f = norm_learn_hz, n the samples learned: a plain average at first, then a slow
+    /// forgetting one; learned only while ThereIsaFault is low. The clip keeps a fault's bias,
+    /// before it is flagged, from inflating s_i (a robust estimate of the spread).
+    bool normalized = false;
+    double norm_threshold = 6.0;      ///< [-], > 0
+    double norm_floor_radps = 0.004;  ///< lower bound of s_i [rad/s], > 0
+    double norm_learn_hz = 0.002;     ///< [Hz], > 0
+    double norm_clip = 3.0;           ///< [-], > 0
+    /// After arming, a sample is learned only while Gamma2 < this x threshold: a fault whose
+    /// Gamma2 hovers under the threshold is not learned as the new normal [-], (0, 1]
+    double norm_learn_below = 0.6;
   };
 
   struct Input {
@@ -54,11 +71,16 @@ class FaultDetector {
   const Output& last() const { return last_; }
   /// Gamma2,thresh in force (the fixed value until the first step) [rad/s].
   double threshold_radps() const { return threshold_radps_; }
+  /// s_i of the normalised statistic [rad/s] (the floor until learned).
+  Eigen::Vector3d spread_radps() const;
 
  private:
   Params params_;
   std::array<LowPass, 3> lp1_;
   std::array<LowPass, 3> lp1b_;  ///< second stage (lp1_order 2)
+  Eigen::Vector3d var_ = Eigen::Vector3d::Zero();  ///< s_i^2 (normalized) [(rad/s)^2]
+  long long learned_ = 0;                           ///< samples in var_
+  double learn_gain_ = 0.0;
   LowPass lp2_;
   LowPass level_;
   double threshold_radps_ = 0.0;

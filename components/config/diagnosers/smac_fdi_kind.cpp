@@ -59,6 +59,12 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
   tuning.elevator = read_group(params, "elevator", tuning.elevator);
   tuning.rudder = read_group(params, "rudder", tuning.rudder);
   const double f1_hz = params.optional<double>("lp1_hz", 0.4, positive());
+  const bool normalized = params.optional<bool>("normalized", false);
+  const double norm_threshold = params.optional<double>("norm_threshold", 6.0, positive());
+  const double norm_learn_hz = params.optional<double>("norm_learn_hz", 0.002, positive());
+  const double norm_clip = params.optional<double>("norm_clip", 3.0, positive());
+  const double norm_learn_below = params.optional<double>("norm_learn_below", 0.6, positive());
+  const double norm_floor = params.optional<double>("norm_floor_radps", 0.004, positive());
   const int lp1_order = params.optional<int>("lp1_order", 1, at_least(1));
   tuning.beta_from_accel =
       params.choice("beta_source", {"vane", "accelerometer"},
@@ -87,6 +93,12 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
   p.residual.model.torque_factor = torque_factor;
   p.detector.f1_hz = f1_hz;
   p.detector.lp1_order = lp1_order;
+  p.detector.normalized = normalized;
+  p.detector.norm_threshold = norm_threshold;
+  p.detector.norm_floor_radps = norm_floor;
+  p.detector.norm_learn_hz = norm_learn_hz;
+  p.detector.norm_clip = norm_clip;
+  p.detector.norm_learn_below = norm_learn_below;
   p.detector.f2_hz = f2_hz;
   p.detector.arm_s = arm_s;
   p.detector.adaptive_gain = adaptive_gain;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Tool, not a test: runs a smac-fdi scenario through the harness for some seeds, optionally
-// with the diagnoser's params replaced, and prints the project scorer's numbers.
+// with the diagnosers' params replaced, and prints the project scorer's numbers (each diagnoser).
 //   smac_fdi_scenarios STEM [first_seed] [seeds] ['{params yaml}']
 // e.g. smac_fdi_scenarios smac-fdi-wind 1 5 '{torque_factor: 0.75, adaptive_threshold_gain: 2.5}'
 #include <cstdio>
@@ -29,7 +29,9 @@ int main(int argc, char** argv) {
     o.seed = seed;
     o.record = false;
     const harness::Result r = harness::run(s, o);
-    testing::print_scores(stem + " seed " + std::to_string(seed), testing::scorer_of(r));
+    for (const auto& d : r.run.diagnosers) {
+      testing::print_scores(stem + " seed " + std::to_string(seed) + " " + d.name, d.scorer);
+    }
   }
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "diagnosis/smac_fdi/fault_detector.h"
+#include "plant/random.h"
 
 using fdisim::diagnosis::smac_fdi::FaultDetector;
 
@@ -111,4 +112,46 @@ SCENARIO("LP1 of order 2 cascades two first-order filters at f1") {
   CHECK((o2.lp1_residual_radps - (a * a + a * (a * (2.0 - a) - a * a)) * res).norm() < 1e-15);
   p.lp1_order = 3;
   CHECK_THROWS_AS(FaultDetector(p), std::invalid_argument);
+}
+
+SCENARIO("The normalised statistic: each axis in units of its own fault-free spread") {
+  FaultDetector::Params p;
+  p.arm_s = 10.0;
+  p.normalized = true;
+  p.norm_threshold = 6.5;
+  // White residuals, roll shaken 10x more than pitch and yaw (turbulence on the roll axis).
+  const Eigen::Vector3d sigma(0.5, 0.05, 0.05);
+  fdisim::plant::RandomStream rng(7);
+  auto noise = [&] { return Eigen::Vector3d(sigma.x() * rng.normal(), sigma.y() * rng.normal(),
+                                            sigma.z() * rng.normal()); };
+  FaultDetector det(p);
+  int alarms = 0;
+  for (int i = 0; i < 15000; ++i) {  // 300 s
+    const Eigen::Vector3d r = noise();
+    alarms += det.step({r}).fault_detected;
+  }
+  // LP1 of white noise: variance sigma^2 a / (2 - a).
+  const double a = 1.0 - std::exp(-2.0 * 3.14159265358979323846 * 0.4 * 0.02);
+  const Eigen::Vector3d lp1_sigma = sigma * std::sqrt(a / (2.0 - a));
+  THEN("it learns the spread of LP1 per axis and stays quiet") {
+    CHECK(alarms == 0);
+    for (int i = 0; i < 3; ++i) {
+      CHECK(det.spread_radps()[i] == Approx(lp1_sigma[i]).epsilon(0.15));
+    }
+    CHECK(det.last().gamma2_radps == Approx(2.4).epsilon(0.4));
+  }
+  GIVEN("a pitch bias of 8 pitch spreads, about 0.8 roll spreads") {
+    const Eigen::Vector3d bias(0.0, 8.0 * lp1_sigma.y(), 0.0);
+    int first = -1;
+    for (int i = 0; i < 250; ++i) {
+      if (det.step({noise() + bias}).fault_detected && first < 0) first = i;
+    }
+    THEN("it is flagged within 2 s, and the spread is not learned while it is") {
+      CHECK(first >= 0);
+      CHECK(first < 100);
+      CHECK(det.spread_radps().y() == Approx(lp1_sigma.y()).epsilon(0.15));
+    }
+  }
+  p.norm_learn_below = 0.0;
+  CHECK_THROWS_WITH(FaultDetector(p), Catch::Contains("norm_learn_below"));
 }

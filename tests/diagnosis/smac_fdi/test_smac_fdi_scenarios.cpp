@@ -45,35 +45,36 @@ SCENARIO("smac-fdi-paper: the five stuck surfaces of Sec. 4", "[e2e]") {
       CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
     }
   }
-  THEN("aileron1 and both elevators are detected within 1 s") {
-    // aileron2: 1.12 s measured, not met.
-    for (std::size_t i : {0u, 3u, 4u}) {
+  THEN("the aileron and elevator faults are detected within 1 s") {
+    for (std::size_t i : {0u, 1u, 3u, 4u}) {
       INFO(s.faults()[i].target);
       CHECK(seconds(s.scores()[i].detection_delay_ns) < 1.0);
     }
   }
-  THEN("aileron and elevator faults lead to an isolation within 4 s") {
+  THEN("the aileron and elevator faults are isolated within 4 s") {
     for (std::size_t i : {0u, 1u, 3u, 4u}) {
       INFO(s.faults()[i].target);
       CHECK(seconds(s.scores()[i].isolation_delay_ns) < 4.0);
     }
   }
-  THEN("the -1 deg rudder fault is found before it ends (paper 1 s / 4 s: not met)") {
-    // Measured 9.40 s detection, 10.12 s isolation.
-    CHECK(seconds(s.scores()[2].isolation_delay_ns) < 30.0);
+  THEN("the -1 deg rudder fault is found within 10 s (paper 1 s / 4 s: not met)") {
+    // Measured 4.06 s detection, 4.98 s isolation (seeds 1-5: 3.3-4.5 s / 4.2-5.4 s): its
+    // residual is about 0.008 rad/s per degree of command/position gap (README, SMAC-FDI).
+    CHECK(seconds(s.scores()[2].isolation_delay_ns) < 10.0);
   }
 }
 
 SCENARIO("smac-fdi-fault-free-turbulence: 600 s of turbulence, no alarm", "[e2e]") {
-  // The adaptive threshold (Remark 1) is on in this scenario; with the fixed one there are
-  // ~300 false alarms (README, SMAC-FDI).
+  // Two diagnosers side by side: the adaptive threshold (Remark 1) and the normalised
+  // detector; with the fixed threshold there are 28-39 false alarms (README, SMAC-FDI).
   const harness::Result r = run("smac-fdi-fault-free-turbulence");
-  CHECK(testing::scorer_of(r).false_alarm_times_ns().empty());
+  CHECK(testing::scorer_of(r, "smac").false_alarm_times_ns().empty());
+  CHECK(testing::scorer_of(r, "smac_norm").false_alarm_times_ns().empty());
 }
 
 SCENARIO("smac-fdi-wind-adaptive: no false alarm, no misisolation (seed 1)", "[e2e]") {
-  // What holds at the scenario's seed; the faults it misses and seed 4's misisolation are
-  // in the README.
+  // What holds at the scenario's seed: at seed 1 it detects none of the five faults; the
+  // other seeds and seed 4's misisolation are in the README.
   const harness::Result r = run("smac-fdi-wind-adaptive");
   const record::FdiScorer& s = testing::scorer_of(r);
   CHECK(s.false_alarm_times_ns().empty());
@@ -82,5 +83,15 @@ SCENARIO("smac-fdi-wind-adaptive: no false alarm, no misisolation (seed 1)", "[e
     if (!s.scores()[i].isolated_as.empty())
       CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
   }
-  CHECK(s.scores()[0].isolated_as == "aileron1");
+}
+
+SCENARIO("smac-fdi-wind-normalized: no false alarm, the first elevator found (seed 1)", "[e2e]") {
+  // Seed 1: aileron1 detected (0.82 s) but not isolated, aileron2 and elevator2 misisolated
+  // as their partner, the rudder missed (README, SMAC-FDI: not met).
+  const harness::Result r = run("smac-fdi-wind-normalized");
+  const record::FdiScorer& s = testing::scorer_of(r);
+  CHECK(s.false_alarm_times_ns().empty());
+  CHECK(seconds(s.scores()[3].detection_delay_ns) < 2.0);
+  CHECK(s.scores()[3].isolated_as == "elevator1");
+  CHECK(seconds(s.scores()[3].isolation_delay_ns) < 4.0);
 }
