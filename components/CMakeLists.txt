@@ -13,7 +13,8 @@ add_library(fdisim_config STATIC
   config/diagnosers/smac_fdi_kind.cpp
   config/diagnosers/mmae_setup.cpp
   config/diagnosers/mmae_kind.cpp
-  config/diagnosers/emmae_kind.cpp)
+  config/diagnosers/emmae_kind.cpp
+  config/diagnosers/external_kind.cpp)
 target_link_libraries(fdisim_config
   PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api fdisim_sfdi fdisim_smac_fdi fdisim_mmae
          yaml-cpp ${CMAKE_DL_LIBS}
@@ -44,6 +45,7 @@ add_library(fdisim_runtime STATIC
   mrac_component.cpp
   block_params.cpp
   diagnoser_component.cpp
+  external_diagnoser_component.cpp
   msg_convert.cpp
   plant_component.cpp
   recorder_component.cpp

@@ -7,7 +7,9 @@
 #include "components/autopilot_component.h"
 #include "components/block_params.h"
 #include "components/config/diagnoser_kinds.h"
+#include "components/config/diagnosers/external_kind.h"
 #include "components/diagnoser_component.h"
+#include "components/external_diagnoser_component.h"
 #include "components/mrac_component.h"
 #include "components/plant_component.h"
 #include "components/recorder_component.h"
@@ -125,6 +127,12 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
                                                         s.test_inputs, s.dt_ns);
   }
   if (const config::DiagnoserSpec* d = find_diagnoser(s, name)) {
+    if (d->kind == config::kExternalKind) {
+      const auto built = config::make_diagnoser(s, *d, context.trim);
+      return std::make_unique<components::ExternalDiagnoserComponent>(
+          d->name, d->rate_divider,
+          static_cast<const config::ExternalDiagnoser&>(*built).inputs());
+    }
     return std::make_unique<components::DiagnoserComponent>(
         d->name, d->rate_divider, s.dt_ns, config::make_diagnoser(s, *d, context.trim),
         config::find_diagnoser_kind(d->kind)->excites);

@@ -5,12 +5,14 @@
 
 #include "components/assembly.h"
 #include "components/block_params.h"
+#include "components/config/diagnosers/external_kind.h"
 #include "components/recorder_component.h"
 #include "components/runtime/in_process_runner.h"
 
 namespace fdisim {
 
 RunResult run_in_process(const config::Scenario& s, const RunOptions& options) {
+  config::refuse_external_diagnosers(s, "a run in one process (fdisim run, the harness)");
   RunResult result;
   result.dt_ns = s.dt_ns;
   result.run_id = setup::run_id_for(s);

@@ -72,6 +72,8 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
     result = run_in_process(scenario, options);
   } catch (const runtime::WiringError& e) {
     throw BadInput(scenario_path + ": " + e.what());
+  } catch (const config::ConfigError& e) {
+    throw BadInput(e.what());  // e.g. an external diagnoser, which needs fdisim launch
   }
   run::write_resolved_scenario(dir->staging(), scenario);
   run::write_manifest(dir->staging(), scenario, result);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The FDI schemes that come with fdisim, one reader file each (components/config/diagnosers/).
 #include "components/config/diagnoser_kinds.h"
+#include "components/config/diagnosers/external_kind.h"
 #include "components/config/diagnosers/mmae_kind.h"
 #include "components/config/diagnosers/sfdi_kind.h"
 #include "components/config/diagnosers/smac_fdi_kind.h"
@@ -9,6 +10,7 @@ namespace fdisim::config::detail {
 
 void add_builtin_diagnoser_kinds(std::vector<DiagnoserKind>& kinds) {
   kinds.push_back(emmae_kind());
+  kinds.push_back(external_kind());
   kinds.push_back(mmae_kind());
   kinds.push_back(sfdi_kind());
   kinds.push_back(smac_fdi_kind());

@@ -44,6 +44,8 @@ void read_diagnosers(const std::vector<Value>& items, Scenario& s) {
     }
     const Value kind = map.value("kind");
     d.kind = kind.as<std::string>();
+    d.kind_line = kind.line();
+    d.kind_column = kind.mark().column + 1;
     const DiagnoserKind* info = find_diagnoser_kind(d.kind);
     if (!info) {
       kind.fail("unknown diagnoser kind '" + d.kind + "' (known kinds: " +

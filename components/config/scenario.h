@@ -144,6 +144,8 @@ struct DiagnoserSpec {
   int rate_divider = 1;      ///< runs at base steps k with k % rate_divider == 0
   std::string params_yaml;   ///< the params map as YAML text ("{}" when not given)
   int params_line = 0;       ///< where params began in the scenario file (for messages)
+  int kind_line = 0;         ///< where `kind:` is in the scenario file (for messages)
+  int kind_column = 0;
 };
 
 /// A whole scenario: one struct, read from one YAML file (deploy/scenarios/*.yaml).

@@ -146,6 +146,9 @@ class Coordinator {
     reader_ = sub->create_datareader(rt, dds::report_reader_qos(), listener_.get());
     writer_ = pub->create_datawriter(gt, dds::grant_writer_qos());
     if (!reader_ || !writer_) throw std::runtime_error("cannot create the coordinator's endpoints");
+    // Announce the run before admitting anyone: a member that is not fdisim's own (an
+    // external process, docs/PROTOCOL.md) learns the run id from this durable sample.
+    grant(ctl::GRANT_RUN, -1, "announce");
   }
 
   void grant(std::uint8_t state, std::int64_t up_to, const std::string& reason = "") {

@@ -15,6 +15,7 @@
 #include "components/assembly.h"
 #include "components/block_params.h"
 #include "components/config/config_error.h"
+#include "components/config/diagnosers/external_kind.h"
 #include "components/dds/control.h"
 #include "components/dds/dds_ports.h"
 #include "components/dds/wiring.h"
@@ -50,7 +51,8 @@ class GrantListener final : public fd::DataReaderListener {
     while (reader->take_next_sample(&g, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || g.run_id() != run_id_ || g.token() != token_) continue;
       std::lock_guard<std::mutex> lock(inbox_->mutex);
-      grant_->seen = true;
+      // The coordinator's announcement (RUN, up_to_step -1, before admission) is not a grant.
+      if (g.up_to_step() >= 0 || g.state() != ctl::GRANT_RUN) grant_->seen = true;
       if (g.up_to_step() > grant_->up_to) grant_->up_to = g.up_to_step();
       if (g.state() != ctl::GRANT_RUN) {
         grant_->state = g.state();
@@ -323,6 +325,13 @@ int run_component(const std::string& name, const ComponentOptions& options) {
     scenario = config::load_scenario(options.scenario_path);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "fdisim %s: %s\n", name.c_str(), e.what());
+    return kComponentBadInput;
+  }
+  for (const config::DiagnoserSpec* d : config::external_diagnosers(scenario)) {
+    if (d->name != name) continue;
+    std::fprintf(stderr, "fdisim %s: %s:%d: diagnoser '%s' is of kind external: fdisim has no "
+                 "code for it; start your own process (docs/PROTOCOL.md)\n", name.c_str(),
+                 scenario.source_path.c_str(), d->kind_line, name.c_str());
     return kComponentBadInput;
   }
   try {

@@ -22,6 +22,7 @@
 
 #include "components/assembly.h"
 #include "components/config/config_error.h"
+#include "components/config/diagnosers/external_kind.h"
 #include "components/coordinator/coordinator.h"
 #include "components/launch/shm_cleanup.h"
 #include "components/run/run_directory.h"
@@ -136,6 +137,10 @@ Result run(const Options& o) {
       throw std::invalid_argument("--external " + e + ": the scenario runs no such component");
     }
   }
+  std::vector<std::string> own_process;  // kind external: fdisim has no code to start
+  for (const config::DiagnoserSpec* d : config::external_diagnosers(scenario)) {
+    own_process.push_back(d->name);
+  }
   dds::RunChannel rc;
   rc.transport = o.transport;
   rc.domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(::getpid() % dds::kMaxDomain);
@@ -174,6 +179,12 @@ Result run(const Options& o) {
   children.push_back(spawn("coordinator", coord_args, 0));
   const pid_t pgid = children.front().pid;
   for (const auto& name : members) {
+    if (std::find(own_process.begin(), own_process.end(), name) != own_process.end()) {
+      std::printf("[launch] %s is an external diagnoser: start your process with domain %d, "
+                  "partition fdisim-%llu (docs/PROTOCOL.md)\n",
+                  name.c_str(), rc.domain, static_cast<unsigned long long>(rc.token));
+      continue;
+    }
     if (std::find(o.external.begin(), o.external.end(), name) != o.external.end()) {
       std::printf("[launch] %s is external: start it with\n[launch]   %s component %s %s --domain %d "
                   "--token %llu --transport %s\n",
