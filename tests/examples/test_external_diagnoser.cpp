@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+// The external diagnoser (examples/external_diagnoser), a process built from the IDL alone,
+// joins `fdisim launch` as the scenario's diagnoser of kind external: the run completes, its
+// verdicts are scored in summary.json, and a second run gives the same fingerprint.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "components/launch/shm_cleanup.h"
+#include "tests/dds/process_fixture.h"
+
+using namespace fdisim::testing;
+
+namespace {
+
+const std::string kScenario = source_path("examples/external_diagnoser/scenario.yaml");
+constexpr int kDomain = 223;
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in);
+  return nlohmann::json::parse(in);
+}
+
+/// One launched run with the external process started beside it; returns the summary.
+nlohmann::json launched_run(const std::string& dir, const std::string& token) {
+  Process launch({fdisim_exe(), "launch", kScenario, "--out", dir + "/run", "--domain",
+                  std::to_string(kDomain), "--token", token, "-q"},
+                 dir + "/launch.log");
+  Process external({FDISIM_EXTERNAL_DIAGNOSER, "--domain", std::to_string(kDomain), "--token",
+                    token, "--last-step", "4000", "--rate-divider", "4", "--profile",
+                    source_path("deploy/dds/localhost.xml")},
+                   dir + "/external.log");
+  INFO(launch.log());
+  INFO(external.log());
+  REQUIRE(external.wait(120) == 0);
+  REQUIRE(launch.wait(60) == 0);
+  CHECK(processes_with_arg("--token", token).empty());
+  return read_json(dir + "/run/summary.json");
+}
+
+}  // namespace
+
+TEST_CASE("an external diagnoser built from the IDL alone joins a launched run and is scored") {
+  const auto shm = fdisim::launch::fastdds_shm_files();
+  const std::string token = std::to_string(::getpid()) + "1";
+  const std::string dir = scratch_dir("external-diagnoser");
+  const nlohmann::json first = launched_run(dir + "/1", token);
+  CHECK(first["verdict"] == "ok");
+  CHECK(first["steps"] == 4000);
+  const nlohmann::json d = first["diagnosis"]["ext"];
+  CHECK(d["kind"] == "external");
+  CHECK(d["false_alarms"] == 0);
+  const nlohmann::json f = d["faults"][0];
+  CHECK(f["isolated_as"] == "p");
+  CHECK(f["isolation_correct"] == true);
+  CHECK(f["detection_delay_s"].get<double>() < 2.0);
+  CHECK(f["removal_delay_s"].get<double>() < 2.0);
+
+  const nlohmann::json second = launched_run(dir + "/2", token + "2");
+  CHECK(second["fingerprint"] == first["fingerprint"]);
+  CHECK(stale_shm(shm).empty());
+}
+
+TEST_CASE("fdisim run refuses an external diagnoser at its line in the scenario") {
+  const std::string dir = scratch_dir("external-refused");
+  Process run({fdisim_exe(), "run", kScenario, "--out", dir + "/run", "-q"}, dir + "/run.log");
+  CHECK(run.wait(60) == 2);
+  CHECK_THAT(run.log(), Catch::Contains("scenario.yaml:24:") &&
+                            Catch::Contains("diagnoser 'ext' is external") &&
+                            Catch::Contains("fdisim launch"));
+}
+
+TEST_CASE("fdisim component refuses to stand in for an external diagnoser") {
+  const std::string dir = scratch_dir("external-component");
+  Process member({fdisim_exe(), "component", "ext", kScenario, "--domain", std::to_string(kDomain)},
+                 dir + "/component.log");
+  CHECK(member.wait(60) == 2);
+  CHECK_THAT(member.log(), Catch::Contains("scenario.yaml:24") && Catch::Contains("kind external"));
+}
