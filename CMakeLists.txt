@@ -27,6 +27,7 @@ add_subdirectory(control)
 add_subdirectory(diagnosis)
 add_subdirectory(components)
 add_subdirectory(examples)
+include(cmake/fdisim_install.cmake)
 
 if(FDISIM_BUILD_TESTS)
   enable_testing()

@@ -31,3 +31,9 @@ add_subdirectory(wind)
 add_subdirectory(harness)
 add_subdirectory(dds)
 add_subdirectory(examples)
+
+# cmake --install + find_package(fdisim) from a project of its own (tests/install_consumer).
+add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/install_consumer
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run_test.cmake)
+set_tests_properties(install_consumer PROPERTIES LABELS e2e)
