@@ -14,12 +14,18 @@ function(fdisim_add_test name)
   endif()
   # Launched runs share the host's shared memory and two cores: run them one at a time, or a
   # loaded machine turns their timeouts into failures.
+  # Properties are set by a CTest include file that runs after the discovery script:
+  # catch_discover_tests flattens PROPERTIES into one list, so "e2e;dds" passed there would read
+  # as LABELS e2e plus a property named dds, and the lock below would be lost.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " TEST_LIST ${name}_TESTS)
+  set(lock "")
   if("dds" IN_LIST labels)
-    catch_discover_tests(${name} TEST_PREFIX "${name}: "
-      PROPERTIES LABELS "${labels}" RESOURCE_LOCK fdisim_dds_host)
-  else()
-    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${labels}")
+    set(lock " RESOURCE_LOCK fdisim_dds_host")
   endif()
+  set(properties_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake)
+  file(WRITE ${properties_file} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} "
+    "PROPERTIES LABELS \"${labels}\"${lock})\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${properties_file})
 endfunction()
 
 add_subdirectory(plant)
