@@ -41,11 +41,14 @@ void check_signals(const std::vector<std::string>& signals) {
 
 bool mmae_input_output(const Observation& in, const MmaeObservationMap& map, Eigen::VectorXd& u,
                        Eigen::VectorXd& y) {
-  if (!in.has_commands) return false;
-  u.resize(static_cast<Eigen::Index>(map.input_surface.size()));
-  for (std::size_t i = 0; i < map.input_surface.size(); ++i) {
+  const std::size_t inputs = map.input_surface.size();
+  if (!in.has_commands && map.held_input.size() != inputs) return false;
+  u.resize(static_cast<Eigen::Index>(inputs));
+  for (std::size_t i = 0; i < inputs; ++i) {
     const int s = map.input_surface[i];
-    u(static_cast<Eigen::Index>(i)) = s < 0 ? in.throttle_cmd : in.command_rad[s];
+    u(static_cast<Eigen::Index>(i)) = !in.has_commands ? map.held_input[i]
+                                      : s < 0           ? in.throttle_cmd
+                                                        : in.command_rad[s];
   }
   for (const MmaeObservationMap::TestInput& t : map.test_inputs) {
     if (in.t_s < t.start_s) continue;

@@ -32,10 +32,14 @@ struct MmaeObservationMap {
     double start_s = 0.0;
   };
   std::vector<TestInput> test_inputs;
+  /// Per model input: what the plant holds while no command has arrived (before the
+  /// autopilot's first step, or for the whole run without an autopilot, as in Rupp's open-loop
+  /// experiments): the trim deflections and throttle. Empty: the bank waits for commands.
+  std::vector<double> held_input;
 };
 
-/// u (commands in force plus test inputs) and y (sensor readings) of the model; false before
-/// the autopilot's first command when the model needs commands.
+/// u (commands in force, or map.held_input without commands, plus test inputs) and y (sensor
+/// readings) of the model; false when there are no commands and no held_input.
 bool mmae_input_output(const Observation& in, const MmaeObservationMap& map, Eigen::VectorXd& u,
                        Eigen::VectorXd& y);
 

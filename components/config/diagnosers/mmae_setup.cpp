@@ -173,6 +173,8 @@ Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
     bank.map.output_channel.push_back(observation_code(s, name));
     bank.normalization.y_scale(i) = kChannelScales[static_cast<std::size_t>(c)];
   }
+  // Without commands the plant holds its initial (trim) commands.
+  bank.map.held_input.assign(m.u_op.data(), m.u_op.data() + m.u_op.size());
   for (const TestInputSpec& t : s.test_inputs) {
     bank.map.test_inputs.push_back({t.surface_index, t.amplitude_rad, t.frequency_radps,
                                     static_cast<double>(t.start_ns) * 1e-9});

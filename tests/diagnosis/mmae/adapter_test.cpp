@@ -38,6 +38,15 @@ TEST_CASE("mmae adapter: u is the command plus the test input, y the listed sens
   CHECK(u(1) == 0.01);
   in.has_commands = false;
   CHECK_FALSE(mmae_input_output(in, map, u, y));
+  // Open loop (no autopilot, Rupp Sec. 3.5): the plant holds its trim commands, plus the test
+  // inputs.
+  map.held_input = {0.001, 0.002, 0.25};
+  in.t_s = 1.5;
+  REQUIRE(mmae_input_output(in, map, u, y));
+  CHECK(u(0) == 0.001);
+  CHECK(u(1) == Approx(0.002 + 0.1 * std::sin(2.0 * 0.5)));
+  CHECK(u(2) == 0.25);
+  CHECK(y(0) == 0.4);
 }
 
 TEST_CASE("mmae adapter: single hypotheses map to targets, others to none", "[mmae]") {
