@@ -14,13 +14,14 @@ components:
   plant: {}
   sensors:
     noise: true
+    sigma: {gyro_radps: 0.02}   # Rupp Sec. 3.5: rate sensors, variance 0.0004 (rad/s)^2
     extra:
       - {name: p2, channel: p}
       - {name: r2, channel: r}
-  autopilot: {}
   recorder: {rate_divider: 4}
-# Rupp Sec. 3.5 / 4.3 inputs: both ailerons a sin(w t), rudder 1 a sin(w t + pi), added to the
-# autopilot's commands (the autopilot holds the set point; the banks see the sum).
+# Rupp Sec. 3.5 / 4.3 inputs: both ailerons a sin(w t), rudder 1 a sin(w t + pi). Open loop as
+# in the thesis (no autopilot): the plant holds the trim commands plus these inputs, and so do
+# the banks' u. emmae-aileron2-lock-autopilot runs the lock case with the autopilot on.
 test_inputs:
   - {surface: aileron, amplitude_deg: 15.0, frequency_radps: 1.0}
   - {surface: aileron2, amplitude_deg: 15.0, frequency_radps: 1.0}

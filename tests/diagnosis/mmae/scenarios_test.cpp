@@ -5,7 +5,9 @@
 // limitations.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,9 +18,12 @@ using namespace fdisim;
 
 namespace {
 
-harness::Result run(const std::string& stem) {
+harness::Result run(const std::string& stem, std::uint64_t seed = 1) {
+  harness::Overrides o;
+  o.seed = seed;
   return harness::run_scenario(std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + stem +
-                               ".yaml");
+                                   ".yaml",
+                               o);
 }
 
 const record::FaultScore& score(const harness::Result& r) {
@@ -36,7 +41,7 @@ const harness::Table& diagnosis(const harness::Result& r, const std::string& nam
   return r.signals.at("diagnosis_" + name);
 }
 
-// Share of the diagnoser's steps at or after t0_s with `isolated` == target.
+// Share of the diagnoser's recorded steps at or after t0_s with `isolated` == target.
 double share_isolated(const harness::Table& t, double t0_s, int target) {
   const std::vector<double> time = t.column("t_s");
   const std::vector<double> isolated = t.column("isolated");
@@ -50,20 +55,53 @@ double share_isolated(const harness::Table& t, double t0_s, int target) {
   return static_cast<double>(hit) / n;
 }
 
+// The longest stretch [s] from t0_s to the end of the run in which `target` is not isolated
+// (an ambiguity phase, or a drop of the isolation).
+double longest_without(const harness::Table& t, double t0_s, int target) {
+  const std::vector<double> time = t.column("t_s");
+  const std::vector<double> isolated = t.column("isolated");
+  double longest = 0.0, since = t0_s;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (time[i] < t0_s) continue;
+    if (static_cast<int>(isolated[i]) == target) {
+      since = time[i];
+    } else {
+      longest = std::max(longest, time[i] - since);
+    }
+  }
+  return longest;
+}
+
 // Targets of the scenarios: aileron, aileron2, rudder, rudder2, p, p2, r, r2.
 constexpr int kAileron = 0, kAileron2 = 1;
+constexpr double kFault_s = 4.5;
 
 }  // namespace
 
+// The thesis scenarios run open loop with the thesis's rate-sensor noise (Rupp Sec. 3.5).
+
 TEST_CASE("mmae scenario: aileron 1 hard failure, sin t (Rupp Fig. 24)", "[mmae][e2e]") {
-  const harness::Result r = run("mmae-aileron-hard");
+  for (std::uint64_t seed : {1, 2}) {
+    const harness::Result r = run("mmae-aileron-hard", seed);
+    const record::FaultScore& s = score(r);
+    INFO("seed " << seed << ": detection " << seconds(s.detection_delay_ns) << " s, first isolated as "
+                 << s.isolated_as);
+    CHECK(seconds(s.detection_delay_ns) < 0.3);
+    CHECK(s.isolated_as == "aileron");  // right on the first isolation
+    CHECK(seconds(s.isolation_delay_ns) < 0.5);
+    CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+    CHECK(share_isolated(diagnosis(r, "mmae"), 5.0, kAileron) > 0.95);
+  }
+}
+
+TEST_CASE("mmae scenario: aileron 1 hard failure, sin 0.5t: detected, ambiguous (Rupp Fig. 22)",
+          "[mmae][e2e]") {
+  const harness::Result r = run("mmae-aileron-hard-slow");
   const record::FaultScore& s = score(r);
-  INFO("detection " << seconds(s.detection_delay_ns) << " s, first isolated as " << s.isolated_as);
   CHECK(seconds(s.detection_delay_ns) < 0.3);
   CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
-  // First declared as aileron 2 for 0.1 s (the fault starts near a zero of the input), then
-  // aileron 1 for the rest of the run.
-  CHECK(share_isolated(diagnosis(r, "mmae"), 5.0, kAileron) > 0.8);
+  // The slow input leaves the two ailerons hard to tell apart: the bank wanders (Fig. 22).
+  CHECK(share_isolated(diagnosis(r, "mmae"), 5.0, kAileron) < 0.8);
 }
 
 TEST_CASE("mmae scenario: roll-rate sensor 1 hard failure (Rupp Fig. 26)", "[mmae][e2e]") {
@@ -84,31 +122,51 @@ TEST_CASE("mmae scenario: lock-in-place of aileron 2 is not isolated (Rupp Fig. 
   CHECK(share_isolated(diagnosis(r, "mmae"), 5.0, kAileron2) < 0.5);
 }
 
-TEST_CASE("emmae scenario: lock-in-place of aileron 2, position estimate (Rupp Fig. 34)",
-          "[emmae][e2e]") {
-  const harness::Result r = run("emmae-aileron2-lock");
+namespace {
+// The goal of issue 7 on a lock-in-place run: isolated within 2 s, no ambiguity phase (nor
+// later drop) longer than 1 s, and the stuck position estimated to within 1 deg once isolated.
+void check_lock_goal(const harness::Result& r, double max_mean_error_rad) {
   const record::FaultScore& s = score(r);
-  CHECK(s.isolated_as == "aileron2");
-  CHECK(seconds(s.isolation_delay_ns) < 2.5);
-  CHECK(share_isolated(diagnosis(r, "emmae"), 7.0, kAileron2) > 0.95);
-  // The estimated stuck position against the surface's position, over the last 2 s.
   const harness::Table& d = diagnosis(r, "emmae");
-  const harness::Table& surfaces = r.signals.at("surface_deflections");
+  const double detected_s = kFault_s + seconds(s.detection_delay_ns);
+  INFO("detection " << seconds(s.detection_delay_ns) << " s, isolation "
+                    << seconds(s.isolation_delay_ns) << " s");
+  CHECK(s.isolated_as == "aileron2");
+  CHECK(seconds(s.isolation_delay_ns) < 2.0);
+  CHECK(longest_without(d, detected_s, kAileron2) < 1.0);
+  CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+  // The estimated stuck position against the surface's position, from 1.5 s after the fault.
   const std::vector<double> t = d.column("t_s");
   const std::vector<double> estimate = d.column("param_aileron2");
-  const double truth_rad = surfaces.column("aileron2_rad").back();
+  const double truth_rad = r.signals.at("surface_deflections").column("aileron2_rad").back();
   double worst = 0.0, sum = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    if (t[i] < 8.0) continue;
+    if (t[i] < kFault_s + 1.5) continue;
     worst = std::max(worst, std::abs(estimate[i] - truth_rad));
     sum += std::abs(estimate[i] - truth_rad);
     ++n;
   }
   REQUIRE(n > 0);
   INFO("stuck at " << truth_rad << " rad, estimate error mean " << sum / n << " worst " << worst);
-  CHECK(sum / n < 0.015);  // 0.9 deg
-  CHECK(worst < 0.04);     // 2.3 deg (measured 0.031)
+  CHECK(sum / n < max_mean_error_rad);
+  CHECK(worst < 0.0349);  // 2 deg
+}
+}  // namespace
+
+TEST_CASE("emmae scenario: lock-in-place of aileron 2 within the goal (Rupp Fig. 34)",
+          "[emmae][e2e]") {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    INFO("seed " << seed);
+    check_lock_goal(run("emmae-aileron2-lock", seed), 0.0087);  // 0.5 deg
+  }
+}
+
+TEST_CASE("emmae scenario: lock-in-place of aileron 2 with the autopilot on", "[emmae][e2e]") {
+  for (std::uint64_t seed : {1, 2}) {
+    INFO("seed " << seed);
+    check_lock_goal(run("emmae-aileron2-lock-autopilot", seed), 0.0175);  // 1 deg
+  }
 }
 
 TEST_CASE("emmae scenario: roll-rate sensor emitting 0.5 + 0.5 sin 2t (Rupp Fig. 40)",
@@ -120,15 +178,23 @@ TEST_CASE("emmae scenario: roll-rate sensor emitting 0.5 + 0.5 sin 2t (Rupp Fig.
   CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
 }
 
-TEST_CASE("emmae scenario: jump and square-wave failures of aileron 2 (Rupp Fig. 36, 38)",
-          "[emmae][e2e]") {
-  const harness::Result jump = run("emmae-aileron2-jump");
-  const record::FaultScore& j = score(jump);
-  CHECK(seconds(j.detection_delay_ns) < 0.2);
-  // First declared as aileron 1 (the jump looks like aileron 1 locked), aileron 2 from ~6.8 s.
-  CHECK(share_isolated(diagnosis(jump, "emmae"), 7.0, kAileron2) > 0.8);
-  const harness::Result square = run("emmae-aileron2-square");
-  CHECK(seconds(score(square).detection_delay_ns) < 0.2);
+TEST_CASE("emmae scenario: jump of aileron 2 (Rupp Fig. 36)", "[emmae][e2e]") {
+  const harness::Result r = run("emmae-aileron2-jump");
+  const record::FaultScore& s = score(r);
+  CHECK(seconds(s.detection_delay_ns) < 0.2);
+  // As in Fig. 36 the jump is first confused with aileron 1 (which explains it with a smaller
+  // parameter step, its efficiency being higher); aileron 2 holds over the last 2 s.
+  CHECK(s.isolated_as == "aileron");
+  CHECK(share_isolated(diagnosis(r, "emmae"), 8.0, kAileron2) > 0.95);
+}
+
+// NOT MET (hence [!shouldfail]): Fig. 38 isolates the square wave about 4.5 s after the
+// failure; here the bank still wanders between aileron 1, aileron 2 and the rudders 10 s after.
+TEST_CASE("emmae scenario: square-wave failure of aileron 2 isolated (Rupp Fig. 38)",
+          "[emmae][e2e][!shouldfail]") {
+  const harness::Result r = run("emmae-aileron2-square");
+  CHECK(seconds(score(r).detection_delay_ns) < 0.2);
+  CHECK(share_isolated(diagnosis(r, "emmae"), 11.0, kAileron2) > 0.9);
 }
 
 TEST_CASE("scenario test_inputs: read, resolved only when given", "[mmae]") {
