@@ -197,6 +197,29 @@ TEST_CASE("emmae scenario: square-wave failure of aileron 2 isolated (Rupp Fig. 
   CHECK(share_isolated(diagnosis(r, "emmae"), 11.0, kAileron2) > 0.9);
 }
 
+// The same square wave with Q_p from the rule of the scenario file (0.03 instead of 0.0005).
+TEST_CASE("emmae scenario: square-wave failure with Q_p from the change rule", "[emmae][e2e]") {
+  for (std::uint64_t seed : {1, 2}) {
+    INFO("seed " << seed);
+    const harness::Result r = run("emmae-aileron2-square-qp", seed);
+    const record::FaultScore& s = score(r);
+    CHECK(seconds(s.detection_delay_ns) < 0.2);
+    CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+    const harness::Table& d = diagnosis(r, "emmae");
+    // aileron 2 isolated within 2 s of the failure (5 s), and for most of the rest of the run;
+    // each edge of the square wave is briefly taken for aileron 1 again.
+    const std::vector<double> t = d.column("t_s");
+    const std::vector<double> isolated = d.column("isolated");
+    double first_s = -1.0;
+    for (std::size_t i = 0; i < t.size() && first_s < 0.0; ++i) {
+      if (static_cast<int>(isolated[i]) == kAileron2) first_s = t[i];
+    }
+    CHECK(first_s > 5.0);
+    CHECK(first_s < 7.0);
+    CHECK(share_isolated(d, 7.0, kAileron2) > 0.6);
+  }
+}
+
 TEST_CASE("scenario test_inputs: read, resolved only when given", "[mmae]") {
   const std::string dir = std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/";
   const config::Scenario s = config::load_scenario(dir + "emmae-aileron2-lock.yaml");
