@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-# EMMAE, Rupp Fig. 39-40: roll-rate sensor 1 emits 0.5 + 0.5 sin(2t) rad/s (28.6479 deg/s) in place of the rate from 4.5 s.
+# EMMAE, Rupp Fig. 39-40: roll-rate sensor 1 emits 0.5 + 0.5 sin(2t) rad/s (28.6479 deg/s) in place of the rate from 4.5 s;
+# Q_p 0.01 for the sensor hypotheses as the text says.
 name: emmae-rollrate-signal
 aircraft: ../aircraft/rupp.yaml
 surfaces:
@@ -14,13 +15,14 @@ components:
   plant: {}
   sensors:
     noise: true
+    sigma: {gyro_radps: 0.02}   # Rupp Sec. 3.5: rate sensors, variance 0.0004 (rad/s)^2
     extra:
       - {name: p2, channel: p}
       - {name: r2, channel: r}
-  autopilot: {}
   recorder: {rate_divider: 4}
-# Rupp Sec. 3.5 / 4.3 inputs: both ailerons a sin(w t), rudder 1 a sin(w t + pi), added to the
-# autopilot's commands (the autopilot holds the set point; the banks see the sum).
+# Rupp Sec. 3.5 / 4.3 inputs: both ailerons a sin(w t), rudder 1 a sin(w t + pi). Open loop as
+# in the thesis (no autopilot): the plant holds the trim commands plus these inputs, and so do
+# the banks' u. emmae-aileron2-lock-autopilot runs the lock case with the autopilot on.
 test_inputs:
   - {surface: aileron, amplitude_deg: 15.0, frequency_radps: 1.0}
   - {surface: aileron2, amplitude_deg: 15.0, frequency_radps: 1.0}
@@ -29,6 +31,6 @@ diagnosers:
   - name: emmae
     kind: emmae
     rate_hz: 200
-    params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}
+    params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_sensors: 0.01}
 faults:
   - {sensor: p, kind: signal, mode: replace, offset: 28.64788975654116, amplitude: 28.64788975654116, frequency_radps: 2.0, start_s: 4.5}
