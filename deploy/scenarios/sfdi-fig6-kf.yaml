@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # SFDI Fig. 6 (Sec. 4.1), KF variant: a 5 deg/s bias step on p at 10 s, no turbulence,
 # noise on; the pair sfdi-fig6-kf / sfdi-fig6-kfi compares the coupling of the fault into the
-# other residuals. Gain designed with 10x the default process noise (README "SFDI observer"). The observer's decision is not armed before 10 s (warm-up 5 s here).
+# other residuals. Same gain design as the Table 4 runs (README "SFDI observer"). The observer's decision is not armed before 10 s (warm-up 5 s here).
 name: sfdi-fig6-kf
 aircraft: ../aircraft/smac-fdi.yaml
 duration_s: 30
@@ -17,4 +17,4 @@ components:
 faults:
   - {sensor: p, kind: bias, value: 5.0, start_s: 10}
 diagnosers:
-  - {name: sfdi, kind: sfdi, params: {variant: kf, model_uncertainty: 0.05, warmup_s: 5, process_noise_scale: 10}}
+  - {name: sfdi, kind: sfdi, params: {variant: kf, model_uncertainty: 0.05, warmup_s: 5, process_noise_scale: 1}}

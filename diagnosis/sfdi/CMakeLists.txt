@@ -8,6 +8,7 @@ add_library(fdisim_sfdi STATIC
   model_uncertainty.cpp
   observer_gain.cpp
   observer_model.cpp
+  turbulence_noise.cpp
   sfdi_diagnoser.cpp
   sfdi_observer.cpp
   weight_tuner.cpp

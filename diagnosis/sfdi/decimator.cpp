@@ -21,12 +21,14 @@ bool Decimator::add(const SfdiObserver::Input& s) {
       sum_.deflection_rad.resize(0);
     }
     sum_.throttle += s.throttle;
+    sum_.attitude_rad += s.attitude_rad;
   }
   if (++count_ < factor_) return false;
   const double inv = 1.0 / factor_;
   out_.y_m = sum_.y_m * inv;
   out_.deflection_rad = sum_.deflection_rad * inv;
   out_.throttle = sum_.throttle * inv;
+  out_.attitude_rad = sum_.attitude_rad * inv;
   count_ = 0;
   return true;
 }

@@ -29,23 +29,30 @@ ObserverGain design_observer_gain(const plant::LinearModel& model, double dt_s,
   require(design.measurement_std.size() == p, "measurement_std must have one entry per output");
   require((design.process_std.array() >= 0.0).all(), "process_std must be >= 0");
   require((design.measurement_std.array() > 0.0).all(), "measurement_std must be > 0");
+  const bool extra = design.process_density_extra.size() > 0;
+  require(!extra || (design.process_density_extra.rows() == n &&
+                     design.process_density_extra.cols() == n),
+          "process_density_extra must be empty or n x n");
   const bool kfi = variant == ObserverVariant::kfi;
   if (kfi) {
-    require(design.integrator_std.size() == p, "integrator_std must have one entry per output");
+    require(design.integrator_std.size() >= 1 && design.integrator_std.size() <= p,
+            "integrator_std must have one entry per integrated output (1 .. outputs)");
     require((design.integrator_std.array() > 0.0).all(), "integrator_std must be > 0");
   }
 
-  // Augmented continuous model: x_a = (dx, x_I), x_I' = w_I, y = C dx + D du + x_I.
-  const auto na = kfi ? n + p : n;
+  // Augmented continuous model: x_a = (dx, x_I), x_I' = w_I, y = C dx + D du + (x_I; 0).
+  const auto pI = kfi ? design.integrator_std.size() : Eigen::Index{0};
+  const auto na = n + pI;
   Eigen::MatrixXd Aa = Eigen::MatrixXd::Zero(na, na), Ba = Eigen::MatrixXd::Zero(na, m);
   Eigen::MatrixXd Ca = Eigen::MatrixXd::Zero(p, na), Qc = Eigen::MatrixXd::Zero(na, na);
   Aa.topLeftCorner(n, n) = model.A;
   Ba.topRows(n) = model.B;
   Ca.leftCols(n) = model.C;
   Qc.topLeftCorner(n, n) = design.process_std.array().square().matrix().asDiagonal();
+  if (extra) Qc.topLeftCorner(n, n) += design.process_density_extra;
   if (kfi) {
-    Ca.rightCols(p) = Eigen::MatrixXd::Identity(p, p);  // SFDI Eq. (9e): y_hat + y_I
-    Qc.bottomRightCorner(p, p) = design.integrator_std.array().square().matrix().asDiagonal();
+    Ca.topRightCorner(pI, pI) = Eigen::MatrixXd::Identity(pI, pI);  // SFDI Eq. (9e): y_hat + y_I
+    Qc.bottomRightCorner(pI, pI) = design.integrator_std.array().square().matrix().asDiagonal();
   }
   const DiscreteModel dm = discretize(Aa, Ba, Qc, dt_s);
   const Eigen::MatrixXd R = design.measurement_std.array().square().matrix().asDiagonal();

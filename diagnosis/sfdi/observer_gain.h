@@ -17,17 +17,22 @@ struct GainDesign {
   /// Per state of the linear model: sqrt of the continuous process-noise spectral density
   /// [unit/s/sqrt(Hz)]. Stands for turbulence and model error, which the observer neglects.
   Eigen::VectorXd process_std;
-  /// Per output: sqrt of the spectral density of the integrators' random walk
-  /// [unit/sqrt(s)]; sets how fast y_I follows a fault. Ignored by the KF variant.
+  /// Per integrated output: sqrt of the spectral density of the integrators' random walk
+  /// [unit/sqrt(s)]; sets how fast y_I follows a fault. Ignored by the KF variant. KFI: the
+  /// first integrator_std.size() outputs carry an integrator (all of them in the paper; the
+  /// attitude aiding rows that follow the nine of Eq. 5 carry none).
   Eigen::VectorXd integrator_std;
   /// Per output: measurement noise standard deviation per sample [unit].
   Eigen::VectorXd measurement_std;
+  /// Optional (empty or n x n): continuous process-noise spectral density added to
+  /// diag(process_std^2), e.g. turbulence E W E' (turbulence_noise.h).
+  Eigen::MatrixXd process_density_extra;
 };
 
 /// The designed gain and what it was designed on (for tests and inspection).
 struct ObserverGain {
   ObserverVariant variant = ObserverVariant::kfi;
-  /// Measurement-update gain: (n + p) x p for KFI, rows (K1; K2); n x p for KF. It multiplies
+  /// Measurement-update gain: (n + p_I) x p for KFI, rows (K1; K2); n x p for KF. It multiplies
   /// the innovation y_m - (y_hat + y_I), so it is minus the paper's K of Eq. (9e).
   Eigen::MatrixXd K;
   Eigen::MatrixXd Phi, Gamma, C, D;  ///< the (augmented) discrete model the gain is for

@@ -55,11 +55,15 @@ ObserverState ObserverModel::propagate(const ObserverState& x, const plant::Cont
   return y;
 }
 
-plant::LinearModel ObserverModel::linearize() const {
+plant::LinearModel ObserverModel::linearize(bool attitude_outputs) const {
   plant::LinearizationOptions opt;
   opt.states = {EulerState::u, EulerState::v, EulerState::w,   EulerState::p,
                 EulerState::q, EulerState::r, EulerState::phi, EulerState::theta};
   opt.outputs = plant::sfdi_outputs();
+  if (attitude_outputs) {
+    opt.outputs.push_back(plant::OutputChannel::phi);
+    opt.outputs.push_back(plant::OutputChannel::theta);
+  }
   return plant::linearize(model_, trim_.state, trim_controls(), opt);
 }
 

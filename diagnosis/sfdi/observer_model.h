@@ -34,8 +34,9 @@ class ObserverModel {
   /// x(t + dt) by `substeps` RK4 steps with u held.
   ObserverState propagate(const ObserverState& x, const plant::ControlState& u, double dt_s,
                           int substeps) const;
-  /// SFDI Eq. (7) at the trim point, inputs: every surface then throttle.
-  plant::LinearModel linearize() const;
+  /// SFDI Eq. (7) at the trim point, inputs: every surface then throttle. Outputs: Eq. (5),
+  /// then roll and pitch when attitude_outputs (the attitude aiding of SfdiObserver).
+  plant::LinearModel linearize(bool attitude_outputs = false) const;
 
  private:
   plant::EulerStateVector full_state(const ObserverState& x) const;

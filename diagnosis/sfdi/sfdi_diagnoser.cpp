@@ -21,6 +21,11 @@ SfdiDiagnoser::SfdiDiagnoser(Params params)
   for (const char* group : {"weighted", "residual", "filtered"}) {
     for (const std::string& c : targets_) signals_.push_back(std::string(group) + "." + c);
   }
+  // The observer's state estimate, to compare with the plant's truth (aircraft_state.csv).
+  for (const char* x :
+       {"u_mps", "v_mps", "w_mps", "p_radps", "q_radps", "r_radps", "roll_rad", "pitch_rad"}) {
+    signals_.push_back(std::string("x_hat.") + x);
+  }
   signals_.push_back("threshold");
   signals_.push_back("armed");
   signals_.push_back("valid");
@@ -30,6 +35,7 @@ SfdiDiagnoser::SfdiDiagnoser(Params params)
 void SfdiDiagnoser::step(const Observation& in, Verdict& out) {
   SfdiObserver::Input sample;
   sample.y_m << in.airspeed_mps, in.alpha_rad, in.beta_rad, in.gyro_B_radps, in.accel_B_mps2;
+  sample.attitude_rad = in.euler_rad.head<2>();  // roll, pitch (attitude aiding)
   if (in.has_deflections) {
     sample.deflection_rad = in.deflection_rad;
     sample.throttle = in.throttle;
@@ -50,6 +56,8 @@ void SfdiDiagnoser::fill(Verdict& out) const {
   for (const OutputVector* x : {&o.weighted, &o.residual, &o.filtered}) {
     for (int i = 0; i < kOutputs; ++i) out.signals[j++] = (*x)[i];
   }
+  const ObserverState& x = observer_.state_estimate();
+  for (int i = 0; i < kObserverStates; ++i) out.signals[j++] = x[i];
   out.signals[j++] = observer_.params().threshold;
   out.signals[j++] = armed() ? 1.0 : 0.0;
   out.signals[j++] = o.valid ? 1.0 : 0.0;

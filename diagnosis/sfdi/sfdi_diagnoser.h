@@ -26,7 +26,8 @@ class SfdiDiagnoser final : public Diagnoser {
 
   const std::vector<std::string>& target_names() const override { return targets_; }
   /// weighted.<ch> (L_i r_bar_i), residual.<ch> (integrator outputs, KF: y_hat - y_m),
-  /// filtered.<ch> (10-point moving average), threshold, armed, valid, diverged.
+  /// filtered.<ch> (10-point moving average), x_hat.<state> (u v w p q r roll pitch, the
+  /// observer's estimate), threshold, armed, valid, diverged.
   const std::vector<std::string>& signal_names() const override { return signals_; }
   void step(const Observation& in, Verdict& out) override;
 

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "diagnosis/sfdi/model_uncertainty.h"
+#include "diagnosis/sfdi/turbulence_noise.h"
 
 namespace fdisim::diagnosis::sfdi {
 namespace {
@@ -22,12 +23,16 @@ SfdiObserver::Params validated(SfdiObserver::Params p) {
   if (!(p.dt_s > 0.0) || !std::isfinite(p.dt_s)) fail("dt_s", "> 0 and finite");
   if (p.substeps < 1) fail("substeps", ">= 1");
   if (p.warmup_steps < 0) fail("warmup_steps", ">= 0");
+  const Eigen::Index rows = p.attitude_aiding ? kOutputs + 2 : kOutputs;
+  if (p.gain.measurement_std.size() != 0 && p.gain.measurement_std.size() != rows) {
+    fail("gain.measurement_std", "one entry per output (9, or 11 with attitude_aiding)");
+  }
   if (!(p.model_uncertainty > -1.0 && p.model_uncertainty < 1.0)) {
     fail("model_uncertainty", "in (-1, 1)");
   }
   if (p.gain.process_std.size() == 0 && p.gain.integrator_std.size() == 0 &&
       p.gain.measurement_std.size() == 0) {
-    p.gain = default_gain_design(p.dt_s);
+    p.gain = default_gain_design(p.dt_s, 1, p.attitude_aiding);
   }
   return p;
 }
@@ -37,6 +42,15 @@ ObserverModel make_model(const SfdiObserver::Params& p) {
   const plant::AircraftModel m(diag);
   const plant::TrimPoint trim = plant::trim_straight_and_level(m, p.trim);
   return ObserverModel(std::move(diag), trim);
+}
+
+GainDesign design_of(const SfdiObserver::Params& p, const ObserverModel& model) {
+  GainDesign g = p.gain;
+  if (p.design_turbulence.enabled) {
+    const TurbulenceNoise t = turbulence_noise(model, p.design_turbulence);
+    g.process_density_extra = t.E * t.intensity.asDiagonal() * t.E.transpose();
+  }
+  return g;
 }
 
 DecisionLogic::Params decision_params(const SfdiObserver::Params& p) {
@@ -50,21 +64,33 @@ DecisionLogic::Params decision_params(const SfdiObserver::Params& p) {
 
 }  // namespace
 
-GainDesign default_gain_design(double dt_s) {
+plant::DrydenParams SfdiObserver::light_turbulence() {
+  plant::DrydenParams d;
+  d.enabled = true;
+  d.wind_speed_20ft_mps = 7.7;
+  return d;
+}
+
+GainDesign default_gain_design(double dt_s, int samples_averaged, bool attitude_aiding) {
+  if (samples_averaged < 1) fail("samples_averaged", ">= 1");
   const plant::SensorNoise noise;
   GainDesign g;
-  g.measurement_std.resize(kOutputs);
-  g.measurement_std << noise.airspeed_mps, noise.alpha_rad, noise.beta_rad, noise.gyro_radps,
-      noise.gyro_radps, noise.gyro_radps, noise.accel_mps2, noise.accel_mps2, noise.accel_mps2;
-  // Process noise: turbulence and model error act as unknown forces and moments. Chosen
-  // small, so that the model (driven by the measured deflections) rather than the states
-  // explains the outputs and a sensor fault charges its own integrator (less coupling);
-  // tuned with the offline experiments of tests/diagnosis/sfdi (README there).
+  g.measurement_std.resize(attitude_aiding ? kOutputs + 2 : kOutputs);
+  g.measurement_std.head<kOutputs>() << noise.airspeed_mps, noise.alpha_rad, noise.beta_rad,
+      noise.gyro_radps, noise.gyro_radps, noise.gyro_radps, noise.accel_mps2, noise.accel_mps2,
+      noise.accel_mps2;
+  if (attitude_aiding) g.measurement_std.tail<2>().setConstant(noise.attitude_rad);
+  g.measurement_std /= std::sqrt(static_cast<double>(samples_averaged));
+  // Process noise for model error and unmodelled dynamics, small: the model (driven by the
+  // measured deflections) rather than the states should explain the outputs, so that a
+  // sensor fault charges its own integrator. The turbulence is added by the observer from
+  // its design turbulence (SfdiObserver::Params::design_turbulence, turbulence_noise.h).
   g.process_std.resize(kObserverStates);
   g.process_std << 0.3, 0.3, 0.3, 0.015, 0.015, 0.015, 0.001, 0.001;
   Eigen::VectorXd T_s(kOutputs);  // bias time constants [s]
   T_s << 8.0, 1.0, 2.0, 1.0, 0.5, 1.0, 0.3, 0.1, 0.2;
-  g.integrator_std = g.measurement_std.cwiseProduct((std::sqrt(dt_s) * T_s.cwiseInverse()));
+  g.integrator_std =
+      g.measurement_std.head<kOutputs>().cwiseProduct((std::sqrt(dt_s) * T_s.cwiseInverse()));
   return g;
 }
 
@@ -83,7 +109,9 @@ std::vector<std::string> SfdiObserver::channel_names() {
 SfdiObserver::SfdiObserver(Params params)
     : params_(validated(std::move(params))),
       model_(make_model(params_)),
-      gain_(design_observer_gain(model_.linearize(), params_.dt_s, params_.gain, params_.variant)),
+      design_(design_of(params_, model_)),
+      gain_(design_observer_gain(model_.linearize(params_.attitude_aiding), params_.dt_s, design_,
+                                 params_.variant)),
       average_(params_.moving_average_window),
       decision_(decision_params(params_)),
       x_hat_(model_.trim_state()) {
@@ -98,8 +126,9 @@ SfdiObserver::SfdiObserver(Params params)
 const SfdiObserver::Output& SfdiObserver::step(const Input& in) {
   const int n_surfaces = static_cast<int>(params_.aircraft.surfaces.size());
   ++out_.steps;
-  out_.valid = !out_.diverged && in.y_m.allFinite() && in.deflection_rad.size() == n_surfaces &&
-               in.deflection_rad.allFinite() && std::isfinite(in.throttle);
+  out_.valid = !out_.diverged && in.y_m.allFinite() && in.attitude_rad.allFinite() &&
+               in.deflection_rad.size() == n_surfaces && in.deflection_rad.allFinite() &&
+               std::isfinite(in.throttle);
   if (!out_.valid) return out_;  // hold everything; the step is reported as invalid
 
   plant::ControlState u;
@@ -111,7 +140,11 @@ const SfdiObserver::Output& SfdiObserver::step(const Input& in) {
   // Innovation: y_m - (y_hat + y_I), minus the bracket of SFDI Eq. (9e) / (8c).
   const OutputVector e =
       kfi ? OutputVector(in.y_m - out_.y_hat - x_I_) : OutputVector(in.y_m - out_.y_hat);
-  const Eigen::VectorXd dz = gain_.K * e;
+  const bool aided = params_.attitude_aiding;
+  Eigen::VectorXd innovation(aided ? kOutputs + 2 : kOutputs);
+  innovation.head<kOutputs>() = e;
+  if (aided) innovation.tail<2>() = in.attitude_rad - x_prior.tail<2>();  // roll, pitch
+  const Eigen::VectorXd dz = gain_.K * innovation;
   const ObserverState x_next = x_prior + dz.head<kObserverStates>();  // SFDI Eq. (9a) / (8a)
   // Past +-kMaxAttitude_rad in roll or pitch the linear gain no longer describes the model
   // (and Eq. 2c nears its singularity): the estimate has diverged. Report it and hold.

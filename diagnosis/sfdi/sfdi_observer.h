@@ -23,7 +23,10 @@ namespace fdisim::diagnosis::sfdi {
 /// (plant::SensorNoise defaults), for an observer step dt_s. The integrator random walk of
 /// output i is sigma_i sqrt(dt) / T_i, which gives the bias estimate a time constant of about
 /// T_i when the other states are well known.
-GainDesign default_gain_design(double dt_s);
+/// samples_averaged: the observer sees the mean of that many independent sensor samples per
+/// step (Decimator), so its measurement noise is sigma / sqrt(samples_averaged).
+/// attitude_aiding: two more measurement rows (roll, pitch; AHRS noise), no integrators.
+GainDesign default_gain_design(double dt_s, int samples_averaged = 1, bool attitude_aiding = false);
 
 /// y_m of SFDI Eq. (5) from one step of sensor readings: (V alpha beta p q r ax ay az).
 OutputVector measured_outputs(const plant::SensorReadings& readings);
@@ -48,6 +51,15 @@ class SfdiObserver {
     int substeps = 2;         ///< RK4 steps per dt for the model propagation
     ObserverVariant variant = ObserverVariant::kfi;
     GainDesign gain;  ///< empty vectors: default_gain_design(dt_s)
+    /// Turbulence the gain is designed for, as process noise (turbulence_noise.h; the
+    /// wingspan is the aircraft's). Light MIL-F-8785C turbulence by default; disabled: none.
+    plant::DrydenParams design_turbulence = light_turbulence();
+    /// Deviation from Eq. (5): roll and pitch of the AHRS are measured outputs too (without
+    /// integrators, not isolated). Without them a roll error and an r bias form a nearly
+    /// unobservable pair (the model's steady turn; spiral mode near zero) that turbulence
+    /// drives until the estimate diverges. The gain must then be designed with them
+    /// (default_gain_design(..., true)).
+    bool attitude_aiding = true;
     SfdiWeights weights;
     int moving_average_window = 10;  ///< SFDI Sec. 5.1
     double threshold = 1.0;
@@ -65,6 +77,8 @@ class SfdiObserver {
     /// propagated over that interval with them held.
     plant::SurfaceVector deflection_rad;
     double throttle = 0.0;
+    /// Measured roll and pitch [rad] (AHRS), used when Params::attitude_aiding.
+    Eigen::Vector2d attitude_rad = Eigen::Vector2d::Zero();
   };
 
   struct Output {
@@ -82,6 +96,9 @@ class SfdiObserver {
     OutputVector weighted = OutputVector::Zero();  ///< L_i * filtered
   };
 
+  /// MIL-F-8785C light low-altitude turbulence (W20 = 7.7 m/s), enabled.
+  static plant::DrydenParams light_turbulence();
+
   explicit SfdiObserver(Params params);  // validates, trims, linearises, designs the gain
 
   const Output& step(const Input& in);
@@ -96,6 +113,8 @@ class SfdiObserver {
   const Params& params() const { return params_; }
   const ObserverModel& model() const { return model_; }
   const ObserverGain& gain() const { return gain_; }
+  /// The gain design actually used (params().gain plus the design turbulence).
+  const GainDesign& gain_design() const { return design_; }
   const ObserverState& state_estimate() const { return x_hat_; }
   const OutputVector& integrators() const { return x_I_; }
   const Output& output() const { return out_; }
@@ -103,6 +122,7 @@ class SfdiObserver {
  private:
   Params params_;
   ObserverModel model_;
+  GainDesign design_;
   ObserverGain gain_;
   MovingAverage average_;
   DecisionLogic decision_;

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Kind `sfdi`: the SFDI observer (diagnosis/sfdi, README "SFDI observer").
 //   params: {variant: kfi|kf, weights: FILE (relative to the scenario's folder; absent: L = 1,
-//            for tuning runs), model_uncertainty: 0.05, warmup_s: 10, process_noise_scale: 1}
+//            for tuning runs), model_uncertainty: 0.05, warmup_s: 10, process_noise_scale: 1,
+//            design_turbulence_w20_mps: 7.7 (0: no turbulence in the gain design),
+//            attitude_aiding: true (roll and pitch as extra outputs, no integrators)}
 // Runs at the base rate (rate_hz = base_rate_hz) and decimates to its 0.1 s step itself.
 #include "components/config/diagnosers/sfdi_kind.h"
 
@@ -30,6 +32,9 @@ std::unique_ptr<diagnosis::Diagnoser> make_sfdi(MapReader& p, const DiagnoserCon
   const double uncertainty = p.optional<double>("model_uncertainty", 0.05, in_range(-0.5, 0.5));
   const double warmup_s = p.optional<double>("warmup_s", 10.0, non_negative());
   const double process_scale = p.optional<double>("process_noise_scale", 1.0, positive());
+  const bool attitude_aiding = p.optional<bool>("attitude_aiding", true);
+  const double design_w20 =
+      p.optional<double>("design_turbulence_w20_mps", 7.7, in_range(0.0, 100.0));
   p.finish();
   if (c.spec.rate_divider != 1) {
     p.fail(
@@ -50,7 +55,10 @@ std::unique_ptr<diagnosis::Diagnoser> make_sfdi(MapReader& p, const DiagnoserCon
   o.variant = variant == "kf" ? sfdi::ObserverVariant::kf : sfdi::ObserverVariant::kfi;
   o.model_uncertainty = uncertainty;
   o.warmup_steps = static_cast<int>(std::lround(warmup_s / kObserverDt_s));
-  o.gain = sfdi::default_gain_design(kObserverDt_s);
+  o.attitude_aiding = attitude_aiding;
+  o.gain = sfdi::default_gain_design(kObserverDt_s, d.decimation, attitude_aiding);
+  o.design_turbulence.enabled = design_w20 > 0.0;
+  o.design_turbulence.wind_speed_20ft_mps = design_w20;
   o.gain.process_std *= process_scale;
   if (weights) {
     const std::filesystem::path path =

@@ -8,6 +8,8 @@
 
 #include "diagnosis/sfdi/model_uncertainty.h"
 #include "diagnosis/sfdi/sfdi_observer.h"
+#include "diagnosis/sfdi/turbulence_noise.h"
+#include "plant/wind_model.h"
 #include "tests/support/smac_aircraft.h"
 
 using namespace fdisim;
@@ -29,6 +31,7 @@ SfdiObserver::Input trim_input(const SfdiObserver& obs) {
   in.deflection_rad = obs.model().trim().deflection_rad;
   in.throttle = obs.model().trim().throttle;
   in.y_m = obs.model().output(obs.model().trim_state(), obs.model().trim_controls());
+  in.attitude_rad = obs.model().trim_state().tail<2>();  // roll, pitch (attitude aiding)
   return in;
 }
 
@@ -62,11 +65,17 @@ SCENARIO("The gain is a stabilising steady-state Kalman gain", "[sfdi][observer]
     const ObserverGain& g = obs.gain();
     const int na = v == ObserverVariant::kfi ? kObserverStates + kOutputs : kObserverStates;
     CHECK(g.K.rows() == na);
-    CHECK(g.K.cols() == kOutputs);
+    CHECK(g.K.cols() == kOutputs + 2);  // Eq. (5) and the roll/pitch aiding rows
     CHECK(g.dare.converged);
     CHECK(g.dare.residual < 1e-9 * (1.0 + g.P_prior.cwiseAbs().maxCoeff()));
     CHECK(g.closed_loop_radius < 1.0);
   }
+  SfdiObserver::Params unaided = smac_params();
+  unaided.attitude_aiding = false;
+  const SfdiObserver obs(unaided);
+  CHECK(obs.gain().K.rows() == kObserverStates + kOutputs);
+  CHECK(obs.gain().K.cols() == kOutputs);
+  CHECK(obs.gain().closed_loop_radius < 1.0);
 }
 
 SCENARIO("KFI's steady state on a constant bias equals the bias (SFDI Appendix, DC gain I)",
@@ -76,7 +85,8 @@ SCENARIO("KFI's steady state on a constant bias equals the bias (SFDI Appendix, 
   GIVEN("the linear filter error dynamics x+ = (I - K C) Phi x+ + K d") {
     const int na = static_cast<int>(g.Phi.rows());
     const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(na, na);
-    const Eigen::MatrixXd dc = (I - (I - g.K * g.C) * g.Phi).lu().solve(g.K);
+    // Biases on the nine integrated outputs of Eq. (5) (the attitude aiding rows have none).
+    const Eigen::MatrixXd dc = (I - (I - g.K * g.C) * g.Phi).lu().solve(g.K).leftCols(kOutputs);
     THEN("the integrators take the whole bias and the states none") {
       CHECK((dc.bottomRows(kOutputs) - Eigen::MatrixXd::Identity(kOutputs, kOutputs))
                 .cwiseAbs()
@@ -121,8 +131,20 @@ SCENARIO("The KF variant reports its output error instead", "[sfdi][observer]") 
   }
 }
 
-SCENARIO("A lateral bias beyond the linear range is reported as divergence", "[sfdi][observer]") {
+SCENARIO("An r bias is absorbed by its integrator with attitude aiding", "[sfdi][observer]") {
   SfdiObserver o(smac_params());
+  SfdiObserver::Input in = trim_input(o);
+  in.y_m[5] += 0.1;  // 5.7 deg/s on r: diverges without aiding (next scenario)
+  for (int k = 0; k < 2000; ++k) o.step(in);
+  CHECK_FALSE(o.output().diverged);
+  CHECK(o.integrators()[5] == Approx(0.1).epsilon(1e-3));
+  CHECK(std::abs(o.state_estimate()[6]) < 1e-3);  // no roll error
+}
+
+SCENARIO("A lateral bias beyond the linear range is reported as divergence", "[sfdi][observer]") {
+  SfdiObserver::Params unaided = smac_params();
+  unaided.attitude_aiding = false;  // the paper's Eq. (5) outputs only
+  SfdiObserver o(unaided);
   SfdiObserver::Input in = trim_input(o);
   in.y_m[5] += 0.1;  // 5.7 deg/s on r, no input to explain it
   bool diverged = false;
@@ -171,4 +193,32 @@ SCENARIO("Model uncertainty scales the derivatives of the diagnoser's copy only"
   CHECK(b.CZ.constant == a.CZ.constant);
   CHECK(b.surfaces[2].dCm == Approx(1.1 * a.surfaces[2].dCm));
   CHECK(b.mass_kg == a.mass_kg);
+}
+
+SCENARIO("Turbulence as process noise: the plant's Dryden model at trim", "[sfdi][observer]") {
+  const SfdiObserver obs(smac_params());
+  const ObserverModel& m = obs.model();
+  const TurbulenceNoise t = turbulence_noise(m, SfdiObserver::light_turbulence());
+  THEN("the measured rms agree with MIL-F-8785C light turbulence at 100 m") {
+    plant::WindParams wp;
+    wp.dryden = SfdiObserver::light_turbulence();
+    wp.dryden.wingspan_m = m.aircraft().params().span_m;
+    const plant::DrydenIntensity in = plant::WindModel(wp).intensity(100.0);
+    for (int i = 0; i < 3; ++i) CHECK(t.rms[i] == Approx(in.sigma_mps[i]).epsilon(0.25));
+    CHECK(t.rms[3] == Approx(in.sigma_p_radps).epsilon(0.25));
+    CHECK((t.intensity.array() > 0.0).all());
+  }
+  THEN("omega_g enters as minus the aerodynamic rate damping (at trim the rates are zero)") {
+    const plant::LinearModel lm = m.linearize();
+    const Eigen::Matrix3d damping = lm.A.block(3, 3, 3, 3);
+    CHECK((t.E.block<3, 3>(3, 3) + damping).cwiseAbs().maxCoeff() <
+          1e-5 * (1.0 + damping.cwiseAbs().maxCoeff()));
+    CHECK(t.E.block<3, 3>(0, 0) == Eigen::Matrix3d::Identity());
+    CHECK(t.E.bottomRows<2>().cwiseAbs().maxCoeff() == 0.0);
+  }
+  THEN("the design adds E W E' to the process noise") {
+    REQUIRE(obs.gain_design().process_density_extra.rows() == kObserverStates);
+    const Eigen::MatrixXd expected = t.E * t.intensity.asDiagonal() * t.E.transpose();
+    CHECK((obs.gain_design().process_density_extra - expected).cwiseAbs().maxCoeff() < 1e-12);
+  }
 }

@@ -91,6 +91,10 @@ inline constexpr double kTuningMargin = 0.8;
 inline RunSetup default_setup() {
   RunSetup s;
   s.observer.model_uncertainty = 0.05;
+  // The phase-1 design, kept for comparison: Eq. (5) outputs only, no turbulence in the gain
+  // design (this harness applies no turbulence rates). The simulator's kind uses both.
+  s.observer.attitude_aiding = false;
+  s.observer.design_turbulence.enabled = false;
   return s;
 }
 

@@ -49,22 +49,20 @@ void check_fault(const std::string& name, const std::string& channel, double pap
 
 }  // namespace
 
-// SFDI Table 4: channel, fault, the paper's detection delay on flight data [s].
-// NOT MET (hence [!shouldfail]): in the simulator's plant (Dryden turbulence with its angular
-// rates, 5 % derivative error in the diagnoser) the observer with the phase-1 gain design
-// drifts (V integrator first) and reports `diverged` about 35 s into the flight, before the
-// faults at 60 s; nothing is detected. Fault-free and without model error it stays put
-// (README "SFDI observer", Not met). Remove [!shouldfail] when a row passes.
-TEST_CASE("sfdi table4 p step 5 deg/s", "[sfdi][e2e][!shouldfail]") {
+// SFDI Table 4: channel, fault, the paper's detection delay on flight data [s]. With the gain
+// designed for the turbulence and roll/pitch aiding (README "SFDI observer") every row but r
+// is detected and isolated within the paper's delay. NOT MET, hence [!shouldfail]: the r step
+// (detected and isolated, 3.1 s against 1.3 s) and the r drift (2.8 s, isolated as ay).
+TEST_CASE("sfdi table4 p step 5 deg/s", "[sfdi][e2e]") {
   check_fault("sfdi-table4-p-step", "p", 4.5);
 }
-TEST_CASE("sfdi table4 p drift 5 deg/s^2", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 p drift 5 deg/s^2", "[sfdi][e2e]") {
   check_fault("sfdi-table4-p-drift", "p", 2.8);
 }
-TEST_CASE("sfdi table4 q step 5 deg/s", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 q step 5 deg/s", "[sfdi][e2e]") {
   check_fault("sfdi-table4-q-step", "q", 1.1);
 }
-TEST_CASE("sfdi table4 q drift 5 deg/s^2", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 q drift 5 deg/s^2", "[sfdi][e2e]") {
   check_fault("sfdi-table4-q-drift", "q", 2.9);
 }
 TEST_CASE("sfdi table4 r step 5 deg/s", "[sfdi][e2e][!shouldfail]") {
@@ -73,40 +71,41 @@ TEST_CASE("sfdi table4 r step 5 deg/s", "[sfdi][e2e][!shouldfail]") {
 TEST_CASE("sfdi table4 r drift 5 deg/s^2", "[sfdi][e2e][!shouldfail]") {
   check_fault("sfdi-table4-r-drift", "r", 1.7);
 }
-TEST_CASE("sfdi table4 ax step 5 m/s^2", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 ax step 5 m/s^2", "[sfdi][e2e]") {
   check_fault("sfdi-table4-ax-step", "ax", 6.5);
 }
-TEST_CASE("sfdi table4 ax drift 2 m/s^3", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 ax drift 2 m/s^3", "[sfdi][e2e]") {
   check_fault("sfdi-table4-ax-drift", "ax", 6.2);
 }
-TEST_CASE("sfdi table4 ay step 5 m/s^2", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 ay step 5 m/s^2", "[sfdi][e2e]") {
   check_fault("sfdi-table4-ay-step", "ay", 6.5);
 }
-TEST_CASE("sfdi table4 ay drift 2 m/s^3", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 ay drift 2 m/s^3", "[sfdi][e2e]") {
   check_fault("sfdi-table4-ay-drift", "ay", 6.1);
 }
-TEST_CASE("sfdi table4 az step 5 m/s^2", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 az step 5 m/s^2", "[sfdi][e2e]") {
   check_fault("sfdi-table4-az-step", "az", 3.6);
 }
-TEST_CASE("sfdi table4 az drift 2 m/s^3", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 az drift 2 m/s^3", "[sfdi][e2e]") {
   check_fault("sfdi-table4-az-drift", "az", 4.5);
 }
 
+// NOT MET: the 10 m/s airspeed bias (2 sigma of the pitot noise) is detected in 1.3 s but
+// isolated as ax (the airspeed integrator is the slowest, T = 8 s).
 TEST_CASE("sfdi airdata airspeed step 10 m/s", "[sfdi][e2e][!shouldfail]") {
   check_fault("sfdi-airdata-airspeed-step", "airspeed", 0.0);
 }
-TEST_CASE("sfdi airdata alpha step 3 deg", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi airdata alpha step 3 deg", "[sfdi][e2e]") {
   check_fault("sfdi-airdata-alpha-step", "alpha", 0.0);
 }
-TEST_CASE("sfdi airdata beta step 3 deg", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi airdata beta step 3 deg", "[sfdi][e2e]") {
   check_fault("sfdi-airdata-beta-step", "beta", 0.0);
 }
 
 // Zero false alarms alone would pass trivially once the observer has diverged (it holds its
-// state and says nothing), so the observer must also still be valid at the end. Not met
-// (see above): [!shouldfail].
+// state and says nothing), so the observer must also still be valid at the end.
 TEST_CASE("sfdi fault-free 1800 s in turbulence: no false alarm, observer valid throughout",
-          "[sfdi][e2e][!shouldfail]") {
+          "[sfdi][e2e]") {
   const harness::Result r = harness::run_scenario(scenario("sfdi-fault-free"));
   REQUIRE(r.scenario.duration_ns >= 1800'000'000'000LL);
   const record::FdiScorer& s = sfdi_scorer(r);
