@@ -39,6 +39,8 @@ OutputVector measured_outputs(const plant::SensorReadings& readings);
 ///   x_hat_k  = x_hat^- + K1 e_k,  y_I,k = y_I,k-1 + K2 e_k                         (9a, 9b, 9d)
 /// (K = minus the paper's K: the paper's correction multiplies y_hat + y_I - y_m.)
 /// KF variant (Eq. 8): no y_I; the residual is y_hat - y_m = -e_k.
+/// Attitude aiding (deviation, Params::attitude_aiding): the innovation also holds
+/// (roll, pitch)_m - (phi, theta)^-, rows without integrators.
 /// The residual r_k (y_I or y_hat - y_m) goes through the decision logic.
 class SfdiObserver {
  public:
