@@ -58,6 +58,19 @@ target_include_directories(fdisim_runtime PUBLIC ${PROJECT_BINARY_DIR}/generated
 add_library(fdisim_harness STATIC harness/harness.cpp)
 target_link_libraries(fdisim_harness PUBLIC fdisim_runtime PRIVATE fdisim_options)
 
+# Monte Carlo campaigns: campaign file, draws, in-process runner pool, SQLite results, report
+# (docs/CAMPAIGNS.md). No DDS.
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+add_library(fdisim_campaign STATIC
+  campaign/campaign_file.cpp
+  campaign/campaign_draw.cpp
+  campaign/campaign_db.cpp
+  campaign/campaign_runner.cpp
+  campaign/campaign_report.cpp)
+target_link_libraries(fdisim_campaign
+  PUBLIC fdisim_runtime SQLite::SQLite3 Threads::Threads PRIVATE fdisim_options)
+
 # Figures of a run directory (gnuplot draws them from the CSVs).
 add_library(fdisim_plot STATIC
   plot/gnuplot_figure.cpp
@@ -69,9 +82,11 @@ add_executable(fdisim
   cli/mrac_design_command.cpp
   cli/mrac_plot_command.cpp
   cli/plot_command.cpp
+  cli/campaign_command.cpp
   cli/progress.cpp
   cli/sfdi_tune_command.cpp)
 target_link_libraries(fdisim PRIVATE fdisim_runtime fdisim_harness fdisim_plot fdisim_mrac fdisim_options CLI11::CLI11)
+target_link_libraries(fdisim PRIVATE fdisim_campaign)
 target_compile_definitions(fdisim PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Plugins (components/config/plugins.h) resolve fdisim's own symbols against the executable.
 set_target_properties(fdisim PROPERTIES ENABLE_EXPORTS ON)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "components/diagnoser_component.h"
 
+#include <chrono>
+
 #include <stdexcept>
 
 #include "components/topics.h"
@@ -85,7 +87,11 @@ void DiagnoserComponent::step(std::int64_t k) {
   }
 
   verdict_.signals.assign(diagnoser_->signal_names().size(), 0.0);
+  const auto t0 = std::chrono::steady_clock::now();
   diagnoser_->step(o, verdict_);
+  step_wall_ns_ += std::chrono::duration_cast<std::chrono::nanoseconds>(
+                       std::chrono::steady_clock::now() - t0).count();
+  ++steps_run_;
 
   diagnosis_msg_.fault_detected(verdict_.fault_detected);
   diagnosis_msg_.isolated_target(static_cast<std::int16_t>(verdict_.isolated));

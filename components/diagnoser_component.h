@@ -24,6 +24,10 @@ class DiagnoserComponent final : public runtime::Component {
   void step(std::int64_t k) override;
 
   const diagnosis::Diagnoser& diagnoser() const { return *diagnoser_; }
+  /// Wall time spent in the scheme's step() [ns] and the number of its steps (cost per step
+  /// for campaign reports). Timing only: never part of the record or the fingerprint.
+  std::int64_t step_wall_ns() const { return step_wall_ns_; }
+  std::int64_t steps_run() const { return steps_run_; }
 
  private:
   runtime::Input<msg::SensorReadings> readings_in_;
@@ -40,6 +44,8 @@ class DiagnoserComponent final : public runtime::Component {
   diagnosis::Verdict verdict_;
   msg::Diagnosis diagnosis_msg_;
   msg::Excitation excitation_msg_;
+  std::int64_t step_wall_ns_ = 0;
+  std::int64_t steps_run_ = 0;
 };
 
 }  // namespace fdisim::components

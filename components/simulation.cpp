@@ -5,6 +5,7 @@
 
 #include "components/assembly.h"
 #include "components/block_params.h"
+#include "components/diagnoser_component.h"
 #include "components/recorder_component.h"
 #include "components/runtime/in_process_runner.h"
 
@@ -19,9 +20,13 @@ RunResult run_in_process(const config::Scenario& s, const RunOptions& options) {
   runtime::InProcessRunner runner(result.run_id);
   const assembly::BuildContext context{result.trim, options.record_dir};
   components::RecorderComponent* recorder = nullptr;
+  std::vector<const components::DiagnoserComponent*> diagnosers;
   for (const std::string& name : assembly::component_names(s, options.with_recorder)) {
     auto component = assembly::make_component(s, context, name);
     if (name == "recorder") recorder = static_cast<components::RecorderComponent*>(component.get());
+    if (auto* d = dynamic_cast<components::DiagnoserComponent*>(component.get())) {
+      diagnosers.push_back(d);
+    }
     runner.add(std::move(component));
   }
   runner.prepare();
@@ -41,6 +46,9 @@ RunResult run_in_process(const config::Scenario& s, const RunOptions& options) {
 
   result.steps = last;
   result.fingerprint = runner.fingerprint();
+  for (const components::DiagnoserComponent* d : diagnosers) {
+    result.diagnoser_costs.push_back({d->name(), d->step_wall_ns(), d->steps_run()});
+  }
   if (recorder) {
     result.has_metrics = true;
     result.metrics = recorder->metrics();

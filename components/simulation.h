@@ -39,6 +39,13 @@ struct RunResult {
     record::FdiScorer scorer;
   };
   std::vector<DiagnoserScores> diagnosers;
+  /// Per diagnoser (scenario order): wall time in its step() [ns] and its steps. Timing only.
+  struct DiagnoserCost {
+    std::string name;
+    std::int64_t step_wall_ns = 0;
+    std::int64_t steps = 0;
+  };
+  std::vector<DiagnoserCost> diagnoser_costs;
 };
 
 /// Builds the scenario's components, wires them over the in-process bus and runs every step

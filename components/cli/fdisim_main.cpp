@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "components/cli/bench_modes.h"
+#include "components/cli/campaign_command.h"
 #include "components/cli/mrac_design_command.h"
 #include "components/cli/mrac_plot_command.h"
 #include "components/cli/plot_command.h"
@@ -187,6 +188,8 @@ int main(int argc, char** argv) {
   cli::add_mrac_design_command(app);
   cli::add_mrac_plot_command(app);
   cli::add_sfdi_tune_command(app);
+  CLI::App* campaign = cli::add_campaign_command(app);
+  CLI::App* report = cli::add_report_command(app);
   bool modes = false;
   int window = 256;
   bench->add_flag("--modes", modes, "Compare one process, launched over shared memory and over UDP, and a pipe");
@@ -211,6 +214,11 @@ int main(int argc, char** argv) {
     if (*plot) return cli::run_plot_command(plot_dir, false);
     if (*bench && modes) return cli::bench_modes(bench_scenario, repeat == 5 ? 3 : repeat, window);
     if (*bench) return bench_command(bench_scenario, repeat);
+    if (*campaign) return cli::run_campaign_command();
+    if (*report) return cli::run_report_command();
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "fdisim: %s\n", e.what());
+    return kExitBadInput;
   } catch (const BadInput& e) {
     std::fprintf(stderr, "fdisim: %s\n", e.what());
     return kExitBadInput;

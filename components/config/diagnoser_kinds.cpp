@@ -2,18 +2,36 @@
 #include "components/config/diagnoser_kinds.h"
 
 #include <algorithm>
+#include <deque>
+#include <mutex>
 #include <stdexcept>
 
 namespace fdisim::config {
 namespace {
 
-std::vector<DiagnoserKind>& registry() {
-  static std::vector<DiagnoserKind> kinds = [] {
+// A deque: find_diagnoser_kind() hands out pointers, which must survive a later registration
+// (a plugin loaded by another scenario, possibly on another thread of a campaign). The mutex
+// makes registration and look-up safe from several threads; entries are never removed.
+std::deque<DiagnoserKind>& registry() {
+  static std::deque<DiagnoserKind> kinds = [] {
     std::vector<DiagnoserKind> builtin;
     detail::add_builtin_diagnoser_kinds(builtin);
-    return builtin;
+    return std::deque<DiagnoserKind>(std::make_move_iterator(builtin.begin()),
+                                     std::make_move_iterator(builtin.end()));
   }();
   return kinds;
+}
+
+std::mutex& registry_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+const DiagnoserKind* find_locked(const std::string& kind) {
+  for (const DiagnoserKind& k : registry()) {
+    if (k.kind == kind) return &k;
+  }
+  return nullptr;
 }
 
 bool plain_name(const std::string& s) {
@@ -31,20 +49,20 @@ void register_diagnoser_kind(DiagnoserKind kind) {
                                 "': expected letters, digits, '_' or '-'");
   }
   if (!kind.make) throw std::invalid_argument("diagnoser kind '" + kind.kind + "': no make");
-  if (find_diagnoser_kind(kind.kind)) {
+  const std::lock_guard<std::mutex> lock(registry_mutex());
+  if (find_locked(kind.kind)) {
     throw std::invalid_argument("diagnoser kind '" + kind.kind + "' is already registered");
   }
   registry().push_back(std::move(kind));
 }
 
 const DiagnoserKind* find_diagnoser_kind(const std::string& kind) {
-  for (const DiagnoserKind& k : registry()) {
-    if (k.kind == kind) return &k;
-  }
-  return nullptr;
+  const std::lock_guard<std::mutex> lock(registry_mutex());
+  return find_locked(kind);
 }
 
 std::vector<std::string> diagnoser_kind_names() {
+  const std::lock_guard<std::mutex> lock(registry_mutex());
   std::vector<std::string> names;
   for (const DiagnoserKind& k : registry()) names.push_back(k.kind);
   std::sort(names.begin(), names.end());

@@ -179,6 +179,11 @@ struct Scenario {
 /// scenario's folder). Throws ConfigError with file, line, key and what was expected.
 Scenario load_scenario(const std::string& path);
 
+/// The same for scenario text (e.g. a resolved scenario kept in a campaign database); relative
+/// paths in it (plugins, diagnoser files) are taken from source_path's folder, and errors name
+/// source_path.
+Scenario load_scenario_text(const std::string& yaml, const std::string& source_path);
+
 /// Reads and validates an aircraft parameter file (deploy/aircraft/*.yaml).
 plant::AircraftParams load_aircraft(const std::string& path);
 

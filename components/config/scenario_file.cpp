@@ -764,8 +764,27 @@ void write_test_inputs(YAML::Emitter& out, const Scenario& s) {
 
 }  // namespace
 
+namespace {
+Scenario load_scenario_node(const YAML::Node& node, const std::string& path);
+}  // namespace
+
 Scenario load_scenario(const std::string& path) {
-  const YAML::Node node = read_yaml_file(path);
+  return load_scenario_node(read_yaml_file(path), path);
+}
+
+Scenario load_scenario_text(const std::string& yaml, const std::string& source_path) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source_path, e.mark.line + 1, e.mark.column + 1, "",
+                      "YAML syntax error: " + e.msg);
+  }
+  return load_scenario_node(node, source_path);
+}
+
+namespace {
+Scenario load_scenario_node(const YAML::Node& node, const std::string& path) {
   MapReader root = Value(node, node.Mark(), path, "").as_map();
   Scenario s;
   s.source_path = path;
@@ -793,6 +812,7 @@ Scenario load_scenario(const std::string& path) {
   root.finish();
   return s;
 }
+}  // namespace
 
 std::string to_yaml(const Scenario& s) {
   assert(s.dt_ns > 0 && kNsPerS % s.dt_ns == 0);  // base_rate_hz must be exact

@@ -62,6 +62,10 @@ void FdiScorer::add(std::int64_t t_ns, bool fault_detected, int isolated) {
   }
   const bool alarm = fault_detected || isolating;
   if (alarm && !previous_alarm_ && quiet) false_alarms_.push_back(t_ns);
+  if (quiet) {
+    ++quiet_steps_;
+    if (alarm) ++quiet_alarm_steps_;
+  }
   previous_alarm_ = alarm;
 }
 

@@ -50,6 +50,10 @@ class FdiScorer {
   const std::vector<FaultScore>& scores() const { return scores_; }
   const std::vector<std::int64_t>& false_alarm_times_ns() const { return false_alarms_; }
   const std::vector<std::string>& targets() const { return targets_; }
+  /// Steps added while no fault was active and none awaited its removal (the steps at which a
+  /// false alarm can be raised), and how many of them were in alarm (detection or isolation).
+  std::int64_t quiet_steps() const { return quiet_steps_; }
+  std::int64_t quiet_alarm_steps() const { return quiet_alarm_steps_; }
 
  private:
   bool in_window(std::size_t f, std::int64_t t_ns) const;
@@ -60,6 +64,8 @@ class FdiScorer {
   std::vector<FaultScore> scores_;
   std::vector<std::int64_t> false_alarms_;
   bool previous_alarm_ = false;
+  std::int64_t quiet_steps_ = 0;
+  std::int64_t quiet_alarm_steps_ = 0;
 };
 
 }  // namespace fdisim::record

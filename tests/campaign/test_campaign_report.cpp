@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "components/campaign/campaign_db.h"
+#include "components/campaign/campaign_report.h"
+#include "tests/support/temp_dir.h"
+
+using namespace fdisim;
+using fdisim::testing::TempDir;
+
+namespace {
+
+campaign::ResultRow result(int run, const std::string& diagnoser, const std::string& target,
+                           bool can_isolate, std::optional<double> detection,
+                           const std::string& isolated_as, std::optional<double> isolation) {
+  campaign::ResultRow r;
+  r.run = run;
+  r.diagnoser = diagnoser;
+  r.kind = diagnoser + "_kind";
+  r.fault_class = target == "p" ? "gyro" : "surface";
+  r.fault_kind = target == "p" ? "bias" : "stuck";
+  r.target = target;
+  r.magnitude = 1.0;
+  r.start_s = 10.0;
+  r.can_isolate = can_isolate;
+  r.detected = detection.has_value();
+  r.detection_delay_s = detection;
+  r.isolated_as = isolated_as;
+  r.isolation_delay_s = isolation;
+  r.isolation_correct = isolated_as == target;
+  return r;
+}
+
+campaign::RunRow run_row(int index, const std::string& fault_class, const std::string& status = "ok") {
+  return {index, static_cast<std::uint64_t>(100 + index), fault_class, status,
+          status == "ok" ? "" : "boom", 0.5, "name: x\n", status == "ok" ? "00000000000000aa" : ""};
+}
+
+}  // namespace
+
+TEST_CASE("campaign report: quantiles are nearest-rank", "[campaign]") {
+  const std::vector<double> v{1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  CHECK(*campaign::quantile(v, 0.5) == 5);
+  CHECK(*campaign::quantile(v, 0.95) == 10);
+  CHECK(*campaign::quantile(v, 0.0) == 1);
+  CHECK_FALSE(campaign::quantile({}, 0.5));
+}
+
+TEST_CASE("campaign report: rates, delays, n/a and false alarms of a tiny database", "[campaign]") {
+  TempDir dir("campaign-report");
+  campaign::Database db((dir.path / "db.sqlite").string());
+  db.bind_campaign({"tiny", "0123456789abcdef", "base.yaml", 5, 1});
+  // surface class: A detects 2 of 2 (1 s, 3 s) and isolates 1 correctly; B (sensors only) detects 1.
+  db.write_run(run_row(0, "surface"),
+               {result(0, "A", "rudder", true, 1.0, "rudder", 2.0),
+                result(0, "B", "rudder", false, 0.5, "p", 0.6)},
+               {{0, "A", 0, 10.0}, {0, "B", 1, 10.0}});
+  db.write_run(run_row(1, "surface"),
+               {result(1, "A", "rudder", true, 3.0, "aileron", 4.0),
+                result(1, "B", "rudder", false, std::nullopt, "", std::nullopt)},
+               {{1, "A", 0, 10.0}, {1, "B", 0, 10.0}});
+  // gyro class: A cannot isolate p; B isolates it.
+  db.write_run(run_row(2, "gyro"),
+               {result(2, "A", "p", false, std::nullopt, "", std::nullopt),
+                result(2, "B", "p", true, 0.25, "p", 0.25)},
+               {{2, "A", 0, 10.0}, {2, "B", 0, 10.0}});
+  // fault-free: 36 s, A raises 1 false alarm.
+  db.write_run(run_row(3, "fault-free"), {}, {{3, "A", 1, 36.0, 18.0}, {3, "B", 0, 36.0, 0.0}});
+  db.write_run(run_row(4, "gyro", "failed"), {}, {});
+  db.write_run(run_row(5, "fault-free"), {}, {}, {{"A", "A_kind", 3000, 10}, {"B", "B_kind", 500, 10}});
+  db.write_run(run_row(6, "fault-free"), {}, {}, {{"A", "A_kind", 1000, 10}});
+
+  const campaign::Report r = campaign::build_report(db);
+  CHECK(r.runs == 7);
+  CHECK(r.failed == 1);
+  REQUIRE(r.diagnosers == std::vector<std::string>{"A", "B"});
+  REQUIRE(r.classes == std::vector<std::string>{"fault-free", "gyro", "surface"});
+  const campaign::Cell& a_surface = r.cell("surface", "A");
+  CHECK(a_surface.faults == 2);
+  CHECK(a_surface.detected == 2);
+  CHECK(a_surface.isolable == 2);
+  CHECK(a_surface.isolated_correctly == 1);
+  CHECK(a_surface.detection_delays_s == std::vector<double>{1.0, 3.0});
+  CHECK(r.cell("gyro", "A").isolable == 0);
+  CHECK(r.cell("fault-free", "A").false_alarms == 1);
+  CHECK(r.cell("fault-free", "A").fault_free_s == 36.0);
+
+  const std::string md = campaign::write_report(r, (dir.path / "out").string(), false);
+  CHECK(std::filesystem::exists(dir.path / "out" / "report.md"));
+  // Detection: A 100% (2/2) on the surface class, B 50% (1/2).
+  CHECK(md.find("| surface | 100% (2/2) | 50% (1/2) |") != std::string::npos);
+  // Isolation: B cannot isolate the rudder (n/a, not 0), A cannot isolate p.
+  CHECK(md.find("| surface | 50% (1/2) | n/a |") != std::string::npos);
+  CHECK(md.find("| gyro | n/a | 100% (1/1) |") != std::string::npos);
+  // Delays median / p95 / max.
+  CHECK(md.find("| surface | A | 2 | 1.00 / 3.00 / 3.00 | 2.00 / 2.00 / 2.00 |") != std::string::npos);
+  // False alarms: A 1 in 36 s fault-free + 0 in 30 s of the others = 1 per 66 s = 54.5 per hour.
+  // A was in alarm 18 s of those 66 s (27%), 50% of the fault-free run.
+  CHECK(md.find("| fault-free | 100.0 (1 in 0.01 h; 50% in alarm) |") != std::string::npos);
+  CHECK(md.find("| **all** | 54.5 (1 in 0.02 h; 27% in alarm) |") != std::string::npos);
+  // Cost: A (3000 + 1000) / 20 = 200 ns per step.
+  CHECK(md.find("| A | A_kind | 20 | 200 |") != std::string::npos);
+  CHECK(md.find("| 4 | boom |") != std::string::npos);
+}
+
+TEST_CASE("campaign report: draws the figures with gnuplot", "[campaign]") {
+  TempDir dir("campaign-report");
+  campaign::Database db((dir.path / "db.sqlite").string());
+  db.bind_campaign({"tiny", "0123456789abcdef", "base.yaml", 1, 1});
+  db.write_run(run_row(0, "surface"), {result(0, "A", "rudder", true, 1.0, "rudder", 2.0)},
+               {{0, "A", 0, 10.0}});
+  campaign::write_report(campaign::build_report(db), (dir.path / "out").string(), true);
+  for (const char* png : {"detection.png", "isolation.png", "delays.png"}) {
+    CHECK(std::filesystem::file_size(dir.path / "out" / png) > 1000);
+  }
+}
