@@ -16,6 +16,8 @@ packages=(
   libcli11-dev             # command-line parsing (subcommands, --help)
   nlohmann-json3-dev       # manifest.json / summary.json
   gnuplot-nox              # `fdisim plot`: PNG figures drawn from the run's CSVs
+  libsqlite3-dev           # `fdisim campaign`: the results database (docs/CAMPAIGNS.md)
+  sqlite3                  # querying campaign databases by hand (docs/CAMPAIGNS.md)
 )
 
 missing=()

@@ -20,7 +20,7 @@ CREATE TABLE IF NOT EXISTS results (
   run INTEGER NOT NULL REFERENCES runs(idx), fault INTEGER NOT NULL, diagnoser TEXT NOT NULL,
   kind TEXT NOT NULL, fault_class TEXT NOT NULL, fault_kind TEXT NOT NULL, target TEXT NOT NULL,
   magnitude REAL NOT NULL, start_s REAL NOT NULL, end_s REAL, can_isolate INTEGER NOT NULL,
-  detected INTEGER NOT NULL, detection_delay_s REAL, isolation_delay_s REAL,
+  detected INTEGER NOT NULL, alarm_at_start INTEGER NOT NULL, detection_delay_s REAL, isolation_delay_s REAL,
   isolated_as TEXT NOT NULL, isolation_correct INTEGER NOT NULL, removal_delay_s REAL,
   PRIMARY KEY (run, fault, diagnoser));
 CREATE TABLE IF NOT EXISTS false_alarms (
@@ -123,13 +123,13 @@ class Transaction {
 void insert_results(sqlite3* db, const std::vector<ResultRow>& results) {
   Statement s(db,
               "INSERT INTO results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, "
-              "?14, ?15, ?16, ?17)");
+              "?14, ?15, ?16, ?17, ?18)");
   for (const ResultRow& r : results) {
     s.bind(1, r.run).bind(2, r.fault).bind(3, r.diagnoser).bind(4, r.kind).bind(5, r.fault_class);
     s.bind(6, r.fault_kind).bind(7, r.target).bind(8, r.magnitude).bind(9, r.start_s).bind(10, r.end_s);
-    s.bind(11, r.can_isolate).bind(12, r.detected).bind(13, r.detection_delay_s);
-    s.bind(14, r.isolation_delay_s).bind(15, r.isolated_as).bind(16, r.isolation_correct);
-    s.bind(17, r.removal_delay_s);
+    s.bind(11, r.can_isolate).bind(12, r.detected).bind(13, r.alarm_at_start);
+    s.bind(14, r.detection_delay_s).bind(15, r.isolation_delay_s).bind(16, r.isolated_as);
+    s.bind(17, r.isolation_correct).bind(18, r.removal_delay_s);
     s.run();
   }
 }
@@ -258,11 +258,12 @@ std::vector<ResultRow> Database::results() const {
     r.end_s = s.optional_real(9);
     r.can_isolate = s.integer(10) != 0;
     r.detected = s.integer(11) != 0;
-    r.detection_delay_s = s.optional_real(12);
-    r.isolation_delay_s = s.optional_real(13);
-    r.isolated_as = s.text(14);
-    r.isolation_correct = s.integer(15) != 0;
-    r.removal_delay_s = s.optional_real(16);
+    r.alarm_at_start = s.integer(12) != 0;
+    r.detection_delay_s = s.optional_real(13);
+    r.isolation_delay_s = s.optional_real(14);
+    r.isolated_as = s.text(15);
+    r.isolation_correct = s.integer(16) != 0;
+    r.removal_delay_s = s.optional_real(17);
     rows.push_back(std::move(r));
   }
   return rows;

@@ -28,6 +28,9 @@ struct ResultRow {
   std::optional<double> end_s;
   bool can_isolate = false;      ///< target is one of the diagnoser's target_names
   bool detected = false;
+  /// Detected at the scheme's first step at or after the fault's start: its alarm was (in
+  /// all likelihood) already up when the fault began.
+  bool alarm_at_start = false;
   std::optional<double> detection_delay_s;
   std::optional<double> isolation_delay_s;
   std::string isolated_as;

@@ -160,6 +160,7 @@ Report build_report(const Database& db) {
     ++c.faults;
     if (row.detected) {
       ++c.detected;
+      if (row.alarm_at_start) ++c.detected_at_start;
       c.detection_delays_s.push_back(*row.detection_delay_s);
     }
     if (row.can_isolate) {
@@ -194,7 +195,8 @@ std::string report_markdown(const Report& r, bool with_figures) {
   md << "Definitions: README \"Scoring\" and docs/CAMPAIGNS.md. Rates count the faults of the class "
         "(one per run); delays are median / p95 / max in seconds over the detected (resp. correctly "
         "isolated) faults; `n/a`: the scheme cannot isolate the class's targets (not in its "
-        "target_names); `-`: no data.\n\n";
+        "target_names); `-`: no data. \"k at start\": k of the detections came at the scheme's first "
+        "step after the fault began, i.e. its alarm was already up (see the false alarm table).\n\n";
 
   md << "## Detection rate\n\n| fault class |";
   for (const std::string& d : r.diagnosers) md << " " << d << " |";
@@ -205,7 +207,9 @@ std::string report_markdown(const Report& r, bool with_figures) {
     md << "| " << c << " |";
     for (const std::string& d : r.diagnosers) {
       const Cell& cell = r.cell(c, d);
-      md << " " << percent(cell.detected, cell.faults) << " |";
+      md << " " << percent(cell.detected, cell.faults);
+      if (cell.detected_at_start > 0) md << ", " << cell.detected_at_start << " at start";
+      md << " |";
     }
     md << "\n";
   }

@@ -16,6 +16,7 @@ struct Cell {
   std::string fault_class;
   int faults = 0;                ///< scored faults (runs) behind the cell
   int detected = 0;
+  int detected_at_start = 0;     ///< detections with delay 0: the alarm was up when the fault began
   int isolable = 0;              ///< faults whose target the scheme can isolate
   int isolated_correctly = 0;
   std::vector<double> detection_delays_s;  ///< of the detected faults, ascending

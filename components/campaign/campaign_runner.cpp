@@ -81,6 +81,7 @@ RunRows rows_of(const DrawnRun& drawn, const RunResult& result) {
   for (const RunResult::DiagnoserScores& d : result.diagnosers) {
     const record::FdiScorer& scorer = d.scorer;
     const std::vector<std::string>& targets = scorer.targets();
+    const std::int64_t period_ns = step_period_ns(drawn.scenario, d.name);
     for (std::size_t f = 0; f < scorer.faults().size(); ++f) {
       const record::ScoredFault& fault = scorer.faults()[f];
       const record::FaultScore& score = scorer.scores()[f];
@@ -98,6 +99,7 @@ RunRows rows_of(const DrawnRun& drawn, const RunResult& result) {
       r.can_isolate = std::find(targets.begin(), targets.end(), fault.target) != targets.end();
       r.detected = score.detection_delay_ns.has_value();
       if (score.detection_delay_ns) r.detection_delay_s = seconds(*score.detection_delay_ns);
+      r.alarm_at_start = score.detection_delay_ns && *score.detection_delay_ns < period_ns;
       if (score.isolation_delay_ns) r.isolation_delay_s = seconds(*score.isolation_delay_ns);
       r.isolated_as = score.isolated_as;
       r.isolation_correct = !score.isolated_as.empty() && score.isolated_as == fault.target;
@@ -106,7 +108,6 @@ RunRows rows_of(const DrawnRun& drawn, const RunResult& result) {
     }
     // Fault-free time: the diagnoser's steps at which a false alarm could be raised (no fault
     // active, none awaiting removal), each standing for one diagnoser period.
-    const std::int64_t period_ns = step_period_ns(drawn.scenario, d.name);
     FalseAlarmRow fa;
     fa.run = drawn.index;
     fa.diagnoser = d.name;

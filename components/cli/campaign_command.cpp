@@ -83,7 +83,7 @@ CLI::App* add_campaign_command(CLI::App& app) {
   g_campaign->add_flag("-q,--quiet", g_args.quiet, "No progress and no summary line");
   g_merge = g_campaign->add_subcommand("merge", "Union shard databases of one campaign into OUT");
   g_merge->add_option("out", g_args.merge_out, "Database to write (created if absent)")->required();
-  g_merge->add_option("parts", g_args.merge_parts, "Shard databases")->required();
+  g_merge->add_option("parts", g_args.merge_parts, "Shard databases")->required()->check(CLI::ExistingFile);
   return g_campaign;
 }
 

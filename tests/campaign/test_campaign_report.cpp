@@ -28,6 +28,7 @@ campaign::ResultRow result(int run, const std::string& diagnoser, const std::str
   r.can_isolate = can_isolate;
   r.detected = detection.has_value();
   r.detection_delay_s = detection;
+  r.alarm_at_start = detection && *detection == 0.0;
   r.isolated_as = isolated_as;
   r.isolation_delay_s = isolation;
   r.isolation_correct = isolated_as == target;
@@ -56,7 +57,7 @@ TEST_CASE("campaign report: rates, delays, n/a and false alarms of a tiny databa
   // surface class: A detects 2 of 2 (1 s, 3 s) and isolates 1 correctly; B (sensors only) detects 1.
   db.write_run(run_row(0, "surface"),
                {result(0, "A", "rudder", true, 1.0, "rudder", 2.0),
-                result(0, "B", "rudder", false, 0.5, "p", 0.6)},
+                result(0, "B", "rudder", false, 0.0, "p", 0.6)},
                {{0, "A", 0, 10.0}, {0, "B", 1, 10.0}});
   db.write_run(run_row(1, "surface"),
                {result(1, "A", "rudder", true, 3.0, "aileron", 4.0),
@@ -90,8 +91,8 @@ TEST_CASE("campaign report: rates, delays, n/a and false alarms of a tiny databa
 
   const std::string md = campaign::write_report(r, (dir.path / "out").string(), false);
   CHECK(std::filesystem::exists(dir.path / "out" / "report.md"));
-  // Detection: A 100% (2/2) on the surface class, B 50% (1/2).
-  CHECK(md.find("| surface | 100% (2/2) | 50% (1/2) |") != std::string::npos);
+  // Detection: A 100% (2/2) on the surface class, B 50% (1/2), already in alarm at the start.
+  CHECK(md.find("| surface | 100% (2/2) | 50% (1/2), 1 at start |") != std::string::npos);
   // Isolation: B cannot isolate the rudder (n/a, not 0), A cannot isolate p.
   CHECK(md.find("| surface | 50% (1/2) | n/a |") != std::string::npos);
   CHECK(md.find("| gyro | n/a | 100% (1/1) |") != std::string::npos);

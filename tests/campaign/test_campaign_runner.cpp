@@ -177,6 +177,7 @@ TEST_CASE("campaign database: content of a run and its replay", "[campaign]") {
       CHECK(r.magnitude <= 10.0);
     }
     CHECK(r.detected == r.detection_delay_s.has_value());
+    CHECK(r.alarm_at_start == (r.detected && *r.detection_delay_s < 0.02));
     CHECK(r.isolation_correct == (!r.isolated_as.empty() && r.isolated_as == r.target));
   }
   (void)sensor_rows;

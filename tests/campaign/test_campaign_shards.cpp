@@ -35,7 +35,7 @@ std::string reproducible(const campaign::Database& db) {
     text += std::to_string(r.run) + "|" + std::to_string(r.fault) + "|" + r.diagnoser + "|" + r.kind +
             "|" + r.fault_class + "|" + r.fault_kind + "|" + r.target + "|" + std::to_string(r.magnitude) +
             "|" + std::to_string(r.start_s) + "|" + opt(r.end_s) + "|" + std::to_string(r.can_isolate) +
-            "|" + std::to_string(r.detected) + "|" + opt(r.detection_delay_s) + "|" +
+            "|" + std::to_string(r.detected) + "|" + std::to_string(r.alarm_at_start) + "|" + opt(r.detection_delay_s) + "|" +
             opt(r.isolation_delay_s) + "|" + r.isolated_as + "|" + std::to_string(r.isolation_correct) +
             "|" + opt(r.removal_delay_s) + "\n";
   }
