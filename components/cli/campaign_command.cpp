@@ -90,15 +90,17 @@ CLI::App* add_campaign_command(CLI::App& app) {
 int run_campaign_command() {
   if (*g_merge) return merge_command();
   if (g_args.file.empty()) throw std::invalid_argument("campaign: a campaign FILE is required (see --help)");
+  // Installed first: a Ctrl-C while the campaign file is read (a few seconds on a loaded
+  // machine) must stop the command too, also when the shell started it with SIGINT ignored.
+  g_interrupted = false;
+  std::signal(SIGINT, on_sigint);
   campaign::RunnerOptions options;
   parse_shard(g_args.shard, options.shard_index, options.shard_count);
   options.jobs = g_args.jobs;
   campaign::Campaign c = campaign::load_campaign(g_args.file);  // ConfigError: bad input
   const std::string db_path = g_args.db.empty() ? c.name + ".sqlite" : g_args.db;
   campaign::Database db(db_path);
-
-  g_interrupted = false;
-  std::signal(SIGINT, on_sigint);
+  if (g_interrupted) return 130;
   options.stop = &g_interrupted;
   Progress progress("campaign " + c.name, g_args.quiet);
   options.progress = [&](int done, int total) { progress.update(done, total); };
