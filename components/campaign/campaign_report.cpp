@@ -107,6 +107,21 @@ double median_detection(const Cell& c) {
   return c.detection_delays_s.empty() ? NAN : *quantile(c.detection_delays_s, 0.5);
 }
 
+// A table with one row per fault class and one column per scheme; cell(class, scheme) gives the text.
+template <class CellText>
+void class_table(std::ostringstream& md, const Report& r, CellText cell) {
+  md << "| fault class |";
+  for (const std::string& d : r.diagnosers) md << " " << d << " |";
+  md << "\n| --- |";
+  for (std::size_t i = 0; i < r.diagnosers.size(); ++i) md << " --- |";
+  md << "\n";
+  for (const std::string& c : r.classes) {
+    md << "| " << c << " |";
+    for (const std::string& d : r.diagnosers) md << " " << cell(c, d) << " |";
+    md << "\n";
+  }
+}
+
 }  // namespace
 
 std::optional<double> quantile(const std::vector<double>& v, double q) {
@@ -198,31 +213,15 @@ std::string report_markdown(const Report& r, bool with_figures) {
         "target_names); `-`: no data. \"k at start\": k of the detections came at the scheme's first "
         "step after the fault began, i.e. its alarm was already up (see the false alarm table).\n\n";
 
-  md << "## Detection rate\n\n| fault class |";
-  for (const std::string& d : r.diagnosers) md << " " << d << " |";
-  md << "\n| --- |";
-  for (std::size_t i = 0; i < r.diagnosers.size(); ++i) md << " --- |";
-  md << "\n";
-  for (const std::string& c : r.classes) {
-    md << "| " << c << " |";
-    for (const std::string& d : r.diagnosers) {
-      const Cell& cell = r.cell(c, d);
-      md << " " << percent(cell.detected, cell.faults);
-      if (cell.detected_at_start > 0) md << ", " << cell.detected_at_start << " at start";
-      md << " |";
-    }
-    md << "\n";
-  }
-  md << "\n## Correct isolation rate\n\n| fault class |";
-  for (const std::string& d : r.diagnosers) md << " " << d << " |";
-  md << "\n| --- |";
-  for (std::size_t i = 0; i < r.diagnosers.size(); ++i) md << " --- |";
-  md << "\n";
-  for (const std::string& c : r.classes) {
-    md << "| " << c << " |";
-    for (const std::string& d : r.diagnosers) md << " " << isolation_text(r.cell(c, d)) << " |";
-    md << "\n";
-  }
+  md << "## Detection rate\n\n";
+  class_table(md, r, [&](const std::string& c, const std::string& d) {
+    const Cell& cell = r.cell(c, d);
+    std::string text = percent(cell.detected, cell.faults);
+    if (cell.detected_at_start > 0) text += ", " + std::to_string(cell.detected_at_start) + " at start";
+    return text;
+  });
+  md << "\n## Correct isolation rate\n\n";
+  class_table(md, r, [&](const std::string& c, const std::string& d) { return isolation_text(r.cell(c, d)); });
   md << "\n## Delays [s]: detection and correct isolation (median / p95 / max)\n\n"
         "| fault class | scheme | runs | detection | isolation |\n| --- | --- | --- | --- | --- |\n";
   for (const std::string& c : r.classes) {
@@ -236,28 +235,20 @@ std::string report_markdown(const Report& r, bool with_figures) {
   md << "\n## False alarms per hour of fault-free flight\n\nFault-free flight: the diagnoser steps "
         "with no fault active and none awaiting its removal, in the runs of the class (before the "
         "fault; fault-free runs whole). A false alarm is an alarm onset there; an alarm that stays "
-        "raised counts once, so the share of that time spent in alarm is given too.\n\n| fault class |";
-  for (const std::string& d : r.diagnosers) md << " " << d << " |";
-  md << "\n| --- |";
-  for (std::size_t i = 0; i < r.diagnosers.size(); ++i) md << " --- |";
-  md << "\n";
+        "raised counts once, so the share of that time spent in alarm is given too.\n\n";
   struct Total {
     int count = 0;
     double seconds = 0.0;
     double alarm_s = 0.0;
   };
   std::map<std::string, Total> total;
-  for (const std::string& c : r.classes) {
-    md << "| " << c << " |";
-    for (const std::string& d : r.diagnosers) {
-      const Cell& cell = r.cell(c, d);
-      total[d].count += cell.false_alarms;
-      total[d].seconds += cell.fault_free_s;
-      total[d].alarm_s += cell.alarm_s;
-      md << " " << fa_rate(cell.false_alarms, cell.fault_free_s, cell.alarm_s) << " |";
-    }
-    md << "\n";
-  }
+  class_table(md, r, [&](const std::string& c, const std::string& d) {
+    const Cell& cell = r.cell(c, d);
+    total[d].count += cell.false_alarms;
+    total[d].seconds += cell.fault_free_s;
+    total[d].alarm_s += cell.alarm_s;
+    return fa_rate(cell.false_alarms, cell.fault_free_s, cell.alarm_s);
+  });
   md << "| **all** |";
   for (const std::string& d : r.diagnosers) {
     md << " " << fa_rate(total[d].count, total[d].seconds, total[d].alarm_s) << " |";
