@@ -43,3 +43,4 @@ add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BI
   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/install_consumer
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run_test.cmake)
 set_tests_properties(install_consumer PROPERTIES LABELS e2e)
+add_subdirectory(campaign)
