@@ -6,6 +6,8 @@ add_library(fdisim_config STATIC
   config/aircraft_file.cpp
   config/scenario_file.cpp
   config/diagnosers_file.cpp
+  config/diagnoser_changes_file.cpp
+  runtime/membership.cpp
   config/diagnoser_kinds.cpp
   config/diagnoser_builtin_kinds.cpp
   config/plugins.cpp
@@ -92,7 +94,7 @@ target_link_libraries(fdisim_dds
   PUBLIC fdisim_runtime fdisim_msgs_pubsub fdisim_run_control_pubsub fastrtps
   PRIVATE fdisim_options nlohmann_json::nlohmann_json CLI11::CLI11)
 
-target_sources(fdisim PRIVATE cli/bench_modes.cpp)
+target_sources(fdisim PRIVATE cli/bench_modes.cpp cli/ctl_command.cpp)
 target_link_libraries(fdisim PRIVATE fdisim_dds)
 
 # One executable per deployable component (thin mains over run_component_process).

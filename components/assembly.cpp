@@ -103,7 +103,9 @@ std::unique_ptr<runtime::Component> make_recorder(const config::Scenario& s,
     p.diagnosers.push_back({"mrac", "mrac", {}, make_mrac(s, context.trim)->signal_names()});
   }
   p.faults = scored_faults(s);
-  return std::make_unique<components::RecorderComponent>(p, s.recorder.rate_divider);
+  auto recorder = std::make_unique<components::RecorderComponent>(p, s.recorder.rate_divider);
+  recorder->set_membership(context.membership);
+  return recorder;
 }
 
 }  // namespace
@@ -119,15 +121,20 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
                                 "' (it runs: " + list + ")");
   }
   if (name == "plant") {
-    return std::make_unique<components::PlantComponent>(setup::plant_params(s, context.trim), 1,
-                                                        setup::fault_schedule_params(s),
-                                                        excitation_sources(s), mrac_surfaces(s),
-                                                        s.test_inputs, s.dt_ns);
+    auto plant = std::make_unique<components::PlantComponent>(setup::plant_params(s, context.trim), 1,
+                                                              setup::fault_schedule_params(s),
+                                                              excitation_sources(s), mrac_surfaces(s),
+                                                              s.test_inputs, s.dt_ns);
+    plant->set_membership(context.membership);
+    return plant;
   }
   if (const config::DiagnoserSpec* d = find_diagnoser(s, name)) {
-    return std::make_unique<components::DiagnoserComponent>(
+    auto diagnoser = std::make_unique<components::DiagnoserComponent>(
         d->name, d->rate_divider, s.dt_ns, config::make_diagnoser(s, *d, context.trim),
         config::find_diagnoser_kind(d->kind)->excites);
+    // The scenario and the spec outlive the component (both belong to the run).
+    diagnoser->set_factory([&s, d, trim = context.trim] { return config::make_diagnoser(s, *d, trim); });
+    return diagnoser;
   }
   if (name == "sensors") {
     return std::make_unique<components::SensorsComponent>(setup::sensor_params(s),

@@ -8,6 +8,7 @@
 #include "components/config/scenario.h"
 #include "components/record/fdi_scoring.h"
 #include "components/runtime/component.h"
+#include "components/runtime/membership.h"
 #include "plant/trim.h"
 
 // Which components a scenario runs and how each is built. The in-process runner and every
@@ -18,6 +19,9 @@ namespace fdisim::assembly {
 struct BuildContext {
   plant::TrimPoint trim;   ///< setup::trim_for(scenario), computed once by the caller
   std::string record_dir;  ///< recorder output folder; empty: the recorder writes no files
+  /// Who takes part when, and which diagnoser is active (config::membership_of); it must
+  /// outlive the components. nullptr: every diagnoser always, every excitation applied.
+  const runtime::Membership* membership = nullptr;
 };
 
 /// Names of the components the scenario runs (the recorder only when `with_recorder` and the

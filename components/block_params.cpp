@@ -189,6 +189,14 @@ control::Autopilot::Params autopilot_params(const config::Scenario& s,
   return control::autopilot_params_at_trim(s.aircraft, trim, s.autopilot.reference, dt_s);
 }
 
-std::uint64_t run_id_for(const config::Scenario& s) { return runtime::fnv1a64(config::to_yaml(s)); }
+// Without the diagnoser changes: the live changes of a launched run are written into its
+// resolved scenario, and its replay must stamp the same run id on every sample (the digests
+// hash it), so a schedule of changes never enters the id.
+std::uint64_t run_id_for(const config::Scenario& s) {
+  if (s.diagnoser_changes.empty()) return runtime::fnv1a64(config::to_yaml(s));
+  config::Scenario without = s;
+  without.diagnoser_changes.clear();
+  return runtime::fnv1a64(config::to_yaml(without));
+}
 
 }  // namespace fdisim::setup

@@ -56,6 +56,13 @@ void DiagnoserComponent::connect(runtime::Ports& ports) {
   if (excites_) excitation_out_ = ports.output<msg::Excitation>(topics::excitation(name()));
 }
 
+void DiagnoserComponent::rejoin(std::int64_t k) {
+  if (!factory_) {
+    throw std::logic_error(name() + ": rejoins at step " + std::to_string(k) + " but has no factory");
+  }
+  diagnoser_ = factory_();
+}
+
 void DiagnoserComponent::step(std::int64_t k) {
   const msg::SensorReadings* readings = readings_in_.at(k);
   if (!readings) throw std::logic_error(name() + ": no sensor_readings for step " + std::to_string(k));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -20,8 +21,14 @@ class DiagnoserComponent final : public runtime::Component {
   DiagnoserComponent(std::string name, int rate_divider, std::int64_t base_dt_ns,
                      std::unique_ptr<diagnosis::Diagnoser> diagnoser, bool excites);
 
+  /// Builds the scheme afresh (from the scenario), for a diagnoser that is removed and added
+  /// again: it rejoins from its initial state.
+  using Factory = std::function<std::unique_ptr<diagnosis::Diagnoser>()>;
+  void set_factory(Factory factory) { factory_ = std::move(factory); }
+
   void connect(runtime::Ports& ports) override;
   void step(std::int64_t k) override;
+  void rejoin(std::int64_t k) override;
 
   const diagnosis::Diagnoser& diagnoser() const { return *diagnoser_; }
 
@@ -34,6 +41,7 @@ class DiagnoserComponent final : public runtime::Component {
   runtime::Output<msg::Excitation> excitation_out_;
 
   std::unique_ptr<diagnosis::Diagnoser> diagnoser_;
+  Factory factory_;
   bool excites_;
   std::int64_t dt_ns_ = 0;
   diagnosis::Observation observation_;

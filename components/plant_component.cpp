@@ -61,8 +61,12 @@ void PlantComponent::step(std::int64_t k) {
   }
   applied_ = held_;
   if (k > 0) {
-    for (const auto& input : excitations_in_) {
-      const msg::Excitation* e = input.at(k);
+    for (std::size_t i = 0; i < excitations_in_.size(); ++i) {
+      const msg::Excitation* e = excitations_in_[i].at(k);
+      if (e && membership_ &&
+          membership_->active_at(static_cast<std::int64_t>(e->header().step())) != excitation_sources_[i]) {
+        continue;  // a shadow diagnoser's excitation
+      }
       if (e && e->surface() >= 0 && e->surface() < applied_.command_rad.size()) {
         applied_.command_rad[e->surface()] += e->value_rad();
       }

@@ -6,6 +6,7 @@
 
 #include "components/config/scenario.h"
 #include "components/runtime/component.h"
+#include "components/runtime/membership.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
 #include "plant/aircraft_plant.h"
@@ -32,10 +33,15 @@ class PlantComponent final : public runtime::Component {
                  std::vector<int> mrac_surfaces = {},
                  std::vector<config::TestInputSpec> test_inputs = {}, std::int64_t dt_ns = 0);
 
+  /// With a membership, an excitation sample of step s is applied only when its diagnoser is
+  /// the active one at s: a shadow diagnoser's test signal never reaches the aircraft.
+  void set_membership(const runtime::Membership* membership) { membership_ = membership; }
+
   void connect(runtime::Ports& ports) override;
   void step(std::int64_t k) override;
 
  private:
+  const runtime::Membership* membership_ = nullptr;
   runtime::Input<msg::ActuatorCommands> commands_in_;
   runtime::Input<msg::ActuatorCommands> mrac_in_;
   std::vector<runtime::Input<msg::Excitation>> excitations_in_;

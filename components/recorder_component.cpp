@@ -113,6 +113,7 @@ void RecorderComponent::record_diagnoses(std::int64_t k, std::int64_t t_ns) {
   for (std::size_t i = 0; i < diagnoses_in_.size(); ++i) {
     const msg::Diagnosis* d = diagnoses_in_[i].at(k);
     if (!d || static_cast<std::int64_t>(d->header().step()) != k) continue;  // not a step of its own
+    if (membership_ && k > 0 && membership_->joins_at(params_.diagnosers[i].name, k)) scorers_[i].rejoin();
     scorers_[i].add(t_ns, d->fault_detected(), d->isolated_target());
     if (CsvWriter* csv = diagnosis_csvs_[i].get()) {
       csv->begin_row(t_ns, k);

@@ -9,6 +9,7 @@
 #include "components/record/fdi_scoring.h"
 #include "components/record/flight_metrics.h"
 #include "components/runtime/component.h"
+#include "components/runtime/membership.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
 
@@ -50,6 +51,10 @@ class RecorderComponent final : public runtime::Component {
 
   RecorderComponent(Params params, int rate_divider);
 
+  /// With a membership, a diagnoser that joins again after an absence starts a new alarm run
+  /// in its scorer (its CSV has rows only at the steps it ran: the sample of its own step).
+  void set_membership(const runtime::Membership* membership) { membership_ = membership; }
+
   void connect(runtime::Ports& ports) override;
   void step(std::int64_t k) override;
   void finish() override;
@@ -77,6 +82,7 @@ class RecorderComponent final : public runtime::Component {
   void record_diagnoses(std::int64_t k, std::int64_t t_ns);
 
   Params params_;
+  const runtime::Membership* membership_ = nullptr;
   int record_divider_;
   std::unique_ptr<record::CsvWriter> state_csv_, surfaces_csv_, commands_csv_, readings_csv_,
       faults_csv_, redundant_csv_, sensor_faults_csv_, events_csv_, wind_csv_;

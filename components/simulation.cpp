@@ -5,6 +5,7 @@
 
 #include "components/assembly.h"
 #include "components/block_params.h"
+#include "components/config/diagnoser_changes.h"
 #include "components/recorder_component.h"
 #include "components/runtime/in_process_runner.h"
 
@@ -17,7 +18,9 @@ RunResult run_in_process(const config::Scenario& s, const RunOptions& options) {
   result.trim = setup::trim_for(s);
 
   runtime::InProcessRunner runner(result.run_id);
-  const assembly::BuildContext context{result.trim, options.record_dir};
+  const runtime::Membership membership = config::membership_of(s);
+  runner.set_membership(&membership);
+  const assembly::BuildContext context{result.trim, options.record_dir, &membership};
   components::RecorderComponent* recorder = nullptr;
   for (const std::string& name : assembly::component_names(s, options.with_recorder)) {
     auto component = assembly::make_component(s, context, name);
@@ -45,9 +48,11 @@ RunResult run_in_process(const config::Scenario& s, const RunOptions& options) {
     result.has_metrics = true;
     result.metrics = recorder->metrics();
     for (std::size_t i = 0; i < s.diagnosers.size(); ++i) {
-      result.diagnosers.push_back({s.diagnosers[i].name, s.diagnosers[i].kind, recorder->scores()[i]});
+      result.diagnosers.push_back({s.diagnosers[i].name, s.diagnosers[i].kind, recorder->scores()[i],
+                                   membership.intervals(s.diagnosers[i].name)});
     }
   }
+  result.diagnoser_changes = membership.changes();
   return result;
 }
 

@@ -9,6 +9,7 @@
 #include "components/config/scenario.h"
 #include "components/record/fdi_scoring.h"
 #include "components/record/flight_metrics.h"
+#include "components/runtime/membership.h"
 #include "plant/trim.h"
 
 namespace fdisim {
@@ -37,7 +38,12 @@ struct RunResult {
     std::string name;
     std::string kind;
     record::FdiScorer scorer;
+    /// Base-step intervals [from, to) it was present (to = INT64_MAX: to the end); it is
+    /// scored only over them.
+    std::vector<std::pair<std::int64_t, std::int64_t>> present;
   };
+  /// Every diagnoser change applied (scheduled and live), in order.
+  std::vector<runtime::MembershipChange> diagnoser_changes;
   std::vector<DiagnoserScores> diagnosers;
 };
 

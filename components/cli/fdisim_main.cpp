@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "components/cli/bench_modes.h"
+#include "components/cli/ctl_command.h"
 #include "components/cli/mrac_design_command.h"
 #include "components/cli/mrac_plot_command.h"
 #include "components/cli/plot_command.h"
@@ -75,6 +76,7 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
   }
   run::write_resolved_scenario(dir->staging(), scenario);
   run::write_manifest(dir->staging(), scenario, result);
+  run::write_diagnoser_changes(dir->staging(), scenario, result.diagnoser_changes);
   run::write_summary(dir->staging(), scenario, result);
   dir->commit();
   if (plots) cli::run_plot_command(out, quiet);
@@ -187,6 +189,8 @@ int main(int argc, char** argv) {
   cli::add_mrac_design_command(app);
   cli::add_mrac_plot_command(app);
   cli::add_sfdi_tune_command(app);
+  cli::CtlOptions ctl_options;
+  CLI::App* ctl = cli::add_ctl_command(app, ctl_options);
   bool modes = false;
   int window = 256;
   bench->add_flag("--modes", modes, "Compare one process, launched over shared memory and over UDP, and a pipe");
@@ -211,6 +215,7 @@ int main(int argc, char** argv) {
     if (*plot) return cli::run_plot_command(plot_dir, false);
     if (*bench && modes) return cli::bench_modes(bench_scenario, repeat == 5 ? 3 : repeat, window);
     if (*bench) return bench_command(bench_scenario, repeat);
+    if (*ctl) return cli::run_ctl_command(ctl_options);
   } catch (const BadInput& e) {
     std::fprintf(stderr, "fdisim: %s\n", e.what());
     return kExitBadInput;

@@ -64,6 +64,10 @@ void add_builtin_diagnoser_kinds(std::vector<DiagnoserKind>& kinds);
 /// The scenario's `diagnosers:` list (diagnosers_file.cpp); load_scenario and to_yaml call them.
 void read_diagnosers(const std::vector<Value>& items, Scenario& scenario);
 void write_diagnosers(YAML::Emitter& out, const Scenario& scenario);
+/// `active_diagnoser:` and `diagnoser_changes:` (diagnoser_changes_file.cpp), after the
+/// diagnosers; validated against them (a change that cannot apply is refused at its item).
+void read_diagnoser_changes(MapReader& root, Scenario& scenario);
+void write_diagnoser_changes(YAML::Emitter& out, const Scenario& scenario);
 }  // namespace detail
 
 }  // namespace fdisim::config

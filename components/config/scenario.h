@@ -146,6 +146,14 @@ struct DiagnoserSpec {
   int params_line = 0;       ///< where params began in the scenario file (for messages)
 };
 
+/// A scheduled change of the diagnosers taking part (docs/SCENARIO.md, Swapping diagnosers).
+struct DiagnoserChangeSpec {
+  std::string action;     ///< add, remove or activate
+  std::string name;       ///< a diagnoser of `diagnosers:`
+  std::int64_t step = 0;  ///< base step it takes effect at: ceil(at_s / dt) rounded up to a
+                          ///< multiple of the diagnoser's rate divider (or at_step as given)
+};
+
 /// A whole scenario: one struct, read from one YAML file (deploy/scenarios/*.yaml).
 struct Scenario {
   std::string name;
@@ -168,6 +176,10 @@ struct Scenario {
   WindConfig wind;
   std::vector<DiagnoserSpec> diagnosers;  ///< in file order; names unique
   std::vector<TestInputSpec> test_inputs;  ///< empty: none (and not written by to_yaml)
+  /// The diagnoser whose verdict counts (excites the plant, drives reconfiguration); empty:
+  /// the first diagnoser present at step 0.
+  std::string active_diagnoser;
+  std::vector<DiagnoserChangeSpec> diagnoser_changes;  ///< ascending step (stable)
 
   /// Number of base steps after step 0: the run computes steps 0..steps().
   std::int64_t steps() const { return duration_ns / dt_ns; }

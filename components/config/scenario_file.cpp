@@ -790,6 +790,7 @@ Scenario load_scenario(const std::string& path) {
   if (std::optional<MapReader> wind = root.optional_map("wind")) read_wind(*wind, s);
   read_test_inputs(root.sequence("test_inputs"), s);
   detail::read_diagnosers(root.sequence("diagnosers"), s);
+  detail::read_diagnoser_changes(root, s);
   root.finish();
   return s;
 }
@@ -916,6 +917,7 @@ std::string to_yaml(const Scenario& s) {
   if (!s.test_inputs.empty()) write_test_inputs(out, s);
   // Left out when empty, so that scenarios without diagnosers keep their text (and run id).
   if (!s.diagnosers.empty()) detail::write_diagnosers(out, s);
+  detail::write_diagnoser_changes(out, s);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

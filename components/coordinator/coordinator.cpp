@@ -26,12 +26,14 @@
 
 #include "components/block_params.h"
 #include "components/config/config_error.h"
+#include "components/config/diagnoser_changes.h"
 #include "components/coordinator/ledger.h"
 #include "components/dds/control.h"
 #include "components/dds/wiring.h"
 #include "components/run/run_files.h"
 #include "components/runtime/run_fingerprint.h"
 #include "components/version.h"
+#include "fdisim_ctlPubSubTypes.h"
 #include "fdisim_run_controlPubSubTypes.h"
 
 namespace fdisim::coordinator {
@@ -47,6 +49,8 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 /// What the middleware threads hand to the coordinator's loop.
 struct Event {
   bool liveliness_lost = false;
+  bool is_command = false;  ///< an `fdisim ctl` command, not a report
+  ctl::Command command;
   ctl::Report report;
   InstanceHandle_t writer;
 };
@@ -90,6 +94,33 @@ class ReportListener final : public fd::DataReaderListener {
   std::uint64_t token_;
 };
 
+/// `fdisim ctl` commands addressed to this run (token matched by the partition; run id 0
+/// means "whatever runs there").
+class CommandListener final : public fd::DataReaderListener {
+ public:
+  CommandListener(Queue* q, std::uint64_t run_id, std::uint64_t token)
+      : q_(q), run_id_(run_id), token_(token) {}
+  void on_data_available(fd::DataReader* reader) override {
+    Event e;
+    e.is_command = true;
+    fd::SampleInfo info;
+    bool any = false;
+    while (reader->take_next_sample(&e.command, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || e.command.token() != token_) continue;
+      if (e.command.run_id() != 0 && e.command.run_id() != run_id_) continue;
+      std::lock_guard<std::mutex> lock(q_->mutex);
+      q_->events.push_back(e);
+      any = true;
+    }
+    if (any) q_->cv.notify_all();
+  }
+
+ private:
+  Queue* q_;
+  std::uint64_t run_id_;
+  std::uint64_t token_;
+};
+
 struct MemberState {
   bool ready = false;
   bool seen = false;  ///< reported at least once (present, maybe still matching)
@@ -112,7 +143,8 @@ struct Verdict {
 class Coordinator {
  public:
   Coordinator(const Options& o, const config::Scenario& s, const dds::Wiring& w)
-      : o_(o), s_(s), w_(w), run_id_(setup::run_id_for(s)), ledger_(w.members, s.steps(), o.window) {
+      : o_(o), s_(s), w_(w), run_id_(setup::run_id_for(s)), ledger_(w.members, s.steps(), o.window),
+        membership_(config::membership_of(s)) {
     for (const auto& m : w.members) members_[m];
   }
   ~Coordinator() { dds::delete_participant(participant_); }
@@ -146,6 +178,83 @@ class Coordinator {
     reader_ = sub->create_datareader(rt, dds::report_reader_qos(), listener_.get());
     writer_ = pub->create_datawriter(gt, dds::grant_writer_qos());
     if (!reader_ || !writer_) throw std::runtime_error("cannot create the coordinator's endpoints");
+    fd::TypeSupport command_type(new ctl::CommandPubSubType());
+    fd::TypeSupport ack_type(new ctl::CommandAckPubSubType());
+    command_type.register_type(participant_);
+    ack_type.register_type(participant_);
+    fd::Topic* ct = participant_->create_topic(dds::kCtlCommandTopic, command_type.get_type_name(),
+                                               fd::TOPIC_QOS_DEFAULT);
+    fd::Topic* at = participant_->create_topic(dds::kCtlAckTopic, ack_type.get_type_name(),
+                                               fd::TOPIC_QOS_DEFAULT);
+    command_listener_ = std::make_unique<CommandListener>(&queue_, run_id_, o_.run.token);
+    command_reader_ = sub->create_datareader(ct, dds::ctl_reader_qos(), command_listener_.get());
+    ack_writer_ = pub->create_datawriter(at, dds::ctl_writer_qos());
+    if (!command_reader_ || !ack_writer_) throw std::runtime_error("cannot create the ctl endpoints");
+  }
+
+  // A live change goes to the first step of its diagnoser beyond every step granted so far:
+  // no member has computed it, and the grant that first covers it carries the change.
+  void on_command(const ctl::Command& c) {
+    ctl::CommandAck ack;
+    ack.run_id(run_id_);
+    ack.token(o_.run.token);
+    ack.request_id(c.request_id());
+    ack.granted_step(granted_);
+    ack.step(-1);
+    ack.accepted(false);
+    const std::string name = c.diagnoser().to_string();
+    if (c.action() == ctl::COMMAND_STATUS) {
+      std::string text = "run " + runtime::to_hex(run_id_) + " granted through step " +
+                         std::to_string(granted_) + " of " + std::to_string(s_.steps()) +
+                         "; changes:";
+      for (const runtime::MembershipChange& m : membership_.changes()) {
+        text += " " + std::string(runtime::action_name(m.action)) + " " + m.name + "@" +
+                std::to_string(m.step);
+      }
+      if (membership_.changes().empty()) text += " none";
+      ack.accepted(true);
+      ack.message(text.substr(0, 1000));
+      ack_writer_->write(&ack);
+      return;
+    }
+    runtime::MembershipChange m;
+    m.name = name;
+    m.action = c.action() == ctl::COMMAND_ADD      ? runtime::MembershipChange::Action::add
+               : c.action() == ctl::COMMAND_REMOVE ? runtime::MembershipChange::Action::remove
+                                                   : runtime::MembershipChange::Action::activate;
+    m.step = membership_.boundary_at_or_after(name, granted_ + 1);
+    std::string error;
+    if (c.action() > ctl::COMMAND_STATUS) {
+      error = "unknown command action " + std::to_string(c.action());
+    } else if (verdict_.code != kOk || finishing_) {
+      error = "the run is ending";
+    } else if (m.step > s_.steps()) {
+      error = "the run has granted its last step (" + std::to_string(s_.steps()) +
+              "): no step left to change anything at";
+    } else {
+      try {
+        membership_.apply(m);
+      } catch (const std::invalid_argument& e) {
+        error = e.what();
+      }
+    }
+    if (!error.empty()) {
+      std::fprintf(stderr, "coordinator: ctl %s '%s' refused: %s\n", runtime::action_name(m.action),
+                   name.c_str(), error.c_str());
+      ack.message(error.substr(0, 1000));
+      ack_writer_->write(&ack);
+      return;
+    }
+    live_.push_back(m);
+    std::printf("coordinator: ctl: %s '%s' at step %lld (t = %.3f s; granted through %lld)\n",
+                runtime::action_name(m.action), name.c_str(), static_cast<long long>(m.step),
+                static_cast<double>(m.step * s_.dt_ns) * 1e-9, static_cast<long long>(granted_));
+    std::fflush(stdout);
+    ack.accepted(true);
+    ack.step(m.step);
+    ack.message((std::string(runtime::action_name(m.action)) + " '" + name + "' at step " +
+                 std::to_string(m.step)).substr(0, 1000));
+    ack_writer_->write(&ack);
   }
 
   void grant(std::uint8_t state, std::int64_t up_to, const std::string& reason = "") {
@@ -155,6 +264,7 @@ class Coordinator {
     g.state(state);
     g.up_to_step(up_to);
     g.reason(reason.substr(0, 250));
+    for (const runtime::MembershipChange& c : live_) g.changes().push_back(dds::to_msg(c));
     writer_->write(&g);
     granted_ = up_to;
   }
@@ -165,6 +275,11 @@ class Coordinator {
       Event e = std::move(queue_.events.front());
       queue_.events.pop_front();
       lock.unlock();
+      if (e.is_command) {
+        on_command(e.command);
+        lock.lock();
+        continue;
+      }
       const bool go_on = e.liveliness_lost ? on_liveliness_lost(e.writer) : on_report(e);
       lock.lock();
       if (!go_on) return false;
@@ -375,6 +490,7 @@ class Coordinator {
   int finish(Clock::time_point started) {
     if (wall_s_ == 0) wall_s_ = run_start_ == Clock::time_point{} ? 0.0 : since(run_start_);
     const bool ok = verdict_.code == kOk;
+    finishing_ = true;
     grant(ok ? ctl::GRANT_END : ctl::GRANT_ABORT, granted_, ok ? "end of run" : verdict_.error);
     // Dead or stopped members never acknowledge: do not wait long for them after a failure
     // (the launch's SIGTERM also makes a member flush and leave).
@@ -398,7 +514,15 @@ class Coordinator {
 
   void write_files(double total_s) {
     using nlohmann::ordered_json;
-    run::write_resolved_scenario(o_.run_dir, s_);
+    // The record of the changes: the resolved scenario holds the whole schedule (scheduled
+    // and live, at their steps), so `fdisim run RUN/scenario.yaml` replays the run.
+    config::Scenario resolved = s_;
+    resolved.diagnoser_changes.clear();
+    for (const runtime::MembershipChange& c : membership_.changes()) {
+      resolved.diagnoser_changes.push_back({runtime::action_name(c.action), c.name, c.step});
+    }
+    run::write_resolved_scenario(o_.run_dir, resolved);
+    run::write_diagnoser_changes(o_.run_dir, s_, membership_.changes());
     const std::string fp = runtime::to_hex(ledger_.fingerprint());
     ordered_json m;
     m["fdisim_version"] = kVersion;
@@ -423,7 +547,12 @@ class Coordinator {
                          {"divider", w_.dividers.at(name)}});
     }
     m["members"] = members;
-    m["membership_changes"] = ordered_json::array();
+    m["membership_changes"] = ordered_json::parse(run::membership_changes_json(s_, membership_.changes()));
+    ordered_json live = ordered_json::array();
+    for (const runtime::MembershipChange& c : live_) {
+      live.push_back({{"step", c.step}, {"action", runtime::action_name(c.action)}, {"diagnoser", c.name}});
+    }
+    m["live_changes"] = live;
     m["fingerprint"] = fp;
     std::ofstream(o_.run_dir + "/manifest.json") << m.dump(2) << "\n";
 
@@ -492,6 +621,12 @@ class Coordinator {
   std::unique_ptr<ReportListener> listener_;
   fd::DataReader* reader_ = nullptr;
   fd::DataWriter* writer_ = nullptr;
+  runtime::Membership membership_;
+  std::vector<runtime::MembershipChange> live_;  // granted live changes, in the order received
+  bool finishing_ = false;
+  std::unique_ptr<CommandListener> command_listener_;
+  fd::DataReader* command_reader_ = nullptr;
+  fd::DataWriter* ack_writer_ = nullptr;
 };
 
 }  // namespace

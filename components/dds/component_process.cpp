@@ -15,6 +15,7 @@
 #include "components/assembly.h"
 #include "components/block_params.h"
 #include "components/config/config_error.h"
+#include "components/config/diagnoser_changes.h"
 #include "components/dds/control.h"
 #include "components/dds/dds_ports.h"
 #include "components/dds/wiring.h"
@@ -37,6 +38,7 @@ struct GrantState {
   std::int64_t up_to = -1;
   std::uint8_t state = ctl::GRANT_RUN;
   std::string reason;
+  std::vector<runtime::MembershipChange> changes;  ///< the live changes granted so far
 };
 
 class GrantListener final : public fd::DataReaderListener {
@@ -52,6 +54,7 @@ class GrantListener final : public fd::DataReaderListener {
       std::lock_guard<std::mutex> lock(inbox_->mutex);
       grant_->seen = true;
       if (g.up_to_step() > grant_->up_to) grant_->up_to = g.up_to_step();
+      if (g.changes().size() > grant_->changes.size()) grant_->changes = dds::from_msg(g.changes());
       if (g.state() != ctl::GRANT_RUN) {
         grant_->state = g.state();
         grant_->reason = g.reason().to_string();
@@ -79,13 +82,16 @@ class Member {
   int run() {
     trim_ = setup::trim_for(scenario_);
     const Wiring wiring = wiring_of(scenario_, trim_);
+    membership_ = config::membership_of(scenario_);
     component_ = assembly::make_component(
-        scenario_, assembly::BuildContext{trim_, name_ == "recorder" ? options_.record_dir : ""},
+        scenario_,
+        assembly::BuildContext{trim_, name_ == "recorder" ? options_.record_dir : "", &membership_},
         name_);
     participant_ = make_participant(options_.run, name_);
     open_control();
     ports_ = std::make_unique<DdsPorts>(participant_, options_.run, wiring, name_, run_id_,
                                         &inbox_, options_.depth);
+    ports_->set_membership(&membership_);
     component_->connect(*ports_);
 
     if (!handshake()) return result_;
@@ -203,6 +209,8 @@ class Member {
     const int d = component_->rate_divider();
     const std::int64_t last = scenario_.steps();
     std::int64_t granted = -1;
+    bool here = true;
+    bool stepped = false;
     for (std::int64_t k = 0; k <= last; k += d) {
       {
         std::unique_lock<std::mutex> lock(inbox_.mutex);
@@ -210,11 +218,15 @@ class Member {
           ports_->absorb();
           granted = grant_.up_to;
           if (grant_.state != ctl::GRANT_RUN || stop_requested()) break;
+          // The live changes come with the grant that first covers their step: in force
+          // before anything at or beyond it is computed (the stepping thread owns membership_).
+          apply_live_changes();
           std::string missing;
           const bool grant_ok = granted >= k;
           const void* channel = nullptr;
           std::int64_t step = 0;
-          if (grant_ok && ports_->inputs_ready(k, &missing, &channel, &step)) break;
+          here = membership_.present(name_, k);
+          if (grant_ok && (!here || ports_->inputs_ready(k, &missing, &channel, &step))) break;
           inbox_.wanted = grant_ok ? channel : Inbox::kGrantOnly;
           inbox_.wanted_step = step;
           const auto woke = inbox_.cv.wait_for(lock, kKeepAlive);
@@ -233,7 +245,12 @@ class Member {
         }
       }
       try {
-        component_->step(k);
+        if (here) {
+          // Absent: nothing computed, nothing published; the step still completes.
+          if (stepped && membership_.joins_at(name_, k)) component_->rejoin(k);
+          component_->step(k);
+          stepped = true;
+        }
       } catch (const std::exception& e) {
         send(ctl::REPORT_FAILED, "step " + std::to_string(k) + ": " + e.what());
         std::fprintf(stderr, "%s: step %lld failed: %s\n", name_.c_str(),
@@ -267,6 +284,10 @@ class Member {
     return kComponentOk;
   }
 
+  void apply_live_changes() {
+    while (live_applied_ < grant_.changes.size()) membership_.apply(grant_.changes[live_applied_++]);
+  }
+
   // The recorder's part of summary.json (trim, flight metrics, FDI scores), written before
   // FINISHED is reported, so the coordinator finds it when every member has finished and
   // merges it into the summary: a launched run's summary then equals the in-process one.
@@ -281,8 +302,8 @@ class Member {
     r.has_metrics = true;
     r.metrics = recorder->metrics();
     for (std::size_t i = 0; i < scenario_.diagnosers.size(); ++i) {
-      r.diagnosers.push_back(
-          {scenario_.diagnosers[i].name, scenario_.diagnosers[i].kind, recorder->scores()[i]});
+      r.diagnosers.push_back({scenario_.diagnosers[i].name, scenario_.diagnosers[i].kind,
+                              recorder->scores()[i], membership_.intervals(scenario_.diagnosers[i].name)});
     }
     run::write_recorder_part(options_.record_dir, scenario_, r);
   }
@@ -302,6 +323,8 @@ class Member {
   plant::TrimPoint trim_;
   Inbox inbox_;
   GrantState grant_;
+  runtime::Membership membership_;
+  std::size_t live_applied_ = 0;
   fd::DomainParticipant* participant_ = nullptr;
   fd::DataWriter* report_writer_ = nullptr;
   fd::DataReader* grant_reader_ = nullptr;

@@ -50,4 +50,30 @@ void install_stop_handlers() {
   std::signal(SIGPIPE, SIG_IGN);
 }
 
+std::vector<runtime::MembershipChange> from_msg(const std::vector<ctl::MembershipChange>& changes) {
+  std::vector<runtime::MembershipChange> out;
+  for (const ctl::MembershipChange& c : changes) {
+    runtime::MembershipChange m;
+    m.step = c.step();
+    m.name = c.diagnoser().to_string();
+    m.action = c.action() == ctl::CHANGE_ADD      ? runtime::MembershipChange::Action::add
+               : c.action() == ctl::CHANGE_REMOVE ? runtime::MembershipChange::Action::remove
+                                                  : runtime::MembershipChange::Action::activate;
+    out.push_back(m);
+  }
+  return out;
+}
+
+ctl::MembershipChange to_msg(const runtime::MembershipChange& c) {
+  ctl::MembershipChange m;
+  m.step(c.step);
+  m.diagnoser(c.name);
+  switch (c.action) {
+    case runtime::MembershipChange::Action::add: m.action(ctl::CHANGE_ADD); break;
+    case runtime::MembershipChange::Action::remove: m.action(ctl::CHANGE_REMOVE); break;
+    case runtime::MembershipChange::Action::activate: m.action(ctl::CHANGE_ACTIVATE); break;
+  }
+  return m;
+}
+
 }  // namespace fdisim::dds

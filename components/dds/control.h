@@ -3,7 +3,9 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "components/runtime/membership.h"
 #include "fdisim_run_control.h"
 
 namespace fdisim::dds {
@@ -18,6 +20,10 @@ struct ProcessState {
   bool stopped = false;
 };
 ProcessState process_state(long long pid);
+
+/// Membership changes on the grant (ctl::CHANGE_* <-> runtime::MembershipChange::Action).
+std::vector<runtime::MembershipChange> from_msg(const std::vector<ctl::MembershipChange>& changes);
+ctl::MembershipChange to_msg(const runtime::MembershipChange& change);
 
 /// Flag set by SIGINT/SIGTERM (installed by install_stop_handlers()); polled by the loops.
 bool stop_requested();

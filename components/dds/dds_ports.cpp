@@ -128,7 +128,7 @@ void DdsPorts::declare_input(runtime::TopicBinding& binding, runtime::Edge edge,
                                                   state.channel->listener());
     if (state.reader == nullptr) throw std::runtime_error("cannot create reader " + binding.name);
   }
-  inputs_.push_back(InputPort{&state, edge});
+  inputs_.push_back(InputPort{&state, edge, info ? info->producer : std::string()});
 }
 
 bool DdsPorts::all_matched(std::string* missing) const {
@@ -168,6 +168,7 @@ bool DdsPorts::inputs_ready(std::int64_t k, std::string* missing, const void** m
     const runtime::TopicBinding& b = in.state->binding;
     if (b.producer < 0 || in.state->reader == nullptr) continue;
     const std::int64_t s = runtime::required_step(k, in.edge, b.producer_divider);
+    if (s >= 0 && membership_ && !membership_->present(in.producer, s)) continue;
     if (s >= 0 && !in.state->channel->has(s)) {
       if (missing) *missing = b.name + " of step " + std::to_string(s);
       if (missing_channel) *missing_channel = static_cast<const DdsChannelBase*>(in.state->channel);

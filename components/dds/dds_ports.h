@@ -14,6 +14,7 @@
 #include "components/dds/dds_channel.h"
 #include "components/dds/participant.h"
 #include "components/dds/wiring.h"
+#include "components/runtime/membership.h"
 #include "components/runtime/ports.h"
 
 namespace fdisim::dds {
@@ -28,6 +29,9 @@ class DdsPorts final : public runtime::Ports {
 
   /// Whether every writer and reader matched all its expected peers; else names one missing.
   bool all_matched(std::string* missing) const;
+  /// With a membership, an input whose producer is absent at the required step is not waited
+  /// for (the producer computes nothing there; the component sees nullptr, as in one process).
+  void set_membership(const runtime::Membership* membership) { membership_ = membership; }
   /// Moves handed-over samples into the stores (caller holds the inbox mutex).
   void absorb();
   /// Whether every input of step k is present (after absorb()); else names the first missing.
@@ -63,7 +67,9 @@ class DdsPorts final : public runtime::Ports {
   struct InputPort {
     TopicState* state;
     runtime::Edge edge;
+    std::string producer;
   };
+  const runtime::Membership* membership_ = nullptr;
 
   eprosima::fastdds::dds::DomainParticipant* participant_;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

@@ -158,4 +158,19 @@ fd::DataReaderQos grant_reader_qos() {
   return qos;
 }
 
+fd::DataWriterQos ctl_writer_qos() {
+  fd::DataWriterQos qos = fd::DATAWRITER_QOS_DEFAULT;
+  reliable_keep_all(qos, 64);
+  qos.data_sharing().off();
+  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 100'000'000);
+  return qos;
+}
+
+fd::DataReaderQos ctl_reader_qos() {
+  fd::DataReaderQos qos = fd::DATAREADER_QOS_DEFAULT;
+  reliable_keep_all(qos, 64);
+  qos.data_sharing().off();
+  return qos;
+}
+
 }  // namespace fdisim::dds

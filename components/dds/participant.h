@@ -52,10 +52,17 @@ eprosima::fastdds::dds::DataReaderQos report_reader_qos();
 eprosima::fastdds::dds::DataWriterQos grant_writer_qos();
 eprosima::fastdds::dds::DataReaderQos grant_reader_qos();
 
+/// `fdisim ctl` commands and their answers: RELIABLE, VOLATILE, KEEP_ALL (a command is sent
+/// only once the coordinator's reader matched).
+eprosima::fastdds::dds::DataWriterQos ctl_writer_qos();
+eprosima::fastdds::dds::DataReaderQos ctl_reader_qos();
+
 /// Liveliness lease of a member's report writer [ms].
 inline constexpr int kLivelinessLeaseMs = 800;
 
 inline constexpr const char* kReportTopic = "fdisim.report";
 inline constexpr const char* kGrantTopic = "fdisim.grant";
+inline constexpr const char* kCtlCommandTopic = "fdisim.ctl";
+inline constexpr const char* kCtlAckTopic = "fdisim.ctl_ack";
 
 }  // namespace fdisim::dds

@@ -5,6 +5,8 @@
 // multi-process runtime serves any topic whose C++ type appears here; adding a topic type is
 // two lines: FDISIM_TOPIC_TYPE(...) below and the type in TopicTypes.
 
+#include "fdisim_ctl.h"
+#include "fdisim_ctlPubSubTypes.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_diagnosisPubSubTypes.h"
 #include "fdisim_msgs.h"
@@ -33,6 +35,10 @@ FDISIM_TOPIC_TYPE(msg::FaultEvents, msg::FaultEventsPubSubType);
 FDISIM_TOPIC_TYPE(msg::Wind, msg::WindPubSubType);
 FDISIM_TOPIC_TYPE(msg::Diagnosis, msg::DiagnosisPubSubType);
 FDISIM_TOPIC_TYPE(msg::Excitation, msg::ExcitationPubSubType);
+// `fdisim ctl` and the coordinator's answer (control plane: not in TopicTypes, no component
+// publishes them).
+FDISIM_TOPIC_TYPE(ctl::Command, ctl::CommandPubSubType);
+FDISIM_TOPIC_TYPE(ctl::CommandAck, ctl::CommandAckPubSubType);
 
 template <class... Ts>
 struct TypeList {};

@@ -21,6 +21,7 @@
 #include <CLI/CLI.hpp>
 
 #include "components/assembly.h"
+#include "components/block_params.h"
 #include "components/config/config_error.h"
 #include "components/coordinator/coordinator.h"
 #include "components/launch/shm_cleanup.h"
@@ -185,6 +186,14 @@ Result run(const Options& o) {
     if (name == "recorder") args.insert(args.end(), {"--record-dir", dir.staging()});
     args.insert(args.end(), {"--join-timeout", std::to_string(o.join_timeout_s + 5)});
     children.push_back(spawn(name, args, pgid));
+  }
+  if (!o.quiet) {
+    // What `fdisim ctl` needs to find this run.
+    std::printf("[launch] run '%s': domain %d, token %llu, run id %llu (fdisim ctl ACTION NAME "
+                "--domain %d --token %llu --transport %s)\n",
+                scenario.name.c_str(), rc.domain, static_cast<unsigned long long>(rc.token),
+                static_cast<unsigned long long>(setup::run_id_for(scenario)), rc.domain,
+                static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport));
   }
   std::fflush(stdout);
 

@@ -42,6 +42,10 @@ class FdiScorer {
   /// One diagnoser step at t_ns (ascending); isolated indexes the target list, -1 none.
   void add(std::int64_t t_ns, bool fault_detected, int isolated);
 
+  /// The diagnoser joins again after an absence (docs/ARCHITECTURE.md, Membership changes):
+  /// its first alarm then counts as a new one. Its absence is not scored: only add() is.
+  void rejoin() { previous_alarm_ = false; }
+
   /// The index in the target list of the fault active at t_ns (the earliest-started one),
   /// -1 when no fault is active, -2 when its target is not one this diagnoser can isolate.
   int truth_target(std::int64_t t_ns) const;

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "components/run/run_files.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -42,6 +44,18 @@ ordered_json diagnosis_summary(const RunResult& r) {
     ordered_json times = ordered_json::array();
     for (std::int64_t t : scorer.false_alarm_times_ns()) times.push_back(seconds(t));
     j["false_alarm_times_s"] = times;
+    if (!(d.present.size() == 1 && d.present[0].first == 0 &&
+          d.present[0].second == std::numeric_limits<std::int64_t>::max())) {
+      // Scored only over the time it was present (docs/ARCHITECTURE.md, Membership changes).
+      ordered_json present = ordered_json::array();
+      for (const auto& [from, to] : d.present) {
+        const bool open = to == std::numeric_limits<std::int64_t>::max() || to > r.steps;
+        present.push_back({seconds(from * r.dt_ns), open ? seconds(r.steps * r.dt_ns) : seconds(to * r.dt_ns)});
+      }
+      j["present_s"] = present;
+      j["scored"] = "only while present (present_s); a fault that starts while it is absent is "
+                    "scored from its next presence";
+    }
     ordered_json faults = ordered_json::array();
     for (std::size_t i = 0; i < scorer.faults().size(); ++i) {
       const record::ScoredFault& f = scorer.faults()[i];
@@ -88,7 +102,7 @@ void write_manifest(const std::string& dir, const config::Scenario& s, const Run
   ordered_json components = ordered_json::array();
   for (const std::string& name : r.schedule) components.push_back(name);
   m["schedule"] = components;
-  m["membership_changes"] = ordered_json::array();
+  m["membership_changes"] = ordered_json::parse(membership_changes_json(s, r.diagnoser_changes));
   m["fingerprint"] = runtime::to_hex(r.fingerprint);
   write_text(dir + "/manifest.json", m.dump(2) + "\n");
 }
@@ -134,6 +148,33 @@ std::string summary_json(const config::Scenario& s, const RunResult& r) {
 
 void write_summary(const std::string& dir, const config::Scenario& s, const RunResult& r) {
   write_text(dir + "/summary.json", summary_json(s, r));
+}
+
+std::string membership_changes_json(const config::Scenario& s,
+                                    const std::vector<runtime::MembershipChange>& changes) {
+  ordered_json all = ordered_json::array();
+  for (const runtime::MembershipChange& c : changes) {
+    ordered_json j;
+    j["step"] = c.step;
+    j["t_s"] = seconds(c.step * s.dt_ns);
+    j["action"] = runtime::action_name(c.action);
+    j["diagnoser"] = c.name;
+    all.push_back(j);
+  }
+  return all.dump();
+}
+
+void write_diagnoser_changes(const std::string& dir, const config::Scenario& s,
+                             const std::vector<runtime::MembershipChange>& changes) {
+  if (s.diagnosers.empty()) return;
+  std::string text = "step,t_s,action,diagnoser\n";
+  for (const runtime::MembershipChange& c : changes) {
+    char t[32];
+    const auto end = std::to_chars(t, t + sizeof t, seconds(c.step * s.dt_ns)).ptr;  // as the CSVs
+    text += std::to_string(c.step) + "," + std::string(t, end) + "," +
+            runtime::action_name(c.action) + "," + c.name + "\n";
+  }
+  write_text(dir + "/diagnoser_changes.csv", text);
 }
 
 void write_recorder_part(const std::string& dir, const config::Scenario& s, const RunResult& r) {

@@ -20,6 +20,14 @@ std::string summary_json(const config::Scenario& scenario, const RunResult& resu
 void write_summary(const std::string& dir, const config::Scenario& scenario,
                    const RunResult& result);
 
+/// diagnoser_changes.csv: one row per change applied (step, t_s, action, diagnoser), header
+/// only when there were none. Written when the scenario has diagnosers.
+void write_diagnoser_changes(const std::string& dir, const config::Scenario& scenario,
+                             const std::vector<runtime::MembershipChange>& changes);
+/// The manifest's `membership_changes` entries ({step, t_s, action, diagnoser}).
+std::string membership_changes_json(const config::Scenario& scenario,
+                                    const std::vector<runtime::MembershipChange>& changes);
+
 /// The file in which the recorder process of a launched run leaves its part of the summary
 /// (summary_json() of what it knows: trim, flight metrics, FDI scores) for the coordinator.
 constexpr const char* kRecorderPartFile = "recorder-summary.json";

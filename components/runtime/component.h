@@ -26,6 +26,9 @@ class Component {
   virtual void connect(Ports& ports) = 0;
   /// Computes step k from the inputs of the steps its edges declare, and publishes.
   virtual void step(std::int64_t k) = 0;
+  /// Called before step k when the component joins the run at k after it was removed
+  /// (runtime::Membership): it must start again from its initial state.
+  virtual void rejoin(std::int64_t k) { (void)k; }
   /// Called once after the last step (flush files, close streams).
   virtual void finish() {}
 

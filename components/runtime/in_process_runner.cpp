@@ -62,6 +62,7 @@ void InProcessRunner::declare_input(TopicBinding& binding, Edge edge, Need need)
 void InProcessRunner::prepare() {
   if (prepared_) return;
   digests_.assign(components_.size(), StepDigest{});
+  has_stepped_.assign(components_.size(), false);
   for (std::size_t i = 0; i < components_.size(); ++i) {
     current_ = static_cast<int>(i);
     components_[i]->connect(*this);
@@ -157,7 +158,14 @@ void InProcessRunner::order_schedule() {
 void InProcessRunner::step(std::int64_t k) {
   for (int i : schedule_) {
     Component& c = *components_[static_cast<std::size_t>(i)];
-    if (k % c.rate_divider() == 0) c.step(k);
+    if (k % c.rate_divider() != 0) continue;
+    if (membership_) {
+      if (!membership_->present(c.name(), k)) continue;
+      std::vector<bool>::reference stepped = has_stepped_[static_cast<std::size_t>(i)];
+      if (stepped && membership_->joins_at(c.name(), k)) c.rejoin(k);
+      stepped = true;
+    }
+    c.step(k);
   }
   for (int i : by_name_) {
     StepDigest& d = digests_[static_cast<std::size_t>(i)];

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "components/runtime/component.h"
+#include "components/runtime/membership.h"
 #include "components/runtime/ports.h"
 #include "components/runtime/run_fingerprint.h"
 
@@ -29,6 +30,10 @@ class InProcessRunner final : public Ports {
   explicit InProcessRunner(std::uint64_t run_id) : run_id_(run_id) {}
 
   void add(std::unique_ptr<Component> component);
+  /// Who is present at which step (components it does not name are always present); the
+  /// runner steps a component only at the steps it is present, so its digest enters the
+  /// fingerprint only for those. nullptr (default): everyone always.
+  void set_membership(const Membership* membership) { membership_ = membership; }
 
   /// Connects every component, checks the wiring and fixes the schedule. Throws WiringError.
   void prepare();
@@ -77,6 +82,8 @@ class InProcessRunner final : public Ports {
   std::vector<int> schedule_;     ///< component indices in run order
   std::vector<int> by_name_;      ///< component indices in name order (fingerprint order)
   std::vector<std::uint64_t> name_hashes_;
+  const Membership* membership_ = nullptr;
+  std::vector<bool> has_stepped_;
   int current_ = -1;
   bool prepared_ = false;
   RunFingerprint fingerprint_;

@@ -4,3 +4,7 @@ fdisim_add_test(dds_ledger SOURCES test_ledger.cpp LIBS fdisim_dds LABELS "dds;u
 fdisim_add_test(dds_launch SOURCES test_launch.cpp process_fixture.cpp
   LIBS fdisim_dds nlohmann_json::nlohmann_json LABELS dds)
 add_dependencies(dds_launch fdisim fdisim-sensors)
+# Swapping diagnosers in launched runs and `fdisim ctl` (docs/ARCHITECTURE.md, Membership changes).
+fdisim_add_test(dds_swap SOURCES test_swap_launch.cpp process_fixture.cpp
+  LIBS fdisim_dds nlohmann_json::nlohmann_json LABELS dds)
+add_dependencies(dds_swap fdisim)
