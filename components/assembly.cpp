@@ -142,8 +142,27 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
   }
   if (name == "mrac") return make_mrac(s, context.trim);
   if (name == "autopilot") {
-    return std::make_unique<components::AutopilotComponent>(
+    auto autopilot = std::make_unique<components::AutopilotComponent>(
         setup::autopilot_params(s, context.trim), s.autopilot.rate_divider);
+    if (s.autopilot.reconfigure) {
+      components::AutopilotComponent::Reconfiguration r;
+      r.membership = context.membership;
+      for (const config::DiagnoserSpec& d : s.diagnosers) {
+        // Built only to learn its target names (fixed at construction).
+        const auto diagnoser = config::make_diagnoser(s, d, context.trim);
+        components::AutopilotComponent::Reconfiguration::Source source{d.name, {}};
+        for (const std::string& target : diagnoser->target_names()) {
+          int surface = -1;
+          for (std::size_t i = 0; i < s.aircraft.surfaces.size(); ++i) {
+            if (s.aircraft.surfaces[i].name == target) surface = static_cast<int>(i);
+          }
+          source.target_surface.push_back(surface);
+        }
+        r.sources.push_back(std::move(source));
+      }
+      autopilot->set_reconfiguration(std::move(r));
+    }
+    return autopilot;
   }
   return make_recorder(s, context);
 }

@@ -11,9 +11,38 @@ namespace fdisim::components {
 AutopilotComponent::AutopilotComponent(control::Autopilot::Params params, int rate_divider)
     : Component("autopilot", rate_divider), autopilot_(std::move(params)) {}
 
+void AutopilotComponent::set_reconfiguration(Reconfiguration reconfiguration) {
+  reconfigure_ = true;
+  reconfiguration_ = std::move(reconfiguration);
+}
+
 void AutopilotComponent::connect(runtime::Ports& ports) {
   readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings, runtime::Edge::same_step);
   commands_out_ = ports.output<msg::ActuatorCommands>(topics::kActuatorCommands);
+  diagnoses_in_.clear();
+  if (!reconfigure_) return;  // declared only then: other scenarios keep their dataflow
+  for (const Reconfiguration::Source& source : reconfiguration_.sources) {
+    // Previous step: the diagnosers read actuator_commands of the previous step, so a
+    // same-step edge here would close an algebraic loop.
+    diagnoses_in_.push_back(ports.input<msg::Diagnosis>(
+        topics::diagnosis(source.name), runtime::Edge::previous_step, runtime::Need::optional));
+  }
+}
+
+control::Autopilot::SurfaceMask AutopilotComponent::availability(std::int64_t k) const {
+  control::Autopilot::SurfaceMask mask = control::Autopilot::kAllSurfaces;
+  for (std::size_t i = 0; i < diagnoses_in_.size(); ++i) {
+    const msg::Diagnosis* d = diagnoses_in_[i].at(k);
+    if (!d) continue;
+    const Reconfiguration::Source& source = reconfiguration_.sources[i];
+    const runtime::Membership* m = reconfiguration_.membership;
+    if (m && m->active_at(static_cast<std::int64_t>(d->header().step())) != source.name) continue;
+    const int target = d->isolated_target();
+    if (target < 0 || target >= static_cast<int>(source.target_surface.size())) continue;
+    const int surface = source.target_surface[static_cast<std::size_t>(target)];
+    if (surface >= 0 && surface < 32) mask &= ~(control::Autopilot::SurfaceMask{1} << surface);
+  }
+  return mask;
 }
 
 void AutopilotComponent::step(std::int64_t k) {
@@ -21,7 +50,8 @@ void AutopilotComponent::step(std::int64_t k) {
   if (!readings) {
     throw std::logic_error("autopilot: no sensor_readings for step " + std::to_string(k));
   }
-  convert::to_msg(autopilot_.step(convert::measurement_from_msg(*readings)), commands_msg_);
+  available_ = reconfigure_ ? availability(k) : control::Autopilot::kAllSurfaces;
+  convert::to_msg(autopilot_.step(convert::measurement_from_msg(*readings), available_), commands_msg_);
   commands_out_.publish(k, commands_msg_);
 }
 

@@ -1,25 +1,55 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "components/runtime/component.h"
+#include "components/runtime/membership.h"
 #include "control/autopilot.h"
+#include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
 
 namespace fdisim::components {
 
 /// The autopilot. Consumes sensor_readings (same step). Produces actuator_commands.
+/// With a reconfiguration (scenario `components.autopilot.reconfigure: true`) it also consumes
+/// diagnosis.<name> of every diagnoser (previous step, optional) and, when the sample's
+/// diagnoser is the active one at the sample's step and it isolates a surface, allocates that
+/// surface's group around it (control::Autopilot::step's `available`).
 class AutopilotComponent final : public runtime::Component {
  public:
+  /// What the reconfiguration needs to know of the diagnosers.
+  struct Reconfiguration {
+    struct Source {
+      std::string name;                 ///< diagnoser instance
+      std::vector<int> target_surface;  ///< its target index -> surface index, -1: not a surface
+    };
+    std::vector<Source> sources;
+    const runtime::Membership* membership = nullptr;  ///< nullptr: every source counts
+  };
+
   AutopilotComponent(control::Autopilot::Params params, int rate_divider = 1);
+
+  void set_reconfiguration(Reconfiguration reconfiguration);
 
   void connect(runtime::Ports& ports) override;
   void step(std::int64_t k) override;
 
+  /// The surfaces the allocator used at the last step (bit i: surface i).
+  control::Autopilot::SurfaceMask available() const { return available_; }
+
  private:
+  control::Autopilot::SurfaceMask availability(std::int64_t k) const;
+
   runtime::Input<msg::SensorReadings> readings_in_;
+  std::vector<runtime::Input<msg::Diagnosis>> diagnoses_in_;
   runtime::Output<msg::ActuatorCommands> commands_out_;
 
   control::Autopilot autopilot_;
+  bool reconfigure_ = false;
+  Reconfiguration reconfiguration_;
+  control::Autopilot::SurfaceMask available_ = control::Autopilot::kAllSurfaces;
   msg::ActuatorCommands commands_msg_;
 };
 

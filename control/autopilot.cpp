@@ -157,6 +157,7 @@ Autopilot::Autopilot(Params params) : params_(std::move(params)) {
     }
     sum_squares[static_cast<std::size_t>(axis_[i])] += effectiveness * effectiveness;
     alloc_gain_[i] = effectiveness;
+    effectiveness_[i] = effectiveness;
   }
   const char* group_names[3] = {"aileron", "elevator", "rudder"};
   const char* coefficient_names[3] = {"dCl", "dCm", "dCn"};
@@ -181,34 +182,54 @@ Autopilot::Autopilot(Params params) : params_(std::move(params)) {
   a_washout_ = lowpass_gain(p.dt_s, g.tau_yaw_washout_s);
 }
 
-void Autopilot::allocate(const Eigen::Vector3d& moment_demand,
-                         plant::SurfaceVector& command_rad) const {
-  allocate(moment_demand, command_rad, nullptr);
+void Autopilot::allocate(const Eigen::Vector3d& moment_demand, plant::SurfaceVector& command_rad,
+                         SurfaceMask available) const {
+  allocate(moment_demand, command_rad, available, nullptr);
 }
 
 void Autopilot::allocate(const Eigen::Vector3d& moment_demand, plant::SurfaceVector& command_rad,
-                         Saturation* saturation) const {
+                         SurfaceMask available, Saturation* saturation) const {
   command_rad.resize(n_surfaces_);
   if (saturation != nullptr) *saturation = Saturation{};
+  // Per axis: the sum of dc_j^2 over its available surfaces, only where one is missing (the
+  // full-group gains are kept otherwise, so an all-available mask changes no bit).
+  std::array<bool, 3> reduced{};
+  std::array<double, 3> sum_available{};
+  for (int i = 0; i < n_surfaces_; ++i) {
+    const auto si = static_cast<std::size_t>(i);
+    const auto axis = static_cast<std::size_t>(axis_[si]);
+    if ((available >> i) & 1u) {
+      sum_available[axis] += effectiveness_[si] * effectiveness_[si];
+    } else {
+      reduced[axis] = true;
+    }
+  }
+  for (std::size_t a = 0; a < 3; ++a) {
+    if (!(sum_available[a] > 0.0)) reduced[a] = false;  // nothing left: keep the whole group
+  }
   for (int i = 0; i < n_surfaces_; ++i) {
     const auto si = static_cast<std::size_t>(i);
     const AllocatedSurface& s = params_.surfaces[si];
-    const int axis = axis_[si];
-    const double gain = alloc_gain_[si];
+    const auto sa = static_cast<std::size_t>(axis_[si]);
+    double gain = alloc_gain_[si];
+    if (reduced[sa]) {
+      // delta_i = trim_i + u dc_i / sum_{j available} dc_j^2; an unavailable one holds trim.
+      gain = ((available >> i) & 1u) ? effectiveness_[si] / sum_available[sa] : 0.0;
+    }
     // delta_i = trim_i + u dc_i / sum dc_j^2 (minimum-norm within the group)
-    const double unclamped = params_.trim_deflection_rad[i] + gain * moment_demand[axis];
+    const double unclamped = params_.trim_deflection_rad[i] + gain * moment_demand[axis_[si]];
     command_rad[i] = std::clamp(unclamped, s.min_rad, s.max_rad);
-    if (saturation == nullptr) continue;
+    if (saturation == nullptr || gain == 0.0) continue;
     // Which way would a larger demand push this clamped surface?
     if (unclamped >= s.max_rad) {
-      (gain > 0.0 ? saturation->high : saturation->low)[static_cast<std::size_t>(axis)] = true;
+      (gain > 0.0 ? saturation->high : saturation->low)[sa] = true;
     } else if (unclamped <= s.min_rad) {
-      (gain > 0.0 ? saturation->low : saturation->high)[static_cast<std::size_t>(axis)] = true;
+      (gain > 0.0 ? saturation->low : saturation->high)[sa] = true;
     }
   }
 }
 
-Autopilot::Output Autopilot::step(const AutopilotMeasurement& y) {
+Autopilot::Output Autopilot::step(const AutopilotMeasurement& y, SurfaceMask available) {
   const AutopilotGains& g = params_.gains;
   const AutopilotReference& ref = params_.reference;
   const double dt = params_.dt_s;
@@ -286,7 +307,7 @@ Autopilot::Output Autopilot::step(const AutopilotMeasurement& y) {
   x.moment_demand = demand;
 
   Saturation sat;
-  allocate(demand, out.command_rad, &sat);
+  allocate(demand, out.command_rad, available, &sat);
 
   // Integrators advance after the output is formed (I_{k+1} = I_k + Ki e_k dt), frozen in the
   // direction of a saturated output.

@@ -148,16 +148,26 @@ class Autopilot {
     Eigen::Vector3d moment_demand = Eigen::Vector3d::Zero();  ///< last Cl, Cm, Cn demands [-]
   };
 
+  /// Which surfaces the allocator may use: bit i set = surface i (aircraft order) available.
+  using SurfaceMask = std::uint32_t;
+  static constexpr SurfaceMask kAllSurfaces = ~SurfaceMask{0};
+
   explicit Autopilot(Params params);  // validates; throws std::invalid_argument
 
-  Output step(const AutopilotMeasurement& y);
+  /// One step. `available` (reconfiguration, docs/SCENARIO.md "Swapping diagnosers"): an
+  /// unavailable surface is commanded to its trim deflection and its group's demand is
+  /// allocated over the others alone (minimum norm over the available ones, same formula);
+  /// a group with no available effective surface keeps all of its surfaces. With every
+  /// surface available the result is bit-identical to the allocation without a mask.
+  Output step(const AutopilotMeasurement& y, SurfaceMask available = kAllSurfaces);
 
   const Params& params() const { return params_; }
   const State& state() const { return state_; }
 
   /// Axis demand -> deflections: trim + allocation, clamped. Pure; used by step().
   /// `moment_demand` is (Cl, Cm, Cn) [-]. Writes `command_rad` (resized to the surface count).
-  void allocate(const Eigen::Vector3d& moment_demand, plant::SurfaceVector& command_rad) const;
+  void allocate(const Eigen::Vector3d& moment_demand, plant::SurfaceVector& command_rad,
+                SurfaceMask available = kAllSurfaces) const;
 
  private:
   enum Axis : int { kRoll = 0, kPitch = 1, kYaw = 2 };
@@ -168,13 +178,14 @@ class Autopilot {
     std::array<bool, 3> low{};
   };
   void allocate(const Eigen::Vector3d& moment_demand, plant::SurfaceVector& command_rad,
-                Saturation* saturation) const;
+                SurfaceMask available, Saturation* saturation) const;
 
   Params params_;
   State state_;
   int n_surfaces_ = 0;
   std::array<int, plant::kMaxSurfaces> axis_{};           ///< group of each surface, as an axis
   std::array<double, plant::kMaxSurfaces> alloc_gain_{};  ///< dc_i / sum dc_j^2 [rad]
+  std::array<double, plant::kMaxSurfaces> effectiveness_{};  ///< dc_i of its axis [1/rad]
   // Low-pass gains 1 - exp(-dt / tau), fixed at construction.
   double a_gyro_ = 1.0, a_attitude_ = 1.0, a_heading_ = 1.0, a_altitude_ = 1.0, a_airspeed_ = 1.0,
          a_washout_ = 1.0;

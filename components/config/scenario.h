@@ -93,6 +93,9 @@ struct AutopilotConfig {
   int rate_divider = 1;
   control::AutopilotReference reference;  ///< defaults to the trim point when not given
   bool reference_given = false;
+  /// Re-allocate each surface group's demand around a surface the active diagnoser isolated
+  /// (docs/SCENARIO.md, Swapping diagnosers); consumes the diagnosis topics, previous step.
+  bool reconfigure = false;
 };
 
 /// The MRAC reconfiguration of one surface group (Rupp ch. 2; docs/SCENARIO.md, MRAC). Absent:

@@ -294,6 +294,7 @@ void read_components(MapReader components, Scenario& s) {
       s.autopilot.reference = read_flight_point(*reference, s.autopilot.reference);
       s.autopilot.reference_given = true;
     }
+    s.autopilot.reconfigure = autopilot->optional<bool>("reconfigure", false);
     autopilot->finish();
   }
 
@@ -853,6 +854,8 @@ std::string to_yaml(const Scenario& s) {
       out << YAML::Key << "reference" << YAML::Value;
       write_flight_point(out, s.autopilot.reference);
     }
+    // Only when on, so that other scenarios keep their text (and run id).
+    if (s.autopilot.reconfigure) out << YAML::Key << "reconfigure" << YAML::Value << true;
     out << YAML::EndMap;
   }
   if (s.mrac.enabled) {

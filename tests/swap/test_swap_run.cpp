@@ -150,3 +150,25 @@ TEST_CASE("a change at_s is rounded up to the diagnoser's next step") {
   const config::Scenario r = config::load_scenario(dir.write("s.yaml", text));
   CHECK(r.diagnoser_changes.front().step == 1604);
 }
+
+TEST_CASE("reconfiguration: the autopilot leaves the isolated elevator at trim and holds altitude better") {
+  const std::string dir = std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/";
+  const harness::Result off = harness::run_scenario(dir + "swap-reconfigure-off.yaml");
+  const harness::Result on = harness::run_scenario(dir + "swap-reconfigure-on.yaml");
+  REQUIRE(on.run.diagnosers.at(0).scorer.scores().at(0).isolated_as == "elevator1");
+  const std::int64_t isolated_ns = 10'000'000'000 + *on.run.diagnosers[0].scorer.scores()[0].isolation_delay_ns;
+  const std::vector<double> t = on.signals.at("actuator_commands").column("t_s");
+  const std::vector<double> e1 = on.signals.at("actuator_commands").column("elevator1_cmd_rad");
+  const std::vector<double> e1_off = off.signals.at("actuator_commands").column("elevator1_cmd_rad");
+  const double trim = on.run.trim.deflection_rad[2];
+  // From the step after the isolation on (previous-step edge), elevator1 is commanded to trim.
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] * 1e9 > static_cast<double>(isolated_ns) + 10e6) {
+      REQUIRE(e1[i] == trim);
+    } else if (t[i] < 10.0) {
+      REQUIRE(e1[i] == e1_off[i]);  // identical until the fault
+    }
+  }
+  // Measured (README "Swapping diagnosers"): rms altitude error after 20 s 0.232 m -> 0.115 m.
+  CHECK(on.run.metrics.rms_altitude_error_m() < 0.7 * off.run.metrics.rms_altitude_error_m());
+}
