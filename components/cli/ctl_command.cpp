@@ -141,12 +141,11 @@ CLI::App* add_ctl_command(CLI::App& app, CtlOptions& o) {
       ->check(CLI::Range(0, dds::kMaxDomain));
   ctl->add_option("--token", o.run.token, "Run token (partition) of the run; default: the domain id");
   ctl->add_option("--run-id", o.run_id, "Only the run with this id (decimal; 0: any run on the token)");
-  static std::string transport = "localhost";
-  ctl->add_option("--transport", transport, "localhost (default), shm, udp or profile")
+  ctl->add_option("--transport", o.transport, "localhost (default), shm, udp or profile")
       ->check(CLI::IsMember({"localhost", "shm", "udp", "profile"}));
   ctl->add_option("--timeout", o.timeout_s, "Seconds to find the coordinator and get its answer");
   ctl->parse_complete_callback([&o, ctl] {
-    o.run.transport = dds::parse_transport(transport);
+    o.run.transport = dds::parse_transport(o.transport);
     if (ctl->count("--token") == 0) o.run.token = static_cast<std::uint64_t>(o.run.domain);
   });
   return ctl;

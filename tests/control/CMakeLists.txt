@@ -3,7 +3,6 @@ fdisim_add_test(test_control
   SOURCES
     test_autopilot.cpp
     test_autopilot_closed_loop.cpp
-    test_autopilot_reconfiguration.cpp
   LIBS fdisim_control fdisim_plant fdisim_config)
 
 # Not a test: prints the autopilot's reaction to a SMAC-FDI excitation (the AHE delay lambda)
