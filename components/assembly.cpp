@@ -105,7 +105,9 @@ std::unique_ptr<runtime::Component> make_recorder(const config::Scenario& s,
     p.diagnosers.push_back({"mrac", "mrac", {}, make_mrac(s, context.trim)->signal_names()});
   }
   p.faults = scored_faults(s);
-  return std::make_unique<components::RecorderComponent>(p, s.recorder.rate_divider);
+  auto recorder = std::make_unique<components::RecorderComponent>(p, s.recorder.rate_divider);
+  recorder->set_membership(context.membership);
+  return recorder;
 }
 
 }  // namespace
@@ -121,10 +123,12 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
                                 "' (it runs: " + list + ")");
   }
   if (name == "plant") {
-    return std::make_unique<components::PlantComponent>(setup::plant_params(s, context.trim), 1,
-                                                        setup::fault_schedule_params(s),
-                                                        excitation_sources(s), mrac_surfaces(s),
-                                                        s.test_inputs, s.dt_ns);
+    auto plant = std::make_unique<components::PlantComponent>(setup::plant_params(s, context.trim), 1,
+                                                              setup::fault_schedule_params(s),
+                                                              excitation_sources(s), mrac_surfaces(s),
+                                                              s.test_inputs, s.dt_ns);
+    plant->set_membership(context.membership);
+    return plant;
   }
   if (const config::DiagnoserSpec* d = find_diagnoser(s, name)) {
     if (d->kind == config::kExternalKind) {
@@ -133,9 +137,12 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
           d->name, d->rate_divider,
           static_cast<const config::ExternalDiagnoser&>(*built).inputs());
     }
-    return std::make_unique<components::DiagnoserComponent>(
+    auto diagnoser = std::make_unique<components::DiagnoserComponent>(
         d->name, d->rate_divider, s.dt_ns, config::make_diagnoser(s, *d, context.trim),
         config::find_diagnoser_kind(d->kind)->excites);
+    // The scenario and the spec outlive the component (both belong to the run).
+    diagnoser->set_factory([&s, d, trim = context.trim] { return config::make_diagnoser(s, *d, trim); });
+    return diagnoser;
   }
   if (name == "sensors") {
     return std::make_unique<components::SensorsComponent>(setup::sensor_params(s),
@@ -143,8 +150,27 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
   }
   if (name == "mrac") return make_mrac(s, context.trim);
   if (name == "autopilot") {
-    return std::make_unique<components::AutopilotComponent>(
+    auto autopilot = std::make_unique<components::AutopilotComponent>(
         setup::autopilot_params(s, context.trim), s.autopilot.rate_divider);
+    if (s.autopilot.reconfigure) {
+      components::AutopilotComponent::Reconfiguration r;
+      r.membership = context.membership;
+      for (const config::DiagnoserSpec& d : s.diagnosers) {
+        // Built only to learn its target names (fixed at construction).
+        const auto diagnoser = config::make_diagnoser(s, d, context.trim);
+        components::AutopilotComponent::Reconfiguration::Source source{d.name, {}};
+        for (const std::string& target : diagnoser->target_names()) {
+          int surface = -1;
+          for (std::size_t i = 0; i < s.aircraft.surfaces.size(); ++i) {
+            if (s.aircraft.surfaces[i].name == target) surface = static_cast<int>(i);
+          }
+          source.target_surface.push_back(surface);
+        }
+        r.sources.push_back(std::move(source));
+      }
+      autopilot->set_reconfiguration(std::move(r));
+    }
+    return autopilot;
   }
   return make_recorder(s, context);
 }

@@ -44,3 +44,4 @@ add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BI
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run_test.cmake)
 set_tests_properties(install_consumer PROPERTIES LABELS e2e)
 add_subdirectory(campaign)
+add_subdirectory(swap)

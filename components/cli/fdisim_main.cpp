@@ -15,6 +15,7 @@
 
 #include "components/cli/bench_modes.h"
 #include "components/cli/campaign_command.h"
+#include "components/cli/ctl_command.h"
 #include "components/cli/mrac_design_command.h"
 #include "components/cli/mrac_plot_command.h"
 #include "components/cli/plot_command.h"
@@ -78,6 +79,7 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
   }
   run::write_resolved_scenario(dir->staging(), scenario);
   run::write_manifest(dir->staging(), scenario, result);
+  run::write_diagnoser_changes(dir->staging(), scenario, result.diagnoser_changes);
   run::write_summary(dir->staging(), scenario, result);
   dir->commit();
   if (plots) cli::run_plot_command(out, quiet);
@@ -192,6 +194,8 @@ int main(int argc, char** argv) {
   cli::add_sfdi_tune_command(app);
   CLI::App* campaign = cli::add_campaign_command(app);
   CLI::App* report = cli::add_report_command(app);
+  cli::CtlOptions ctl_options;
+  CLI::App* ctl = cli::add_ctl_command(app, ctl_options);
   bool modes = false;
   int window = 256;
   bench->add_flag("--modes", modes, "Compare one process, launched over shared memory and over UDP, and a pipe");
@@ -218,6 +222,7 @@ int main(int argc, char** argv) {
     if (*bench) return bench_command(bench_scenario, repeat);
     if (*campaign) return cli::run_campaign_command();
     if (*report) return cli::run_report_command();
+    if (*ctl) return cli::run_ctl_command(ctl_options);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "fdisim: %s\n", e.what());
     return kExitBadInput;

@@ -93,6 +93,9 @@ struct AutopilotConfig {
   int rate_divider = 1;
   control::AutopilotReference reference;  ///< defaults to the trim point when not given
   bool reference_given = false;
+  /// Re-allocate each surface group's demand around a surface the active diagnoser isolated
+  /// (docs/SCENARIO.md, Swapping diagnosers); consumes the diagnosis topics, previous step.
+  bool reconfigure = false;
 };
 
 /// The MRAC reconfiguration of one surface group (Rupp ch. 2; docs/SCENARIO.md, MRAC). Absent:
@@ -148,6 +151,14 @@ struct DiagnoserSpec {
   int kind_column = 0;
 };
 
+/// A scheduled change of the diagnosers taking part (docs/SCENARIO.md, Swapping diagnosers).
+struct DiagnoserChangeSpec {
+  std::string action;     ///< add, remove or activate
+  std::string name;       ///< a diagnoser of `diagnosers:`
+  std::int64_t step = 0;  ///< base step it takes effect at: ceil(at_s / dt) rounded up to a
+                          ///< multiple of the diagnoser's rate divider (or at_step as given)
+};
+
 /// A whole scenario: one struct, read from one YAML file (deploy/scenarios/*.yaml).
 struct Scenario {
   std::string name;
@@ -170,6 +181,10 @@ struct Scenario {
   WindConfig wind;
   std::vector<DiagnoserSpec> diagnosers;  ///< in file order; names unique
   std::vector<TestInputSpec> test_inputs;  ///< empty: none (and not written by to_yaml)
+  /// The diagnoser whose verdict counts (excites the plant, drives reconfiguration); empty:
+  /// the first diagnoser present at step 0.
+  std::string active_diagnoser;
+  std::vector<DiagnoserChangeSpec> diagnoser_changes;  ///< ascending step (stable)
 
   /// Number of base steps after step 0: the run computes steps 0..steps().
   std::int64_t steps() const { return duration_ns / dt_ns; }

@@ -294,6 +294,7 @@ void read_components(MapReader components, Scenario& s) {
       s.autopilot.reference = read_flight_point(*reference, s.autopilot.reference);
       s.autopilot.reference_given = true;
     }
+    s.autopilot.reconfigure = autopilot->optional<bool>("reconfigure", false);
     autopilot->finish();
   }
 
@@ -809,6 +810,7 @@ Scenario load_scenario_node(const YAML::Node& node, const std::string& path) {
   if (std::optional<MapReader> wind = root.optional_map("wind")) read_wind(*wind, s);
   read_test_inputs(root.sequence("test_inputs"), s);
   detail::read_diagnosers(root.sequence("diagnosers"), s);
+  detail::read_diagnoser_changes(root, s);
   root.finish();
   return s;
 }
@@ -872,6 +874,8 @@ std::string to_yaml(const Scenario& s) {
       out << YAML::Key << "reference" << YAML::Value;
       write_flight_point(out, s.autopilot.reference);
     }
+    // Only when on, so that other scenarios keep their text (and run id).
+    if (s.autopilot.reconfigure) out << YAML::Key << "reconfigure" << YAML::Value << true;
     out << YAML::EndMap;
   }
   if (s.mrac.enabled) {
@@ -936,6 +940,7 @@ std::string to_yaml(const Scenario& s) {
   if (!s.test_inputs.empty()) write_test_inputs(out, s);
   // Left out when empty, so that scenarios without diagnosers keep their text (and run id).
   if (!s.diagnosers.empty()) detail::write_diagnosers(out, s);
+  detail::write_diagnoser_changes(out, s);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
