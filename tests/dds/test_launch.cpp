@@ -68,6 +68,16 @@ std::size_t csv_rows(const std::string& path) {
   return n;
 }
 
+// Waits until the coordinator has admitted every member of the default's short/long scenario
+// (it grants the first window right after): a member stopped or killed before that would
+// test admission, not the running protocol (seen: UDP discovery took > 3 s under load).
+bool wait_until_admitted(Process& launch) {
+  for (const char* member : {"autopilot", "plant", "recorder", "sensors"}) {
+    if (!wait_for_log(launch, std::string(member) + " ready", 30)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 TEST_CASE("fdisim launch gives the fingerprint of fdisim run, across repeats and with pacing") {
@@ -129,8 +139,7 @@ TEST_CASE("a SIGKILLed component ends the launched run with its name and step") 
   const int domain = 202;
   const double stall = 3.0;
   Process launch(launch_args(kLong, dir + "/out", domain, {"--stall-timeout", "3"}), dir + "/log");
-  REQUIRE(wait_for_log(launch, "autopilot ready", 30));
-  REQUIRE(wait_for_log(launch, "plant ready", 30));
+  REQUIRE(wait_until_admitted(launch));
   const pid_t plant = member_pid("plant", domain);
   REQUIRE(plant > 0);
   ::usleep(700'000);  // let the run get going
@@ -151,24 +160,22 @@ TEST_CASE("a SIGKILLed component ends the launched run with its name and step") 
   check_clean(domain, shm);
 }
 
-TEST_CASE("a stopped (SIGSTOP) component makes the stall timeout fire") {
+namespace {
+
+// Stops the sensors member of a long launched run with SIGSTOP and checks that the run ends
+// within `wait_s`, failed, naming sensors as stalled.
+void check_stopped_sensors_named(const std::string& transport, int domain, double wait_s) {
   const auto shm = fdisim::launch::fastdds_shm_files();
-  const std::string dir = scratch_dir("sigstop");
-  const int domain = 203;
-  const double stall = 2.0;
-  // Over UDP: over shared memory a member stopped while it holds a Fast DDS interprocess
-  // mutex (inside a write) makes its reader abort after the mutex timeout ("Interprocess
-  // mutex timeout when locking", seen here under load), and the run then ends as that
-  // reader's crash, not as the stall this test is about.
+  const std::string dir = scratch_dir("sigstop-" + transport);
   Process launch(launch_args(kLong, dir + "/out", domain,
-                             {"--stall-timeout", "2", "--transport", "udp"}),
+                             {"--stall-timeout", "2", "--transport", transport}),
                  dir + "/log");
-  REQUIRE(wait_for_log(launch, "sensors ready", 30));
+  REQUIRE(wait_until_admitted(launch));
   const pid_t sensors = member_pid("sensors", domain);
   REQUIRE(sensors > 0);
   ::usleep(700'000);
   ::kill(sensors, SIGSTOP);
-  const int code = launch.wait(stall + 1.0 + 0.5);
+  const int code = launch.wait(wait_s);
   INFO(launch.log());
   REQUIRE(code != -1);
   CHECK(code != 0);
@@ -179,31 +186,18 @@ TEST_CASE("a stopped (SIGSTOP) component makes the stall timeout fire") {
   check_clean(domain, shm);
 }
 
+}  // namespace
+
+TEST_CASE("a stopped (SIGSTOP) component makes the stall timeout fire") {
+  // Over UDP nothing but the stall timeout (2 s) can end the run.
+  check_stopped_sensors_named("udp", 203, 2.0 + 1.0 + 0.5);
+}
+
 TEST_CASE("a stopped component over shared memory is named, not the peer it blocks") {
-  const auto shm = fdisim::launch::fastdds_shm_files();
-  const std::string dir = scratch_dir("sigstop-shm");
-  const int domain = 230;
-  const double stall = 2.0;
   // A member stopped inside a write holds a Fast DDS interprocess mutex; its reader may abort
   // after the mutex timeout before the stall timeout fires. Either way the stopped one is the
   // cause, and the coordinator checks for stopped members before it blames a dead or silent one.
-  Process launch(launch_args(kLong, dir + "/out", domain,
-                             {"--stall-timeout", "2", "--transport", "shm"}),
-                 dir + "/log");
-  REQUIRE(wait_for_log(launch, "sensors ready", 30));
-  const pid_t sensors = member_pid("sensors", domain);
-  REQUIRE(sensors > 0);
-  ::usleep(700'000);
-  ::kill(sensors, SIGSTOP);
-  const int code = launch.wait(stall + 15.0);
-  INFO(launch.log());
-  REQUIRE(code != -1);
-  CHECK(code != 0);
-  CHECK(launch.log().find("component 'sensors' stalled") != std::string::npos);
-  const auto s = summary(dir + "/out");
-  CHECK(s["verdict"] == "failed");
-  CHECK(s["failed_component"] == "sensors");
-  check_clean(domain, shm);
+  check_stopped_sensors_named("shm", 230, 2.0 + 15.0);
 }
 
 TEST_CASE("a component started by hand joins a launched run that waits for it") {
@@ -243,7 +237,7 @@ TEST_CASE("Ctrl-C stops every process, flushes the files and says interrupted") 
   const std::string dir = scratch_dir("sigint");
   const int domain = 206;
   Process launch(launch_args(kLong, dir + "/out", domain), dir + "/log");
-  REQUIRE(wait_for_log(launch, "recorder ready", 30));
+  REQUIRE(wait_until_admitted(launch));
   ::usleep(700'000);
   ::kill(launch.pid(), SIGINT);
   const int code = launch.wait(10);
