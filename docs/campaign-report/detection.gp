@@ -12,4 +12,4 @@ set key outside right top
 set xtics rotate by -30
 set yrange [0:*]
 set datafile missing 'NaN'
-plot for [i=2:5] 'detection.dat' using i:xtic(1) title columnheader(i)
+plot for [i=2:6] 'detection.dat' using i:xtic(1) title columnheader(i)
