@@ -25,22 +25,6 @@ namespace {
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted.store(true); }
 
-struct CampaignArgs {
-  std::string file;
-  std::string db;
-  std::string shard = "0/1";
-  int jobs = 0;
-  bool quiet = false;
-  std::string merge_out;
-  std::vector<std::string> merge_parts;
-  std::string report_db;
-  std::string report_out;
-  bool no_plots = false;
-};
-CampaignArgs g_args;  // filled by CLI11 during parse (one command per process)
-CLI::App* g_campaign = nullptr;
-CLI::App* g_merge = nullptr;
-
 void parse_shard(const std::string& text, int& i, int& n) {
   const std::size_t slash = text.find('/');
   try {
@@ -59,54 +43,54 @@ void parse_shard(const std::string& text, int& i, int& n) {
   }
 }
 
-int merge_command() {
-  campaign::Database out(g_args.merge_out);
-  for (const std::string& part : g_args.merge_parts) out.merge_from(part);
+int merge_command(const CampaignOptions& o) {
+  campaign::Database out(o.merge_out);
+  for (const std::string& part : o.merge_parts) out.merge_from(part);
   const std::size_t runs = out.recorded_runs().size();
-  std::printf("merged %zu part(s) into %s: %zu runs\n", g_args.merge_parts.size(),
-              g_args.merge_out.c_str(), runs);
+  std::printf("merged %zu part(s) into %s: %zu runs\n", o.merge_parts.size(),
+              o.merge_out.c_str(), runs);
   return 0;
 }
 
 }  // namespace
 
-CLI::App* add_campaign_command(CLI::App& app) {
-  g_campaign = app.add_subcommand(
+CLI::App* add_campaign_command(CLI::App& app, CampaignOptions& o) {
+  o.campaign = app.add_subcommand(
       "campaign", "Run a Monte Carlo campaign in this process (threads) into a SQLite database; "
                   "re-running resumes (docs/CAMPAIGNS.md)");
-  g_campaign->add_option("file", g_args.file, "Campaign file (YAML), e.g. deploy/campaigns/all-schemes.yaml");
-  g_campaign->add_option("--db", g_args.db, "Database to write (default: <campaign name>.sqlite)");
-  g_campaign->add_option("--jobs,-j", g_args.jobs, "Worker threads (default: the hardware's cores)")
+  o.campaign->add_option("file", o.file, "Campaign file (YAML), e.g. deploy/campaigns/all-schemes.yaml");
+  o.campaign->add_option("--db", o.db, "Database to write (default: <campaign name>.sqlite)");
+  o.campaign->add_option("--jobs,-j", o.jobs, "Worker threads (default: the hardware's cores)")
       ->check(CLI::Range(1, 1024));
-  g_campaign->add_option("--shard", g_args.shard,
+  o.campaign->add_option("--shard", o.shard,
                          "Run only the runs with index % n == i (i/n, e.g. 1/4), for one machine of several");
-  g_campaign->add_flag("-q,--quiet", g_args.quiet, "No progress and no summary line");
-  g_merge = g_campaign->add_subcommand("merge", "Union shard databases of one campaign into OUT");
-  g_merge->add_option("out", g_args.merge_out, "Database to write (created if absent)")->required();
-  g_merge->add_option("parts", g_args.merge_parts, "Shard databases")->required()->check(CLI::ExistingFile);
-  return g_campaign;
+  o.campaign->add_flag("-q,--quiet", o.quiet, "No progress and no summary line");
+  o.merge = o.campaign->add_subcommand("merge", "Union shard databases of one campaign into OUT");
+  o.merge->add_option("out", o.merge_out, "Database to write (created if absent)")->required();
+  o.merge->add_option("parts", o.merge_parts, "Shard databases")->required()->check(CLI::ExistingFile);
+  return o.campaign;
 }
 
-int run_campaign_command() {
-  if (*g_merge) return merge_command();
-  if (g_args.file.empty()) throw std::invalid_argument("campaign: a campaign FILE is required (see --help)");
+int run_campaign_command(const CampaignOptions& o) {
+  if (*o.merge) return merge_command(o);
+  if (o.file.empty()) throw std::invalid_argument("campaign: a campaign FILE is required (see --help)");
   // Installed first: a Ctrl-C while the campaign file is read (a few seconds on a loaded
   // machine) must stop the command too, also when the shell started it with SIGINT ignored.
   g_interrupted = false;
   std::signal(SIGINT, on_sigint);
   campaign::RunnerOptions options;
-  parse_shard(g_args.shard, options.shard_index, options.shard_count);
-  options.jobs = g_args.jobs;
-  campaign::Campaign c = campaign::load_campaign(g_args.file);  // ConfigError: bad input
-  const std::string db_path = g_args.db.empty() ? c.name + ".sqlite" : g_args.db;
+  parse_shard(o.shard, options.shard_index, options.shard_count);
+  options.jobs = o.jobs;
+  campaign::Campaign c = campaign::load_campaign(o.file);  // ConfigError: bad input
+  const std::string db_path = o.db.empty() ? c.name + ".sqlite" : o.db;
   campaign::Database db(db_path);
   if (g_interrupted) return 130;
   options.stop = &g_interrupted;
-  Progress progress("campaign " + c.name, g_args.quiet);
+  Progress progress("campaign " + c.name, o.quiet);
   options.progress = [&](int done, int total) { progress.update(done, total); };
   const campaign::RunnerSummary s = campaign::run_campaign(c, db, options);
   std::signal(SIGINT, SIG_DFL);
-  if (!g_args.quiet) {
+  if (!o.quiet) {
     std::printf("campaign %s, shard %d/%d: %d runs, %d already in %s, %d run now (%d failed)%s\n",
                 c.name.c_str(), options.shard_index, options.shard_count, s.in_shard, s.skipped,
                 db_path.c_str(), s.ran, s.failed,
@@ -116,27 +100,27 @@ int run_campaign_command() {
   return s.failed > 0 ? 1 : 0;
 }
 
-CLI::App* add_report_command(CLI::App& app) {
+CLI::App* add_report_command(CLI::App& app, CampaignOptions& o) {
   CLI::App* report = app.add_subcommand(
       "report", "Print and write (Markdown, PNG) the comparison of the schemes of a campaign database");
-  report->add_option("db", g_args.report_db, "Campaign database (fdisim campaign --db)")
+  report->add_option("db", o.report_db, "Campaign database (fdisim campaign --db)")
       ->required()->check(CLI::ExistingFile);
-  report->add_option("--out", g_args.report_out, "Folder for report.md and the figures (default: <db>-report)");
-  report->add_flag("--no-plots", g_args.no_plots, "Markdown only, no gnuplot figures");
+  report->add_option("--out", o.report_out, "Folder for report.md and the figures (default: <db>-report)");
+  report->add_flag("--no-plots", o.no_plots, "Markdown only, no gnuplot figures");
   return report;
 }
 
-int run_report_command() {
-  const campaign::Database db(g_args.report_db);
-  if (!db.campaign()) throw std::invalid_argument(g_args.report_db + ": not a campaign database");
-  std::string out = g_args.report_out;
+int run_report_command(const CampaignOptions& o) {
+  const campaign::Database db(o.report_db);
+  if (!db.campaign()) throw std::invalid_argument(o.report_db + ": not a campaign database");
+  std::string out = o.report_out;
   if (out.empty()) {
-    out = g_args.report_db;
+    out = o.report_db;
     const std::size_t dot = out.rfind(".sqlite");
     if (dot != std::string::npos) out.erase(dot);
     out += "-report";
   }
-  const std::string md = campaign::write_report(campaign::build_report(db), out, !g_args.no_plots);
+  const std::string md = campaign::write_report(campaign::build_report(db), out, !o.no_plots);
   std::cout << md << "\nwritten: " << out << "/report.md\n";
   return 0;
 }

@@ -192,8 +192,9 @@ int main(int argc, char** argv) {
   cli::add_mrac_design_command(app);
   cli::add_mrac_plot_command(app);
   cli::add_sfdi_tune_command(app);
-  CLI::App* campaign = cli::add_campaign_command(app);
-  CLI::App* report = cli::add_report_command(app);
+  cli::CampaignOptions campaign_options;
+  CLI::App* campaign = cli::add_campaign_command(app, campaign_options);
+  CLI::App* report = cli::add_report_command(app, campaign_options);
   cli::CtlOptions ctl_options;
   CLI::App* ctl = cli::add_ctl_command(app, ctl_options);
   bool modes = false;
@@ -220,8 +221,8 @@ int main(int argc, char** argv) {
     if (*plot) return cli::run_plot_command(plot_dir, false);
     if (*bench && modes) return cli::bench_modes(bench_scenario, repeat == 5 ? 3 : repeat, window);
     if (*bench) return bench_command(bench_scenario, repeat);
-    if (*campaign) return cli::run_campaign_command();
-    if (*report) return cli::run_report_command();
+    if (*campaign) return cli::run_campaign_command(campaign_options);
+    if (*report) return cli::run_report_command(campaign_options);
     if (*ctl) return cli::run_ctl_command(ctl_options);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "fdisim: %s\n", e.what());
