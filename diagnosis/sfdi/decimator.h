@@ -25,6 +25,7 @@ class Decimator {
   int count_ = 0;
   SfdiObserver::Input sum_;
   SfdiObserver::Input out_;
+  double heading_offset_sum_rad_ = 0.0;
 };
 
 }  // namespace fdisim::diagnosis::sfdi

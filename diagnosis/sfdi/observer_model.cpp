@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "diagnosis/sfdi/observer_model.h"
 
+#include <cmath>
 #include <utility>
 
 namespace fdisim::diagnosis::sfdi {
@@ -55,7 +56,12 @@ ObserverState ObserverModel::propagate(const ObserverState& x, const plant::Cont
   return y;
 }
 
-plant::LinearModel ObserverModel::linearize(bool attitude_outputs) const {
+double ObserverModel::heading_rate(const ObserverState& x) const {
+  const double phi = x[6], theta = x[7];
+  return (x[4] * std::sin(phi) + x[5] * std::cos(phi)) / std::cos(theta);  // SFDI Eq. (2c)
+}
+
+plant::LinearModel ObserverModel::linearize(bool attitude_outputs, bool heading) const {
   plant::LinearizationOptions opt;
   opt.states = {EulerState::u, EulerState::v, EulerState::w,   EulerState::p,
                 EulerState::q, EulerState::r, EulerState::phi, EulerState::theta};
@@ -63,6 +69,10 @@ plant::LinearModel ObserverModel::linearize(bool attitude_outputs) const {
   if (attitude_outputs) {
     opt.outputs.push_back(plant::OutputChannel::phi);
     opt.outputs.push_back(plant::OutputChannel::theta);
+  }
+  if (heading) {
+    opt.states.push_back(EulerState::psi);
+    opt.outputs.push_back(plant::OutputChannel::psi);
   }
   return plant::linearize(model_, trim_.state, trim_controls(), opt);
 }

@@ -36,7 +36,12 @@ class ObserverModel {
                           int substeps) const;
   /// SFDI Eq. (7) at the trim point, inputs: every surface then throttle. Outputs: Eq. (5),
   /// then roll and pitch when attitude_outputs (the attitude aiding of SfdiObserver).
-  plant::LinearModel linearize(bool attitude_outputs = false) const;
+  /// With heading (the heading aiding of SfdiObserver, needs attitude_outputs): psi is a
+  /// ninth state and a last output.
+  plant::LinearModel linearize(bool attitude_outputs = false, bool heading = false) const;
+  /// d psi / dt of SFDI Eq. (2c) (Euler kinematics) at x [rad/s].
+  double heading_rate(const ObserverState& x) const;
+  double trim_heading_rad() const { return trim_full_[static_cast<int>(plant::EulerState::psi)]; }
 
  private:
   plant::EulerStateVector full_state(const ObserverState& x) const;

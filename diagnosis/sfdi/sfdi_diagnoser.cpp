@@ -36,6 +36,7 @@ void SfdiDiagnoser::step(const Observation& in, Verdict& out) {
   SfdiObserver::Input sample;
   sample.y_m << in.airspeed_mps, in.alpha_rad, in.beta_rad, in.gyro_B_radps, in.accel_B_mps2;
   sample.attitude_rad = in.euler_rad.head<2>();  // roll, pitch (attitude aiding)
+  sample.heading_rad = in.euler_rad[2];          // yaw (heading aiding)
   if (in.has_deflections) {
     sample.deflection_rad = in.deflection_rad;
     sample.throttle = in.throttle;

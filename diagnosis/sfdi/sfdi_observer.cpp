@@ -23,16 +23,19 @@ SfdiObserver::Params validated(SfdiObserver::Params p) {
   if (!(p.dt_s > 0.0) || !std::isfinite(p.dt_s)) fail("dt_s", "> 0 and finite");
   if (p.substeps < 1) fail("substeps", ">= 1");
   if (p.warmup_steps < 0) fail("warmup_steps", ">= 0");
-  const Eigen::Index rows = p.attitude_aiding ? kOutputs + 2 : kOutputs;
+  if (p.heading_aiding && !p.attitude_aiding) fail("heading_aiding", "used with attitude_aiding");
+  const Eigen::Index rows =
+      (p.attitude_aiding ? kOutputs + 2 : kOutputs) + (p.heading_aiding ? 1 : 0);
   if (p.gain.measurement_std.size() != 0 && p.gain.measurement_std.size() != rows) {
-    fail("gain.measurement_std", "one entry per output (9, or 11 with attitude_aiding)");
+    fail("gain.measurement_std",
+         "one entry per output (9, 11 with attitude_aiding, 12 with heading_aiding)");
   }
   if (!(p.model_uncertainty > -1.0 && p.model_uncertainty < 1.0)) {
     fail("model_uncertainty", "in (-1, 1)");
   }
   if (p.gain.process_std.size() == 0 && p.gain.integrator_std.size() == 0 &&
       p.gain.measurement_std.size() == 0) {
-    p.gain = default_gain_design(p.dt_s, 1, p.attitude_aiding);
+    p.gain = default_gain_design(p.dt_s, 1, p.attitude_aiding, p.heading_aiding);
   }
   return p;
 }
@@ -48,7 +51,10 @@ GainDesign design_of(const SfdiObserver::Params& p, const ObserverModel& model) 
   GainDesign g = p.gain;
   if (p.design_turbulence.enabled) {
     const TurbulenceNoise t = turbulence_noise(model, p.design_turbulence);
-    g.process_density_extra = t.E * t.intensity.asDiagonal() * t.E.transpose();
+    const Eigen::MatrixXd Q = t.E * t.intensity.asDiagonal() * t.E.transpose();
+    const Eigen::Index n = kObserverStates + (p.heading_aiding ? 1 : 0);
+    g.process_density_extra = Eigen::MatrixXd::Zero(n, n);
+    g.process_density_extra.topLeftCorner(Q.rows(), Q.cols()) = Q;  // psi: none (kinematic)
   }
   return g;
 }
@@ -71,22 +77,28 @@ plant::DrydenParams SfdiObserver::light_turbulence() {
   return d;
 }
 
-GainDesign default_gain_design(double dt_s, int samples_averaged, bool attitude_aiding) {
+double wrapped(double a_rad) { return std::remainder(a_rad, 2.0 * M_PI); }
+
+GainDesign default_gain_design(double dt_s, int samples_averaged, bool attitude_aiding,
+                               bool heading_aiding) {
   if (samples_averaged < 1) fail("samples_averaged", ">= 1");
+  if (heading_aiding && !attitude_aiding) fail("heading_aiding", "used with attitude_aiding");
   const plant::SensorNoise noise;
   GainDesign g;
-  g.measurement_std.resize(attitude_aiding ? kOutputs + 2 : kOutputs);
+  g.measurement_std.resize((attitude_aiding ? kOutputs + 2 : kOutputs) + (heading_aiding ? 1 : 0));
   g.measurement_std.head<kOutputs>() << noise.airspeed_mps, noise.alpha_rad, noise.beta_rad,
       noise.gyro_radps, noise.gyro_radps, noise.gyro_radps, noise.accel_mps2, noise.accel_mps2,
       noise.accel_mps2;
-  if (attitude_aiding) g.measurement_std.tail<2>().setConstant(noise.attitude_rad);
+  if (attitude_aiding) g.measurement_std.segment<2>(kOutputs).setConstant(noise.attitude_rad);
+  if (heading_aiding) g.measurement_std[kOutputs + 2] = noise.attitude_rad;
   g.measurement_std /= std::sqrt(static_cast<double>(samples_averaged));
   // Process noise for model error and unmodelled dynamics, small: the model (driven by the
   // measured deflections) rather than the states should explain the outputs, so that a
   // sensor fault charges its own integrator. The turbulence is added by the observer from
   // its design turbulence (SfdiObserver::Params::design_turbulence, turbulence_noise.h).
-  g.process_std.resize(kObserverStates);
-  g.process_std << 0.3, 0.3, 0.3, 0.015, 0.015, 0.015, 0.001, 0.001;
+  g.process_std.resize(kObserverStates + (heading_aiding ? 1 : 0));
+  g.process_std.head<kObserverStates>() << 0.3, 0.3, 0.3, 0.015, 0.015, 0.015, 0.001, 0.001;
+  if (heading_aiding) g.process_std[kObserverStates] = 0.001;
   Eigen::VectorXd T_s(kOutputs);  // bias time constants [s]
   T_s << 8.0, 1.0, 2.0, 1.0, 0.5, 1.0, 0.3, 0.1, 0.2;
   g.integrator_std =
@@ -110,11 +122,12 @@ SfdiObserver::SfdiObserver(Params params)
     : params_(validated(std::move(params))),
       model_(make_model(params_)),
       design_(design_of(params_, model_)),
-      gain_(design_observer_gain(model_.linearize(params_.attitude_aiding), params_.dt_s, design_,
-                                 params_.variant)),
+      gain_(design_observer_gain(model_.linearize(params_.attitude_aiding, params_.heading_aiding),
+                                 params_.dt_s, design_, params_.variant)),
       average_(params_.moving_average_window),
       decision_(decision_params(params_)),
-      x_hat_(model_.trim_state()) {
+      x_hat_(model_.trim_state()),
+      psi_hat_(model_.trim_heading_rad()) {
   if (!(gain_.closed_loop_radius < 1.0)) {
     std::ostringstream msg;
     msg << "sfdi.gain: the designed observer is not stable (spectral radius "
@@ -128,7 +141,7 @@ const SfdiObserver::Output& SfdiObserver::step(const Input& in) {
   ++out_.steps;
   out_.valid = !out_.diverged && in.y_m.allFinite() && in.attitude_rad.allFinite() &&
                in.deflection_rad.size() == n_surfaces && in.deflection_rad.allFinite() &&
-               std::isfinite(in.throttle);
+               std::isfinite(in.throttle) && std::isfinite(in.heading_rad);
   if (!out_.valid) return out_;  // hold everything; the step is reported as invalid
 
   plant::ControlState u;
@@ -140,12 +153,17 @@ const SfdiObserver::Output& SfdiObserver::step(const Input& in) {
   // Innovation: y_m - (y_hat + y_I), minus the bracket of SFDI Eq. (9e) / (8c).
   const OutputVector e =
       kfi ? OutputVector(in.y_m - out_.y_hat - x_I_) : OutputVector(in.y_m - out_.y_hat);
-  const bool aided = params_.attitude_aiding;
-  Eigen::VectorXd innovation(aided ? kOutputs + 2 : kOutputs);
+  const bool aided = params_.attitude_aiding, heading = params_.heading_aiding;
+  // psi by the trapezoidal rule over the step (it does not enter f or h without wind).
+  const double psi_prior = wrapped(
+      psi_hat_ + 0.5 * params_.dt_s * (model_.heading_rate(x_hat_) + model_.heading_rate(x_prior)));
+  Eigen::VectorXd innovation((aided ? kOutputs + 2 : kOutputs) + (heading ? 1 : 0));
   innovation.head<kOutputs>() = e;
-  if (aided) innovation.tail<2>() = in.attitude_rad - x_prior.tail<2>();  // roll, pitch
+  if (aided) innovation.segment<2>(kOutputs) = in.attitude_rad - x_prior.tail<2>();  // roll, pitch
+  if (heading) innovation[kOutputs + 2] = wrapped(in.heading_rad - psi_prior);
   const Eigen::VectorXd dz = gain_.K * innovation;
   const ObserverState x_next = x_prior + dz.head<kObserverStates>();  // SFDI Eq. (9a) / (8a)
+  const double psi_next = heading ? wrapped(psi_prior + dz[kObserverStates]) : psi_prior;
   // Past +-kMaxAttitude_rad in roll or pitch the linear gain no longer describes the model
   // (and Eq. 2c nears its singularity): the estimate has diverged. Report it and hold.
   if (!(x_next.allFinite() && dz.allFinite() && std::abs(x_next[6]) < kMaxAttitude_rad &&
@@ -155,6 +173,7 @@ const SfdiObserver::Output& SfdiObserver::step(const Input& in) {
     return out_;
   }
   x_hat_ = x_next;
+  psi_hat_ = psi_next;
   if (kfi) {
     x_I_ += dz.tail<kOutputs>();  // SFDI Eq. (9b)
     out_.residual = x_I_;         // SFDI Eq. (9d): y_I is the residual

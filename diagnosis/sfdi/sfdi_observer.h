@@ -26,7 +26,9 @@ namespace fdisim::diagnosis::sfdi {
 /// samples_averaged: the observer sees the mean of that many independent sensor samples per
 /// step (Decimator), so its measurement noise is sigma / sqrt(samples_averaged).
 /// attitude_aiding: two more measurement rows (roll, pitch; AHRS noise), no integrators.
-GainDesign default_gain_design(double dt_s, int samples_averaged = 1, bool attitude_aiding = false);
+/// heading_aiding (needs attitude_aiding): psi a ninth state, the AHRS yaw a last row.
+GainDesign default_gain_design(double dt_s, int samples_averaged = 1, bool attitude_aiding = false,
+                               bool heading_aiding = false);
 
 /// y_m of SFDI Eq. (5) from one step of sensor readings: (V alpha beta p q r ax ay az).
 OutputVector measured_outputs(const plant::SensorReadings& readings);
@@ -62,6 +64,12 @@ class SfdiObserver {
     /// drives until the estimate diverges. The gain must then be designed with them
     /// (default_gain_design(..., true)).
     bool attitude_aiding = true;
+    /// Deviation from Eq. (5), on top of attitude_aiding: the AHRS yaw is a measured output
+    /// too, with psi as a ninth observer state (no integrator, not isolated). Without it an
+    /// r-gyro bias is partly absorbed by the r state (large turbulence process noise) and
+    /// reaches the r integrator slowly. The gain must be designed with it
+    /// (default_gain_design(..., true, true)).
+    bool heading_aiding = false;
     SfdiWeights weights;
     int moving_average_window = 10;  ///< SFDI Sec. 5.1
     double threshold = 1.0;
@@ -81,6 +89,8 @@ class SfdiObserver {
     double throttle = 0.0;
     /// Measured roll and pitch [rad] (AHRS), used when Params::attitude_aiding.
     Eigen::Vector2d attitude_rad = Eigen::Vector2d::Zero();
+    /// Measured heading (AHRS yaw) [rad], used when Params::heading_aiding.
+    double heading_rad = 0.0;
   };
 
   struct Output {
@@ -118,6 +128,8 @@ class SfdiObserver {
   /// The gain design actually used (params().gain plus the design turbulence).
   const GainDesign& gain_design() const { return design_; }
   const ObserverState& state_estimate() const { return x_hat_; }
+  /// Heading estimate [rad] (propagated always, corrected only with heading_aiding).
+  double heading_estimate_rad() const { return psi_hat_; }
   const OutputVector& integrators() const { return x_I_; }
   const Output& output() const { return out_; }
 
@@ -129,6 +141,7 @@ class SfdiObserver {
   MovingAverage average_;
   DecisionLogic decision_;
   ObserverState x_hat_;
+  double psi_hat_ = 0.0;
   OutputVector x_I_ = OutputVector::Zero();
   Output out_;
 };

@@ -3,7 +3,8 @@
 //   params: {variant: kfi|kf, weights: FILE (relative to the scenario's folder; absent: L = 1,
 //            for tuning runs), model_uncertainty: 0.05, warmup_s: 10, process_noise_scale: 1,
 //            design_turbulence_w20_mps: 7.7 (0: no turbulence in the gain design),
-//            attitude_aiding: true (roll and pitch as extra outputs, no integrators)}
+//            attitude_aiding: true (roll and pitch as extra outputs, no integrators),
+//            heading_aiding: true (the yaw too, psi as a state; needs attitude_aiding)}
 // Runs at the base rate (rate_hz = base_rate_hz) and decimates to its 0.1 s step itself.
 #include "components/config/diagnosers/sfdi_kind.h"
 
@@ -33,9 +34,11 @@ std::unique_ptr<diagnosis::Diagnoser> make_sfdi(MapReader& p, const DiagnoserCon
   const double warmup_s = p.optional<double>("warmup_s", 10.0, non_negative());
   const double process_scale = p.optional<double>("process_noise_scale", 1.0, positive());
   const bool attitude_aiding = p.optional<bool>("attitude_aiding", true);
+  const bool heading_aiding = p.optional<bool>("heading_aiding", true);
   const double design_w20 =
       p.optional<double>("design_turbulence_w20_mps", 7.7, in_range(0.0, 100.0));
   p.finish();
+  if (heading_aiding && !attitude_aiding) p.fail("heading_aiding needs attitude_aiding");
   if (c.spec.rate_divider != 1) {
     p.fail(
         "sfdi runs at the base rate (rate_hz = base_rate_hz) and decimates to its 0.1 s "
@@ -56,7 +59,8 @@ std::unique_ptr<diagnosis::Diagnoser> make_sfdi(MapReader& p, const DiagnoserCon
   o.model_uncertainty = uncertainty;
   o.warmup_steps = static_cast<int>(std::lround(warmup_s / kObserverDt_s));
   o.attitude_aiding = attitude_aiding;
-  o.gain = sfdi::default_gain_design(kObserverDt_s, d.decimation, attitude_aiding);
+  o.heading_aiding = heading_aiding;
+  o.gain = sfdi::default_gain_design(kObserverDt_s, d.decimation, attitude_aiding, heading_aiding);
   o.design_turbulence.enabled = design_w20 > 0.0;
   o.design_turbulence.wind_speed_20ft_mps = design_w20;
   o.gain.process_std *= process_scale;

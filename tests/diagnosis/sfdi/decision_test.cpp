@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: MIT
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include <sstream>
@@ -153,4 +155,17 @@ SCENARIO("The decimator averages each observer period", "[sfdi][decision]") {
   CHECK(d.output().throttle == Approx(4.0));
   in.y_m = OutputVector::Constant(1.0);
   CHECK_FALSE(d.add(in));  // a new period starts
+}
+
+SCENARIO("The decimator averages the heading across the +-pi wrap", "[sfdi][decision]") {
+  Decimator d(2);
+  SfdiObserver::Input in;
+  in.deflection_rad = fdisim::plant::SurfaceVector::Zero(2);
+  in.heading_rad = M_PI - 0.01;
+  CHECK_FALSE(d.add(in));
+  in.heading_rad = -M_PI + 0.03;  // 0.04 rad further on, past the wrap
+  REQUIRE(d.add(in));
+  CHECK(std::remainder(d.output().heading_rad - (M_PI + 0.01), 2.0 * M_PI) ==
+        Approx(0.0).margin(1e-12));
+  CHECK(std::abs(d.output().heading_rad) <= M_PI);
 }

@@ -76,6 +76,17 @@ SCENARIO("The gain is a stabilising steady-state Kalman gain", "[sfdi][observer]
   CHECK(obs.gain().K.rows() == kObserverStates + kOutputs);
   CHECK(obs.gain().K.cols() == kOutputs);
   CHECK(obs.gain().closed_loop_radius < 1.0);
+  SfdiObserver::Params heading = smac_params();
+  heading.heading_aiding = true;  // psi a ninth state, the yaw a twelfth row
+  const SfdiObserver h(heading);
+  CHECK(h.gain().K.rows() == kObserverStates + 1 + kOutputs);
+  CHECK(h.gain().K.cols() == kOutputs + 3);
+  CHECK(h.gain().dare.converged);
+  CHECK(h.gain().closed_loop_radius < 1.0);
+  SfdiObserver::Params bad = smac_params();
+  bad.attitude_aiding = false;
+  bad.heading_aiding = true;
+  CHECK_THROWS_WITH(SfdiObserver(bad), Catch::Contains("heading_aiding"));
 }
 
 SCENARIO("KFI's steady state on a constant bias equals the bias (SFDI Appendix, DC gain I)",

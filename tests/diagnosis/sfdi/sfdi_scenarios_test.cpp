@@ -50,9 +50,8 @@ void check_fault(const std::string& name, const std::string& channel, double pap
 }  // namespace
 
 // SFDI Table 4: channel, fault, the paper's detection delay on flight data [s]. With the gain
-// designed for the turbulence and roll/pitch aiding (README "SFDI observer") every row but r
-// is detected and isolated within the paper's delay. NOT MET, hence [!shouldfail]: the r step
-// (detected and isolated, 3.1 s against 1.3 s) and the r drift (2.8 s, isolated as ay).
+// designed for the turbulence and roll/pitch/heading aiding (README "SFDI observer") every
+// row is detected and isolated within the paper's delay at the scenarios' seed.
 TEST_CASE("sfdi table4 p step 5 deg/s", "[sfdi][e2e]") {
   check_fault("sfdi-table4-p-step", "p", 4.5);
 }
@@ -65,10 +64,10 @@ TEST_CASE("sfdi table4 q step 5 deg/s", "[sfdi][e2e]") {
 TEST_CASE("sfdi table4 q drift 5 deg/s^2", "[sfdi][e2e]") {
   check_fault("sfdi-table4-q-drift", "q", 2.9);
 }
-TEST_CASE("sfdi table4 r step 5 deg/s", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 r step 5 deg/s", "[sfdi][e2e]") {
   check_fault("sfdi-table4-r-step", "r", 1.3);
 }
-TEST_CASE("sfdi table4 r drift 5 deg/s^2", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 r drift 5 deg/s^2", "[sfdi][e2e]") {
   check_fault("sfdi-table4-r-drift", "r", 1.7);
 }
 TEST_CASE("sfdi table4 ax step 5 m/s^2", "[sfdi][e2e]") {
