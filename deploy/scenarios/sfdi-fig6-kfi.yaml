@@ -3,7 +3,7 @@
 # noise on; the pair sfdi-fig6-kf / sfdi-fig6-kfi compares the coupling of the fault into the
 # other residuals. The gain design of the Table 4 runs without their heading aiding (README "SFDI observer"). The observer's decision is not armed before 10 s (warm-up 5 s here).
 # heading_aiding: false (the phase-3 design, roll/pitch aiding only): with the heading aided
-# too (the kind's default) the coupling is KF 0.013, KFI 0.014 at this seed, i.e. the KFI's
+# too (the kind's default; measured with T_V = 8 s) the coupling is KF 0.013, KFI 0.014, i.e. the KFI's
 # advantage of Fig. 6 is not seen there (README "SFDI observer", KF vs KFI).
 name: sfdi-fig6-kfi
 aircraft: ../aircraft/smac-fdi.yaml

@@ -48,6 +48,16 @@ const DecisionLogic::Output& DecisionLogic::step(const OutputVector& filtered_re
     }
   }
   if (params_.latch && out_.fault_detected) return out_;
+  if (fired >= 0 && params_.isolate_largest_exceeding) {
+    // Two residuals crossing close together: the channel furthest over the threshold at the
+    // detection instant, whether or not its own run is complete yet.
+    for (int i = 0; i < kOutputs; ++i) {
+      if (out_.run_length[static_cast<std::size_t>(i)] > 0 &&
+          std::abs(out_.weighted[i]) > std::abs(out_.weighted[fired])) {
+        fired = i;
+      }
+    }
+  }
   out_.fault_detected = fired >= 0;
   out_.isolated = fired;
   return out_;

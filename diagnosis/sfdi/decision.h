@@ -42,6 +42,10 @@ class DecisionLogic {
     double threshold = 1.0;  ///< SFDI Sec. 5.2: set to 1
     int consecutive = 5;     ///< SFDI Sec. 5.1: five consecutive samples
     bool latch = true;
+    /// Isolation when a fault is declared: the channel with the largest |w_i| among all
+    /// channels over the threshold at that sample (their runs need not be complete), not
+    /// only among those whose run completed (residuals crossing close together).
+    bool isolate_largest_exceeding = true;
   };
   struct Output {
     OutputVector weighted = OutputVector::Zero();  ///< L_i r_bar_i

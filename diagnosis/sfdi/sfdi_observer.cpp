@@ -65,6 +65,7 @@ DecisionLogic::Params decision_params(const SfdiObserver::Params& p) {
   d.threshold = p.threshold;
   d.consecutive = p.consecutive;
   d.latch = p.latch;
+  d.isolate_largest_exceeding = p.isolate_largest_exceeding;
   return d;
 }
 
@@ -100,7 +101,7 @@ GainDesign default_gain_design(double dt_s, int samples_averaged, bool attitude_
   g.process_std.head<kObserverStates>() << 0.3, 0.3, 0.3, 0.015, 0.015, 0.015, 0.001, 0.001;
   if (heading_aiding) g.process_std[kObserverStates] = 0.001;
   Eigen::VectorXd T_s(kOutputs);  // bias time constants [s]
-  T_s << 8.0, 1.0, 2.0, 1.0, 0.5, 1.0, 0.3, 0.1, 0.2;
+  T_s << 0.5, 1.0, 2.0, 1.0, 0.5, 1.0, 0.3, 0.1, 0.2;
   g.integrator_std =
       g.measurement_std.head<kOutputs>().cwiseProduct((std::sqrt(dt_s) * T_s.cwiseInverse()));
   return g;

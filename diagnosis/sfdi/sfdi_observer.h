@@ -75,6 +75,7 @@ class SfdiObserver {
     double threshold = 1.0;
     int consecutive = 5;
     bool latch = true;
+    bool isolate_largest_exceeding = true;  ///< DecisionLogic::Params (phase 4 rule)
     /// Observer steps before the decision logic is armed: the start-up transient (observer
     /// started at the diagnoser's own trim) is neither tuned on nor judged.
     int warmup_steps = 100;

@@ -69,6 +69,22 @@ SCENARIO("A fault is declared after five consecutive samples above the threshold
     for (int k = 0; k < 5; ++k) d.step(x);
     THEN("the larger weighted residual is isolated") { CHECK(d.output().isolated == 8); }
   }
+  GIVEN("a second channel crossing just after the first, further over the threshold") {
+    OutputVector x = OutputVector::Zero();
+    x[1] = 0.6;  // over the threshold from sample 1
+    for (bool largest : {true, false}) {
+      p.isolate_largest_exceeding = largest;
+      DecisionLogic d(p);
+      for (int k = 0; k < 5; ++k) {
+        x[8] = k >= 3 ? -0.9 : 0.0;  // over it from sample 4, run of 2 at the declaration
+        d.step(x);
+      }
+      REQUIRE(d.output().fault_detected);
+      THEN("isolated to it, or (rule off) to the channel whose run completed") {
+        CHECK(d.output().isolated == (largest ? 8 : 1));
+      }
+    }
+  }
   GIVEN("no latch") {
     p.latch = false;
     DecisionLogic d(p);

@@ -95,6 +95,11 @@ inline RunSetup default_setup() {
   // design (this harness applies no turbulence rates). The simulator's kind uses both.
   s.observer.attitude_aiding = false;
   s.observer.design_turbulence.enabled = false;
+  // Phase 1 also had the airspeed integrator at T = 8 s (the default is 0.5 s since phase 4;
+  // integrator_std = sigma sqrt(dt) / T) and isolated to the first completed run.
+  s.observer.gain = sfdi::default_gain_design(s.observer.dt_s);
+  s.observer.gain.integrator_std[0] *= 0.5 / 8.0;
+  s.observer.isolate_largest_exceeding = false;
   return s;
 }
 
