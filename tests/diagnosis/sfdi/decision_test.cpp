@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: MIT
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include <sstream>
@@ -66,6 +68,22 @@ SCENARIO("A fault is declared after five consecutive samples above the threshold
     x[8] = -0.9;
     for (int k = 0; k < 5; ++k) d.step(x);
     THEN("the larger weighted residual is isolated") { CHECK(d.output().isolated == 8); }
+  }
+  GIVEN("a second channel crossing just after the first, further over the threshold") {
+    OutputVector x = OutputVector::Zero();
+    x[1] = 0.6;  // over the threshold from sample 1
+    for (bool largest : {true, false}) {
+      p.isolate_largest_exceeding = largest;
+      DecisionLogic d(p);
+      for (int k = 0; k < 5; ++k) {
+        x[8] = k >= 3 ? -0.9 : 0.0;  // over it from sample 4, run of 2 at the declaration
+        d.step(x);
+      }
+      REQUIRE(d.output().fault_detected);
+      THEN("isolated to it, or (rule off) to the channel whose run completed") {
+        CHECK(d.output().isolated == (largest ? 8 : 1));
+      }
+    }
   }
   GIVEN("no latch") {
     p.latch = false;
@@ -153,4 +171,17 @@ SCENARIO("The decimator averages each observer period", "[sfdi][decision]") {
   CHECK(d.output().throttle == Approx(4.0));
   in.y_m = OutputVector::Constant(1.0);
   CHECK_FALSE(d.add(in));  // a new period starts
+}
+
+SCENARIO("The decimator averages the heading across the +-pi wrap", "[sfdi][decision]") {
+  Decimator d(2);
+  SfdiObserver::Input in;
+  in.deflection_rad = fdisim::plant::SurfaceVector::Zero(2);
+  in.heading_rad = M_PI - 0.01;
+  CHECK_FALSE(d.add(in));
+  in.heading_rad = -M_PI + 0.03;  // 0.04 rad further on, past the wrap
+  REQUIRE(d.add(in));
+  CHECK(std::remainder(d.output().heading_rad - (M_PI + 0.01), 2.0 * M_PI) ==
+        Approx(0.0).margin(1e-12));
+  CHECK(std::abs(d.output().heading_rad) <= M_PI);
 }

@@ -50,9 +50,8 @@ void check_fault(const std::string& name, const std::string& channel, double pap
 }  // namespace
 
 // SFDI Table 4: channel, fault, the paper's detection delay on flight data [s]. With the gain
-// designed for the turbulence and roll/pitch aiding (README "SFDI observer") every row but r
-// is detected and isolated within the paper's delay. NOT MET, hence [!shouldfail]: the r step
-// (detected and isolated, 3.1 s against 1.3 s) and the r drift (2.8 s, isolated as ay).
+// designed for the turbulence and roll/pitch/heading aiding (README "SFDI observer") every
+// row is detected and isolated within the paper's delay at the scenarios' seed.
 TEST_CASE("sfdi table4 p step 5 deg/s", "[sfdi][e2e]") {
   check_fault("sfdi-table4-p-step", "p", 4.5);
 }
@@ -65,10 +64,10 @@ TEST_CASE("sfdi table4 q step 5 deg/s", "[sfdi][e2e]") {
 TEST_CASE("sfdi table4 q drift 5 deg/s^2", "[sfdi][e2e]") {
   check_fault("sfdi-table4-q-drift", "q", 2.9);
 }
-TEST_CASE("sfdi table4 r step 5 deg/s", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 r step 5 deg/s", "[sfdi][e2e]") {
   check_fault("sfdi-table4-r-step", "r", 1.3);
 }
-TEST_CASE("sfdi table4 r drift 5 deg/s^2", "[sfdi][e2e][!shouldfail]") {
+TEST_CASE("sfdi table4 r drift 5 deg/s^2", "[sfdi][e2e]") {
   check_fault("sfdi-table4-r-drift", "r", 1.7);
 }
 TEST_CASE("sfdi table4 ax step 5 m/s^2", "[sfdi][e2e]") {
@@ -90,9 +89,9 @@ TEST_CASE("sfdi table4 az drift 2 m/s^3", "[sfdi][e2e]") {
   check_fault("sfdi-table4-az-drift", "az", 4.5);
 }
 
-// NOT MET: the 10 m/s airspeed bias (2 sigma of the pitot noise) is detected in 1.3 s but
-// isolated as ax (the airspeed integrator is the slowest, T = 8 s).
-TEST_CASE("sfdi airdata airspeed step 10 m/s", "[sfdi][e2e][!shouldfail]") {
+// Air-data bias steps: detected and isolated (no Table 4 delay). The beta step is isolated as
+// ay at seeds 8 and 9 (README "SFDI observer"); the test runs the scenarios' seed 7.
+TEST_CASE("sfdi airdata airspeed step 10 m/s", "[sfdi][e2e]") {
   check_fault("sfdi-airdata-airspeed-step", "airspeed", 0.0);
 }
 TEST_CASE("sfdi airdata alpha step 3 deg", "[sfdi][e2e]") {
