@@ -17,11 +17,7 @@ DiagnoserKind emmae_kind() {
     diagnosis::Emmae::Params p;
     p.sigma10 = params.optional<double>("sigma10", p.sigma10, positive());
     p.sigma30 = params.optional<double>("sigma30", p.sigma30, positive());
-    p.rv = params.optional<double>("rv", p.rv, positive());
-    p.rr = params.optional<double>("rr", p.rr, positive());
-    p.p_floor = params.optional<double>("p_floor", p.p_floor, Bounds{0.0, 0.1, false, false});
-    p.p_initial_failure = params.optional<double>("p_initial_failure", p.p_initial_failure,
-                                                  Bounds{0.0, 0.1, true, false});
+    mmae_setup::read_shared_params(params, p);
     // Rupp Eq. 4.60-4.61: Q_p per filter; one value for the actuators, one for the sensors.
     const double qp_actuators = params.optional<double>("qp_actuators", 0.001, non_negative());
     const double qp_sensors = params.optional<double>("qp_sensors", 0.001, non_negative());

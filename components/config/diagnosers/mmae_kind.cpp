@@ -17,11 +17,7 @@ DiagnoserKind mmae_kind() {
     const mmae_setup::Selection sel = mmae_setup::read_selection(params, context);
     diagnosis::Mmae::Params p;
     p.sigma0 = params.optional<double>("sigma0", p.sigma0, positive());
-    p.rv = params.optional<double>("rv", p.rv, positive());
-    p.rr = params.optional<double>("rr", p.rr, positive());
-    p.p_floor = params.optional<double>("p_floor", p.p_floor, Bounds{0.0, 0.1, false, false});
-    p.p_initial_failure = params.optional<double>("p_initial_failure", p.p_initial_failure,
-                                                  Bounds{0.0, 0.1, true, false});
+    mmae_setup::read_shared_params(params, p);
     p.dual_failures = params.optional<bool>("dual_failures", false);
     params.finish();
     if (!context.trim) return nullptr;

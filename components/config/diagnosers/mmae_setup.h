@@ -24,6 +24,17 @@ struct Selection {
 /// Reads actuators, sensors, outputs, model and the declaration keys (not finish()).
 Selection read_selection(MapReader& params, const DiagnoserContext& context);
 
+/// The noise and probability parameters MMAE and EMMAE share (Rupp Eqs. 3.38-3.39, 4.61):
+/// rv, rr, p_floor, p_initial_failure, read into either bank's Params.
+template <class BankParams>
+void read_shared_params(MapReader& params, BankParams& p) {
+  p.rv = params.optional<double>("rv", p.rv, positive());
+  p.rr = params.optional<double>("rr", p.rr, positive());
+  p.p_floor = params.optional<double>("p_floor", p.p_floor, Bounds{0.0, 0.1, false, false});
+  p.p_initial_failure = params.optional<double>("p_initial_failure", p.p_initial_failure,
+                                                Bounds{0.0, 0.1, true, false});
+}
+
 struct Bank {
   diagnosis::LinearModel model;  ///< inputs: every surface then throttle; outputs: Selection
   diagnosis::Normalization normalization;
