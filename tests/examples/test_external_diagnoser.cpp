@@ -27,11 +27,11 @@ nlohmann::json read_json(const std::string& path) {
 }
 
 /// One launched run with the external process started beside it; returns the summary.
-nlohmann::json launched_run(const std::string& dir, const std::string& token) {
+nlohmann::json launched_run(const std::string& dir, const std::string& token, int domain) {
   Process launch({fdisim_exe(), "launch", kScenario, "--out", dir + "/run", "--domain",
-                  std::to_string(kDomain), "--token", token, "-q"},
+                  std::to_string(domain), "--token", token, "-q"},
                  dir + "/launch.log");
-  Process external({FDISIM_EXTERNAL_DIAGNOSER, "--domain", std::to_string(kDomain), "--token",
+  Process external({FDISIM_EXTERNAL_DIAGNOSER, "--domain", std::to_string(domain), "--token",
                     token, "--last-step", "4000", "--rate-divider", "4", "--profile",
                     source_path("deploy/dds/localhost.xml")},
                    dir + "/external.log");
@@ -49,7 +49,7 @@ TEST_CASE("an external diagnoser built from the IDL alone joins a launched run a
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string token = std::to_string(::getpid()) + "1";
   const std::string dir = scratch_dir("external-diagnoser");
-  const nlohmann::json first = launched_run(dir + "/1", token);
+  const nlohmann::json first = launched_run(dir + "/1", token, kDomain);
   CHECK(first["verdict"] == "ok");
   CHECK(first["steps"] == 4000);
   const nlohmann::json d = first["diagnosis"]["ext"];
@@ -61,7 +61,10 @@ TEST_CASE("an external diagnoser built from the IDL alone joins a launched run a
   CHECK(f["detection_delay_s"].get<double>() < 2.0);
   CHECK(f["removal_delay_s"].get<double>() < 2.0);
 
-  const nlohmann::json second = launched_run(dir + "/2", token + "2");
+  // A second domain: right after the first run's participants exit, a new run in the same
+  // domain sometimes never matched (autopilot's actuator_commands writer found 0 of 2
+  // readers for 20 s; about 1 in 10 repeats). Not understood yet (docs: closing note).
+  const nlohmann::json second = launched_run(dir + "/2", token + "2", kDomain + 1);
   CHECK(second["fingerprint"] == first["fingerprint"]);
   CHECK(stale_shm(shm).empty());
 }
