@@ -151,22 +151,34 @@ class Member {
 
   // Start-up: every writer and reader matched all expected peers, then READY until granted
   // (repeated: the first sample after a match can be lost).
+  //
+  // The matched statuses are read WITHOUT the inbox mutex: Fast DDS holds a reader's own mutex
+  // while it runs that reader's listener, and our listeners take the inbox mutex, so asking a
+  // reader for its status under the inbox mutex can deadlock the whole participant (seen: one
+  // member in 20-40 start-ups hung, its receive threads blocked, so its peers never matched it).
   bool handshake() {
     const auto deadline = Clock::now() + std::chrono::milliseconds(
                                              static_cast<long long>(options_.join_timeout_s * 1000));
-    std::string missing;
-    std::unique_lock<std::mutex> lock(inbox_.mutex);
     auto announced = Clock::now() - std::chrono::seconds(1);
-    while (!(ports_->all_matched(&missing) && control_matched(&missing))) {
+    for (;;) {
+      std::string missing, control_missing;
+      const bool control_ok = control_matched(&control_missing);
+      const bool ports_ok = ports_->all_matched(&missing);
+      if (ports_ok && control_ok) break;
+      if (ports_ok) missing = control_missing;
+      bool ended = false;
+      std::string reason;
+      {
+        std::lock_guard<std::mutex> lock(inbox_.mutex);
+        ended = grant_.state != ctl::GRANT_RUN;
+        reason = grant_.reason;
+      }
       if (stop_requested()) return interrupted();
-      if (grant_.state != ctl::GRANT_RUN) return ended_early();
-      std::string control;
-      if (control_matched(&control) && Clock::now() - announced > std::chrono::milliseconds(200)) {
+      if (ended) return ended_early(reason);
+      if (control_ok && Clock::now() - announced > std::chrono::milliseconds(200)) {
         // Present but not ready: tell the coordinator what is missing (its join message).
         announced = Clock::now();
-        lock.unlock();
         send(ctl::REPORT_WAITING, "matching: " + missing);
-        lock.lock();
       }
       if (Clock::now() > deadline) {
         std::fprintf(stderr, "%s: gave up after %.0f s waiting for %s\n", name_.c_str(),
@@ -174,15 +186,17 @@ class Member {
         result_ = kComponentFailed;
         return false;
       }
+      std::unique_lock<std::mutex> lock(inbox_.mutex);
       inbox_.cv.wait_for(lock, std::chrono::milliseconds(10));
     }
+    std::unique_lock<std::mutex> lock(inbox_.mutex);
     while (!grant_.seen) {
       lock.unlock();
       send(ctl::REPORT_READY);
       lock.lock();
       inbox_.cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return grant_.seen; });
       if (stop_requested()) return interrupted();
-      if (grant_.state != ctl::GRANT_RUN) return ended_early();
+      if (grant_.state != ctl::GRANT_RUN) return ended_early(grant_.reason);
       if (Clock::now() > deadline) {
         std::fprintf(stderr, "%s: no grant from the coordinator within %.0f s\n", name_.c_str(),
                      options_.join_timeout_s);
@@ -193,9 +207,9 @@ class Member {
     return true;
   }
 
-  bool ended_early() {
+  bool ended_early(const std::string& reason) {
     std::fprintf(stderr, "%s: the run ended before it started: %s\n", name_.c_str(),
-                 grant_.reason.c_str());
+                 reason.c_str());
     result_ = kComponentFailed;
     component_->finish();
     return false;

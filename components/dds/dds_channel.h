@@ -28,6 +28,9 @@ namespace fdisim::dds {
 /// several inputs would otherwise be woken once per sample and find its step still blocked,
 /// which costs a context switch per sample on a 2-core machine. The grant listener always
 /// wakes it. No wake-up is lost: the name is set and the sample queued under `mutex`.
+///
+/// Lock order: a listener runs with its DataReader's own mutex held and then takes `mutex`, so
+/// nothing may call into Fast DDS (matched status, take, write) while holding `mutex`.
 struct Inbox {
   std::mutex mutex;
   std::condition_variable cv;

@@ -11,6 +11,8 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
+#include "components/launch/shm_cleanup.h"
+
 namespace fdisim::dds {
 
 namespace fd = eprosima::fastdds::dds;
@@ -44,6 +46,10 @@ fd::DomainParticipant* make_participant(const RunChannel& run, const std::string
     throw std::runtime_error("domain " + std::to_string(run.domain) + " outside 0.." +
                              std::to_string(kMaxDomain));
   }
+  // A shared-memory port left by a SIGKILLed participant of this domain poisons the next
+  // participant that gets its id: nobody can reach it, and the run never joins. Only files that
+  // no live process uses are removed, so a running peer is never touched.
+  if (run.transport != Transport::udp) launch::remove_stale_domain_ports(run.domain);
   auto* factory = fd::DomainParticipantFactory::get_instance();
   fd::DomainParticipant* p = nullptr;
   if (run.transport == Transport::profile) {

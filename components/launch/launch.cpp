@@ -297,7 +297,7 @@ Result run(const Options& o) {
   ::close(sfd);
   ::sigprocmask(SIG_SETMASK, &old_mask, nullptr);
 
-  const int removed = remove_stale_shm(started_at);
+  const int removed = remove_stale_shm(started_at, rc.domain);
   if (removed > 0) {
     std::fprintf(stderr, "[launch] removed %d stale shared-memory file(s) of dead processes\n", removed);
   }

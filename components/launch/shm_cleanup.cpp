@@ -17,6 +17,23 @@ bool is_fastdds(const std::string& name) {
          name.rfind("fast_datasharing_", 0) == 0;
 }
 
+// RTPS well-known ports (Fast DDS defaults): PB 7400, DG 250.
+constexpr long kPortBase = 7400;
+constexpr long kDomainGain = 250;
+
+/// Removes the files of `candidates` that no live process uses. The candidates are listed
+/// before /proc is scanned, so a file created meanwhile is never a candidate, and a file that
+/// existed is already open or mapped by its creator (Fast DDS maps before it closes).
+int remove_unused(const std::set<std::string>& candidates) {
+  const std::set<std::string> used = shm_files_in_use();
+  int removed = 0;
+  for (const std::string& path : candidates) {
+    if (used.count(path)) continue;
+    if (::unlink(path.c_str()) == 0) ++removed;
+  }
+  return removed;
+}
+
 }  // namespace
 
 std::set<std::string> fastdds_shm_files() {
@@ -55,17 +72,44 @@ std::set<std::string> shm_files_in_use() {
   return used;
 }
 
-int remove_stale_shm(std::time_t since) {
-  const std::set<std::string> used = shm_files_in_use();
-  int removed = 0;
+bool is_port_file_of_domain(const std::string& name, int domain) {
+  std::string rest = name;
+  if (rest.rfind("sem.", 0) == 0) rest.erase(0, 4);
+  const std::string prefix = "fastrtps_port";
+  if (rest.rfind(prefix, 0) != 0) return false;
+  rest.erase(0, prefix.size());
+  std::size_t digits = 0;
+  while (digits < rest.size() && std::isdigit(static_cast<unsigned char>(rest[digits]))) ++digits;
+  if (digits == 0 || digits > 6) return false;
+  const std::string suffix = rest.substr(digits);
+  const bool sem = name.rfind("sem.", 0) == 0;
+  if (sem ? suffix != "_mutex" : !(suffix.empty() || suffix == "_el")) return false;
+  const long port = std::stol(rest.substr(0, digits));
+  const long first = kPortBase + kDomainGain * domain;
+  return port >= first && port < first + kDomainGain;
+}
+
+int remove_stale_shm(std::time_t since, int domain) {
+  std::set<std::string> candidates;
   for (const std::string& path : fastdds_shm_files()) {
-    if (used.count(path)) continue;
+    if (domain >= 0 && is_port_file_of_domain(fs::path(path).filename().string(), domain)) {
+      candidates.insert(path);
+      continue;
+    }
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0) continue;
     if (st.st_mtime < since && st.st_ctime < since) continue;  // not from this run
-    if (::unlink(path.c_str()) == 0) ++removed;
+    candidates.insert(path);
   }
-  return removed;
+  return remove_unused(candidates);
+}
+
+int remove_stale_domain_ports(int domain) {
+  std::set<std::string> candidates;
+  for (const std::string& path : fastdds_shm_files()) {
+    if (is_port_file_of_domain(fs::path(path).filename().string(), domain)) candidates.insert(path);
+  }
+  return remove_unused(candidates);
 }
 
 }  // namespace fdisim::launch

@@ -304,11 +304,16 @@ class Member {
   bool join() {
     const auto deadline =
         Clock::now() + std::chrono::milliseconds(static_cast<long long>(o_.join_timeout_s * 1000));
-    std::unique_lock<std::mutex> lock(in_.mutex);
-    while (!(in_.announced && matched())) {
+    // matched() asks the readers for their status: never under in_.mutex, which our listeners
+    // take while Fast DDS holds their reader's own mutex (a lock-order deadlock otherwise).
+    for (;;) {
+      const bool peers = matched();
+      std::unique_lock<std::mutex> lock(in_.mutex);
+      if (in_.announced && peers) break;
       if (Clock::now() > deadline) return fail_join("no coordinator or peers");
       in_.cv.wait_for(lock, std::chrono::milliseconds(20));
     }
+    std::unique_lock<std::mutex> lock(in_.mutex);
     report_.run_id(in_.run_id);
     // Samples of another run that slipped in before the run id was known.
     for (auto it = in_.readings.begin(); it != in_.readings.end();) {

@@ -4,6 +4,9 @@
 #include <catch2/catch.hpp>
 
 #include <csignal>
+#include <cstdlib>
+#include <fcntl.h>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 
@@ -247,4 +250,68 @@ TEST_CASE("Ctrl-C stops every process, flushes the files and says interrupted") 
   CHECK(s["verdict"] == "interrupted");
   CHECK(csv_rows(dir + "/out/aircraft_state.csv") > 10);
   check_clean(domain, shm);
+}
+
+TEST_CASE("a run joins in a domain where a dead run left its shared-memory ports") {
+  // Port segments that a dead run left without their lock and mutex files (captured in
+  // tests/dds/data) keep that run's state: a new participant that opens one (same domain, same
+  // participant id) was reached by nobody, and every later run in the domain timed out joining
+  // (checked by hand against a build without the fix: exit 3, "plant did not join"). The
+  // participants now remove their domain's unused ports before they start.
+  const auto shm = fdisim::launch::fastdds_shm_files();
+  const std::string dir = scratch_dir("dead-ports");
+  const int domain = 208;
+  std::vector<std::string> planted;
+  for (int id = 1; id <= 3; ++id) {
+    const std::string port = std::to_string(7400 + 250 * domain + 10 + 2 * id);
+    const std::string to = "/dev/shm/fastrtps_port" + port;
+    REQUIRE_FALSE(fs::exists(to));
+    const std::string unzip = "gzip -dc '" + source_path("tests/dds/data/dead-port-id") +
+                              std::to_string(id) + ".bin.gz' > " + to;
+    REQUIRE(std::system(unzip.c_str()) == 0);
+    planted.push_back(to);
+  }
+  Process run(launch_args(kShort, dir + "/out", domain,
+                          {"-q", "--transport", "shm", "--join-timeout", "15"}),
+              dir + "/log");
+  const int code = run.wait(60);
+  INFO(run.log());
+  CHECK(code == 0);
+  for (const auto& f : planted) {
+    std::error_code ec;
+    fs::remove(f, ec);  // still there only if the participants did not remove them
+  }
+  check_clean(domain, shm);
+}
+
+TEST_CASE("the sweep removes only unused port files of its own domain") {
+  const int domain = 208;
+  const std::string unused = "/dev/shm/fastrtps_port59430";
+  const std::string held = "/dev/shm/fastrtps_port59432";
+  const std::string other = "/dev/shm/fastrtps_port59660";  // domain 209
+  for (const auto& f : {unused, held, other}) std::ofstream(f) << "x";
+  const int fd = ::open(held.c_str(), O_RDONLY);
+  REQUIRE(fd >= 0);
+  CHECK(fdisim::launch::remove_stale_domain_ports(domain) >= 1);
+  CHECK_FALSE(fs::exists(unused));
+  CHECK(fs::exists(held));
+  CHECK(fs::exists(other));
+  ::close(fd);
+  for (const auto& f : {held, other}) fs::remove(f);
+}
+
+TEST_CASE("port files of a domain are told apart from other Fast DDS files") {
+  using fdisim::launch::is_port_file_of_domain;
+  // Domain 208: ports 7400 + 250 * 208 = 59400 .. 59649.
+  CHECK(is_port_file_of_domain("fastrtps_port59400", 208));
+  CHECK(is_port_file_of_domain("fastrtps_port59411_el", 208));
+  CHECK(is_port_file_of_domain("sem.fastrtps_port59649_mutex", 208));
+  CHECK_FALSE(is_port_file_of_domain("fastrtps_port59650", 208));
+  CHECK_FALSE(is_port_file_of_domain("fastrtps_port59399", 208));
+  CHECK_FALSE(is_port_file_of_domain("fastrtps_port59410", 207));
+  CHECK_FALSE(is_port_file_of_domain("fastrtps_port59410_mutex", 208));
+  CHECK_FALSE(is_port_file_of_domain("sem.fastrtps_port59410", 208));
+  CHECK_FALSE(is_port_file_of_domain("fastrtps_3ab2fca73c05e861", 208));
+  CHECK_FALSE(is_port_file_of_domain("fast_datasharing_01.0f_0.0.3.4", 208));
+  CHECK_FALSE(is_port_file_of_domain("fastrtps_port", 208));
 }

@@ -61,10 +61,9 @@ TEST_CASE("an external diagnoser built from the IDL alone joins a launched run a
   CHECK(f["detection_delay_s"].get<double>() < 2.0);
   CHECK(f["removal_delay_s"].get<double>() < 2.0);
 
-  // A second domain: right after the first run's participants exit, a new run in the same
-  // domain sometimes never matched (autopilot's actuator_commands writer found 0 of 2
-  // readers for 20 s; about 1 in 10 repeats). Not understood yet (docs: closing note).
-  const nlohmann::json second = launched_run(dir + "/2", token + "2", kDomain + 1);
+  // The same domain again, right after the first run's participants exited (this once hung
+  // about 1 in 10 repeats: a lock-order deadlock in the members' start-up, now fixed).
+  const nlohmann::json second = launched_run(dir + "/2", token + "2", kDomain);
   CHECK(second["fingerprint"] == first["fingerprint"]);
   CHECK(stale_shm(shm).empty());
 }
