@@ -75,6 +75,8 @@ struct Launched {
   double wall_s = 0;
   std::string fingerprint;
   std::map<std::string, long> rss_kb;
+  std::map<std::string, double> cpu_s;
+  std::map<std::string, long> switches;
   int code = 1;
 };
 
@@ -90,6 +92,8 @@ Launched launch_once(const std::string& scenario, dds::Transport t, int window, 
   const launch::Result r = launch::run(o);
   l.code = r.exit_code;
   l.rss_kb = r.max_rss_kb;
+  l.cpu_s = r.cpu_s;
+  l.switches = r.context_switches;
   std::ifstream in(out + "/summary.json");
   if (in) {
     const auto j = nlohmann::json::parse(in, nullptr, false);
@@ -151,6 +155,7 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
   for (const auto& [label, transport] : modes) {
     std::vector<double> lw;
     std::map<std::string, long> rss;
+    std::map<std::string, std::vector<double>> cpu, switches;
     std::string lfp;
     for (int i = 0; i < repeat; ++i) {
       const Launched l = launch_once(scenario_path, transport, window, tmp + "/launch");
@@ -162,6 +167,8 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
       lw.push_back(l.wall_s);
       lfp = l.fingerprint;
       for (const auto& [n, kb] : l.rss_kb) rss[n] = std::max(rss[n], kb);
+      for (const auto& [n, c] : l.cpu_s) cpu[n].push_back(c);
+      for (const auto& [n, c] : l.switches) switches[n].push_back(static_cast<double>(c));
     }
     if (lw.empty()) continue;
     const double step_s = median(lw) / steps;
@@ -173,6 +180,26 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
       std::printf("  %.2f hops per step on the critical path: %.1f us per hop = %.2fx the raw floor\n",
                   loop_hops, hop_s * 1e6, hop_s / (rtt * 0.5));
     }
+    // CPU per step (median over the repeats): on 2 cores the processes share, the sum bounds
+    // the speed whatever the latency of a hop.
+    double cpu_total = 0;
+    std::printf("  CPU per step [us]:");
+    for (const auto& [n, c] : cpu) {
+      const double us = median(c) / steps * 1e6;
+      cpu_total += us;
+      std::printf(" %s %.1f", n.c_str(), us);
+    }
+    std::printf(" (sum %.1f: %.2f of the wall time per step)\n", cpu_total, cpu_total * 1e-6 / step_s);
+    // A thread wake-up is the unit cost of a hop (the pipe floor pays one per hop).
+    double switches_total = 0;
+    std::printf("  context switches per step:");
+    for (const auto& [n, c] : switches) {
+      const double per_step = median(c) / steps;
+      switches_total += per_step;
+      std::printf(" %s %.2f", n.c_str(), per_step);
+    }
+    std::printf(" (sum %.1f, %.1f per critical-path hop)\n", switches_total,
+                loop_hops > 0 ? switches_total / loop_hops : 0.0);
     std::printf("  peak RSS [MiB]:");
     for (const auto& [n, kb] : rss) std::printf(" %s %.1f", n.c_str(), static_cast<double>(kb) / 1024.0);
     std::printf("\n");

@@ -260,6 +260,9 @@ Result run(const Options& o) {
         c.status = status;
         c.max_rss_kb = ru.ru_maxrss;
         result.max_rss_kb[c.name] = ru.ru_maxrss;
+        result.cpu_s[c.name] = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                               1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+        result.context_switches[c.name] = ru.ru_nvcsw + ru.ru_nivcsw;
         if (c.name == "coordinator") {
           coordinator_code = WIFEXITED(status) ? WEXITSTATUS(status) : coordinator::kFailed;
           if (!WIFEXITED(status)) {

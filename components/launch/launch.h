@@ -28,6 +28,8 @@ struct Result {
   int exit_code = 1;
   std::string run_dir;
   std::map<std::string, long> max_rss_kb;  ///< peak resident set of each child [KiB]
+  std::map<std::string, double> cpu_s;     ///< user + system CPU time of each child [s]
+  std::map<std::string, long> context_switches;  ///< voluntary + involuntary, of each child
 };
 
 /// Starts the coordinator and one process per member (except the external ones) in their own
