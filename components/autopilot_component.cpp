@@ -25,7 +25,8 @@ void AutopilotComponent::connect(runtime::Ports& ports) {
     // Previous step: the diagnosers read actuator_commands of the previous step, so a
     // same-step edge here would close an algebraic loop.
     diagnoses_in_.push_back(ports.input<msg::Diagnosis>(
-        topics::diagnosis(source.name), runtime::Edge::previous_step, runtime::Need::optional));
+        topics::diagnosis(source.name), runtime::Edge::previous_step, runtime::Need::optional,
+        runtime::Use::while_active));
   }
 }
 

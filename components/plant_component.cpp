@@ -38,7 +38,9 @@ void PlantComponent::connect(runtime::Ports& ports) {
   excitations_in_.clear();
   for (const std::string& source : excitation_sources_) {
     excitations_in_.push_back(ports.input<msg::Excitation>(topics::excitation(source),
-                                                           runtime::Edge::previous_step));
+                                                           runtime::Edge::previous_step,
+                                                           runtime::Need::required,
+                                                           runtime::Use::while_active));
   }
   if (!schedule_.params().windows.empty()) {
     events_out_ = ports.output<msg::FaultEvents>(topics::kFaultEvents);

@@ -119,7 +119,8 @@ void DdsPorts::declare_output(runtime::TopicBinding& binding) {
   }
 }
 
-void DdsPorts::declare_input(runtime::TopicBinding& binding, runtime::Edge edge, runtime::Need) {
+void DdsPorts::declare_input(runtime::TopicBinding& binding, runtime::Edge edge, runtime::Need,
+                             runtime::Use use) {
   TopicState& state = *topics_.find(binding.name)->second;
   const auto* info = wiring_.topic(binding.name);
   const bool remote = info && !info->producer.empty() && info->producer != self_;
@@ -128,7 +129,7 @@ void DdsPorts::declare_input(runtime::TopicBinding& binding, runtime::Edge edge,
                                                   state.channel->listener());
     if (state.reader == nullptr) throw std::runtime_error("cannot create reader " + binding.name);
   }
-  inputs_.push_back(InputPort{&state, edge, info ? info->producer : std::string()});
+  inputs_.push_back(InputPort{&state, edge, info ? info->producer : std::string(), use});
 }
 
 bool DdsPorts::all_matched(std::string* missing) const {
@@ -169,6 +170,11 @@ bool DdsPorts::inputs_ready(std::int64_t k, std::string* missing, const void** m
     if (b.producer < 0 || in.state->reader == nullptr) continue;
     const std::int64_t s = runtime::required_step(k, in.edge, b.producer_divider);
     if (s >= 0 && membership_ && !membership_->present(in.producer, s)) continue;
+    // A shadow's sample is never used (runtime::Use::while_active): do not wait for it.
+    if (s >= 0 && membership_ && in.use == runtime::Use::while_active &&
+        membership_->active_at(s) != in.producer) {
+      continue;
+    }
     if (s >= 0 && !in.state->channel->has(s)) {
       if (missing) *missing = b.name + " of step " + std::to_string(s);
       if (missing_channel) *missing_channel = static_cast<const DdsChannelBase*>(in.state->channel);

@@ -50,8 +50,8 @@ class DdsPorts final : public runtime::Ports {
   runtime::TopicBinding& bind(std::string_view topic, std::type_index type,
                               ChannelMaker make) override;
   void declare_output(runtime::TopicBinding& binding) override;
-  void declare_input(runtime::TopicBinding& binding, runtime::Edge edge,
-                     runtime::Need need) override;
+  void declare_input(runtime::TopicBinding& binding, runtime::Edge edge, runtime::Need need,
+                     runtime::Use use) override;
   runtime::StepDigest& current_digest() override { return digest_; }
   std::uint64_t run_id() const override { return run_id_; }
 
@@ -68,6 +68,7 @@ class DdsPorts final : public runtime::Ports {
     TopicState* state;
     runtime::Edge edge;
     std::string producer;
+    runtime::Use use = runtime::Use::always;
   };
   const runtime::Membership* membership_ = nullptr;
 

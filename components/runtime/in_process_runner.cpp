@@ -55,7 +55,8 @@ void InProcessRunner::declare_output(TopicBinding& binding) {
   binding.producer_divider = components_[static_cast<std::size_t>(current_)]->rate_divider();
 }
 
-void InProcessRunner::declare_input(TopicBinding& binding, Edge edge, Need need) {
+// One process steps every producer before its consumers: `use` changes nothing here.
+void InProcessRunner::declare_input(TopicBinding& binding, Edge edge, Need need, Use) {
   consumers_.push_back(Consumer{&binding, current_, edge, need});
 }
 

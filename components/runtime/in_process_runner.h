@@ -60,7 +60,7 @@ class InProcessRunner final : public Ports {
  protected:
   TopicBinding& bind(std::string_view topic, std::type_index type, ChannelMaker make) override;
   void declare_output(TopicBinding& binding) override;
-  void declare_input(TopicBinding& binding, Edge edge, Need need) override;
+  void declare_input(TopicBinding& binding, Edge edge, Need need, Use use) override;
   StepDigest& current_digest() override { return digests_[static_cast<std::size_t>(current_)]; }
   std::uint64_t run_id() const override { return run_id_; }
 

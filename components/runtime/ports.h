@@ -23,6 +23,15 @@ enum class Edge {
 /// Whether a missing producer is an error.
 enum class Need { required, optional };
 
+/// When a component reads an input. `while_active`: the producer is a diagnoser and the
+/// component uses its sample only when that diagnoser is the active one at the sample's step
+/// (runtime::Membership::active_at); a multi-process runtime then never waits for a shadow's
+/// sample, so a shadow is not on the consumer's critical path. Such an input may be absent at
+/// a step where its producer was a shadow even though the producer computed it: the component
+/// must ignore a sample whose producer was not active at the sample's step (it would see it
+/// in one process and maybe not in another).
+enum class Use { always, while_active };
+
 /// What the runtime knows of a topic once every component has declared its ports.
 struct TopicBinding {
   std::string name;
@@ -118,9 +127,10 @@ class Ports {
   }
 
   template <class T>
-  Input<T> input(std::string_view topic, Edge edge, Need need = Need::required) {
+  Input<T> input(std::string_view topic, Edge edge, Need need = Need::required,
+                 Use use = Use::always) {
     TopicBinding& b = bind(topic, typeid(T), &make_ring<T>);
-    declare_input(b, edge, need);
+    declare_input(b, edge, need, use);
     return Input<T>(&b, edge);
   }
 
@@ -132,7 +142,7 @@ class Ports {
   using ChannelMaker = std::unique_ptr<ChannelBase> (*)();
   virtual TopicBinding& bind(std::string_view topic, std::type_index type, ChannelMaker make) = 0;
   virtual void declare_output(TopicBinding& binding) = 0;
-  virtual void declare_input(TopicBinding& binding, Edge edge, Need need) = 0;
+  virtual void declare_input(TopicBinding& binding, Edge edge, Need need, Use use) = 0;
   virtual StepDigest& current_digest() = 0;
   virtual std::uint64_t run_id() const = 0;
 };
