@@ -105,6 +105,7 @@ add_library(fdisim_dds STATIC
   dds/wiring.cpp
   coordinator/coordinator.cpp
   coordinator/ledger.cpp
+  launch/domain_claim.cpp
   launch/launch.cpp
   launch/shm_cleanup.cpp)
 target_link_libraries(fdisim_dds

@@ -25,6 +25,7 @@
 #include "components/config/config_error.h"
 #include "components/config/diagnosers/external_kind.h"
 #include "components/coordinator/coordinator.h"
+#include "components/launch/domain_claim.h"
 #include "components/launch/shm_cleanup.h"
 #include "components/run/run_directory.h"
 
@@ -144,7 +145,20 @@ Result run(const Options& o) {
   }
   dds::RunChannel rc;
   rc.transport = o.transport;
-  rc.domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(::getpid() % dds::kMaxDomain);
+  // Without --domain: a domain no other claimant on this host holds (tests and other launches),
+  // held until this launch returns.
+  DomainClaim claim;
+  if (o.domain < 0) {
+    const int hint = 1 + static_cast<int>(::getpid() % dds::kMaxDomain);
+    claim = DomainClaim::claim(1, dds::kMaxDomain, hint);
+    if (!claim.held()) {
+      std::fprintf(stderr, "[launch] every domain 1..%d is claimed (%s): using %d from the pid\n",
+                   dds::kMaxDomain, DomainClaim::lock_dir().c_str(), hint);
+    }
+    rc.domain = claim.held() ? claim.domain() : hint;
+  } else {
+    rc.domain = o.domain;
+  }
   rc.token = o.token != 0 ? o.token
              : o.domain >= 0 ? static_cast<std::uint64_t>(o.domain)
                              : (static_cast<std::uint64_t>(::getpid()) << 32) ^
@@ -321,7 +335,7 @@ int run_process(int argc, char** argv) {
   app.add_option("scenario", o.scenario_path, "Scenario file (YAML)")->required();
   app.add_option("--out", o.out, "Run directory (default: runs/<scenario>-<UTC time>)");
   app.add_flag("--force", o.force, "Replace the run directory if it exists");
-  app.add_option("--domain", o.domain, "DDS domain id (default: chosen from the pid)")
+  app.add_option("--domain", o.domain, "DDS domain id (default: a free one, claimed on this host)")
       ->check(CLI::Range(0, dds::kMaxDomain));
   app.add_option("--token", o.token, "Run token (partition; default: the domain when --domain is set)");
   app.add_option("--transport", transport, "localhost (default), shm, udp or profile");

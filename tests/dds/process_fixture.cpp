@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
+#include "components/launch/domain_claim.h"
 #include "components/launch/shm_cleanup.h"
 
 namespace fdisim::testing {
@@ -127,6 +129,15 @@ std::set<std::string> unused_new_shm(const std::set<std::string>& before) {
 }
 
 }  // namespace
+
+int claim_test_domain() {
+  // Claims live as long as the test process; a failed claim is a broken machine, not a pass.
+  static std::vector<launch::DomainClaim> claims;
+  launch::DomainClaim c = launch::DomainClaim::claim(100, 199, 100 + static_cast<int>(::getpid() % 100));
+  if (!c.held()) throw std::runtime_error("no free DDS domain in 100..199 (" + launch::DomainClaim::lock_dir() + ")");
+  claims.push_back(std::move(c));
+  return claims.back().domain();
+}
 
 std::set<std::string> stale_shm(const std::set<std::string>& before) {
   // /dev/shm is shared with every other Fast DDS user of the machine: another run's SIGKILLed

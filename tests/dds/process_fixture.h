@@ -43,6 +43,11 @@ pid_t member_pid(const std::string& name, int domain);
 /// `before`: stale leftovers.
 std::set<std::string> stale_shm(const std::set<std::string>& before);
 
+/// A DDS domain for this test process alone: claimed on this host (launch::DomainClaim) until
+/// the process exits, so test suites run at the same time (other worktrees, a user's runs)
+/// never share one. Each call claims another domain.
+int claim_test_domain();
+
 /// Path of the built fdisim executable and of a test scenario file.
 std::string fdisim_exe();
 std::string source_path(const std::string& relative);

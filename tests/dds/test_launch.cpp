@@ -86,7 +86,7 @@ bool wait_until_admitted(Process& launch) {
 TEST_CASE("fdisim launch gives the fingerprint of fdisim run, across repeats and with pacing") {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("fingerprints");
-  const int domain = 201;
+  const int domain = claim_test_domain();
   for (const std::string& scenario : {kShort, kShortStuck}) {
     const nlohmann::json reference = in_process_summary(scenario, dir);
     const std::string expected = reference["fingerprint"];
@@ -119,7 +119,7 @@ TEST_CASE("fdisim launch gives the fingerprint of fdisim run, across repeats and
 TEST_CASE("fdisim launch with sensor faults, redundant sensors and wind gives fdisim run's result") {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("sensors-wind");
-  const int domain = 207;
+  const int domain = claim_test_domain();
   const nlohmann::json reference = in_process_summary(kSensorsWind, dir);
   const std::string out = dir + "/launch";
   Process launch(launch_args(kSensorsWind, out, domain, {"-q", "--force"}), dir + "/launch.log");
@@ -139,7 +139,7 @@ TEST_CASE("fdisim launch with sensor faults, redundant sensors and wind gives fd
 TEST_CASE("a SIGKILLed component ends the launched run with its name and step") {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("sigkill");
-  const int domain = 202;
+  const int domain = claim_test_domain();
   const double stall = 3.0;
   Process launch(launch_args(kLong, dir + "/out", domain, {"--stall-timeout", "3"}), dir + "/log");
   REQUIRE(wait_until_admitted(launch));
@@ -193,20 +193,20 @@ void check_stopped_sensors_named(const std::string& transport, int domain, doubl
 
 TEST_CASE("a stopped (SIGSTOP) component makes the stall timeout fire") {
   // Over UDP nothing but the stall timeout (2 s) can end the run.
-  check_stopped_sensors_named("udp", 203, 2.0 + 1.0 + 0.5);
+  check_stopped_sensors_named("udp", claim_test_domain(), 2.0 + 1.0 + 0.5);
 }
 
 TEST_CASE("a stopped component over shared memory is named, not the peer it blocks") {
   // A member stopped inside a write holds a Fast DDS interprocess mutex; its reader may abort
   // after the mutex timeout before the stall timeout fires. Either way the stopped one is the
   // cause, and the coordinator checks for stopped members before it blames a dead or silent one.
-  check_stopped_sensors_named("shm", 230, 2.0 + 15.0);
+  check_stopped_sensors_named("shm", claim_test_domain(), 2.0 + 15.0);
 }
 
 TEST_CASE("a component started by hand joins a launched run that waits for it") {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("external");
-  const int domain = 204;
+  const int domain = claim_test_domain();
   const std::string expected = in_process_fingerprint(kShort, dir);
   Process launch(launch_args(kShort, dir + "/out", domain, {"--external", "sensors"}), dir + "/log");
   REQUIRE(wait_for_log(launch, "sensors is external", 30));
@@ -224,7 +224,7 @@ TEST_CASE("a component started by hand joins a launched run that waits for it") 
 TEST_CASE("a member that never joins ends the launch with a clear message") {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("join-timeout");
-  const int domain = 205;
+  const int domain = claim_test_domain();
   Process launch(launch_args(kShort, dir + "/out", domain,
                              {"--external", "autopilot", "--join-timeout", "2"}),
                  dir + "/log");
@@ -238,7 +238,7 @@ TEST_CASE("a member that never joins ends the launch with a clear message") {
 TEST_CASE("Ctrl-C stops every process, flushes the files and says interrupted") {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("sigint");
-  const int domain = 206;
+  const int domain = claim_test_domain();
   Process launch(launch_args(kLong, dir + "/out", domain), dir + "/log");
   REQUIRE(wait_until_admitted(launch));
   ::usleep(700'000);
@@ -260,7 +260,7 @@ TEST_CASE("a run joins in a domain where a dead run left its shared-memory ports
   // participants now remove their domain's unused ports before they start.
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("dead-ports");
-  const int domain = 208;
+  const int domain = claim_test_domain();
   std::vector<std::string> planted;
   for (int id = 1; id <= 3; ++id) {
     const std::string port = std::to_string(7400 + 250 * domain + 10 + 2 * id);
@@ -285,10 +285,14 @@ TEST_CASE("a run joins in a domain where a dead run left its shared-memory ports
 }
 
 TEST_CASE("the sweep removes only unused port files of its own domain") {
-  const int domain = 208;
-  const std::string unused = "/dev/shm/fastrtps_port59430";
-  const std::string held = "/dev/shm/fastrtps_port59432";
-  const std::string other = "/dev/shm/fastrtps_port59660";  // domain 209
+  const int domain = claim_test_domain();
+  const int other_domain = claim_test_domain();
+  auto port_file = [](int d, int offset) {
+    return "/dev/shm/fastrtps_port" + std::to_string(7400 + 250 * d + offset);
+  };
+  const std::string unused = port_file(domain, 230);
+  const std::string held = port_file(domain, 232);
+  const std::string other = port_file(other_domain, 230);
   for (const auto& f : {unused, held, other}) std::ofstream(f) << "x";
   const int fd = ::open(held.c_str(), O_RDONLY);
   REQUIRE(fd >= 0);

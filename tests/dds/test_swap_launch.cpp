@@ -48,7 +48,7 @@ std::string replay_fingerprint(const std::string& run_dir, const std::string& di
 TEST_CASE("launched: SMAC-FDI swapped for EMMAE and back, no missed step, replay identical") {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("swap-launch");
-  const int domain = 211;
+  const int domain = claim_test_domain();
   Process launch({fdisim_exe(), "launch", kSwap, "--out", dir + "/launch", "--domain",
                   std::to_string(domain), "-q"},
                  dir + "/launch.log");
@@ -81,7 +81,7 @@ TEST_CASE("launched: SMAC-FDI swapped for EMMAE and back, no missed step, replay
 TEST_CASE("launched: a live fdisim ctl change is applied at a step beyond the grant, recorded, replayed") {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("swap-ctl");
-  const int domain = 212;
+  const int domain = claim_test_domain();
   const std::string d = std::to_string(domain);
   // Paced at 2x real time so that the run is still going when the commands arrive.
   Process launch({fdisim_exe(), "launch", kLive, "--out", dir + "/launch", "--domain", d,
@@ -137,7 +137,8 @@ TEST_CASE("launched: a live fdisim ctl change is applied at a step beyond the gr
 
 TEST_CASE("fdisim ctl without a run says so") {
   const std::string dir = scratch_dir("swap-ctl-none");
-  Process p({fdisim_exe(), "ctl", "status", "--domain", "213", "--timeout", "1"}, dir + "/ctl.log");
+  const std::string domain = std::to_string(claim_test_domain());
+  Process p({fdisim_exe(), "ctl", "status", "--domain", domain, "--timeout", "1"}, dir + "/ctl.log");
   CHECK(p.wait(20) == 3);
-  CHECK_THAT(p.log(), Catch::Contains("no coordinator on domain 213"));
+  CHECK_THAT(p.log(), Catch::Contains("no coordinator on domain " + domain));
 }

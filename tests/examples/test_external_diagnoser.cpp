@@ -18,7 +18,6 @@ using namespace fdisim::testing;
 namespace {
 
 const std::string kScenario = source_path("examples/external_diagnoser/scenario.yaml");
-constexpr int kDomain = 223;
 
 nlohmann::json read_json(const std::string& path) {
   std::ifstream in(path);
@@ -49,7 +48,8 @@ TEST_CASE("an external diagnoser built from the IDL alone joins a launched run a
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string token = std::to_string(::getpid()) + "1";
   const std::string dir = scratch_dir("external-diagnoser");
-  const nlohmann::json first = launched_run(dir + "/1", token, kDomain);
+  const int domain = claim_test_domain();
+  const nlohmann::json first = launched_run(dir + "/1", token, domain);
   CHECK(first["verdict"] == "ok");
   CHECK(first["steps"] == 4000);
   const nlohmann::json d = first["diagnosis"]["ext"];
@@ -63,7 +63,7 @@ TEST_CASE("an external diagnoser built from the IDL alone joins a launched run a
 
   // The same domain again, right after the first run's participants exited (this once hung
   // about 1 in 10 repeats: a lock-order deadlock in the members' start-up, now fixed).
-  const nlohmann::json second = launched_run(dir + "/2", token + "2", kDomain);
+  const nlohmann::json second = launched_run(dir + "/2", token + "2", domain);
   CHECK(second["fingerprint"] == first["fingerprint"]);
   CHECK(stale_shm(shm).empty());
 }
@@ -79,7 +79,7 @@ TEST_CASE("fdisim run refuses an external diagnoser at its line in the scenario"
 
 TEST_CASE("fdisim component refuses to stand in for an external diagnoser") {
   const std::string dir = scratch_dir("external-component");
-  Process member({fdisim_exe(), "component", "ext", kScenario, "--domain", std::to_string(kDomain)},
+  Process member({fdisim_exe(), "component", "ext", kScenario, "--domain", std::to_string(claim_test_domain())},
                  dir + "/component.log");
   CHECK(member.wait(60) == 2);
   CHECK_THAT(member.log(), Catch::Contains("scenario.yaml:24") && Catch::Contains("kind external"));
