@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "diagnosis/mmae/emmae.h"
 
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -93,6 +94,8 @@ Emmae::Emmae(Params params)
   last_.probabilities = probabilities_.p();
   last_.x_hat = model_.physical().x_op;
   last_.parameter = Eigen::VectorXd::Constant(h, std::numeric_limits<double>::quiet_NaN());
+  last_.parameter_sd = last_.parameter;
+  last_.nis = Eigen::VectorXd::Zero(h);
 }
 
 Emmae::Output Emmae::step(const Input& in) {
@@ -105,12 +108,15 @@ Emmae::Output Emmae::step(const Input& in) {
   const Eigen::VectorXd y_n = model_.output_to_normalized(in.y);
   const Eigen::Index h = static_cast<Eigen::Index>(names_.size());
   Eigen::VectorXd log_density(h);
+  Eigen::VectorXd nis(h);
   nf_.update(y_n, u_n);
   log_density(0) = nf_.log_density();
+  nis(0) = nf_.residual().dot(nf_.residual_covariance().ldlt().solve(nf_.residual()));
   for (Eigen::Index k = 1; k < h; ++k) {
     FailureEkf& ekf = ekfs_[static_cast<std::size_t>(k - 1)];
     ekf.update(y_n, u_n);
     log_density(k) = ekf.log_density();
+    nis(k) = ekf.residual().dot(ekf.residual_covariance().ldlt().solve(ekf.residual()));
   }
   const Eigen::VectorXd& p = probabilities_.update(log_density);  // Rupp Eq. 3.30-3.31
 
@@ -120,6 +126,8 @@ Emmae::Output Emmae::step(const Input& in) {
   const Eigen::Index n = model_.physical().states();
   Eigen::VectorXd x_n = p(0) * nf_.x_filtered();  // Rupp Eq. 3.1
   out.parameter = Eigen::VectorXd::Constant(h, std::numeric_limits<double>::quiet_NaN());
+  out.parameter_sd = out.parameter;
+  out.nis = nis;
   for (Eigen::Index k = 1; k < h; ++k) {
     const FailureEkf& ekf = ekfs_[static_cast<std::size_t>(k - 1)];
     x_n += p(k) * ekf.z_filtered().head(n);
@@ -127,6 +135,12 @@ Emmae::Output Emmae::step(const Input& in) {
     out.parameter(k) = ekf.model().kind() == FailureParameterKind::actuator_position
                            ? model_.input_to_physical(i, ekf.parameter())
                            : model_.output_to_physical(i, ekf.parameter());
+    const Normalization& T = model_.scaling();
+    const double scale = ekf.model().kind() == FailureParameterKind::actuator_position
+                             ? T.u_scale(i)
+                             : T.y_scale(i);
+    const Eigen::Index last = ekf.Sigma_filtered().rows() - 1;
+    out.parameter_sd(k) = scale * std::sqrt(ekf.Sigma_filtered()(last, last));
   }
   out.x_hat = model_.state_to_physical(x_n);
   declaration_.step(p);
@@ -142,21 +156,26 @@ Emmae::Output Emmae::step(const Input& in) {
 std::vector<std::string> Emmae::signal_names() const {
   std::vector<std::string> s;
   for (const std::string& n : names_) s.push_back("p:" + n);
-  for (const std::string& n : names_) s.push_back("param:" + n);
+  // No parameter for the no-failure hypothesis (it has none): failure hypotheses only.
+  for (std::size_t k = 1; k < names_.size(); ++k) s.push_back("param:" + names_[k]);
   for (const std::string& n : model_.physical().state_names) s.push_back("xhat:" + n);
   s.insert(s.end(), {"declared", "fault_detected"});
+  for (const std::string& n : names_) s.push_back("nis:" + n);
+  for (std::size_t k = 1; k < names_.size(); ++k) s.push_back("param_sd:" + names_[k]);
   return s;
 }
 
 Eigen::VectorXd Emmae::signals(const Output& out) const {
   const Eigen::Index h = static_cast<Eigen::Index>(names_.size());
   const Eigen::Index n = model_.physical().states();
-  Eigen::VectorXd s(2 * h + n + 2);
+  Eigen::VectorXd s(2 * h - 1 + n + 2 + 2 * h - 1);
   s.head(h) = out.probabilities;
-  s.segment(h, h) = out.parameter;
-  s.segment(2 * h, n) = out.x_hat;
-  s(2 * h + n) = out.declared;
-  s(2 * h + n + 1) = out.fault_detected ? 1.0 : 0.0;
+  s.segment(h, h - 1) = out.parameter.tail(h - 1);
+  s.segment(2 * h - 1, n) = out.x_hat;
+  s(2 * h - 1 + n) = out.declared;
+  s(2 * h + n) = out.fault_detected ? 1.0 : 0.0;
+  s.segment(2 * h + n + 1, h) = out.nis;
+  s.segment(3 * h + n + 1, h - 1) = out.parameter_sd.tail(h - 1);
   return s;
 }
 

@@ -57,6 +57,12 @@ class Emmae {
     /// Per hypothesis: the estimated locked actuator position [input unit] or failed sensor
     /// output [output unit], physical absolute; NaN for no failure.
     Eigen::VectorXd parameter;
+    /// Per failure hypothesis: the parameter's standard deviation sqrt(Sigma_3(t|t))
+    /// [input or output unit]; NaN for no failure.
+    Eigen::VectorXd parameter_sd;
+    /// Per hypothesis: the normalised innovation squared r^T Q^-1 r of Eq. 3.31 (about the
+    /// number of outputs for a filter that matches the data).
+    Eigen::VectorXd nis;
   };
 
   explicit Emmae(Params params);
@@ -64,7 +70,8 @@ class Emmae {
   Output step(const Input& in);
 
   const std::vector<std::string>& hypothesis_names() const { return names_; }
-  /// p:<hypothesis>..., param:<hypothesis>..., xhat:<state>..., declared, fault_detected
+  /// p:<hypothesis>..., param:<failure hypothesis>... (none for no failure), xhat:<state>...,
+  /// declared, fault_detected, nis:<hypothesis>..., param_sd:<failure hypothesis>...
   std::vector<std::string> signal_names() const;
   Eigen::VectorXd signals(const Output& out) const;
 
