@@ -14,6 +14,7 @@ add_library(fdisim_config STATIC
   config/diagnosers/sfdi_kind.cpp
   config/diagnosers/smac_fdi_kind.cpp
   config/diagnosers/mmae_setup.cpp
+  config/diagnosers/mmae_thesis_bank.cpp
   config/diagnosers/mmae_kind.cpp
   config/diagnosers/emmae_kind.cpp
   config/diagnosers/external_kind.cpp)

@@ -10,6 +10,14 @@ namespace fdisim::diagnosis {
 namespace {
 
 double channel_value(const Observation& in, int channel) {
+  if (channel >= MmaeObservationMap::kBodyVelocity) {
+    // Calm air: the air-relative velocity is the body velocity. Inverse of the plant's air
+    // data (alpha = atan2(w, u), beta = asin(v / V)).
+    const double V = in.airspeed_mps, ca = std::cos(in.alpha_rad), sa = std::sin(in.alpha_rad);
+    const double cb = std::cos(in.beta_rad), sb = std::sin(in.beta_rad);
+    const int axis = channel - MmaeObservationMap::kBodyVelocity;
+    return axis == 0 ? V * ca * cb : axis == 1 ? V * sb : V * sa * cb;
+  }
   if (channel >= MmaeObservationMap::kRedundant) {
     const int i = channel - MmaeObservationMap::kRedundant;
     return i < in.redundant_count ? in.redundant[static_cast<std::size_t>(i)] : 0.0;
@@ -47,7 +55,7 @@ bool mmae_input_output(const Observation& in, const MmaeObservationMap& map, Eig
   for (std::size_t i = 0; i < inputs; ++i) {
     const int s = map.input_surface[i];
     u(static_cast<Eigen::Index>(i)) = !in.has_commands ? map.held_input[i]
-                                      : s < 0           ? in.throttle_cmd
+                                      : s < 0           ? map.throttle_gain * in.throttle_cmd
                                                         : in.command_rad[s];
   }
   for (const MmaeObservationMap::TestInput& t : map.test_inputs) {

@@ -19,9 +19,14 @@ struct MmaeObservationMap {
   std::vector<int> input_surface;
   /// Per model output: a sensor channel (0..12 in the order of Diagnoser::target_names' doc:
   /// airspeed, alpha, beta, p, q, r, ax, ay, az, roll, pitch, yaw, altitude) or
-  /// kRedundant + i for the i-th redundant sensor.
+  /// kRedundant + i for the i-th redundant sensor, or kBodyVelocity + 0/1/2 for the body
+  /// velocity u/v/w derived from the air-data readings (Rupp's outputs y6-y8, Eq. 3.35).
   std::vector<int> output_channel;
   static constexpr int kRedundant = 100;
+  static constexpr int kBodyVelocity = 200;
+  /// The model's throttle input per unit of throttle command (1: the command itself; the
+  /// aircraft's max_thrust_N: Rupp's thrust force f [N], Eq. 3.34).
+  double throttle_gain = 1.0;
   /// A prescribed test input the plant adds to a surface's command (the scenario's
   /// test_inputs): amplitude sin(omega (t - start)) from start on. The bank's u is the
   /// commanded input, so it adds them too.

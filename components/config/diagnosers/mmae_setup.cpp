@@ -94,7 +94,29 @@ Selection read_selection(MapReader& params, const DiagnoserContext& context) {
   if (sel.actuators.empty() && sel.sensors.empty()) {
     params.fail("expected at least one monitored component in 'actuators' or 'sensors'");
   }
+  sel.model = params.choice("model", {"linearized", "thesis"}, "linearized");
   sel.outputs = read_names(params, "outputs", sensors, "sensor");
+  if (sel.model == "thesis") {
+    // Rupp Eq. 3.35: the outputs are the model's; the monitored components must be among its
+    // inputs and outputs.
+    const ThesisLayout layout = thesis_layout(s);
+    if (!layout.error.empty()) params.fail(layout.error);
+    if (!sel.outputs.empty()) params.fail("'outputs' is fixed by model 'thesis' (Rupp Eq. 3.35)");
+    sel.outputs = layout.output_names;
+    for (const std::string& a : sel.actuators) {
+      if (std::find(layout.input_names.begin(), layout.input_names.end(), a) ==
+          layout.input_names.end()) {
+        params.fail("actuator '" + a + "' is not an input of model 'thesis' (expected one of: " +
+                    join(layout.input_names) + ")");
+      }
+    }
+    for (const std::string& m : sel.sensors) {
+      if (std::find(sel.outputs.begin(), sel.outputs.end(), m) == sel.outputs.end()) {
+        params.fail("sensor '" + m + "' is not an output of model 'thesis' (expected one of: " +
+                    join(sel.outputs) + ")");
+      }
+    }
+  }
   if (sel.outputs.empty()) {
     // Rupp Eq. 3.35: p1 p2 q r1 r2 u v w; here the gyros, the redundant sensors and the air data.
     sel.outputs = {"airspeed", "alpha", "beta", "p", "q", "r"};
@@ -105,7 +127,6 @@ Selection read_selection(MapReader& params, const DiagnoserContext& context) {
       sel.outputs.push_back(m);
     }
   }
-  sel.model = params.choice("model", {"linearized"}, "linearized");
   sel.declaration.detect_threshold =
       params.optional<double>("detect_threshold", sel.declaration.detect_threshold,
                               Bounds{0.0, 1.0, true, true});
@@ -118,6 +139,7 @@ Selection read_selection(MapReader& params, const DiagnoserContext& context) {
 }
 
 Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
+  if (sel.model == "thesis") return build_thesis_bank(sel, context);
   const Scenario& s = context.scenario;
   const plant::TrimPoint& trim = *context.trim;
   const plant::AircraftModel aircraft(s.aircraft);

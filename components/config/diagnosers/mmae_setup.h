@@ -44,9 +44,26 @@ struct Bank {
   std::vector<std::string> targets;  ///< actuators then sensors
 };
 
-/// The scenario's aircraft linearised at the trim with plant/linearize (states u v w p q r phi
-/// theta), normalised with the scales of Rupp App. A.9 carried over to these coordinates.
+/// `model: linearized`: the scenario's aircraft linearised at the trim with plant/linearize
+/// (states u v w p q r phi theta), normalised with the scales of Rupp App. A.9 carried over to
+/// these coordinates. `model: thesis`: build_thesis_bank.
 Bank build_bank(const Selection& selection, const DiagnoserContext& context);
+
+/// Where Rupp's A.8 inputs and outputs are in a scenario (`model: thesis`): inputs aileron 1,
+/// aileron 2, elevator, rudder 1, rudder 2 (the groups' surfaces in aircraft order), thrust;
+/// outputs p, the first redundant p sensor, q, r, the first redundant r sensor, u, v, w (from
+/// the air data). `error` is non-empty when the scenario lacks the set-up.
+struct ThesisLayout {
+  std::vector<int> input_surface;  ///< surface index per model input, -1 = thrust
+  std::vector<std::string> input_names, output_names;
+  std::vector<int> output_code;  ///< MmaeObservationMap::output_channel
+  std::string error;
+};
+ThesisLayout thesis_layout(const Scenario& s);
+
+/// The filters of Rupp's experiments: the A.8 matrices normalised by A.9, about the scenario's
+/// trim, on the nonlinear plant (diagnosis/mmae/README.md, "model: thesis").
+Bank build_thesis_bank(const Selection& selection, const DiagnoserContext& context);
 
 /// Panels of the hypothesis probabilities (actuators, sensors) for the usual names (surfaces
 /// of the Rupp set-up and the channels; `fdisim plot` skips the columns a run does not have).

@@ -9,6 +9,11 @@ fdisim_add_test(test_mmae
     probabilities_test.cpp
   LIBS fdisim_mmae fdisim_plant)
 
+# model: thesis of the kinds (Rupp A.8 on the simulator's aircraft).
+fdisim_add_test(test_mmae_thesis_model
+  SOURCES thesis_model_test.cpp
+  LIBS fdisim_config fdisim_mmae fdisim_plant)
+
 # The thesis experiments and the dual-failure bank on the linear truth (a few seconds each).
 fdisim_add_test(test_mmae_e2e
   SOURCES

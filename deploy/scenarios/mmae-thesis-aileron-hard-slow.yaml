@@ -1,0 +1,36 @@
+# SPDX-License-Identifier: MIT
+# mmae-aileron-hard-slow with the thesis's filters (model: thesis: Rupp A.8 normalised by A.9, outputs p p2 q r r2 u v w).
+# MMAE, Rupp Fig. 21-22: aileron 1 fails hard at 4.5 s with the slower inputs 0.0873 sin 0.5t (the ambiguity case).
+name: mmae-thesis-aileron-hard-slow
+aircraft: ../aircraft/rupp.yaml
+surfaces:
+  - {name: aileron2, clone_of: aileron, efficiency: 0.6}
+  - {name: rudder2, clone_of: rudder, efficiency: 0.6}
+duration_s: 10
+base_rate_hz: 200
+seed: 1
+initial:
+  trim: {airspeed_mps: 38.4, altitude_m: 100.0, heading_deg: 0.0}
+components:
+  plant: {}
+  sensors:
+    noise: true
+    sigma: {gyro_radps: 0.02}   # Rupp Sec. 3.5: rate sensors, variance 0.0004 (rad/s)^2
+    extra:
+      - {name: p2, channel: p}
+      - {name: r2, channel: r}
+  recorder: {rate_divider: 4}
+# Rupp Sec. 3.5 / 4.3 inputs: both ailerons a sin(w t), rudder 1 a sin(w t + pi). Open loop as
+# in the thesis (no autopilot): the plant holds the trim commands plus these inputs, and so do
+# the banks' u. emmae-aileron2-lock-autopilot runs the lock case with the autopilot on.
+test_inputs:
+  - {surface: aileron, amplitude_deg: 5.0, frequency_radps: 0.5}
+  - {surface: aileron2, amplitude_deg: 5.0, frequency_radps: 0.5}
+  - {surface: rudder, amplitude_deg: -5.0, frequency_radps: 0.5}
+diagnosers:
+  - name: mmae
+    kind: mmae
+    rate_hz: 200
+    params: {model: thesis, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}
+faults:
+  - {surface: aileron, kind: floating, start_s: 4.5}

@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: MIT
+// `model: thesis` of the mmae / emmae kinds: Rupp's A.8 filters on the simulator's aircraft.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "components/config/config_error.h"
+#include "components/config/diagnoser_kinds.h"
+#include "components/config/diagnosers/mmae_setup.h"
+#include "components/config/scenario.h"
+#include "diagnosis/mmae/mmae_diagnoser.h"
+#include "diagnosis/mmae/rupp_model.h"
+#include "plant/aircraft_model.h"
+#include "plant/linearize.h"
+#include "plant/trim.h"
+
+using namespace fdisim;
+
+namespace {
+
+const std::string kDir = std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/";
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+plant::TrimPoint trim_of(const config::Scenario& s) {
+  return plant::trim_straight_and_level(plant::AircraftModel(s.aircraft), s.trim);
+}
+
+// The thesis scenario's text with `from` replaced by `to` (for the refusals).
+config::Scenario edited(const std::string& from, const std::string& to) {
+  std::string text = file_text(kDir + "emmae-thesis-aileron2-lock.yaml");
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  return config::load_scenario_text(text, kDir + "edited.yaml");
+}
+
+}  // namespace
+
+TEST_CASE("model thesis: the A.8 matrices, A.9 scales, about the simulator's trim", "[mmae]") {
+  const config::Scenario s = config::load_scenario(kDir + "emmae-thesis-aileron2-lock.yaml");
+  const plant::TrimPoint trim = trim_of(s);
+  const auto d = config::make_diagnoser(s, s.diagnosers.at(0), trim);
+  const auto* emmae = dynamic_cast<const diagnosis::EmmaeDiagnoser*>(d.get());
+  REQUIRE(emmae != nullptr);
+  const diagnosis::LinearModel& m = emmae->bank().params().model;
+  const diagnosis::LinearModel a8 = diagnosis::rupp_a8_model();
+  CHECK(m.A == a8.A);
+  CHECK(m.B == a8.B);
+  CHECK(m.C == a8.C);
+  CHECK(emmae->bank().params().normalization.x_scale == diagnosis::rupp_a9_normalization().x_scale);
+  CHECK(m.input_names == std::vector<std::string>{"aileron", "aileron2", "elevator", "rudder",
+                                                  "rudder2", "thrust"});
+  CHECK(m.output_names == std::vector<std::string>{"p", "p2", "q", "r", "r2", "u", "v", "w"});
+  // The simulator's trim of rupp.yaml at 38.4 m/s against Rupp's set point (Eq. 3.33-3.34).
+  CHECK(m.x_op(5) == Approx(a8.x_op(5)).epsilon(0.001));  // u 38.3988 m/s
+  CHECK(m.x_op(7) == Approx(a8.x_op(7)).epsilon(0.02));   // w 1.08312 m/s
+  CHECK(m.u_op(5) == Approx(s.aircraft.thrust.max_thrust_N * trim.throttle));
+  CHECK(m.u_op(5) > 50.0);  // the drag at the set point; Rupp prints 50 N
+  CHECK(m.u_op(5) < 65.0);
+  CHECK(emmae->target_names() ==
+        std::vector<std::string>{"aileron", "aileron2", "rudder", "rudder2", "p", "p2", "r", "r2"});
+}
+
+TEST_CASE("model thesis: A.8's rate rows agree with the simulator's linearisation", "[mmae]") {
+  // rupp.yaml was rebuilt from A.7 (its header); the filters' matrices and the plant they run
+  // on should agree where the coordinates are the same (rows p', q', r'; columns p q r u v w
+  // and the surfaces).
+  const config::Scenario s = config::load_scenario(kDir + "emmae-thesis-aileron2-lock.yaml");
+  const plant::TrimPoint trim = trim_of(s);
+  const plant::AircraftModel aircraft(s.aircraft);
+  plant::LinearizationOptions options;
+  using plant::EulerState;
+  options.states = {EulerState::p, EulerState::q, EulerState::r,
+                    EulerState::u, EulerState::v, EulerState::w};
+  plant::ControlState u0;
+  u0.deflection_rad = trim.deflection_rad;
+  u0.throttle = trim.throttle;
+  const plant::LinearModel lin = plant::linearize(aircraft, trim.state, u0, options);
+  const diagnosis::LinearModel a8 = diagnosis::rupp_a8_model();
+  const int a8_col[6] = {0, 1, 2, 5, 6, 7};  // p q r u v w in A.8's states
+  const std::vector<int> layout_surface = config::mmae_setup::thesis_layout(s).input_surface;
+  for (int row = 0; row < 3; ++row) {
+    for (int c = 0; c < 6; ++c) {
+      INFO("row " << row << " col " << c);
+      CHECK(lin.A(row, c) == Approx(a8.A(row, a8_col[c])).margin(0.02 * std::abs(a8.A(row, row))));
+    }
+    for (int j = 0; j < 5; ++j) {
+      INFO("row " << row << " input " << j);
+      CHECK(lin.B(row, layout_surface[static_cast<std::size_t>(j)]) ==
+            Approx(a8.B(row, j)).margin(0.01 * 88.0302));
+    }
+  }
+}
+
+TEST_CASE("model thesis: u v w from the air data invert the plant's alpha and beta", "[mmae]") {
+  diagnosis::MmaeObservationMap map;
+  map.input_surface = {0, -1};
+  map.held_input = {0.0, 0.0};
+  map.throttle_gain = 250.0;
+  using M = diagnosis::MmaeObservationMap;
+  map.output_channel = {M::kBodyVelocity + 0, M::kBodyVelocity + 1, M::kBodyVelocity + 2};
+  const Eigen::Vector3d v_B(38.2, -1.5, 2.1);
+  diagnosis::Observation in;
+  in.airspeed_mps = v_B.norm();
+  in.alpha_rad = std::atan2(v_B.z(), v_B.x());
+  in.beta_rad = std::asin(v_B.y() / v_B.norm());
+  in.has_commands = true;
+  in.throttle_cmd = 0.25;
+  Eigen::VectorXd u, y;
+  REQUIRE(diagnosis::mmae_input_output(in, map, u, y));
+  CHECK(y(0) == Approx(v_B.x()));
+  CHECK(y(1) == Approx(v_B.y()));
+  CHECK(y(2) == Approx(v_B.z()));
+  CHECK(u(1) == Approx(62.5));  // thrust [N] = throttle x max thrust
+}
+
+TEST_CASE("model thesis: refused without Rupp's set-up, naming what is missing", "[mmae]") {
+  CHECK_THROWS_WITH(edited("{name: p2, channel: p}", "{name: p2, channel: q}"),
+                    Catch::Contains("redundant sensor on channel p"));
+  CHECK_THROWS_WITH(edited("sensors: [p, p2, r, r2]", "sensors: [p, p2, r, r2], outputs: [p]"),
+                    Catch::Contains("'outputs' is fixed by model 'thesis'"));
+  CHECK_THROWS_WITH(edited("sensors: [p, p2, r, r2]", "sensors: [p, airspeed]"),
+                    Catch::Contains("sensor 'airspeed' is not an output of model 'thesis'"));
+  CHECK_THROWS_WITH(edited("heading_deg: 0.0", "heading_deg: 30.0"),
+                    Catch::Contains("heading_deg 0"));
+}
