@@ -55,6 +55,20 @@ double share_isolated(const harness::Table& t, double t0_s, int target) {
   return static_cast<double>(hit) / n;
 }
 
+// Share of the recorded steps in [t0_s, t1_s) with `isolated` == target.
+double share_isolated_between(const harness::Table& t, double t0_s, double t1_s, int target) {
+  const std::vector<double> time = t.column("t_s");
+  const std::vector<double> isolated = t.column("isolated");
+  int n = 0, hit = 0;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (time[i] < t0_s || time[i] >= t1_s) continue;
+    ++n;
+    if (static_cast<int>(isolated[i]) == target) ++hit;
+  }
+  REQUIRE(n > 0);
+  return static_cast<double>(hit) / n;
+}
+
 // The longest stretch [s] from t0_s to the end of the run in which `target` is not isolated
 // (an ambiguity phase, or a drop of the isolation).
 double longest_without(const harness::Table& t, double t0_s, int target) {
@@ -78,48 +92,94 @@ constexpr double kFault_s = 4.5;
 
 }  // namespace
 
-// The thesis scenarios run open loop with the thesis's rate-sensor noise (Rupp Sec. 3.5).
+// The thesis scenarios run open loop with the thesis's rate-sensor noise (Rupp Sec. 3.5). Each
+// runs with the bank built from the simulator's linearisation (model: linearized, the
+// `<kind>-<case>` files) and from the thesis's A.8 matrices (model: thesis, `<kind>-thesis-<case>`).
+
+namespace {
+// The two stems of a case, e.g. ("mmae", "aileron-hard").
+std::vector<std::string> both_models(const std::string& kind, const std::string& name) {
+  return {kind + "-" + name, kind + "-thesis-" + name};
+}
+
+// Mean of a column over [t0_s, t1_s).
+double mean_over(const harness::Table& t, const std::string& column, double t0_s, double t1_s) {
+  const std::vector<double> time = t.column("t_s");
+  const std::vector<double> v = t.column(column);
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (time[i] < t0_s || time[i] >= t1_s) continue;
+    sum += v[i];
+    ++n;
+  }
+  REQUIRE(n > 0);
+  return sum / n;
+}
+
+// Value of a column at the first recorded step at or after t_s.
+double at(const harness::Table& t, const std::string& column, double t_s) {
+  const std::vector<double> time = t.column("t_s");
+  const std::vector<double> v = t.column(column);
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (time[i] >= t_s) return v[i];
+  }
+  FAIL("no step at or after " << t_s);
+  return 0.0;
+}
+}  // namespace
 
 TEST_CASE("mmae scenario: aileron 1 hard failure, sin t (Rupp Fig. 24)", "[mmae][e2e]") {
-  for (std::uint64_t seed : {1, 2}) {
-    const harness::Result r = run("mmae-aileron-hard", seed);
-    const record::FaultScore& s = score(r);
-    INFO("seed " << seed << ": detection " << seconds(s.detection_delay_ns) << " s, first isolated as "
-                 << s.isolated_as);
-    CHECK(seconds(s.detection_delay_ns) < 0.3);
-    CHECK(s.isolated_as == "aileron");  // right on the first isolation
-    CHECK(seconds(s.isolation_delay_ns) < 0.5);
-    CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
-    CHECK(share_isolated(diagnosis(r, "mmae"), 5.0, kAileron) > 0.95);
+  for (const std::string& stem : both_models("mmae", "aileron-hard")) {
+    for (std::uint64_t seed : {1, 2}) {
+      const harness::Result r = run(stem, seed);
+      const record::FaultScore& s = score(r);
+      INFO(stem << " seed " << seed << ": detection " << seconds(s.detection_delay_ns)
+                << " s, first isolated as " << s.isolated_as);
+      CHECK(seconds(s.detection_delay_ns) < 0.3);
+      CHECK(s.isolated_as == "aileron");  // right on the first isolation
+      CHECK(seconds(s.isolation_delay_ns) < 0.5);
+      CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+      CHECK(share_isolated(diagnosis(r, "mmae"), 5.0, kAileron) > 0.95);
+    }
   }
 }
 
 TEST_CASE("mmae scenario: aileron 1 hard failure, sin 0.5t: detected, ambiguous (Rupp Fig. 22)",
           "[mmae][e2e]") {
-  const harness::Result r = run("mmae-aileron-hard-slow");
-  const record::FaultScore& s = score(r);
-  CHECK(seconds(s.detection_delay_ns) < 0.3);
-  CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
-  // The slow input leaves the two ailerons hard to tell apart: the bank wanders (Fig. 22).
-  CHECK(share_isolated(diagnosis(r, "mmae"), 5.0, kAileron) < 0.8);
+  for (const std::string& stem : both_models("mmae", "aileron-hard-slow")) {
+    INFO(stem);
+    const harness::Result r = run(stem);
+    const record::FaultScore& s = score(r);
+    CHECK(seconds(s.detection_delay_ns) < 0.3);
+    CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+    // The slow input leaves the two ailerons hard to tell apart: the bank wanders (Fig. 22).
+    CHECK(share_isolated(diagnosis(r, "mmae"), 5.0, kAileron) < 0.8);
+  }
 }
 
 TEST_CASE("mmae scenario: roll-rate sensor 1 hard failure (Rupp Fig. 26)", "[mmae][e2e]") {
-  const harness::Result r = run("mmae-rollrate-hard");
-  const record::FaultScore& s = score(r);
-  CHECK(s.isolated_as == "p");
-  CHECK(seconds(s.isolation_delay_ns) < 0.3);
-  CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+  for (const std::string& stem : both_models("mmae", "rollrate-hard")) {
+    INFO(stem);
+    const harness::Result r = run(stem);
+    const record::FaultScore& s = score(r);
+    CHECK(s.isolated_as == "p");
+    CHECK(seconds(s.isolation_delay_ns) < 0.3);
+    CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+  }
 }
 
 TEST_CASE("mmae scenario: lock-in-place of aileron 2 is not isolated (Rupp Fig. 28)",
           "[mmae][e2e]") {
-  const harness::Result r = run("mmae-aileron2-lock");
-  const record::FaultScore& s = score(r);
-  // The limitation the thesis shows: hard-failure hypotheses cannot explain a locked surface;
-  // the bank wanders between the other hypotheses.
-  CHECK(s.isolated_as != "aileron2");
-  CHECK(share_isolated(diagnosis(r, "mmae"), 5.0, kAileron2) < 0.5);
+  for (const std::string& stem : both_models("mmae", "aileron2-lock")) {
+    INFO(stem);
+    const harness::Result r = run(stem);
+    const record::FaultScore& s = score(r);
+    // The limitation the thesis shows: hard-failure hypotheses cannot explain a locked surface;
+    // the bank wanders between the other hypotheses.
+    CHECK(s.isolated_as != "aileron2");
+    CHECK(share_isolated(diagnosis(r, "mmae"), 5.0, kAileron2) < 0.5);
+  }
 }
 
 namespace {
@@ -156,9 +216,11 @@ void check_lock_goal(const harness::Result& r, double max_mean_error_rad) {
 
 TEST_CASE("emmae scenario: lock-in-place of aileron 2 within the goal (Rupp Fig. 34)",
           "[emmae][e2e]") {
-  for (std::uint64_t seed : {1, 2, 3}) {
-    INFO("seed " << seed);
-    check_lock_goal(run("emmae-aileron2-lock", seed), 0.0087);  // 0.5 deg
+  for (const std::string& stem : both_models("emmae", "aileron2-lock")) {
+    for (std::uint64_t seed : {1, 2, 3}) {
+      INFO(stem << " seed " << seed);
+      check_lock_goal(run(stem, seed), 0.0087);  // 0.5 deg
+    }
   }
 }
 
@@ -171,30 +233,106 @@ TEST_CASE("emmae scenario: lock-in-place of aileron 2 with the autopilot on", "[
 
 TEST_CASE("emmae scenario: roll-rate sensor emitting 0.5 + 0.5 sin 2t (Rupp Fig. 40)",
           "[emmae][e2e]") {
-  const harness::Result r = run("emmae-rollrate-signal");
-  const record::FaultScore& s = score(r);
-  CHECK(s.isolated_as == "p");
-  CHECK(seconds(s.isolation_delay_ns) < 0.2);
-  CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+  for (const std::string& stem : both_models("emmae", "rollrate-signal")) {
+    INFO(stem);
+    const harness::Result r = run(stem);
+    const record::FaultScore& s = score(r);
+    CHECK(s.isolated_as == "p");
+    CHECK(seconds(s.isolation_delay_ns) < 0.2);
+    CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+  }
 }
 
-TEST_CASE("emmae scenario: jump of aileron 2 (Rupp Fig. 36)", "[emmae][e2e]") {
-  const harness::Result r = run("emmae-aileron2-jump");
-  const record::FaultScore& s = score(r);
-  CHECK(seconds(s.detection_delay_ns) < 0.2);
-  // As in Fig. 36 the jump is first confused with aileron 1 (which explains it with a smaller
-  // parameter step, its efficiency being higher); aileron 2 holds over the last 2 s.
-  CHECK(s.isolated_as == "aileron");
-  CHECK(share_isolated(diagnosis(r, "emmae"), 8.0, kAileron2) > 0.95);
+// The jump (Fig. 36) and why aileron 2 takes over only after about 3 s (diagnosis/mmae/README.md,
+// "Clones: the jump and the square wave"): the clones' B columns are parallel (aileron 2 = 0.6 x
+// aileron 1), so "aileron 1 stuck with a moving parameter theta1 = 0.4 a1 + 0.6 a2" explains the
+// data as well as "aileron 2 stuck"; only the pseudo-noise prior separates them.
+TEST_CASE("emmae scenario: jump of aileron 2 (Rupp Fig. 36), and why it is slow", "[emmae][e2e]") {
+  for (const std::string& stem : both_models("emmae", "aileron2-jump")) {
+    INFO(stem);
+    const harness::Result r = run(stem);
+    const record::FaultScore& s = score(r);
+    const harness::Table& d = diagnosis(r, "emmae");
+    CHECK(seconds(s.detection_delay_ns) < 0.2);
+    // As in Fig. 36 the jump is first taken for aileron 1 (which explains it with a smaller
+    // parameter step, its efficiency being higher), which holds aileron 2 at the floor...
+    CHECK(s.isolated_as == "aileron");
+    CHECK(at(d, "p_aileron2", kFault_s + 0.5) < 0.002);
+    // ...while aileron 1's EKF follows the parameter that mimics the fault, and its residuals
+    // are almost those of aileron 2's: the evidence for aileron 2 accrues slowly.
+    const std::vector<double> t = d.column("t_s");
+    const std::vector<double> theta1 = d.column("param_aileron");
+    const harness::Table& surfaces = r.signals.at("surface_deflections");
+    const std::vector<double> ts = surfaces.column("t_s");
+    const std::vector<double> a1 = surfaces.column("aileron_rad");
+    const std::vector<double> a2 = surfaces.column("aileron2_rad");
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0, j = 0; i < t.size(); ++i) {
+      if (t[i] < kFault_s + 1.0 || t[i] >= kFault_s + 3.5) continue;
+      while (j + 1 < ts.size() && ts[j] < t[i]) ++j;
+      sum += std::abs(theta1[i] - (0.4 * a1[j] + 0.6 * a2[j]));
+      ++n;
+    }
+    REQUIRE(n > 0);
+    INFO("aileron 1's parameter against the mimicking one: mean error " << sum / n << " rad");
+    CHECK(sum / n < 0.02);  // the parameter itself swings by +-0.1 rad
+    const double nis_nf = mean_over(d, "nis_no_failure", kFault_s + 1.0, kFault_s + 3.5);
+    const double nis_a1 = mean_over(d, "nis_aileron", kFault_s + 1.0, kFault_s + 3.5);
+    const double nis_a2 = mean_over(d, "nis_aileron2", kFault_s + 1.0, kFault_s + 3.5);
+    INFO("mean NIS: no failure " << nis_nf << ", aileron " << nis_a1 << ", aileron2 " << nis_a2);
+    CHECK(nis_a1 > nis_a2);
+    CHECK(nis_a1 - nis_a2 < 0.05 * (nis_nf - nis_a2));
+    // Aileron 2 holds over the last 2 s.
+    CHECK(share_isolated(d, 8.0, kAileron2) > 0.95);
+  }
 }
 
 // NOT MET (hence [!shouldfail]): Fig. 38 isolates the square wave about 4.5 s after the
-// failure; here the bank still wanders between aileron 1, aileron 2 and the rudders 10 s after.
+// failure; here aileron 2 is never isolated with the 4 s period (see the two tests below).
 TEST_CASE("emmae scenario: square-wave failure of aileron 2 isolated (Rupp Fig. 38)",
           "[emmae][e2e][!shouldfail]") {
-  const harness::Result r = run("emmae-aileron2-square");
-  CHECK(seconds(score(r).detection_delay_ns) < 0.2);
-  CHECK(share_isolated(diagnosis(r, "emmae"), 11.0, kAileron2) > 0.9);
+  for (const std::string& stem : both_models("emmae", "aileron2-square")) {
+    INFO(stem);
+    const harness::Result r = run(stem);
+    CHECK(seconds(score(r).detection_delay_ns) < 0.2);
+    CHECK(share_isolated(diagnosis(r, "emmae"), 11.0, kAileron2) > 0.9);
+  }
+}
+
+// Why: every edge of the wave is a jump, taken for aileron 1 at once (as in the jump test), and
+// aileron 2's probability does not reach the declaration threshold in the 2 s to the next edge.
+TEST_CASE("emmae scenario: square wave, every edge is taken for aileron 1", "[emmae][e2e]") {
+  for (const std::string& stem : both_models("emmae", "aileron2-square")) {
+    const harness::Result r = run(stem);
+    const harness::Table& d = diagnosis(r, "emmae");
+    const std::vector<double> t = d.column("t_s");
+    const std::vector<double> isolated = d.column("isolated");
+    const std::vector<double> p2 = d.column("p_aileron2");
+    for (double edge_s : {5.0, 7.0, 9.0}) {
+      INFO(stem << ", edge at " << edge_s << " s");
+      bool aileron1_soon = false;
+      double p2_max = 0.0;
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        if (t[i] < edge_s || t[i] >= edge_s + 2.0) continue;
+        if (t[i] < edge_s + 0.2 && static_cast<int>(isolated[i]) == kAileron) aileron1_soon = true;
+        p2_max = std::max(p2_max, p2[i]);
+      }
+      CHECK(aileron1_soon);
+      CHECK(p2_max < 0.8);
+    }
+  }
+}
+
+// The same wave with a 12 s period (edges 6 s apart): aileron 2 takes over after each edge and
+// holds to the next one.
+TEST_CASE("emmae scenario: square wave with 6 s between edges is isolated", "[emmae][e2e]") {
+  const harness::Result r = run("emmae-thesis-aileron2-square-long");
+  const harness::Table& d = diagnosis(r, "emmae");
+  CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+  CHECK(at(d, "isolated", 5.15) == kAileron);  // the edge, taken for aileron 1
+  CHECK(share_isolated_between(d, 8.5, 11.0, kAileron2) > 0.95);
+  CHECK(share_isolated_between(d, 14.5, 17.0, kAileron2) > 0.95);
 }
 
 // The same square wave with Q_p from the rule of the scenario file (0.03 instead of 0.0005).
