@@ -22,6 +22,10 @@ const Emmae::Params& checked(const Emmae::Params& p) {
   require(p.sigma30 > 0.0, "sigma30", "> 0", p.sigma30);
   require(p.rv >= 0.0, "rv", ">= 0", p.rv);
   require(p.rr > 0.0, "rr", "> 0", p.rr);
+  require(p.rr_diag.size() == 0 || p.rr_diag.size() == p.model.outputs(), "rr_diag",
+          "empty or one entry per output", static_cast<double>(p.rr_diag.size()));
+  require(p.rr_diag.size() == 0 || p.rr_diag.minCoeff() > 0.0, "rr_diag", "entries > 0",
+          p.rr_diag.size() ? p.rr_diag.minCoeff() : 0.0);
   require(p.p_floor >= 0.0 && p.p_floor < 0.1, "p_floor", "in [0, 0.1)", p.p_floor);
   require(p.p_initial_failure >= p.p_floor, "p_initial_failure", ">= p_floor", p.p_initial_failure);
   const double hypotheses = static_cast<double>(p.actuators.size() + p.sensors.size());
@@ -46,7 +50,7 @@ KalmanFilter make_nf(const Emmae::Params& p, const ScaledModel& model) {
   kf.model = euler_discretize(m, p.ts_s);  // Rupp Eq. 3.37
   kf.Gv = kf.model.G;
   kf.Rv = p.rv * Eigen::MatrixXd::Identity(m.inputs(), m.inputs());
-  kf.Rr = p.rr * Eigen::MatrixXd::Identity(m.outputs(), m.outputs());
+  kf.Rr = measurement_noise(p.rr, p.rr_diag, m.outputs());
   kf.Sigma0 = p.sigma10 * Eigen::MatrixXd::Identity(m.states(), m.states());
   return KalmanFilter(std::move(kf));
 }
@@ -57,7 +61,7 @@ FailureEkf make_ekf(const Emmae::Params& p, const ScaledModel& model, FailurePar
   FailureParameterModel fm(euler_discretize(m, p.ts_s), kind, monitored.index);
   FailureEkf::Params ekf;
   ekf.Rv = p.rv * Eigen::MatrixXd::Identity(fm.Gv().cols(), fm.Gv().cols());    // Eq. 4.61
-  ekf.Rr = p.rr * Eigen::MatrixXd::Identity(m.outputs(), m.outputs());          // Eq. 4.61
+  ekf.Rr = measurement_noise(p.rr, p.rr_diag, m.outputs());                     // Eq. 4.61
   ekf.Sigma10 = p.sigma10 * Eigen::MatrixXd::Identity(m.states(), m.states());  // Eq. 4.61
   ekf.Sigma30 = p.sigma30;                                                      // Eq. 4.61
   ekf.Qp = monitored.Qp;                                                        // Eq. 4.60

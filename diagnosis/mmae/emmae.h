@@ -38,6 +38,8 @@ class Emmae {
     double sigma30 = 0.1;  ///< Sigma_30, Rupp Eq. 4.61 (normalised)
     double rv = 0.001;     ///< Rv = rv I_m, Rupp Eq. 4.61
     double rr = 1.0;       ///< Rr = rr I_p, Rupp Eq. 4.61
+    /// Non-empty: Rr = diag(rr_diag) instead (normalised, one entry > 0 per output).
+    Eigen::VectorXd rr_diag;
     double p_floor = 0.001;
     double p_initial_failure = 0.001;
     DeclarationParams declaration;

@@ -79,4 +79,9 @@ void KalmanFilter::set_prediction(const Eigen::VectorXd& x_pred,
   S_pred_ = Sigma_pred;
 }
 
+Eigen::MatrixXd measurement_noise(double rr, const Eigen::VectorXd& rr_diag, int outputs) {
+  if (rr_diag.size() == 0) return rr * Eigen::MatrixXd::Identity(outputs, outputs);
+  return rr_diag.asDiagonal();
+}
+
 }  // namespace fdisim::diagnosis

@@ -21,6 +21,10 @@ const Mmae::Params& checked(const Mmae::Params& p) {
   require(p.sigma0 > 0.0, "sigma0", "> 0", p.sigma0);
   require(p.rv >= 0.0, "rv", ">= 0", p.rv);
   require(p.rr > 0.0, "rr", "> 0", p.rr);
+  require(p.rr_diag.size() == 0 || p.rr_diag.size() == p.model.outputs(), "rr_diag",
+          "empty or one entry per output", static_cast<double>(p.rr_diag.size()));
+  require(p.rr_diag.size() == 0 || p.rr_diag.minCoeff() > 0.0, "rr_diag", "entries > 0",
+          p.rr_diag.size() ? p.rr_diag.minCoeff() : 0.0);
   require(p.p_floor >= 0.0 && p.p_floor < 0.1, "p_floor", "in [0, 0.1)", p.p_floor);
   require(p.p_initial_failure >= p.p_floor, "p_initial_failure", ">= p_floor", p.p_initial_failure);
   require(!p.monitored_actuators.empty() || !p.monitored_sensors.empty(),
@@ -64,7 +68,7 @@ KalmanFilter Mmae::make_filter(int k) const {
   kf.Gv = kf.model.G;  // input noise enters with the inputs; a failed actuator passes none
   const int n = failed.states(), m = failed.inputs(), p = failed.outputs();
   kf.Rv = params_.rv * Eigen::MatrixXd::Identity(m, m);          // Rupp Eq. 3.38
-  kf.Rr = params_.rr * Eigen::MatrixXd::Identity(p, p);          // Rupp Eq. 3.38
+  kf.Rr = measurement_noise(params_.rr, params_.rr_diag, p);     // Rupp Eq. 3.38
   kf.Sigma0 = params_.sigma0 * Eigen::MatrixXd::Identity(n, n);  // Rupp Eq. 3.38
   return KalmanFilter(std::move(kf));
 }

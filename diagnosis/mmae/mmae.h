@@ -40,6 +40,8 @@ class Mmae {
     double sigma0 = 1.0;                   ///< Sigma0 = sigma0 I_n, Rupp Eq. 3.38 (normalised)
     double rv = 0.01;                      ///< Rv = rv I_m, Rupp Eq. 3.38 (normalised)
     double rr = 1.0;                       ///< Rr = rr I_p, Rupp Eq. 3.38 (normalised)
+    /// Non-empty: Rr = diag(rr_diag) instead (normalised, one entry > 0 per output).
+    Eigen::VectorXd rr_diag;
     double p_floor = 0.001;                ///< lower limit, Rupp Sec. 3.5
     double p_initial_failure = 0.001;      ///< Rupp Eq. 3.39
     DeclarationParams declaration;

@@ -127,6 +127,10 @@ Selection read_selection(MapReader& params, const DiagnoserContext& context) {
       sel.outputs.push_back(m);
     }
   }
+  sel.rr_from_sensors = params.optional<bool>("rr_from_sensors", false);
+  if (sel.rr_from_sensors && !s.sensors.noise) {
+    params.fail("rr_from_sensors needs sensor noise (components.sensors.noise: true)");
+  }
   sel.declaration.detect_threshold =
       params.optional<double>("detect_threshold", sel.declaration.detect_threshold,
                               Bounds{0.0, 1.0, true, true});
@@ -212,6 +216,37 @@ Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
     bank.targets.push_back(y);
   }
   return bank;
+}
+
+Eigen::VectorXd sensor_noise_rr(const Bank& bank, const DiagnoserContext& context) {
+  const Scenario& s = context.scenario;
+  const plant::SensorNoise& n = s.sensors.sigma;
+  // Per channel, in plant::kSensorChannelNames order.
+  const std::array<double, plant::kSensorChannelCount> channel_sigma = {
+      n.airspeed_mps, n.alpha_rad,    n.beta_rad,     n.gyro_radps,   n.gyro_radps,
+      n.gyro_radps,   n.accel_mps2,   n.accel_mps2,   n.accel_mps2,   n.attitude_rad,
+      n.attitude_rad, n.attitude_rad, n.altitude_m};
+  const double V0 = s.trim.airspeed_mps;
+  using Map = diagnosis::MmaeObservationMap;
+  const std::vector<int>& codes = bank.map.output_channel;
+  Eigen::VectorXd rr(static_cast<Eigen::Index>(codes.size()));
+  for (std::size_t i = 0; i < codes.size(); ++i) {
+    const int code = codes[i];
+    double sigma = 0.0;
+    if (code >= Map::kBodyVelocity) {
+      const int axis = code - Map::kBodyVelocity;  // linearised air data at alpha, beta ~ 0
+      sigma = axis == 0 ? n.airspeed_mps : axis == 1 ? V0 * n.beta_rad : V0 * n.alpha_rad;
+    } else if (code >= Map::kRedundant) {
+      const ExtraSensorSpec& e = s.sensors.extra[static_cast<std::size_t>(code - Map::kRedundant)];
+      sigma = e.sigma > 0.0 ? e.sigma
+                            : channel_sigma[static_cast<std::size_t>(channel_of(s, e.channel))];
+    } else {
+      sigma = channel_sigma[static_cast<std::size_t>(code)];
+    }
+    const double scale = bank.normalization.y_scale(static_cast<Eigen::Index>(i));
+    rr(static_cast<Eigen::Index>(i)) = sigma * sigma / (scale * scale);
+  }
+  return rr;
 }
 
 namespace {

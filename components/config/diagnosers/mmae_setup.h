@@ -18,6 +18,8 @@ struct Selection {
   std::vector<std::string> sensors;    ///< monitored sensor names
   std::vector<std::string> outputs;    ///< the bank's y, sensor names (monitored ones included)
   std::string model = "linearized";
+  /// R_r from the sensors' noise (diag sigma_i^2 / T_y,i^2) instead of rr I (Rupp Eq. 3.38).
+  bool rr_from_sensors = false;
   diagnosis::DeclarationParams declaration;
 };
 
@@ -64,6 +66,11 @@ ThesisLayout thesis_layout(const Scenario& s);
 /// The filters of Rupp's experiments: the A.8 matrices normalised by A.9, about the scenario's
 /// trim, on the nonlinear plant (diagnosis/mmae/README.md, "model: thesis").
 Bank build_thesis_bank(const Selection& selection, const DiagnoserContext& context);
+
+/// `rr_from_sensors`: the normalised variance of each bank output's noise, from the scenario's
+/// sensor sigmas (a redundant sensor's own sigma if set; u, v, w of model thesis from the air
+/// data at the trim airspeed: sigma_V, V0 sigma_beta, V0 sigma_alpha).
+Eigen::VectorXd sensor_noise_rr(const Bank& bank, const DiagnoserContext& context);
 
 /// Panels of the hypothesis probabilities (actuators, sensors) for the usual names (surfaces
 /// of the Rupp set-up and the channels; `fdisim plot` skips the columns a run does not have).

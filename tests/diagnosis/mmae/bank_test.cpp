@@ -49,6 +49,25 @@ TEST_CASE("MMAE and EMMAE refuse bad parameters, naming the field") {
   e = thesis_emmae_params();
   e.sigma30 = 0.0;
   CHECK_THROWS_WITH(Emmae(e), Catch::Contains("sigma30"));
+  e = thesis_emmae_params();
+  e.rr_diag = Eigen::VectorXd::Ones(3);  // 8 outputs
+  CHECK_THROWS_WITH(Emmae(e), Catch::Contains("rr_diag"));
+  e.rr_diag = Eigen::VectorXd::Zero(8);
+  CHECK_THROWS_WITH(Emmae(e), Catch::Contains("rr_diag"));
+  p = thesis_mmae_params();
+  p.rr_diag = Eigen::VectorXd::Ones(7);
+  CHECK_THROWS_WITH(Mmae(p), Catch::Contains("rr_diag"));
+}
+
+TEST_CASE("R_r per output: the filters' measurement noise is diag(rr_diag)") {
+  CHECK(measurement_noise(2.0, Eigen::VectorXd(), 3) == 2.0 * Eigen::MatrixXd::Identity(3, 3));
+  const Eigen::Vector3d d(0.04, 1.0, 3.5);
+  CHECK(measurement_noise(1.0, d, 3) == Eigen::MatrixXd(d.asDiagonal()));
+  Emmae::Params e = thesis_emmae_params();
+  e.rr_diag = Eigen::VectorXd::Constant(8, 0.04);
+  const Emmae bank(e);
+  CHECK(bank.no_failure_filter().params().Rr == 0.04 * Eigen::MatrixXd::Identity(8, 8));
+  CHECK(bank.ekf(1).params().Rr == 0.04 * Eigen::MatrixXd::Identity(8, 8));
 }
 
 TEST_CASE("Healthy flight: no false alarm, and the weighted estimate tracks the roll rate") {

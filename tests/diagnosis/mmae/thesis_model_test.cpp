@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "components/config/config_error.h"
 #include "components/config/diagnoser_kinds.h"
@@ -132,4 +133,33 @@ TEST_CASE("model thesis: refused without Rupp's set-up, naming what is missing",
                     Catch::Contains("sensor 'airspeed' is not an output of model 'thesis'"));
   CHECK_THROWS_WITH(edited("heading_deg: 0.0", "heading_deg: 30.0"),
                     Catch::Contains("heading_deg 0"));
+}
+
+TEST_CASE("rr_from_sensors: R_r of each output from the scenario's sensor noise", "[mmae]") {
+  const config::Scenario s =
+      edited("sensors: [p, p2, r, r2]", "sensors: [p, p2, r, r2], rr_from_sensors: true");
+  const plant::TrimPoint trim = trim_of(s);
+  const auto d = config::make_diagnoser(s, s.diagnosers.at(0), trim);
+  const auto* emmae = dynamic_cast<const diagnosis::EmmaeDiagnoser*>(d.get());
+  REQUIRE(emmae != nullptr);
+  const Eigen::VectorXd& rr = emmae->bank().params().rr_diag;
+  REQUIRE(rr.size() == 8);  // p p2 q r r2 u v w
+  const plant::SensorNoise& n = s.sensors.sigma;
+  CHECK(n.gyro_radps == Approx(0.02));  // the scenario's Rupp noise, variance 0.0004
+  for (int i = 0; i < 5; ++i) CHECK(rr(i) == Approx(0.04));  // 0.0004 / 0.1^2
+  CHECK(rr(5) == Approx(std::pow(n.airspeed_mps / 5.0, 2)));
+  CHECK(rr(6) == Approx(std::pow(38.4 * n.beta_rad / 2.0, 2)));
+  CHECK(rr(7) == Approx(std::pow(38.4 * n.alpha_rad / 1.0, 2)));
+}
+
+TEST_CASE("rr_from_sensors: refused without sensor noise", "[mmae]") {
+  std::string text = file_text(kDir + "emmae-thesis-aileron2-lock.yaml");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"noise: true", "noise: false"},
+                                 {"sensors: [p, p2, r, r2]", "sensors: [p, p2, r, r2], rr_from_sensors: true"}}) {
+    const std::size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  }
+  CHECK_THROWS_WITH(config::load_scenario_text(text, kDir + "edited.yaml"),
+                    Catch::Contains("rr_from_sensors needs sensor noise"));
 }
