@@ -165,21 +165,19 @@ std::vector<std::string> Emmae::signal_names() const {
   for (const std::string& n : model_.physical().state_names) s.push_back("xhat:" + n);
   s.insert(s.end(), {"declared", "fault_detected"});
   for (const std::string& n : names_) s.push_back("nis:" + n);
-  for (std::size_t k = 1; k < names_.size(); ++k) s.push_back("param_sd:" + names_[k]);
   return s;
 }
 
 Eigen::VectorXd Emmae::signals(const Output& out) const {
   const Eigen::Index h = static_cast<Eigen::Index>(names_.size());
   const Eigen::Index n = model_.physical().states();
-  Eigen::VectorXd s(2 * h - 1 + n + 2 + 2 * h - 1);
+  Eigen::VectorXd s(2 * h - 1 + n + 2 + h);
   s.head(h) = out.probabilities;
   s.segment(h, h - 1) = out.parameter.tail(h - 1);
   s.segment(2 * h - 1, n) = out.x_hat;
   s(2 * h - 1 + n) = out.declared;
   s(2 * h + n) = out.fault_detected ? 1.0 : 0.0;
   s.segment(2 * h + n + 1, h) = out.nis;
-  s.segment(3 * h + n + 1, h - 1) = out.parameter_sd.tail(h - 1);
   return s;
 }
 

@@ -73,7 +73,7 @@ class Emmae {
 
   const std::vector<std::string>& hypothesis_names() const { return names_; }
   /// p:<hypothesis>..., param:<failure hypothesis>... (none for no failure), xhat:<state>...,
-  /// declared, fault_detected, nis:<hypothesis>..., param_sd:<failure hypothesis>...
+  /// declared, fault_detected, nis:<hypothesis>...
   std::vector<std::string> signal_names() const;
   Eigen::VectorXd signals(const Output& out) const;
 

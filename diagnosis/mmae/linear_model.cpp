@@ -59,6 +59,41 @@ LinearModel validated(const LinearModel& model, const std::string& what) {
   return m;
 }
 
+LinearModel with_input_lag(const LinearModel& model, const std::vector<double>& tau_s) {
+  const LinearModel m = validated(model, "with_input_lag");
+  if (static_cast<int>(tau_s.size()) != m.inputs()) {
+    fail("with_input_lag", "tau_s", std::to_string(m.inputs()) + " entries",
+         static_cast<long>(tau_s.size()));
+  }
+  std::vector<int> lagged;
+  for (int j = 0; j < m.inputs(); ++j) {
+    if (tau_s[static_cast<std::size_t>(j)] > 0.0) lagged.push_back(j);
+  }
+  const int n = m.states(), k = static_cast<int>(lagged.size());
+  LinearModel out = m;
+  out.A = Eigen::MatrixXd::Zero(n + k, n + k);
+  out.A.topLeftCorner(n, n) = m.A;
+  out.B = Eigen::MatrixXd::Zero(n + k, m.inputs());
+  out.B.topRows(n) = m.B;
+  out.C = Eigen::MatrixXd::Zero(m.outputs(), n + k);
+  out.C.leftCols(n) = m.C;
+  out.x_op.resize(n + k);
+  out.x_op.head(n) = m.x_op;
+  for (int l = 0; l < k; ++l) {
+    const int j = lagged[static_cast<std::size_t>(l)];
+    const double tau = tau_s[static_cast<std::size_t>(j)];
+    out.A.block(0, n + l, n, 1) = m.B.col(j);  // the lagged input acts on the dynamics
+    out.A(n + l, n + l) = -1.0 / tau;
+    out.B.col(j).setZero();
+    out.B(n + l, j) = 1.0 / tau;
+    out.C.col(n + l) = m.D.col(j);
+    out.D.col(j).setZero();
+    out.x_op(n + l) = m.u_op(j);
+    out.state_names.push_back("lag:" + m.input_names[static_cast<std::size_t>(j)]);
+  }
+  return validated(out, "with_input_lag");
+}
+
 LinearModel with_failed_actuator(const LinearModel& model, int input) {
   if (input < 0 || input >= model.inputs()) {
     fail("with_failed_actuator", "input", "an index below " + std::to_string(model.inputs()),

@@ -39,6 +39,14 @@ LinearModel with_failed_actuator(const LinearModel& model, int input);
 /// Hard failure of sensor `output`: its row of C (and D) zeroed (Rupp Sec. 3.4).
 LinearModel with_failed_sensor(const LinearModel& model, int output);
 
+/// The model with a first-order lag 1/(tau_j s + 1) on every input j with tau_s[j] > 0 (an
+/// actuator), appended as states "lag:<input>" after the model's own (ours, not in Rupp: his
+/// plant has no actuator dynamics): x_lag' = (u - x_lag) / tau, and the lagged input acts
+/// through its old B and D columns on x_lag. A hard failure (with_failed_actuator) or a
+/// lock-in-place parameter (Eq. 4.44) then acts on the lag's input: the surface moves to its
+/// new position through the lag, as the plant's does. tau_s has one entry per input.
+LinearModel with_input_lag(const LinearModel& model, const std::vector<double>& tau_s);
+
 /// Diagonal scaling between physical and normalised coordinates (Rupp App. A.9):
 /// x = T_x x_n, u = T_u u_n, y = T_y y_n, so each normalised signal is the physical one in
 /// units of its typical magnitude. Empty vectors mean identity.

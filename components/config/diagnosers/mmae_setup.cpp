@@ -128,6 +128,7 @@ Selection read_selection(MapReader& params, const DiagnoserContext& context) {
     }
   }
   sel.rr_from_sensors = params.optional<bool>("rr_from_sensors", false);
+  sel.actuator_lag = params.optional<bool>("actuator_lag", false);
   if (sel.rr_from_sensors && !s.sensors.noise) {
     params.fail("rr_from_sensors needs sensor noise (components.sensors.noise: true)");
   }
@@ -142,8 +143,38 @@ Selection read_selection(MapReader& params, const DiagnoserContext& context) {
   return sel;
 }
 
+namespace {
+
+// Selection::actuator_lag: each surface input lagged by its actuator's time constant.
+void add_actuator_lag(Bank& bank, const Scenario& s) {
+  std::vector<double> tau;
+  for (const int surface : bank.map.input_surface) {
+    tau.push_back(surface < 0 ? 0.0
+                              : s.aircraft.surfaces[static_cast<std::size_t>(surface)].time_constant_s);
+  }
+  const int n = bank.model.states();
+  bank.model = diagnosis::with_input_lag(bank.model, tau);
+  Eigen::VectorXd& x_scale = bank.normalization.x_scale;
+  x_scale.conservativeResize(bank.model.states());
+  for (std::size_t j = 0, l = 0; j < tau.size(); ++j) {
+    // A lag state is the surface's position: the input's scale (Rupp A.9 T_u).
+    if (tau[j] > 0.0) x_scale(n + static_cast<Eigen::Index>(l++)) = bank.normalization.u_scale(static_cast<Eigen::Index>(j));
+  }
+}
+
+Bank build_model_bank(const Selection& sel, const DiagnoserContext& context);
+
+}  // namespace
+
 Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
-  if (sel.model == "thesis") return build_thesis_bank(sel, context);
+  Bank bank = sel.model == "thesis" ? build_thesis_bank(sel, context) : build_model_bank(sel, context);
+  if (sel.actuator_lag) add_actuator_lag(bank, context.scenario);
+  return bank;
+}
+
+namespace {
+
+Bank build_model_bank(const Selection& sel, const DiagnoserContext& context) {
   const Scenario& s = context.scenario;
   const plant::TrimPoint& trim = *context.trim;
   const plant::AircraftModel aircraft(s.aircraft);
@@ -217,6 +248,8 @@ Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
   }
   return bank;
 }
+
+}  // namespace
 
 Eigen::VectorXd sensor_noise_rr(const Bank& bank, const DiagnoserContext& context) {
   const Scenario& s = context.scenario;

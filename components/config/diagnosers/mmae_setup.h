@@ -20,6 +20,9 @@ struct Selection {
   std::string model = "linearized";
   /// R_r from the sensors' noise (diag sigma_i^2 / T_y,i^2) instead of rr I (Rupp Eq. 3.38).
   bool rr_from_sensors = false;
+  /// The surfaces' actuator lags (aircraft time_constant_s) in the bank's model
+  /// (diagnosis::with_input_lag); false: none, as in Rupp.
+  bool actuator_lag = false;
   diagnosis::DeclarationParams declaration;
 };
 

@@ -96,8 +96,8 @@ TEST_CASE("Healthy flight: no false alarm, and the weighted estimate tracks the 
   CHECK(std::sqrt(sq_err / n) < 0.01);
   CHECK(emmae.hypothesis_names().size() == 9);
   // p per hypothesis, param per failure hypothesis (none for no failure), x_hat, 2 flags,
-  // nis per hypothesis, param_sd per failure hypothesis.
-  CHECK(emmae.signal_names().size() == 9 + 8 + 8 + 2 + 9 + 8);
+  // nis per hypothesis.
+  CHECK(emmae.signal_names().size() == 9 + 8 + 8 + 2 + 9);
   CHECK(emmae.signal_names()[9] == "param:" + emmae.hypothesis_names()[1]);
   const Eigen::VectorXd s = emmae.signals(emmae.step({m.u_op, m.y_op}));
   CHECK(static_cast<std::size_t>(s.size()) == emmae.signal_names().size());

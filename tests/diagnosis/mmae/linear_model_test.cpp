@@ -96,3 +96,30 @@ TEST_CASE("A LinearModel with inconsistent sizes is refused, naming the field") 
   T.u_scale(2) = 0.0;
   CHECK_THROWS_WITH(normalized(rupp_a8_model(), T), Catch::Contains("u_scale"));
 }
+
+TEST_CASE("with_input_lag: a first-order lag per input as extra states, same steady state") {
+  LinearModel m;
+  m.A = (Eigen::Matrix2d() << -2.0, 1.0, 0.0, -3.0).finished();
+  m.B = (Eigen::Matrix<double, 2, 2>() << 1.0, 0.5, 2.0, 0.0).finished();
+  m.C = (Eigen::Matrix<double, 1, 2>() << 1.0, 1.0).finished();
+  m.D = (Eigen::Matrix<double, 1, 2>() << 0.0, 0.25).finished();
+  m.state_names = {"x1", "x2"};
+  m.input_names = {"a", "b"};
+  m.output_names = {"y"};
+  m.u_op = Eigen::Vector2d(0.1, 0.2);
+  const LinearModel lag = with_input_lag(m, {0.05, 0.0});  // only input a lagged
+  REQUIRE(lag.states() == 3);
+  CHECK(lag.state_names.back() == "lag:a");
+  CHECK(lag.x_op(2) == Approx(0.1));
+  CHECK(lag.A(2, 2) == Approx(-20.0));
+  CHECK(lag.B(2, 0) == Approx(20.0));
+  CHECK(lag.B.col(1).head(2) == m.B.col(1));  // the unlagged input acts as before
+  CHECK(lag.A.block(0, 2, 2, 1) == m.B.col(0));
+  // DC gain -C A^-1 B + D unchanged.
+  const Eigen::MatrixXd dc = -m.C * m.A.inverse() * m.B + m.D;
+  const Eigen::MatrixXd dc_lag = -lag.C * lag.A.inverse() * lag.B + lag.D;
+  CHECK(dc_lag.isApprox(dc, 1e-12));
+  // A hard failure of the lagged input cuts the lag's input: the surface goes to its op point.
+  CHECK(with_failed_actuator(lag, 0).B.col(0).isZero());
+  CHECK_THROWS_WITH(with_input_lag(m, {0.05}), Catch::Contains("tau_s"));
+}

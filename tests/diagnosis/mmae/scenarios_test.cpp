@@ -335,6 +335,48 @@ TEST_CASE("emmae scenario: square wave with 6 s between edges is isolated", "[em
   CHECK(share_isolated_between(d, 14.5, 17.0, kAileron2) > 0.95);
 }
 
+// The banks matched to the plant (actuator_lag, rr_from_sensors; not the thesis's set-up): the
+// evidence between the clones accrues faster, no false alarm.
+TEST_CASE("emmae matched: lock-in-place of aileron 2 within the goal", "[emmae][e2e]") {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    INFO("seed " << seed);
+    check_lock_goal(run("emmae-thesis-matched-aileron2-lock", seed), 0.0087);
+  }
+}
+
+TEST_CASE("emmae matched: the jump is isolated as aileron 2 within the thesis's 2 s",
+          "[emmae][e2e]") {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    INFO("seed " << seed);
+    const harness::Result r = run("emmae-thesis-matched-aileron2-jump", seed);
+    const record::FaultScore& s = score(r);
+    const harness::Table& d = diagnosis(r, "emmae");
+    CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+    CHECK(s.isolated_as == "aileron");  // still first taken for aileron 1
+    const std::vector<double> t = d.column("t_s");
+    const std::vector<double> isolated = d.column("isolated");
+    double first_s = -1.0;
+    for (std::size_t i = 0; i < t.size() && first_s < 0.0; ++i) {
+      if (static_cast<int>(isolated[i]) == kAileron2) first_s = t[i];
+    }
+    INFO("aileron 2 isolated at " << first_s << " s");
+    CHECK(first_s > kFault_s);
+    CHECK(first_s < kFault_s + 2.0);
+    // Later drops are short (the plant's noise), not a return to aileron 1.
+    CHECK(longest_without(d, first_s, kAileron2) < 0.5);
+    CHECK(share_isolated(d, first_s, kAileron) == 0.0);
+  }
+}
+
+TEST_CASE("emmae matched: the square wave, isolated after the first edge, lost at the next",
+          "[emmae][e2e]") {
+  const harness::Result r = run("emmae-thesis-matched-aileron2-square");
+  const harness::Table& d = diagnosis(r, "emmae");
+  CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+  CHECK(share_isolated_between(d, 5.0, 7.0, kAileron2) > 0.1);  // within the first half period
+  CHECK(share_isolated(d, 7.0, kAileron2) < 0.5);              // every edge: aileron 1 again
+}
+
 // The same square wave with Q_p from the rule of the scenario file (0.03 instead of 0.0005).
 TEST_CASE("emmae scenario: square-wave failure with Q_p from the change rule", "[emmae][e2e]") {
   for (std::uint64_t seed : {1, 2}) {
