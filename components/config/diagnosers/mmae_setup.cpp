@@ -167,8 +167,26 @@ Bank build_model_bank(const Selection& sel, const DiagnoserContext& context);
 }  // namespace
 
 Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
-  Bank bank = sel.model == "thesis" ? build_thesis_bank(sel, context) : build_model_bank(sel, context);
-  if (sel.actuator_lag) add_actuator_lag(bank, context.scenario);
+  const Scenario& s = context.scenario;
+  Bank bank = sel.model == "thesis" ? build_thesis_bank(context) : build_model_bank(sel, context);
+  const diagnosis::LinearModel& m = bank.model;
+  // Without commands the plant holds its initial (trim) commands.
+  bank.map.held_input.assign(m.u_op.data(), m.u_op.data() + m.u_op.size());
+  for (const TestInputSpec& t : s.test_inputs) {
+    bank.map.test_inputs.push_back({t.surface_index, t.amplitude_rad, t.frequency_radps,
+                                    static_cast<double>(t.start_ns) * 1e-9});
+  }
+  for (const std::string& a : sel.actuators) {
+    const auto it = std::find(m.input_names.begin(), m.input_names.end(), a);
+    bank.actuator_inputs.push_back(static_cast<int>(it - m.input_names.begin()));
+    bank.targets.push_back(a);
+  }
+  for (const std::string& y : sel.sensors) {
+    const auto it = std::find(m.output_names.begin(), m.output_names.end(), y);
+    bank.sensor_outputs.push_back(static_cast<int>(it - m.output_names.begin()));
+    bank.targets.push_back(y);
+  }
+  if (sel.actuator_lag) add_actuator_lag(bank, s);
   return bank;
 }
 
@@ -229,22 +247,6 @@ Bank build_model_bank(const Selection& sel, const DiagnoserContext& context) {
     m.output_names.push_back(name);
     bank.map.output_channel.push_back(observation_code(s, name));
     bank.normalization.y_scale(i) = kChannelScales[static_cast<std::size_t>(c)];
-  }
-  // Without commands the plant holds its initial (trim) commands.
-  bank.map.held_input.assign(m.u_op.data(), m.u_op.data() + m.u_op.size());
-  for (const TestInputSpec& t : s.test_inputs) {
-    bank.map.test_inputs.push_back({t.surface_index, t.amplitude_rad, t.frequency_radps,
-                                    static_cast<double>(t.start_ns) * 1e-9});
-  }
-  for (const std::string& a : sel.actuators) {
-    const auto it = std::find(m.input_names.begin(), m.input_names.end(), a);
-    bank.actuator_inputs.push_back(static_cast<int>(it - m.input_names.begin()));
-    bank.targets.push_back(a);
-  }
-  for (const std::string& y : sel.sensors) {
-    const auto it = std::find(m.output_names.begin(), m.output_names.end(), y);
-    bank.sensor_outputs.push_back(static_cast<int>(it - m.output_names.begin()));
-    bank.targets.push_back(y);
   }
   return bank;
 }

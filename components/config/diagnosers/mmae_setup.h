@@ -67,8 +67,9 @@ struct ThesisLayout {
 ThesisLayout thesis_layout(const Scenario& s);
 
 /// The filters of Rupp's experiments: the A.8 matrices normalised by A.9, about the scenario's
-/// trim, on the nonlinear plant (diagnosis/mmae/README.md, "model: thesis").
-Bank build_thesis_bank(const Selection& selection, const DiagnoserContext& context);
+/// trim, on the nonlinear plant (diagnosis/mmae/README.md, "model: thesis"): model,
+/// normalisation, inputs and outputs of the map; build_bank adds the rest.
+Bank build_thesis_bank(const DiagnoserContext& context);
 
 /// `rr_from_sensors`: the normalised variance of each bank output's noise, from the scenario's
 /// sensor sigmas (a redundant sensor's own sigma if set; u, v, w of model thesis from the air

@@ -3,8 +3,7 @@
 // App. A.8, normalisation A.9) running on the simulator's nonlinear aircraft, as the thesis
 // ran them on its nonlinear model (Sec. 3.5: "tested on the nonlinear model ... For the
 // design of the Kalman filters the nonlinear model needs to be linearized").
-#include <algorithm>
-#include <cmath>
+#include <string>
 
 #include "components/config/diagnosers/mmae_setup.h"
 #include "diagnosis/mmae/rupp_model.h"
@@ -71,7 +70,7 @@ ThesisLayout thesis_layout(const Scenario& s) {
   return layout;
 }
 
-Bank build_thesis_bank(const Selection& sel, const DiagnoserContext& context) {
+Bank build_thesis_bank(const DiagnoserContext& context) {
   const Scenario& s = context.scenario;
   const plant::TrimPoint& trim = *context.trim;
   const ThesisLayout layout = thesis_layout(s);  // checked by read_selection
@@ -107,21 +106,6 @@ Bank build_thesis_bank(const Selection& sel, const DiagnoserContext& context) {
   bank.map.input_surface = layout.input_surface;
   bank.map.output_channel = layout.output_code;
   bank.map.throttle_gain = max_thrust_N;
-  bank.map.held_input.assign(m.u_op.data(), m.u_op.data() + m.u_op.size());
-  for (const TestInputSpec& t : s.test_inputs) {
-    bank.map.test_inputs.push_back({t.surface_index, t.amplitude_rad, t.frequency_radps,
-                                    static_cast<double>(t.start_ns) * 1e-9});
-  }
-  for (const std::string& a : sel.actuators) {
-    const auto it = std::find(m.input_names.begin(), m.input_names.end(), a);
-    bank.actuator_inputs.push_back(static_cast<int>(it - m.input_names.begin()));
-    bank.targets.push_back(a);
-  }
-  for (const std::string& y : sel.sensors) {
-    const auto it = std::find(m.output_names.begin(), m.output_names.end(), y);
-    bank.sensor_outputs.push_back(static_cast<int>(it - m.output_names.begin()));
-    bank.targets.push_back(y);
-  }
   return bank;
 }
 

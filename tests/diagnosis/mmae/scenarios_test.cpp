@@ -158,15 +158,22 @@ TEST_CASE("mmae scenario: aileron 1 hard failure, sin 0.5t: detected, ambiguous 
   }
 }
 
-TEST_CASE("mmae scenario: roll-rate sensor 1 hard failure (Rupp Fig. 26)", "[mmae][e2e]") {
-  for (const std::string& stem : both_models("mmae", "rollrate-hard")) {
+namespace {
+// A roll-rate sensor failure, isolated as p within max_s and no false alarm, with both models.
+void check_rollrate_isolated(const std::string& kind, const std::string& name, double max_s) {
+  for (const std::string& stem : both_models(kind, name)) {
     INFO(stem);
     const harness::Result r = run(stem);
     const record::FaultScore& s = score(r);
     CHECK(s.isolated_as == "p");
-    CHECK(seconds(s.isolation_delay_ns) < 0.3);
+    CHECK(seconds(s.isolation_delay_ns) < max_s);
     CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
   }
+}
+}  // namespace
+
+TEST_CASE("mmae scenario: roll-rate sensor 1 hard failure (Rupp Fig. 26)", "[mmae][e2e]") {
+  check_rollrate_isolated("mmae", "rollrate-hard", 0.3);
 }
 
 TEST_CASE("mmae scenario: lock-in-place of aileron 2 is not isolated (Rupp Fig. 28)",
@@ -233,14 +240,7 @@ TEST_CASE("emmae scenario: lock-in-place of aileron 2 with the autopilot on", "[
 
 TEST_CASE("emmae scenario: roll-rate sensor emitting 0.5 + 0.5 sin 2t (Rupp Fig. 40)",
           "[emmae][e2e]") {
-  for (const std::string& stem : both_models("emmae", "rollrate-signal")) {
-    INFO(stem);
-    const harness::Result r = run(stem);
-    const record::FaultScore& s = score(r);
-    CHECK(s.isolated_as == "p");
-    CHECK(seconds(s.isolation_delay_ns) < 0.2);
-    CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
-  }
+  check_rollrate_isolated("emmae", "rollrate-signal", 0.2);
 }
 
 // The jump (Fig. 36) and why aileron 2 takes over only after about 3 s (diagnosis/mmae/README.md,
