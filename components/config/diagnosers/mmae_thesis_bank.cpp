@@ -84,8 +84,8 @@ Bank build_thesis_bank(const DiagnoserContext& context) {
   // point (surfaces 0, thrust 50 N) is not an exact equilibrium of the thesis's own model
   // (C_M = -0.1 alpha != 0 at alpha = 0.028 rad needs about 1 deg of elevator; the drag at
   // 38.4 m/s is about 58 N). Deviations about a point that is not an equilibrium would be a
-  // constant bias on every filter. The simulator's trim of rupp.yaml at 38.4 m/s is u 38.39,
-  // w 1.09 m/s against Rupp's 38.3988 / 1.08312.
+  // constant bias on every filter. The simulator's trim of rupp.yaml at 38.4 m/s has u and w
+  // within 0.1 % and 2 % of Rupp's 38.3988 / 1.08312 m/s (test_mmae_thesis_model).
   const Eigen::Quaterniond& q = trim.state.q_NB;
   const Eigen::Vector3d& v = trim.state.velocity_B_mps;
   m.x_op.resize(8);
