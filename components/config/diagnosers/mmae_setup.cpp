@@ -94,7 +94,29 @@ Selection read_selection(MapReader& params, const DiagnoserContext& context) {
   if (sel.actuators.empty() && sel.sensors.empty()) {
     params.fail("expected at least one monitored component in 'actuators' or 'sensors'");
   }
+  sel.model = params.choice("model", {"linearized", "thesis"}, "linearized");
   sel.outputs = read_names(params, "outputs", sensors, "sensor");
+  if (sel.model == "thesis") {
+    // Rupp Eq. 3.35: the outputs are the model's; the monitored components must be among its
+    // inputs and outputs.
+    const ThesisLayout layout = thesis_layout(s);
+    if (!layout.error.empty()) params.fail(layout.error);
+    if (!sel.outputs.empty()) params.fail("'outputs' is fixed by model 'thesis' (Rupp Eq. 3.35)");
+    sel.outputs = layout.output_names;
+    for (const std::string& a : sel.actuators) {
+      if (std::find(layout.input_names.begin(), layout.input_names.end(), a) ==
+          layout.input_names.end()) {
+        params.fail("actuator '" + a + "' is not an input of model 'thesis' (expected one of: " +
+                    join(layout.input_names) + ")");
+      }
+    }
+    for (const std::string& m : sel.sensors) {
+      if (std::find(sel.outputs.begin(), sel.outputs.end(), m) == sel.outputs.end()) {
+        params.fail("sensor '" + m + "' is not an output of model 'thesis' (expected one of: " +
+                    join(sel.outputs) + ")");
+      }
+    }
+  }
   if (sel.outputs.empty()) {
     // Rupp Eq. 3.35: p1 p2 q r1 r2 u v w; here the gyros, the redundant sensors and the air data.
     sel.outputs = {"airspeed", "alpha", "beta", "p", "q", "r"};
@@ -105,7 +127,11 @@ Selection read_selection(MapReader& params, const DiagnoserContext& context) {
       sel.outputs.push_back(m);
     }
   }
-  sel.model = params.choice("model", {"linearized"}, "linearized");
+  sel.rr_from_sensors = params.optional<bool>("rr_from_sensors", false);
+  sel.actuator_lag = params.optional<bool>("actuator_lag", false);
+  if (sel.rr_from_sensors && !s.sensors.noise) {
+    params.fail("rr_from_sensors needs sensor noise (components.sensors.noise: true)");
+  }
   sel.declaration.detect_threshold =
       params.optional<double>("detect_threshold", sel.declaration.detect_threshold,
                               Bounds{0.0, 1.0, true, true});
@@ -117,7 +143,56 @@ Selection read_selection(MapReader& params, const DiagnoserContext& context) {
   return sel;
 }
 
+namespace {
+
+// Selection::actuator_lag: each surface input lagged by its actuator's time constant.
+void add_actuator_lag(Bank& bank, const Scenario& s) {
+  std::vector<double> tau;
+  for (const int surface : bank.map.input_surface) {
+    tau.push_back(surface < 0 ? 0.0
+                              : s.aircraft.surfaces[static_cast<std::size_t>(surface)].time_constant_s);
+  }
+  const int n = bank.model.states();
+  bank.model = diagnosis::with_input_lag(bank.model, tau);
+  Eigen::VectorXd& x_scale = bank.normalization.x_scale;
+  x_scale.conservativeResize(bank.model.states());
+  for (std::size_t j = 0, l = 0; j < tau.size(); ++j) {
+    // A lag state is the surface's position: the input's scale (Rupp A.9 T_u).
+    if (tau[j] > 0.0) x_scale(n + static_cast<Eigen::Index>(l++)) = bank.normalization.u_scale(static_cast<Eigen::Index>(j));
+  }
+}
+
+Bank build_model_bank(const Selection& sel, const DiagnoserContext& context);
+
+}  // namespace
+
 Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
+  const Scenario& s = context.scenario;
+  Bank bank = sel.model == "thesis" ? build_thesis_bank(context) : build_model_bank(sel, context);
+  const diagnosis::LinearModel& m = bank.model;
+  // Without commands the plant holds its initial (trim) commands.
+  bank.map.held_input.assign(m.u_op.data(), m.u_op.data() + m.u_op.size());
+  for (const TestInputSpec& t : s.test_inputs) {
+    bank.map.test_inputs.push_back({t.surface_index, t.amplitude_rad, t.frequency_radps,
+                                    static_cast<double>(t.start_ns) * 1e-9});
+  }
+  for (const std::string& a : sel.actuators) {
+    const auto it = std::find(m.input_names.begin(), m.input_names.end(), a);
+    bank.actuator_inputs.push_back(static_cast<int>(it - m.input_names.begin()));
+    bank.targets.push_back(a);
+  }
+  for (const std::string& y : sel.sensors) {
+    const auto it = std::find(m.output_names.begin(), m.output_names.end(), y);
+    bank.sensor_outputs.push_back(static_cast<int>(it - m.output_names.begin()));
+    bank.targets.push_back(y);
+  }
+  if (sel.actuator_lag) add_actuator_lag(bank, s);
+  return bank;
+}
+
+namespace {
+
+Bank build_model_bank(const Selection& sel, const DiagnoserContext& context) {
   const Scenario& s = context.scenario;
   const plant::TrimPoint& trim = *context.trim;
   const plant::AircraftModel aircraft(s.aircraft);
@@ -173,23 +248,40 @@ Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
     bank.map.output_channel.push_back(observation_code(s, name));
     bank.normalization.y_scale(i) = kChannelScales[static_cast<std::size_t>(c)];
   }
-  // Without commands the plant holds its initial (trim) commands.
-  bank.map.held_input.assign(m.u_op.data(), m.u_op.data() + m.u_op.size());
-  for (const TestInputSpec& t : s.test_inputs) {
-    bank.map.test_inputs.push_back({t.surface_index, t.amplitude_rad, t.frequency_radps,
-                                    static_cast<double>(t.start_ns) * 1e-9});
-  }
-  for (const std::string& a : sel.actuators) {
-    const auto it = std::find(m.input_names.begin(), m.input_names.end(), a);
-    bank.actuator_inputs.push_back(static_cast<int>(it - m.input_names.begin()));
-    bank.targets.push_back(a);
-  }
-  for (const std::string& y : sel.sensors) {
-    const auto it = std::find(m.output_names.begin(), m.output_names.end(), y);
-    bank.sensor_outputs.push_back(static_cast<int>(it - m.output_names.begin()));
-    bank.targets.push_back(y);
-  }
   return bank;
+}
+
+}  // namespace
+
+Eigen::VectorXd sensor_noise_rr(const Bank& bank, const DiagnoserContext& context) {
+  const Scenario& s = context.scenario;
+  const plant::SensorNoise& n = s.sensors.sigma;
+  // Per channel, in plant::kSensorChannelNames order.
+  const std::array<double, plant::kSensorChannelCount> channel_sigma = {
+      n.airspeed_mps, n.alpha_rad,    n.beta_rad,     n.gyro_radps,   n.gyro_radps,
+      n.gyro_radps,   n.accel_mps2,   n.accel_mps2,   n.accel_mps2,   n.attitude_rad,
+      n.attitude_rad, n.attitude_rad, n.altitude_m};
+  const double V0 = s.trim.airspeed_mps;
+  using Map = diagnosis::MmaeObservationMap;
+  const std::vector<int>& codes = bank.map.output_channel;
+  Eigen::VectorXd rr(static_cast<Eigen::Index>(codes.size()));
+  for (std::size_t i = 0; i < codes.size(); ++i) {
+    const int code = codes[i];
+    double sigma = 0.0;
+    if (code >= Map::kBodyVelocity) {
+      const int axis = code - Map::kBodyVelocity;  // linearised air data at alpha, beta ~ 0
+      sigma = axis == 0 ? n.airspeed_mps : axis == 1 ? V0 * n.beta_rad : V0 * n.alpha_rad;
+    } else if (code >= Map::kRedundant) {
+      const ExtraSensorSpec& e = s.sensors.extra[static_cast<std::size_t>(code - Map::kRedundant)];
+      sigma = e.sigma > 0.0 ? e.sigma
+                            : channel_sigma[static_cast<std::size_t>(channel_of(s, e.channel))];
+    } else {
+      sigma = channel_sigma[static_cast<std::size_t>(code)];
+    }
+    const double scale = bank.normalization.y_scale(static_cast<Eigen::Index>(i));
+    rr(static_cast<Eigen::Index>(i)) = sigma * sigma / (scale * scale);
+  }
+  return rr;
 }
 
 namespace {
