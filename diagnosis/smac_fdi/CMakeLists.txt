@@ -6,6 +6,7 @@ add_library(fdisim_smac_fdi STATIC
   excitation_generator.cpp
   fault_detector.cpp
   fault_isolator.cpp
+  lock_in_health_evaluator.cpp
   process_noise.cpp
   residual_generator.cpp
   smac_fdi.cpp

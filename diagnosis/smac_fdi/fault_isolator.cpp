@@ -50,6 +50,7 @@ FaultIsolator::FaultIsolator(Params params) : params_(std::move(params)) {
   if (!(P.clear_ratio > 0.0 && P.clear_ratio <= 1.0)) {
     throw std::invalid_argument("FaultIsolator.clear_ratio: expected in (0, 1]");
   }
+  verdict_test_steps_ = steps_of(P.verdict_test_s, P.dt_s, "verdict_test_s", false);
   order_.reserve(static_cast<std::size_t>(n_));
 }
 
@@ -69,6 +70,15 @@ void FaultIsolator::build_order(const Eigen::Vector3d& lp1_residual_radps) {
     for (int i = 0; i < n_; ++i) {
       if (params_.surfaces[static_cast<std::size_t>(i)].axis == axis) order_.push_back(i);
     }
+  }
+}
+
+void FaultIsolator::next_test(const Eigen::Vector3d& lp1_residual_radps) {
+  if (position_ + 1 < static_cast<int>(order_.size())) {
+    start_test(position_ + 1);
+  } else {
+    build_order(lp1_residual_radps);
+    start_test(0);
   }
 }
 
@@ -101,6 +111,17 @@ FaultIsolator::Output FaultIsolator::step(const Input& in) {
         break;
       }
       ++in_test_;
+      if (params_.use_verdict) {
+        if (in.verdict == LockInHealthEvaluator::Verdict::failed) {
+          mode_ = Mode::declared;
+          recovered_ = 0;
+          out.declared_now = true;
+        } else if (in.verdict == LockInHealthEvaluator::Verdict::healthy ||
+                   in_test_ >= verdict_test_steps_) {
+          next_test(in.lp1_residual_radps);
+        }
+        break;
+      }
       const double threshold =
           params_.surfaces[static_cast<std::size_t>(surface_)].lambda_threshold_rad;
       if (lambda_ok && in_test_ > settle_steps_ && in.lambda_rad[surface_] > threshold) {
@@ -113,12 +134,7 @@ FaultIsolator::Output FaultIsolator::step(const Input& in) {
         recovered_ = 0;
         out.declared_now = true;
       } else if (in_test_ >= test_steps_) {
-        if (position_ + 1 < static_cast<int>(order_.size())) {
-          start_test(position_ + 1);
-        } else {
-          build_order(in.lp1_residual_radps);
-          start_test(0);
-        }
+        next_test(in.lp1_residual_radps);
       }
       break;
     }
@@ -127,9 +143,11 @@ FaultIsolator::Output FaultIsolator::step(const Input& in) {
       const double clear_level =
           params_.clear_ratio *
           params_.surfaces[static_cast<std::size_t>(surface_)].lambda_threshold_rad;
-      recovered_ = (params_.clear_on_lambda && lambda_ok && in.lambda_rad[surface_] < clear_level)
-                       ? recovered_ + 1
-                       : 0;
+      const bool recovered =
+          params_.use_verdict
+              ? in.verdict == LockInHealthEvaluator::Verdict::healthy
+              : params_.clear_on_lambda && lambda_ok && in.lambda_rad[surface_] < clear_level;
+      recovered_ = recovered ? recovered_ + 1 : 0;
       if (quiet_ >= clear_steps_ || recovered_ >= clear_steps_) {
         mode_ = Mode::idle;
         surface_ = -1;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "diagnosis/smac_fdi/lock_in_health_evaluator.h"
 #include "plant/surface_vector.h"
 
 namespace fdisim::diagnosis::smac_fdi {
@@ -25,6 +26,11 @@ namespace fdisim::diagnosis::smac_fdi {
 ///  - declared s: s is isolated and stays excited (the scheme keeps tracking the fault, Sec. 5).
 ///    The fault is cleared (idle) when ThereIsaFault has been low for `clear_s`, or (optional)
 ///    when Lambda_s stays below clear_ratio x threshold for `clear_s` (the surface answers again).
+/// With `use_verdict` (option, not in the paper) the tested surface's health comes from the
+/// lock-in evaluator's verdict instead of Lambda (lock_in_health_evaluator.h): failed declares
+/// it at once (the verdict is already a confident decision), healthy passes it, undecided keeps
+/// testing up to `verdict_test_s` (then it passes, undecided: no declaration without
+/// evidence). A declared fault is also cleared by a healthy verdict held for `clear_s`.
 class FaultIsolator {
  public:
   enum class Mode : std::uint8_t { idle = 0, testing = 1, declared = 2 };
@@ -48,12 +54,16 @@ class FaultIsolator {
     double clear_s = 0.2;    ///< evidence of recovery this long clears a declared fault [s]
     bool clear_on_lambda = true;  ///< also clear when Lambda_s < clear_ratio x threshold
     double clear_ratio = 0.5;     ///< (0, 1]
+    bool use_verdict = false;     ///< health from Input::verdict, not Lambda
+    double verdict_test_s = 10.0;  ///< longest test with use_verdict [s], > 0
   };
 
   struct Input {
     bool fault_detected = false;                                     ///< ThereIsaFault
     Eigen::Vector3d lp1_residual_radps = Eigen::Vector3d::Zero();   ///< LP1(p~, q~, r~)
     plant::SurfaceVector lambda_rad;                                 ///< Lambda_i [rad]
+    /// Lock-in verdict on the surface under test (use_verdict only)
+    LockInHealthEvaluator::Verdict verdict = LockInHealthEvaluator::Verdict::undecided;
   };
 
   struct Output {
@@ -78,11 +88,12 @@ class FaultIsolator {
  private:
   void build_order(const Eigen::Vector3d& lp1_residual_radps);
   void start_test(int position);
+  void next_test(const Eigen::Vector3d& lp1_residual_radps);
 
   Params params_;
   int n_ = 0;
   std::int64_t settle_steps_ = 0, confirm_steps_ = 0, test_steps_ = 0, abort_steps_ = 0,
-               clear_steps_ = 0;
+               clear_steps_ = 0, verdict_test_steps_ = 0;
   Mode mode_ = Mode::idle;
   std::vector<int> order_;  ///< reserved at construction
   int position_ = -1;

@@ -11,7 +11,9 @@ namespace fdisim::diagnosis::smac_fdi {
 SmacFdi::Params SmacFdi::with_dt(Params p) {
   if (!(p.dt_s > 0.0)) throw std::invalid_argument("SmacFdi.dt_s: expected > 0");
   p.residual.dt_s = p.detector.dt_s = p.excitation.dt_s = p.health.dt_s = p.isolator.dt_s =
-      p.dt_s;
+      p.lock_in.dt_s = p.dt_s;
+  p.lock_in.omega_radps = p.excitation.omega_radps;
+  p.isolator.use_verdict = p.use_lock_in;
   return p;
 }
 
@@ -22,7 +24,8 @@ SmacFdi::SmacFdi(Params params)
       detector_(params_.detector),
       excitation_(params_.excitation),
       health_(params_.health),
-      isolator_(params_.isolator) {
+      isolator_(params_.isolator),
+      lock_in_(params_.lock_in) {
   if (health_.surface_count() != n_) {
     throw std::invalid_argument("SmacFdi.health.channels: expected one per aircraft surface (" +
                                 std::to_string(n_) + ")");
@@ -33,6 +36,16 @@ SmacFdi::SmacFdi(Params params)
   }
   last_.lambda_rad = plant::SurfaceVector::Zero(n_);
   last_.excitation_rad = plant::SurfaceVector::Zero(n_);
+  previous_u_ = plant::SurfaceVector::Zero(n_);
+  partners_.resize(static_cast<std::size_t>(n_));
+  for (int i = 0; i < n_; ++i) {
+    for (int j = 0; j < n_; ++j) {
+      if (j != i && params_.isolator.surfaces[static_cast<std::size_t>(j)].axis ==
+                        params_.isolator.surfaces[static_cast<std::size_t>(i)].axis) {
+        partners_[static_cast<std::size_t>(i)].push_back(j);
+      }
+    }
+  }
 }
 
 SmacFdi::Output SmacFdi::step(const Input& in) {
@@ -53,6 +66,7 @@ SmacFdi::Output SmacFdi::step(const Input& in) {
   iso_in.fault_detected = last_.fault_detected;
   iso_in.lp1_residual_radps = last_.lp1_residual_radps;
   iso_in.lambda_rad = last_.lambda_rad;
+  iso_in.verdict = last_.lock_in.verdict;
   const FaultIsolator::Output iso = isolator_.step(iso_in);
 
   // ESG (Sec. 3.3), Eq. (14).
@@ -71,6 +85,12 @@ SmacFdi::Output SmacFdi::step(const Input& in) {
   rg_in.accel_B_mps2 = in.accel_B_mps2;
   const ResidualGenerator::Output rg = residual_.step(rg_in);
 
+  if (params_.use_lock_in) out.lock_in = step_lock_in(in.gyro_B_radps, iso.surface_under_test);
+  previous_gyro_ = in.gyro_B_radps;
+  previous_air_ = residual_.state().air_filtered;
+  previous_u_ = rg_in.deflection_cmd_rad;
+  has_previous_ = true;
+
   // Fault detector (Sec. 3.2).
   const FaultDetector::Output det = detector_.step({rg.residual_radps});
 
@@ -88,6 +108,19 @@ SmacFdi::Output SmacFdi::step(const Input& in) {
   return out;
 }
 
+LockInHealthEvaluator::Output SmacFdi::step_lock_in(const Eigen::Vector3d& gyro_B_radps,
+                                                    int surface) {
+  LockInHealthEvaluator::Input li;
+  li.surface = surface;
+  if (surface >= 0 && has_previous_) {
+    const int axis = params_.isolator.surfaces[static_cast<std::size_t>(surface)].axis;
+    li = lock_in_sample(residual_.model(), params_.dt_s, surface, axis,
+                        partners_[static_cast<std::size_t>(surface)], previous_gyro_,
+                        previous_air_, previous_u_, gyro_B_radps);
+  }
+  return lock_in_.step(li);
+}
+
 std::vector<std::string> SmacFdi::signal_names() const {
   std::vector<std::string> names = {"fault_detected",      "isolated_surface",
                                     "surface_under_test",  "isolator_mode",
@@ -98,6 +131,12 @@ std::vector<std::string> SmacFdi::signal_names() const {
                                     "excitation_rad"};
   for (const plant::SurfaceParams& s : params_.residual.model.aircraft.surfaces) {
     names.push_back("lambda_" + s.name + "_rad");
+  }
+  if (params_.use_lock_in) {
+    for (const char* n : {"lockin_missing_fraction", "lockin_sigma", "lockin_blocks",
+                          "lockin_verdict"}) {
+      names.emplace_back(n);
+    }
   }
   names.push_back("valid");
   return names;
@@ -118,6 +157,12 @@ std::vector<double> SmacFdi::signal_values(const Output& o) const {
                            o.lp1_residual_radps.z(),
                            o.excitation_value_rad};
   for (int i = 0; i < n_; ++i) v.push_back(i < o.lambda_rad.size() ? o.lambda_rad[i] : 0.0);
+  if (params_.use_lock_in) {
+    v.push_back(o.lock_in.missing_fraction);
+    v.push_back(o.lock_in.sigma);
+    v.push_back(static_cast<double>(o.lock_in.blocks));
+    v.push_back(static_cast<double>(static_cast<int>(o.lock_in.verdict)));
+  }
   v.push_back(o.valid ? 1.0 : 0.0);
   return v;
 }

@@ -14,6 +14,7 @@
 #include "diagnosis/smac_fdi/excitation_generator.h"
 #include "diagnosis/smac_fdi/fault_detector.h"
 #include "diagnosis/smac_fdi/fault_isolator.h"
+#include "diagnosis/smac_fdi/lock_in_health_evaluator.h"
 #include "diagnosis/smac_fdi/residual_generator.h"
 
 namespace fdisim::diagnosis::smac_fdi {
@@ -36,6 +37,11 @@ class SmacFdi {
     ExcitationGenerator::Params excitation;
     ActuatorHealthEvaluator::Params health;
     FaultIsolator::Params isolator;
+    /// Option (not in the paper): the isolator decides on the lock-in evaluator's verdict
+    /// (lock_in_health_evaluator.h) instead of Lambda; sets isolator.use_verdict. The AHE
+    /// still runs and is reported.
+    bool use_lock_in = false;
+    LockInHealthEvaluator::Params lock_in;
   };
 
   struct Input {
@@ -58,6 +64,7 @@ class SmacFdi {
     plant::SurfaceVector lambda_rad;      ///< Lambda_i, Eq. (17) [rad]
     double excitation_value_rad = 0.0;    ///< delta_s(k) on surface_under_test [rad]
     plant::SurfaceVector excitation_rad;  ///< the same per surface: add to the commands [rad]
+    LockInHealthEvaluator::Output lock_in;  ///< (use_lock_in only)
     bool valid = true;  ///< false: a non-finite or mis-sized input this step (state held)
   };
 
@@ -71,6 +78,7 @@ class SmacFdi {
   const FaultDetector& detector() const { return detector_; }
   const ActuatorHealthEvaluator& health_evaluator() const { return health_; }
   const FaultIsolator& isolator() const { return isolator_; }
+  const LockInHealthEvaluator& lock_in() const { return lock_in_; }
   const Output& last() const { return last_; }
 
   /// Names (with units) of the values signal_values() returns, in the same order.
@@ -79,6 +87,7 @@ class SmacFdi {
 
  private:
   static Params with_dt(Params p);
+  LockInHealthEvaluator::Output step_lock_in(const Eigen::Vector3d& gyro_B_radps, int surface);
 
   Params params_;
   int n_ = 0;
@@ -87,7 +96,15 @@ class SmacFdi {
   ExcitationGenerator excitation_;
   ActuatorHealthEvaluator health_;
   FaultIsolator isolator_;
+  LockInHealthEvaluator lock_in_;
   Output last_;
+  // The previous step's measured rates, model air data and deflections sent (the lock-in's
+  // one-step equation error); has_previous_ false until one valid step.
+  Eigen::Vector3d previous_gyro_ = Eigen::Vector3d::Zero();
+  AirInput previous_air_;
+  plant::SurfaceVector previous_u_;
+  bool has_previous_ = false;
+  std::vector<std::vector<int>> partners_;  ///< per surface, the others on its axis (group)
 };
 
 }  // namespace fdisim::diagnosis::smac_fdi

@@ -24,6 +24,14 @@ SmacFdiDiagnoser::SmacFdiDiagnoser(SmacFdi::Params params, plant::SurfaceVector 
     signals_.push_back("lambda_" + s.name + "_rad");
   }
   for (const auto& s : surfaces) signals_.push_back("lambda_threshold_" + s.name + "_rad");
+  if (fdi_.params().use_lock_in) {
+    // Lock-in health evaluation (option): estimate of the tested surface's missing fraction,
+    // its standard deviation, the blocks in it, the verdict (0 undecided, 1 healthy, 2 failed).
+    for (const char* n : {"lockin_missing_fraction", "lockin_sigma", "lockin_blocks",
+                          "lockin_verdict", "lockin_failed_fraction"}) {
+      signals_.emplace_back(n);
+    }
+  }
   signals_.push_back("valid");
 }
 
@@ -54,6 +62,13 @@ void SmacFdiDiagnoser::step(const Observation& in, Verdict& out) {
   for (int s = 0; s < n; ++s) {
     out.signals[i++] =
         fdi_.params().isolator.surfaces[static_cast<std::size_t>(s)].lambda_threshold_rad;
+  }
+  if (fdi_.params().use_lock_in) {
+    out.signals[i++] = o.lock_in.missing_fraction;
+    out.signals[i++] = o.lock_in.sigma;
+    out.signals[i++] = static_cast<double>(o.lock_in.blocks);
+    out.signals[i++] = static_cast<double>(static_cast<int>(o.lock_in.verdict));
+    out.signals[i++] = fdi_.params().lock_in.failed_fraction;
   }
   out.signals[i++] = o.valid ? 1.0 : 0.0;
 }

@@ -81,6 +81,18 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
   const double test_s = params.optional<double>("test_s", iso_defaults.test_s, positive());
   const double abort_s = params.optional<double>("abort_s", iso_defaults.abort_s, at_least(0));
   const double clear_s = params.optional<double>("clear_s", iso_defaults.clear_s, at_least(0));
+  // Health evaluation: the paper's AHE Lambda (default) or the lock-in option (README).
+  const bool lock_in = params.choice("health", {"lambda", "lock_in"}, "lambda") == "lock_in";
+  sf::LockInHealthEvaluator::Params li;
+  li.settle_s = params.optional<double>("lockin_settle_s", li.settle_s, at_least(0));
+  li.min_blocks = params.optional<int>("lockin_min_blocks", li.min_blocks, at_least(2));
+  li.max_blocks = params.optional<int>("lockin_max_blocks", li.max_blocks, at_least(2));
+  li.failed_fraction =
+      params.optional<double>("lockin_failed_fraction", li.failed_fraction, positive());
+  li.z = params.optional<double>("lockin_z", li.z, positive());
+  li.partner_ridge = params.optional<double>("lockin_partner_ridge", li.partner_ridge, at_least(0));
+  const double lockin_test_s =
+      params.optional<double>("lockin_test_s", iso_defaults.verdict_test_s, positive());
   params.finish();
 
   sf::SmacFdi::Params p;
@@ -110,6 +122,9 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
   p.isolator.test_s = test_s;
   p.isolator.abort_s = abort_s;
   p.isolator.clear_s = clear_s;
+  p.use_lock_in = lock_in;
+  p.lock_in = li;
+  p.isolator.verdict_test_s = lockin_test_s;
   plant::SurfaceVector initial =
       plant::SurfaceVector::Zero(static_cast<int>(context.scenario.aircraft.surfaces.size()));
   if (context.trim != nullptr) initial = context.trim->deflection_rad;

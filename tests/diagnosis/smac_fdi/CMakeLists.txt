@@ -37,3 +37,8 @@ target_compile_definitions(bench_smac_fdi PRIVATE FDISIM_SOURCE_DIR="${PROJECT_S
 add_executable(smac_fdi_scenarios smac_fdi_scenarios.cpp)
 target_link_libraries(smac_fdi_scenarios PRIVATE fdisim_harness fdisim_options)
 target_compile_definitions(smac_fdi_scenarios PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# What the health evaluation sees in turbulence: Lambda, the excitation's footprint, lock-in.
+add_executable(smac_fdi_lockin_probe smac_fdi_lockin_probe.cpp)
+target_link_libraries(smac_fdi_lockin_probe PRIVATE ${SMAC_LIBS} fdisim_options)
+target_compile_definitions(smac_fdi_lockin_probe PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

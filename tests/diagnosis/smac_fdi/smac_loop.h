@@ -38,6 +38,8 @@ struct SmacLoopSetup {
   std::vector<plant::SurfaceFault> faults;
   diagnosis::smac_fdi::ControllerTuning tuning;
   double torque_factor = 0.75;  ///< Sec. 4
+  /// Wind in the plant (e.g. dryden_wind()); its dt_ns and seed are set by the loop.
+  std::optional<plant::WindParams> wind;
   /// Applied last to the diagnoser's parameters (experiments).
   std::function<void(diagnosis::smac_fdi::SmacFdi::Params&)> adjust;
 };
@@ -51,6 +53,15 @@ inline plant::SurfaceFault stuck_fault(int surface, double angle_deg, double sta
   f.start_step = static_cast<std::int64_t>(std::llround(start_s * 1e9)) / dt_ns;
   f.end_step = static_cast<std::int64_t>(std::llround(end_s * 1e9)) / dt_ns;
   return f;
+}
+
+/// Dryden turbulence of the smac-fdi-wind scenarios (W20 18.1 m/s: sigma_u,v 2.5 m/s at 100 m).
+inline plant::WindParams dryden_wind(double wind_speed_20ft_mps = 18.1) {
+  plant::WindParams w;
+  w.dryden.enabled = true;
+  w.dryden.wind_speed_20ft_mps = wind_speed_20ft_mps;
+  w.dryden.wingspan_m = smac_aircraft().span_m;
+  return w;
 }
 
 /// The SMAC-FDI paper's Sec. 4 fault sequence (surfaces in smac-fdi.yaml order).
@@ -119,6 +130,7 @@ class SmacLoop {
       d.gyro_B_radps = readings_.gyro_B_radps;
       d.air = {readings_.airspeed_mps, readings_.alpha_rad, readings_.beta_rad};
       d.command_rad = command_.command_rad;
+      d.accel_B_mps2 = readings_.accel_B_mps2;  // the model's sideslip (beta_from_accel)
       excitation_ = fdi_.step(d).excitation_rad;
     }
   }
@@ -131,6 +143,11 @@ class SmacLoop {
     p.initial_deflection_rad = trim_.deflection_rad;
     p.initial_throttle = trim_.throttle;
     p.faults = setup_.faults;
+    if (setup_.wind) {
+      p.wind = *setup_.wind;
+      p.wind->dt_ns = setup_.dt_ns;
+      p.wind->seed = plant::derive_seed(setup_.seed, "wind");
+    }
     return p;
   }
 
