@@ -30,3 +30,10 @@ diagnosers:
     rate_hz: 50
     # The normalised detector of smac-fdi-wind-normalized.yaml, side by side (README, SMAC-FDI).
     params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10}
+  - name: smac_lockin
+    kind: smac_fdi
+    rate_hz: 50
+    # The lock-in health evaluation of smac-fdi-wind-lockin.yaml, side by side.
+    params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10,
+             health: lock_in, excitation_amplitude_deg: 6, excitation_frequency_hz: 2.5,
+             abort_s: 10}

@@ -45,11 +45,11 @@ class LockInHealthEvaluator {
     double omega_radps = 2.0 * 3.14159265358979323846;  ///< excitation frequency: a whole
                                                         ///< number (4..1000) of steps per period
     double settle_s = 0.5;         ///< samples of a test before the first block [s], >= 0
-    int min_blocks = 3;            ///< >= 2
-    int max_blocks = 8;            ///< >= min_blocks
+    int min_blocks = 5;            ///< >= 2
+    int max_blocks = 20;            ///< >= min_blocks
     double failed_fraction = 0.5;  ///< phi threshold, in (0, 1)
-    double z = 3.0;                ///< margin in standard deviations, > 0
-    double partner_ridge = 0.25;   ///< shrinkage of phi_p (see solve()), >= 0
+    double z = 2.0;                ///< margin in standard deviations, > 0
+    double partner_ridge = 0.05;   ///< shrinkage of phi_p (see solve()), >= 0
   };
 
   struct Input {

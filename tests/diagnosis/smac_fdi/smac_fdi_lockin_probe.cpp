@@ -14,7 +14,7 @@
 //    fraction phi^ of fresh tests started every 4 s from 20 s, with their verdict and the time
 //    to it (tests undecided after `test_s` counted as undecided).
 //   smac_fdi_lockin_probe [seeds=5] [wind 0|1=1] [z=3] [min_blocks=3] [max_blocks=8] [test_s=10]
-//   [partner_ridge=0.25]
+//   [partner_ridge=0.05]
 //                         [amplitude_deg=2] [frequency_hz=1]
 #include <algorithm>
 #include <cmath>

@@ -118,3 +118,54 @@ SCENARIO("Isolator parameters are validated") {
   p.surfaces[4].axis = 3;
   CHECK_THROWS_WITH(FaultIsolator(p), Catch::Contains("axis"));
 }
+
+SCENARIO("The isolator on the lock-in verdict (use_verdict)") {
+  using Verdict = fdisim::diagnosis::smac_fdi::LockInHealthEvaluator::Verdict;
+  FaultIsolator::Params p = params();
+  p.use_verdict = true;
+  p.verdict_test_s = 2.0;  // 100 steps
+  FaultIsolator iso(p);
+  const Eigen::Vector3d lp1(0.05, 0.0, 0.0);  // the aileron group first
+  auto with = [&](Verdict v, bool detected = true) {
+    FaultIsolator::Input in = input(detected, lp1, 0);  // Lambda high: must not matter
+    in.verdict = v;
+    return iso.step(in);
+  };
+  auto o = with(Verdict::undecided);
+  REQUIRE(o.surface_under_test == 0);
+  WHEN("the verdict stays undecided") {
+    for (int i = 0; i < 99; ++i) o = with(Verdict::undecided);
+    THEN("the surface is not declared, Lambda notwithstanding, and passes after verdict_test_s") {
+      CHECK(o.mode == Mode::testing);
+      CHECK(o.surface_under_test == 0);
+      o = with(Verdict::undecided);
+      CHECK(o.surface_under_test == 1);
+    }
+  }
+  WHEN("the verdict is healthy") {
+    o = with(Verdict::healthy);
+    THEN("the next surface is tested at once") { CHECK(o.surface_under_test == 1); }
+  }
+  WHEN("the verdict is failed") {
+    o = with(Verdict::failed);
+    THEN("it is declared at once") {
+      CHECK(o.declared_now);
+      CHECK(o.isolated_surface == 0);
+    }
+    AND_WHEN("a healthy verdict holds for clear_s while the alarm stays on") {
+      for (int i = 0; i < 9; ++i) CHECK(with(Verdict::healthy).isolated_surface == 0);
+      o = with(Verdict::healthy);
+      THEN("it is cleared") {
+        CHECK(o.cleared_now);
+        CHECK(o.mode == Mode::idle);
+      }
+    }
+  }
+  WHEN("the alarm goes quiet for abort_s") {
+    for (int i = 0; i < 19; ++i) o = with(Verdict::undecided, false);
+    THEN("the search ends") {
+      CHECK(o.mode == Mode::testing);
+      CHECK(with(Verdict::undecided, false).mode == Mode::idle);
+    }
+  }
+}

@@ -128,3 +128,37 @@ TEST_CASE("smac_fdi adapter: trim commands before the autopilot's first, verdict
   CHECK(at("lambda_threshold_rudder_rad") == 0.0135);
   CHECK(at("valid") == 1.0);
 }
+
+TEST_CASE("smac_fdi kind: health lock_in, its keys and signals") {
+  Paper p;
+  const auto paper = p.make("{}");
+  CHECK_FALSE(dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser*>(paper.get())
+                  ->fdi()
+                  .params()
+                  .use_lock_in);
+  const auto names = paper->signal_names();
+  CHECK(std::find(names.begin(), names.end(), "lockin_missing_fraction") == names.end());
+  auto d = p.make(
+      "{health: lock_in, excitation_frequency_hz: 2.5, lockin_min_blocks: 4, lockin_max_blocks: "
+      "12, lockin_z: 2.5, lockin_failed_fraction: 0.4, lockin_settle_s: 0.3, lockin_test_s: 8, "
+      "lockin_partner_ridge: 0.5}");
+  const auto& fp = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser*>(d.get())->fdi().params();
+  CHECK(fp.use_lock_in);
+  CHECK(fp.isolator.use_verdict);
+  CHECK(fp.lock_in.omega_radps == Approx(2.0 * M_PI * 2.5));
+  CHECK(fp.lock_in.min_blocks == 4);
+  CHECK(fp.lock_in.max_blocks == 12);
+  CHECK(fp.lock_in.z == 2.5);
+  CHECK(fp.lock_in.failed_fraction == 0.4);
+  CHECK(fp.lock_in.settle_s == 0.3);
+  CHECK(fp.lock_in.partner_ridge == 0.5);
+  CHECK(fp.isolator.verdict_test_s == 8.0);
+  const auto s = d->signal_names();
+  for (const char* n : {"lockin_missing_fraction", "lockin_sigma", "lockin_blocks",
+                        "lockin_verdict", "lockin_failed_fraction"}) {
+    CHECK(std::find(s.begin(), s.end(), n) != s.end());
+  }
+  CHECK_THROWS_AS(p.make("{health: lockin}"), config::ConfigError);
+  // 3 Hz is no whole number of 50 Hz steps per period: refused when the file is read.
+  CHECK_THROWS_AS(p.make("{health: lock_in, excitation_frequency_hz: 3}"), config::ConfigError);
+}

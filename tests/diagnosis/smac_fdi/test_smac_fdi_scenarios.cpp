@@ -65,11 +65,14 @@ SCENARIO("smac-fdi-paper: the five stuck surfaces of Sec. 4", "[e2e]") {
 }
 
 SCENARIO("smac-fdi-fault-free-turbulence: 600 s of turbulence, no alarm", "[e2e]") {
-  // Two diagnosers side by side: the adaptive threshold (Remark 1) and the normalised
-  // detector; with the fixed threshold there are 28-39 false alarms (README, SMAC-FDI).
+  // Three diagnosers side by side: the adaptive threshold (Remark 1), the normalised
+  // detector, and the normalised detector with the lock-in health evaluation (which excites
+  // at 6 deg / 2.5 Hz once it searches); with the fixed threshold there are 28-39 false alarms
+  // (README, SMAC-FDI). Seeds 1-10: none for any of the three.
   const harness::Result r = run("smac-fdi-fault-free-turbulence");
   CHECK(testing::scorer_of(r, "smac").false_alarm_times_ns().empty());
   CHECK(testing::scorer_of(r, "smac_norm").false_alarm_times_ns().empty());
+  CHECK(testing::scorer_of(r, "smac_lockin").false_alarm_times_ns().empty());
 }
 
 SCENARIO("smac-fdi-wind-adaptive: no false alarm, no misisolation (seed 1)", "[e2e]") {
@@ -94,4 +97,31 @@ SCENARIO("smac-fdi-wind-normalized: no false alarm, the first elevator found (se
   CHECK(seconds(s.scores()[3].detection_delay_ns) < 2.0);
   CHECK(s.scores()[3].isolated_as == "elevator1");
   CHECK(seconds(s.scores()[3].isolation_delay_ns) < 4.0);
+}
+
+SCENARIO("smac-fdi-wind-lockin: no false alarm, no misisolation, four of five found (seed 1)",
+         "[e2e]") {
+  // The lock-in health evaluation (README, SMAC-FDI). Seed 1: aileron1 3.74 s, aileron2
+  // 17.14 s, elevator1 3.92 s, elevator2 9.36 s; the rudder is not detected (the normalised
+  // detector's limit). Seeds 1-10: 42 of the 43 detected faults isolated right, none wrong;
+  // two false alarms at seeds 6 and 8, each a detection just after the rudder's release.
+  static const harness::Result r = run("smac-fdi-wind-lockin");  // once, not once per THEN
+  const record::FdiScorer& s = testing::scorer_of(r);
+  REQUIRE(s.scores().size() == 5);
+  THEN("there is no false alarm") { CHECK(s.false_alarm_times_ns().empty()); }
+  THEN("no fault is isolated as another surface") {
+    for (std::size_t i = 0; i < 5; ++i) {
+      INFO(s.faults()[i].target);
+      if (!s.scores()[i].isolated_as.empty()) {
+        CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
+      }
+    }
+  }
+  THEN("the aileron and elevator faults are isolated right within 20 s") {
+    for (std::size_t i : {0u, 1u, 3u, 4u}) {
+      INFO(s.faults()[i].target);
+      CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
+      CHECK(seconds(s.scores()[i].isolation_delay_ns) < 20.0);
+    }
+  }
 }

@@ -1,0 +1,42 @@
+# SPDX-License-Identifier: MIT
+# smac-fdi-wind-normalized.yaml with the lock-in health evaluation (not in the paper; README
+# "SMAC-FDI", diagnosis/smac_fdi/lock_in_health_evaluator.h): the paper's Sec. 4 faults in the
+# turbulence below, isolated without the AHE's Lambda.
+# Test: tests/diagnosis/smac_fdi/test_smac_fdi_scenarios.cpp. README "SMAC-FDI".
+name: smac-fdi-wind-lockin
+aircraft: ../aircraft/smac-fdi.yaml
+duration_s: 300
+base_rate_hz: 200
+seed: 1
+initial:
+  trim: {airspeed_mps: 30.0, altitude_m: 100.0, heading_deg: 0.0}
+components:
+  plant: {}
+  sensors: {noise: true}   # Table 1
+  autopilot: {}
+  recorder: {rate_divider: 4}
+faults:
+  - {surface: aileron1, kind: stuck, angle_deg: 1.0, start_s: 10, end_s: 40}
+  - {surface: aileron2, kind: stuck, angle_deg: 1.0, start_s: 70, end_s: 100}
+  - {surface: rudder, kind: stuck, angle_deg: -1.0, start_s: 130, end_s: 160}
+  - {surface: elevator1, kind: stuck, angle_deg: 2.0, start_s: 190, end_s: 220}
+  - {surface: elevator2, kind: stuck, angle_deg: 2.0, start_s: 250, end_s: 280}
+diagnosers:
+  - name: smac
+    kind: smac_fdi
+    rate_hz: 50
+    # Detector: the normalised one of smac-fdi-wind-normalized.yaml.
+    # Health: lock-in (health: lock_in; lockin_* keep the library defaults: blocks 5..20, z 2,
+    # tests up to 10 s). Excitation 6 deg at 2.5 Hz, not the paper's 2 deg at 1 Hz: the lock-in
+    # needs the surface's moment above the turbulence at the excitation frequency, not the
+    # loop's reaction (smac_fdi_lockin_probe, 5 seeds x 14 cases x 8 forced tests: at 1 Hz /
+    # 2 deg 11 of 560 verdicts wrong, 409 undecided; at 2.5 Hz / 6 deg none wrong, 47
+    # undecided); the roll it causes is about the paper's (~1 deg of bank). abort_s 10: the
+    # normalised alarm flickers in turbulence, and with 0.4 s the search stopped before a
+    # lock-in test could end (seeds 1-5: 8 isolated with 0.4 s, 21 with 10 s).
+    params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10,
+             health: lock_in, excitation_amplitude_deg: 6, excitation_frequency_hz: 2.5,
+             abort_s: 10}
+# Sec. 4's wind, as in smac-fdi-wind.yaml: W20 = 18.1 m/s (sigma_u = sigma_v = 2.5 m/s at 100 m).
+wind:
+  dryden: {wind_speed_20ft_mps: 18.1}
