@@ -30,10 +30,10 @@ diagnosers:
     # tests up to 10 s). Excitation 6 deg at 2.5 Hz, not the paper's 2 deg at 1 Hz: the lock-in
     # needs the surface's moment above the turbulence at the excitation frequency, not the
     # loop's reaction (smac_fdi_lockin_probe, 5 seeds x 14 cases x 8 forced tests: at 1 Hz /
-    # 2 deg 11 of 560 verdicts wrong, 409 undecided; at 2.5 Hz / 6 deg none wrong, 47
+    # 2 deg 7 of 560 verdicts wrong, 436 undecided; at 2.5 Hz / 6 deg none wrong, 44
     # undecided); the roll it causes is about the paper's (~1 deg of bank). abort_s 10: the
     # normalised alarm flickers in turbulence, and with 0.4 s the search stopped before a
-    # lock-in test could end (seeds 1-5: 8 isolated with 0.4 s, 21 with 10 s).
+    # lock-in test could end (seeds 1-5: 7 isolated right with 0.4 s, 21 with 10 s).
     params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10,
              health: lock_in, excitation_amplitude_deg: 6, excitation_frequency_hz: 2.5,
              abort_s: 10}

@@ -162,6 +162,10 @@ DiagnoserKind smac_fdi_kind() {
        {"lp1_residual_p_radps", "lp1_residual_q_radps", "lp1_residual_r_radps"},
        1.0},
       {"excitation [deg]", {"excitation_rad"}, 180.0 / kPi},
+      // health: lock_in only (absent signals are skipped): phi^, its sigma, the threshold.
+      {"lock-in missing fraction [-]",
+       {"lockin_missing_fraction", "lockin_sigma", "lockin_failed_fraction"},
+       1.0},
   };
   return k;
 }

@@ -2,7 +2,8 @@
 // Cost of one SmacFdi::step (the paper's point, Sec. 5.1: it fits a microcontroller).
 // Inputs are recorded from the closed loop of the Sec. 4 scenario (so the isolator and the
 // excitation run too), then the diagnoser is timed alone on them; prints the median over
-// batches of the per-step cost in ns.
+// batches of the per-step cost in ns; the same with the lock-in health evaluation on
+// (health: lock_in; its cost falls on the steps with a surface under test).
 //   build/tests/diagnosis/smac_fdi/bench_smac_fdi
 #include <algorithm>
 #include <chrono>
@@ -24,25 +25,31 @@ int main() {
     in.gyro_B_radps = loop.readings().gyro_B_radps;
     in.air = {loop.readings().airspeed_mps, loop.readings().alpha_rad, loop.readings().beta_rad};
     in.command_rad = loop.command().command_rad;
+    in.accel_B_mps2 = loop.readings().accel_B_mps2;
     inputs.push_back(in);
   }
-  const auto params = loop.fdi().params();
-  const std::size_t batch = 1000;
-  std::vector<double> ns_per_step;
-  double sink = 0.0;
-  for (int repeat = 0; repeat < 5; ++repeat) {
-    diagnosis::smac_fdi::SmacFdi fdi(params);
-    for (std::size_t start = 0; start + batch <= inputs.size(); start += batch) {
-      const auto t0 = std::chrono::steady_clock::now();
-      for (std::size_t j = start; j < start + batch; ++j) sink += fdi.step(inputs[j]).gamma2_radps;
-      const auto t1 = std::chrono::steady_clock::now();
-      ns_per_step.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / batch);
+  for (const bool lock_in : {false, true}) {
+    auto params = loop.fdi().params();
+    params.use_lock_in = lock_in;
+    const std::size_t batch = 1000;
+    std::vector<double> ns_per_step;
+    double sink = 0.0;
+    for (int repeat = 0; repeat < 5; ++repeat) {
+      diagnosis::smac_fdi::SmacFdi fdi(params);
+      for (std::size_t start = 0; start + batch <= inputs.size(); start += batch) {
+        const auto t0 = std::chrono::steady_clock::now();
+        for (std::size_t j = start; j < start + batch; ++j) {
+          sink += fdi.step(inputs[j]).gamma2_radps;
+        }
+        const auto t1 = std::chrono::steady_clock::now();
+        ns_per_step.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / batch);
+      }
     }
+    std::sort(ns_per_step.begin(), ns_per_step.end());
+    std::printf("SmacFdi::step%s: median %.1f ns per step (%zu batches of %zu steps; min %.1f, "
+                "max %.1f) [sink %g]\n",
+                lock_in ? " (health: lock_in)" : "", ns_per_step[ns_per_step.size() / 2],
+                ns_per_step.size(), batch, ns_per_step.front(), ns_per_step.back(), sink);
   }
-  std::sort(ns_per_step.begin(), ns_per_step.end());
-  std::printf("SmacFdi::step: median %.1f ns per step (%zu batches of %zu steps; min %.1f, max "
-              "%.1f) [sink %g]\n",
-              ns_per_step[ns_per_step.size() / 2], ns_per_step.size(), batch, ns_per_step.front(),
-              ns_per_step.back(), sink);
   return 0;
 }
