@@ -59,14 +59,16 @@ TEST_CASE("smac_fdi kind: the paper scenario's diagnoser is SMAC-FDI at 50 Hz") 
                                             "rudder"};
   CHECK(d->target_names() == targets);
   CHECK(d->signal_names().size() <= 48);
-  // Every signal the figure names exists.
+  // Every signal the figure names exists (the lock-in's with health: lock_in only).
+  const auto lock_in = p.make("{health: lock_in}");
   for (const auto& plot : kind->plots) {
     for (const auto& s : plot.signals) {
       INFO(s);
-      CHECK(std::find(d->signal_names().begin(), d->signal_names().end(), s) !=
-            d->signal_names().end());
+      const auto names = s.rfind("lockin_", 0) == 0 ? lock_in->signal_names() : d->signal_names();
+      CHECK(std::find(names.begin(), names.end(), s) != names.end());
     }
   }
+  CHECK(lock_in->signal_names().size() <= 48);
 }
 
 TEST_CASE("smac_fdi kind: params are read strictly and validated") {
