@@ -94,7 +94,7 @@ CtlAnswer send_ctl(const CtlOptions& o) {
   fd::Topic* at = participant->create_topic(dds::kCtlAckTopic, ack_type.get_type_name(),
                                             fd::TOPIC_QOS_DEFAULT);
   AckListener listener(o.run.token, request);
-  fd::DataReader* reader = sub->create_datareader(at, dds::ctl_reader_qos(), &listener);
+  fd::DataReader* reader = sub->create_datareader(at, dds::ctl_ack_reader_qos(), &listener);
   fd::DataWriter* writer = pub->create_datawriter(ct, dds::ctl_writer_qos());
   if (!pub || !sub || !ct || !at || !reader || !writer) throw std::runtime_error("DDS set-up failed");
 

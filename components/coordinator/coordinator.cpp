@@ -188,7 +188,7 @@ class Coordinator {
                                                fd::TOPIC_QOS_DEFAULT);
     command_listener_ = std::make_unique<CommandListener>(&queue_, run_id_, o_.run.token);
     command_reader_ = sub->create_datareader(ct, dds::ctl_reader_qos(), command_listener_.get());
-    ack_writer_ = pub->create_datawriter(at, dds::ctl_writer_qos());
+    ack_writer_ = pub->create_datawriter(at, dds::ctl_ack_writer_qos());
     if (!command_reader_ || !ack_writer_) throw std::runtime_error("cannot create the ctl endpoints");
     // Announce the run before admitting anyone: a member that is not fdisim's own (an
     // external process, docs/PROTOCOL.md) learns the run id from this durable sample.

@@ -105,7 +105,7 @@ void DdsPorts::declare_output(runtime::TopicBinding& binding) {
     throw runtime::WiringError("component '" + self_ + "' declares output '" + binding.name +
                                "' twice");
   }
-  state.writer = publisher_->create_datawriter(state.topic, data_writer_qos(run_, depth_));
+  state.writer = publisher_->create_datawriter(state.topic, data_writer_qos(depth_));
   if (state.writer == nullptr) throw std::runtime_error("cannot create writer " + binding.name);
   state.channel->set_writer(state.writer);
   if (const auto* info = wiring_.topic(binding.name)) {
@@ -125,7 +125,7 @@ void DdsPorts::declare_input(runtime::TopicBinding& binding, runtime::Edge edge,
   const auto* info = wiring_.topic(binding.name);
   const bool remote = info && !info->producer.empty() && info->producer != self_;
   if (remote && state.reader == nullptr) {
-    state.reader = subscriber_->create_datareader(state.topic, data_reader_qos(run_, depth_),
+    state.reader = subscriber_->create_datareader(state.topic, data_reader_qos(depth_),
                                                   state.channel->listener());
     if (state.reader == nullptr) throw std::runtime_error("cannot create reader " + binding.name);
   }

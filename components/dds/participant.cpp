@@ -104,21 +104,25 @@ void reliable_keep_all(Qos& qos, int depth) {
 
 }  // namespace
 
-fd::DataWriterQos data_writer_qos(const RunChannel& run, int depth) {
+fd::DataWriterQos data_writer_qos(int depth) {
   fd::DataWriterQos qos = fd::DATAWRITER_QOS_DEFAULT;
   reliable_keep_all(qos, depth);
   qos.reliability().max_blocking_time = Duration_t(10, 0);
   qos.publish_mode().kind = fd::SYNCHRONOUS_PUBLISH_MODE;
-  if (run.transport == Transport::udp) qos.data_sharing().off();
+  // No data sharing, whatever the transport: measured on this host (bench --modes, idle, 3
+  // runs), the default scenario launched at 24.5x real time with it and 32.3x without (CPU per
+  // step 371 -> 264 us, the recorder 162 -> 91 us); the shared-memory transport still carries
+  // the samples between processes of one host.
+  qos.data_sharing().off();
   // Faster repair of a lost UDP datagram than the default 3 s heartbeat.
   qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 100'000'000);
   return qos;
 }
 
-fd::DataReaderQos data_reader_qos(const RunChannel& run, int depth) {
+fd::DataReaderQos data_reader_qos(int depth) {
   fd::DataReaderQos qos = fd::DATAREADER_QOS_DEFAULT;
   reliable_keep_all(qos, depth);
-  if (run.transport == Transport::udp) qos.data_sharing().off();
+  qos.data_sharing().off();  // see data_writer_qos
   return qos;
 }
 
@@ -169,6 +173,27 @@ fd::DataWriterQos ctl_writer_qos() {
   reliable_keep_all(qos, 64);
   qos.data_sharing().off();
   qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 100'000'000);
+  return qos;
+}
+
+fd::DataWriterQos ctl_ack_writer_qos() {
+  fd::DataWriterQos qos = fd::DATAWRITER_QOS_DEFAULT;
+  qos.reliability().kind = fd::RELIABLE_RELIABILITY_QOS;
+  qos.history().kind = fd::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = 64;
+  qos.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.data_sharing().off();
+  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 100'000'000);
+  return qos;
+}
+
+fd::DataReaderQos ctl_ack_reader_qos() {
+  fd::DataReaderQos qos = fd::DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = fd::RELIABLE_RELIABILITY_QOS;
+  qos.history().kind = fd::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = 64;
+  qos.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.data_sharing().off();
   return qos;
 }
 

@@ -42,8 +42,8 @@ std::string partition_of(const RunChannel& run);
 
 /// Data topics: RELIABLE, KEEP_ALL bounded at `depth` samples, VOLATILE (the start-up
 /// handshake makes sure every reader matched before step 0).
-eprosima::fastdds::dds::DataWriterQos data_writer_qos(const RunChannel& run, int depth);
-eprosima::fastdds::dds::DataReaderQos data_reader_qos(const RunChannel& run, int depth);
+eprosima::fastdds::dds::DataWriterQos data_writer_qos(int depth);
+eprosima::fastdds::dds::DataReaderQos data_reader_qos(int depth);
 /// Reports: RELIABLE, KEEP_ALL, AUTOMATIC liveliness with a short lease (crash detection).
 eprosima::fastdds::dds::DataWriterQos report_writer_qos();
 eprosima::fastdds::dds::DataReaderQos report_reader_qos();
@@ -52,10 +52,16 @@ eprosima::fastdds::dds::DataReaderQos report_reader_qos();
 eprosima::fastdds::dds::DataWriterQos grant_writer_qos();
 eprosima::fastdds::dds::DataReaderQos grant_reader_qos();
 
-/// `fdisim ctl` commands and their answers: RELIABLE, VOLATILE, KEEP_ALL (a command is sent
-/// only once the coordinator's reader matched).
+/// `fdisim ctl` commands: RELIABLE, VOLATILE, KEEP_ALL (a command is sent only once the
+/// ctl's writer matched the coordinator's reader).
 eprosima::fastdds::dds::DataWriterQos ctl_writer_qos();
 eprosima::fastdds::dds::DataReaderQos ctl_reader_qos();
+/// Their answers: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 64. The ctl cannot know whether the
+/// coordinator's answer writer has matched its reader yet (it sees only its own side), so the
+/// coordinator keeps its recent answers for a reader that matches late; the ctl picks its own
+/// by request id.
+eprosima::fastdds::dds::DataWriterQos ctl_ack_writer_qos();
+eprosima::fastdds::dds::DataReaderQos ctl_ack_reader_qos();
 
 /// Liveliness lease of a member's report writer [ms].
 inline constexpr int kLivelinessLeaseMs = 800;
