@@ -102,6 +102,21 @@ void reliable_keep_all(Qos& qos, int depth) {
   qos.durability().kind = fd::VOLATILE_DURABILITY_QOS;
 }
 
+/// RELIABLE, TRANSIENT_LOCAL, KEEP_LAST `depth`: the latest samples for a late joiner.
+template <class Qos>
+void reliable_durable_last(Qos& qos, int depth) {
+  qos.reliability().kind = fd::RELIABLE_RELIABILITY_QOS;
+  qos.history().kind = fd::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = depth;
+  qos.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.data_sharing().off();
+}
+
+/// Faster repair of a lost UDP datagram than the default 3 s heartbeat.
+void fast_heartbeat(fd::DataWriterQos& qos) {
+  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 100'000'000);
+}
+
 }  // namespace
 
 fd::DataWriterQos data_writer_qos(int depth) {
@@ -114,8 +129,7 @@ fd::DataWriterQos data_writer_qos(int depth) {
   // step 371 -> 264 us, the recorder 162 -> 91 us); the shared-memory transport still carries
   // the samples between processes of one host.
   qos.data_sharing().off();
-  // Faster repair of a lost UDP datagram than the default 3 s heartbeat.
-  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 100'000'000);
+  fast_heartbeat(qos);
   return qos;
 }
 
@@ -134,7 +148,7 @@ fd::DataWriterQos report_writer_qos() {
   qos.liveliness().kind = fd::AUTOMATIC_LIVELINESS_QOS;
   qos.liveliness().lease_duration = Duration_t(0, kLivelinessLeaseMs * 1'000'000u);
   qos.liveliness().announcement_period = Duration_t(0, kLivelinessLeaseMs / 4 * 1'000'000u);
-  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 100'000'000);
+  fast_heartbeat(qos);
   return qos;
 }
 
@@ -149,22 +163,14 @@ fd::DataReaderQos report_reader_qos() {
 
 fd::DataWriterQos grant_writer_qos() {
   fd::DataWriterQos qos = fd::DATAWRITER_QOS_DEFAULT;
-  qos.reliability().kind = fd::RELIABLE_RELIABILITY_QOS;
-  qos.history().kind = fd::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 1;
-  qos.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.data_sharing().off();
-  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 100'000'000);
+  reliable_durable_last(qos, 1);
+  fast_heartbeat(qos);
   return qos;
 }
 
 fd::DataReaderQos grant_reader_qos() {
   fd::DataReaderQos qos = fd::DATAREADER_QOS_DEFAULT;
-  qos.reliability().kind = fd::RELIABLE_RELIABILITY_QOS;
-  qos.history().kind = fd::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 1;
-  qos.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.data_sharing().off();
+  reliable_durable_last(qos, 1);
   return qos;
 }
 
@@ -172,28 +178,20 @@ fd::DataWriterQos ctl_writer_qos() {
   fd::DataWriterQos qos = fd::DATAWRITER_QOS_DEFAULT;
   reliable_keep_all(qos, 64);
   qos.data_sharing().off();
-  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 100'000'000);
+  fast_heartbeat(qos);
   return qos;
 }
 
 fd::DataWriterQos ctl_ack_writer_qos() {
   fd::DataWriterQos qos = fd::DATAWRITER_QOS_DEFAULT;
-  qos.reliability().kind = fd::RELIABLE_RELIABILITY_QOS;
-  qos.history().kind = fd::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 64;
-  qos.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.data_sharing().off();
-  qos.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 100'000'000);
+  reliable_durable_last(qos, 64);
+  fast_heartbeat(qos);
   return qos;
 }
 
 fd::DataReaderQos ctl_ack_reader_qos() {
   fd::DataReaderQos qos = fd::DATAREADER_QOS_DEFAULT;
-  qos.reliability().kind = fd::RELIABLE_RELIABILITY_QOS;
-  qos.history().kind = fd::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 64;
-  qos.durability().kind = fd::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.data_sharing().off();
+  reliable_durable_last(qos, 64);
   return qos;
 }
 
