@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -20,19 +21,6 @@ bool is_fastdds(const std::string& name) {
 // RTPS well-known ports (Fast DDS defaults): PB 7400, DG 250.
 constexpr long kPortBase = 7400;
 constexpr long kDomainGain = 250;
-
-/// Removes the files of `candidates` that no live process uses. The candidates are listed
-/// before /proc is scanned, so a file created meanwhile is never a candidate, and a file that
-/// existed is already open or mapped by its creator (Fast DDS maps before it closes).
-int remove_unused(const std::set<std::string>& candidates) {
-  const std::set<std::string> used = shm_files_in_use();
-  int removed = 0;
-  for (const std::string& path : candidates) {
-    if (used.count(path)) continue;
-    if (::unlink(path.c_str()) == 0) ++removed;
-  }
-  return removed;
-}
 
 }  // namespace
 
@@ -101,15 +89,20 @@ int remove_stale_shm(std::time_t since, int domain) {
     if (st.st_mtime < since && st.st_ctime < since) continue;  // not from this run
     candidates.insert(path);
   }
-  return remove_unused(candidates);
+  // The candidates are listed before /proc is scanned, so a file created meanwhile is never
+  // one, and a file that existed is already open or mapped by its creator (Fast DDS maps before
+  // it closes).
+  const std::set<std::string> used = shm_files_in_use();
+  int removed = 0;
+  for (const std::string& path : candidates) {
+    if (!used.count(path) && ::unlink(path.c_str()) == 0) ++removed;
+  }
+  return removed;
 }
 
 int remove_stale_domain_ports(int domain) {
-  std::set<std::string> candidates;
-  for (const std::string& path : fastdds_shm_files()) {
-    if (is_port_file_of_domain(fs::path(path).filename().string(), domain)) candidates.insert(path);
-  }
-  return remove_unused(candidates);
+  // No other file is "from this run": only the domain's ports are candidates.
+  return remove_stale_shm(std::numeric_limits<std::time_t>::max(), domain);
 }
 
 }  // namespace fdisim::launch
