@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 # `cmake --install`: the algorithm libraries, the component runtime, the generated types, their
 # headers under include/fdisim/ (the project's own include paths: "plant/aircraft_model.h",
-# "fdisim_msgs.h"), the IDL files and DDS profiles under share/fdisim/, and the CMake package
+# "fdisim_msgs.h"), the executables under bin/, the IDL files, DDS profiles, aircraft, scenarios,
+# campaigns and SFDI weights under share/fdisim/, and the CMake package
 # fdisim (find_package(fdisim) -> fdisim::plant, fdisim::smac_fdi, ...). docs/EXTENDING.md, path 3.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -73,6 +74,16 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/idl/ DESTINATION ${CMAKE_INSTALL_DATADIR
   FILES_MATCHING PATTERN "*.idl")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/dds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fdisim/dds
   FILES_MATCHING PATTERN "*.xml")
+
+# The executables (fdisim launch finds the member executables next to itself) and the data
+# they read, under share/fdisim/ with deploy/'s layout so that the files' relative paths
+# (a scenario's ../aircraft/..., ../sfdi/weights.txt) still resolve.
+install(TARGETS fdisim fdisim-plant fdisim-sensors fdisim-autopilot fdisim-recorder
+  fdisim-coordinator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir aircraft scenarios campaigns sfdi)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/${dir}/
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/fdisim/${dir})
+endforeach()
 
 install(EXPORT fdisimTargets NAMESPACE fdisim:: DESTINATION ${FDISIM_INSTALL_CMAKEDIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/fdisimConfig.cmake.in

@@ -43,5 +43,10 @@ add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BI
   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/install_consumer
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run_test.cmake)
 set_tests_properties(install_consumer PROPERTIES LABELS e2e)
+# The installed executables and data: run and launch from the prefix alone.
+add_test(NAME install_executables COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/install_executables
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run_installed.cmake)
+set_tests_properties(install_executables PROPERTIES LABELS "e2e;dds" RESOURCE_LOCK fdisim_dds_host)
 add_subdirectory(campaign)
 add_subdirectory(swap)

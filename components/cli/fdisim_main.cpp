@@ -53,6 +53,20 @@ config::Scenario load(const std::string& path) {
   }
 }
 
+/// The default scenario: the installed copy (PREFIX/share/fdisim/scenarios, next to PREFIX/bin)
+/// when this executable is installed, else the source tree's.
+std::string default_scenario_path() {
+  const std::string file = "straight-and-level.yaml";
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        exe.parent_path().parent_path() / "share" / "fdisim" / "scenarios" / file;
+    if (std::filesystem::exists(installed, ec)) return installed.string();
+  }
+  return std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + file;
+}
+
 int run_command(const std::string& scenario_path, std::string out, bool force, bool quiet,
                 bool plots) {
   const config::Scenario scenario = load(scenario_path);
@@ -107,8 +121,8 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
 int bench_command(const std::string& scenario_path, int repeat) {
   const config::Scenario scenario = load(scenario_path);
   const double sim_s = static_cast<double>(scenario.steps() * scenario.dt_ns) * 1e-9;
-  std::printf("scenario %s: %lld steps of %.3f ms (%.0f Hz), %.1f s simulated, %d runs each\n",
-              scenario.name.c_str(), static_cast<long long>(scenario.steps()),
+  std::printf("scenario %s (%s): %lld steps of %.3f ms (%.0f Hz), %.1f s simulated, %d runs each\n",
+              scenario.name.c_str(), scenario_path.c_str(), static_cast<long long>(scenario.steps()),
               static_cast<double>(scenario.dt_ns) * 1e-6, 1e9 / static_cast<double>(scenario.dt_ns),
               sim_s, repeat);
   const std::string tmp = (std::filesystem::temp_directory_path() /
@@ -184,7 +198,7 @@ int main(int argc, char** argv) {
   std::string plot_dir;
   CLI::App* plot = cli::add_plot_command(app, plot_dir);
 
-  std::string bench_scenario = std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/straight-and-level.yaml";
+  std::string bench_scenario = default_scenario_path();
   int repeat = 5;
   CLI::App* bench = app.add_subcommand("bench", "Print steps per second and real-time factor of a scenario in one process");
   bench->add_option("scenario", bench_scenario, "Scenario file (default: the default scenario)");
