@@ -36,6 +36,12 @@ int FdiScorer::truth_target(std::int64_t t_ns) const {
   return -1;
 }
 
+void FdiScorer::rejoin() {
+  previous_alarm_ = false;
+  previous_t_ns_.reset();
+  for (FaultScore& score : scores_) score.ambiguous_since_.reset();
+}
+
 void FdiScorer::add(std::int64_t t_ns, bool fault_detected, int isolated) {
   const bool isolating = isolated >= 0 && isolated < static_cast<int>(targets_.size());
   bool quiet = true;
@@ -49,6 +55,21 @@ void FdiScorer::add(std::int64_t t_ns, bool fault_detected, int isolated) {
     if (isolating && !score.isolation_delay_ns) {
       score.isolation_delay_ns = t_ns - fault.start_ns;
       score.isolated_as = targets_[static_cast<std::size_t>(isolated)];
+    }
+    const bool correct = isolating && targets_[static_cast<std::size_t>(isolated)] == fault.target;
+    if (correct && !score.correct_isolation_delay_ns) score.correct_isolation_delay_ns = t_ns - fault.start_ns;
+    if (active) {
+      ++score.active_steps;
+      if (correct) ++score.correct_steps;
+      if (fault_detected || isolating) score.alarmed_ = true;
+      if (correct) {
+        score.ambiguous_since_.reset();
+      } else if (score.alarmed_) {
+        if (!score.ambiguous_since_) score.ambiguous_since_ = t_ns;
+        // The stretch so far, counting this step's own duration (the last step interval).
+        const std::int64_t step_ns = previous_t_ns_ ? t_ns - *previous_t_ns_ : 0;
+        score.longest_ambiguity_ns = std::max(score.longest_ambiguity_ns, t_ns - *score.ambiguous_since_ + step_ns);
+      }
     }
     const bool noticed = score.detection_delay_ns || score.isolation_delay_ns;
     if (t_ns >= fault.end_ns && noticed && !score.removal_delay_ns) {
@@ -67,6 +88,7 @@ void FdiScorer::add(std::int64_t t_ns, bool fault_detected, int isolated) {
     if (alarm) ++quiet_alarm_steps_;
   }
   previous_alarm_ = alarm;
+  previous_t_ns_ = t_ns;
 }
 
 }  // namespace fdisim::record

@@ -15,6 +15,12 @@
 //   isolated_as: that target (isolation_correct: it is f's target).
 // - removal_delay_s (faults that end, and were detected or isolated): first step t >= end_f in
 //   the window with no detection and f's target not isolated, minus end_f.
+// - correct_isolation_delay_s: first step t in the window that isolates f's own target, minus
+//   start_f; correct_isolation_share: the share of f's active steps in its window that
+//   isolate f's target.
+// - longest_ambiguity_s: the longest stretch of f's active steps in its window, from the
+//   diagnoser's first alarm (detection or isolation) for f on, in which f's target is not
+//   isolated (another target or none): a wrong first isolation, a gap, a later drop.
 // - false alarm: a step at which the diagnoser raises an alarm (detection or an isolation, where
 //   there was neither at its previous step) while no fault is active and no ended fault still
 //   awaits its removal.
@@ -33,6 +39,19 @@ struct FaultScore {
   std::optional<std::int64_t> isolation_delay_ns;
   std::string isolated_as;  ///< empty: not isolated
   std::optional<std::int64_t> removal_delay_ns;
+  std::optional<std::int64_t> correct_isolation_delay_ns;
+  std::int64_t active_steps = 0;   ///< steps of the window while f is active
+  std::int64_t correct_steps = 0;  ///< of which isolate f's target
+  std::int64_t longest_ambiguity_ns = 0;
+  /// Share of the active steps that isolate f's target (0 without active steps).
+  double correct_isolation_share() const {
+    return active_steps == 0 ? 0.0 : static_cast<double>(correct_steps) / static_cast<double>(active_steps);
+  }
+
+ private:
+  friend class FdiScorer;
+  bool alarmed_ = false;                        // an alarm was raised while f was active
+  std::optional<std::int64_t> ambiguous_since_;  // open stretch without f's target isolated
 };
 
 class FdiScorer {
@@ -44,7 +63,8 @@ class FdiScorer {
 
   /// The diagnoser joins again after an absence (docs/ARCHITECTURE.md, Membership changes):
   /// its first alarm then counts as a new one. Its absence is not scored: only add() is.
-  void rejoin() { previous_alarm_ = false; }
+  /// An open stretch of ambiguity ends at the absence.
+  void rejoin();
 
   /// The index in the target list of the fault active at t_ns (the earliest-started one),
   /// -1 when no fault is active, -2 when its target is not one this diagnoser can isolate.
@@ -68,6 +88,7 @@ class FdiScorer {
   std::vector<FaultScore> scores_;
   std::vector<std::int64_t> false_alarms_;
   bool previous_alarm_ = false;
+  std::optional<std::int64_t> previous_t_ns_;  // the diagnoser's step: a stretch's last step lasts one
   std::int64_t quiet_steps_ = 0;
   std::int64_t quiet_alarm_steps_ = 0;
 };

@@ -71,6 +71,9 @@ ordered_json diagnosis_summary(const RunResult& r) {
       fj["isolated_as"] = score.isolated_as.empty() ? ordered_json(nullptr) : ordered_json(score.isolated_as);
       fj["isolation_correct"] = score.isolated_as == f.target;
       fj["removal_delay_s"] = optional_seconds(score.removal_delay_ns);
+      fj["correct_isolation_delay_s"] = optional_seconds(score.correct_isolation_delay_ns);
+      fj["correct_isolation_share"] = score.correct_isolation_share();
+      fj["longest_ambiguity_s"] = seconds(score.longest_ambiguity_ns);
       faults.push_back(fj);
     }
     j["faults"] = faults;

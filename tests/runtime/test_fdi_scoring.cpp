@@ -74,3 +74,46 @@ SCENARIO("a detection still raised when the next fault begins counts for it at o
   CHECK(*s.scores()[1].detection_delay_ns == 0);
   CHECK(s.false_alarm_times_ns().empty());
 }
+
+SCENARIO("the ambiguity of a fault is its longest stretch without its own target isolated") {
+  // aileron2 fails at 10 s: aileron1 is isolated first (wrong), then nothing, then aileron2 with
+  // a short drop, as EMMAE does on the clone ailerons.
+  FdiScorer s({{0, "aileron2", "stuck", 10 * kS, 20 * kS}}, {"aileron1", "aileron2"});
+  feed(s, 0, 10.3, false, -1);
+  feed(s, 10.3, 10.5, true, -1);  // first alarm at 10.3 s: the stretch starts here
+  feed(s, 10.5, 12.0, true, 0);   // wrong target
+  feed(s, 12.0, 12.4, true, -1);  // nothing
+  feed(s, 12.4, 15.0, true, 1);   // right
+  feed(s, 15.0, 15.2, true, -1);  // a 0.2 s drop
+  feed(s, 15.2, 25.0, true, 1);   // right to the end, then held past the fault's end
+  const auto& score = s.scores().at(0);
+  CHECK(score.isolated_as == "aileron1");
+  CHECK(*score.isolation_delay_ns == 5 * kS / 10);
+  CHECK(*score.correct_isolation_delay_ns == 24 * kS / 10);
+  CHECK(score.longest_ambiguity_ns == 21 * kS / 10);  // 10.3 .. 12.4 s
+  // 100 active steps (10 s at 10 Hz), of which 26 + 48 isolate aileron2.
+  CHECK(score.active_steps == 100);
+  CHECK(score.correct_isolation_share() == Approx(0.74));
+}
+
+SCENARIO("a fault never isolated right is ambiguous from its first alarm to its end") {
+  FdiScorer s({{0, "rudder", "stuck", 10 * kS, 20 * kS}}, {"rudder", "aileron1"});
+  feed(s, 0, 14, false, -1);
+  feed(s, 14, 30, true, 1);
+  const auto& score = s.scores().at(0);
+  CHECK_FALSE(score.correct_isolation_delay_ns);
+  CHECK(score.correct_isolation_share() == 0.0);
+  CHECK(score.longest_ambiguity_ns == 6 * kS);
+}
+
+SCENARIO("a fault isolated right at once has no ambiguity, and an absence ends a stretch") {
+  FdiScorer s({{0, "p", "bias", 10 * kS, 30 * kS}}, {"p"});
+  feed(s, 0, 10, false, -1);
+  feed(s, 10, 13, true, 0);
+  CHECK(s.scores()[0].longest_ambiguity_ns == 0);
+  feed(s, 13, 14, true, -1);  // 1 s without the target
+  s.rejoin();                 // absent 14..20 s: not scored
+  feed(s, 20, 20.5, true, -1);
+  feed(s, 20.5, 30, true, 0);
+  CHECK(s.scores()[0].longest_ambiguity_ns == kS);
+}
