@@ -22,6 +22,8 @@ CREATE TABLE IF NOT EXISTS results (
   magnitude REAL NOT NULL, start_s REAL NOT NULL, end_s REAL, can_isolate INTEGER NOT NULL,
   detected INTEGER NOT NULL, alarm_at_start INTEGER NOT NULL, detection_delay_s REAL, isolation_delay_s REAL,
   isolated_as TEXT NOT NULL, isolation_correct INTEGER NOT NULL, removal_delay_s REAL,
+  correct_isolation_delay_s REAL, correct_isolation_share REAL NOT NULL,
+  longest_ambiguity_s REAL NOT NULL,
   PRIMARY KEY (run, fault, diagnoser));
 CREATE TABLE IF NOT EXISTS false_alarms (
   run INTEGER NOT NULL REFERENCES runs(idx), diagnoser TEXT NOT NULL, count INTEGER NOT NULL,
@@ -123,13 +125,14 @@ class Transaction {
 void insert_results(sqlite3* db, const std::vector<ResultRow>& results) {
   Statement s(db,
               "INSERT INTO results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, "
-              "?14, ?15, ?16, ?17, ?18)");
+              "?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21)");
   for (const ResultRow& r : results) {
     s.bind(1, r.run).bind(2, r.fault).bind(3, r.diagnoser).bind(4, r.kind).bind(5, r.fault_class);
     s.bind(6, r.fault_kind).bind(7, r.target).bind(8, r.magnitude).bind(9, r.start_s).bind(10, r.end_s);
     s.bind(11, r.can_isolate).bind(12, r.detected).bind(13, r.alarm_at_start);
     s.bind(14, r.detection_delay_s).bind(15, r.isolation_delay_s).bind(16, r.isolated_as);
-    s.bind(17, r.isolation_correct).bind(18, r.removal_delay_s);
+    s.bind(17, r.isolation_correct).bind(18, r.removal_delay_s).bind(19, r.correct_isolation_delay_s);
+    s.bind(20, r.correct_isolation_share).bind(21, r.longest_ambiguity_s);
     s.run();
   }
 }
@@ -152,6 +155,7 @@ Database::Database(const std::string& path) : path_(path) {
     exec("PRAGMA synchronous = NORMAL");
     exec("PRAGMA foreign_keys = ON");
     exec(kSchema);
+    require_current_results_table();
   } catch (const DbError& e) {
     sqlite3_close(db_);
     throw DbError(path + ": " + e.what());
@@ -159,6 +163,20 @@ Database::Database(const std::string& path) : path_(path) {
 }
 
 Database::~Database() { sqlite3_close(db_); }
+
+// CREATE TABLE IF NOT EXISTS keeps an older table as it was: resuming into it would mix rows
+// scored with and without the newer columns, so such a database is refused.
+void Database::require_current_results_table() const {
+  Statement s(db_, "SELECT name FROM pragma_table_info('results')");
+  std::set<std::string> columns;
+  while (s.step()) columns.insert(s.text(0));
+  for (const char* column : {"correct_isolation_delay_s", "correct_isolation_share", "longest_ambiguity_s"}) {
+    if (!columns.count(column)) {
+      throw DbError(std::string("written by an older fdisim (its results table has no column ") + column +
+                    "): run the campaign into a new database");
+    }
+  }
+}
 
 void Database::exec(const std::string& sql) const {
   char* error = nullptr;
@@ -264,6 +282,9 @@ std::vector<ResultRow> Database::results() const {
     r.isolated_as = s.text(15);
     r.isolation_correct = s.integer(16) != 0;
     r.removal_delay_s = s.optional_real(17);
+    r.correct_isolation_delay_s = s.optional_real(18);
+    r.correct_isolation_share = s.real(19);
+    r.longest_ambiguity_s = s.real(20);
     rows.push_back(std::move(r));
   }
   return rows;

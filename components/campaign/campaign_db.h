@@ -36,6 +36,9 @@ struct ResultRow {
   std::string isolated_as;
   bool isolation_correct = false;
   std::optional<double> removal_delay_s;
+  std::optional<double> correct_isolation_delay_s;
+  double correct_isolation_share = 0.0;  ///< of the fault's active steps (README "Scoring")
+  double longest_ambiguity_s = 0.0;
 };
 
 struct FalseAlarmRow {
@@ -115,6 +118,8 @@ class Database {
   void exec(const std::string& sql) const;
 
  private:
+  void require_current_results_table() const;
+
   sqlite3* db_ = nullptr;
   std::string path_;
 };

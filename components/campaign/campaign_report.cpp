@@ -184,6 +184,10 @@ Report build_report(const Database& db) {
         ++c.isolated_correctly;
         c.isolation_delays_s.push_back(*row.isolation_delay_s);
       }
+      if (row.detected || row.isolation_delay_s) {
+        c.ambiguities_s.push_back(row.longest_ambiguity_s);
+        c.correct_shares.push_back(row.correct_isolation_share);
+      }
     }
   }
   for (const FalseAlarmRow& f : alarms) {
@@ -197,6 +201,7 @@ Report build_report(const Database& db) {
   for (Cell& c : r.cells) {
     std::sort(c.detection_delays_s.begin(), c.detection_delays_s.end());
     std::sort(c.isolation_delays_s.begin(), c.isolation_delays_s.end());
+    std::sort(c.ambiguities_s.begin(), c.ambiguities_s.end());
   }
   r.costs = db.step_costs();
   return r;
@@ -230,6 +235,23 @@ std::string report_markdown(const Report& r, bool with_figures) {
       if (cell.faults == 0) continue;
       md << "| " << c << " | " << d << " | " << cell.faults << " | " << delays(cell.detection_delays_s)
          << " | " << (cell.isolable ? delays(cell.isolation_delays_s) : "n/a") << " |\n";
+    }
+  }
+  md << "\n## Ambiguity [s] and the share of the faulted time isolated right\n\nOver the isolable faults "
+        "the scheme raised an alarm for: the longest stretch, from its first alarm to the fault's end, "
+        "without the fault's own target isolated (a wrong isolation, none, a drop; median / p95 / max), "
+        "and the mean share of the fault's active time with its target isolated.\n\n"
+        "| fault class | scheme | faults | ambiguity | isolated right |\n| --- | --- | --- | --- | --- |\n";
+  for (const std::string& c : r.classes) {
+    for (const std::string& d : r.diagnosers) {
+      const Cell& cell = r.cell(c, d);
+      if (cell.faults == 0 || !cell.isolable) continue;
+      double share = 0.0;
+      for (double v : cell.correct_shares) share += v;
+      const std::string share_text =
+          cell.correct_shares.empty() ? "-" : fixed(100.0 * share / static_cast<double>(cell.correct_shares.size()), 0) + "%";
+      md << "| " << c << " | " << d << " | " << cell.ambiguities_s.size() << " | " << delays(cell.ambiguities_s)
+         << " | " << share_text << " |\n";
     }
   }
   md << "\n## False alarms per hour of fault-free flight\n\nFault-free flight: the diagnoser steps "

@@ -21,6 +21,11 @@ struct Cell {
   int isolated_correctly = 0;
   std::vector<double> detection_delays_s;  ///< of the detected faults, ascending
   std::vector<double> isolation_delays_s;  ///< of the correct isolations, ascending
+  /// Of the isolable faults the scheme raised an alarm for: the longest stretch without the
+  /// right target isolated (README "Scoring"), ascending, and the shares of the faulted time
+  /// isolated right.
+  std::vector<double> ambiguities_s;
+  std::vector<double> correct_shares;
   int false_alarms = 0;          ///< in the class's runs
   double fault_free_s = 0.0;
   double alarm_s = 0.0;          ///< of the fault-free time, in alarm

@@ -104,6 +104,9 @@ RunRows rows_of(const DrawnRun& drawn, const RunResult& result) {
       r.isolated_as = score.isolated_as;
       r.isolation_correct = !score.isolated_as.empty() && score.isolated_as == fault.target;
       if (score.removal_delay_ns) r.removal_delay_s = seconds(*score.removal_delay_ns);
+      if (score.correct_isolation_delay_ns) r.correct_isolation_delay_s = seconds(*score.correct_isolation_delay_ns);
+      r.correct_isolation_share = score.correct_isolation_share();
+      r.longest_ambiguity_s = seconds(score.longest_ambiguity_ns);
       rows.results.push_back(std::move(r));
     }
     // Fault-free time: the diagnoser's steps at which a false alarm could be raised (no fault

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -32,6 +33,14 @@ campaign::ResultRow result(int run, const std::string& diagnoser, const std::str
   r.isolated_as = isolated_as;
   r.isolation_delay_s = isolation;
   r.isolation_correct = isolated_as == target;
+  // As the scorer would have it with the right target held from its first isolation to the
+  // fault's 30 s end, and nothing right otherwise.
+  if (r.isolation_correct) r.correct_isolation_delay_s = isolation;
+  r.correct_isolation_share = r.isolation_correct ? (30.0 - 10.0 - *isolation) / 30.0 : 0.0;
+  if (detection || isolation) {
+    const double first_alarm = std::min(detection.value_or(99.0), isolation.value_or(99.0));
+    r.longest_ambiguity_s = r.isolation_correct ? *isolation - first_alarm : 30.0 - 10.0 - first_alarm;
+  }
   return r;
 }
 
@@ -98,6 +107,12 @@ TEST_CASE("campaign report: rates, delays, n/a and false alarms of a tiny databa
   CHECK(md.find("| gyro | n/a | 100% (1/1) |") != std::string::npos);
   // Delays median / p95 / max.
   CHECK(md.find("| surface | A | 2 | 1.00 / 3.00 / 3.00 | 2.00 / 2.00 / 2.00 |") != std::string::npos);
+  // Ambiguity over the faults with an alarm: A on the surface class 1 s (isolated right at 2 s
+  // after an alarm at 1 s) and 17 s (wrong: from 3 s to the end); shares 18/30 and 0: 30%.
+  CHECK(a_surface.ambiguities_s == std::vector<double>{1.0, 17.0});
+  CHECK(md.find("| surface | A | 2 | 1.00 / 17.00 / 17.00 | 30% |") != std::string::npos);
+  CHECK(md.find("| gyro | B | 1 | 0.00 / 0.00 / 0.00 | 66% |") != std::string::npos);  // 19.75 / 30
+  CHECK(md.find("| surface | B |") == md.rfind("| surface | B |"));  // B not in the ambiguity table
   // False alarms: A 1 in 36 s fault-free + 0 in 30 s of the others = 1 per 66 s = 54.5 per hour.
   // A was in alarm 18 s of those 66 s (27%), 50% of the fault-free run.
   CHECK(md.find("| fault-free | 100.0 (1 in 0.01 h; 50% in alarm) |") != std::string::npos);
@@ -117,4 +132,16 @@ TEST_CASE("campaign report: draws the figures with gnuplot", "[campaign]") {
   for (const char* png : {"detection.png", "isolation.png", "delays.png"}) {
     CHECK(std::filesystem::file_size(dir.path / "out" / png) > 1000);
   }
+}
+
+TEST_CASE("campaign database: a results table without the ambiguity columns is refused", "[campaign]") {
+  TempDir dir("campaign-old-db");
+  const std::string path = (dir.path / "old.sqlite").string();
+  {
+    campaign::Database db(path);
+    db.exec("DROP TABLE results");
+    db.exec("CREATE TABLE results (run INTEGER, fault INTEGER, diagnoser TEXT, removal_delay_s REAL)");
+  }
+  CHECK_THROWS_WITH(campaign::Database(path),
+                    Catch::Contains("written by an older fdisim") && Catch::Contains("correct_isolation_delay_s"));
 }
