@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # MMAE and EMMAE (Rupp ch. 3-4): Kalman / EKF banks with Bayesian hypothesis testing.
 add_library(fdisim_mmae STATIC
+  chi_square.cpp
   declaration.cpp
   emmae.cpp
   failure_ekf.cpp

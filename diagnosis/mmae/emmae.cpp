@@ -34,6 +34,9 @@ const Emmae::Params& checked(const Emmae::Params& p) {
           "(number of hypotheses - 1) * p_initial_failure < 1", p.p_initial_failure);
   for (const auto& m : p.actuators) require(m.Qp >= 0.0, "actuators.Qp", ">= 0", m.Qp);
   for (const auto& m : p.sensors) require(m.Qp >= 0.0, "sensors.Qp", ">= 0", m.Qp);
+  require(p.jump_window_steps >= 0, "jump_window_steps", ">= 0 (0 = off)", p.jump_window_steps);
+  require(p.jump_tail > 0.0 && p.jump_tail < 1.0, "jump_tail", "in (0, 1)", p.jump_tail);
+  require(p.jump_qp > 0.0, "jump_qp", "> 0", p.jump_qp);
   validate(p.declaration);
   return p;
 }
@@ -65,6 +68,9 @@ FailureEkf make_ekf(const Emmae::Params& p, const ScaledModel& model, FailurePar
   ekf.Sigma10 = p.sigma10 * Eigen::MatrixXd::Identity(m.states(), m.states());  // Eq. 4.61
   ekf.Sigma30 = p.sigma30;                                                      // Eq. 4.61
   ekf.Qp = monitored.Qp;                                                        // Eq. 4.60
+  ekf.jump_window_steps = p.jump_window_steps;
+  ekf.jump_tail = p.jump_tail;
+  ekf.jump_qp = p.jump_qp;
   // The parameter starts at the operating point (deviation 0): a surface at trim, a sensor
   // reading its trim value.
   return FailureEkf(std::move(fm), std::move(ekf));
@@ -120,7 +126,7 @@ Emmae::Output Emmae::step(const Input& in) {
     FailureEkf& ekf = ekfs_[static_cast<std::size_t>(k - 1)];
     ekf.update(y_n, u_n);
     log_density(k) = ekf.log_density();
-    nis(k) = ekf.residual().dot(ekf.residual_covariance().ldlt().solve(ekf.residual()));
+    nis(k) = ekf.nis();
   }
   const Eigen::VectorXd& p = probabilities_.update(log_density);  // Rupp Eq. 3.30-3.31
 

@@ -42,6 +42,11 @@ class Emmae {
     Eigen::VectorXd rr_diag;
     double p_floor = 0.001;
     double p_initial_failure = 0.001;
+    /// The jump rule of FailureEkf, the same for every failure EKF (ours; 0 = off, Rupp's
+    /// EKF): window [steps], false-trigger probability per test, Q_p added on a trigger.
+    int jump_window_steps = 0;
+    double jump_tail = 1e-3;
+    double jump_qp = 1.0;
     DeclarationParams declaration;
   };
 

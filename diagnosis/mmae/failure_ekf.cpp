@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "diagnosis/mmae/failure_ekf.h"
 
+#include <algorithm>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include "diagnosis/mmae/chi_square.h"
 #include "diagnosis/mmae/gaussian.h"
 
 namespace fdisim::diagnosis {
@@ -90,6 +93,16 @@ FailureEkf::FailureEkf(FailureParameterModel model, Params params)
           std::to_string(n) + "x" + std::to_string(n));
   require(params_.Sigma30 > 0.0, "FailureEkf", "Sigma30", "> 0");
   require(params_.Qp >= 0.0, "FailureEkf", "Qp", ">= 0");
+  require(params_.jump_window_steps >= 0, "FailureEkf", "jump_window_steps", ">= 0 (0 = off)");
+  require(params_.jump_tail > 0.0 && params_.jump_tail < 1.0, "FailureEkf", "jump_tail",
+          "in (0, 1)");
+  require(params_.jump_qp > 0.0, "FailureEkf", "jump_qp", "> 0");
+  jump_bound_ = std::numeric_limits<double>::infinity();
+  if (params_.jump_window_steps > 0) {
+    jump_bound_ = chi_square_quantile_upper(static_cast<double>(p * params_.jump_window_steps),
+                                            params_.jump_tail);
+    window_.assign(static_cast<std::size_t>(params_.jump_window_steps), 0.0);
+  }
   if (params_.z0.size() == 0) params_.z0 = Eigen::VectorXd::Zero(n + 1);
   require(params_.z0.size() == n + 1, "FailureEkf", "z0", std::to_string(n + 1) + " entries");
   GvRvGvT_ = Eigen::MatrixXd::Zero(n + 1, n + 1);
@@ -117,7 +130,27 @@ void FailureEkf::update(const Eigen::VectorXd& y, const Eigen::VectorXd& u) {
   const Eigen::MatrixXd I_LH = Eigen::MatrixXd::Identity(nz, nz) - L * Hz;
   // Rupp Eq. 4.18 (Joseph form); its parameter block is Eq. 4.60 without Q_p
   S_filt_ = I_LH * S_pred_ * I_LH.transpose() + L * params_.Rr * L.transpose();
-  S_filt_(nz - 1, nz - 1) += params_.Qp;  // Rupp Eq. 4.60 pseudo-noise
+  nis_ = llt.matrixL().solve(r_).squaredNorm();  // r^T Q^-1 r
+  S_filt_(nz - 1, nz - 1) += params_.Qp;          // Rupp Eq. 4.60 pseudo-noise
+  jumped_ = jump_test();
+  if (jumped_) {
+    S_filt_(nz - 1, nz - 1) += params_.jump_qp;  // the jump rule: Q_p inflated for this step
+    ++jumps_;
+  }
+}
+
+bool FailureEkf::jump_test() {
+  if (window_.empty()) return false;
+  window_[window_next_] = nis_;
+  window_next_ = (window_next_ + 1) % window_.size();
+  window_count_ = std::min(window_count_ + 1, window_.size());
+  if (window_count_ < window_.size()) return false;
+  double sum = 0.0;  // summed afresh each step: no drift of a running sum
+  for (const double v : window_) sum += v;
+  if (sum <= jump_bound_) return false;
+  window_count_ = 0;  // the evidence that triggered is spent: the next test needs a new window
+  window_next_ = 0;
+  return true;
 }
 
 void FailureEkf::predict(const Eigen::VectorXd& u) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Dense>
 
 #include "diagnosis/mmae/linear_model.h"
@@ -49,6 +51,13 @@ class FailureParameterModel {
 
 /// EKF on a FailureParameterModel, Rupp Eq. 4.17-4.22 (R_vr = 0) with the pseudo-noise of
 /// Eq. 4.60: Q_p is added to the parameter block of Sigma_z(t|t) after each data update.
+///
+/// Jump rule (ours, off by default): a lock-in-place position or a failed sensor's output is
+/// piecewise constant; the random walk of Eq. 4.59 models slow drift only. When the sum of the
+/// filter's own NIS r^T Q^-1 r over the last `jump_window_steps` data updates exceeds the
+/// chi-square bound of p x window degrees of freedom with upper tail `jump_tail`, the
+/// parameter is taken to have jumped: `jump_qp` is added to Q_p for that step (the parameter
+/// variance of Sigma_z(t|t)), so the next updates absorb the jump, and the window restarts.
 class FailureEkf {
  public:
   struct Params {
@@ -58,6 +67,9 @@ class FailureEkf {
     double Sigma30 = 0.1;     ///< initial parameter error variance (Eq. 4.61), > 0
     double Qp = 0.001;        ///< pseudo-noise intensity per step (Eq. 4.60-4.61), >= 0
     Eigen::VectorXd z0;       ///< zhat(0|-1); empty = 0
+    int jump_window_steps = 0;  ///< jump rule window [steps]; 0 = off
+    double jump_tail = 1e-3;    ///< false-trigger probability of one window test, in (0, 1)
+    double jump_qp = 1.0;       ///< added to Q_p on a trigger (normalised variance), > 0
   };
 
   FailureEkf(FailureParameterModel model, Params params);
@@ -78,14 +90,26 @@ class FailureEkf {
   const Eigen::MatrixXd& residual_covariance() const { return Q_; }
   double log_density() const { return log_density_; }               ///< ln f of Eq. 3.31
   double parameter() const { return z_filt_(z_filt_.size() - 1); }  ///< theta(t|t)
+  double nis() const { return nis_; }  ///< r^T Q^-1 r of the last data update
+  /// The jump rule's bound on the window's NIS sum (infinity when the rule is off).
+  double jump_bound() const { return jump_bound_; }
+  bool jumped() const { return jumped_; }  ///< the last data update triggered the jump rule
+  long jumps() const { return jumps_; }    ///< triggers so far
 
  private:
+  bool jump_test();  // the jump rule on the NIS window, after each data update
   FailureParameterModel model_;
   Params params_;
   Eigen::MatrixXd GvRvGvT_;  // augmented, zero parameter rows (Eq. 4.42 / 4.53)
   Eigen::VectorXd z_pred_, z_filt_, r_;
   Eigen::MatrixXd S_pred_, S_filt_, Q_;
   double log_density_ = 0.0;
+  double nis_ = 0.0;
+  double jump_bound_;
+  std::vector<double> window_;  // the last NIS values, oldest overwritten first
+  std::size_t window_next_ = 0, window_count_ = 0;
+  bool jumped_ = false;
+  long jumps_ = 0;
 };
 
 }  // namespace fdisim::diagnosis

@@ -21,6 +21,12 @@ DiagnoserKind emmae_kind() {
     // Rupp Eq. 4.60-4.61: Q_p per filter; one value for the actuators, one for the sensors.
     const double qp_actuators = params.optional<double>("qp_actuators", 0.001, non_negative());
     const double qp_sensors = params.optional<double>("qp_sensors", 0.001, non_negative());
+    // The jump rule (ours, off by default; diagnosis/mmae/failure_ekf.h): Q_p inflated by
+    // jump_qp for one step when a filter's NIS over jump_window_steps passes the chi-square
+    // bound of upper tail jump_tail.
+    p.jump_window_steps = params.optional<int>("jump_window_steps", 0, at_least(0));
+    p.jump_tail = params.optional<double>("jump_tail", p.jump_tail, Bounds{0.0, 1.0, true, true});
+    p.jump_qp = params.optional<double>("jump_qp", p.jump_qp, positive());
     params.finish();
     if (!context.trim) return nullptr;
     mmae_setup::Bank bank = mmae_setup::build_bank(sel, context);

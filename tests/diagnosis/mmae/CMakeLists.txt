@@ -4,6 +4,7 @@ fdisim_add_test(test_mmae
     adapter_test.cpp
     bank_test.cpp
     failure_ekf_test.cpp
+    jump_rule_test.cpp
     kalman_filter_test.cpp
     linear_model_test.cpp
     probabilities_test.cpp

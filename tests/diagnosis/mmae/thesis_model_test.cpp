@@ -163,3 +163,36 @@ TEST_CASE("rr_from_sensors: refused without sensor noise", "[mmae]") {
   CHECK_THROWS_WITH(config::load_scenario_text(text, kDir + "edited.yaml"),
                     Catch::Contains("rr_from_sensors needs sensor noise"));
 }
+
+TEST_CASE("emmae jump rule keys: read into every failure EKF, strict", "[mmae]") {
+  const std::string from = "sensors: [p, p2, r, r2]";
+  const config::Scenario s = edited(
+      from, from + ", jump_window_steps: 5, jump_tail: 0.001, jump_qp: 10, qp_actuators: 1.0e-6");
+  const auto d = config::make_diagnoser(s, s.diagnosers.at(0), trim_of(s));
+  const auto* emmae = dynamic_cast<const diagnosis::EmmaeDiagnoser*>(d.get());
+  REQUIRE(emmae != nullptr);
+  const int hypotheses = static_cast<int>(emmae->bank().hypothesis_names().size());
+  REQUIRE(hypotheses == 9);
+  for (int k = 1; k < hypotheses; ++k) {
+    const diagnosis::FailureEkf::Params& p = emmae->bank().ekf(k).params();
+    CHECK(p.jump_window_steps == 5);
+    CHECK(p.jump_tail == 0.001);
+    CHECK(p.jump_qp == 10.0);
+    // 8 outputs x 5 steps: the chi-square bound of 40 degrees of freedom, tail 0.001
+    CHECK(emmae->bank().ekf(k).jump_bound() == Approx(73.402).epsilon(1e-4));
+  }
+  CHECK(emmae->bank().ekf(1).params().Qp == 1.0e-6);
+  // Off by default (Rupp's EKF).
+  const config::Scenario plain = config::load_scenario(kDir + "emmae-thesis-aileron2-lock.yaml");
+  const auto d0 = config::make_diagnoser(plain, plain.diagnosers.at(0), trim_of(plain));
+  const auto* e0 = dynamic_cast<const diagnosis::EmmaeDiagnoser*>(d0.get());
+  REQUIRE(e0 != nullptr);
+  CHECK(e0->bank().ekf(1).params().jump_window_steps == 0);
+  CHECK(std::isinf(e0->bank().ekf(1).jump_bound()));
+  for (const std::string bad : {"jump_tail: 1.0", "jump_tail: 0", "jump_window_steps: -1",
+                                 "jump_qp: 0", "jump_window: 5"}) {
+    INFO(bad);
+    CHECK_THROWS_WITH(edited(from, from + ", " + bad),
+                      Catch::Contains(bad.substr(0, bad.find(':'))));
+  }
+}
