@@ -191,8 +191,12 @@ TEST_CASE("mmae scenario: lock-in-place of aileron 2 is not isolated (Rupp Fig. 
 
 namespace {
 // The goal of issue 7 on a lock-in-place run: isolated within 2 s, no ambiguity phase (nor
-// later drop) longer than 1 s, and the stuck position estimated to within 1 deg once isolated.
-void check_lock_goal(const harness::Result& r, double max_mean_error_rad) {
+// later drop) longer than 1 s, and the stuck position estimated to within max_mean_error_rad
+// on average and 2 deg at worst once isolated; with `max_share_beyond_2deg` > 0, the estimate
+// may leave the 2 deg band for that share of the steps (the jump rule's false triggers widen
+// the estimate for a few steps).
+void check_lock_goal(const harness::Result& r, double max_mean_error_rad,
+                     double max_share_beyond_2deg = 0.0) {
   const record::FaultScore& s = score(r);
   const harness::Table& d = diagnosis(r, "emmae");
   const double detected_s = kFault_s + seconds(s.detection_delay_ns);
@@ -206,18 +210,26 @@ void check_lock_goal(const harness::Result& r, double max_mean_error_rad) {
   const std::vector<double> t = d.column("t_s");
   const std::vector<double> estimate = d.column("param_aileron2");
   const double truth_rad = r.signals.at("surface_deflections").column("aileron2_rad").back();
+  constexpr double k2Deg_rad = 0.0349;
   double worst = 0.0, sum = 0.0;
-  int n = 0;
+  int n = 0, beyond = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] < kFault_s + 1.5) continue;
-    worst = std::max(worst, std::abs(estimate[i] - truth_rad));
-    sum += std::abs(estimate[i] - truth_rad);
+    const double error = std::abs(estimate[i] - truth_rad);
+    worst = std::max(worst, error);
+    sum += error;
+    if (error > k2Deg_rad) ++beyond;
     ++n;
   }
   REQUIRE(n > 0);
-  INFO("stuck at " << truth_rad << " rad, estimate error mean " << sum / n << " worst " << worst);
+  INFO("stuck at " << truth_rad << " rad, estimate error mean " << sum / n << " worst " << worst
+                   << ", beyond 2 deg " << beyond << " of " << n << " steps");
   CHECK(sum / n < max_mean_error_rad);
-  CHECK(worst < 0.0349);  // 2 deg
+  if (max_share_beyond_2deg > 0.0) {
+    CHECK(static_cast<double>(beyond) / n < max_share_beyond_2deg);
+  } else {
+    CHECK(worst < k2Deg_rad);
+  }
 }
 }  // namespace
 
@@ -289,7 +301,11 @@ TEST_CASE("emmae scenario: jump of aileron 2 (Rupp Fig. 36), and why it is slow"
 }
 
 // NOT MET (hence [!shouldfail]): Fig. 38 isolates the square wave about 4.5 s after the
-// failure; here aileron 2 is never isolated with the 4 s period (see the two tests below).
+// failure; here, with the thesis's set-up, aileron 2 is never isolated with the 4 s period (see
+// the two tests below). The jump rule on the thesis's set-up does not make this hold either
+// (README: its R_r = 1 leaves the NIS test blind); the matched banks with the rule resolve every
+// edge within 1 s ("emmae adaptive: the square wave"), but hold aileron 2 only 64-97 % of each
+// half period, so this 90 % criterion is not met there either.
 TEST_CASE("emmae scenario: square-wave failure of aileron 2 isolated (Rupp Fig. 38)",
           "[emmae][e2e][!shouldfail]") {
   for (const std::string& stem : both_models("emmae", "aileron2-square")) {
@@ -375,6 +391,70 @@ TEST_CASE("emmae matched: the square wave, isolated after the first edge, lost a
   CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
   CHECK(share_isolated_between(d, 5.0, 7.0, kAileron2) > 0.1);  // within the first half period
   CHECK(share_isolated(d, 7.0, kAileron2) < 0.5);              // every edge: aileron 1 again
+}
+
+// The matched banks with the jump rule (emmae-thesis-matched-adaptive-*, ours): a small base
+// Q_p and, per failure EKF, Q_p raised for one step when its NIS window passes the chi-square
+// bound. The goal of issue 7 (isolated within 2 s, no ambiguity phase longer than 1 s) holds for
+// the lock, the jump and every edge of the square wave (README "MMAE and EMMAE", "The jump
+// rule": seeds 1-10 measured, 1-5 asserted here).
+namespace {
+// The first time [s] `target` is isolated at or after t0_s, -1 if never.
+double first_isolated(const harness::Table& t, double t0_s, int target) {
+  const std::vector<double> time = t.column("t_s");
+  const std::vector<double> isolated = t.column("isolated");
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (time[i] >= t0_s && static_cast<int>(isolated[i]) == target) return time[i];
+  }
+  return -1.0;
+}
+}  // namespace
+
+TEST_CASE("emmae adaptive: lock-in-place of aileron 2 within the goal", "[emmae][e2e]") {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    INFO("seed " << seed);
+    // Measured (seeds 1-10): mean error 0.0016-0.0045 rad; a false trigger of the jump rule
+    // takes the estimate out of the 2 deg band for 5-35 ms, 0-1.4 % of the steps.
+    check_lock_goal(run("emmae-thesis-matched-adaptive-aileron2-lock", seed), 0.0087, 0.05);
+  }
+}
+
+TEST_CASE("emmae adaptive: the jump is isolated within 1 s, no ambiguity phase over 1 s",
+          "[emmae][e2e]") {
+  for (std::uint64_t seed : {1, 2, 3, 4, 5}) {
+    INFO("seed " << seed);
+    const harness::Result r = run("emmae-thesis-matched-adaptive-aileron2-jump", seed);
+    const record::FaultScore& s = score(r);
+    const harness::Table& d = diagnosis(r, "emmae");
+    CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+    CHECK(seconds(s.detection_delay_ns) < 0.2);
+    const double first_s = first_isolated(d, kFault_s, kAileron2);
+    INFO("aileron 2 isolated at " << first_s << " s");
+    CHECK(first_s > kFault_s);
+    CHECK(first_s < kFault_s + 1.0);  // measured 0.07-0.65 s after the jump
+    CHECK(longest_without(d, kFault_s + seconds(s.detection_delay_ns), kAileron2) < 1.0);
+    CHECK(share_isolated(d, 6.5, kAileron2) > 0.9);
+  }
+}
+
+TEST_CASE("emmae adaptive: the square wave, every edge resolved within 1 s", "[emmae][e2e]") {
+  constexpr double kStart_s = 5.0, kHalfPeriod_s = 2.0;
+  for (std::uint64_t seed : {1, 2, 3, 4, 5}) {
+    INFO("seed " << seed);
+    const harness::Result r = run("emmae-thesis-matched-adaptive-aileron2-square", seed);
+    const harness::Table& d = diagnosis(r, "emmae");
+    CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
+    const double first_s = first_isolated(d, kStart_s, kAileron2);
+    CHECK(first_s > kStart_s);
+    CHECK(first_s < kStart_s + 0.5);  // measured 0.065-0.115 s
+    // Each edge is a new jump: a short ambiguity (other hypotheses absorb it first), then
+    // aileron 2 again, well before the next edge (measured: longest 0.42-0.72 s, seeds 1-10).
+    CHECK(longest_without(d, first_s, kAileron2) < 1.0);
+    for (double edge_s = kStart_s + kHalfPeriod_s; edge_s < 15.0; edge_s += kHalfPeriod_s) {
+      INFO("edge at " << edge_s << " s");
+      CHECK(share_isolated_between(d, edge_s, edge_s + kHalfPeriod_s, kAileron2) > 0.5);
+    }
+  }
 }
 
 // The same square wave with Q_p from the rule of the scenario file (0.03 instead of 0.0005).
