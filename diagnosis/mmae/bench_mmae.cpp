@@ -95,6 +95,13 @@ int main(int argc, char** argv) {
   for (int i : mp.monitored_sensors) ep.sensors.push_back({i, 0.001});
   fdisim::diagnosis::Emmae emmae(ep);
   const double emmae_ns = ns_per_step([&](int k) { emmae.step({sig.u[k], sig.y[k]}); }, steps);
+  // The same bank with the jump rule (failure_ekf.h) as in emmae-thesis-matched-adaptive-*.
+  ep.jump_window_steps = 5;
+  for (auto& a : ep.actuators) a.Qp = 1e-6;
+  for (auto& m : ep.sensors) m.Qp = 1e-6;
+  fdisim::diagnosis::Emmae emmae_jump(ep);
+  const double jump_ns =
+      ns_per_step([&](int k) { emmae_jump.step({sig.u[k], sig.y[k]}); }, steps);
 
   std::printf("bank                       filters  states  us/step  (steps %d, t_s 5 ms)\n", steps);
   std::printf("mmae                       %7d  %6d  %7.2f\n", mmae.filters_on_line(),
@@ -104,6 +111,8 @@ int main(int argc, char** argv) {
               model.states(), dual1_ns / 1000.0);
   std::printf("emmae                      %7d  %6d  %7.2f  (8 EKFs with %d states)\n", 9,
               model.states(), emmae_ns / 1000.0, model.states() + 1);
+  std::printf("emmae, jump rule           %7d  %6d  %7.2f  (window 5 steps)\n", 9, model.states(),
+              jump_ns / 1000.0);
   std::printf("real-time budget at t_s = 5 ms: 5000 us/step\n");
   return 0;
 }
