@@ -186,7 +186,10 @@ plant::FaultEventSchedule::Params fault_schedule_params(const config::Scenario& 
 control::Autopilot::Params autopilot_params(const config::Scenario& s,
                                             const plant::TrimPoint& trim) {
   const double dt_s = static_cast<double>(s.dt_ns * s.autopilot.rate_divider) * 1e-9;
-  return control::autopilot_params_at_trim(s.aircraft, trim, s.autopilot.reference, dt_s);
+  control::Autopilot::Params p =
+      control::autopilot_params_at_trim(s.aircraft, trim, s.autopilot.reference, dt_s);
+  p.gains = s.autopilot.gains;
+  return p;
 }
 
 // Without the diagnoser changes: the live changes of a launched run are written into its

@@ -148,6 +148,7 @@ control::AutopilotMeasurement measurement_from_msg(const msg::SensorReadings& r)
   y.airspeed_mps = r.airspeed_mps();
   y.altitude_m = r.altitude_m();
   y.beta_rad = r.beta_rad();
+  y.accel_B_mps2 = get(r.accel_B_mps2());
   return y;
 }
 

@@ -33,32 +33,36 @@ void require_non_negative(const std::string& field, double value) {
 }
 
 void validate_gains(const AutopilotGains& g) {
-  const std::pair<const char*, double> non_negative[] = {{"tau_gyro_s", g.tau_gyro_s},
-                                                         {"tau_attitude_s", g.tau_attitude_s},
-                                                         {"tau_heading_s", g.tau_heading_s},
-                                                         {"tau_altitude_s", g.tau_altitude_s},
-                                                         {"tau_airspeed_s", g.tau_airspeed_s},
-                                                         {"tau_yaw_washout_s", g.tau_yaw_washout_s},
-                                                         {"k_airspeed", g.k_airspeed},
-                                                         {"ki_airspeed", g.ki_airspeed},
-                                                         {"i_airspeed_limit", g.i_airspeed_limit},
-                                                         {"k_altitude", g.k_altitude},
-                                                         {"ki_altitude", g.ki_altitude},
-                                                         {"i_altitude_limit", g.i_altitude_limit},
-                                                         {"k_pitch", g.k_pitch},
-                                                         {"ki_pitch", g.ki_pitch},
-                                                         {"k_pitch_rate", g.k_pitch_rate},
-                                                         {"i_pitch_limit", g.i_pitch_limit},
-                                                         {"k_heading", g.k_heading},
-                                                         {"ki_heading", g.ki_heading},
-                                                         {"i_heading_limit", g.i_heading_limit},
-                                                         {"k_roll", g.k_roll},
-                                                         {"ki_roll", g.ki_roll},
-                                                         {"k_roll_rate", g.k_roll_rate},
-                                                         {"i_roll_limit", g.i_roll_limit},
-                                                         {"k_yaw_rate", g.k_yaw_rate},
-                                                         {"ki_sideslip", g.ki_sideslip},
-                                                         {"i_sideslip_limit", g.i_sideslip_limit}};
+  const std::pair<const char*, double> non_negative[] = {
+      {"tau_gyro_s", g.tau_gyro_s},
+      {"tau_attitude_s", g.tau_attitude_s},
+      {"tau_heading_s", g.tau_heading_s},
+      {"tau_altitude_s", g.tau_altitude_s},
+      {"tau_airspeed_s", g.tau_airspeed_s},
+      {"tau_yaw_washout_s", g.tau_yaw_washout_s},
+      {"k_airspeed", g.k_airspeed},
+      {"ki_airspeed", g.ki_airspeed},
+      {"i_airspeed_limit", g.i_airspeed_limit},
+      {"k_altitude", g.k_altitude},
+      {"ki_altitude", g.ki_altitude},
+      {"i_altitude_limit", g.i_altitude_limit},
+      {"k_pitch", g.k_pitch},
+      {"ki_pitch", g.ki_pitch},
+      {"k_pitch_rate", g.k_pitch_rate},
+      {"i_pitch_limit", g.i_pitch_limit},
+      {"k_heading", g.k_heading},
+      {"ki_heading", g.ki_heading},
+      {"i_heading_limit", g.i_heading_limit},
+      {"k_roll", g.k_roll},
+      {"ki_roll", g.ki_roll},
+      {"k_roll_rate", g.k_roll_rate},
+      {"i_roll_limit", g.i_roll_limit},
+      {"k_yaw_rate", g.k_yaw_rate},
+      {"ki_sideslip", g.ki_sideslip},
+      {"i_sideslip_limit", g.i_sideslip_limit},
+      {"k_lateral_accel", g.k_lateral_accel},
+      {"ki_lateral_accel", g.ki_lateral_accel},
+      {"tau_lateral_accel_s", g.tau_lateral_accel_s}};
   for (const auto& [name, value] : non_negative) {
     require_non_negative(std::string("gains.") + name, value);
   }
@@ -180,6 +184,7 @@ Autopilot::Autopilot(Params params) : params_(std::move(params)) {
   a_altitude_ = lowpass_gain(p.dt_s, g.tau_altitude_s);
   a_airspeed_ = lowpass_gain(p.dt_s, g.tau_airspeed_s);
   a_washout_ = lowpass_gain(p.dt_s, g.tau_yaw_washout_s);
+  a_lateral_accel_ = lowpass_gain(p.dt_s, g.tau_lateral_accel_s);
 }
 
 void Autopilot::allocate(const Eigen::Vector3d& moment_demand, plant::SurfaceVector& command_rad,
@@ -249,6 +254,8 @@ Autopilot::Output Autopilot::step(const AutopilotMeasurement& y, SurfaceMask ava
       if (!std::isfinite(x.omega_f_radps[i])) x.omega_f_radps[i] = 0.0;
     }
     if (!std::isfinite(x.r_lowpass_radps)) x.r_lowpass_radps = 0.0;
+    // Engaged at trim: no sideslip, a_y = 0 (so that a first noisy sample is no kick).
+    x.lateral_accel_f_mps2 = 0.0;
     const double engaged_euler[3] = {0.0, params_.trim_pitch_rad, ref.heading_rad};
     for (int i = 0; i < 3; ++i) {
       if (!std::isfinite(x.euler_f_rad[i])) x.euler_f_rad[i] = engaged_euler[i];
@@ -269,6 +276,10 @@ Autopilot::Output Autopilot::step(const AutopilotMeasurement& y, SurfaceMask ava
     lowpass(x.altitude_f_m, y.altitude_m, a_altitude_, rejected);
     lowpass(x.airspeed_f_mps, y.airspeed_mps, a_airspeed_, rejected);
     x.r_lowpass_radps += a_washout_ * (x.omega_f_radps.z() - x.r_lowpass_radps);
+    // Only when used, so that the default loop counts and computes exactly what it did.
+    if (g.k_lateral_accel > 0.0 || g.ki_lateral_accel > 0.0) {
+      lowpass(x.lateral_accel_f_mps2, y.accel_B_mps2.y(), a_lateral_accel_, rejected);
+    }
   }
   ++x.steps;
   const double p = x.omega_f_radps.x();
@@ -304,6 +315,8 @@ Autopilot::Output Autopilot::step(const AutopilotMeasurement& y, SurfaceMask ava
   demand[kRoll] = g.k_roll * e_roll - g.k_roll_rate * p + x.i_roll;
   demand[kPitch] = g.k_pitch * e_pitch - g.k_pitch_rate * q + x.i_pitch;
   demand[kYaw] = -g.k_yaw_rate * r_washed + x.i_sideslip;
+  // beta > 0 gives a_y < 0 (C_Ybeta < 0): -a_y pushes the nose into the wind as +beta does.
+  if (g.k_lateral_accel > 0.0) demand[kYaw] -= g.k_lateral_accel * x.lateral_accel_f_mps2;
   x.moment_demand = demand;
 
   Saturation sat;
@@ -326,8 +339,10 @@ Autopilot::Output Autopilot::step(const AutopilotMeasurement& y, SurfaceMask ava
   // Positive Cn yaws the nose right, which reduces a positive beta (beta_dot ~ -r, SMAC-FDI
   // Eq. 3): integrate +beta. The integrator is the beta filter (0.049 rad vane noise).
   if (std::isfinite(y.beta_rad)) {
-    integrate(x.i_sideslip, g.ki_sideslip * y.beta_rad * dt, g.i_sideslip_limit, sat.high[kYaw],
-              sat.low[kYaw]);
+    double increment = g.ki_sideslip * y.beta_rad * dt;
+    // The same integrator on the accelerometer's sideslip (-a_y, sign as above).
+    if (g.ki_lateral_accel > 0.0) increment -= g.ki_lateral_accel * x.lateral_accel_f_mps2 * dt;
+    integrate(x.i_sideslip, increment, g.i_sideslip_limit, sat.high[kYaw], sat.low[kYaw]);
   } else {
     ++x.rejected_samples;
   }

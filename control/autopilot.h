@@ -26,6 +26,8 @@ struct AutopilotMeasurement {
   double airspeed_mps = 0.0;                                ///< [m/s]
   double altitude_m = 0.0;                                  ///< [m]
   double beta_rad = 0.0;                                    ///< [rad]
+  /// Specific force, B [m/s^2]; only a_y is used, and only with a lateral-accel gain > 0.
+  Eigen::Vector3d accel_B_mps2 = Eigen::Vector3d::Zero();
 };
 
 /// How one surface is allocated: its group and its moment effectiveness (from the aircraft file).
@@ -92,6 +94,16 @@ struct AutopilotGains {
   double k_yaw_rate = 0.01;   ///< [s/rad] Cn per rad/s of washed-out r: +2.7 1/s to N_r ~ -3
   double ki_sideslip = 0.02;  ///< [1/(rad s)] Cn per rad s of beta; filters the 0.049 rad vane
   double i_sideslip_limit = 0.005;  ///< [-] Cn (about 5 deg of rudder)
+  // Proportional sideslip from the lateral accelerometer, off by default (0). Without a rudder
+  // side force a_y = qbar S C_Ybeta beta / m (SMAC-FDI aircraft at 30 m/s: -15 m/s^2 per rad),
+  // so a_y is a sideslip reading with ~0.4 deg of noise for 0.1 m/s^2 (the vane: 2.8 deg), and
+  // -k_lateral_accel a_y is a sideslip stiffness the vane's noise would not allow. It raises the
+  // dutch-roll frequency; with the filter's lag it also takes damping (measured on the SMAC-FDI
+  // aircraft: k 0.04 with tau 0.1 s and the default yaw damper oscillates; so does the integral
+  // from ki_lateral_accel 0.02 on). README, SMAC-FDI, "The yaw loop".
+  double k_lateral_accel = 0.0;      ///< [s^2/m] Cn per m/s^2 of -a_y (filtered)
+  double ki_lateral_accel = 0.0;     ///< [s/m] Cn per m/s of integrated -a_y (into i_sideslip)
+  double tau_lateral_accel_s = 0.1;  ///< a_y low-pass [s]
 };
 
 /// Cascaded airspeed/altitude/heading hold with an allocator over redundant surfaces.
@@ -138,13 +150,14 @@ class Autopilot {
     Eigen::Vector3d euler_f_rad = Eigen::Vector3d::Zero();    ///< filtered roll, pitch, yaw
     double altitude_f_m = 0.0;
     double airspeed_f_mps = 0.0;
-    double r_lowpass_radps = 0.0;  ///< washout state: r - r_lowpass is the washed-out yaw rate
-    double i_airspeed = 0.0;       ///< [-] throttle
-    double i_altitude_rad = 0.0;   ///< [rad] pitch command
-    double i_pitch = 0.0;          ///< [-] Cm
-    double i_heading_rad = 0.0;    ///< [rad] bank command
-    double i_roll = 0.0;           ///< [-] Cl
-    double i_sideslip = 0.0;       ///< [-] Cn
+    double r_lowpass_radps = 0.0;       ///< washout state: r - r_lowpass is the washed-out yaw rate
+    double lateral_accel_f_mps2 = 0.0;  ///< filtered a_y (only with a lateral-accel gain > 0)
+    double i_airspeed = 0.0;            ///< [-] throttle
+    double i_altitude_rad = 0.0;        ///< [rad] pitch command
+    double i_pitch = 0.0;               ///< [-] Cm
+    double i_heading_rad = 0.0;         ///< [rad] bank command
+    double i_roll = 0.0;                ///< [-] Cl
+    double i_sideslip = 0.0;            ///< [-] Cn
     Eigen::Vector3d moment_demand = Eigen::Vector3d::Zero();  ///< last Cl, Cm, Cn demands [-]
   };
 
@@ -188,7 +201,7 @@ class Autopilot {
   std::array<double, plant::kMaxSurfaces> effectiveness_{};  ///< dc_i of its axis [1/rad]
   // Low-pass gains 1 - exp(-dt / tau), fixed at construction.
   double a_gyro_ = 1.0, a_attitude_ = 1.0, a_heading_ = 1.0, a_altitude_ = 1.0, a_airspeed_ = 1.0,
-         a_washout_ = 1.0;
+         a_washout_ = 1.0, a_lateral_accel_ = 1.0;
 };
 
 }  // namespace fdisim::control

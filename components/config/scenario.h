@@ -96,6 +96,10 @@ struct AutopilotConfig {
   /// Re-allocate each surface group's demand around a surface the active diagnoser isolated
   /// (docs/SCENARIO.md, Swapping diagnosers); consumes the diagnosis topics, previous step.
   bool reconfigure = false;
+  /// The loop gains (docs/SCENARIO.md, Autopilot gains); the defaults of control/autopilot.h
+  /// unless the scenario gives `gains` (then written by to_yaml, otherwise left out).
+  control::AutopilotGains gains;
+  bool gains_given = false;
 };
 
 /// The MRAC reconfiguration of one surface group (Rupp ch. 2; docs/SCENARIO.md, MRAC). Absent:

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "components/config/autopilot_gains_file.h"
 #include "components/config/diagnoser_kinds.h"
 #include "components/config/plugins.h"
 #include "components/config/scenario.h"
@@ -295,6 +296,10 @@ void read_components(MapReader components, Scenario& s) {
       s.autopilot.reference_given = true;
     }
     s.autopilot.reconfigure = autopilot->optional<bool>("reconfigure", false);
+    if (std::optional<MapReader> gains = autopilot->optional_map("gains")) {
+      read_autopilot_gains(*gains, s.autopilot.gains);
+      s.autopilot.gains_given = true;
+    }
     autopilot->finish();
   }
 
@@ -876,6 +881,10 @@ std::string to_yaml(const Scenario& s) {
     }
     // Only when on, so that other scenarios keep their text (and run id).
     if (s.autopilot.reconfigure) out << YAML::Key << "reconfigure" << YAML::Value << true;
+    if (s.autopilot.gains_given) {
+      out << YAML::Key << "gains" << YAML::Value;
+      write_autopilot_gains(out, s.autopilot.gains);
+    }
     out << YAML::EndMap;
   }
   if (s.mrac.enabled) {

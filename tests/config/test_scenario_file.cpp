@@ -72,6 +72,10 @@ void check_same(const Scenario& a, const Scenario& b) {
   CHECK(a.sensors.sigma.beta_rad == b.sensors.sigma.beta_rad);
   CHECK(a.sensors.sigma.attitude_rad == b.sensors.sigma.attitude_rad);
   CHECK(a.sensors.sigma.altitude_m == b.sensors.sigma.altitude_m);
+  CHECK(a.autopilot.gains_given == b.autopilot.gains_given);
+  CHECK(a.autopilot.gains.k_yaw_rate == b.autopilot.gains.k_yaw_rate);
+  CHECK(a.autopilot.gains.k_lateral_accel == b.autopilot.gains.k_lateral_accel);
+  CHECK(a.autopilot.gains.tau_lateral_accel_s == b.autopilot.gains.tau_lateral_accel_s);
   REQUIRE(a.sensors.extra.size() == b.sensors.extra.size());
   for (std::size_t i = 0; i < a.sensors.extra.size(); ++i) {
     CHECK(a.sensors.extra[i].name == b.sensors.extra[i].name);
@@ -324,6 +328,14 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
     check_error("sigma_negative.yaml", 13, "components.sensors.sigma.gyro_radps",
                 "expected a number >= 0, found '-0.08'");
   }
+  SECTION("unknown autopilot gain") {
+    check_error("autopilot_gains_unknown.yaml", 12, "components.autopilot.gains.k_yaw_damper",
+                "unknown key 'k_yaw_damper'");
+  }
+  SECTION("negative autopilot gain") {
+    check_error("autopilot_gains_negative.yaml", 12, "components.autopilot.gains.k_lateral_accel",
+                "expected a number >= 0, found '-0.02'");
+  }
   SECTION("missing aircraft file, named relative to the scenario") {
     check_error("missing_aircraft.yaml", 4, "aircraft",
                 "cannot open aircraft file '" + bad("no-such-aircraft.yaml") +
@@ -440,6 +452,31 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
     check_round_trip(load_scenario(deployed("rupp-straight-and-level.yaml")));
     check_round_trip(load_scenario(deployed("rupp-mrac-elevators.yaml")));
     check_round_trip(load_scenario(deployed("rupp-mmae-redundant.yaml")));
+  }
+  GIVEN("autopilot gains, some given, the rest defaults") {
+    const TempDir dir;
+    const std::string path = dir.write("gains.yaml",
+                                       "name: gains\n"
+                                       "aircraft: " +
+                                           kSource +
+                                           "/deploy/aircraft/smac-fdi.yaml\n"
+                                           "duration_s: 20\n"
+                                           "seed: 2\n"
+                                           "components:\n"
+                                           "  plant: {}\n"
+                                           "  autopilot: {gains: {k_yaw_rate: 0.0123, "
+                                           "k_lateral_accel: 0.03, tau_lateral_accel_s: 0}}\n");
+    const Scenario s = load_scenario(path);
+    CHECK(s.autopilot.gains_given);
+    CHECK(s.autopilot.gains.k_yaw_rate == 0.0123);
+    CHECK(s.autopilot.gains.k_lateral_accel == 0.03);
+    CHECK(s.autopilot.gains.tau_lateral_accel_s == 0.0);
+    CHECK(s.autopilot.gains.ki_sideslip == fdisim::control::AutopilotGains{}.ki_sideslip);
+    check_round_trip(s);
+    THEN("a scenario without gains writes none") {
+      CHECK_THAT(to_yaml(load_scenario(deployed("straight-and-level.yaml"))),
+                 !Contains("gains"));
+    }
   }
   GIVEN("faults of every kind with values that are not round in binary") {
     const TempDir dir;

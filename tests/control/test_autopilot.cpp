@@ -169,6 +169,48 @@ SCENARIO("The sense of each loop", "[autopilot]") {
   }
 }
 
+SCENARIO("The lateral accelerometer's sideslip terms", "[autopilot]") {
+  GIVEN("an autopilot at trim, and a lateral specific force of -0.15 m/s^2 (beta ~ +0.6 deg)") {
+    Autopilot::Params p = smac_params();
+    AutopilotMeasurement y = at_reference(p);
+    y.accel_B_mps2 = Eigen::Vector3d(0.0, -0.15, -9.81);
+    auto yaw_after = [&](const Autopilot::Params& params, int steps) {
+      Autopilot ap(params);
+      Autopilot::Output out;
+      for (int k = 0; k < steps; ++k) out = ap.step(y);
+      return net_moment(params, out.command_rad).z();
+    };
+    WHEN("the lateral-accel gains are 0 (the default)") {
+      THEN("a_y is not used: the commands are those without it, bit for bit") {
+        AutopilotMeasurement without = y;
+        without.accel_B_mps2.setZero();
+        Autopilot a(p), b(p);
+        for (int k = 0; k < 200; ++k) {
+          const Autopilot::Output oa = a.step(y), ob = b.step(without);
+          const std::size_t bytes = sizeof(double) * 5;
+          REQUIRE(std::memcmp(oa.command_rad.data(), ob.command_rad.data(), bytes) == 0);
+        }
+      }
+    }
+    WHEN("k_lateral_accel is 0.02 with a 0.05 s filter") {
+      p.gains.k_lateral_accel = 0.02;
+      p.gains.tau_lateral_accel_s = 0.05;
+      p.gains.ki_sideslip = 0.0;
+      THEN("after the filter has settled the yaw moment is k (-a_y), nose into the wind") {
+        CHECK(yaw_after(p, 200) == Approx(0.02 * 0.15).epsilon(1e-3));
+      }
+    }
+    WHEN("ki_lateral_accel is 0.01 (no proportional term)") {
+      p.gains.ki_lateral_accel = 0.01;
+      p.gains.ki_sideslip = 0.0;
+      THEN("the sideslip integrator grows by ki (-a_y) per second") {
+        const double after_1s = yaw_after(p, 200), after_2s = yaw_after(p, 400);
+        CHECK(after_2s - after_1s == Approx(0.01 * 0.15 * 1.0).epsilon(0.01));
+      }
+    }
+  }
+}
+
 SCENARIO("Integrators do not wind up", "[autopilot][anti-windup]") {
   GIVEN("an autopilot held far from its reference for 10 minutes") {
     const Autopilot::Params p = smac_params();
