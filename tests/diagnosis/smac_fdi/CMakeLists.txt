@@ -43,3 +43,8 @@ target_compile_definitions(smac_fdi_scenarios PRIVATE FDISIM_SOURCE_DIR="${PROJE
 add_executable(smac_fdi_lockin_probe smac_fdi_lockin_probe.cpp)
 target_link_libraries(smac_fdi_lockin_probe PRIVATE ${SMAC_LIBS} fdisim_options)
 target_compile_definitions(smac_fdi_lockin_probe PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The yaw loop against the rudder fault: gap, residual, handling and fault-free cost per gains.
+add_executable(smac_fdi_yaw_probe smac_fdi_yaw_probe.cpp)
+target_link_libraries(smac_fdi_yaw_probe PRIVATE fdisim_harness fdisim_options)
+target_compile_definitions(smac_fdi_yaw_probe PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,12 +11,18 @@
 // every lambda in 1..40; lambda is the one with the smallest mean Lambda over [24, 60] s on the
 // healthy surface. The failed case repeats the run with the surface stuck at its trim angle.
 //
-//   cmake --build build --target smac_fdi_lambda && build/tests/diagnosis/smac_fdi/smac_fdi_lambda [seeds]
+//   cmake --build build --target smac_fdi_lambda
+//   build/tests/diagnosis/smac_fdi/smac_fdi_lambda [seeds] [f_i3_hz] [search_gain 0|1] ['{gains}']
+//       [gain_min (1)]
+// ('{gains}': the autopilot's, as a scenario's components.autopilot.gains map)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
+#include "components/config/autopilot_gains_file.h"
 #include "smac_loop.h"
 
 namespace {
@@ -30,9 +36,13 @@ struct Record {
   std::vector<double> t_s;
 };
 
+control::AutopilotGains g_gains;  // the loop's gains (argv[4]); defaults: autopilot.h
+double g_gain_min = 1.0;          // the gain search's lower end (argv[5]; steps 0.05 below 1)
+
 Record fly(int surface, bool stuck, std::uint64_t seed) {
   testing::SmacLoopSetup setup;
   setup.seed = seed;
+  setup.autopilot_gains = g_gains;
   const double trim_rad = testing::SmacLoop(setup).truth().deflection_rad[surface];
   if (stuck) {
     plant::SurfaceFault f;
@@ -95,6 +105,12 @@ int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 1;
   if (argc > 2) g_f3_hz = std::atof(argv[2]);
   const bool search_gain = argc > 3 && std::atoi(argv[3]) != 0;
+  if (argc > 4) {  // the autopilot gains as a scenario's components.autopilot.gains map
+    const YAML::Node node = YAML::Load(argv[4]);
+    config::MapReader gains = config::Value(node, node.Mark(), "argv", "gains").as_map();
+    config::read_autopilot_gains(gains, g_gains);
+  }
+  if (argc > 5) g_gain_min = std::atof(argv[5]);
   const char* names[] = {"aileron1", "aileron2", "elevator1", "elevator2", "rudder"};
   for (AheSignal signal : {AheSignal::own_command, AheSignal::group_equivalent}) {
     std::printf("\nAHE signal: %s (A = 2 deg, 1 Hz, f_i3 %.2f Hz; Lambda over [24, 60] s, "
@@ -114,7 +130,8 @@ int main(int argc, char** argv) {
       int best = 1;
       double best_gain = 1.0, best_score = 1e9;
       for (int lambda = 1; lambda <= 40; ++lambda) {
-        for (double gain = 1.0; gain <= (search_gain ? 4.01 : 1.0); gain += 0.25) {
+        for (double gain = search_gain ? g_gain_min : 1.0; gain <= (search_gain ? 4.01 : 1.0);
+             gain += gain < 0.999 ? 0.05 : 0.25) {
           double h = 0.0, f = 0.0;
           for (const Record& r : healthy) h += evaluate(r, s, lambda, signal, gain).mean;
           if (search_gain) {

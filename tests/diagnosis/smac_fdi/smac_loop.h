@@ -40,6 +40,8 @@ struct SmacLoopSetup {
   double torque_factor = 0.75;  ///< Sec. 4
   /// Wind in the plant (e.g. dryden_wind()); its dt_ns and seed are set by the loop.
   std::optional<plant::WindParams> wind;
+  /// The autopilot's gains (a scenario's `components.autopilot.gains`); defaults: autopilot.h.
+  control::AutopilotGains autopilot_gains;
   /// Applied last to the diagnoser's parameters (experiments).
   std::function<void(diagnosis::smac_fdi::SmacFdi::Params&)> adjust;
 };
@@ -82,10 +84,7 @@ class SmacLoop {
         plant_(plant_params()),
         sensors_(plant::SensorSuite::Params{setup.noise, setup.sensor_noise,
                                             plant::derive_seed(setup.seed, "sensors")}),
-        autopilot_(control::autopilot_params_at_trim(
-            aircraft_, trim_,
-            control::AutopilotReference{setup.airspeed_mps, setup.altitude_m, 0.0},
-            static_cast<double>(setup.dt_ns) * 1e-9)),
+        autopilot_(autopilot_params()),
         fdi_(fdi_params()) {
     excitation_ = plant::SurfaceVector::Zero(static_cast<int>(aircraft_.surfaces.size()));
     truth_ = &plant_.initial_output();
@@ -124,6 +123,7 @@ class SmacLoop {
     y.airspeed_mps = readings_.airspeed_mps;
     y.altitude_m = readings_.altitude_m;
     y.beta_rad = readings_.beta_rad;
+    y.accel_B_mps2 = readings_.accel_B_mps2;
     command_ = autopilot_.step(y);
     if (k_ % setup_.fdi_divider == 0) {
       diagnosis::smac_fdi::SmacFdi::Input d;
@@ -148,6 +148,14 @@ class SmacLoop {
       p.wind->dt_ns = setup_.dt_ns;
       p.wind->seed = plant::derive_seed(setup_.seed, "wind");
     }
+    return p;
+  }
+
+  control::Autopilot::Params autopilot_params() const {
+    control::Autopilot::Params p = control::autopilot_params_at_trim(
+        aircraft_, trim_, control::AutopilotReference{setup_.airspeed_mps, setup_.altitude_m, 0.0},
+        static_cast<double>(setup_.dt_ns) * 1e-9);
+    p.gains = setup_.autopilot_gains;
     return p;
   }
 
