@@ -474,8 +474,7 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
     CHECK(s.autopilot.gains.ki_sideslip == fdisim::control::AutopilotGains{}.ki_sideslip);
     check_round_trip(s);
     THEN("a scenario without gains writes none") {
-      CHECK_THAT(to_yaml(load_scenario(deployed("straight-and-level.yaml"))),
-                 !Contains("gains"));
+      CHECK_THAT(to_yaml(load_scenario(deployed("straight-and-level.yaml"))), !Contains("gains"));
     }
   }
   GIVEN("faults of every kind with values that are not round in binary") {

@@ -64,6 +64,35 @@ SCENARIO("smac-fdi-paper: the five stuck surfaces of Sec. 4", "[e2e]") {
   }
 }
 
+SCENARIO("smac-fdi-paper-yaw: the stiffer yaw loop finds the rudder within about 1 s", "[e2e]") {
+  // The test bed's yaw option (a_y sideslip term, yaw damper x2; rudder health test re-tuned):
+  // seed 1 rudder 0.82 s / 1.74 s; seeds 1-10 detection 0.78-1.08 s, isolation 1.70-2.06 s,
+  // no false alarm, none misisolated; elevator2 at seed 3 6.06 s (README, SMAC-FDI, "The yaw
+  // loop"). Against smac-fdi-paper's 4.06 s / 4.98 s at seed 1.
+  static const harness::Result r = run("smac-fdi-paper-yaw");  // once, not once per THEN
+  const record::FdiScorer& s = testing::scorer_of(r);
+  REQUIRE(s.scores().size() == 5);
+  THEN("there is no false alarm") { CHECK(s.false_alarm_times_ns().empty()); }
+  THEN("every fault is isolated as its own surface, its removal seen within 2 s") {
+    for (std::size_t i = 0; i < 5; ++i) {
+      INFO(s.faults()[i].target);
+      CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
+      CHECK(seconds(s.scores()[i].removal_delay_ns) < 2.0);
+    }
+  }
+  THEN("the rudder is detected within 1.5 s and isolated within 4 s") {
+    CHECK(seconds(s.scores()[2].detection_delay_ns) < 1.5);
+    CHECK(seconds(s.scores()[2].isolation_delay_ns) < 4.0);
+  }
+  THEN("the aileron and elevator faults keep within 1 s and 4 s") {
+    for (std::size_t i : {0u, 1u, 3u, 4u}) {
+      INFO(s.faults()[i].target);
+      CHECK(seconds(s.scores()[i].detection_delay_ns) < 1.0);
+      CHECK(seconds(s.scores()[i].isolation_delay_ns) < 4.0);
+    }
+  }
+}
+
 SCENARIO("smac-fdi-fault-free-turbulence: 600 s of turbulence, no alarm", "[e2e]") {
   // Three diagnosers side by side: the adaptive threshold (Remark 1), the normalised
   // detector, and the normalised detector with the lock-in health evaluation (which excites
