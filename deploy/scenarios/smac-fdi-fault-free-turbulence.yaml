@@ -36,4 +36,4 @@ diagnosers:
     # The lock-in health evaluation of smac-fdi-wind-lockin.yaml, side by side.
     params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10,
              health: lock_in, excitation_amplitude_deg: 6, excitation_frequency_hz: 2.5,
-             abort_s: 10}
+             abort_s: 10, release_fraction: 0.8}

@@ -34,9 +34,12 @@ diagnosers:
     # undecided); the roll it causes is about the paper's (~1 deg of bank). abort_s 10: the
     # normalised alarm flickers in turbulence, and with 0.4 s the search stopped before a
     # lock-in test could end (seeds 1-5: 7 isolated right with 0.4 s, 21 with 10 s).
+    # release_fraction 0.8: the alarm, once raised, holds until Gamma2 < 0.8 x 6.5 (hysteresis,
+    # phase 5). Without it Gamma2 hovering at 6.5 during the rudder fault made the alarm
+    # chatter and re-cross just after the fault's end: false alarms at seeds 6 and 8.
     params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10,
              health: lock_in, excitation_amplitude_deg: 6, excitation_frequency_hz: 2.5,
-             abort_s: 10}
+             abort_s: 10, release_fraction: 0.8}
 # Sec. 4's wind, as in smac-fdi-wind.yaml: W20 = 18.1 m/s (sigma_u = sigma_v = 2.5 m/s at 100 m).
 wind:
   dryden: {wind_speed_20ft_mps: 18.1}

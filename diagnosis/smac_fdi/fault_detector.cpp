@@ -25,6 +25,9 @@ FaultDetector::FaultDetector(const Params& params) : params_(params) {
   if (!(params_.norm_learn_below > 0.0 && params_.norm_learn_below <= 1.0)) {
     throw std::invalid_argument("FaultDetector.norm_learn_below: expected in (0, 1]");
   }
+  if (!(params_.release_fraction > 0.0 && params_.release_fraction <= 1.0)) {
+    throw std::invalid_argument("FaultDetector.release_fraction: expected in (0, 1]");
+  }
   if (!(params_.norm_learn_hz > 0.0) || !(params_.norm_clip > 0.0)) {
     throw std::invalid_argument("FaultDetector.norm_learn_hz, norm_clip: expected > 0");
   }
@@ -71,7 +74,10 @@ FaultDetector::Output FaultDetector::step(const Input& in) {
   out.gamma2_radps = lp2_.step(out.gamma1_radps);
   ++steps_;
   out.threshold_radps = threshold_radps_;
-  out.fault_detected = steps_ > arm_steps_ && out.gamma2_radps > threshold_radps_;
+  // Raised above the threshold; held (release_fraction < 1) until under the release level.
+  const bool held =
+      last_.fault_detected && out.gamma2_radps > params_.release_fraction * threshold_radps_;
+  out.fault_detected = steps_ > arm_steps_ && (out.gamma2_radps > threshold_radps_ || held);
   if (params_.normalized && !out.fault_detected &&
       (steps_ <= arm_steps_ || out.gamma2_radps < params_.norm_learn_below * threshold_radps_)) {
     const Eigen::Vector3d s = spread_radps();

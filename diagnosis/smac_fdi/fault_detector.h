@@ -49,6 +49,10 @@ class FaultDetector {
     /// After arming, a sample is learned only while Gamma2 < this x threshold: a fault whose
     /// Gamma2 hovers under the threshold is not learned as the new normal [-], (0, 1]
     double norm_learn_below = 0.6;
+    /// Hysteresis (not in the paper): once raised, ThereIsaFault stays up until Gamma2 falls
+    /// under this x threshold; 1 = the paper's single threshold. A Gamma2 that decays through
+    /// the threshold after a fault's end then does not clear and re-raise it [-], (0, 1]
+    double release_fraction = 1.0;
   };
 
   struct Input {

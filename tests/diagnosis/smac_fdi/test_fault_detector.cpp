@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
 #include "diagnosis/smac_fdi/fault_detector.h"
 #include "plant/random.h"
@@ -45,6 +47,37 @@ SCENARIO("LP1, Eq. (5) and LP2 of the fault detector (Sec. 3.2)") {
       peak = std::max(peak, det.step({Eigen::Vector3d(s, 0.0, 0.0)}).gamma2_radps);
     }
     THEN("LP1 and LP2 keep Gamma2 well under the threshold") { CHECK(peak < 0.01); }
+  }
+}
+
+SCENARIO("Hysteresis: once raised, the alarm holds until Gamma2 is under the release level") {
+  // A residual that lifts Gamma2 to ~0.03 rad/s, then one that lets it settle at ~0.022:
+  // under the threshold 0.025 but above 0.8 x 0.025 = 0.020.
+  auto run = [](double release_fraction) {
+    FaultDetector::Params p;
+    p.arm_s = 0.0;
+    p.release_fraction = release_fraction;
+    FaultDetector det(p);
+    for (int i = 0; i < 400; ++i) det.step({Eigen::Vector3d(0.03, 0.0, 0.0)});
+    REQUIRE(det.last().fault_detected);
+    for (int i = 0; i < 400; ++i) det.step({Eigen::Vector3d(0.022, 0.0, 0.0)});
+    REQUIRE(det.last().gamma2_radps == Approx(0.022).epsilon(1e-3));
+    const bool held = det.last().fault_detected;
+    for (int i = 0; i < 400; ++i) det.step({Eigen::Vector3d(0.019, 0.0, 0.0)});
+    return std::make_pair(held, det.last().fault_detected);
+  };
+  THEN("with release_fraction 1 (the paper) it clears as soon as Gamma2 is under 0.025") {
+    CHECK(run(1.0) == std::make_pair(false, false));
+  }
+  THEN("with 0.8 it holds at 0.022 and clears under 0.020") {
+    CHECK(run(0.8) == std::make_pair(true, false));
+  }
+  THEN("release_fraction must be in (0, 1]") {
+    FaultDetector::Params p;
+    p.release_fraction = 0.0;
+    CHECK_THROWS_AS(FaultDetector(p), std::invalid_argument);
+    p.release_fraction = 1.2;
+    CHECK_THROWS_AS(FaultDetector(p), std::invalid_argument);
   }
 }
 

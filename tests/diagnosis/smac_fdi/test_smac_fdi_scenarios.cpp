@@ -132,8 +132,9 @@ SCENARIO("smac-fdi-wind-lockin: no false alarm, no misisolation, four of five fo
          "[e2e]") {
   // The lock-in health evaluation (README, SMAC-FDI). Seed 1: aileron1 3.74 s, aileron2
   // 17.14 s, elevator1 3.92 s, elevator2 9.36 s; the rudder is not detected (the normalised
-  // detector's limit). Seeds 1-10: 42 of the 43 detected faults isolated right, none wrong;
-  // two false alarms at seeds 6 and 8, each a detection just after the rudder's release.
+  // detector's limit). Seeds 1-10: 42 of the 43 detected faults isolated right, none wrong,
+  // no false alarm (with release_fraction 0.8; without it the alarm chattered at its threshold
+  // after the rudder fault at seeds 6 and 8).
   static const harness::Result r = run("smac-fdi-wind-lockin");  // once, not once per THEN
   const record::FdiScorer& s = testing::scorer_of(r);
   REQUIRE(s.scores().size() == 5);
