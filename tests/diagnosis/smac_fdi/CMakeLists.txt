@@ -48,3 +48,8 @@ target_compile_definitions(smac_fdi_lockin_probe PRIVATE FDISIM_SOURCE_DIR="${PR
 add_executable(smac_fdi_yaw_probe smac_fdi_yaw_probe.cpp)
 target_link_libraries(smac_fdi_yaw_probe PRIVATE fdisim_harness fdisim_options)
 target_compile_definitions(smac_fdi_yaw_probe PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The loop's answer to a surface's excitation against frequency (gain, phase, the rest).
+add_executable(smac_fdi_yaw_response smac_fdi_yaw_response.cpp)
+target_link_libraries(smac_fdi_yaw_response PRIVATE ${SMAC_LIBS} fdisim_options)
+target_compile_definitions(smac_fdi_yaw_response PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

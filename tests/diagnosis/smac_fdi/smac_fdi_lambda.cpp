@@ -12,9 +12,10 @@
 // healthy surface. The failed case repeats the run with the surface stuck at its trim angle.
 //
 //   cmake --build build --target smac_fdi_lambda
-//   build/tests/diagnosis/smac_fdi/smac_fdi_lambda [seeds] [f_i3_hz] [search_gain 0|1] ['{gains}']
-//       [gain_min (1)]
-// ('{gains}': the autopilot's, as a scenario's components.autopilot.gains map)
+//   build/tests/diagnosis/smac_fdi/smac_fdi_lambda [seeds] [f_i3_hz] [search_gain 0|1|2] ['{gains}']
+//       [gain_min (1)] [excitation_frequency_hz (1)] [surface (-1 = all)]
+// ('{gains}': the autopilot's, as a scenario's components.autopilot.gains map; the frequency is
+// the excitation's, e.g. a group's own excitation_frequency_hz)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -38,6 +39,7 @@ struct Record {
 
 control::AutopilotGains g_gains;  // the loop's gains (argv[4]); defaults: autopilot.h
 double g_gain_min = 1.0;          // the gain search's lower end (argv[5]; steps 0.05 below 1)
+double g_frequency_hz = 1.0;      // the excitation's frequency (argv[6]; Remark 2: 1 Hz)
 
 Record fly(int surface, bool stuck, std::uint64_t seed) {
   testing::SmacLoopSetup setup;
@@ -52,7 +54,7 @@ Record fly(int surface, bool stuck, std::uint64_t seed) {
     setup.faults.push_back(f);
   }
   testing::SmacLoop loop(setup);
-  const double A = 2.0 * testing::kPi / 180.0, w = 2.0 * testing::kPi;
+  const double A = 2.0 * testing::kPi / 180.0, w = 2.0 * testing::kPi * g_frequency_hz;
   plant::SurfaceVector ex = plant::SurfaceVector::Zero(5);
   Record r;
   std::int64_t n = 0;  // diagnoser steps into the excitation
@@ -104,22 +106,28 @@ LambdaStats evaluate(const Record& r, int surface, int lambda, AheSignal signal,
 int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 1;
   if (argc > 2) g_f3_hz = std::atof(argv[2]);
+  // 1: lambda and gain by the best healthy/failed ratio of the means; 2: of healthy max over
+  // failed min (the margin a threshold has)
   const bool search_gain = argc > 3 && std::atoi(argv[3]) != 0;
+  const bool by_extremes = argc > 3 && std::atoi(argv[3]) == 2;
   if (argc > 4) {  // the autopilot gains as a scenario's components.autopilot.gains map
     const YAML::Node node = YAML::Load(argv[4]);
     config::MapReader gains = config::Value(node, node.Mark(), "argv", "gains").as_map();
     config::read_autopilot_gains(gains, g_gains);
   }
   if (argc > 5) g_gain_min = std::atof(argv[5]);
+  if (argc > 6) g_frequency_hz = std::atof(argv[6]);
+  const int only = argc > 7 ? std::atoi(argv[7]) : -1;
   const char* names[] = {"aileron1", "aileron2", "elevator1", "elevator2", "rudder"};
   for (AheSignal signal : {AheSignal::own_command, AheSignal::group_equivalent}) {
-    std::printf("\nAHE signal: %s (A = 2 deg, 1 Hz, f_i3 %.2f Hz; Lambda over [24, 60] s, "
+    std::printf("\nAHE signal: %s (A = 2 deg, %.2f Hz, f_i3 %.2f Hz; Lambda over [24, 60] s, "
                 "early = max over [20.6, 24) s; %d seed(s))\n",
                 signal == AheSignal::own_command ? "own command (paper)" : "group equivalent",
-                g_f3_hz, seeds);
+                g_frequency_hz, g_f3_hz, seeds);
     std::printf("%-10s %6s %5s | healthy mean  max   early | failed mean  min   | midpoint\n",
                 "surface", "lambda", "gain");
     for (int s = 0; s < 5; ++s) {
+      if (only >= 0 && s != only) continue;
       std::vector<Record> healthy, failed;
       for (int seed = 1; seed <= seeds; ++seed) {
         healthy.push_back(fly(s, false, static_cast<std::uint64_t>(seed)));
@@ -132,12 +140,20 @@ int main(int argc, char** argv) {
       for (int lambda = 1; lambda <= 40; ++lambda) {
         for (double gain = search_gain ? g_gain_min : 1.0; gain <= (search_gain ? 4.01 : 1.0);
              gain += gain < 0.999 ? 0.05 : 0.25) {
-          double h = 0.0, f = 0.0;
-          for (const Record& r : healthy) h += evaluate(r, s, lambda, signal, gain).mean;
-          if (search_gain) {
-            for (const Record& r : failed) f += evaluate(r, s, lambda, signal, gain).mean;
+          double h = 0.0, f = 0.0, h_max = 0.0, f_min = 1e9;
+          for (const Record& r : healthy) {
+            const LambdaStats a = evaluate(r, s, lambda, signal, gain);
+            h += a.mean;
+            h_max = std::max(h_max, a.max);
           }
-          const double score = search_gain ? h / f : h;
+          if (search_gain) {
+            for (const Record& r : failed) {
+              const LambdaStats b = evaluate(r, s, lambda, signal, gain);
+              f += b.mean;
+              f_min = std::min(f_min, b.min);
+            }
+          }
+          const double score = !search_gain ? h : by_extremes ? h_max / f_min : h / f;
           if (score < best_score) {
             best_score = score;
             best = lambda;
