@@ -33,7 +33,12 @@ ActuatorHealthEvaluator::ActuatorHealthEvaluator(Params params) : params_(std::m
                                   " finite values");
     }
     lp1_.emplace_back(params_.f1_hz, params_.dt_s, "ActuatorHealthEvaluator.f1_hz");
-    lp3_.emplace_back(params_.f3_hz, params_.dt_s, "ActuatorHealthEvaluator.f3_hz");
+    if (!(c.f3_hz >= 0.0) || !std::isfinite(c.f3_hz)) {
+      throw std::invalid_argument(name + ".f3_hz: expected a finite value >= 0 (0: f3_hz)");
+    }
+    lp3_.emplace_back(c.f3_hz > 0.0 ? c.f3_hz : params_.f3_hz, params_.dt_s,
+                      c.f3_hz > 0.0 ? "ActuatorHealthEvaluator.channels.f3_hz"
+                                    : "ActuatorHealthEvaluator.f3_hz");
   }
   history_.assign(kMaxLambda + 1, plant::SurfaceVector::Zero(n_));
   mean_ = plant::SurfaceVector::Zero(n_);

@@ -23,6 +23,7 @@ class ActuatorHealthEvaluator {
   struct Channel {
     int lambda_steps = 1;             ///< lambda, 1..kMaxLambda (found experimentally)
     plant::SurfaceVector weights;     ///< w_i, one per surface; empty means e_i (the paper)
+    double f3_hz = 0.0;  ///< this channel's f_i3 [Hz], >= 0; 0: Params::f3_hz
   };
 
   struct Params {

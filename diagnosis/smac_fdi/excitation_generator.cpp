@@ -14,6 +14,19 @@ ExcitationGenerator::ExcitationGenerator(const Params& params) : params_(params)
   if (!(params_.omega_radps > 0.0) || !std::isfinite(params_.omega_radps)) {
     throw std::invalid_argument("ExcitationGenerator.omega_radps: expected a finite value > 0");
   }
+  for (double w : params_.surface_omega_radps) {
+    if (!(w >= 0.0) || !std::isfinite(w)) {
+      throw std::invalid_argument(
+          "ExcitationGenerator.surface_omega_radps: expected finite values >= 0 (0: omega_radps)");
+    }
+  }
+}
+
+double ExcitationGenerator::omega_of(int surface) const {
+  const auto i = static_cast<std::size_t>(surface);
+  if (surface < 0 || i >= params_.surface_omega_radps.size()) return params_.omega_radps;
+  const double w = params_.surface_omega_radps[i];
+  return w > 0.0 ? w : params_.omega_radps;
 }
 
 ExcitationGenerator::Output ExcitationGenerator::step(const Input& in) {
@@ -26,7 +39,7 @@ ExcitationGenerator::Output ExcitationGenerator::step(const Input& in) {
   if (surface_ >= 0) {
     // SMAC-FDI Eq. (14); t from an integer step count.
     const double t_s = static_cast<double>(n_) * params_.dt_s;
-    out.excitation_rad = params_.amplitude_rad * std::sin(params_.omega_radps * t_s);
+    out.excitation_rad = params_.amplitude_rad * std::sin(omega_of(surface_) * t_s);
     ++n_;
   }
   return out;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 namespace fdisim::diagnosis::smac_fdi {
 
@@ -14,6 +15,10 @@ class ExcitationGenerator {
     double dt_s = 0.02;                                        ///< [s], > 0
     double amplitude_rad = 2.0 * 3.14159265358979323846 / 180.0;  ///< A (Remark 2) [rad], >= 0
     double omega_radps = 2.0 * 3.14159265358979323846;         ///< omega (Remark 2) [rad/s], > 0
+    /// Option (not in the paper, which excites every surface at one omega): a surface's own
+    /// omega, by surface index; an entry 0 or a surface past the end takes `omega_radps`
+    /// [rad/s], each >= 0. Empty (default): every surface at `omega_radps`.
+    std::vector<double> surface_omega_radps;
   };
 
   struct Input {
@@ -30,6 +35,8 @@ class ExcitationGenerator {
   Output step(const Input& in);
 
   const Params& params() const { return params_; }
+  /// The omega surface `surface` is excited at [rad/s].
+  double omega_of(int surface) const;
   /// Steps since the current surface's excitation began.
   std::int64_t steps_into_test() const { return n_; }
 

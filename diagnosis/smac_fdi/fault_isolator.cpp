@@ -45,6 +45,16 @@ FaultIsolator::FaultIsolator(Params params) : params_(std::move(params)) {
   if (test_steps_ <= settle_steps_) {
     throw std::invalid_argument("FaultIsolator.test_s: expected > settle_s");
   }
+  for (int i = 0; i < n_; ++i) {
+    const SurfaceSpec& s = P.surfaces[static_cast<std::size_t>(i)];
+    const std::string name = "surfaces[" + std::to_string(i) + "].test_s";
+    const std::int64_t steps =
+        s.test_s == 0.0 ? test_steps_ : steps_of(s.test_s, P.dt_s, name.c_str(), false);
+    if (steps <= settle_steps_) {
+      throw std::invalid_argument("FaultIsolator." + name + ": expected > settle_s");
+    }
+    surface_test_steps_.push_back(steps);
+  }
   abort_steps_ = std::max<std::int64_t>(1, steps_of(P.abort_s, P.dt_s, "abort_s", true));
   clear_steps_ = std::max<std::int64_t>(1, steps_of(P.clear_s, P.dt_s, "clear_s", true));
   if (!(P.clear_ratio > 0.0 && P.clear_ratio <= 1.0)) {
@@ -133,7 +143,7 @@ FaultIsolator::Output FaultIsolator::step(const Input& in) {
         mode_ = Mode::declared;
         recovered_ = 0;
         out.declared_now = true;
-      } else if (in_test_ >= test_steps_) {
+      } else if (in_test_ >= surface_test_steps_[static_cast<std::size_t>(surface_)]) {
         next_test(in.lp1_residual_radps);
       }
       break;

@@ -38,6 +38,7 @@ class FaultIsolator {
   struct SurfaceSpec {
     int axis = 0;                  ///< 0 roll (aileron group), 1 pitch (elevator), 2 yaw (rudder)
     double lambda_threshold_rad = 0.01;  ///< Lambda_i,thresh (Sec. 3.4.4) [rad], > 0
+    double test_s = 0.0;  ///< this surface's test_s [s], 0: Params::test_s; else > settle_s
   };
 
   struct Params {
@@ -92,6 +93,7 @@ class FaultIsolator {
 
   Params params_;
   int n_ = 0;
+  std::vector<std::int64_t> surface_test_steps_;  ///< per surface, test_s in steps
   std::int64_t settle_steps_ = 0, confirm_steps_ = 0, test_steps_ = 0, abort_steps_ = 0,
                clear_steps_ = 0, verdict_test_steps_ = 0;
   Mode mode_ = Mode::idle;

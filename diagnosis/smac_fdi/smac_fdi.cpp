@@ -13,6 +13,15 @@ SmacFdi::Params SmacFdi::with_dt(Params p) {
   p.residual.dt_s = p.detector.dt_s = p.excitation.dt_s = p.health.dt_s = p.isolator.dt_s =
       p.lock_in.dt_s = p.dt_s;
   p.lock_in.omega_radps = p.excitation.omega_radps;
+  if (p.use_lock_in) {
+    for (double w : p.excitation.surface_omega_radps) {
+      if (w != 0.0 && w != p.excitation.omega_radps) {
+        throw std::invalid_argument(
+            "SmacFdi.excitation.surface_omega_radps: the lock-in evaluator takes one omega "
+            "(expected none or 0 with use_lock_in)");
+      }
+    }
+  }
   p.isolator.use_verdict = p.use_lock_in;
   return p;
 }

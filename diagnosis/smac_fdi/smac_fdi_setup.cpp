@@ -7,6 +7,8 @@
 namespace fdisim::diagnosis::smac_fdi {
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 double axis_effectiveness(const plant::SurfaceParams& s, int axis) {
   return axis == 0 ? s.dCl : (axis == 1 ? s.dCm : s.dCn);
 }
@@ -50,8 +52,14 @@ SmacFdi::Params smac_fdi_params(const plant::AircraftParams& aircraft,
       }
     }
     c.weights *= g.signal_gain;
+    c.f3_hz = g.f3_hz;
     p.health.channels.push_back(c);
-    p.isolator.surfaces.push_back({axis, g.lambda_threshold_rad});
+    p.isolator.surfaces.push_back({axis, g.lambda_threshold_rad, g.test_s});
+    if (g.excitation_frequency_hz > 0.0) {
+      p.excitation.surface_omega_radps.resize(static_cast<std::size_t>(n), 0.0);
+      p.excitation.surface_omega_radps[static_cast<std::size_t>(i)] =
+          2.0 * kPi * g.excitation_frequency_hz;
+    }
   }
   return p;
 }

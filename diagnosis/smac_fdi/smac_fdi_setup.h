@@ -26,6 +26,14 @@ struct GroupTuning {
   /// Multiplies the watched signal: 1/(how much of delta_s the loop's reaction cancels at
   /// omega), for a loop that compensates the excitation only partially [-], > 0.
   double signal_gain = 1.0;
+  /// Options (not in the paper: one excitation frequency, one f_i3, one test duration for
+  /// all): the group's own excitation frequency [Hz], f_i3 [Hz] and isolator test_s [s];
+  /// 0 = the scheme's (ExcitationGenerator omega_radps, ControllerTuning::f3_hz,
+  /// FaultIsolator test_s). A frequency away from the 1 Hz the loop reacts to with the most
+  /// noise: README, SMAC-FDI, "The yaw loop".
+  double excitation_frequency_hz = 0.0;
+  double f3_hz = 0.0;
+  double test_s = 0.0;
 };
 
 /// Tuning that depends on the flight controller, per surface group. The defaults are measured

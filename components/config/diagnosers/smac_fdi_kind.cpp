@@ -25,6 +25,11 @@ sf::GroupTuning read_group(MapReader& params, const std::string& key, sf::GroupT
   g.lambda_threshold_rad =
       m->optional<double>("lambda_threshold_rad", g.lambda_threshold_rad, positive());
   g.signal_gain = m->optional<double>("signal_gain", g.signal_gain, positive());
+  // Options, 0 = the scheme's: the group's own excitation frequency, f_i3 and test duration.
+  g.excitation_frequency_hz =
+      m->optional<double>("excitation_frequency_hz", g.excitation_frequency_hz, at_least(0));
+  g.f3_hz = m->optional<double>("ahe_f3_hz", g.f3_hz, at_least(0));
+  g.test_s = m->optional<double>("test_s", g.test_s, at_least(0));
   m->finish();
   return g;
 }

@@ -94,3 +94,23 @@ SCENARIO("AHE parameters are validated") {
   p.channels[0].weights = SurfaceVector::Zero(3);
   CHECK_THROWS_WITH(ActuatorHealthEvaluator(p), Catch::Contains("weights"));
 }
+
+TEST_CASE("AHE: a channel's own f_i3 (option), 0 takes f3_hz") {
+  ActuatorHealthEvaluator::Params p = params();
+  p.channels[1].f3_hz = 0.05;
+  ActuatorHealthEvaluator ahe(p);
+  SurfaceVector cmd = SurfaceVector::Zero(2), ex(2);
+  ahe.step({cmd, SurfaceVector::Zero(2)});  // seeds the mean trackers at 0
+  ex << kA, kA;
+  const SurfaceVector L = ahe.step({cmd, ex}).lambda_rad;  // lambda 5: delta_s not yet delayed in
+  for (int k = 0; k < kLambda; ++k) ahe.step({cmd, ex});
+  const SurfaceVector L2 = ahe.step({cmd, ex}).lambda_rad;
+  CHECK(L[0] == 0.0);
+  // First-order low-pass of a step of size A after its first samples: the 0.05 Hz channel
+  // moves by about a fifth of the 0.25 Hz one.
+  CHECK(L2[0] > 0.0);
+  CHECK(L2[1] > 0.0);
+  CHECK(L2[1] / L2[0] == Approx(0.05 / 0.25).epsilon(0.05));
+  p.channels[1].f3_hz = -0.1;
+  CHECK_THROWS_AS(ActuatorHealthEvaluator(p), std::invalid_argument);
+}

@@ -28,3 +28,21 @@ SCENARIO("The ESG gives A sin(omega t) on the selected surface (Eq. 14, Remark 2
     CHECK(o.excitation_rad == 0.0);
   }
 }
+
+SCENARIO("The ESG's per-surface frequency option (not in the paper)") {
+  const double pi = 3.14159265358979323846, A = 2.0 * pi / 180.0;
+  ExcitationGenerator::Params p;
+  p.surface_omega_radps = {0.0, 0.0, 0.0, 0.0, 4.0 * pi};  // the rudder (4) at 2 Hz
+  ExcitationGenerator esg(p);
+  CHECK(esg.omega_of(0) == 2.0 * pi);
+  CHECK(esg.omega_of(4) == 4.0 * pi);
+  CHECK(esg.omega_of(7) == 2.0 * pi);  // past the end: omega_radps
+  for (int n = 0; n < 30; ++n) {
+    CHECK(esg.step({4}).excitation_rad == Approx(A * std::sin(4.0 * pi * n * 0.02)).margin(1e-15));
+  }
+  for (int n = 0; n < 30; ++n) {
+    CHECK(esg.step({1}).excitation_rad == Approx(A * std::sin(2.0 * pi * n * 0.02)).margin(1e-15));
+  }
+  p.surface_omega_radps = {-1.0};
+  CHECK_THROWS_AS(ExcitationGenerator(p), std::invalid_argument);
+}

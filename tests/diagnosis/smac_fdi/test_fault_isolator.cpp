@@ -169,3 +169,23 @@ SCENARIO("The isolator on the lock-in verdict (use_verdict)") {
     }
   }
 }
+
+SCENARIO("A surface's own test_s (option): the rudder tested longer than the others") {
+  FaultIsolator::Params p = params();
+  p.surfaces[4].test_s = 2.0;  // 100 steps; the others 1.0 s (50)
+  FaultIsolator iso(p);
+  const Eigen::Vector3d lp1(0.0, 0.0, 0.6);  // r~ over its 0.5 threshold: the rudder first
+  auto o = iso.step(input(true, lp1));
+  CHECK(o.surface_under_test == 4);
+  for (int i = 1; i <= 99; ++i) o = iso.step(input(true, lp1));
+  CHECK(o.surface_under_test == 4);  // a 1 s test would have passed it at step 50
+  o = iso.step(input(true, lp1));
+  CHECK(o.surface_under_test == 0);  // passed; then the roll group (ties keep roll, pitch)
+  CHECK(o.isolated_surface == -1);
+  for (int i = 1; i <= 49; ++i) o = iso.step(input(true, lp1));
+  CHECK(o.surface_under_test == 0);
+  o = iso.step(input(true, lp1));
+  CHECK(o.surface_under_test == 1);  // aileron1 took the default 1 s
+  p.surfaces[4].test_s = 0.1;        // shorter than settle_s 0.2
+  CHECK_THROWS_AS(FaultIsolator(p), std::invalid_argument);
+}

@@ -98,6 +98,28 @@ TEST_CASE("smac_fdi kind: params are read strictly and validated") {
   CHECK(params.isolator.axis_threshold_radps.z() == 0.5);
 }
 
+TEST_CASE("smac_fdi kind: a group's own excitation frequency, f_i3 and test_s (options)") {
+  Paper p;
+  auto d = p.make("{rudder: {excitation_frequency_hz: 2, ahe_f3_hz: 0.1, test_s: 3}}");
+  const auto& g = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*d).fdi().params();
+  const double pi = 3.14159265358979323846;
+  CHECK(g.excitation.omega_radps == 2.0 * pi);  // the others keep the paper's 1 Hz
+  CHECK(g.excitation.surface_omega_radps == std::vector<double>{0.0, 0.0, 0.0, 0.0, 4.0 * pi});
+  CHECK(g.health.channels[4].f3_hz == 0.1);
+  CHECK(g.health.channels[0].f3_hz == 0.0);
+  CHECK(g.isolator.surfaces[4].test_s == 3.0);
+  CHECK(g.isolator.surfaces[2].test_s == 0.0);
+  auto none = p.make("{}");  // default: the paper's single frequency
+  CHECK(dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*none)
+            .fdi()
+            .params()
+            .excitation.surface_omega_radps.empty());
+  CHECK_THROWS_AS(p.make("{rudder: {test_s: 0.5}}"), config::ConfigError);  // < settle_s
+  CHECK_THROWS_AS(p.make("{rudder: {excitation_frequency_hz: -1}}"), config::ConfigError);
+  CHECK_THROWS_AS(p.make("{health: lock_in, rudder: {excitation_frequency_hz: 2}}"),
+                  config::ConfigError);  // the lock-in takes one frequency
+}
+
 TEST_CASE("smac_fdi adapter: trim commands before the autopilot's first, verdict and signals") {
   Paper p;
   auto d = p.make("{}");
