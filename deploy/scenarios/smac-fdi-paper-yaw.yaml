@@ -4,8 +4,8 @@
 # a proportional sideslip term from the lateral accelerometer and a stronger yaw damper, so a
 # stuck rudder's command/position gap opens within ~0.5 s instead of growing at ~0.2 deg/s.
 # The rudder's health test is re-tuned for this loop with smac_fdi_lambda (it reacts to the
-# 1 Hz excitation with ~3x its amplitude: lambda 1 step, signal gain 0.3, threshold midway
-# between healthy max 0.0124 and stuck min 0.0155 over 5 seeds).
+# 1 Hz excitation with 1.5x its amplitude, smac_fdi_yaw_response): lambda 1 step, signal gain 0.3,
+# threshold midway between healthy max 0.0124 and stuck min 0.0155 over 5 seeds).
 # Measured, costs and the trade-off: README, SMAC-FDI, "The yaw loop".
 # Test: tests/diagnosis/smac_fdi/test_smac_fdi_scenarios.cpp.
 name: smac-fdi-paper-yaw

@@ -93,6 +93,31 @@ SCENARIO("smac-fdi-paper-yaw: the stiffer yaw loop finds the rudder within about
   }
 }
 
+SCENARIO("smac-fdi-paper-yaw-stiff: the rudder excited at 2 Hz, detected within 1 s", "[e2e]") {
+  // The stiffest yaw loop of the trade-off (a_y term 0.03 at 0.05 s, yaw damper x5) with the
+  // rudder's health test at 2 Hz, f_i3 0.1 Hz, 3 s (the others at the paper's 1 Hz): seed 1
+  // rudder 0.50 s / 2.76 s; seeds 1-10 detection 0.50-0.78 s, isolation 2.76-3.18 s, no false
+  // alarm, none misisolated (README, SMAC-FDI, "The yaw loop").
+  static const harness::Result r = run("smac-fdi-paper-yaw-stiff");
+  const record::FdiScorer& s = testing::scorer_of(r);
+  REQUIRE(s.scores().size() == 5);
+  THEN("there is no false alarm") { CHECK(s.false_alarm_times_ns().empty()); }
+  THEN("every fault is isolated as its own surface, its removal seen within 2 s") {
+    for (std::size_t i = 0; i < 5; ++i) {
+      INFO(s.faults()[i].target);
+      CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
+      CHECK(seconds(s.scores()[i].removal_delay_ns) < 2.0);
+    }
+  }
+  THEN("every fault, the rudder too, is detected within 1 s and isolated within 4 s") {
+    for (std::size_t i = 0; i < 5; ++i) {
+      INFO(s.faults()[i].target);
+      CHECK(seconds(s.scores()[i].detection_delay_ns) < 1.0);
+      CHECK(seconds(s.scores()[i].isolation_delay_ns) < 4.0);
+    }
+  }
+}
+
 SCENARIO("smac-fdi-fault-free-turbulence: 600 s of turbulence, no alarm", "[e2e]") {
   // Three diagnosers side by side: the adaptive threshold (Remark 1), the normalised
   // detector, and the normalised detector with the lock-in health evaluation (which excites
