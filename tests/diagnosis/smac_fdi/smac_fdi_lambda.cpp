@@ -45,14 +45,7 @@ Record fly(int surface, bool stuck, std::uint64_t seed) {
   testing::SmacLoopSetup setup;
   setup.seed = seed;
   setup.autopilot_gains = g_gains;
-  const double trim_rad = testing::SmacLoop(setup).truth().deflection_rad[surface];
-  if (stuck) {
-    plant::SurfaceFault f;
-    f.surface = surface;
-    f.angle_rad = trim_rad;
-    f.start_step = 1;
-    setup.faults.push_back(f);
-  }
+  if (stuck) testing::stick_at_trim(setup, surface);
   testing::SmacLoop loop(setup);
   const double A = 2.0 * testing::kPi / 180.0, w = 2.0 * testing::kPi * g_frequency_hz;
   plant::SurfaceVector ex = plant::SurfaceVector::Zero(5);

@@ -38,14 +38,7 @@ Fit fly(const control::AutopilotGains& gains, int surface, bool stuck, double f_
   testing::SmacLoopSetup setup;
   setup.seed = seed;
   setup.autopilot_gains = gains;
-  const double trim_rad = testing::SmacLoop(setup).truth().deflection_rad[surface];
-  if (stuck) {
-    plant::SurfaceFault f;
-    f.surface = surface;
-    f.angle_rad = trim_rad;
-    f.start_step = 1;
-    setup.faults.push_back(f);
-  }
+  if (stuck) testing::stick_at_trim(setup, surface);
   testing::SmacLoop loop(setup);
   const double A = 2.0 * testing::kPi / 180.0, w = 2.0 * testing::kPi * f_hz, dt = 0.02;
   plant::SurfaceVector ex = plant::SurfaceVector::Zero(5);

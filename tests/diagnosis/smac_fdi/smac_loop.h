@@ -182,4 +182,14 @@ class SmacLoop {
   std::int64_t k_ = 0;
 };
 
+/// Sticks `surface` at its trim angle from the first step: the failed case of the health-test
+/// tools (the surface then cannot answer the excitation, and the trim is not disturbed).
+inline void stick_at_trim(SmacLoopSetup& setup, int surface) {
+  plant::SurfaceFault f;
+  f.surface = surface;
+  f.angle_rad = SmacLoop(setup).truth().deflection_rad[surface];
+  f.start_step = 1;
+  setup.faults.push_back(f);
+}
+
 }  // namespace fdisim::testing

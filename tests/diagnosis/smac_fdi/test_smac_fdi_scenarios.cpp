@@ -6,6 +6,8 @@
 // (README, section SMAC-FDI).
 #include <catch2/catch.hpp>
 
+#include <initializer_list>
+
 #include "smac_scenario_run.h"
 
 using namespace fdisim;
@@ -64,6 +66,26 @@ SCENARIO("smac-fdi-paper: the five stuck surfaces of Sec. 4", "[e2e]") {
   }
 }
 
+namespace {
+// Sec. 4's verdicts: every fault isolated as its own surface, its removal seen within 2 s.
+void check_isolated_right_and_removed(const record::FdiScorer& s) {
+  for (std::size_t i = 0; i < s.faults().size(); ++i) {
+    INFO(s.faults()[i].target);
+    CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
+    CHECK(seconds(s.scores()[i].removal_delay_ns) < 2.0);
+  }
+}
+
+// Sec. 4's delays for the listed faults: detection within 1 s, isolation within about 4 s.
+void check_paper_delays(const record::FdiScorer& s, std::initializer_list<std::size_t> faults) {
+  for (std::size_t i : faults) {
+    INFO(s.faults()[i].target);
+    CHECK(seconds(s.scores()[i].detection_delay_ns) < 1.0);
+    CHECK(seconds(s.scores()[i].isolation_delay_ns) < 4.0);
+  }
+}
+}  // namespace
+
 SCENARIO("smac-fdi-paper-yaw: the stiffer yaw loop finds the rudder within about 1 s", "[e2e]") {
   // The test bed's yaw option (a_y sideslip term, yaw damper x2; rudder health test re-tuned):
   // seed 1 rudder 0.82 s / 1.74 s; seeds 1-10 detection 0.78-1.08 s, isolation 1.70-2.06 s,
@@ -74,23 +96,13 @@ SCENARIO("smac-fdi-paper-yaw: the stiffer yaw loop finds the rudder within about
   REQUIRE(s.scores().size() == 5);
   THEN("there is no false alarm") { CHECK(s.false_alarm_times_ns().empty()); }
   THEN("every fault is isolated as its own surface, its removal seen within 2 s") {
-    for (std::size_t i = 0; i < 5; ++i) {
-      INFO(s.faults()[i].target);
-      CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
-      CHECK(seconds(s.scores()[i].removal_delay_ns) < 2.0);
-    }
+    check_isolated_right_and_removed(s);
   }
   THEN("the rudder is detected within 1.5 s and isolated within 4 s") {
     CHECK(seconds(s.scores()[2].detection_delay_ns) < 1.5);
     CHECK(seconds(s.scores()[2].isolation_delay_ns) < 4.0);
   }
-  THEN("the aileron and elevator faults keep within 1 s and 4 s") {
-    for (std::size_t i : {0u, 1u, 3u, 4u}) {
-      INFO(s.faults()[i].target);
-      CHECK(seconds(s.scores()[i].detection_delay_ns) < 1.0);
-      CHECK(seconds(s.scores()[i].isolation_delay_ns) < 4.0);
-    }
-  }
+  THEN("the aileron and elevator faults keep within 1 s and 4 s") { check_paper_delays(s, {0, 1, 3, 4}); }
 }
 
 SCENARIO("smac-fdi-paper-yaw-stiff: the rudder excited at 2 Hz, detected within 1 s", "[e2e]") {
@@ -103,18 +115,10 @@ SCENARIO("smac-fdi-paper-yaw-stiff: the rudder excited at 2 Hz, detected within 
   REQUIRE(s.scores().size() == 5);
   THEN("there is no false alarm") { CHECK(s.false_alarm_times_ns().empty()); }
   THEN("every fault is isolated as its own surface, its removal seen within 2 s") {
-    for (std::size_t i = 0; i < 5; ++i) {
-      INFO(s.faults()[i].target);
-      CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
-      CHECK(seconds(s.scores()[i].removal_delay_ns) < 2.0);
-    }
+    check_isolated_right_and_removed(s);
   }
   THEN("every fault, the rudder too, is detected within 1 s and isolated within 4 s") {
-    for (std::size_t i = 0; i < 5; ++i) {
-      INFO(s.faults()[i].target);
-      CHECK(seconds(s.scores()[i].detection_delay_ns) < 1.0);
-      CHECK(seconds(s.scores()[i].isolation_delay_ns) < 4.0);
-    }
+    check_paper_delays(s, {0, 1, 2, 3, 4});
   }
 }
 
