@@ -33,41 +33,14 @@ void require_non_negative(const std::string& field, double value) {
 }
 
 void validate_gains(const AutopilotGains& g) {
-  const std::pair<const char*, double> non_negative[] = {
-      {"tau_gyro_s", g.tau_gyro_s},
-      {"tau_attitude_s", g.tau_attitude_s},
-      {"tau_heading_s", g.tau_heading_s},
-      {"tau_altitude_s", g.tau_altitude_s},
-      {"tau_airspeed_s", g.tau_airspeed_s},
-      {"tau_yaw_washout_s", g.tau_yaw_washout_s},
-      {"k_airspeed", g.k_airspeed},
-      {"ki_airspeed", g.ki_airspeed},
-      {"i_airspeed_limit", g.i_airspeed_limit},
-      {"k_altitude", g.k_altitude},
-      {"ki_altitude", g.ki_altitude},
-      {"i_altitude_limit", g.i_altitude_limit},
-      {"k_pitch", g.k_pitch},
-      {"ki_pitch", g.ki_pitch},
-      {"k_pitch_rate", g.k_pitch_rate},
-      {"i_pitch_limit", g.i_pitch_limit},
-      {"k_heading", g.k_heading},
-      {"ki_heading", g.ki_heading},
-      {"i_heading_limit", g.i_heading_limit},
-      {"k_roll", g.k_roll},
-      {"ki_roll", g.ki_roll},
-      {"k_roll_rate", g.k_roll_rate},
-      {"i_roll_limit", g.i_roll_limit},
-      {"k_yaw_rate", g.k_yaw_rate},
-      {"ki_sideslip", g.ki_sideslip},
-      {"i_sideslip_limit", g.i_sideslip_limit},
-      {"k_lateral_accel", g.k_lateral_accel},
-      {"ki_lateral_accel", g.ki_lateral_accel},
-      {"tau_lateral_accel_s", g.tau_lateral_accel_s}};
-  for (const auto& [name, value] : non_negative) {
-    require_non_negative(std::string("gains.") + name, value);
+  for (const AutopilotGainField& f : autopilot_gain_fields()) {
+    const std::string field = std::string("gains.") + f.name;
+    if (f.positive) {
+      require_positive(field, g.*f.member);
+    } else {
+      require_non_negative(field, g.*f.member);
+    }
   }
-  require_positive("gains.pitch_cmd_limit_rad", g.pitch_cmd_limit_rad);
-  require_positive("gains.bank_cmd_limit_rad", g.bank_cmd_limit_rad);
 }
 
 // Discrete first-order low-pass y += a (x - y): exact for a piecewise-constant input.
@@ -100,6 +73,44 @@ void integrate(double& state, double increment, double limit, bool saturated_hig
 }
 
 }  // namespace
+
+const std::vector<AutopilotGainField>& autopilot_gain_fields() {
+  using G = AutopilotGains;
+  static const std::vector<AutopilotGainField> fields = {
+      {"tau_gyro_s", &G::tau_gyro_s, false},
+      {"tau_attitude_s", &G::tau_attitude_s, false},
+      {"tau_heading_s", &G::tau_heading_s, false},
+      {"tau_altitude_s", &G::tau_altitude_s, false},
+      {"tau_airspeed_s", &G::tau_airspeed_s, false},
+      {"tau_yaw_washout_s", &G::tau_yaw_washout_s, false},
+      {"k_airspeed", &G::k_airspeed, false},
+      {"ki_airspeed", &G::ki_airspeed, false},
+      {"i_airspeed_limit", &G::i_airspeed_limit, false},
+      {"k_altitude", &G::k_altitude, false},
+      {"ki_altitude", &G::ki_altitude, false},
+      {"i_altitude_limit", &G::i_altitude_limit, false},
+      {"pitch_cmd_limit_rad", &G::pitch_cmd_limit_rad, true},
+      {"k_pitch", &G::k_pitch, false},
+      {"ki_pitch", &G::ki_pitch, false},
+      {"k_pitch_rate", &G::k_pitch_rate, false},
+      {"i_pitch_limit", &G::i_pitch_limit, false},
+      {"k_heading", &G::k_heading, false},
+      {"ki_heading", &G::ki_heading, false},
+      {"i_heading_limit", &G::i_heading_limit, false},
+      {"bank_cmd_limit_rad", &G::bank_cmd_limit_rad, true},
+      {"k_roll", &G::k_roll, false},
+      {"ki_roll", &G::ki_roll, false},
+      {"k_roll_rate", &G::k_roll_rate, false},
+      {"i_roll_limit", &G::i_roll_limit, false},
+      {"k_yaw_rate", &G::k_yaw_rate, false},
+      {"ki_sideslip", &G::ki_sideslip, false},
+      {"i_sideslip_limit", &G::i_sideslip_limit, false},
+      {"k_lateral_accel", &G::k_lateral_accel, false},
+      {"ki_lateral_accel", &G::ki_lateral_accel, false},
+      {"tau_lateral_accel_s", &G::tau_lateral_accel_s, false},
+  };
+  return fields;
+}
 
 Autopilot::Autopilot(Params params) : params_(std::move(params)) {
   const Params& p = params_;

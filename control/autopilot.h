@@ -106,6 +106,17 @@ struct AutopilotGains {
   double tau_lateral_accel_s = 0.1;  ///< a_y low-pass [s]
 };
 
+/// One field of AutopilotGains by its name: the table the validation and the scenario reader
+/// (`components.autopilot.gains`) share, so that a new gain is named in one place.
+struct AutopilotGainField {
+  const char* name;
+  double AutopilotGains::*member;
+  bool positive;  ///< > 0 (a command limit); every other gain >= 0
+};
+
+/// Every field of AutopilotGains, in declaration order.
+const std::vector<AutopilotGainField>& autopilot_gain_fields();
+
 /// Cascaded airspeed/altitude/heading hold with an allocator over redundant surfaces.
 /// Loops: airspeed -> throttle (PI); altitude -> pitch angle (PI) -> pitch rate damping ->
 /// pitch-moment demand; heading -> bank angle (PI, limited) -> roll rate damping ->
