@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "diagnosis/mmae/emmae.h"
 
-#include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -104,7 +103,6 @@ Emmae::Emmae(Params params)
   last_.probabilities = probabilities_.p();
   last_.x_hat = model_.physical().x_op;
   last_.parameter = Eigen::VectorXd::Constant(h, std::numeric_limits<double>::quiet_NaN());
-  last_.parameter_sd = last_.parameter;
   last_.nis = Eigen::VectorXd::Zero(h);
 }
 
@@ -121,7 +119,7 @@ Emmae::Output Emmae::step(const Input& in) {
   Eigen::VectorXd nis(h);
   nf_.update(y_n, u_n);
   log_density(0) = nf_.log_density();
-  nis(0) = nf_.residual().dot(nf_.residual_covariance().ldlt().solve(nf_.residual()));
+  nis(0) = nf_.nis();
   for (Eigen::Index k = 1; k < h; ++k) {
     FailureEkf& ekf = ekfs_[static_cast<std::size_t>(k - 1)];
     ekf.update(y_n, u_n);
@@ -136,7 +134,6 @@ Emmae::Output Emmae::step(const Input& in) {
   const Eigen::Index n = model_.physical().states();
   Eigen::VectorXd x_n = p(0) * nf_.x_filtered();  // Rupp Eq. 3.1
   out.parameter = Eigen::VectorXd::Constant(h, std::numeric_limits<double>::quiet_NaN());
-  out.parameter_sd = out.parameter;
   out.nis = nis;
   for (Eigen::Index k = 1; k < h; ++k) {
     const FailureEkf& ekf = ekfs_[static_cast<std::size_t>(k - 1)];
@@ -145,12 +142,6 @@ Emmae::Output Emmae::step(const Input& in) {
     out.parameter(k) = ekf.model().kind() == FailureParameterKind::actuator_position
                            ? model_.input_to_physical(i, ekf.parameter())
                            : model_.output_to_physical(i, ekf.parameter());
-    const Normalization& T = model_.scaling();
-    const double scale = ekf.model().kind() == FailureParameterKind::actuator_position
-                             ? T.u_scale(i)
-                             : T.y_scale(i);
-    const Eigen::Index last = ekf.Sigma_filtered().rows() - 1;
-    out.parameter_sd(k) = scale * std::sqrt(ekf.Sigma_filtered()(last, last));
   }
   out.x_hat = model_.state_to_physical(x_n);
   declaration_.step(p);

@@ -64,9 +64,6 @@ class Emmae {
     /// Per hypothesis: the estimated locked actuator position [input unit] or failed sensor
     /// output [output unit], physical absolute; NaN for no failure.
     Eigen::VectorXd parameter;
-    /// Per failure hypothesis: the parameter's standard deviation sqrt(Sigma_3(t|t))
-    /// [input or output unit]; NaN for no failure.
-    Eigen::VectorXd parameter_sd;
     /// Per hypothesis: the normalised innovation squared r^T Q^-1 r of Eq. 3.31 (about the
     /// number of outputs for a filter that matches the data).
     Eigen::VectorXd nis;

@@ -60,6 +60,7 @@ void KalmanFilter::update(const Eigen::VectorXd& y, const Eigen::VectorXd& u) {
   L_ = llt.solve(HS).transpose();  // Rupp Eq. 3.14: L = Sigma H^T Q^-1 (Sigma, Q symmetric)
   r_ = y - d.H * x_pred_ - d.D * u;
   log_density_ = gaussian_log_density(r_, llt);  // Rupp Eq. 3.31
+  nis_ = llt.matrixL().solve(r_).squaredNorm();  // r^T Q^-1 r
   x_filt_ = x_pred_ + L_ * r_;                   // Rupp Eq. 3.12
   const Eigen::Index n = d.F.rows();
   const Eigen::MatrixXd I_LH = Eigen::MatrixXd::Identity(n, n) - L_ * d.H;

@@ -43,6 +43,7 @@ class KalmanFilter {
   const Eigen::VectorXd& residual() const { return r_; }              ///< y - H xhat(t|t-1) - D u
   const Eigen::MatrixXd& residual_covariance() const { return Q_; }   ///< Q(t), Eq. 3.15
   double log_density() const { return log_density_; }                 ///< ln f, Eq. 3.31
+  double nis() const { return nis_; }  ///< r^T Q^-1 r of the last data update
 
  private:
   Params params_;
@@ -50,6 +51,7 @@ class KalmanFilter {
   Eigen::VectorXd x_pred_, x_filt_, r_;
   Eigen::MatrixXd S_pred_, S_filt_, L_, Q_;
   double log_density_ = 0.0;
+  double nis_ = 0.0;
 };
 
 /// R_r of a bank's filters: rr I_p (Rupp Eq. 3.38 / 4.61), or diag(rr_diag) when given.
