@@ -21,6 +21,7 @@ FdiScorer::FdiScorer(std::vector<ScoredFault> faults, std::vector<std::string> t
     window_end_ns_.push_back(end);
   }
   scores_.resize(faults_.size());
+  ambiguity_.resize(faults_.size());
 }
 
 bool FdiScorer::in_window(std::size_t f, std::int64_t t_ns) const {
@@ -39,7 +40,7 @@ int FdiScorer::truth_target(std::int64_t t_ns) const {
 void FdiScorer::rejoin() {
   previous_alarm_ = false;
   previous_t_ns_.reset();
-  for (FaultScore& score : scores_) score.ambiguous_since_.reset();
+  for (Ambiguity& a : ambiguity_) a.open_since_ns.reset();
 }
 
 void FdiScorer::add(std::int64_t t_ns, bool fault_detected, int isolated) {
@@ -61,14 +62,15 @@ void FdiScorer::add(std::int64_t t_ns, bool fault_detected, int isolated) {
     if (active) {
       ++score.active_steps;
       if (correct) ++score.correct_steps;
-      if (fault_detected || isolating) score.alarmed_ = true;
+      Ambiguity& a = ambiguity_[f];
+      if (fault_detected || isolating) a.alarmed = true;
       if (correct) {
-        score.ambiguous_since_.reset();
-      } else if (score.alarmed_) {
-        if (!score.ambiguous_since_) score.ambiguous_since_ = t_ns;
+        a.open_since_ns.reset();
+      } else if (a.alarmed) {
+        if (!a.open_since_ns) a.open_since_ns = t_ns;
         // The stretch so far, counting this step's own duration (the last step interval).
         const std::int64_t step_ns = previous_t_ns_ ? t_ns - *previous_t_ns_ : 0;
-        score.longest_ambiguity_ns = std::max(score.longest_ambiguity_ns, t_ns - *score.ambiguous_since_ + step_ns);
+        score.longest_ambiguity_ns = std::max(score.longest_ambiguity_ns, t_ns - *a.open_since_ns + step_ns);
       }
     }
     const bool noticed = score.detection_delay_ns || score.isolation_delay_ns;

@@ -47,11 +47,6 @@ struct FaultScore {
   double correct_isolation_share() const {
     return active_steps == 0 ? 0.0 : static_cast<double>(correct_steps) / static_cast<double>(active_steps);
   }
-
- private:
-  friend class FdiScorer;
-  bool alarmed_ = false;                        // an alarm was raised while f was active
-  std::optional<std::int64_t> ambiguous_since_;  // open stretch without f's target isolated
 };
 
 class FdiScorer {
@@ -86,6 +81,11 @@ class FdiScorer {
   std::vector<std::int64_t> window_end_ns_;
   std::vector<std::string> targets_;
   std::vector<FaultScore> scores_;
+  struct Ambiguity {                            // per fault, while it is active
+    bool alarmed = false;                       // an alarm was raised
+    std::optional<std::int64_t> open_since_ns;  // open stretch without its target isolated
+  };
+  std::vector<Ambiguity> ambiguity_;
   std::vector<std::int64_t> false_alarms_;
   bool previous_alarm_ = false;
   std::optional<std::int64_t> previous_t_ns_;  // the diagnoser's step: a stretch's last step lasts one
