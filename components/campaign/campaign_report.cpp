@@ -186,7 +186,7 @@ Report build_report(const Database& db) {
       }
       if (row.detected || row.isolation_delay_s) {
         c.ambiguities_s.push_back(row.longest_ambiguity_s);
-        c.correct_shares.push_back(row.correct_isolation_share);
+        c.correct_share_sum += row.correct_isolation_share;
       }
     }
   }
@@ -246,10 +246,9 @@ std::string report_markdown(const Report& r, bool with_figures) {
     for (const std::string& d : r.diagnosers) {
       const Cell& cell = r.cell(c, d);
       if (cell.faults == 0 || !cell.isolable) continue;
-      double share = 0.0;
-      for (double v : cell.correct_shares) share += v;
+      const std::size_t n = cell.ambiguities_s.size();
       const std::string share_text =
-          cell.correct_shares.empty() ? "-" : fixed(100.0 * share / static_cast<double>(cell.correct_shares.size()), 0) + "%";
+          n == 0 ? "-" : fixed(100.0 * cell.correct_share_sum / static_cast<double>(n), 0) + "%";
       md << "| " << c << " | " << d << " | " << cell.ambiguities_s.size() << " | " << delays(cell.ambiguities_s)
          << " | " << share_text << " |\n";
     }

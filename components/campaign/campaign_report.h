@@ -22,10 +22,10 @@ struct Cell {
   std::vector<double> detection_delays_s;  ///< of the detected faults, ascending
   std::vector<double> isolation_delays_s;  ///< of the correct isolations, ascending
   /// Of the isolable faults the scheme raised an alarm for: the longest stretch without the
-  /// right target isolated (README "Scoring"), ascending, and the shares of the faulted time
-  /// isolated right.
+  /// right target isolated (README "Scoring"), ascending, and the sum of their shares of the
+  /// faulted time isolated right (the mean is over ambiguities_s.size()).
   std::vector<double> ambiguities_s;
-  std::vector<double> correct_shares;
+  double correct_share_sum = 0.0;
   int false_alarms = 0;          ///< in the class's runs
   double fault_free_s = 0.0;
   double alarm_s = 0.0;          ///< of the fault-free time, in alarm
