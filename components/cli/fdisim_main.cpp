@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
   std::string plot_dir;
   CLI::App* plot = cli::add_plot_command(app, plot_dir);
 
-  std::string bench_scenario = default_scenario_path();
+  std::string bench_scenario;  // empty: default_scenario_path(), looked up only for bench
   int repeat = 5;
   CLI::App* bench = app.add_subcommand("bench", "Print steps per second and real-time factor of a scenario in one process");
   bench->add_option("scenario", bench_scenario, "Scenario file (default: the default scenario)");
@@ -233,6 +233,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return run_command(scenario_path, out, force, quiet, plots);
     if (*plot) return cli::run_plot_command(plot_dir, false);
+    if (*bench && bench_scenario.empty()) bench_scenario = default_scenario_path();
     if (*bench && modes) return cli::bench_modes(bench_scenario, repeat == 5 ? 3 : repeat, window);
     if (*bench) return bench_command(bench_scenario, repeat);
     if (*campaign) return cli::run_campaign_command(campaign_options);
