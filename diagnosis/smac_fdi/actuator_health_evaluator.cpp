@@ -39,6 +39,8 @@ ActuatorHealthEvaluator::ActuatorHealthEvaluator(Params params) : params_(std::m
     lp3_.emplace_back(c.f3_hz > 0.0 ? c.f3_hz : params_.f3_hz, params_.dt_s,
                       c.f3_hz > 0.0 ? "ActuatorHealthEvaluator.channels.f3_hz"
                                     : "ActuatorHealthEvaluator.f3_hz");
+    lp3_cos_.push_back(lp3_.back());
+    coherent_ = coherent_ || c.detector == Detector::coherent;
   }
   history_.assign(kMaxLambda + 1, plant::SurfaceVector::Zero(n_));
   mean_ = plant::SurfaceVector::Zero(n_);
@@ -47,10 +49,14 @@ ActuatorHealthEvaluator::ActuatorHealthEvaluator(Params params) : params_(std::m
 ActuatorHealthEvaluator::Output ActuatorHealthEvaluator::step(const Input& in) {
   Output out;
   out.lambda_rad = plant::SurfaceVector::Zero(n_);
+  const bool references_ok = !coherent_ || (in.reference_sin.size() == n_ &&
+                                             in.reference_cos.size() == n_ &&
+                                             in.reference_sin.allFinite() &&
+                                             in.reference_cos.allFinite());
   const bool ok = in.command_rad.size() == n_ && in.excitation_rad.size() == n_ &&
-                  in.command_rad.allFinite() && in.excitation_rad.allFinite();
+                  in.command_rad.allFinite() && in.excitation_rad.allFinite() && references_ok;
   if (!ok) {  // hold on bad data
-    for (int i = 0; i < n_; ++i) out.lambda_rad[i] = lp3_[static_cast<std::size_t>(i)].value();
+    for (int i = 0; i < n_; ++i) out.lambda_rad[i] = lambda_of(i);
     return out;
   }
   head_ = (head_ + 1) % (kMaxLambda + 1);
@@ -64,11 +70,26 @@ ActuatorHealthEvaluator::Output ActuatorHealthEvaluator::step(const Input& in) {
     mean_[i] = lp1_[si].step(watched);
     const int slot = (head_ - c.lambda_steps + 2 * (kMaxLambda + 1)) % (kMaxLambda + 1);
     const double delayed = history_[static_cast<std::size_t>(slot)][i];
-    // SMAC-FDI Eq. (17).
-    out.lambda_rad[i] = lp3_[si].step(std::abs(delayed + (watched - mean_[i])));
+    const double x = delayed + (watched - mean_[i]);
+    if (c.detector == Detector::rectified) {
+      out.lambda_rad[i] = lp3_[si].step(std::abs(x));  // SMAC-FDI Eq. (17)
+    } else {
+      lp3_[si].step(x * in.reference_sin[i]);
+      lp3_cos_[si].step(x * in.reference_cos[i]);
+      out.lambda_rad[i] = lambda_of(i);
+    }
   }
   seeded_ = true;
   return out;
+}
+
+double ActuatorHealthEvaluator::lambda_of(int i) const {
+  const auto si = static_cast<std::size_t>(i);
+  if (params_.channels[si].detector == Detector::rectified) return lp3_[si].value();
+  // x = a sin(phase + phi) gives LP(x sin) -> (a/2) cos phi, LP(x cos) -> (a/2) sin phi:
+  // a = 2 |(LP(x sin), LP(x cos))|, reported as Eq. (17)'s mean |a sin| = 2a/pi.
+  constexpr double kTwoOverPi = 2.0 / 3.14159265358979323846;
+  return kTwoOverPi * 2.0 * std::hypot(lp3_[si].value(), lp3_cos_[si].value());
 }
 
 }  // namespace fdisim::diagnosis::smac_fdi

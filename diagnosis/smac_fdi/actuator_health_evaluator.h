@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "diagnosis/smac_fdi/low_pass.h"
@@ -16,14 +17,30 @@ namespace fdisim::diagnosis::smac_fdi {
 /// group-equivalent choice (smac_fdi_setup.h) adds the other surfaces of i's group, each
 /// weighted by its effectiveness relative to i's, because this project's autopilot spreads its
 /// reaction to the excitation over the whole group (see docs in the README of this folder).
+///
+/// Option per channel (not in the paper): the `coherent` detector. Eq. (17) rectifies its
+/// argument, so every bit of noise in the watched command adds to Lambda; a loop whose command
+/// is noisy (a stiff yaw loop: README, SMAC-FDI) lifts a healthy surface's Lambda to a stuck
+/// one's. The coherent detector keeps only the argument's component at the excitation's own
+/// frequency and phase (synchronous demodulation against the excitation's unit phasor,
+/// Input::reference_sin/cos, each product smoothed by f_i3), and reports it on Eq. (17)'s
+/// scale: Lambda = (2/pi) x its amplitude, the mean of |a sin| for a sinusoid of amplitude a
+/// (a stuck surface still reads 2A/pi, Eq. 20). Noise then enters only through the f_i3 band
+/// around omega. An unexcited channel's references are 0: its Lambda decays to 0.
 class ActuatorHealthEvaluator {
  public:
   static constexpr int kMaxLambda = 100;  ///< steps of excitation history kept
+
+  enum class Detector : std::uint8_t {
+    rectified,  ///< Eq. (17): LP_i3(|x|) (the paper)
+    coherent,   ///< (2/pi) 2 |LP_i3(x e^{-j phase})| (option)
+  };
 
   struct Channel {
     int lambda_steps = 1;             ///< lambda, 1..kMaxLambda (found experimentally)
     plant::SurfaceVector weights;     ///< w_i, one per surface; empty means e_i (the paper)
     double f3_hz = 0.0;  ///< this channel's f_i3 [Hz], >= 0; 0: Params::f3_hz
+    Detector detector = Detector::rectified;
   };
 
   struct Params {
@@ -36,6 +53,10 @@ class ActuatorHealthEvaluator {
   struct Input {
     plant::SurfaceVector command_rad;     ///< delta_c, flight-controller commands [rad]
     plant::SurfaceVector excitation_rad;  ///< delta_s(k) per surface (0 if not excited) [rad]
+    /// sin and cos of each surface's excitation phase omega t at step k (0 if not excited);
+    /// read only by coherent channels (may be empty when there is none).
+    plant::SurfaceVector reference_sin;
+    plant::SurfaceVector reference_cos;
   };
 
   struct Output {
@@ -50,14 +71,18 @@ class ActuatorHealthEvaluator {
   int surface_count() const { return n_; }
   /// cbar_i, the tracked mean of each watched signal [rad].
   const plant::SurfaceVector& mean_rad() const { return mean_; }
+  /// Channel i's Lambda as of its last step [rad].
+  double lambda_of(int i) const;
 
  private:
   Params params_;
   int n_ = 0;
   std::vector<LowPass> lp1_, lp3_;
+  std::vector<LowPass> lp3_cos_;  ///< coherent channels: lp3_ smooths the sin product
   std::vector<plant::SurfaceVector> history_;  ///< ring of delta_s, kMaxLambda + 1 deep
   int head_ = 0;                               ///< slot of delta_s(k)
   bool seeded_ = false;
+  bool coherent_ = false;  ///< some channel is coherent: the references are required
   plant::SurfaceVector mean_;
 };
 

@@ -39,7 +39,8 @@ ExcitationGenerator::Output ExcitationGenerator::step(const Input& in) {
   if (surface_ >= 0) {
     // SMAC-FDI Eq. (14); t from an integer step count.
     const double t_s = static_cast<double>(n_) * params_.dt_s;
-    out.excitation_rad = params_.amplitude_rad * std::sin(omega_of(surface_) * t_s);
+    out.phase_rad = omega_of(surface_) * t_s;
+    out.excitation_rad = params_.amplitude_rad * std::sin(out.phase_rad);
     ++n_;
   }
   return out;

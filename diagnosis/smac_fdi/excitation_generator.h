@@ -28,6 +28,7 @@ class ExcitationGenerator {
   struct Output {
     int surface = -1;            ///< surface excited, -1 none
     double excitation_rad = 0.0;  ///< delta_s to add to that surface's command [rad]
+    double phase_rad = 0.0;       ///< omega t of delta_s [rad] (the coherent AHE's reference)
   };
 
   explicit ExcitationGenerator(const Params& params);  // validates

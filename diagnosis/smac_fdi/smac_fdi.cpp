@@ -83,8 +83,15 @@ SmacFdi::Output SmacFdi::step(const Input& in) {
   out.excitation_rad = plant::SurfaceVector::Zero(n_);
   if (esg.surface >= 0) out.excitation_rad[esg.surface] = esg.excitation_rad;
 
-  // AHE (Sec. 3.4), Eq. (17).
-  const ActuatorHealthEvaluator::Output ahe = health_.step({in.command_rad, out.excitation_rad});
+  // AHE (Sec. 3.4), Eq. (17); the references for its coherent option.
+  ActuatorHealthEvaluator::Input ahe_in{in.command_rad, out.excitation_rad,
+                                       plant::SurfaceVector::Zero(n_),
+                                       plant::SurfaceVector::Zero(n_)};
+  if (esg.surface >= 0) {
+    ahe_in.reference_sin[esg.surface] = std::sin(esg.phase_rad);
+    ahe_in.reference_cos[esg.surface] = std::cos(esg.phase_rad);
+  }
+  const ActuatorHealthEvaluator::Output ahe = health_.step(ahe_in);
 
   // Residual generator (Sec. 3.1) with what the actuators are sent: delta_c + delta_s.
   ResidualGenerator::Input rg_in;

@@ -53,6 +53,7 @@ SmacFdi::Params smac_fdi_params(const plant::AircraftParams& aircraft,
     }
     c.weights *= g.signal_gain;
     c.f3_hz = g.f3_hz;
+    c.detector = g.ahe_detector;
     p.health.channels.push_back(c);
     p.isolator.surfaces.push_back({axis, g.lambda_threshold_rad, g.test_s});
     if (g.excitation_frequency_hz > 0.0) {

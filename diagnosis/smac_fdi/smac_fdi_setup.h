@@ -34,6 +34,9 @@ struct GroupTuning {
   double excitation_frequency_hz = 0.0;
   double f3_hz = 0.0;
   double test_s = 0.0;
+  /// Option: the AHE's detector for the group (actuator_health_evaluator.h): Eq. (17)'s
+  /// rectifier (the paper) or the coherent one, for a loop whose command is noisy.
+  ActuatorHealthEvaluator::Detector ahe_detector = ActuatorHealthEvaluator::Detector::rectified;
 };
 
 /// Tuning that depends on the flight controller, per surface group. The defaults are measured

@@ -30,6 +30,12 @@ sf::GroupTuning read_group(MapReader& params, const std::string& key, sf::GroupT
       m->optional<double>("excitation_frequency_hz", g.excitation_frequency_hz, at_least(0));
   g.f3_hz = m->optional<double>("ahe_f3_hz", g.f3_hz, at_least(0));
   g.test_s = m->optional<double>("test_s", g.test_s, at_least(0));
+  using Detector = sf::ActuatorHealthEvaluator::Detector;
+  const bool coherent = g.ahe_detector == Detector::coherent;
+  g.ahe_detector = m->choice("ahe_detector", {"rectified", "coherent"},
+                             coherent ? "coherent" : "rectified") == "coherent"
+                       ? Detector::coherent
+                       : Detector::rectified;
   m->finish();
   return g;
 }

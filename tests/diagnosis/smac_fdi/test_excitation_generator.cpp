@@ -15,6 +15,9 @@ SCENARIO("The ESG gives A sin(omega t) on the selected surface (Eq. 14, Remark 2
     const auto o = esg.step({2});
     CHECK(o.surface == 2);
     CHECK(o.excitation_rad == Approx(A * std::sin(2.0 * 3.14159265358979323846 * n * 0.02)).margin(1e-15));
+    // The phase the coherent AHE demodulates with is the one delta_s was made from.
+    CHECK(o.phase_rad == Approx(2.0 * 3.14159265358979323846 * n * 0.02).margin(1e-15));
+    CHECK(o.excitation_rad == A * std::sin(o.phase_rad));
   }
   WHEN("another surface is selected, its excitation starts at zero phase") {
     const auto o = esg.step({4});

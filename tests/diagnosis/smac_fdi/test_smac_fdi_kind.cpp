@@ -120,6 +120,17 @@ TEST_CASE("smac_fdi kind: a group's own excitation frequency, f_i3 and test_s (o
                   config::ConfigError);  // the lock-in takes one frequency
 }
 
+TEST_CASE("smac_fdi kind: a group's AHE detector (option), rectified by default") {
+  using Detector = diagnosis::smac_fdi::ActuatorHealthEvaluator::Detector;
+  Paper p;
+  auto d = p.make("{rudder: {ahe_detector: coherent}}");
+  const auto& g = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*d).fdi().params();
+  CHECK(g.health.channels[4].detector == Detector::coherent);
+  for (int i = 0; i < 4; ++i) CHECK(g.health.channels[static_cast<std::size_t>(i)].detector == Detector::rectified);
+  CHECK_THROWS_WITH(p.make("{rudder: {ahe_detector: lockin}}"),
+                    Catch::Contains("ahe_detector") && Catch::Contains("coherent"));
+}
+
 TEST_CASE("smac_fdi adapter: trim commands before the autopilot's first, verdict and signals") {
   Paper p;
   auto d = p.make("{}");
