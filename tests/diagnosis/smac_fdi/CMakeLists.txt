@@ -53,3 +53,14 @@ target_compile_definitions(smac_fdi_yaw_probe PRIVATE FDISIM_SOURCE_DIR="${PROJE
 add_executable(smac_fdi_yaw_response smac_fdi_yaw_response.cpp)
 target_link_libraries(smac_fdi_yaw_response PRIVATE ${SMAC_LIBS} fdisim_options)
 target_compile_definitions(smac_fdi_yaw_response PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Every surface's health test in turn, healthy or with one stuck (the false-declaration rate).
+add_executable(smac_fdi_forced_tests smac_fdi_forced_tests.cpp)
+target_link_libraries(smac_fdi_forced_tests PRIVATE fdisim_harness fdisim_options)
+target_compile_definitions(smac_fdi_forced_tests PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The tools' loop against the embedded run of smac-fdi-paper, sample for sample.
+fdisim_add_test(test_smac_loop_matches_run
+  SOURCES test_smac_loop_matches_run.cpp
+  LIBS fdisim_harness ${SMAC_LIBS}
+  LABELS e2e)

@@ -24,7 +24,7 @@ int main() {
     diagnosis::smac_fdi::SmacFdi::Input in;
     in.gyro_B_radps = loop.readings().gyro_B_radps;
     in.air = {loop.readings().airspeed_mps, loop.readings().alpha_rad, loop.readings().beta_rad};
-    in.command_rad = loop.command().command_rad;
+    in.command_rad = loop.fdi_command();
     in.accel_B_mps2 = loop.readings().accel_B_mps2;
     inputs.push_back(in);
   }

@@ -13,12 +13,13 @@
 //
 //   cmake --build build --target smac_fdi_lambda
 //   build/tests/diagnosis/smac_fdi/smac_fdi_lambda [seeds] [f_i3_hz] [search_gain 0|1|2] ['{gains}']
-//       [gain_min (1)] [excitation_frequency_hz (1)] [surface (-1 = all)]
+//       [gain_min (1)] [excitation_frequency_hz (1)] [surface (-1 = all)] [rectified|coherent]
 // ('{gains}': the autopilot's, as a scenario's components.autopilot.gains map; the frequency is
 // the excitation's, e.g. a group's own excitation_frequency_hz)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -33,13 +34,15 @@ using diagnosis::smac_fdi::ActuatorHealthEvaluator;
 using diagnosis::smac_fdi::AheSignal;
 
 struct Record {
-  std::vector<plant::SurfaceVector> command, excitation;
+  std::vector<plant::SurfaceVector> command, excitation, reference_sin, reference_cos;
   std::vector<double> t_s;
 };
 
 control::AutopilotGains g_gains;  // the loop's gains (argv[4]); defaults: autopilot.h
 double g_gain_min = 1.0;          // the gain search's lower end (argv[5]; steps 0.05 below 1)
 double g_frequency_hz = 1.0;      // the excitation's frequency (argv[6]; Remark 2: 1 Hz)
+// The AHE's detector (argv[8]): Eq. (17)'s rectifier or the coherent option.
+ActuatorHealthEvaluator::Detector g_detector = ActuatorHealthEvaluator::Detector::rectified;
 
 Record fly(int surface, bool stuck, std::uint64_t seed) {
   testing::SmacLoopSetup setup;
@@ -55,9 +58,17 @@ Record fly(int surface, bool stuck, std::uint64_t seed) {
     loop.step(&ex);
     if (!loop.fdi_stepped()) continue;
     // As SmacFdi does: delta_s(k) is computed at the diagnoser step, sent from the next step.
-    ex[surface] = loop.t_s() >= 20.0 ? A * std::sin(w * static_cast<double>(n++) * 0.02) : 0.0;
-    r.command.push_back(loop.command().command_rad);
+    plant::SurfaceVector s = plant::SurfaceVector::Zero(5), c = s;
+    if (loop.t_s() >= 20.0) {
+      const double phase = w * static_cast<double>(n++) * 0.02;
+      ex[surface] = A * std::sin(phase);
+      s[surface] = std::sin(phase);
+      c[surface] = std::cos(phase);
+    }
+    r.command.push_back(loop.fdi_command());
     r.excitation.push_back(ex);
+    r.reference_sin.push_back(s);
+    r.reference_cos.push_back(c);
     r.t_s.push_back(loop.t_s());
   }
   return r;
@@ -73,16 +84,24 @@ LambdaStats evaluate(const Record& r, int surface, int lambda, AheSignal signal,
                      double gain = 1.0) {
   diagnosis::smac_fdi::ControllerTuning tuning;
   tuning.signal = signal;
+  // `gain` is the channel's whole signal gain (GroupTuning::signal_gain), not a factor on the
+  // default tuning's (the rudder's 2.5): what the tool prints is what a scenario sets. Until
+  // 2026-12-14 it was a factor, and the rudder gains of smac-fdi-paper-yaw(-stiff) were
+  // copied as if whole: those scenarios flew 1/2.5 of the gain their tuning had measured.
+  tuning.aileron.signal_gain = tuning.elevator.signal_gain = tuning.rudder.signal_gain = 1.0;
   auto p = diagnosis::smac_fdi::smac_fdi_params(testing::smac_aircraft(), tuning).health;
   p.f3_hz = g_f3_hz;
   auto& ch = p.channels[static_cast<std::size_t>(surface)];
   ch.lambda_steps = lambda;
   ch.weights *= gain;
+  ch.detector = g_detector;
   ActuatorHealthEvaluator ahe(p);
   LambdaStats s;
   int count = 0;
   for (std::size_t j = 0; j < r.t_s.size(); ++j) {
-    const double L = ahe.step({r.command[j], r.excitation[j]}).lambda_rad[surface];
+    const double L = ahe.step({r.command[j], r.excitation[j], r.reference_sin[j],
+                               r.reference_cos[j]})
+                         .lambda_rad[surface];
     if (r.t_s[j] >= 20.6 && r.t_s[j] < 24.0) s.early_max = std::max(s.early_max, L);
     if (r.t_s[j] < 24.0) continue;
     s.mean += L;
@@ -111,11 +130,16 @@ int main(int argc, char** argv) {
   if (argc > 5) g_gain_min = std::atof(argv[5]);
   if (argc > 6) g_frequency_hz = std::atof(argv[6]);
   const int only = argc > 7 ? std::atoi(argv[7]) : -1;
+  if (argc > 8 && std::string(argv[8]) == "coherent") {
+    g_detector = ActuatorHealthEvaluator::Detector::coherent;
+  }
   const char* names[] = {"aileron1", "aileron2", "elevator1", "elevator2", "rudder"};
   for (AheSignal signal : {AheSignal::own_command, AheSignal::group_equivalent}) {
-    std::printf("\nAHE signal: %s (A = 2 deg, %.2f Hz, f_i3 %.2f Hz; Lambda over [24, 60] s, "
-                "early = max over [20.6, 24) s; %d seed(s))\n",
+    std::printf("\nAHE signal: %s, %s detector (A = 2 deg, %.2f Hz, f_i3 %.2f Hz; Lambda over "
+                "[24, 60] s, early = max over [20.6, 24) s; %d seed(s))\n",
                 signal == AheSignal::own_command ? "own command (paper)" : "group equivalent",
+                g_detector == ActuatorHealthEvaluator::Detector::coherent ? "coherent"
+                                                                          : "rectified (Eq. 17)",
                 g_frequency_hz, g_f3_hz, seeds);
     std::printf("%-10s %6s %5s | healthy mean  max   early | failed mean  min   | midpoint\n",
                 "surface", "lambda", "gain");

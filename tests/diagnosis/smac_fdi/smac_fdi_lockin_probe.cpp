@@ -64,7 +64,7 @@ std::vector<Sample> fly(int surface, Case c, std::uint64_t seed, bool wind) {
   std::int64_t n = 0;
   Eigen::Vector3d prev_gyro = loop.readings().gyro_B_radps;
   sf::AirInput prev_air = loop.fdi().residual_generator().state().air_filtered;
-  plant::SurfaceVector prev_u = loop.command().command_rad;
+  plant::SurfaceVector prev_u = loop.fdi_command();
   for (std::int64_t k = 1; k <= 60 * 200; ++k) {
     loop.step(&ex);
     if (!loop.fdi_stepped()) continue;
@@ -77,13 +77,13 @@ std::vector<Sample> fly(int surface, Case c, std::uint64_t seed, bool wind) {
                                    kAxis[surface], partners, prev_gyro, prev_air, prev_u, gyro);
     // As SmacFdi does: delta_s(k) is computed at the diagnoser step, sent from the next step.
     ex[surface] = loop.t_s() >= 20.0 ? kA * std::sin(kW * static_cast<double>(n++) * 0.02) : 0.0;
-    s.command = loop.command().command_rad;
+    s.command = loop.fdi_command();
     s.excitation = ex;
     s.gyro_axis = gyro[kAxis[surface]];
     out.push_back(s);
     prev_gyro = gyro;
     prev_air = loop.fdi().residual_generator().state().air_filtered;
-    prev_u = loop.command().command_rad + ex;
+    prev_u = loop.fdi_command() + ex;
   }
   return out;
 }

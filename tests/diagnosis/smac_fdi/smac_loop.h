@@ -3,9 +3,12 @@
 
 // The SMAC-FDI closed loop without middleware: AircraftPlant -> SensorSuite -> Autopilot at the
 // base rate (200 Hz), SmacFdi every `fdi_divider`-th step on the same sensor sample and the
-// autopilot's command of that step. Its excitation is added to the commands the plant receives
-// from the next step on (the plant takes the commands of step k-1, as from the autopilot) and
-// held until the diagnoser's next step. Built like components/block_params.cpp does.
+// autopilot's command of the step before (the framework's previous-step `actuator_commands`
+// edge). Its excitation is added to the commands the plant receives from the next step on (the
+// plant takes the commands of step k-1, as from the autopilot) and held until the diagnoser's
+// next step. Built like components/block_params.cpp does, with the same seeds: with the default
+// setup it flies the embedded run of the same scenario bit for bit (test_smac_loop_matches_run),
+// so what the tools tune on it carries over to the scenarios.
 
 #include <cstdint>
 #include <functional>
@@ -42,6 +45,11 @@ struct SmacLoopSetup {
   std::optional<plant::WindParams> wind;
   /// The autopilot's gains (a scenario's `components.autopilot.gains`); defaults: autopilot.h.
   control::AutopilotGains autopilot_gains;
+  /// The diagnoser sees the autopilot's command of the previous base step, as in the framework.
+  /// false: the same step's, as the phase 1-5 tool measurements in the READMEs were made (one
+  /// base step fresher than any scenario: the rudder's 2 Hz tuning of phase 5 did not carry
+  /// over to the harness because of it).
+  bool previous_step_command = true;
   /// Applied last to the diagnoser's parameters (experiments).
   std::function<void(diagnosis::smac_fdi::SmacFdi::Params&)> adjust;
 };
@@ -110,6 +118,9 @@ class SmacLoop {
   const plant::AircraftPlant::Output& truth() const { return *truth_; }
   const plant::SensorReadings& readings() const { return readings_; }
   const control::Autopilot::Output& command() const { return command_; }
+  /// The command the diagnoser was given at its last step (previous_step_command: the
+  /// autopilot's of the base step before): what an offline AHE or model must pair with.
+  const plant::SurfaceVector& fdi_command() const { return fdi_command_; }
   const diagnosis::smac_fdi::SmacFdi& fdi() const { return fdi_; }
   const diagnosis::smac_fdi::SmacFdi::Output& fdi_out() const { return fdi_.last(); }
   const plant::AircraftParams& aircraft() const { return aircraft_; }
@@ -124,12 +135,15 @@ class SmacLoop {
     y.altitude_m = readings_.altitude_m;
     y.beta_rad = readings_.beta_rad;
     y.accel_B_mps2 = readings_.accel_B_mps2;
+    // The framework's diagnoser, at step 0, has no command yet and takes the trim's.
+    const plant::SurfaceVector previous = k_ == 0 ? trim_.deflection_rad : command_.command_rad;
     command_ = autopilot_.step(y);
     if (k_ % setup_.fdi_divider == 0) {
       diagnosis::smac_fdi::SmacFdi::Input d;
       d.gyro_B_radps = readings_.gyro_B_radps;
       d.air = {readings_.airspeed_mps, readings_.alpha_rad, readings_.beta_rad};
-      d.command_rad = command_.command_rad;
+      fdi_command_ = setup_.previous_step_command ? previous : command_.command_rad;
+      d.command_rad = fdi_command_;
       d.accel_B_mps2 = readings_.accel_B_mps2;  // the model's sideslip (beta_from_accel)
       excitation_ = fdi_.step(d).excitation_rad;
     }
@@ -179,6 +193,7 @@ class SmacLoop {
   plant::SensorReadings readings_;
   control::Autopilot::Output command_;
   plant::SurfaceVector excitation_;
+  plant::SurfaceVector fdi_command_;
   std::int64_t k_ = 0;
 };
 
