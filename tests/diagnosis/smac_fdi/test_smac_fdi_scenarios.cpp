@@ -29,43 +29,6 @@ harness::Result run(const std::string& stem) {
 
 }  // namespace
 
-SCENARIO("smac-fdi-paper: the five stuck surfaces of Sec. 4", "[e2e]") {
-  static const harness::Result r = run("smac-fdi-paper");  // once, not once per THEN
-  const record::FdiScorer& s = testing::scorer_of(r);
-  REQUIRE(s.scores().size() == 5);
-  CHECK(r.summary_json.find("\"smac\"") != std::string::npos);
-  THEN("there is no false alarm") { CHECK(s.false_alarm_times_ns().empty()); }
-  THEN("every fault's removal is seen within 2 s") {
-    for (std::size_t i = 0; i < 5; ++i) {
-      INFO(s.faults()[i].target);
-      CHECK(seconds(s.scores()[i].removal_delay_ns) < 2.0);
-    }
-  }
-  THEN("every fault is isolated as its own surface") {
-    for (std::size_t i = 0; i < 5; ++i) {
-      INFO(s.faults()[i].target);
-      CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
-    }
-  }
-  THEN("the aileron and elevator faults are detected within 1 s") {
-    for (std::size_t i : {0u, 1u, 3u, 4u}) {
-      INFO(s.faults()[i].target);
-      CHECK(seconds(s.scores()[i].detection_delay_ns) < 1.0);
-    }
-  }
-  THEN("the aileron and elevator faults are isolated within 4 s") {
-    for (std::size_t i : {0u, 1u, 3u, 4u}) {
-      INFO(s.faults()[i].target);
-      CHECK(seconds(s.scores()[i].isolation_delay_ns) < 4.0);
-    }
-  }
-  THEN("the -1 deg rudder fault is found within 10 s (paper 1 s / 4 s: not met)") {
-    // Measured 4.06 s detection, 4.98 s isolation (seeds 1-5: 3.3-4.5 s / 4.2-5.4 s): its
-    // residual is about 0.008 rad/s per degree of command/position gap (README, SMAC-FDI).
-    CHECK(seconds(s.scores()[2].isolation_delay_ns) < 10.0);
-  }
-}
-
 namespace {
 // Sec. 4's verdicts: every fault isolated as its own surface, its removal seen within 2 s.
 void check_isolated_right_and_removed(const record::FdiScorer& s) {
@@ -86,39 +49,40 @@ void check_paper_delays(const record::FdiScorer& s, std::initializer_list<std::s
 }
 }  // namespace
 
-SCENARIO("smac-fdi-paper-yaw: the stiffer yaw loop finds the rudder within about 1 s", "[e2e]") {
-  // The test bed's yaw option (a_y sideslip term, yaw damper x2; rudder health test re-tuned):
-  // seed 1 rudder 0.82 s / 1.74 s; seeds 1-10 detection 0.78-1.08 s, isolation 1.70-2.06 s,
-  // no false alarm, none misisolated; elevator2 at seed 3 6.06 s (README, SMAC-FDI, "The yaw
-  // loop"). Against smac-fdi-paper's 4.06 s / 4.98 s at seed 1.
-  static const harness::Result r = run("smac-fdi-paper-yaw");  // once, not once per THEN
+SCENARIO("smac-fdi-paper: the five stuck surfaces of Sec. 4, within the paper's figures",
+         "[e2e]") {
+  // The test bed's stiff yaw loop, the rudder's health test at 2 Hz with the coherent AHE
+  // detector (README, SMAC-FDI). Seed 1: rudder 0.50 s / 2.22 s. Seeds 1-50 (250 faults):
+  // detection <= 0.88 s, isolation <= 3.46 s (one elevator1 at 4.72 s, seed 28), removal
+  // <= 1.94 s (one rudder at 2.08 s, seed 43), no false alarm, none misisolated.
+  static const harness::Result r = run("smac-fdi-paper");  // once, not once per THEN
   const record::FdiScorer& s = testing::scorer_of(r);
   REQUIRE(s.scores().size() == 5);
-  THEN("there is no false alarm") { CHECK(s.false_alarm_times_ns().empty()); }
-  THEN("every fault is isolated as its own surface, its removal seen within 2 s") {
-    check_isolated_right_and_removed(s);
-  }
-  THEN("the rudder is detected within 1.5 s and isolated within 4 s") {
-    CHECK(seconds(s.scores()[2].detection_delay_ns) < 1.5);
-    CHECK(seconds(s.scores()[2].isolation_delay_ns) < 4.0);
-  }
-  THEN("the aileron and elevator faults keep within 1 s and 4 s") { check_paper_delays(s, {0, 1, 3, 4}); }
-}
-
-SCENARIO("smac-fdi-paper-yaw-stiff: the rudder excited at 2 Hz, detected within 1 s", "[e2e]") {
-  // The stiffest yaw loop of the trade-off (a_y term 0.03 at 0.05 s, yaw damper x5) with the
-  // rudder's health test at 2 Hz, f_i3 0.1 Hz, 3 s (the others at the paper's 1 Hz): seed 1
-  // rudder 0.50 s / 2.76 s; seeds 1-10 detection 0.50-0.78 s, isolation 2.76-3.18 s, no false
-  // alarm, none misisolated (README, SMAC-FDI, "The yaw loop").
-  static const harness::Result r = run("smac-fdi-paper-yaw-stiff");
-  const record::FdiScorer& s = testing::scorer_of(r);
-  REQUIRE(s.scores().size() == 5);
+  CHECK(r.summary_json.find("\"smac\"") != std::string::npos);
   THEN("there is no false alarm") { CHECK(s.false_alarm_times_ns().empty()); }
   THEN("every fault is isolated as its own surface, its removal seen within 2 s") {
     check_isolated_right_and_removed(s);
   }
   THEN("every fault, the rudder too, is detected within 1 s and isolated within 4 s") {
     check_paper_delays(s, {0, 1, 2, 3, 4});
+  }
+}
+
+SCENARIO("smac-fdi-paper-default-loop: the rudder is slow with the default autopilot", "[e2e]") {
+  // Measured 4.06 s detection, 4.98 s isolation at seed 1 (seeds 1-10: 3.30-5.88 s /
+  // 4.22-6.80 s): its residual is about 0.008 rad/s per degree of command/position gap, and
+  // this loop opens the gap slowly (README, SMAC-FDI, "Why the rudder is slow").
+  static const harness::Result r = run("smac-fdi-paper-default-loop");
+  const record::FdiScorer& s = testing::scorer_of(r);
+  REQUIRE(s.scores().size() == 5);
+  THEN("there is no false alarm") { CHECK(s.false_alarm_times_ns().empty()); }
+  THEN("every fault is isolated as its own surface, its removal seen within 2 s") {
+    check_isolated_right_and_removed(s);
+  }
+  THEN("the aileron and elevator faults keep within 1 s and 4 s") { check_paper_delays(s, {0, 1, 3, 4}); }
+  THEN("the -1 deg rudder fault is found within 10 s (paper 1 s / 4 s: not met)") {
+    CHECK(seconds(s.scores()[2].detection_delay_ns) > 1.0);  // what the stiff loop changes
+    CHECK(seconds(s.scores()[2].isolation_delay_ns) < 10.0);
   }
 }
 
