@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: MIT
-# SMAC-FDI (Ducard 2015) section 4 in wind: smac-fdi-paper.yaml (30 m/s, Table 1 noise, 50 Hz
-# diagnoser, torques x 0.75, the five stuck surfaces) with the turbulence below.
+# SMAC-FDI (Ducard 2015) section 4 in wind: smac-fdi-paper-default-loop.yaml (30 m/s, Table 1
+# noise, 50 Hz diagnoser, torques x 0.75, the five stuck surfaces, the default autopilot) with
+# the turbulence below. The wind scenarios keep the default loop: the stiff yaw loop of
+# smac-fdi-paper raises false alarms in turbulence (README "SMAC-FDI", "The yaw loop").
 # Test: tests/diagnosis/smac_fdi/test_smac_fdi_scenarios.cpp. README "SMAC-FDI".
 name: smac-fdi-wind
 aircraft: ../aircraft/smac-fdi.yaml

@@ -47,7 +47,8 @@ struct ControllerTuning {
   double f3_hz = 0.25;         ///< f_i3 of the AHE [Hz]
   double air_filter_hz = 0.5;  ///< ResidualGenerator::Params::air_filter_hz [Hz]
   /// The model's sideslip from the lateral accelerometer (ResidualGenerator::Params::
-  /// beta_from_accel), not the vane. Measured (smac-fdi-paper, fault-free, seed 1, 300 s):
+  /// beta_from_accel), not the vane. Measured (smac-fdi-paper-default-loop, fault-free, seed 1,
+  /// 300 s):
   /// Table 1's vane noise alone puts Gamma2 up to 0.021 rad/s and is the largest noise of r~;
   /// with the accelerometer the fault-free Gamma2 drops from mean 0.0145 / max 0.035 to
   /// 0.0125 / 0.021, and the paper's Gamma2,thresh 0.025 holds (seeds 1-5, no false alarm).

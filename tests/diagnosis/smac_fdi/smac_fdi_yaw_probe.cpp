@@ -10,7 +10,7 @@
 //    and max after 5 s, the rudder command's standard deviation.
 //   smac_fdi_yaw_probe STEM [first_seed] [seeds] ['{gains yaml}'] [faults|fault-free]
 //       ['{diagnoser params}' (replaces every diagnoser's params)]
-// e.g. smac_fdi_yaw_probe smac-fdi-paper 1 5 '{k_lateral_accel: 0.02}'
+// e.g. smac_fdi_yaw_probe smac-fdi-paper-default-loop 1 5 '{k_lateral_accel: 0.02}'
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
