@@ -71,6 +71,8 @@ class ActuatorHealthEvaluator {
   int surface_count() const { return n_; }
   /// cbar_i, the tracked mean of each watched signal [rad].
   const plant::SurfaceVector& mean_rad() const { return mean_; }
+  /// True when some channel is coherent (Input::reference_sin/cos are then required).
+  bool any_coherent() const { return coherent_; }
   /// Channel i's Lambda as of its last step [rad].
   double lambda_of(int i) const;
 

@@ -87,7 +87,7 @@ SmacFdi::Output SmacFdi::step(const Input& in) {
   ActuatorHealthEvaluator::Input ahe_in{in.command_rad, out.excitation_rad,
                                        plant::SurfaceVector::Zero(n_),
                                        plant::SurfaceVector::Zero(n_)};
-  if (esg.surface >= 0) {
+  if (esg.surface >= 0 && health_.any_coherent()) {
     ahe_in.reference_sin[esg.surface] = std::sin(esg.phase_rad);
     ahe_in.reference_cos[esg.surface] = std::cos(esg.phase_rad);
   }

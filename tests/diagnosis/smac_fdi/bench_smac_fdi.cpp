@@ -28,9 +28,17 @@ int main() {
     in.accel_B_mps2 = loop.readings().accel_B_mps2;
     inputs.push_back(in);
   }
-  for (const bool lock_in : {false, true}) {
+  // The paper's AHE; every channel's coherent detector (smac-fdi-paper uses it for the
+  // rudder: this is its upper bound); the lock-in health evaluation.
+  const char* variants[] = {"", " (ahe_detector: coherent)", " (health: lock_in)"};
+  for (int v = 0; v < 3; ++v) {
     auto params = loop.fdi().params();
-    params.use_lock_in = lock_in;
+    params.use_lock_in = v == 2;
+    if (v == 1) {
+      for (auto& c : params.health.channels) {
+        c.detector = diagnosis::smac_fdi::ActuatorHealthEvaluator::Detector::coherent;
+      }
+    }
     const std::size_t batch = 1000;
     std::vector<double> ns_per_step;
     double sink = 0.0;
@@ -48,7 +56,7 @@ int main() {
     std::sort(ns_per_step.begin(), ns_per_step.end());
     std::printf("SmacFdi::step%s: median %.1f ns per step (%zu batches of %zu steps; min %.1f, "
                 "max %.1f) [sink %g]\n",
-                lock_in ? " (health: lock_in)" : "", ns_per_step[ns_per_step.size() / 2],
+                variants[v], ns_per_step[ns_per_step.size() / 2],
                 ns_per_step.size(), batch, ns_per_step.front(), ns_per_step.back(), sink);
   }
   return 0;
