@@ -28,6 +28,10 @@ FaultDetector::FaultDetector(const Params& params) : params_(params) {
   if (!(params_.release_fraction > 0.0 && params_.release_fraction <= 1.0)) {
     throw std::invalid_argument("FaultDetector.release_fraction: expected in (0, 1]");
   }
+  if (!(params_.norm_average_s >= 0.0)) {
+    throw std::invalid_argument("FaultDetector.norm_average_s: expected >= 0 (0: no limit)");
+  }
+  average_steps_ = std::llround(params_.norm_average_s / params_.dt_s);
   if (!(params_.norm_learn_hz > 0.0) || !(params_.norm_clip > 0.0)) {
     throw std::invalid_argument("FaultDetector.norm_learn_hz, norm_clip: expected > 0");
   }
@@ -82,7 +86,10 @@ FaultDetector::Output FaultDetector::step(const Input& in) {
       (steps_ <= arm_steps_ || out.gamma2_radps < params_.norm_learn_below * threshold_radps_)) {
     const Eigen::Vector3d s = spread_radps();
     ++learned_;
-    const double w = std::max(learn_gain_, 1.0 / static_cast<double>(learned_));
+    // Plain average at first; with norm_average_s only over that start (see Params).
+    const bool plain = average_steps_ == 0 || steps_ <= average_steps_ || learned_ == 1;
+    const double w =
+        plain ? std::max(learn_gain_, 1.0 / static_cast<double>(learned_)) : learn_gain_;
     for (int i = 0; i < 3; ++i) {
       const double y = out.lp1_residual_radps[i];
       const double c = params_.norm_clip * s[i];

@@ -49,6 +49,15 @@ class FaultDetector {
     /// After arming, a sample is learned only while Gamma2 < this x threshold: a fault whose
     /// Gamma2 hovers under the threshold is not learned as the new normal [-], (0, 1]
     double norm_learn_below = 0.6;
+    /// How long the spread is a plain average (weight 1/n) [s], >= 0; 0 = until the forgetting
+    /// weight is the larger (1 / (2 pi norm_learn_hz dt) samples: 80 s at 0.002 Hz, 50 Hz).
+    /// Not in the paper. A fault that is not yet flagged and whose Gamma2 stays under
+    /// norm_learn_below x threshold is learned too; while the average is plain, its samples are
+    /// weighted as the fault-free ones before it, so a 30 s fault at 10 s makes up most of the
+    /// average and hides itself and the faults after it. With a value (e.g. the arming time)
+    /// the average is plain only over that start, then every sample moves s_i at the slow
+    /// forgetting rate, the rate at which the flight condition is assumed to change.
+    double norm_average_s = 0.0;
     /// Hysteresis (not in the paper): once raised, ThereIsaFault stays up until Gamma2 falls
     /// under this x threshold; 1 = the paper's single threshold. A Gamma2 that decays through
     /// the threshold after a fault's end then does not clear and re-raise it [-], (0, 1]
@@ -84,6 +93,7 @@ class FaultDetector {
   std::array<LowPass, 3> lp1b_;  ///< second stage (lp1_order 2)
   Eigen::Vector3d var_ = Eigen::Vector3d::Zero();  ///< s_i^2 (normalized) [(rad/s)^2]
   long long learned_ = 0;                           ///< samples in var_
+  long long average_steps_ = 0;  ///< steps of the plain average (norm_average_s), 0 = none
   double learn_gain_ = 0.0;
   LowPass lp2_;
   LowPass level_;

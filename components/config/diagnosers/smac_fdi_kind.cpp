@@ -75,6 +75,7 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
   const double norm_learn_hz = params.optional<double>("norm_learn_hz", 0.002, positive());
   const double norm_clip = params.optional<double>("norm_clip", 3.0, positive());
   const double norm_learn_below = params.optional<double>("norm_learn_below", 0.6, positive());
+  const double norm_average_s = params.optional<double>("norm_average_s", 0.0, at_least(0));
   const double norm_floor = params.optional<double>("norm_floor_radps", 0.004, positive());
   const double release_fraction =
       params.optional<double>("release_fraction", 1.0, in_range(0.0, 1.0));
@@ -124,6 +125,7 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
   p.detector.norm_learn_hz = norm_learn_hz;
   p.detector.norm_clip = norm_clip;
   p.detector.norm_learn_below = norm_learn_below;
+  p.detector.norm_average_s = norm_average_s;
   p.detector.release_fraction = release_fraction;
   p.detector.f2_hz = f2_hz;
   p.detector.arm_s = arm_s;

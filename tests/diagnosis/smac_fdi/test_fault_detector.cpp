@@ -188,3 +188,44 @@ SCENARIO("The normalised statistic: each axis in units of its own fault-free spr
   p.norm_learn_below = 0.0;
   CHECK_THROWS_WITH(FaultDetector(p), Catch::Contains("norm_learn_below"));
 }
+
+SCENARIO("norm_average_s: the spread is a plain average only over the start (option)") {
+  // A fault that stays under norm_learn_below x threshold is learned. Without the option the
+  // spread is a plain average for the first 1 / (2 pi f dt) samples (160 s at 0.001 Hz), and a
+  // fault then weighs as much as the fault-free flight before it.
+  auto run = [](double average_s) {
+    FaultDetector::Params p;
+    p.arm_s = 10.0;
+    p.normalized = true;
+    p.norm_threshold = 1e6;  // never flagged: every sample is learned
+    p.norm_average_s = average_s;
+    p.norm_learn_hz = 0.001;
+    FaultDetector det(p);
+    fdisim::plant::RandomStream rng(3);
+    const double sigma = 0.1;
+    for (int i = 0; i < 500; ++i) {  // 10 s fault-free
+      det.step({Eigen::Vector3d(sigma * rng.normal(), sigma * rng.normal(), sigma * rng.normal())});
+    }
+    const double before = det.spread_radps().x();
+    for (int i = 0; i < 1500; ++i) {  // 30 s of a roll residual 3x the fault-free one
+      det.step({Eigen::Vector3d(3.0 * sigma * rng.normal(), sigma * rng.normal(), sigma * rng.normal())});
+    }
+    return det.spread_radps().x() / before;
+  };
+  const double plain = run(0.0);
+  const double slow = run(10.0);
+  THEN("with it the 30 s that follow move s_p only at the forgetting rate") {
+    // Plain average: s^2 -> (500 + 9 x 1500) / 2000 s^2 (the clip at 3 s bounds it a little).
+    CHECK(plain > 2.0);
+    // Forgetting weight 1 - exp(-2 pi 0.001 0.02) over 1500 samples: 17 % of the way to the
+    // fault's (clipped) mean square.
+    CHECK(slow < 1.5);
+    CHECK(slow > 1.1);
+  }
+  THEN("0 is the default and a negative value is refused") {
+    CHECK(FaultDetector::Params{}.norm_average_s == 0.0);
+    FaultDetector::Params p;
+    p.norm_average_s = -1.0;
+    CHECK_THROWS_WITH(FaultDetector(p), Catch::Contains("norm_average_s"));
+  }
+}

@@ -86,6 +86,16 @@ TEST_CASE("smac_fdi kind: params are read strictly and validated") {
     CHECK_FALSE(vp.residual.beta_from_accel);
     CHECK(vp.detector.lp1_order == 2);
   }
+  {
+    auto v = p.make("{normalized: true, norm_average_s: 10, norm_learn_hz: 0.001}");
+    const auto& vp = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*v).fdi().params();
+    CHECK(vp.detector.norm_average_s == 10.0);
+    CHECK(vp.detector.norm_learn_hz == 0.001);
+    auto none = p.make("{}");
+    CHECK(dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*none)
+              .fdi().params().detector.norm_average_s == 0.0);  // default: the plain average
+  }
+  CHECK_THROWS_AS(p.make("{norm_average_s: -1}"), config::ConfigError);
   // Consistent only as a whole: a test shorter than its settle time is refused at load.
   CHECK_THROWS_AS(p.make("{test_s: 0.5, settle_s: 0.6}"), config::ConfigError);
   auto d = p.make(
