@@ -33,7 +33,8 @@ diagnosers:
   - name: smac_lockin
     kind: smac_fdi
     rate_hz: 50
-    # The lock-in health evaluation of smac-fdi-wind-lockin.yaml, side by side.
+    # The lock-in health evaluation of smac-fdi-wind-lockin.yaml, side by side (its params).
     params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10,
              health: lock_in, excitation_amplitude_deg: 6, excitation_frequency_hz: 2.5,
-             abort_s: 10, release_fraction: 0.8}
+             abort_s: 10, release_fraction: 0.8, air_filter_hz: 0, norm_learn_hz: 0.001,
+             norm_average_s: 10}

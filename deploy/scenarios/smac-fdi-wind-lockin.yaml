@@ -37,9 +37,18 @@ diagnosers:
     # release_fraction 0.8: the alarm, once raised, holds until Gamma2 < 0.8 x 6.5 (hysteresis,
     # phase 5). Without it Gamma2 hovering at 6.5 during the rudder fault made the alarm
     # chatter and re-cross just after the fault's end: false alarms at seeds 6 and 8.
+    # Phase 7 (diagnosis/smac_fdi/README.md): the normaliser learned the faults it missed. Its
+    # spread was a plain average for its first 80 s, so aileron1's undetected 30 s took s_p
+    # from 0.042 to 0.073 rad/s (seed 10) and hid aileron2 and the rudder after it:
+    # norm_average_s 10 keeps the plain average to the arming time, then s_i moves only at the
+    # forgetting rate, norm_learn_hz 0.001 (a 30 s fault moves s^2 17 % of the way to its own
+    # level, 31 % at 0.002). air_filter_hz 0: the 0.5 Hz prefilter delayed the gusts' sideslip
+    # that C_n,beta turns into yaw moment: yaw LP1 rms 0.010-0.013 -> 0.008-0.009 rad/s (seed 3),
+    # so the rudder's -0.03 rad/s stands out (beta comes from the accelerometer, not the vane).
     params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10,
              health: lock_in, excitation_amplitude_deg: 6, excitation_frequency_hz: 2.5,
-             abort_s: 10, release_fraction: 0.8}
+             abort_s: 10, release_fraction: 0.8, air_filter_hz: 0, norm_learn_hz: 0.001,
+             norm_average_s: 10}
 # Sec. 4's wind, as in smac-fdi-wind.yaml: W20 = 18.1 m/s (sigma_u = sigma_v = 2.5 m/s at 100 m).
 wind:
   dryden: {wind_speed_20ft_mps: 18.1}

@@ -121,13 +121,14 @@ SCENARIO("smac-fdi-wind-normalized: no false alarm, the first elevator found (se
   CHECK(seconds(s.scores()[3].isolation_delay_ns) < 4.0);
 }
 
-SCENARIO("smac-fdi-wind-lockin: no false alarm, no misisolation, four of five found (seed 1)",
+SCENARIO("smac-fdi-wind-lockin: no false alarm, no misisolation, all five found (seed 1)",
          "[e2e]") {
-  // The lock-in health evaluation (README, SMAC-FDI). Seed 1: aileron1 3.74 s, aileron2
-  // 17.14 s, elevator1 3.92 s, elevator2 9.36 s; the rudder is not detected (the normalised
-  // detector's limit). Seeds 1-10: 42 of the 43 detected faults isolated right, none wrong,
-  // no false alarm (with release_fraction 0.8; without it the alarm chattered at its threshold
-  // after the rudder fault at seeds 6 and 8).
+  // The lock-in health evaluation (README, SMAC-FDI) with phase 7's detector (the spread a
+  // plain average only over the arming time, learned at 0.001 Hz; no air-data prefilter).
+  // Seed 1: aileron1 3.28 s, aileron2 19.72 s, rudder 11.80 s, elevator1 4.60 s, elevator2
+  // 9.30 s (phase 5: the rudder not detected). Seeds 1-10: 49 detected, 47 isolated right,
+  // none wrong, no false alarm; held-out seeds 11-20: 49 right, none wrong, 2 false alarms
+  // (diagnosis/smac_fdi/README.md, Phase 7).
   static const harness::Result r = run("smac-fdi-wind-lockin");  // once, not once per THEN
   const record::FdiScorer& s = testing::scorer_of(r);
   REQUIRE(s.scores().size() == 5);
@@ -140,8 +141,8 @@ SCENARIO("smac-fdi-wind-lockin: no false alarm, no misisolation, four of five fo
       }
     }
   }
-  THEN("the aileron and elevator faults are isolated right within 20 s") {
-    for (std::size_t i : {0u, 1u, 3u, 4u}) {
+  THEN("every fault is isolated right within 20 s") {
+    for (std::size_t i : {0u, 1u, 2u, 3u, 4u}) {
       INFO(s.faults()[i].target);
       CHECK(s.scores()[i].isolated_as == s.faults()[i].target);
       CHECK(seconds(s.scores()[i].isolation_delay_ns) < 20.0);
