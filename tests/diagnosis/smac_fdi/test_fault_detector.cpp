@@ -203,13 +203,17 @@ SCENARIO("norm_average_s: the spread is a plain average only over the start (opt
     FaultDetector det(p);
     fdisim::plant::RandomStream rng(3);
     const double sigma = 0.1;
-    for (int i = 0; i < 500; ++i) {  // 10 s fault-free
-      det.step({Eigen::Vector3d(sigma * rng.normal(), sigma * rng.normal(), sigma * rng.normal())});
-    }
+    auto residual = [&](double roll_factor) {
+      // One draw per statement: the order of the draws must not depend on the compiler.
+      const double p_radps = roll_factor * sigma * rng.normal();
+      const double q_radps = sigma * rng.normal();
+      const double r_radps = sigma * rng.normal();
+      return Eigen::Vector3d(p_radps, q_radps, r_radps);
+    };
+    for (int i = 0; i < 500; ++i) det.step({residual(1.0)});  // 10 s fault-free
     const double before = det.spread_radps().x();
-    for (int i = 0; i < 1500; ++i) {  // 30 s of a roll residual 3x the fault-free one
-      det.step({Eigen::Vector3d(3.0 * sigma * rng.normal(), sigma * rng.normal(), sigma * rng.normal())});
-    }
+    // 30 s of a roll residual 3x the fault-free one.
+    for (int i = 0; i < 1500; ++i) det.step({residual(3.0)});
     return det.spread_radps().x() / before;
   };
   const double plain = run(0.0);
