@@ -151,7 +151,10 @@ int main(int argc, char** argv) {
         const std::vector<Sample> rec = fly(s, c, static_cast<std::uint64_t>(seed), wind);
         sf::ActuatorHealthEvaluator ahe(fp.health);
         for (const Sample& x : rec) {
-          const double L = ahe.step({x.command, x.excitation}).lambda_rad[s];
+          // Eq. (17) channels only: no coherent references.
+          const double L =
+              ahe.step({x.command, x.excitation, plant::SurfaceVector(), plant::SurfaceVector()})
+                  .lambda_rad[s];
           if (x.t_s >= 21.0) {
             lam.add(L);
             above.add(L > thr ? 1.0 : 0.0);
