@@ -121,8 +121,9 @@ FaultIsolator::Output FaultIsolator::step(const Input& in) {
         break;
       }
       ++in_test_;
+      const bool may_declare = !params_.declare_needs_alarm || in.fault_detected;
       if (params_.use_verdict) {
-        if (in.verdict == LockInHealthEvaluator::Verdict::failed) {
+        if (in.verdict == LockInHealthEvaluator::Verdict::failed && may_declare) {
           mode_ = Mode::declared;
           recovered_ = 0;
           out.declared_now = true;
@@ -139,7 +140,7 @@ FaultIsolator::Output FaultIsolator::step(const Input& in) {
       } else {
         above_ = 0;
       }
-      if (above_ >= confirm_steps_) {
+      if (above_ >= confirm_steps_ && may_declare) {
         mode_ = Mode::declared;
         recovered_ = 0;
         out.declared_now = true;

@@ -31,6 +31,14 @@ namespace fdisim::diagnosis::smac_fdi {
 /// it at once (the verdict is already a confident decision), healthy passes it, undecided keeps
 /// testing up to `verdict_test_s` (then it passes, undecided: no declaration without
 /// evidence). A declared fault is also cleared by a healthy verdict held for `clear_s`.
+/// With `declare_needs_alarm` (option, not in the paper) a test declares its surface only at a
+/// step where ThereIsaFault is high: the isolation says "this surface is failed now", and the
+/// detector is the scheme's judge of "now". A failed verdict (or Lambda confirmed) while the
+/// alarm is low keeps the test going (up to its test time), and declares if the alarm returns
+/// and the evidence still holds. Why: the lock-in averages up to 20 periods, so its verdict can
+/// come from blocks taken during a fault that has already ended (README, phase 8). Measured in
+/// the wind scenarios it removes such a verdict but costs right isolations (the normalised
+/// alarm is low for much of a real fault): not adopted there.
 class FaultIsolator {
  public:
   enum class Mode : std::uint8_t { idle = 0, testing = 1, declared = 2 };
@@ -57,6 +65,7 @@ class FaultIsolator {
     double clear_ratio = 0.5;     ///< (0, 1]
     bool use_verdict = false;     ///< health from Input::verdict, not Lambda
     double verdict_test_s = 10.0;  ///< longest test with use_verdict [s], > 0
+    bool declare_needs_alarm = false;  ///< declare only while ThereIsaFault is high
   };
 
   struct Input {

@@ -95,6 +95,9 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
   const double test_s = params.optional<double>("test_s", iso_defaults.test_s, positive());
   const double abort_s = params.optional<double>("abort_s", iso_defaults.abort_s, at_least(0));
   const double clear_s = params.optional<double>("clear_s", iso_defaults.clear_s, at_least(0));
+  // Declare only while the alarm is high (option, phase 8; fault_isolator.h).
+  const bool declare_needs_alarm =
+      params.optional<bool>("declare_needs_alarm", iso_defaults.declare_needs_alarm);
   // Health evaluation: the paper's AHE Lambda (default) or the lock-in option (README).
   const bool lock_in = params.choice("health", {"lambda", "lock_in"}, "lambda") == "lock_in";
   sf::LockInHealthEvaluator::Params li;
@@ -138,6 +141,7 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
   p.isolator.test_s = test_s;
   p.isolator.abort_s = abort_s;
   p.isolator.clear_s = clear_s;
+  p.isolator.declare_needs_alarm = declare_needs_alarm;
   p.use_lock_in = lock_in;
   p.lock_in = li;
   p.isolator.verdict_test_s = lockin_test_s;

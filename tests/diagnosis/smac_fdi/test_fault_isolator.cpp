@@ -170,6 +170,73 @@ SCENARIO("The isolator on the lock-in verdict (use_verdict)") {
   }
 }
 
+SCENARIO("declare_needs_alarm (option): no declaration while ThereIsaFault is low") {
+  using Verdict = fdisim::diagnosis::smac_fdi::LockInHealthEvaluator::Verdict;
+  const Eigen::Vector3d lp1(0.05, 0.0, 0.0);  // the aileron group first
+  GIVEN("the lock-in verdict (use_verdict)") {
+    FaultIsolator::Params p = params();
+    p.use_verdict = true;
+    p.verdict_test_s = 2.0;  // 100 steps
+    p.abort_s = 4.0;         // 200 steps: the search outlives the alarm's drop
+    p.declare_needs_alarm = true;
+    FaultIsolator iso(p);
+    auto with = [&](Verdict v, bool detected) {
+      FaultIsolator::Input in = input(detected, lp1);
+      in.verdict = v;
+      return iso.step(in);
+    };
+    auto o = with(Verdict::undecided, true);
+    REQUIRE(o.surface_under_test == 0);
+    WHEN("the verdict turns failed after the alarm has dropped") {
+      for (int i = 0; i < 20; ++i) o = with(Verdict::undecided, false);
+      for (int i = 0; i < 30; ++i) {
+        o = with(Verdict::failed, false);
+        CHECK_FALSE(o.declared_now);
+      }
+      THEN("the surface stays under test, not isolated") {
+        CHECK(o.mode == Mode::testing);
+        CHECK(o.surface_under_test == 0);
+        CHECK(o.isolated_surface == -1);
+      }
+      AND_WHEN("the alarm returns and the verdict still says failed") {
+        o = with(Verdict::failed, true);
+        THEN("it is declared at that step") {
+          CHECK(o.declared_now);
+          CHECK(o.isolated_surface == 0);
+        }
+      }
+      AND_WHEN("the alarm stays low") {
+        for (int i = 0; i < 50; ++i) o = with(Verdict::failed, false);
+        THEN("the test ends after verdict_test_s undeclared and the next surface is tested") {
+          CHECK(o.surface_under_test == 1);
+          CHECK(o.isolated_surface == -1);
+        }
+      }
+    }
+    WHEN("the verdict is failed while the alarm is high") {
+      o = with(Verdict::failed, true);
+      THEN("it is declared at once, as without the option") { CHECK(o.declared_now); }
+    }
+  }
+  GIVEN("Lambda (the paper's AHE)") {
+    FaultIsolator::Params p = params();
+    p.abort_s = 4.0;
+    p.declare_needs_alarm = true;
+    FaultIsolator iso(p);
+    iso.step(input(true, lp1));
+    FaultIsolator::Output o;
+    for (int i = 0; i < 30; ++i) {  // Lambda of aileron1 high past settle + confirm (15 steps)
+      o = iso.step(input(false, lp1, 0));
+      CHECK_FALSE(o.declared_now);
+    }
+    o = iso.step(input(true, lp1, 0));
+    THEN("the confirmed Lambda declares only when the alarm is back") {
+      CHECK(o.declared_now);
+      CHECK(o.isolated_surface == 0);
+    }
+  }
+}
+
 SCENARIO("A surface's own test_s (option): the rudder tested longer than the others") {
   FaultIsolator::Params p = params();
   p.surfaces[4].test_s = 2.0;  // 100 steps; the others 1.0 s (50)

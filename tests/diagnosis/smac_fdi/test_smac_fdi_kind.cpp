@@ -198,6 +198,15 @@ TEST_CASE("smac_fdi kind: health lock_in, its keys and signals") {
   CHECK(fp.lock_in.settle_s == 0.3);
   CHECK(fp.lock_in.partner_ridge == 0.5);
   CHECK(fp.isolator.verdict_test_s == 8.0);
+  CHECK_FALSE(fp.isolator.declare_needs_alarm);  // default off
+  {
+    auto g = p.make("{health: lock_in, excitation_frequency_hz: 2.5, declare_needs_alarm: true}");
+    CHECK(dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser*>(g.get())
+              ->fdi()
+              .params()
+              .isolator.declare_needs_alarm);
+  }
+  CHECK_THROWS_AS(p.make("{declare_needs_alarm: 2}"), config::ConfigError);
   const auto s = d->signal_names();
   for (const char* n : {"lockin_missing_fraction", "lockin_sigma", "lockin_blocks",
                         "lockin_verdict", "lockin_failed_fraction"}) {
