@@ -34,6 +34,10 @@ diagnosers:
     kind: smac_fdi
     rate_hz: 50
     # The lock-in health evaluation of smac-fdi-wind-lockin.yaml, side by side (its params).
+    # A shadow: only the active diagnoser's (smac's) excitation reaches the plant, so this
+    # one's tests run unexcited (seed 17: the rudder read "stuck" at 249.40 s). Its false
+    # alarms with the lock-in active: smac_fdi_scenarios with its params as the last argument
+    # (diagnosis/smac_fdi/README.md, Phase 8).
     params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10,
              health: lock_in, excitation_amplitude_deg: 6, excitation_frequency_hz: 2.5,
              abort_s: 10, release_fraction: 0.8, air_filter_hz: 0, norm_learn_hz: 0.001,
