@@ -1,7 +1,10 @@
 # SPDX-License-Identifier: MIT
 # SMAC-FDI (Ducard 2015) fault-free for 600 s in the turbulence of smac-fdi-wind.yaml
 # (Dryden, W20 = 18.1 m/s: sigma_u = sigma_v = 2.5 m/s at 100 m, 3-sigma = 25 % of the
-# 30 m/s cruise speed): the diagnoser must not raise an alarm.
+# 30 m/s cruise speed): the diagnoser must not raise an alarm. Two detectors side by side; the
+# lock-in health evaluation, which must excite to be tested, has its own file
+# (smac-fdi-fault-free-turbulence-lockin.yaml: only the active diagnoser's excitation reaches
+# the plant, and a shadow lock-in reads every unexcited surface as stuck).
 name: smac-fdi-fault-free-turbulence
 aircraft: ../aircraft/smac-fdi.yaml
 duration_s: 600
@@ -30,15 +33,3 @@ diagnosers:
     rate_hz: 50
     # The normalised detector of smac-fdi-wind-normalized.yaml, side by side (README, SMAC-FDI).
     params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10}
-  - name: smac_lockin
-    kind: smac_fdi
-    rate_hz: 50
-    # The lock-in health evaluation of smac-fdi-wind-lockin.yaml, side by side (its params).
-    # A shadow: only the active diagnoser's (smac's) excitation reaches the plant, so this
-    # one's tests run unexcited (seed 17: the rudder read "stuck" at 249.40 s). Its false
-    # alarms with the lock-in active: smac_fdi_scenarios with its params as the last argument
-    # (diagnosis/smac_fdi/README.md, Phase 8).
-    params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10,
-             health: lock_in, excitation_amplitude_deg: 6, excitation_frequency_hz: 2.5,
-             abort_s: 10, release_fraction: 0.8, air_filter_hz: 0, norm_learn_hz: 0.001,
-             norm_average_s: 10}

@@ -87,14 +87,19 @@ SCENARIO("smac-fdi-paper-default-loop: the rudder is slow with the default autop
 }
 
 SCENARIO("smac-fdi-fault-free-turbulence: 600 s of turbulence, no alarm", "[e2e]") {
-  // Three diagnosers side by side: the adaptive threshold (Remark 1), the normalised
-  // detector, and the normalised detector with the lock-in health evaluation (which excites
-  // at 6 deg / 2.5 Hz once it searches); with the fixed threshold there are 28-39 false alarms
-  // (README, SMAC-FDI). Seeds 1-10: none for any of the three.
+  // Two detectors side by side: the adaptive threshold (Remark 1) and the normalised one; with
+  // the fixed threshold there are 28-39 false alarms (README, SMAC-FDI). Seeds 1-10: none.
   const harness::Result r = run("smac-fdi-fault-free-turbulence");
   CHECK(testing::scorer_of(r, "smac").false_alarm_times_ns().empty());
   CHECK(testing::scorer_of(r, "smac_norm").false_alarm_times_ns().empty());
-  CHECK(testing::scorer_of(r, "smac_lockin").false_alarm_times_ns().empty());
+}
+
+SCENARIO("smac-fdi-fault-free-turbulence-lockin: the lock-in diagnoser, active, no alarm",
+         "[e2e]") {
+  // smac-fdi-wind-lockin's diagnoser, exciting at 6 deg / 2.5 Hz when it searches. Seeds 1-10
+  // and 21-30: none; seeds 11-20: one (seed 17 at 246.88 s, the detector; README, SMAC-FDI).
+  const harness::Result r = run("smac-fdi-fault-free-turbulence-lockin");
+  CHECK(testing::scorer_of(r).false_alarm_times_ns().empty());
 }
 
 SCENARIO("smac-fdi-wind-adaptive: no false alarm, no misisolation (seed 1)", "[e2e]") {
