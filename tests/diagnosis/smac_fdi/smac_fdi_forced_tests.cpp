@@ -25,6 +25,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "components/config/scenario.h"
+#include "diagnosis/smac_fdi/fault_isolator.h"
 #include "smac_scenario_run.h"
 
 using namespace fdisim;
@@ -103,7 +104,9 @@ int run(int argc, char** argv) {
   }
   const std::size_t n = s.aircraft.surfaces.size();
   std::vector<SurfaceStats> stats(n);
-  const double settle_s = 0.6;  // FaultIsolator default; the tool reports, it does not decide
+  // The isolator's default settle time: where a declaration can first happen (the tool reports
+  // the peak after it; it does not decide).
+  const double settle_s = diagnosis::smac_fdi::FaultIsolator::Params{}.settle_s;
   for (std::uint64_t seed = first; seed < first + count; ++seed) {
     harness::Overrides o;
     o.seed = seed;

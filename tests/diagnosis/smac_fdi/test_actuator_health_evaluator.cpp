@@ -2,9 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <cstdint>
 
 #include "diagnosis/smac_fdi/actuator_health_evaluator.h"
+#include "plant/random.h"
 
 using fdisim::diagnosis::smac_fdi::ActuatorHealthEvaluator;
 using fdisim::plant::SurfaceVector;
@@ -33,16 +33,18 @@ ActuatorHealthEvaluator::Input in(const SurfaceVector& cmd, const SurfaceVector&
 }
 
 // Mean of Lambda_0 over the last 5 s of 30 s of excitation on surface 0, whose command is
-// `command(k)`.
+// `command(k)`. The excitation's phasor is given too (only coherent channels read it).
 template <class Command>
 double steady_lambda(ActuatorHealthEvaluator& ahe, Command command) {
   double sum = 0.0;
   int n = 0;
   for (int k = 0; k < 1500; ++k) {
-    SurfaceVector cmd(2), ex(2);
+    SurfaceVector cmd(2), ex(2), s = SurfaceVector::Zero(2), c = SurfaceVector::Zero(2);
     cmd << command(k), 0.03;
     ex << delta_s(k), 0.0;
-    const double L = ahe.step(in(cmd, ex)).lambda_rad[0];
+    s[0] = std::sin(2.0 * kPi * k * 0.02);
+    c[0] = std::cos(2.0 * kPi * k * 0.02);
+    const double L = ahe.step({cmd, ex, s, c}).lambda_rad[0];
     if (k >= 1250) {
       sum += L;
       ++n;
@@ -125,37 +127,15 @@ namespace {
 
 using Detector = ActuatorHealthEvaluator::Detector;
 
-// 30 s of excitation on surface 0 at 1 Hz, its command `command(k)` plus `noise_sd` of white
-// noise (a fixed seed); the mean of Lambda_0 over the last 5 s.
+// steady_lambda of a channel with `detector`, its command `command(k)` plus `noise_sd` of white
+// noise (a fixed seed).
 template <class Command>
 double steady_lambda_with_noise(Detector detector, double noise_sd, Command command) {
   ActuatorHealthEvaluator::Params p = params();
   p.channels[0].detector = detector;
   ActuatorHealthEvaluator ahe(p);
-  std::uint64_t state = 12345;  // xorshift64*: deterministic, no library distribution
-  auto uniform = [&state] {
-    state ^= state >> 12;
-    state ^= state << 25;
-    state ^= state >> 27;
-    return (static_cast<double>((state * 2685821657736338717ULL) >> 11) + 0.5) * 0x1.0p-53;
-  };
-  double sum = 0.0;
-  int n = 0;
-  for (int k = 0; k < 1500; ++k) {
-    // Box-Muller
-    const double g = std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * kPi * uniform());
-    SurfaceVector cmd(2), ex(2), s = SurfaceVector::Zero(2), c = SurfaceVector::Zero(2);
-    cmd << command(k) + noise_sd * g, 0.03;
-    ex << delta_s(k), 0.0;
-    s[0] = std::sin(2.0 * kPi * k * 0.02);
-    c[0] = std::cos(2.0 * kPi * k * 0.02);
-    const double L = ahe.step({cmd, ex, s, c}).lambda_rad[0];
-    if (k >= 1250) {
-      sum += L;
-      ++n;
-    }
-  }
-  return sum / n;
+  fdisim::plant::RandomStream rng(12345);
+  return steady_lambda(ahe, [&](int k) { return command(k) + noise_sd * rng.normal(); });
 }
 
 }  // namespace
