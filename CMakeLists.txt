@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(FDISIM_BUILD_TESTS "Build the test suite" ON)
+option(FDISIM_BUILD_PROBES "Build the research probe programs beside the tests" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)
@@ -21,11 +22,19 @@ find_package(nlohmann_json 3.10 REQUIRED)
 include(cmake/fdisim_options.cmake)
 include(cmake/fastddsgen.cmake)
 
+# Layers, lowest first (docs/ARCHITECTURE.md): algorithm libraries, then the runtime, the
+# configuration, the component adapters, the application and the DDS layer.
 add_subdirectory(idl)
+add_subdirectory(numerics)
+add_subdirectory(model)
 add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(diagnosis)
+add_subdirectory(runtime)
+add_subdirectory(config)
 add_subdirectory(components)
+add_subdirectory(app)
+add_subdirectory(dds)
 add_subdirectory(examples)
 include(cmake/fdisim_install.cmake)
 

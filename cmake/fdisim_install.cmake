@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # `cmake --install`: the algorithm libraries, the component runtime, the generated types, their
-# headers under include/fdisim/ (the project's own include paths: "plant/aircraft_model.h",
+# headers under include/fdisim/ (the project's own include paths: "model/aircraft_model.h",
 # "fdisim_msgs.h"), the executables under bin/, the IDL files, DDS profiles, aircraft, scenarios,
 # campaigns and SFDI weights under share/fdisim/, and the CMake package
 # fdisim (find_package(fdisim) -> fdisim::plant, fdisim::smac_fdi, ...). docs/EXTENDING.md, path 3.
@@ -14,6 +14,8 @@ set(FDISIM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/fdisim)
 # PRIVATE dependencies ($<LINK_ONLY:...>); it carries no usage requirement a consumer sees.
 set(fdisim_exported
   options=fdisim_options
+  numerics=fdisim_numerics
+  model=fdisim_model
   plant=fdisim_plant
   control=fdisim_control
   mrac=fdisim_mrac
@@ -27,6 +29,10 @@ set(fdisim_exported
   run_control_pubsub=fdisim_run_control_pubsub
   config=fdisim_config
   runtime=fdisim_runtime
+  components=fdisim_components
+  record=fdisim_record
+  run=fdisim_run
+  version=fdisim_version
   harness=fdisim_harness)
 
 set(fdisim_install_targets)
@@ -61,15 +67,15 @@ install(TARGETS ${fdisim_install_targets} EXPORT fdisimTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${FDISIM_INSTALL_INCLUDEDIR})
 
-foreach(dir plant control diagnosis components)
+foreach(dir numerics model plant control diagnosis runtime config components app)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${FDISIM_INSTALL_INCLUDEDIR}/${dir}
     FILES_MATCHING PATTERN "*.h" PATTERN "*.inl")
 endforeach()
 # fastddsgen's headers (idl/CMakeLists.txt) and the build facts header.
 install(DIRECTORY ${PROJECT_BINARY_DIR}/idl/generated/ DESTINATION ${FDISIM_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")
-install(FILES ${PROJECT_BINARY_DIR}/generated/components/version.h
-  DESTINATION ${FDISIM_INSTALL_INCLUDEDIR}/components)
+install(FILES ${PROJECT_BINARY_DIR}/generated/app/version.h
+  DESTINATION ${FDISIM_INSTALL_INCLUDEDIR}/app)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/idl/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fdisim/idl
   FILES_MATCHING PATTERN "*.idl")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/dds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fdisim/dds

@@ -6,8 +6,8 @@
 
 #include "components/autopilot_component.h"
 #include "components/block_params.h"
-#include "components/config/diagnoser_kinds.h"
-#include "components/config/diagnosers/external_kind.h"
+#include "config/diagnoser_kinds.h"
+#include "config/diagnosers/external_kind.h"
 #include "components/diagnoser_component.h"
 #include "components/external_diagnoser_component.h"
 #include "components/mrac_component.h"
@@ -15,7 +15,7 @@
 #include "components/recorder_component.h"
 #include "components/sensors_component.h"
 #include "control/mrac/pitch_design.h"
-#include "plant/rigid_body_state.h"
+#include "model/rigid_body_state.h"
 
 namespace fdisim::assembly {
 
@@ -48,12 +48,12 @@ std::vector<std::string> excitation_sources(const config::Scenario& s) {
 }
 
 std::unique_ptr<components::MracComponent> make_mrac(const config::Scenario& s,
-                                                     const plant::TrimPoint& trim) {
+                                                     const model::TrimPoint& trim) {
   const config::MracConfig& m = s.mrac;
   components::MracComponent::Params p;
   p.group_surfaces = mrac_surfaces(s);
   const control::mrac::PitchDesign design = control::mrac::design_pitch_mrac(
-      plant::AircraftModel(s.aircraft), trim, {p.group_surfaces, m.P_m_roots, m.Lambda_roots, m.reduce_order});
+      model::AircraftModel(s.aircraft), trim, {p.group_surfaces, m.P_m_roots, m.Lambda_roots, m.reduce_order});
   control::mrac::Mrac::Params& mp = p.mrac;
   mp.P_m = design.problem.P_m;
   mp.Lambda = design.problem.Lambda;
@@ -64,7 +64,7 @@ std::unique_ptr<components::MracComponent> make_mrac(const config::Scenario& s,
   mp.adapt = m.adapt;
   mp.dt_s = static_cast<double>(s.dt_ns * m.rate_divider) * 1e-9;
   for (int i = 0; i < trim.deflection_rad.size(); ++i) p.trim_deflection_rad.push_back(trim.deflection_rad[i]);
-  p.trim_pitch_rad = plant::euler_321_rad(trim.state.q_NB).y();
+  p.trim_pitch_rad = model::euler_321_rad(trim.state.q_NB).y();
   p.reference = m.reference;
   p.amplitude_rad = m.amplitude_rad;
   p.start_s = m.start_s;
@@ -82,12 +82,12 @@ std::unique_ptr<runtime::Component> make_recorder(const config::Scenario& s,
   p.out_dir = context.record_dir;
   p.dt_ns = s.dt_ns;
   for (const auto& surface : s.aircraft.surfaces) p.surface_names.push_back(surface.name);
-  for (const auto& name : plant::kSensorChannelNames) p.sensor_names.emplace_back(name);
+  for (const auto& name : model::kSensorChannelNames) p.sensor_names.emplace_back(name);
   for (const auto& extra : s.sensors.extra) {
     p.sensor_names.push_back(extra.name);
     const int channel = plant::sensor_index({}, extra.channel);
     p.redundant_columns.push_back(
-        extra.name + "_" + plant::sensor_channel_unit(static_cast<plant::SensorChannel>(channel)));
+        extra.name + "_" + model::sensor_channel_unit(static_cast<model::SensorChannel>(channel)));
   }
   p.has_redundant_sensors = s.sensors.enabled && !s.sensors.extra.empty();
   p.has_sensor_faults = std::any_of(s.faults.begin(), s.faults.end(),

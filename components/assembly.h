@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "components/config/scenario.h"
+#include "config/scenario.h"
 #include "components/record/fdi_scoring.h"
-#include "components/runtime/component.h"
-#include "components/runtime/membership.h"
-#include "plant/trim.h"
+#include "runtime/component.h"
+#include "runtime/membership.h"
+#include "model/trim.h"
 
 // Which components a scenario runs and how each is built. The in-process runner and every
 // process of a launched run call these, so one process and many build identical components.
@@ -17,7 +17,7 @@ namespace fdisim::assembly {
 
 /// What a component needs besides the scenario.
 struct BuildContext {
-  plant::TrimPoint trim;   ///< setup::trim_for(scenario), computed once by the caller
+  model::TrimPoint trim;   ///< setup::trim_for(scenario), computed once by the caller
   std::string record_dir;  ///< recorder output folder; empty: the recorder writes no files
   /// Who takes part when, and which diagnoser is active (config::membership_of); it must
   /// outlive the components. nullptr: every diagnoser always, every excitation applied.

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "components/runtime/component.h"
-#include "components/runtime/membership.h"
+#include "runtime/component.h"
+#include "runtime/membership.h"
 #include "control/autopilot.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"

@@ -4,9 +4,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "components/runtime/digest.h"
+#include "runtime/digest.h"
 #include "control/autopilot_setup.h"
-#include "plant/random.h"
+#include "numerics/random.h"
 
 namespace fdisim::setup {
 namespace {
@@ -57,9 +57,9 @@ std::vector<plant::ExtraSensor> extra_sensors(const config::Scenario& s) {
     x.name = e.name;
     const int channel = plant::sensor_index({}, e.channel);
     if (channel < 0) throw std::invalid_argument("unknown sensor channel '" + e.channel + "'");
-    x.channel = static_cast<plant::SensorChannel>(channel);
+    x.channel = static_cast<model::SensorChannel>(channel);
     x.sigma = e.sigma;
-    x.seed = plant::derive_seed(s.seed, "sensors/" + e.name);
+    x.seed = numerics::derive_seed(s.seed, "sensors/" + e.name);
     extra.push_back(x);
   }
   return extra;
@@ -90,9 +90,9 @@ plant::SensorFault sensor_fault(const config::Scenario& s, const config::FaultSp
 
 }  // namespace
 
-plant::WindParams wind_params(const config::Scenario& s) {
+model::WindParams wind_params(const config::Scenario& s) {
   const config::WindConfig& w = s.wind;
-  plant::WindParams p;
+  model::WindParams p;
   p.constant_N_mps = w.constant_N_mps;
   p.dryden.enabled = w.dryden;
   p.dryden.wind_speed_20ft_mps = w.wind_speed_20ft_mps;
@@ -101,27 +101,27 @@ plant::WindParams wind_params(const config::Scenario& s) {
   p.dryden.scale_length_m = w.scale_length_m;
   p.dryden.wingspan_m = s.aircraft.span_m;
   for (const config::GustSpec& g : w.gusts) {
-    plant::GustParams gust;
+    model::GustParams gust;
     gust.amplitude_mps = g.amplitude_mps;
     gust.length_m = g.length_m;
     // WindModel converts back with llround(start_s 1e9): exact for times below 10^6 s.
     gust.start_s = static_cast<double>(g.start_ns) * 1e-9;
-    gust.frame = g.frame == "ned" ? plant::GustFrame::kNed : plant::GustFrame::kBody;
-    gust.shape = g.shape == "full_cosine" ? plant::GustShape::kFullCosine
-                                          : plant::GustShape::kRampHold;
+    gust.frame = g.frame == "ned" ? model::GustFrame::kNed : model::GustFrame::kBody;
+    gust.shape = g.shape == "full_cosine" ? model::GustShape::kFullCosine
+                                          : model::GustShape::kRampHold;
     p.gusts.push_back(gust);
   }
   p.dt_ns = s.dt_ns;
-  p.seed = plant::derive_seed(s.seed, "wind");
+  p.seed = numerics::derive_seed(s.seed, "wind");
   return p;
 }
 
-plant::TrimPoint trim_for(const config::Scenario& s) {
-  const plant::AircraftModel model(s.aircraft);
-  return plant::trim_straight_and_level(model, s.trim);
+model::TrimPoint trim_for(const config::Scenario& s) {
+  const model::AircraftModel model(s.aircraft);
+  return model::trim_straight_and_level(model, s.trim);
 }
 
-plant::AircraftPlant::Params plant_params(const config::Scenario& s, const plant::TrimPoint& trim) {
+plant::AircraftPlant::Params plant_params(const config::Scenario& s, const model::TrimPoint& trim) {
   plant::AircraftPlant::Params p;
   p.aircraft = s.aircraft;
   p.dt_ns = s.dt_ns;
@@ -147,13 +147,13 @@ plant::SensorSuite::Params sensor_params(const config::Scenario& s) {
   plant::SensorSuite::Params p;
   p.noise_enabled = s.sensors.noise;
   p.noise = s.sensors.sigma;
-  p.seed = plant::derive_seed(s.seed, "sensors");
+  p.seed = numerics::derive_seed(s.seed, "sensors");
   p.dt_ns = s.dt_ns;
   p.extra = extra_sensors(s);
   for (const config::FaultSpec& f : s.faults) {
     if (f.is_sensor_fault()) p.faults.push_back(sensor_fault(s, f));
   }
-  p.fault_seed = plant::derive_seed(s.seed, "sensors/faults");
+  p.fault_seed = numerics::derive_seed(s.seed, "sensors/faults");
   return p;
 }
 
@@ -184,7 +184,7 @@ plant::FaultEventSchedule::Params fault_schedule_params(const config::Scenario& 
 }
 
 control::Autopilot::Params autopilot_params(const config::Scenario& s,
-                                            const plant::TrimPoint& trim) {
+                                            const model::TrimPoint& trim) {
   const double dt_s = static_cast<double>(s.dt_ns * s.autopilot.rate_divider) * 1e-9;
   control::Autopilot::Params p =
       control::autopilot_params_at_trim(s.aircraft, trim, s.autopilot.reference, dt_s);

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "components/runtime/component.h"
+#include "runtime/component.h"
 #include "diagnosis/diagnoser.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"

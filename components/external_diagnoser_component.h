@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "components/runtime/component.h"
+#include "runtime/component.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
 

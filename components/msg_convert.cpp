@@ -5,9 +5,9 @@
 
 namespace fdisim::convert {
 
-static_assert(plant::kMaxSurfaces == msg::MAX_SURFACES, "idl and plant disagree on surfaces");
-static_assert(plant::kMaxExtraSensors == msg::MAX_EXTRA_SENSORS, "idl and plant disagree");
-static_assert(plant::kMaxSensors == msg::MAX_SENSORS, "idl and plant disagree on sensors");
+static_assert(model::kMaxSurfaces == msg::MAX_SURFACES, "idl and plant disagree on surfaces");
+static_assert(model::kMaxExtraSensors == msg::MAX_EXTRA_SENSORS, "idl and plant disagree");
+static_assert(model::kMaxSensors == msg::MAX_SENSORS, "idl and plant disagree on sensors");
 static_assert(plant::kMaxFaultEventsPerStep == msg::MAX_FAULT_EVENTS, "idl and plant disagree");
 
 namespace {
@@ -21,7 +21,7 @@ void put(std::array<double, N>& dst, const Eigen::Vector3d& v) {
 Eigen::Vector3d get(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
 template <std::size_t N>
-std::uint16_t put_surfaces(std::array<double, N>& dst, const plant::SurfaceVector& v) {
+std::uint16_t put_surfaces(std::array<double, N>& dst, const model::SurfaceVector& v) {
   if (v.size() > static_cast<Eigen::Index>(N)) throw std::length_error("too many surfaces");
   dst.fill(0.0);
   for (Eigen::Index i = 0; i < v.size(); ++i) dst[static_cast<std::size_t>(i)] = v[i];
@@ -63,7 +63,7 @@ void to_msg(const plant::AircraftPlant::Output& truth, int active_faults, msg::F
   out.active_faults(static_cast<std::uint32_t>(active_faults));
 }
 
-void to_msg(const plant::SensorReadings& r, msg::SensorReadings& out) {
+void to_msg(const model::SensorReadings& r, msg::SensorReadings& out) {
   put(out.gyro_B_radps(), r.gyro_B_radps);
   put(out.accel_B_mps2(), r.accel_B_mps2);
   out.airspeed_mps(r.airspeed_mps);
@@ -78,7 +78,7 @@ void to_msg(const control::Autopilot::Output& command, msg::ActuatorCommands& ou
   out.throttle_cmd(command.throttle_cmd);
 }
 
-void to_msg(const plant::SensorReadings& r, const std::vector<plant::ExtraSensor>& extra,
+void to_msg(const model::SensorReadings& r, const std::vector<plant::ExtraSensor>& extra,
             msg::RedundantSensorReadings& out) {
   const std::size_t n = static_cast<std::size_t>(r.extra_count);
   if (n > out.value().size() || n != extra.size()) throw std::length_error("redundant sensors");
@@ -118,7 +118,7 @@ void to_msg(const std::vector<plant::FaultEvent>& events, msg::FaultEvents& out)
   }
 }
 
-void to_msg(const plant::WindSample& w, msg::Wind& out) {
+void to_msg(const model::WindSample& w, msg::Wind& out) {
   put(out.wind_N_mps(), w.wind_N_mps);
   put(out.gust_N_mps(), w.gust_N_mps);
   put(out.linear_turbulence_B_mps(), w.linear_turbulence_B_mps);

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "components/config/scenario.h"
-#include "components/runtime/component.h"
-#include "components/runtime/membership.h"
+#include "config/scenario.h"
+#include "runtime/component.h"
+#include "runtime/membership.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
 #include "plant/aircraft_plant.h"

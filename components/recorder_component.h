@@ -8,8 +8,8 @@
 #include "components/record/csv_writer.h"
 #include "components/record/fdi_scoring.h"
 #include "components/record/flight_metrics.h"
-#include "components/runtime/component.h"
-#include "components/runtime/membership.h"
+#include "runtime/component.h"
+#include "runtime/membership.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
 

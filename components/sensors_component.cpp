@@ -25,7 +25,7 @@ void SensorsComponent::connect(runtime::Ports& ports) {
 void SensorsComponent::step(std::int64_t k) {
   const msg::AircraftState* state = state_in_.at(k);
   if (!state) throw std::logic_error("sensors: no aircraft_state for step " + std::to_string(k));
-  const plant::SensorReadings readings = sensors_.step(convert::truth_from_msg(*state));
+  const model::SensorReadings readings = sensors_.step(convert::truth_from_msg(*state));
   convert::to_msg(readings, readings_msg_);
   readings_out_.publish(k, readings_msg_);
   if (!sensors_.params().extra.empty()) {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "components/runtime/component.h"
+#include "runtime/component.h"
 #include "fdisim_msgs.h"
 #include "plant/sensor_suite.h"
 

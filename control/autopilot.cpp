@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "control/autopilot.h"
+#include "numerics/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,7 @@
 namespace fdisim::control {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using fdisim::numerics::kPi;
 
 [[noreturn]] void fail(const std::string& field, const std::string& expected, double found) {
   std::ostringstream msg;
@@ -128,8 +129,8 @@ Autopilot::Autopilot(Params params) : params_(std::move(params)) {
   require_finite("trim_pitch_rad", p.trim_pitch_rad);
 
   const auto n = p.surfaces.size();
-  if (n == 0 || n > static_cast<std::size_t>(plant::kMaxSurfaces)) {
-    fail("surfaces.size()", "in [1, " + std::to_string(plant::kMaxSurfaces) + "]",
+  if (n == 0 || n > static_cast<std::size_t>(model::kMaxSurfaces)) {
+    fail("surfaces.size()", "in [1, " + std::to_string(model::kMaxSurfaces) + "]",
          static_cast<double>(n));
   }
   if (p.trim_deflection_rad.size() != static_cast<Eigen::Index>(n)) {
@@ -198,12 +199,12 @@ Autopilot::Autopilot(Params params) : params_(std::move(params)) {
   a_lateral_accel_ = lowpass_gain(p.dt_s, g.tau_lateral_accel_s);
 }
 
-void Autopilot::allocate(const Eigen::Vector3d& moment_demand, plant::SurfaceVector& command_rad,
+void Autopilot::allocate(const Eigen::Vector3d& moment_demand, model::SurfaceVector& command_rad,
                          SurfaceMask available) const {
   allocate(moment_demand, command_rad, available, nullptr);
 }
 
-void Autopilot::allocate(const Eigen::Vector3d& moment_demand, plant::SurfaceVector& command_rad,
+void Autopilot::allocate(const Eigen::Vector3d& moment_demand, model::SurfaceVector& command_rad,
                          SurfaceMask available, Saturation* saturation) const {
   command_rad.resize(n_surfaces_);
   if (saturation != nullptr) *saturation = Saturation{};

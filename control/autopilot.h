@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "plant/surface_vector.h"
+#include "model/surface_vector.h"
 
 namespace fdisim::control {
 
@@ -143,13 +143,13 @@ class Autopilot {
     AutopilotReference reference;
     AutopilotGains gains;
     std::vector<AllocatedSurface> surfaces;    ///< aircraft order
-    plant::SurfaceVector trim_deflection_rad;  ///< feed-forward deflections
+    model::SurfaceVector trim_deflection_rad;  ///< feed-forward deflections
     double trim_throttle = 0.0;                ///< feed-forward throttle [-]
     double trim_pitch_rad = 0.0;  ///< feed-forward pitch angle (trim alpha in level flight) [rad]
   };
 
   struct Output {
-    plant::SurfaceVector command_rad;  ///< one per surface [rad], within limits
+    model::SurfaceVector command_rad;  ///< one per surface [rad], within limits
     double throttle_cmd = 0.0;         ///< [0, 1]
   };
 
@@ -190,7 +190,7 @@ class Autopilot {
 
   /// Axis demand -> deflections: trim + allocation, clamped. Pure; used by step().
   /// `moment_demand` is (Cl, Cm, Cn) [-]. Writes `command_rad` (resized to the surface count).
-  void allocate(const Eigen::Vector3d& moment_demand, plant::SurfaceVector& command_rad,
+  void allocate(const Eigen::Vector3d& moment_demand, model::SurfaceVector& command_rad,
                 SurfaceMask available = kAllSurfaces) const;
 
  private:
@@ -201,15 +201,15 @@ class Autopilot {
     std::array<bool, 3> high{};
     std::array<bool, 3> low{};
   };
-  void allocate(const Eigen::Vector3d& moment_demand, plant::SurfaceVector& command_rad,
+  void allocate(const Eigen::Vector3d& moment_demand, model::SurfaceVector& command_rad,
                 SurfaceMask available, Saturation* saturation) const;
 
   Params params_;
   State state_;
   int n_surfaces_ = 0;
-  std::array<int, plant::kMaxSurfaces> axis_{};           ///< group of each surface, as an axis
-  std::array<double, plant::kMaxSurfaces> alloc_gain_{};  ///< dc_i / sum dc_j^2 [rad]
-  std::array<double, plant::kMaxSurfaces> effectiveness_{};  ///< dc_i of its axis [1/rad]
+  std::array<int, model::kMaxSurfaces> axis_{};           ///< group of each surface, as an axis
+  std::array<double, model::kMaxSurfaces> alloc_gain_{};  ///< dc_i / sum dc_j^2 [rad]
+  std::array<double, model::kMaxSurfaces> effectiveness_{};  ///< dc_i of its axis [1/rad]
   // Low-pass gains 1 - exp(-dt / tau), fixed at construction.
   double a_gyro_ = 1.0, a_attitude_ = 1.0, a_heading_ = 1.0, a_altitude_ = 1.0, a_airspeed_ = 1.0,
          a_washout_ = 1.0, a_lateral_accel_ = 1.0;

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "control/autopilot_setup.h"
 
-#include "plant/rigid_body_state.h"
+#include "model/rigid_body_state.h"
 
 namespace fdisim::control {
 
-std::vector<AllocatedSurface> allocated_surfaces(const plant::AircraftParams& aircraft) {
+std::vector<AllocatedSurface> allocated_surfaces(const model::AircraftParams& aircraft) {
   std::vector<AllocatedSurface> surfaces;
   surfaces.reserve(aircraft.surfaces.size());
-  for (const plant::SurfaceParams& s : aircraft.surfaces) {
+  for (const model::SurfaceParams& s : aircraft.surfaces) {
     AllocatedSurface a;
     a.name = s.name;
     a.group = s.group;
@@ -22,8 +22,8 @@ std::vector<AllocatedSurface> allocated_surfaces(const plant::AircraftParams& ai
   return surfaces;
 }
 
-Autopilot::Params autopilot_params_at_trim(const plant::AircraftParams& aircraft,
-                                           const plant::TrimPoint& trim,
+Autopilot::Params autopilot_params_at_trim(const model::AircraftParams& aircraft,
+                                           const model::TrimPoint& trim,
                                            const AutopilotReference& reference, double dt_s) {
   Autopilot::Params p;
   p.dt_s = dt_s;
@@ -31,7 +31,7 @@ Autopilot::Params autopilot_params_at_trim(const plant::AircraftParams& aircraft
   p.surfaces = allocated_surfaces(aircraft);
   p.trim_deflection_rad = trim.deflection_rad;
   p.trim_throttle = trim.throttle;
-  p.trim_pitch_rad = plant::euler_321_rad(trim.state.q_NB).y();
+  p.trim_pitch_rad = model::euler_321_rad(trim.state.q_NB).y();
   return p;
 }
 

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "plant/surface_vector.h"
+#include "model/surface_vector.h"
 
 // The step contract every FDI scheme offers the simulator (and a user's own scheme: see
 // docs/EXTENDING.md once it exists). Plain data in, plain data out; no middleware.
@@ -36,10 +36,10 @@ struct Observation {
   std::array<double, kMaxRedundantSensors> redundant{};
 
   bool has_commands = false;    ///< false before the autopilot's first step or without one
-  plant::SurfaceVector command_rad;  ///< [rad], aircraft surface order
+  model::SurfaceVector command_rad;  ///< [rad], aircraft surface order
   double throttle_cmd = 0.0;    ///< [0, 1]
   bool has_deflections = false;
-  plant::SurfaceVector deflection_rad;  ///< [rad], aircraft surface order
+  model::SurfaceVector deflection_rad;  ///< [rad], aircraft surface order
   double throttle = 0.0;
 };
 

@@ -8,7 +8,7 @@
 
 namespace fdisim::plant {
 
-Actuator::Actuator(const SurfaceParams& params, double dt_s, double initial_rad)
+Actuator::Actuator(const model::SurfaceParams& params, double dt_s, double initial_rad)
     : min_rad_(params.min_rad),
       max_rad_(params.max_rad),
       max_step_rad_(params.rate_limit_radps * dt_s),

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "plant/aircraft_params.h"
+#include "model/aircraft_params.h"
 
 namespace fdisim::plant {
 
@@ -9,7 +9,7 @@ namespace fdisim::plant {
 /// the first-order lag 1/(tau s + 1), then the rate limit, then the position limits.
 class Actuator {
  public:
-  Actuator(const SurfaceParams& params, double dt_s, double initial_rad);
+  Actuator(const model::SurfaceParams& params, double dt_s, double initial_rad);
 
   /// Position after one step with `command_rad` held over it [rad].
   double step(double command_rad);

@@ -34,7 +34,7 @@ void validate(const AircraftPlant::Params& p) {
          "size " + str(p.initial_deflection_rad.size()));
   }
   for (int i = 0; i < n; ++i) {
-    const SurfaceParams& s = p.aircraft.surfaces[static_cast<std::size_t>(i)];
+    const model::SurfaceParams& s = p.aircraft.surfaces[static_cast<std::size_t>(i)];
     const double d = p.initial_deflection_rad[i];
     if (!(d >= s.min_rad && d <= s.max_rad)) {
       fail("initial_deflection_rad[" + str(i) + "] (" + s.name + ")",
@@ -44,7 +44,7 @@ void validate(const AircraftPlant::Params& p) {
   if (!(p.initial_throttle >= 0.0 && p.initial_throttle <= 1.0)) {
     fail("initial_throttle", "within [0, 1]", str(p.initial_throttle));
   }
-  const RigidBodyState& x = p.initial_state;
+  const model::RigidBodyState& x = p.initial_state;
   if (!all_finite(x.position_N_m)) fail("initial_state.position_N_m", "finite", "non-finite");
   if (!all_finite(x.velocity_B_mps)) fail("initial_state.velocity_B_mps", "finite", "non-finite");
   if (!all_finite(x.omega_B_radps)) fail("initial_state.omega_B_radps", "finite", "non-finite");
@@ -107,7 +107,7 @@ AircraftPlant::Params validated(AircraftPlant::Params p) {
 }
 
 /// The fault governing each surface at step k, or nullptr (validate() refuses overlaps).
-using ActiveFaults = std::array<const SurfaceFault*, kMaxSurfaces>;
+using ActiveFaults = std::array<const SurfaceFault*, model::kMaxSurfaces>;
 
 ActiveFaults active_faults(const std::vector<SurfaceFault>& faults, std::int64_t k) {
   ActiveFaults active{};
@@ -162,15 +162,15 @@ void fill_fault_truth(const ActiveFaults& active, int n, AircraftPlant::Output& 
 }
 
 /// Air data, specific force and attitude of `out.state` with the controls at that instant.
-void fill_derived_outputs(const AircraftModel& model, AircraftPlant::Output& out) {
-  ControlState u;
+void fill_derived_outputs(const model::AircraftModel& model, AircraftPlant::Output& out) {
+  model::ControlState u;
   u.deflection_rad = out.deflection_rad;
   u.throttle = out.throttle;
   u.effectiveness = out.effectiveness;
   out.air = model.air_data(out.state, out.wind.wind_N_mps);
   out.specific_force_B_mps2 = model.specific_force_B(
       model.forces_moments(out.state, u, out.air, out.wind.turbulence_rates_B_radps));
-  out.euler_rad = euler_321_rad(out.state.q_NB);
+  out.euler_rad = model::euler_321_rad(out.state.q_NB);
 }
 
 }  // namespace
@@ -178,7 +178,7 @@ void fill_derived_outputs(const AircraftModel& model, AircraftPlant::Output& out
 AircraftPlant::AircraftPlant(Params params)
     : params_(validated(std::move(params))), model_(params_.aircraft) {
   params_.initial_state.q_NB.normalize();
-  if (params_.wind) wind_ = std::make_unique<WindModel>(*params_.wind);
+  if (params_.wind) wind_ = std::make_unique<model::WindModel>(*params_.wind);
   const double dt_s = static_cast<double>(params_.dt_ns) * 1e-9;
   const int n = static_cast<int>(params_.aircraft.surfaces.size());
   actuators_.reserve(static_cast<std::size_t>(n));
@@ -207,7 +207,7 @@ AircraftPlant::AircraftPlant(Params params)
   // The initial air data need the initial air speed, so step 0's wind comes from the
   // still-air airspeed of the initial state.
   if (wind_) {
-    const AirData still = model_.air_data(out_.state, Eigen::Vector3d::Zero());
+    const model::AirData still = model_.air_data(out_.state, Eigen::Vector3d::Zero());
     out_.wind = wind_->step(0, -out_.state.position_N_m.z(), still.airspeed_mps, out_.state.q_NB);
   }
   fill_derived_outputs(model_, out_);
@@ -225,7 +225,7 @@ const AircraftPlant::Output& AircraftPlant::step(std::int64_t k, const Input& in
   }
 
   // Actuators: positions at t_k from the commands held over [t_{k-1}, t_k).
-  const SurfaceVector deflection_prev = out_.deflection_rad;
+  const model::SurfaceVector deflection_prev = out_.deflection_rad;
   const double throttle_prev = out_.throttle;
   const ActiveFaults active = active_faults(params_.faults, k);
   for (int i = 0; i < n; ++i) {
@@ -264,7 +264,7 @@ const AircraftPlant::Output& AircraftPlant::step(std::int64_t k, const Input& in
         break;
     }
   }
-  SurfaceVector deflection(n);
+  model::SurfaceVector deflection(n);
   for (int i = 0; i < n; ++i) deflection[i] = actuators_[static_cast<std::size_t>(i)].position();
 
   double throttle = throttle_prev;
@@ -285,20 +285,20 @@ const AircraftPlant::Output& AircraftPlant::step(std::int64_t k, const Input& in
   // Rigid body from t_{k-1} to t_k, controls linear in time across the base step.
   const int m = params_.substeps;
   const double h_s = static_cast<double>(params_.dt_ns) * 1e-9 / m;
-  ControlState u;
+  model::ControlState u;
   u.deflection_rad.resize(n);
   // Effectiveness of step k over the whole step: a fault governs [t_{k-1}, t_k].
   u.effectiveness.resize(n);
   for (int i = 0; i < n; ++i)
     u.effectiveness[i] = effectiveness_of(active[static_cast<std::size_t>(i)]);
   int j = 0;
-  auto f = [&](const RigidBodyState& x, double tau) {
+  auto f = [&](const model::RigidBodyState& x, double tau) {
     const double t = (j + tau) / m;
     u.deflection_rad = (1.0 - t) * deflection_prev + t * deflection;
     u.throttle = (1.0 - t) * throttle_prev + t * throttle;
     return model_.derivative(x, u, wind_N_mps, omega_g_B_radps);
   };
-  RigidBodyState x = out_.state;
+  model::RigidBodyState x = out_.state;
   for (j = 0; j < m; ++j) x = rk4_step(x, h_s, f);
 
   out_.step = k;

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "plant/actuator.h"
-#include "plant/aircraft_model.h"
+#include "model/aircraft_model.h"
 #include "plant/surface_fault.h"
-#include "plant/wind_model.h"
+#include "model/wind_model.h"
 
 namespace fdisim::plant {
 
@@ -30,7 +30,7 @@ namespace fdisim::plant {
 /// base step, and integrates the rigid body from t_{k-1} to t_k in `substeps` RK4 substeps
 /// with each surface moving linearly from its position at t_{k-1} to its position at t_k.
 ///
-/// Wind (optional, plant/wind_model.h): the wind sample of step k is the WindModel stepped
+/// Wind (optional, model/wind_model.h): the wind sample of step k is the WindModel stepped
 /// to k from the state at t_{k-1} (altitude, airspeed, attitude); it is held over
 /// [t_{k-1}, t_k] and also gives the air data of output k. Step 0's sample comes from the
 /// initial state. Its translational wind enters through v_air = v_B - R_BN wind_N (airspeed,
@@ -39,35 +39,35 @@ namespace fdisim::plant {
 class AircraftPlant {
  public:
   struct Params {
-    AircraftParams aircraft;
+    model::AircraftParams aircraft;
     std::int64_t dt_ns = 5'000'000;     ///< base step [ns]
     int substeps = 1;                   ///< RK4 substeps per base step, >= 1
-    RigidBodyState initial_state;
-    SurfaceVector initial_deflection_rad;  ///< size = number of surfaces
+    model::RigidBodyState initial_state;
+    model::SurfaceVector initial_deflection_rad;  ///< size = number of surfaces
     double initial_throttle = 0.0;
     std::vector<SurfaceFault> faults;  ///< windows on one surface must not overlap
     /// Wind model (constant, Dryden, gusts); nullopt: still air. Its dt_ns must equal dt_ns.
-    std::optional<WindParams> wind;
+    std::optional<model::WindParams> wind;
   };
 
   struct Input {
-    SurfaceVector command_rad;  ///< one per surface [rad]
+    model::SurfaceVector command_rad;  ///< one per surface [rad]
     double throttle_cmd = 0.0;  ///< [0, 1]
   };
 
   struct Output {
     std::int64_t step = 0;
-    RigidBodyState state;
-    SurfaceVector deflection_rad;         ///< actual surface positions at t_k [rad]
+    model::RigidBodyState state;
+    model::SurfaceVector deflection_rad;         ///< actual surface positions at t_k [rad]
     double throttle = 0.0;                ///< actual throttle at t_k [-]
-    AirData air;
+    model::AirData air;
     Eigen::Vector3d specific_force_B_mps2 = Eigen::Vector3d::Zero();
     Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();   ///< roll, pitch, yaw
     // Ground truth of the faults at step k (the fault that governed [t_{k-1}, t_k]).
     std::uint32_t stuck_mask = 0;  ///< bit i set: some fault (any kind) on surface i
-    std::array<SurfaceFaultKind, kMaxSurfaces> fault_kind{};  ///< per surface; none if healthy
-    SurfaceVector effectiveness;  ///< aerodynamic multiplier per surface [-], 1 healthy
-    WindSample wind;  ///< the wind held over [t_{k-1}, t_k] (zero without a wind model)
+    std::array<SurfaceFaultKind, model::kMaxSurfaces> fault_kind{};  ///< per surface; none if healthy
+    model::SurfaceVector effectiveness;  ///< aerodynamic multiplier per surface [-], 1 healthy
+    model::WindSample wind;  ///< the wind held over [t_{k-1}, t_k] (zero without a wind model)
   };
 
   explicit AircraftPlant(Params params);  // validates; throws std::invalid_argument
@@ -78,12 +78,12 @@ class AircraftPlant {
   const Output& step(std::int64_t k, const Input& in);
 
   const Params& params() const { return params_; }
-  const AircraftModel& model() const { return model_; }
+  const model::AircraftModel& model() const { return model_; }
 
  private:
   Params params_;
-  AircraftModel model_;
-  std::unique_ptr<WindModel> wind_;
+  model::AircraftModel model_;
+  std::unique_ptr<model::WindModel> wind_;
   std::vector<Actuator> actuators_;
   double throttle_lag_gain_;
   double dt_s_;
@@ -93,7 +93,7 @@ class AircraftPlant {
 /// Classic fixed-step RK4 of x' = f(x) over one step h on the rigid body state; the
 /// quaternion is renormalised after the step. `f(state, tau)` gets tau in [0, 1] across the step.
 template <class F>
-RigidBodyState rk4_step(const RigidBodyState& x, double h_s, F&& f);
+model::RigidBodyState rk4_step(const model::RigidBodyState& x, double h_s, F&& f);
 
 }  // namespace fdisim::plant
 

@@ -8,7 +8,7 @@ namespace fdisim::plant {
 
 /// What a fault acts on.
 enum class FaultTarget : std::uint8_t {
-  surface = 0,  ///< target_index into AircraftParams::surfaces
+  surface = 0,  ///< target_index into model::AircraftParams::surfaces
   sensor = 1,   ///< target_index is a sensor index (plant/sensor_fault.h)
 };
 

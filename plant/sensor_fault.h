@@ -6,38 +6,13 @@
 #include <cstdint>
 #include <string_view>
 
+#include "model/sensor_readings.h"
+
 namespace fdisim::plant {
 
 /// The measured channels, in the fixed order diagnosers isolate to (names below). Sensor index
 /// i < kSensorChannelCount is the primary sensor of channel i; redundant sensors follow.
-enum class SensorChannel : std::uint8_t {
-  airspeed = 0,  ///< pitot [m/s]
-  alpha,         ///< flow vane, angle of attack [rad]
-  beta,          ///< flow vane, sideslip [rad]
-  p,             ///< roll-rate gyro [rad/s]
-  q,             ///< pitch-rate gyro [rad/s]
-  r,             ///< yaw-rate gyro [rad/s]
-  ax,            ///< accelerometer x, specific force [m/s^2]
-  ay,            ///< accelerometer y [m/s^2]
-  az,            ///< accelerometer z [m/s^2]
-  roll,          ///< attitude [rad]
-  pitch,         ///< attitude [rad]
-  yaw,           ///< attitude [rad], wrapped to (-pi, pi]
-  altitude,      ///< [m]
-};
-inline constexpr int kSensorChannelCount = 13;
-/// Redundant sensors a suite may have besides the primary ones.
-inline constexpr int kMaxExtraSensors = 8;
-/// Primary plus redundant sensors.
-inline constexpr int kMaxSensors = kSensorChannelCount + kMaxExtraSensors;
 
-/// The channel names, fixed: "airspeed", "alpha", "beta", "p", "q", "r", "ax", "ay", "az",
-/// "roll", "pitch", "yaw", "altitude".
-inline constexpr std::array<std::string_view, kSensorChannelCount> kSensorChannelNames = {
-    "airspeed", "alpha", "beta", "p",     "q",   "r",       "ax",
-    "ay",       "az",    "roll", "pitch", "yaw", "altitude"};
-
-/// What a faulty sensor does. `none` only appears in ground truth. Codes are published.
 enum class SensorFaultKind : std::uint8_t {
   none = 0,
   bias,          ///< y = y_healthy + value (SFDI Table 3, bias step)
@@ -55,11 +30,6 @@ inline const char* sensor_fault_kind_name(SensorFaultKind kind) {
 }
 
 /// SI unit suffix of a channel's values, for column names ("mps", "rad", "radps", "mps2", "m").
-inline const char* sensor_channel_unit(SensorChannel channel) {
-  constexpr const char* kUnits[] = {"mps",  "rad",  "rad", "radps", "radps", "radps", "mps2",
-                                    "mps2", "mps2", "rad", "rad",   "rad",   "m"};
-  return kUnits[static_cast<std::size_t>(channel)];
-}
 
 enum class SignalMode : std::uint8_t {
   add,      ///< the signal is added to the healthy reading

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "plant/sensor_suite.h"
+#include "numerics/units.h"
 
 #include <cmath>
 #include <sstream>
@@ -8,7 +9,7 @@
 namespace fdisim::plant {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using fdisim::numerics::kPi;
 
 void require_sigma(const char* field, double sigma) {
   if (!(sigma >= 0.0) || !std::isfinite(sigma)) {
@@ -19,7 +20,7 @@ void require_sigma(const char* field, double sigma) {
 }
 
 const SensorSuite::Params& validated(const SensorSuite::Params& p) {
-  const SensorNoise& n = p.noise;
+  const model::SensorNoise& n = p.noise;
   require_sigma("gyro_radps", n.gyro_radps);
   require_sigma("accel_mps2", n.accel_mps2);
   require_sigma("airspeed_mps", n.airspeed_mps);
@@ -30,9 +31,9 @@ const SensorSuite::Params& validated(const SensorSuite::Params& p) {
   if (p.dt_ns <= 0) {
     throw std::invalid_argument("sensors.dt_ns must be > 0, found " + std::to_string(p.dt_ns));
   }
-  if (p.extra.size() > static_cast<std::size_t>(kMaxExtraSensors)) {
+  if (p.extra.size() > static_cast<std::size_t>(model::kMaxExtraSensors)) {
     throw std::invalid_argument("sensors.extra must have at most " +
-                                std::to_string(kMaxExtraSensors) + " sensors, found " +
+                                std::to_string(model::kMaxExtraSensors) + " sensors, found " +
                                 std::to_string(p.extra.size()));
   }
   for (std::size_t i = 0; i < p.extra.size(); ++i) {
@@ -44,12 +45,12 @@ const SensorSuite::Params& validated(const SensorSuite::Params& p) {
       throw std::invalid_argument(field + ".name must differ from the channel names and the " +
                                   "other sensors, found '" + e.name + "'");
     }
-    if (static_cast<int>(e.channel) >= kSensorChannelCount) {
+    if (static_cast<int>(e.channel) >= model::kSensorChannelCount) {
       throw std::invalid_argument(field + ".channel must be a channel");
     }
     require_sigma(("extra[" + std::to_string(i) + "].sigma").c_str(), e.sigma);
   }
-  const int n_sensors = kSensorChannelCount + static_cast<int>(p.extra.size());
+  const int n_sensors = model::kSensorChannelCount + static_cast<int>(p.extra.size());
   for (std::size_t i = 0; i < p.faults.size(); ++i) {
     const SensorFault& f = p.faults[i];
     std::ostringstream field;
@@ -90,88 +91,13 @@ double wrap_pi(double angle_rad) {
 
 }  // namespace
 
-double channel_value(const SensorReadings& r, SensorChannel channel) {
-  switch (channel) {
-    case SensorChannel::airspeed:
-      return r.airspeed_mps;
-    case SensorChannel::alpha:
-      return r.alpha_rad;
-    case SensorChannel::beta:
-      return r.beta_rad;
-    case SensorChannel::p:
-      return r.gyro_B_radps.x();
-    case SensorChannel::q:
-      return r.gyro_B_radps.y();
-    case SensorChannel::r:
-      return r.gyro_B_radps.z();
-    case SensorChannel::ax:
-      return r.accel_B_mps2.x();
-    case SensorChannel::ay:
-      return r.accel_B_mps2.y();
-    case SensorChannel::az:
-      return r.accel_B_mps2.z();
-    case SensorChannel::roll:
-      return r.euler_rad.x();
-    case SensorChannel::pitch:
-      return r.euler_rad.y();
-    case SensorChannel::yaw:
-      return r.euler_rad.z();
-    case SensorChannel::altitude:
-      return r.altitude_m;
-  }
-  return 0.0;
-}
-
-void set_channel_value(SensorReadings& r, SensorChannel channel, double value) {
-  switch (channel) {
-    case SensorChannel::airspeed:
-      r.airspeed_mps = value;
-      return;
-    case SensorChannel::alpha:
-      r.alpha_rad = value;
-      return;
-    case SensorChannel::beta:
-      r.beta_rad = value;
-      return;
-    case SensorChannel::p:
-      r.gyro_B_radps.x() = value;
-      return;
-    case SensorChannel::q:
-      r.gyro_B_radps.y() = value;
-      return;
-    case SensorChannel::r:
-      r.gyro_B_radps.z() = value;
-      return;
-    case SensorChannel::ax:
-      r.accel_B_mps2.x() = value;
-      return;
-    case SensorChannel::ay:
-      r.accel_B_mps2.y() = value;
-      return;
-    case SensorChannel::az:
-      r.accel_B_mps2.z() = value;
-      return;
-    case SensorChannel::roll:
-      r.euler_rad.x() = value;
-      return;
-    case SensorChannel::pitch:
-      r.euler_rad.y() = value;
-      return;
-    case SensorChannel::yaw:
-      r.euler_rad.z() = value;
-      return;
-    case SensorChannel::altitude:
-      r.altitude_m = value;
-      return;
-  }
-}
 
 int sensor_index(const std::vector<ExtraSensor>& extra, std::string_view name) {
-  for (int i = 0; i < kSensorChannelCount; ++i) {
-    if (kSensorChannelNames[static_cast<std::size_t>(i)] == name) return i;
+  for (int i = 0; i < model::kSensorChannelCount; ++i) {
+    if (model::kSensorChannelNames[static_cast<std::size_t>(i)] == name) return i;
   }
   for (std::size_t i = 0; i < extra.size(); ++i) {
-    if (extra[i].name == name) return kSensorChannelCount + static_cast<int>(i);
+    if (extra[i].name == name) return model::kSensorChannelCount + static_cast<int>(i);
   }
   return -1;
 }
@@ -184,9 +110,9 @@ SensorSuite::SensorSuite(const Params& params)
   latched_.fill(-1);
 }
 
-SensorChannel SensorSuite::channel_of(int sensor) const {
-  if (sensor < kSensorChannelCount) return static_cast<SensorChannel>(sensor);
-  return params_.extra[static_cast<std::size_t>(sensor - kSensorChannelCount)].channel;
+model::SensorChannel SensorSuite::channel_of(int sensor) const {
+  if (sensor < model::kSensorChannelCount) return static_cast<model::SensorChannel>(sensor);
+  return params_.extra[static_cast<std::size_t>(sensor - model::kSensorChannelCount)].channel;
 }
 
 double SensorSuite::apply_fault(int fault, int sensor, double healthy, std::int64_t k) {
@@ -219,8 +145,8 @@ double SensorSuite::apply_fault(int fault, int sensor, double healthy, std::int6
   return healthy;
 }
 
-SensorReadings SensorSuite::step(const AircraftPlant::Output& truth) {
-  SensorReadings r;
+model::SensorReadings SensorSuite::step(const AircraftPlant::Output& truth) {
+  model::SensorReadings r;
   r.gyro_B_radps = truth.state.omega_B_radps;
   r.accel_B_mps2 = truth.specific_force_B_mps2;
   r.airspeed_mps = truth.air.airspeed_mps;
@@ -228,12 +154,12 @@ SensorReadings SensorSuite::step(const AircraftPlant::Output& truth) {
   r.beta_rad = truth.air.beta_rad;
   r.euler_rad = truth.euler_rad;
   r.altitude_m = -truth.state.position_N_m.z();
-  const SensorReadings ideal = r;
+  const model::SensorReadings ideal = r;
 
   if (params_.noise_enabled) {
     // Draw order fixed by the header: gyro xyz, accel xyz, airspeed, alpha, beta, roll,
     // pitch, yaw, altitude.
-    const SensorNoise& s = params_.noise;
+    const model::SensorNoise& s = params_.noise;
     for (int i = 0; i < 3; ++i) r.gyro_B_radps[i] += s.gyro_radps * rng_.normal();
     for (int i = 0; i < 3; ++i) r.accel_B_mps2[i] += s.accel_mps2 * rng_.normal();
     r.airspeed_mps += s.airspeed_mps * rng_.normal();
@@ -246,7 +172,7 @@ SensorReadings SensorSuite::step(const AircraftPlant::Output& truth) {
   r.extra_count = n_extra;
   for (int i = 0; i < n_extra; ++i) {
     const ExtraSensor& e = params_.extra[static_cast<std::size_t>(i)];
-    double v = channel_value(ideal, e.channel);
+    double v = model::channel_value(ideal, e.channel);
     if (params_.noise_enabled) v += e.sigma * extra_rng_[static_cast<std::size_t>(i)].normal();
     r.extra_value[static_cast<std::size_t>(i)] = v;
   }
@@ -256,7 +182,7 @@ SensorReadings SensorSuite::step(const AircraftPlant::Output& truth) {
   truth_.error.fill(0.0);
   truth_.active = 0;
   if (!params_.faults.empty()) {
-    std::array<int, kMaxSensors> active;
+    std::array<int, model::kMaxSensors> active;
     active.fill(-1);
     for (std::size_t j = 0; j < params_.faults.size(); ++j) {
       const SensorFault& f = params_.faults[j];
@@ -269,12 +195,12 @@ SensorReadings SensorSuite::step(const AircraftPlant::Output& truth) {
         continue;
       }
       const SensorFault* f = &params_.faults[static_cast<std::size_t>(active[si])];
-      const bool primary = i < kSensorChannelCount;
-      const std::size_t xi = si - static_cast<std::size_t>(kSensorChannelCount);
-      const double healthy = primary ? channel_value(r, channel_of(i)) : r.extra_value[xi];
+      const bool primary = i < model::kSensorChannelCount;
+      const std::size_t xi = si - static_cast<std::size_t>(model::kSensorChannelCount);
+      const double healthy = primary ? model::channel_value(r, channel_of(i)) : r.extra_value[xi];
       const double faulty = apply_fault(active[si], i, healthy, k);
       if (primary) {
-        set_channel_value(r, channel_of(i), faulty);
+        model::set_channel_value(r, channel_of(i), faulty);
       } else {
         r.extra_value[xi] = faulty;
       }
@@ -287,15 +213,15 @@ SensorReadings SensorSuite::step(const AircraftPlant::Output& truth) {
   r.euler_rad[2] = wrap_pi(r.euler_rad[2]);
   for (int i = 0; i < n_extra; ++i) {
     const std::size_t xi = static_cast<std::size_t>(i);
-    if (params_.extra[xi].channel == SensorChannel::yaw) {
+    if (params_.extra[xi].channel == model::SensorChannel::yaw) {
       r.extra_value[xi] = wrap_pi(r.extra_value[xi]);
     }
   }
   for (int i = 0; i < sensor_count(); ++i) {
     const std::size_t si = static_cast<std::size_t>(i);
-    last_output_[si] = i < kSensorChannelCount
-                           ? channel_value(r, channel_of(i))
-                           : r.extra_value[si - static_cast<std::size_t>(kSensorChannelCount)];
+    last_output_[si] = i < model::kSensorChannelCount
+                           ? model::channel_value(r, channel_of(i))
+                           : r.extra_value[si - static_cast<std::size_t>(model::kSensorChannelCount)];
   }
   has_last_ = true;
   return r;

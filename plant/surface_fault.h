@@ -35,7 +35,7 @@ enum class Waveform : std::uint8_t { square, sine };
 /// `{surface, angle_rad, start_step, end_step}` makes a stuck fault. Members a kind does not use
 /// are ignored.
 struct SurfaceFault {
-  int surface = -1;        ///< index into AircraftParams::surfaces
+  int surface = -1;        ///< index into model::AircraftParams::surfaces
   double angle_rad = 0.0;  ///< stuck: the locked angle [rad]
   std::int64_t start_step = 0;
   std::int64_t end_step = INT64_MAX;

@@ -50,3 +50,8 @@ add_test(NAME install_executables COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT
 set_tests_properties(install_executables PROPERTIES LABELS "e2e;dds" RESOURCE_LOCK fdisim_dds_host)
 add_subdirectory(campaign)
 add_subdirectory(swap)
+
+# The layering rules (docs/ARCHITECTURE.md, Layers) over every source's #include lines.
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.cmake)
+set_tests_properties(layering PROPERTIES LABELS unit)

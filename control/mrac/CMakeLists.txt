@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # MRAC reconfiguration (Rupp ch. 2): design (matching solve, model reduction) and the
-# adaptive controller. Eigen only (plus plant/ for the design from the aircraft model).
+# adaptive controller. Eigen and model/ (the design from the aircraft model).
 add_library(fdisim_mrac STATIC
   balanced_truncation.cpp
   matching.cpp
@@ -10,4 +10,4 @@ add_library(fdisim_mrac STATIC
   rupp_pitch_model.cpp
   state_space.cpp
   zoh_filter.cpp)
-target_link_libraries(fdisim_mrac PUBLIC Eigen3::Eigen fdisim_plant PRIVATE fdisim_options)
+target_link_libraries(fdisim_mrac PUBLIC fdisim_model PRIVATE fdisim_options)

@@ -5,21 +5,21 @@
 
 namespace fdisim::control::mrac {
 
-PitchDesign design_pitch_mrac(const plant::AircraftModel& model, const plant::TrimPoint& trim,
+PitchDesign design_pitch_mrac(const model::AircraftModel& model, const model::TrimPoint& trim,
                               const PitchDesignOptions& options) {
   if (options.group_surfaces.empty()) {
     throw std::invalid_argument("design_pitch_mrac: group_surfaces: expected at least one surface");
   }
-  using plant::EulerState;
-  plant::LinearizationOptions lo;
+  using model::EulerState;
+  model::LinearizationOptions lo;
   // Rupp Eq. 2.60 order; the lateral states, heading and position are held at trim.
   lo.states = {EulerState::theta, EulerState::q, EulerState::u, EulerState::w};
-  lo.outputs = {plant::OutputChannel::theta};
+  lo.outputs = {model::OutputChannel::theta};
   lo.throttle_input = false;
-  plant::ControlState u0;
+  model::ControlState u0;
   u0.deflection_rad = trim.deflection_rad;
   u0.throttle = trim.throttle;
-  const plant::LinearModel lin = plant::linearize(model, trim.state, u0, lo);
+  const model::LinearModel lin = model::linearize(model, trim.state, u0, lo);
 
   PitchDesign d;
   const int n_group = static_cast<int>(options.group_surfaces.size());

@@ -10,9 +10,9 @@
 #include "control/mrac/balanced_truncation.h"
 #include "control/mrac/matching.h"
 #include "control/mrac/mrac.h"
-#include "plant/aircraft_model.h"
-#include "plant/linearize.h"
-#include "plant/trim.h"
+#include "model/aircraft_model.h"
+#include "model/linearize.h"
+#include "model/trim.h"
 
 namespace fdisim::control::mrac {
 
@@ -37,7 +37,7 @@ struct PitchDesign {
 
 /// Linearises `model` at `trim` (states theta, q, u, w; the others held) and designs.
 /// Throws std::invalid_argument for an empty group or a non-Hurwitz P_m / Lambda.
-PitchDesign design_pitch_mrac(const plant::AircraftModel& model, const plant::TrimPoint& trim,
+PitchDesign design_pitch_mrac(const model::AircraftModel& model, const model::TrimPoint& trim,
                               const PitchDesignOptions& options);
 
 }  // namespace fdisim::control::mrac

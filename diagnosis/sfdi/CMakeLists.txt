@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# SFDI observer (Ariola et al., AMCS 2015). Eigen and plant/ only.
+# SFDI observer (Ariola et al., AMCS 2015). Eigen and model/.
 add_library(fdisim_sfdi STATIC
   dare.cpp
   decimator.cpp
@@ -13,5 +13,4 @@ add_library(fdisim_sfdi STATIC
   sfdi_observer.cpp
   weight_tuner.cpp
   weights_file.cpp)
-target_link_libraries(fdisim_sfdi PUBLIC fdisim_plant fdisim_diagnosis_api Eigen3::Eigen PRIVATE fdisim_options)
-target_include_directories(fdisim_sfdi PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fdisim_sfdi PUBLIC fdisim_diagnosis_api PRIVATE fdisim_options)

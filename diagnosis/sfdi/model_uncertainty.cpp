@@ -6,7 +6,7 @@
 namespace fdisim::diagnosis::sfdi {
 namespace {
 
-void scale(plant::CoefficientTerms& c, double s) {
+void scale(model::CoefficientTerms& c, double s) {
   c.alpha *= s;
   c.alpha2 *= s;
   c.alpha3 *= s;
@@ -23,16 +23,16 @@ void scale(plant::CoefficientTerms& c, double s) {
 
 }  // namespace
 
-plant::AircraftParams with_derivative_error(plant::AircraftParams params, double factor) {
+model::AircraftParams with_derivative_error(model::AircraftParams params, double factor) {
   if (!(factor > -1.0 && factor < 1.0)) {
     throw std::invalid_argument("sfdi.model_uncertainty must be in (-1, 1)");
   }
   const double s = 1.0 + factor;
-  for (plant::CoefficientTerms* c :
+  for (model::CoefficientTerms* c :
        {&params.CX, &params.CY, &params.CZ, &params.Cl, &params.Cm, &params.Cn}) {
     scale(*c, s);
   }
-  for (plant::SurfaceParams& surface : params.surfaces) {
+  for (model::SurfaceParams& surface : params.surfaces) {
     surface.dCX *= s;
     surface.dCY *= s;
     surface.dCZ *= s;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "plant/aircraft_params.h"
+#include "model/aircraft_params.h"
 
 namespace fdisim::diagnosis::sfdi {
 
@@ -10,6 +10,6 @@ namespace fdisim::diagnosis::sfdi {
 /// non-constant term of CX..Cn (alpha.., beta, rates) and every surface derivative is
 /// multiplied by (1 + factor); the constant terms, mass, inertia and thrust are kept.
 /// Throws std::invalid_argument unless -1 < factor < 1.
-plant::AircraftParams with_derivative_error(plant::AircraftParams params, double factor);
+model::AircraftParams with_derivative_error(model::AircraftParams params, double factor);
 
 }  // namespace fdisim::diagnosis::sfdi

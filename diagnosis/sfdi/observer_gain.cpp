@@ -18,7 +18,7 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-ObserverGain design_observer_gain(const plant::LinearModel& model, double dt_s,
+ObserverGain design_observer_gain(const model::LinearModel& model, double dt_s,
                                   const GainDesign& design, ObserverVariant variant) {
   const auto n = model.A.rows(), m = model.B.cols(), p = model.C.rows();
   require(model.A.cols() == n && model.B.rows() == n && model.C.cols() == n &&

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 
 #include "diagnosis/sfdi/dare.h"
-#include "plant/linearize.h"
+#include "model/linearize.h"
 
 namespace fdisim::diagnosis::sfdi {
 
@@ -45,7 +45,7 @@ struct ObserverGain {
 /// Steady-state Kalman gain for the discretised linear model (SFDI Eq. 7; augmented by one
 /// integrator per output for KFI: x_I' = w_I, y = C x + D u + x_I). Throws
 /// std::invalid_argument on sizes that do not match the model or non-positive noise.
-ObserverGain design_observer_gain(const plant::LinearModel& model, double dt_s,
+ObserverGain design_observer_gain(const model::LinearModel& model, double dt_s,
                                   const GainDesign& design, ObserverVariant variant);
 
 }  // namespace fdisim::diagnosis::sfdi

@@ -3,9 +3,9 @@
 
 #include <Eigen/Core>
 
-#include "plant/aircraft_model.h"
-#include "plant/linearize.h"
-#include "plant/trim.h"
+#include "model/aircraft_model.h"
+#include "model/linearize.h"
+#include "model/trim.h"
 
 namespace fdisim::diagnosis::sfdi {
 
@@ -20,35 +20,35 @@ using OutputVector = Eigen::Matrix<double, kOutputs, 1>;
 /// design on the 12 states would carry undamped modes).
 class ObserverModel {
  public:
-  ObserverModel(plant::AircraftParams params, const plant::TrimPoint& trim);
+  ObserverModel(model::AircraftParams params, const model::TrimPoint& trim);
 
-  const plant::AircraftModel& aircraft() const { return model_; }
-  const plant::TrimPoint& trim() const { return trim_; }
+  const model::AircraftModel& aircraft() const { return model_; }
+  const model::TrimPoint& trim() const { return trim_; }
   ObserverState trim_state() const;
-  plant::ControlState trim_controls() const;
+  model::ControlState trim_controls() const;
 
   /// SFDI Eq. (6a) with w = 0 (Eq. 2a-2c).
-  ObserverState derivative(const ObserverState& x, const plant::ControlState& u) const;
+  ObserverState derivative(const ObserverState& x, const model::ControlState& u) const;
   /// SFDI Eq. (6b)/(5).
-  OutputVector output(const ObserverState& x, const plant::ControlState& u) const;
+  OutputVector output(const ObserverState& x, const model::ControlState& u) const;
   /// x(t + dt) by `substeps` RK4 steps with u held.
-  ObserverState propagate(const ObserverState& x, const plant::ControlState& u, double dt_s,
+  ObserverState propagate(const ObserverState& x, const model::ControlState& u, double dt_s,
                           int substeps) const;
   /// SFDI Eq. (7) at the trim point, inputs: every surface then throttle. Outputs: Eq. (5),
   /// then roll and pitch when attitude_outputs (the attitude aiding of SfdiObserver).
   /// With heading (the heading aiding of SfdiObserver, needs attitude_outputs): psi is a
   /// ninth state and a last output.
-  plant::LinearModel linearize(bool attitude_outputs = false, bool heading = false) const;
+  model::LinearModel linearize(bool attitude_outputs = false, bool heading = false) const;
   /// d psi / dt of SFDI Eq. (2c) (Euler kinematics) at x [rad/s].
   double heading_rate(const ObserverState& x) const;
-  double trim_heading_rad() const { return trim_full_[static_cast<int>(plant::EulerState::psi)]; }
+  double trim_heading_rad() const { return trim_full_[static_cast<int>(model::EulerState::psi)]; }
 
  private:
-  plant::EulerStateVector full_state(const ObserverState& x) const;
+  model::EulerStateVector full_state(const ObserverState& x) const;
 
-  plant::AircraftModel model_;
-  plant::TrimPoint trim_;
-  plant::EulerStateVector trim_full_;
+  model::AircraftModel model_;
+  model::TrimPoint trim_;
+  model::EulerStateVector trim_full_;
 };
 
 }  // namespace fdisim::diagnosis::sfdi

@@ -41,9 +41,9 @@ SfdiObserver::Params validated(SfdiObserver::Params p) {
 }
 
 ObserverModel make_model(const SfdiObserver::Params& p) {
-  plant::AircraftParams diag = with_derivative_error(p.aircraft, p.model_uncertainty);
-  const plant::AircraftModel m(diag);
-  const plant::TrimPoint trim = plant::trim_straight_and_level(m, p.trim);
+  model::AircraftParams diag = with_derivative_error(p.aircraft, p.model_uncertainty);
+  const model::AircraftModel m(diag);
+  const model::TrimPoint trim = model::trim_straight_and_level(m, p.trim);
   return ObserverModel(std::move(diag), trim);
 }
 
@@ -71,8 +71,8 @@ DecisionLogic::Params decision_params(const SfdiObserver::Params& p) {
 
 }  // namespace
 
-plant::DrydenParams SfdiObserver::light_turbulence() {
-  plant::DrydenParams d;
+model::DrydenParams SfdiObserver::light_turbulence() {
+  model::DrydenParams d;
   d.enabled = true;
   d.wind_speed_20ft_mps = 7.7;
   return d;
@@ -84,7 +84,7 @@ GainDesign default_gain_design(double dt_s, int samples_averaged, bool attitude_
                                bool heading_aiding) {
   if (samples_averaged < 1) fail("samples_averaged", ">= 1");
   if (heading_aiding && !attitude_aiding) fail("heading_aiding", "used with attitude_aiding");
-  const plant::SensorNoise noise;
+  const model::SensorNoise noise;
   GainDesign g;
   g.measurement_std.resize((attitude_aiding ? kOutputs + 2 : kOutputs) + (heading_aiding ? 1 : 0));
   g.measurement_std.head<kOutputs>() << noise.airspeed_mps, noise.alpha_rad, noise.beta_rad,
@@ -107,7 +107,7 @@ GainDesign default_gain_design(double dt_s, int samples_averaged, bool attitude_
   return g;
 }
 
-OutputVector measured_outputs(const plant::SensorReadings& r) {
+OutputVector measured_outputs(const model::SensorReadings& r) {
   OutputVector y;
   y << r.airspeed_mps, r.alpha_rad, r.beta_rad, r.gyro_B_radps, r.accel_B_mps2;
   return y;
@@ -115,7 +115,7 @@ OutputVector measured_outputs(const plant::SensorReadings& r) {
 
 std::vector<std::string> SfdiObserver::channel_names() {
   std::vector<std::string> names;
-  for (plant::OutputChannel c : plant::sfdi_outputs()) names.push_back(plant::name_of(c));
+  for (model::OutputChannel c : model::sfdi_outputs()) names.push_back(model::name_of(c));
   return names;
 }
 
@@ -145,7 +145,7 @@ const SfdiObserver::Output& SfdiObserver::step(const Input& in) {
                std::isfinite(in.throttle) && std::isfinite(in.heading_rad);
   if (!out_.valid) return out_;  // hold everything; the step is reported as invalid
 
-  plant::ControlState u;
+  model::ControlState u;
   u.deflection_rad = in.deflection_rad;
   u.throttle = in.throttle;
   const ObserverState x_prior = model_.propagate(x_hat_, u, params_.dt_s, params_.substeps);

@@ -15,12 +15,13 @@
 #include "diagnosis/sfdi/decision.h"
 #include "diagnosis/sfdi/observer_gain.h"
 #include "diagnosis/sfdi/observer_model.h"
-#include "plant/sensor_suite.h"
+#include "model/sensor_readings.h"
+#include "model/wind_model.h"
 
 namespace fdisim::diagnosis::sfdi {
 
 /// Gain design defaults for the SMAC-FDI aircraft and the sensor noise of SMAC-FDI Table 1
-/// (plant::SensorNoise defaults), for an observer step dt_s. The integrator random walk of
+/// (model::SensorNoise defaults), for an observer step dt_s. The integrator random walk of
 /// output i is sigma_i sqrt(dt) / T_i, which gives the bias estimate a time constant of about
 /// T_i when the other states are well known.
 /// samples_averaged: the observer sees the mean of that many independent sensor samples per
@@ -31,7 +32,7 @@ GainDesign default_gain_design(double dt_s, int samples_averaged = 1, bool attit
                                bool heading_aiding = false);
 
 /// y_m of SFDI Eq. (5) from one step of sensor readings: (V alpha beta p q r ax ay az).
-OutputVector measured_outputs(const plant::SensorReadings& readings);
+OutputVector measured_outputs(const model::SensorReadings& readings);
 
 /// The whole diagnoser, stepped at its own dt.
 ///
@@ -47,17 +48,17 @@ OutputVector measured_outputs(const plant::SensorReadings& readings);
 class SfdiObserver {
  public:
   struct Params {
-    plant::AircraftParams aircraft;  ///< the nominal aircraft
+    model::AircraftParams aircraft;  ///< the nominal aircraft
     /// Relative error on the diagnoser's stability and control derivatives (its model copy).
     double model_uncertainty = 0.0;
-    plant::TrimRequest trim;  ///< where the model is linearised and the observer starts
+    model::TrimRequest trim;  ///< where the model is linearised and the observer starts
     double dt_s = 0.1;        ///< SFDI Sec. 5.1: 0.1 s
     int substeps = 2;         ///< RK4 steps per dt for the model propagation
     ObserverVariant variant = ObserverVariant::kfi;
     GainDesign gain;  ///< empty vectors: default_gain_design(dt_s)
     /// Turbulence the gain is designed for, as process noise (turbulence_noise.h; the
     /// wingspan is the aircraft's). Light MIL-F-8785C turbulence by default; disabled: none.
-    plant::DrydenParams design_turbulence = light_turbulence();
+    model::DrydenParams design_turbulence = light_turbulence();
     /// Deviation from Eq. (5): roll and pitch of the AHRS are measured outputs too (without
     /// integrators, not isolated). Without them a roll error and an r bias form a nearly
     /// unobservable pair (the model's steady turn; spiral mode near zero) that turbulence
@@ -86,7 +87,7 @@ class SfdiObserver {
     /// Measured surface deflections [rad] and throttle [-] over the step just ended (their
     /// mean over (t_{k-1}, t_k] when decimated, else the sample at t_k); the model is
     /// propagated over that interval with them held.
-    plant::SurfaceVector deflection_rad;
+    model::SurfaceVector deflection_rad;
     double throttle = 0.0;
     /// Measured roll and pitch [rad] (AHRS), used when Params::attitude_aiding.
     Eigen::Vector2d attitude_rad = Eigen::Vector2d::Zero();
@@ -110,7 +111,7 @@ class SfdiObserver {
   };
 
   /// MIL-F-8785C light low-altitude turbulence (W20 = 7.7 m/s), enabled.
-  static plant::DrydenParams light_turbulence();
+  static model::DrydenParams light_turbulence();
 
   explicit SfdiObserver(Params params);  // validates, trims, linearises, designs the gain
 

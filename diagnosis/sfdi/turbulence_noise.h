@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 
 #include "diagnosis/sfdi/observer_model.h"
-#include "plant/wind_model.h"
+#include "model/wind_model.h"
 
 namespace fdisim::diagnosis::sfdi {
 
@@ -32,7 +32,7 @@ struct TurbulenceNoise {
 ///   p_g, q_g and 3 b / (pi V) for r_g (MIL-F-8785C filter time constants).
 /// The rms values come from the plant's own WindModel run at the trim condition with a fixed
 /// seed (`samples` steps of 5 ms), so they follow whatever that model does.
-TurbulenceNoise turbulence_noise(const ObserverModel& model, plant::DrydenParams dryden,
+TurbulenceNoise turbulence_noise(const ObserverModel& model, model::DrydenParams dryden,
                                  int samples = 60000);
 
 }  // namespace fdisim::diagnosis::sfdi

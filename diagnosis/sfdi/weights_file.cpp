@@ -7,13 +7,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "plant/linearize.h"
+#include "model/linearize.h"
 
 namespace fdisim::diagnosis::sfdi {
 namespace {
 
 std::string channel_name(int i) {
-  return plant::name_of(plant::sfdi_outputs()[static_cast<std::size_t>(i)]);
+  return model::name_of(model::sfdi_outputs()[static_cast<std::size_t>(i)]);
 }
 
 [[noreturn]] void bad(int line, const std::string& what) {

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # SMAC-FDI (Ducard 2015): residual generator, fault detector, excitation generator, actuator
-# health evaluator, fault isolator, and the whole diagnoser. Eigen and plant/ value types only.
+# health evaluator, fault isolator, and the whole diagnoser. Eigen and model/ value types only.
 add_library(fdisim_smac_fdi STATIC
   actuator_health_evaluator.cpp
   excitation_generator.cpp
@@ -13,4 +13,4 @@ add_library(fdisim_smac_fdi STATIC
   smac_fdi_diagnoser.cpp
   smac_fdi_setup.cpp
   turn_rate_model.cpp)
-target_link_libraries(fdisim_smac_fdi PUBLIC fdisim_plant fdisim_diagnosis_api PRIVATE fdisim_options)
+target_link_libraries(fdisim_smac_fdi PUBLIC fdisim_diagnosis_api PRIVATE fdisim_options)

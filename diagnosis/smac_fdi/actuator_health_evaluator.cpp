@@ -13,9 +13,9 @@ ActuatorHealthEvaluator::ActuatorHealthEvaluator(Params params) : params_(std::m
     throw std::invalid_argument("ActuatorHealthEvaluator.dt_s: expected > 0");
   }
   n_ = static_cast<int>(params_.channels.size());
-  if (n_ < 1 || n_ > plant::kMaxSurfaces) {
+  if (n_ < 1 || n_ > model::kMaxSurfaces) {
     throw std::invalid_argument("ActuatorHealthEvaluator.channels: expected 1.." +
-                                std::to_string(plant::kMaxSurfaces) + " channels");
+                                std::to_string(model::kMaxSurfaces) + " channels");
   }
   for (int i = 0; i < n_; ++i) {
     Channel& c = params_.channels[static_cast<std::size_t>(i)];
@@ -25,7 +25,7 @@ ActuatorHealthEvaluator::ActuatorHealthEvaluator(Params params) : params_(std::m
                                   std::to_string(kMaxLambda));
     }
     if (c.weights.size() == 0) {
-      c.weights = plant::SurfaceVector::Zero(n_);
+      c.weights = model::SurfaceVector::Zero(n_);
       c.weights[i] = 1.0;
     }
     if (c.weights.size() != n_ || !c.weights.allFinite()) {
@@ -42,13 +42,13 @@ ActuatorHealthEvaluator::ActuatorHealthEvaluator(Params params) : params_(std::m
     lp3_cos_.push_back(lp3_.back());
     coherent_ = coherent_ || c.detector == Detector::coherent;
   }
-  history_.assign(kMaxLambda + 1, plant::SurfaceVector::Zero(n_));
-  mean_ = plant::SurfaceVector::Zero(n_);
+  history_.assign(kMaxLambda + 1, model::SurfaceVector::Zero(n_));
+  mean_ = model::SurfaceVector::Zero(n_);
 }
 
 ActuatorHealthEvaluator::Output ActuatorHealthEvaluator::step(const Input& in) {
   Output out;
-  out.lambda_rad = plant::SurfaceVector::Zero(n_);
+  out.lambda_rad = model::SurfaceVector::Zero(n_);
   const bool references_ok = !coherent_ || (in.reference_sin.size() == n_ &&
                                              in.reference_cos.size() == n_ &&
                                              in.reference_sin.allFinite() &&

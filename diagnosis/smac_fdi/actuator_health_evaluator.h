@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "diagnosis/smac_fdi/low_pass.h"
-#include "plant/surface_vector.h"
+#include "model/surface_vector.h"
 
 namespace fdisim::diagnosis::smac_fdi {
 
@@ -38,7 +38,7 @@ class ActuatorHealthEvaluator {
 
   struct Channel {
     int lambda_steps = 1;             ///< lambda, 1..kMaxLambda (found experimentally)
-    plant::SurfaceVector weights;     ///< w_i, one per surface; empty means e_i (the paper)
+    model::SurfaceVector weights;     ///< w_i, one per surface; empty means e_i (the paper)
     double f3_hz = 0.0;  ///< this channel's f_i3 [Hz], >= 0; 0: Params::f3_hz
     Detector detector = Detector::rectified;
   };
@@ -51,16 +51,16 @@ class ActuatorHealthEvaluator {
   };
 
   struct Input {
-    plant::SurfaceVector command_rad;     ///< delta_c, flight-controller commands [rad]
-    plant::SurfaceVector excitation_rad;  ///< delta_s(k) per surface (0 if not excited) [rad]
+    model::SurfaceVector command_rad;     ///< delta_c, flight-controller commands [rad]
+    model::SurfaceVector excitation_rad;  ///< delta_s(k) per surface (0 if not excited) [rad]
     /// sin and cos of each surface's excitation phase omega t at step k (0 if not excited);
     /// read only by coherent channels (may be empty when there is none).
-    plant::SurfaceVector reference_sin;
-    plant::SurfaceVector reference_cos;
+    model::SurfaceVector reference_sin;
+    model::SurfaceVector reference_cos;
   };
 
   struct Output {
-    plant::SurfaceVector lambda_rad;  ///< Lambda_i(k) [rad]
+    model::SurfaceVector lambda_rad;  ///< Lambda_i(k) [rad]
   };
 
   explicit ActuatorHealthEvaluator(Params params);  // validates; throws std::invalid_argument
@@ -70,7 +70,7 @@ class ActuatorHealthEvaluator {
   const Params& params() const { return params_; }
   int surface_count() const { return n_; }
   /// cbar_i, the tracked mean of each watched signal [rad].
-  const plant::SurfaceVector& mean_rad() const { return mean_; }
+  const model::SurfaceVector& mean_rad() const { return mean_; }
   /// True when some channel is coherent (Input::reference_sin/cos are then required).
   bool any_coherent() const { return coherent_; }
   /// Channel i's Lambda as of its last step [rad].
@@ -81,11 +81,11 @@ class ActuatorHealthEvaluator {
   int n_ = 0;
   std::vector<LowPass> lp1_, lp3_;
   std::vector<LowPass> lp3_cos_;  ///< coherent channels: lp3_ smooths the sin product
-  std::vector<plant::SurfaceVector> history_;  ///< ring of delta_s, kMaxLambda + 1 deep
+  std::vector<model::SurfaceVector> history_;  ///< ring of delta_s, kMaxLambda + 1 deep
   int head_ = 0;                               ///< slot of delta_s(k)
   bool seeded_ = false;
   bool coherent_ = false;  ///< some channel is coherent: the references are required
-  plant::SurfaceVector mean_;
+  model::SurfaceVector mean_;
 };
 
 }  // namespace fdisim::diagnosis::smac_fdi

@@ -27,9 +27,9 @@ FaultIsolator::FaultIsolator(Params params) : params_(std::move(params)) {
     throw std::invalid_argument("FaultIsolator.axis_threshold_radps: expected every entry > 0");
   }
   n_ = static_cast<int>(P.surfaces.size());
-  if (n_ < 1 || n_ > plant::kMaxSurfaces) {
+  if (n_ < 1 || n_ > model::kMaxSurfaces) {
     throw std::invalid_argument("FaultIsolator.surfaces: expected 1.." +
-                                std::to_string(plant::kMaxSurfaces) + " surfaces");
+                                std::to_string(model::kMaxSurfaces) + " surfaces");
   }
   for (int i = 0; i < n_; ++i) {
     const SurfaceSpec& s = P.surfaces[static_cast<std::size_t>(i)];

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 
 #include "diagnosis/smac_fdi/lock_in_health_evaluator.h"
-#include "plant/surface_vector.h"
+#include "model/surface_vector.h"
 
 namespace fdisim::diagnosis::smac_fdi {
 
@@ -71,7 +71,7 @@ class FaultIsolator {
   struct Input {
     bool fault_detected = false;                                     ///< ThereIsaFault
     Eigen::Vector3d lp1_residual_radps = Eigen::Vector3d::Zero();   ///< LP1(p~, q~, r~)
-    plant::SurfaceVector lambda_rad;                                 ///< Lambda_i [rad]
+    model::SurfaceVector lambda_rad;                                 ///< Lambda_i [rad]
     /// Lock-in verdict on the surface under test (use_verdict only)
     LockInHealthEvaluator::Verdict verdict = LockInHealthEvaluator::Verdict::undecided;
   };

@@ -196,12 +196,12 @@ LockInHealthEvaluator::Input lock_in_sample(const TurnRateModel& model, double d
                                             int axis, const std::vector<int>& partners,
                                             const Eigen::Vector3d& previous_gyro_radps,
                                             const AirInput& previous_air,
-                                            const plant::SurfaceVector& previous_u_rad,
+                                            const model::SurfaceVector& previous_u_rad,
                                             const Eigen::Vector3d& gyro_radps) {
   LockInHealthEvaluator::Input li;
   li.surface = surface;
   const Eigen::Vector3d f = model.omega_dot(previous_gyro_radps, previous_air, previous_u_rad);
-  plant::SurfaceVector without = previous_u_rad;
+  model::SurfaceVector without = previous_u_rad;
   without[surface] = 0.0;
   const Eigen::Vector3d f0 = model.omega_dot(previous_gyro_radps, previous_air, without);
   li.response = gyro_radps[axis] - previous_gyro_radps[axis] - dt_s * f[axis];

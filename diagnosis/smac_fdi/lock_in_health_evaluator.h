@@ -104,7 +104,7 @@ LockInHealthEvaluator::Input lock_in_sample(const TurnRateModel& model, double d
                                             int axis, const std::vector<int>& partners,
                                             const Eigen::Vector3d& previous_gyro_radps,
                                             const AirInput& previous_air,
-                                            const plant::SurfaceVector& previous_u_rad,
+                                            const model::SurfaceVector& previous_u_rad,
                                             const Eigen::Vector3d& gyro_radps);
 
 }  // namespace fdisim::diagnosis::smac_fdi

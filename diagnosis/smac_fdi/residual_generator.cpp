@@ -54,7 +54,7 @@ ResidualGenerator::ResidualGenerator(Params params)
 }
 
 double ResidualGenerator::beta_from_accel(double airspeed_mps, const Input& in) const {
-  const plant::AircraftParams& P = params_.model.aircraft;
+  const model::AircraftParams& P = params_.model.aircraft;
   const double V = std::max(airspeed_mps, params_.model.min_airspeed_mps);
   const double qbar_S = 0.5 * P.air_density_kgpm3 * V * V * P.wing_area_m2;
   // Side force C_Y = C_Y,rest + C_Ybeta beta = m a_y / (qbar S), solved for beta.

@@ -45,7 +45,7 @@ class ResidualGenerator {
   struct Input {
     Eigen::Vector3d gyro_B_radps = Eigen::Vector3d::Zero();  ///< y_k = measured p, q, r
     AirInput air;                                            ///< measured V_T, alpha, beta
-    plant::SurfaceVector deflection_cmd_rad;                 ///< u_k, one per surface [rad]
+    model::SurfaceVector deflection_cmd_rad;                 ///< u_k, one per surface [rad]
     /// Measured specific force (used only with beta_from_accel) [m/s^2]
     Eigen::Vector3d accel_B_mps2 = Eigen::Vector3d::Zero();
   };

@@ -43,9 +43,9 @@ SmacFdi::SmacFdi(Params params)
     throw std::invalid_argument("SmacFdi.isolator.surfaces: expected one per aircraft surface (" +
                                 std::to_string(n_) + ")");
   }
-  last_.lambda_rad = plant::SurfaceVector::Zero(n_);
-  last_.excitation_rad = plant::SurfaceVector::Zero(n_);
-  previous_u_ = plant::SurfaceVector::Zero(n_);
+  last_.lambda_rad = model::SurfaceVector::Zero(n_);
+  last_.excitation_rad = model::SurfaceVector::Zero(n_);
+  previous_u_ = model::SurfaceVector::Zero(n_);
   partners_.resize(static_cast<std::size_t>(n_));
   for (int i = 0; i < n_; ++i) {
     for (int j = 0; j < n_; ++j) {
@@ -80,13 +80,13 @@ SmacFdi::Output SmacFdi::step(const Input& in) {
 
   // ESG (Sec. 3.3), Eq. (14).
   const ExcitationGenerator::Output esg = excitation_.step({iso.surface_under_test});
-  out.excitation_rad = plant::SurfaceVector::Zero(n_);
+  out.excitation_rad = model::SurfaceVector::Zero(n_);
   if (esg.surface >= 0) out.excitation_rad[esg.surface] = esg.excitation_rad;
 
   // AHE (Sec. 3.4), Eq. (17); the references for its coherent option.
   ActuatorHealthEvaluator::Input ahe_in{in.command_rad, out.excitation_rad,
-                                       plant::SurfaceVector::Zero(n_),
-                                       plant::SurfaceVector::Zero(n_)};
+                                       model::SurfaceVector::Zero(n_),
+                                       model::SurfaceVector::Zero(n_)};
   if (esg.surface >= 0 && health_.any_coherent()) {
     ahe_in.reference_sin[esg.surface] = std::sin(esg.phase_rad);
     ahe_in.reference_cos[esg.surface] = std::cos(esg.phase_rad);
@@ -145,7 +145,7 @@ std::vector<std::string> SmacFdi::signal_names() const {
                                     "residual_r_radps",    "lp1_residual_p_radps",
                                     "lp1_residual_q_radps", "lp1_residual_r_radps",
                                     "excitation_rad"};
-  for (const plant::SurfaceParams& s : params_.residual.model.aircraft.surfaces) {
+  for (const model::SurfaceParams& s : params_.residual.model.aircraft.surfaces) {
     names.push_back("lambda_" + s.name + "_rad");
   }
   if (params_.use_lock_in) {

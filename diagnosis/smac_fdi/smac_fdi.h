@@ -47,7 +47,7 @@ class SmacFdi {
   struct Input {
     Eigen::Vector3d gyro_B_radps = Eigen::Vector3d::Zero();  ///< measured p, q, r [rad/s]
     AirInput air;                                            ///< measured V_T, alpha, beta
-    plant::SurfaceVector command_rad;  ///< delta_c, flight-controller commands [rad]
+    model::SurfaceVector command_rad;  ///< delta_c, flight-controller commands [rad]
     /// Measured specific force [m/s^2] (the model's sideslip with beta_from_accel)
     Eigen::Vector3d accel_B_mps2 = Eigen::Vector3d::Zero();
   };
@@ -61,9 +61,9 @@ class SmacFdi {
     double gamma2_radps = 0.0;     ///< LP2(Gamma1) [rad/s]
     Eigen::Vector3d residual_radps = Eigen::Vector3d::Zero();      ///< p~, q~, r~ [rad/s]
     Eigen::Vector3d lp1_residual_radps = Eigen::Vector3d::Zero();  ///< LP1 of them [rad/s]
-    plant::SurfaceVector lambda_rad;      ///< Lambda_i, Eq. (17) [rad]
+    model::SurfaceVector lambda_rad;      ///< Lambda_i, Eq. (17) [rad]
     double excitation_value_rad = 0.0;    ///< delta_s(k) on surface_under_test [rad]
-    plant::SurfaceVector excitation_rad;  ///< the same per surface: add to the commands [rad]
+    model::SurfaceVector excitation_rad;  ///< the same per surface: add to the commands [rad]
     LockInHealthEvaluator::Output lock_in;  ///< (use_lock_in only)
     bool valid = true;  ///< false: a non-finite or mis-sized input this step (state held)
   };
@@ -102,7 +102,7 @@ class SmacFdi {
   // one-step equation error); has_previous_ false until one valid step.
   Eigen::Vector3d previous_gyro_ = Eigen::Vector3d::Zero();
   AirInput previous_air_;
-  plant::SurfaceVector previous_u_;
+  model::SurfaceVector previous_u_;
   bool has_previous_ = false;
   std::vector<std::vector<int>> partners_;  ///< per surface, the others on its axis (group)
 };

@@ -6,7 +6,7 @@
 
 namespace fdisim::diagnosis::smac_fdi {
 
-SmacFdiDiagnoser::SmacFdiDiagnoser(SmacFdi::Params params, plant::SurfaceVector initial_command_rad)
+SmacFdiDiagnoser::SmacFdiDiagnoser(SmacFdi::Params params, model::SurfaceVector initial_command_rad)
     : fdi_(std::move(params)), initial_command_rad_(std::move(initial_command_rad)) {
   if (initial_command_rad_.size() != fdi_.surface_count()) {
     throw std::invalid_argument(

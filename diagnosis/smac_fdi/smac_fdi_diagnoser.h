@@ -17,7 +17,7 @@ class SmacFdiDiagnoser final : public Diagnoser {
  public:
   /// `params` as from smac_fdi_params(); `initial_command_rad` is used until the autopilot has
   /// issued a command (e.g. the trim deflections), one entry per surface.
-  SmacFdiDiagnoser(SmacFdi::Params params, plant::SurfaceVector initial_command_rad);
+  SmacFdiDiagnoser(SmacFdi::Params params, model::SurfaceVector initial_command_rad);
 
   const std::vector<std::string>& target_names() const override { return targets_; }
   const std::vector<std::string>& signal_names() const override { return signals_; }
@@ -27,7 +27,7 @@ class SmacFdiDiagnoser final : public Diagnoser {
 
  private:
   SmacFdi fdi_;
-  plant::SurfaceVector initial_command_rad_;
+  model::SurfaceVector initial_command_rad_;
   std::vector<std::string> targets_;
   std::vector<std::string> signals_;
 };

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "diagnosis/smac_fdi/smac_fdi_setup.h"
+#include "numerics/units.h"
 
 #include <stdexcept>
 #include <string>
@@ -7,9 +8,9 @@
 namespace fdisim::diagnosis::smac_fdi {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using fdisim::numerics::kPi;
 
-double axis_effectiveness(const plant::SurfaceParams& s, int axis) {
+double axis_effectiveness(const model::SurfaceParams& s, int axis) {
   return axis == 0 ? s.dCl : (axis == 1 ? s.dCm : s.dCn);
 }
 
@@ -23,7 +24,7 @@ int group_axis(const std::string& group) {
                               "': expected aileron, elevator or rudder");
 }
 
-SmacFdi::Params smac_fdi_params(const plant::AircraftParams& aircraft,
+SmacFdi::Params smac_fdi_params(const model::AircraftParams& aircraft,
                                 const ControllerTuning& tuning) {
   SmacFdi::Params p;
   p.dt_s = 0.02;  // Sec. 4: 50 Hz
@@ -36,18 +37,18 @@ SmacFdi::Params smac_fdi_params(const plant::AircraftParams& aircraft,
   p.isolator.axis_threshold_radps = tuning.axis_threshold_radps;
   const int n = static_cast<int>(aircraft.surfaces.size());
   for (int i = 0; i < n; ++i) {
-    const plant::SurfaceParams& s = aircraft.surfaces[static_cast<std::size_t>(i)];
+    const model::SurfaceParams& s = aircraft.surfaces[static_cast<std::size_t>(i)];
     const int axis = group_axis(s.group);
     const GroupTuning& g =
         axis == 0 ? tuning.aileron : (axis == 1 ? tuning.elevator : tuning.rudder);
     ActuatorHealthEvaluator::Channel c;
     c.lambda_steps = g.lambda_steps;
-    c.weights = plant::SurfaceVector::Zero(n);
+    c.weights = model::SurfaceVector::Zero(n);
     c.weights[i] = 1.0;
     const double own = axis_effectiveness(s, axis);
     if (tuning.signal == AheSignal::group_equivalent && own != 0.0) {
       for (int j = 0; j < n; ++j) {
-        const plant::SurfaceParams& o = aircraft.surfaces[static_cast<std::size_t>(j)];
+        const model::SurfaceParams& o = aircraft.surfaces[static_cast<std::size_t>(j)];
         if (j != i && o.group == s.group) c.weights[j] = axis_effectiveness(o, axis) / own;
       }
     }

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "diagnosis/smac_fdi/smac_fdi.h"
-#include "plant/aircraft_params.h"
+#include "model/aircraft_params.h"
 
 namespace fdisim::diagnosis::smac_fdi {
 
@@ -73,9 +73,9 @@ struct ControllerTuning {
 /// Rv 0.1 I, Rw 2 I, x0 0, Sigma0 I, LP1/LP2 0.4 Hz, A = 2 deg, omega = 2 pi rad/s, 50 Hz;
 /// what depends on the flight controller and the noise it leaves (Gamma2 and group-selection
 /// thresholds, AHE lambda, thresholds and signal) from `tuning`.
-/// Surfaces are grouped by plant::SurfaceParams::group ("aileron" roll, "elevator" pitch,
+/// Surfaces are grouped by model::SurfaceParams::group ("aileron" roll, "elevator" pitch,
 /// "rudder" yaw); throws std::invalid_argument for another group name.
-SmacFdi::Params smac_fdi_params(const plant::AircraftParams& aircraft,
+SmacFdi::Params smac_fdi_params(const model::AircraftParams& aircraft,
                                 const ControllerTuning& tuning = ControllerTuning{});
 
 /// The axis (0 roll, 1 pitch, 2 yaw) of a surface group name; throws for an unknown one.

@@ -22,9 +22,9 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   return m;
 }
 
-// The coefficient as in plant/aircraft_model.cpp (SMAC-FDI Eq. 2 and below), with the
+// The coefficient as in model/aircraft_model.cpp (SMAC-FDI Eq. 2 and below), with the
 // non-dimensional rates p~ = b p / 2V, q~ = c q / 2V, r~ = b r / 2V.
-double coefficient(const plant::CoefficientTerms& c, double alpha, double beta,
+double coefficient(const model::CoefficientTerms& c, double alpha, double beta,
                    const Eigen::Vector3d& rate_hat, const Eigen::Vector3d& w) {
   const double a2 = alpha * alpha;
   return c.constant + c.alpha * alpha + c.alpha2 * a2 + c.alpha3 * a2 * alpha +
@@ -34,7 +34,7 @@ double coefficient(const plant::CoefficientTerms& c, double alpha, double beta,
 }
 
 // d C / d omega [s/rad]: the coefficient is linear in the rates.
-Eigen::RowVector3d coefficient_rate_gradient(const plant::CoefficientTerms& c, double b_over_2V,
+Eigen::RowVector3d coefficient_rate_gradient(const model::CoefficientTerms& c, double b_over_2V,
                                              double c_over_2V) {
   return Eigen::RowVector3d(c.p_hat * b_over_2V + c.p, c.q_hat * c_over_2V + c.q,
                             c.r_hat * b_over_2V + c.r);
@@ -55,8 +55,8 @@ TurnRateModel::TurnRateModel(Params params) : params_(std::move(params)) {
 }
 
 Eigen::Vector3d TurnRateModel::moment_B_Nm(const Eigen::Vector3d& w, const AirInput& air,
-                                           const plant::SurfaceVector& deflection_rad) const {
-  const plant::AircraftParams& P = params_.aircraft;
+                                           const model::SurfaceVector& deflection_rad) const {
+  const model::AircraftParams& P = params_.aircraft;
   assert(deflection_rad.size() == surface_count());
   const double V = std::max(air.airspeed_mps, params_.min_airspeed_mps);
   const double inv_2V = 0.5 / V;
@@ -66,7 +66,7 @@ Eigen::Vector3d TurnRateModel::moment_B_Nm(const Eigen::Vector3d& w, const AirIn
   double Cm = coefficient(P.Cm, air.alpha_rad, air.beta_rad, rate_hat, w);
   double Cn = coefficient(P.Cn, air.alpha_rad, air.beta_rad, rate_hat, w);
   for (int i = 0; i < surface_count(); ++i) {
-    const plant::SurfaceParams& s = P.surfaces[static_cast<std::size_t>(i)];
+    const model::SurfaceParams& s = P.surfaces[static_cast<std::size_t>(i)];
     Cl += s.dCl * deflection_rad[i];
     Cm += s.dCm * deflection_rad[i];
     Cn += s.dCn * deflection_rad[i];
@@ -78,7 +78,7 @@ Eigen::Vector3d TurnRateModel::moment_B_Nm(const Eigen::Vector3d& w, const AirIn
 }
 
 Eigen::Vector3d TurnRateModel::omega_dot(const Eigen::Vector3d& w, const AirInput& air,
-                                         const plant::SurfaceVector& deflection_rad) const {
+                                         const model::SurfaceVector& deflection_rad) const {
   // SMAC-FDI Eq. (1).
   return inertia_inv_ * (moment_B_Nm(w, air, deflection_rad) - w.cross(inertia_ * w));
 }
@@ -93,7 +93,7 @@ Eigen::Vector3d TurnRateModel::omega_dot(const Eigen::Vector3d& w, const AirInpu
 // terms, e.g. F11 = Izz S b^2 C_Lp~ qbar / (2 D1 V) + ..., F21 = (2 Ixz p + (Izz - Ixx) r) / Iyy
 // (A21p, A21r), F22 = S c^2 C_Mq~ qbar / (2 V Iyy) (A22qbar). Tested against finite differences.
 Eigen::Matrix3d TurnRateModel::jacobian(const Eigen::Vector3d& w, const AirInput& air) const {
-  const plant::AircraftParams& P = params_.aircraft;
+  const model::AircraftParams& P = params_.aircraft;
   const double V = std::max(air.airspeed_mps, params_.min_airspeed_mps);
   const double b_over_2V = P.span_m * 0.5 / V;
   const double c_over_2V = P.chord_m * 0.5 / V;

@@ -2,7 +2,7 @@
 # A roll-rate gyro bias, diagnosed by a process of your own (kind external, docs/PROTOCOL.md).
 # fdisim launch starts every member but `ext` and waits for it; start the example process with
 # the same domain (docs/EXTENDING.md, path 2):
-#   build/components/fdisim launch examples/external_diagnoser/scenario.yaml --domain 42 &
+#   build/bin/fdisim launch examples/external_diagnoser/scenario.yaml --domain 42 &
 #   build/examples/external_diagnoser/fdisim_example_external_diagnoser --domain 42 \
 #     --last-step 4000 --rate-divider 4 --profile deploy/dds/localhost.xml
 name: example-external-diagnoser

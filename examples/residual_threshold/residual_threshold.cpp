@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "components/config/diagnoser_kinds.h"
-#include "components/config/plugins.h"
+#include "config/diagnoser_kinds.h"
+#include "config/plugins.h"
 #include "diagnosis/diagnoser.h"
 
 namespace {

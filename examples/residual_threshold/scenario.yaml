@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The example plugin diagnoser on a roll-rate gyro bias. Run from the repository root:
 #   FDISIM_PLUGIN_PATH=build/examples/residual_threshold \
-#     build/components/fdisim run examples/residual_threshold/scenario.yaml --plots
+#     build/bin/fdisim run examples/residual_threshold/scenario.yaml --plots
 name: example-residual-threshold
 plugins: [fdisim_example_residual_threshold]   # lib<name>.so, found through FDISIM_PLUGIN_PATH
 aircraft: ../../deploy/aircraft/smac-fdi.yaml

@@ -5,10 +5,10 @@
 #include <set>
 #include <string>
 
-#include "components/campaign/campaign_draw.h"
-#include "components/campaign/campaign_file.h"
-#include "components/config/config_error.h"
-#include "components/config/yaml_reader.h"
+#include "app/campaign/campaign_draw.h"
+#include "app/campaign/campaign_file.h"
+#include "config/config_error.h"
+#include "config/yaml_reader.h"
 #include "tests/campaign/campaign_fixture.h"
 
 using namespace fdisim;

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <string>
 
-#include "components/campaign/campaign_db.h"
-#include "components/campaign/campaign_report.h"
+#include "app/campaign/campaign_db.h"
+#include "app/campaign/campaign_report.h"
 #include "tests/support/temp_dir.h"
 
 using namespace fdisim;

@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "components/campaign/campaign_db.h"
-#include "components/campaign/campaign_runner.h"
-#include "components/config/diagnoser_kinds.h"
-#include "components/runtime/run_fingerprint.h"
-#include "components/simulation.h"
+#include "app/campaign/campaign_db.h"
+#include "app/campaign/campaign_runner.h"
+#include "config/diagnoser_kinds.h"
+#include "runtime/run_fingerprint.h"
+#include "app/run/simulation.h"
 #include "tests/campaign/campaign_fixture.h"
 
 using namespace fdisim;

@@ -9,7 +9,7 @@
 
 #include <sys/wait.h>
 
-#include "components/campaign/campaign_db.h"
+#include "app/campaign/campaign_db.h"
 #include "tests/campaign/campaign_fixture.h"
 
 using namespace fdisim;
@@ -17,7 +17,7 @@ using fdisim::testing::TempDir;
 
 namespace {
 
-std::string fdisim_exe() { return std::string(FDISIM_BINARY_DIR) + "/components/fdisim"; }
+std::string fdisim_exe() { return std::string(FDISIM_BINARY_DIR) + "/bin/fdisim"; }
 
 int shell(const std::string& command) {
   const int status = std::system(command.c_str());

@@ -5,14 +5,15 @@
 #include <cmath>
 #include <string>
 
-#include "components/config/config_error.h"
-#include "components/config/scenario.h"
+#include "config/config_error.h"
+#include "config/scenario.h"
+#include "numerics/units.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
 using fdisim::config::ConfigError;
 using fdisim::config::load_aircraft;
-using fdisim::plant::AircraftParams;
+using fdisim::model::AircraftParams;
 
 namespace {
 
@@ -30,7 +31,7 @@ ConfigError aircraft_error(const std::string& path) {
   throw std::logic_error("unreachable");
 }
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using fdisim::numerics::kDegToRad;
 
 }  // namespace
 
@@ -46,7 +47,7 @@ SCENARIO("The shipped SMAC-FDI aircraft file loads with the values of Table A1")
   CHECK(a.wing_area_m2 == 1.80);
   CHECK(a.span_m == 3.1);
   CHECK(a.chord_m == 0.58);
-  CHECK(a.force_axes == fdisim::plant::ForceAxes::body);
+  CHECK(a.force_axes == fdisim::model::ForceAxes::body);
   CHECK(a.CX.constant == -2.12e-2);
   CHECK(a.CZ.alpha == -3.25);
   CHECK(a.Cm.q_hat == -9.83);
@@ -61,9 +62,9 @@ SCENARIO("The shipped SMAC-FDI aircraft file loads with the values of Table A1")
   CHECK(a.surfaces[4].name == "rudder");
   CHECK(a.surfaces[4].dCn == 0.0534);
   for (const auto& s : a.surfaces) {  // every surface inherits actuator_defaults
-    CHECK(s.min_rad == -25.0 * kDeg);
-    CHECK(s.max_rad == 25.0 * kDeg);
-    CHECK(s.rate_limit_radps == 200.0 * kDeg);
+    CHECK(s.min_rad == -25.0 * kDegToRad);
+    CHECK(s.max_rad == 25.0 * kDegToRad);
+    CHECK(s.rate_limit_radps == 200.0 * kDegToRad);
     CHECK(s.time_constant_s == 0.03);
   }
 }

@@ -9,8 +9,9 @@
 #include <fstream>
 #include <string>
 
-#include "components/config/config_error.h"
-#include "components/config/scenario.h"
+#include "config/config_error.h"
+#include "config/scenario.h"
+#include "numerics/units.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
@@ -26,7 +27,7 @@ const std::string kSource = FDISIM_SOURCE_DIR;
 std::string deployed(const std::string& name) { return kSource + "/deploy/scenarios/" + name; }
 std::string bad(const std::string& name) { return kSource + "/tests/config/bad/" + name; }
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using fdisim::numerics::kDegToRad;
 
 ConfigError scenario_error(const std::string& path) {
   try {
@@ -140,9 +141,9 @@ void check_same(const Scenario& a, const Scenario& b) {
   CHECK(x.gravity_mps2 == y.gravity_mps2);
   CHECK(x.force_axes == y.force_axes);
   for (const auto member :
-       {&fdisim::plant::AircraftParams::CX, &fdisim::plant::AircraftParams::CY,
-        &fdisim::plant::AircraftParams::CZ, &fdisim::plant::AircraftParams::Cl,
-        &fdisim::plant::AircraftParams::Cm, &fdisim::plant::AircraftParams::Cn}) {
+       {&fdisim::model::AircraftParams::CX, &fdisim::model::AircraftParams::CY,
+        &fdisim::model::AircraftParams::CZ, &fdisim::model::AircraftParams::Cl,
+        &fdisim::model::AircraftParams::Cm, &fdisim::model::AircraftParams::Cn}) {
     const auto& c = x.*member;
     const auto& d = y.*member;
     CHECK(c.constant == d.constant);
@@ -226,7 +227,7 @@ SCENARIO("The shipped scenarios load with the expected values") {
     const auto& f = s.faults[0];
     CHECK(f.surface == "elevator1");
     CHECK(f.kind == "stuck");
-    CHECK(f.angle_rad == 2.0 * kDeg);
+    CHECK(f.angle_rad == 2.0 * kDegToRad);
     CHECK(f.start_ns == 60'000'000'000);
     CHECK(f.end_ns == 240'000'000'000);
     CHECK(s.step_at_or_after(f.start_ns) == 12'000);
@@ -240,7 +241,7 @@ SCENARIO("The fault catalogue reads every fault kind with its keys") {
   const auto& stuck = s.faults[0];
   CHECK(stuck.surface == "aileron1");
   CHECK(stuck.kind == "stuck");
-  CHECK(stuck.angle_rad == 1.0 * kDeg);
+  CHECK(stuck.angle_rad == 1.0 * kDegToRad);
   CHECK(stuck.start_ns == 10'000'000'000);
   CHECK(stuck.end_ns == 40'000'000'000);
   const auto& lock = s.faults[1];
@@ -256,8 +257,8 @@ SCENARIO("The fault catalogue reads every fault kind with its keys") {
   CHECK(square.surface == "elevator2");
   CHECK(square.kind == "oscillating");
   CHECK(square.waveform == "square");
-  CHECK(square.amplitude_rad == 2.0 * kDeg);
-  CHECK(square.offset_rad == 2.0 * kDeg);
+  CHECK(square.amplitude_rad == 2.0 * kDegToRad);
+  CHECK(square.offset_rad == 2.0 * kDegToRad);
   CHECK(square.period_ns == 4'000'000'000);
   CHECK(square.start_ns == 250'000'000'000);
   CHECK(square.end_ns == 280'000'000'000);
@@ -502,8 +503,8 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
     CHECK(s.faults[2].to == "min");
     CHECK(s.faults[3].factor == 0.1);
     CHECK(s.faults[4].period_ns == 17'300'000);
-    CHECK(s.faults[4].offset_rad == -1.3 * kDeg);
-    CHECK(s.faults[4].amplitude_rad == 0.7 * kDeg);
+    CHECK(s.faults[4].offset_rad == -1.3 * kDegToRad);
+    CHECK(s.faults[4].amplitude_rad == 0.7 * kDegToRad);
     CHECK(s.faults[5].offset_rad == 0.0);
     check_round_trip(s);
     THEN("each fault is written with its own keys only") {

@@ -9,8 +9,9 @@
 #include <fstream>
 #include <string>
 
-#include "components/config/config_error.h"
-#include "components/config/scenario.h"
+#include "config/config_error.h"
+#include "config/scenario.h"
+#include "numerics/units.h"
 
 using Catch::Matchers::Contains;
 using fdisim::config::ConfigError;
@@ -22,7 +23,7 @@ using fdisim::config::to_yaml;
 namespace {
 
 const std::string kSource = FDISIM_SOURCE_DIR;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using fdisim::numerics::kDegToRad;
 
 using fdisim::testing::TempDir;
 
@@ -87,22 +88,22 @@ SCENARIO("Sensor faults are read in the channel's file units and kept in SI") {
   REQUIRE(s.faults.size() == 8);
   CHECK(s.faults[0].sensor == "p");
   CHECK(s.faults[0].surface.empty());
-  CHECK(s.faults[0].value == 5 * kDeg);  // deg/s in the file
+  CHECK(s.faults[0].value == 5 * kDegToRad);  // deg/s in the file
   CHECK(s.faults[1].value == 1.0);       // m/s^2
-  CHECK(s.faults[2].rate_per_s == 2 * kDeg);
+  CHECK(s.faults[2].rate_per_s == 2 * kDegToRad);
   CHECK(s.faults[3].kind == "stuck");
-  CHECK(s.faults[4].sigma == 4.58 * kDeg);
+  CHECK(s.faults[4].sigma == 4.58 * kDegToRad);
   CHECK(s.faults[5].mode == "replace");
   CHECK(s.faults[5].offset == Approx(0.5).epsilon(1e-15));  // Rupp's 0.5 rad/s
   CHECK(s.faults[5].frequency_radps == 2.0);
   CHECK(s.faults[6].mode == "add");
   CHECK(s.faults[6].offset == 0.0);
   CHECK(s.faults[6].amplitude == 0.7);  // m
-  CHECK(s.faults[6].phase_rad == 90 * kDeg);
-  CHECK(s.faults[7].value == -1.5 * kDeg);
+  CHECK(s.faults[6].phase_rad == 90 * kDegToRad);
+  CHECK(s.faults[7].value == -1.5 * kDegToRad);
   REQUIRE(s.sensors.extra.size() == 2);
   CHECK(s.sensors.extra[0].sigma == s.sensors.sigma.gyro_radps);  // the channel's default
-  CHECK(s.sensors.extra[1].sigma == 2 * kDeg);
+  CHECK(s.sensors.extra[1].sigma == 2 * kDegToRad);
   CHECK(s.faults[4].end_ns == kNever);
   check_round_trip(s);
   THEN("the resolved text writes each sensor fault with its own keys") {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "components/config/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 using Catch::Matchers::Contains;
 using fdisim::config::ConfigError;

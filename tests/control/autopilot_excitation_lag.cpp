@@ -15,12 +15,12 @@
 #include <vector>
 
 #include "closed_loop_harness.h"
+#include "numerics/units.h"
 
 namespace {
 
 using namespace fdisim;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+using fdisim::numerics::kPi; using fdisim::numerics::kDegToRad;
 
 // Fourier coefficient of x at frequency f over whole periods: x ~ a sin + b cos.
 struct Harmonic {
@@ -42,14 +42,14 @@ Harmonic harmonic(const std::vector<double>& x, const std::vector<double>& t, do
 }
 
 void excitation_lag(bool noise) {
-  const double amplitude_rad = 2.0 * kDeg;
+  const double amplitude_rad = 2.0 * kDegToRad;
   const double f_hz = 1.0;
   const std::int64_t steps_per_s = 200;
   const std::int64_t divider = 4;  // 200 Hz base rate -> 50 Hz SMAC-FDI samples
   const char* names[] = {"aileron1", "aileron2", "elevator1", "elevator2", "rudder"};
   std::printf(
       "\nExcitation %.0f deg sin(2 pi %.0f t) on one surface from 20 s, 40 s analysed, %s\n",
-      amplitude_rad / kDeg, f_hz, noise ? "sensor noise on" : "no noise");
+      amplitude_rad / kDegToRad, f_hz, noise ? "sensor noise on" : "no noise");
   std::printf(
       "%-10s | response amplitude per surface [deg] (phase vs delta_s [deg])      | "
       "lambda [20 ms]  |delta_s(k-l)+dc| residual\n",
@@ -58,7 +58,7 @@ void excitation_lag(bool noise) {
     testing::ClosedLoopSetup setup;
     setup.noise = noise;
     testing::ClosedLoop loop(setup);
-    plant::SurfaceVector excitation = plant::SurfaceVector::Zero(5);
+    model::SurfaceVector excitation = model::SurfaceVector::Zero(5);
     std::vector<std::vector<double>> commands(5);
     std::vector<double> excitation_samples, t_samples;
     const std::int64_t start = 20 * steps_per_s, end = 60 * steps_per_s;
@@ -88,7 +88,7 @@ void excitation_lag(bool noise) {
     std::printf("%-10s |", names[excited]);
     for (int i = 0; i < 5; ++i) {
       const Harmonic h = harmonic(commands[static_cast<std::size_t>(i)], t_samples, f_hz);
-      std::printf(" %.2f(%4.0f)", h.amplitude() / kDeg, h.phase() / kDeg);
+      std::printf(" %.2f(%4.0f)", h.amplitude() / kDegToRad, h.phase() / kDegToRad);
     }
     // Best lambda: minimise the mean |delta_s(k - lambda) + [delta_c - mean](k)| (Eq. 17).
     const auto& own = commands[static_cast<std::size_t>(excited)];
@@ -125,14 +125,14 @@ void envelopes() {
     testing::ClosedLoop loop(setup);
     const auto e = testing::fly(loop, 60000, 4000, 30.0, 100.0);
     std::printf("  healthy 300 s, from 20 s: alt %.3f m, V %.3f m/s, bank %.2f deg, departed %d\n",
-                e.max_altitude_error_m, e.max_airspeed_error_mps, e.max_bank_rad / kDeg,
+                e.max_altitude_error_m, e.max_airspeed_error_mps, e.max_bank_rad / kDegToRad,
                 e.departed);
   }
   const char* names[] = {"aileron1", "aileron2", "elevator1", "elevator2", "rudder"};
   for (double angle_deg : {2.0, -1.0}) {
     for (int s = 0; s < 5; ++s) {
       testing::ClosedLoopSetup setup;
-      setup.faults.push_back({s, angle_deg * kDeg, 2000, INT64_MAX});
+      setup.faults.push_back({s, angle_deg * kDegToRad, 2000, INT64_MAX});
       testing::ClosedLoop loop(setup);
       // Whole flight, then the window 20 s after the fault.
       const auto all = testing::fly(loop, 6000, 2000, 30.0, 100.0);
@@ -141,10 +141,10 @@ void envelopes() {
           "  %-9s %+.0f deg: transient alt %.3f m V %.3f m/s bank %.2f deg | after 30 s: "
           "alt %.3f m V %.3f m/s bank %.2f deg | cmd",
           names[s], angle_deg, all.max_altitude_error_m, all.max_airspeed_error_mps,
-          all.max_bank_rad / kDeg, late.max_altitude_error_m, late.max_airspeed_error_mps,
-          late.max_bank_rad / kDeg);
-      for (int i = 0; i < 5; ++i) std::printf(" %.2f", loop.command().command_rad[i] / kDeg);
-      std::printf(" deg, beta %.2f deg, departed %d\n", loop.truth().air.beta_rad / kDeg,
+          all.max_bank_rad / kDegToRad, late.max_altitude_error_m, late.max_airspeed_error_mps,
+          late.max_bank_rad / kDegToRad);
+      for (int i = 0; i < 5; ++i) std::printf(" %.2f", loop.command().command_rad[i] / kDegToRad);
+      std::printf(" deg, beta %.2f deg, departed %d\n", loop.truth().air.beta_rad / kDegToRad,
                   all.departed || late.departed);
     }
   }
@@ -156,7 +156,7 @@ void step_cost() {
   // Record measurements of a real flight, then time the autopilot alone on them.
   control::Autopilot ap = loop.autopilot();
   std::vector<control::AutopilotMeasurement> ys;
-  plant::SensorSuite sensors(plant::SensorSuite::Params{true, plant::SensorNoise{}, 7});
+  plant::SensorSuite sensors(plant::SensorSuite::Params{true, model::SensorNoise{}, 7});
   for (int k = 0; k < 20000; ++k) ys.push_back(testing::measurement_of(sensors.step(loop.step())));
   double sink = 0.0;
   const int repeats = 50;
@@ -197,14 +197,14 @@ void noise_on_commands() {
   std::printf("\nCommand noise, healthy, noise on (std dev): ");
   for (int i = 0; i < 5; ++i) {
     const double m = sum[static_cast<std::size_t>(i)] / n;
-    std::printf("%.3f ", std::sqrt(sum2[static_cast<std::size_t>(i)] / n - m * m) / kDeg);
+    std::printf("%.3f ", std::sqrt(sum2[static_cast<std::size_t>(i)] / n - m * m) / kDegToRad);
   }
   const double m = sum[5] / n;
   std::printf("deg; throttle %.4f, largest per-step change %.5f\n", std::sqrt(sum2[5] / n - m * m),
               maxstep[5]);
   const auto& tr = loop.trim();
-  std::printf("Trim: alpha %.3f deg, throttle %.3f, deflections", tr.alpha_rad / kDeg, tr.throttle);
-  for (int i = 0; i < 5; ++i) std::printf(" %.3f", tr.deflection_rad[i] / kDeg);
+  std::printf("Trim: alpha %.3f deg, throttle %.3f, deflections", tr.alpha_rad / kDegToRad, tr.throttle);
+  for (int i = 0; i < 5; ++i) std::printf(" %.3f", tr.deflection_rad[i] / kDegToRad);
   std::printf(" deg\n");
 }
 

@@ -15,12 +15,12 @@
 #include "control/autopilot_setup.h"
 #include "plant/aircraft_plant.h"
 #include "plant/sensor_suite.h"
-#include "plant/trim.h"
+#include "model/trim.h"
 #include "tests/support/smac_aircraft.h"
 
 namespace fdisim::testing {
 
-inline control::AutopilotMeasurement measurement_of(const plant::SensorReadings& r) {
+inline control::AutopilotMeasurement measurement_of(const model::SensorReadings& r) {
   control::AutopilotMeasurement y;
   y.omega_B_radps = r.gyro_B_radps;
   y.euler_rad = r.euler_rad;
@@ -45,11 +45,11 @@ class ClosedLoop {
  public:
   explicit ClosedLoop(const ClosedLoopSetup& setup)
       : aircraft_(smac_aircraft()),
-        trim_(plant::trim_straight_and_level(
-            plant::AircraftModel(aircraft_),
-            plant::TrimRequest{setup.airspeed_mps, setup.altitude_m, 0.0})),
+        trim_(model::trim_straight_and_level(
+            model::AircraftModel(aircraft_),
+            model::TrimRequest{setup.airspeed_mps, setup.altitude_m, 0.0})),
         plant_(plant_params(setup)),
-        sensors_(plant::SensorSuite::Params{setup.noise, plant::SensorNoise{}, setup.seed}),
+        sensors_(plant::SensorSuite::Params{setup.noise, model::SensorNoise{}, setup.seed}),
         autopilot_(autopilot_params(setup)) {
     truth_ = &plant_.initial_output();
     command_ = autopilot_.step(measurement_of(sensors_.step(*truth_)));
@@ -57,7 +57,7 @@ class ClosedLoop {
 
   /// Advances one base step: the plant takes the command of the previous step. `excite`
   /// adds to the command the plant receives (SMAC-FDI Eq. 14 excitation, delta_c + delta_s).
-  const plant::AircraftPlant::Output& step(const plant::SurfaceVector* excitation = nullptr) {
+  const plant::AircraftPlant::Output& step(const model::SurfaceVector* excitation = nullptr) {
     plant::AircraftPlant::Input in;
     in.command_rad = command_.command_rad;
     if (excitation != nullptr) in.command_rad += *excitation;
@@ -72,8 +72,8 @@ class ClosedLoop {
   const plant::AircraftPlant::Output& truth() const { return *truth_; }
   const control::Autopilot::Output& command() const { return command_; }
   const control::Autopilot& autopilot() const { return autopilot_; }
-  const plant::TrimPoint& trim() const { return trim_; }
-  const plant::AircraftParams& aircraft() const { return aircraft_; }
+  const model::TrimPoint& trim() const { return trim_; }
+  const model::AircraftParams& aircraft() const { return aircraft_; }
 
  private:
   control::Autopilot::Params autopilot_params(const ClosedLoopSetup& setup) const {
@@ -95,8 +95,8 @@ class ClosedLoop {
     return p;
   }
 
-  plant::AircraftParams aircraft_;
-  plant::TrimPoint trim_;
+  model::AircraftParams aircraft_;
+  model::TrimPoint trim_;
   plant::AircraftPlant plant_;
   plant::SensorSuite sensors_;
   control::Autopilot autopilot_;

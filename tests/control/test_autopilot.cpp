@@ -9,15 +9,16 @@
 #include "control/autopilot.h"
 #include "control/autopilot_setup.h"
 #include "tests/support/smac_aircraft.h"
+#include "numerics/units.h"
 
 namespace {
 
 using fdisim::control::AllocatedSurface;
 using fdisim::control::Autopilot;
 using fdisim::control::AutopilotMeasurement;
-using fdisim::plant::SurfaceVector;
+using fdisim::model::SurfaceVector;
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using fdisim::numerics::kDegToRad;
 
 // A trim point that is not all zeros, so feed-forward is visible.
 Autopilot::Params smac_params() {
@@ -156,7 +157,7 @@ SCENARIO("The sense of each loop", "[autopilot]") {
     WHEN("the aircraft is 10 m low, 2 m/s slow, 5 deg left of its heading") {
       y.altitude_m -= 10.0;
       y.airspeed_mps -= 2.0;
-      y.euler_rad.z() -= 5.0 * kDeg;
+      y.euler_rad.z() -= 5.0 * kDegToRad;
       Autopilot::Output out;
       for (int k = 0; k < 400; ++k) out = ap.step(y);
       THEN("it asks for nose up, more throttle and a right roll") {
@@ -315,16 +316,16 @@ SCENARIO("Bad parameters are refused at construction, naming the field", "[autop
 SCENARIO("Heading error is taken the short way round", "[autopilot]") {
   GIVEN("a reference heading of 179 deg and an aircraft at -179 deg (2 deg to its right)") {
     Autopilot::Params p = smac_params();
-    p.reference.heading_rad = 179.0 * kDeg;
+    p.reference.heading_rad = 179.0 * kDegToRad;
     Autopilot ap(p);
     AutopilotMeasurement y = at_reference(p);
-    y.euler_rad.z() = -179.0 * kDeg;
+    y.euler_rad.z() = -179.0 * kDegToRad;
     Autopilot::Output out;
     for (int k = 0; k < 200; ++k) out = ap.step(y);
     THEN("it rolls left, gently") {
       const Eigen::Vector3d m = net_moment(p, out.command_rad);
       CHECK(m.x() < 0.0);
-      CHECK(std::abs(ap.state().euler_f_rad.z()) > 178.0 * kDeg);
+      CHECK(std::abs(ap.state().euler_f_rad.z()) > 178.0 * kDegToRad);
     }
   }
 }

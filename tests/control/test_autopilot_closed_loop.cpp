@@ -7,6 +7,7 @@
 #include <string>
 
 #include "closed_loop_harness.h"
+#include "numerics/units.h"
 
 namespace {
 
@@ -15,16 +16,16 @@ using fdisim::testing::ClosedLoopSetup;
 using fdisim::testing::FlightEnvelope;
 using fdisim::testing::fly;
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using fdisim::numerics::kDegToRad;
 constexpr std::int64_t kStepsPerSecond = 200;
 
 void report(const std::string& what, const FlightEnvelope& e) {
   INFO(what << ": max |altitude error| " << e.max_altitude_error_m << " m, max |airspeed error| "
-            << e.max_airspeed_error_mps << " m/s, max |bank| " << e.max_bank_rad / kDeg << " deg");
+            << e.max_airspeed_error_mps << " m/s, max |bank| " << e.max_bank_rad / kDegToRad << " deg");
   CHECK_FALSE(e.departed);
   CHECK(e.max_altitude_error_m < 3.0);
   CHECK(e.max_airspeed_error_mps < 1.0);
-  CHECK(e.max_bank_rad < 5.0 * kDeg);
+  CHECK(e.max_bank_rad < 5.0 * kDegToRad);
 }
 
 }  // namespace
@@ -38,7 +39,7 @@ SCENARIO("The autopilot holds altitude, airspeed and heading for 300 s with sens
       const FlightEnvelope e = fly(loop, 300 * kStepsPerSecond, 20 * kStepsPerSecond, 30.0, 100.0);
       THEN("after a 20 s transient it stays within 3 m and 1 m/s, wings level") {
         report("healthy", e);
-        CHECK(std::abs(loop.truth().euler_rad.z()) < 2.0 * kDeg);
+        CHECK(std::abs(loop.truth().euler_rad.z()) < 2.0 * kDegToRad);
       }
     }
   }
@@ -51,7 +52,7 @@ SCENARIO("The autopilot keeps flying with any one surface stuck", "[autopilot][c
   GIVEN(std::string(names[surface]) + " stuck at " + std::to_string(angle_deg) +
         " deg from 10 s on") {
     ClosedLoopSetup setup;
-    setup.faults.push_back({surface, angle_deg * kDeg, 10 * kStepsPerSecond, INT64_MAX});
+    setup.faults.push_back({surface, angle_deg * kDegToRad, 10 * kStepsPerSecond, INT64_MAX});
     ClosedLoop loop(setup);
     WHEN("it flies 90 s") {
       const FlightEnvelope transient =
@@ -59,10 +60,10 @@ SCENARIO("The autopilot keeps flying with any one surface stuck", "[autopilot][c
       const FlightEnvelope settled = fly(loop, 60 * kStepsPerSecond, 0, 30.0, 100.0);
       THEN("the fault transient stays small, and 20 s after the fault the bounds hold again") {
         INFO("transient: max |altitude error| "
-             << transient.max_altitude_error_m << " m, max |bank| " << transient.max_bank_rad / kDeg
+             << transient.max_altitude_error_m << " m, max |bank| " << transient.max_bank_rad / kDegToRad
              << " deg");
         CHECK_FALSE(transient.departed);
-        CHECK(transient.max_bank_rad < 10.0 * kDeg);
+        CHECK(transient.max_bank_rad < 10.0 * kDegToRad);
         CHECK(transient.max_altitude_error_m < 5.0);
         report(names[surface], settled);
       }

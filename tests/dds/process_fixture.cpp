@@ -12,8 +12,8 @@
 #include <thread>
 #include <unistd.h>
 
-#include "components/launch/domain_claim.h"
-#include "components/launch/shm_cleanup.h"
+#include "dds/launch/domain_claim.h"
+#include "dds/launch/shm_cleanup.h"
 
 namespace fdisim::testing {
 
@@ -157,7 +157,7 @@ std::set<std::string> stale_shm(const std::set<std::string>& before) {
   return stale;
 }
 
-std::string fdisim_exe() { return std::string(FDISIM_BINARY_DIR) + "/components/fdisim"; }
+std::string fdisim_exe() { return std::string(FDISIM_BINARY_DIR) + "/bin/fdisim"; }
 std::string source_path(const std::string& relative) {
   return std::string(FDISIM_SOURCE_DIR) + "/" + relative;
 }

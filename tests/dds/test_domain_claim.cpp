@@ -6,7 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "components/launch/domain_claim.h"
+#include "dds/launch/domain_claim.h"
 
 using fdisim::launch::DomainClaim;
 namespace fs = std::filesystem;

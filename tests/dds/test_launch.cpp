@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "components/launch/shm_cleanup.h"
+#include "dds/launch/shm_cleanup.h"
 #include "process_fixture.h"
 
 using namespace fdisim::testing;
@@ -211,7 +211,7 @@ TEST_CASE("a component started by hand joins a launched run that waits for it") 
   Process launch(launch_args(kShort, dir + "/out", domain, {"--external", "sensors"}), dir + "/log");
   REQUIRE(wait_for_log(launch, "sensors is external", 30));
   ::usleep(500'000);  // the others are up and waiting (not needed, but the realistic order)
-  Process sensors({std::string(FDISIM_BINARY_DIR) + "/components/fdisim-sensors", kShort,
+  Process sensors({std::string(FDISIM_BINARY_DIR) + "/bin/fdisim-sensors", kShort,
                    "--domain", std::to_string(domain)},
                   dir + "/sensors.log");
   INFO(launch.log());

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
 
-#include "components/coordinator/ledger.h"
-#include "components/runtime/digest.h"
-#include "components/runtime/run_fingerprint.h"
+#include "dds/coordinator/ledger.h"
+#include "runtime/digest.h"
+#include "runtime/run_fingerprint.h"
 
 using fdisim::coordinator::Ledger;
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "components/launch/shm_cleanup.h"
+#include "dds/launch/shm_cleanup.h"
 #include "process_fixture.h"
 
 using namespace fdisim::testing;

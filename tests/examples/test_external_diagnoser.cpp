@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "components/launch/shm_cleanup.h"
+#include "dds/launch/shm_cleanup.h"
 #include "tests/dds/process_fixture.h"
 
 using namespace fdisim::testing;

@@ -6,12 +6,12 @@
 #include <fstream>
 #include <string>
 
-#include "components/config/config_error.h"
-#include "components/config/scenario.h"
-#include "components/harness/harness.h"
-#include "components/runtime/digest.h"
-#include "components/runtime/ports.h"
-#include "components/runtime/run_fingerprint.h"
+#include "config/config_error.h"
+#include "config/scenario.h"
+#include "app/harness/harness.h"
+#include "runtime/digest.h"
+#include "runtime/ports.h"
+#include "runtime/run_fingerprint.h"
 #include "examples/external_diagnoser/digest.h"
 #include "fdisim_diagnosis.h"
 #include "tests/support/temp_dir.h"

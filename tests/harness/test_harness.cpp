@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "components/harness/harness.h"
+#include "app/harness/harness.h"
 
 using namespace fdisim;
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "components/config/scenario.h"
+#include "config/scenario.h"
 #include "diagnosis/smac_fdi/residual_generator.h"
 
 int main(int argc, char** argv) {

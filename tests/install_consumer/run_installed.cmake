@@ -33,7 +33,7 @@ foreach(f bin/fdisim bin/fdisim-plant bin/fdisim-sensors bin/fdisim-autopilot bi
 endforeach()
 
 set(scenario emmae-aileron2-lock.yaml)  # 10 s, a diagnoser, redundant sensors: short and rich
-step(${BUILD_DIR}/components/fdisim run ${SOURCE_DIR}/deploy/scenarios/${scenario}
+step(${BUILD_DIR}/bin/fdisim run ${SOURCE_DIR}/deploy/scenarios/${scenario}
   --out ${WORK_DIR}/build-run)
 fingerprint_of("${last_output}" expected)
 step(${prefix}/bin/fdisim run ${prefix}/share/fdisim/scenarios/${scenario} --out ${WORK_DIR}/run)

@@ -12,8 +12,8 @@ function(step)
 endfunction()
 step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
 foreach(f lib/libfdisim_smac_fdi.a lib/cmake/fdisim/fdisimConfig.cmake
-    lib/cmake/fdisim/fdisimConfigVersion.cmake include/fdisim/plant/aircraft_model.h
-    include/fdisim/fdisim_msgs.h include/fdisim/components/runtime/component.h
+    lib/cmake/fdisim/fdisimConfigVersion.cmake include/fdisim/model/aircraft_model.h
+    include/fdisim/fdisim_msgs.h include/fdisim/runtime/component.h
     share/fdisim/idl/fdisim_run_control.idl)
   if(NOT EXISTS ${WORK_DIR}/prefix/${f})
     message(FATAL_ERROR "not installed: ${f}")

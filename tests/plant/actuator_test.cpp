@@ -9,7 +9,9 @@
 #include "smac_aircraft.h"
 
 using namespace fdisim::plant;
-using fdisim::plant::test::kDeg;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
+using fdisim::plant::test::kDegToRad;
 
 SCENARIO("An actuator obeys its rate and position limits", "[plant][actuator]") {
   GIVEN("a SMAC servo: +-25 deg, 200 deg/s, 0.03 s lag, at 200 Hz") {
@@ -38,7 +40,7 @@ SCENARIO("An actuator obeys its rate and position limits", "[plant][actuator]") 
     }
 
     WHEN("it gets a small step command that never hits the rate limit") {
-      const double command = 2.0 * kDeg;
+      const double command = 2.0 * kDegToRad;
       REQUIRE((1.0 - std::exp(-dt / s.time_constant_s)) * command < max_step);
       int k = 0;
       double error_at_tau = 0.0;

@@ -3,11 +3,13 @@
 
 #include <cmath>
 
-#include "plant/aircraft_model.h"
+#include "model/aircraft_model.h"
 #include "smac_aircraft.h"
 
 using namespace fdisim::plant;
-using fdisim::plant::test::kDeg;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
+using fdisim::plant::test::kDegToRad;
 
 namespace {
 
@@ -58,11 +60,11 @@ SCENARIO("Body-axis aerodynamics follow SMAC-FDI Eq. (2)", "[plant][model]") {
   const AircraftParams a = test::smac_aircraft();
   const AircraftModel model(a);
   GIVEN("30 m/s at alpha 5 deg, rolling at 1 rad/s, aileron1 at +10 deg") {
-    const double alpha = 5.0 * kDeg;
+    const double alpha = 5.0 * kDegToRad;
     RigidBodyState x = level_north(30.0 * std::cos(alpha), 0.0, 30.0 * std::sin(alpha));
     x.omega_B_radps = Eigen::Vector3d(1.0, 0.0, 0.0);
     ControlState u = neutral(a);
-    u.deflection_rad[0] = 10.0 * kDeg;
+    u.deflection_rad[0] = 10.0 * kDegToRad;
     const AirData air = model.air_data(x, Eigen::Vector3d::Zero());
     const double qS = 0.5 * 1.225 * 900.0 * 1.8;
     WHEN("forces and moments are evaluated") {
@@ -70,10 +72,10 @@ SCENARIO("Body-axis aerodynamics follow SMAC-FDI Eq. (2)", "[plant][model]") {
       THEN("Z = qbar S (C_Z1 + C_Zalpha alpha) and L = qbar S b (C_Lp~ b p / 2V + C_La1 da1)") {
         CHECK(fm.aero_force_B_N.z() == Approx(qS * (1.29e-2 - 3.25 * alpha)));
         CHECK(fm.aero_force_B_N.x() == Approx(qS * (-2.12e-2 - 2.66e-2 * alpha)));
-        const double Cl = -1.92e-1 * 3.1 * 1.0 / 60.0 - 3.395e-2 * 10.0 * kDeg;
+        const double Cl = -1.92e-1 * 3.1 * 1.0 / 60.0 - 3.395e-2 * 10.0 * kDegToRad;
         CHECK(fm.moment_B_Nm.x() == Approx(qS * 3.1 * Cl));
         CHECK(fm.moment_B_Nm.y() ==
-              Approx(qS * 0.58 * (2.08e-2 - 9.03e-2 * alpha + 0.389e-1 * 10.0 * kDeg)));
+              Approx(qS * 0.58 * (2.08e-2 - 9.03e-2 * alpha + 0.389e-1 * 10.0 * kDegToRad)));
       }
     }
     WHEN("aileron1 has lost half its effectiveness") {
@@ -97,7 +99,7 @@ SCENARIO("Wind-axis force coefficients are drag, side force and lift", "[plant][
     AircraftParams a = test::smac_aircraft();
     a.force_axes = ForceAxes::wind;
     a.CX = a.CY = a.CZ = CoefficientTerms{};
-    const double alpha = 10.0 * kDeg, beta = 5.0 * kDeg;
+    const double alpha = 10.0 * kDegToRad, beta = 5.0 * kDegToRad;
     const Eigen::Vector3d v_air =
         30.0 * Eigen::Vector3d(std::cos(alpha) * std::cos(beta), std::sin(beta),
                                std::sin(alpha) * std::cos(beta));

@@ -8,6 +8,8 @@
 #include "smac_aircraft.h"
 
 using namespace fdisim::plant;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
 using Catch::Contains;
 
 SCENARIO("Aircraft parameters are validated with the field named", "[plant][validation]") {

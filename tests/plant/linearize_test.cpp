@@ -3,11 +3,13 @@
 
 #include <cmath>
 
-#include "plant/linearize.h"
-#include "plant/trim.h"
+#include "model/linearize.h"
+#include "model/trim.h"
 #include "smac_aircraft.h"
 
 using namespace fdisim::plant;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
 
 namespace {
 

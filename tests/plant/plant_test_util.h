@@ -3,7 +3,7 @@
 #pragma once
 
 #include "plant/aircraft_plant.h"
-#include "plant/trim.h"
+#include "model/trim.h"
 #include "smac_aircraft.h"
 
 namespace fdisim::plant::test {
@@ -12,10 +12,10 @@ namespace fdisim::plant::test {
 inline AircraftPlant::Params trimmed_smac_plant(double airspeed_mps = 30.0) {
   AircraftPlant::Params p;
   p.aircraft = smac_aircraft();
-  const AircraftModel model(p.aircraft);
-  TrimRequest request;
+  const model::AircraftModel model(p.aircraft);
+  model::TrimRequest request;
   request.airspeed_mps = airspeed_mps;
-  const TrimPoint trim = trim_straight_and_level(model, request);
+  const model::TrimPoint trim = model::trim_straight_and_level(model, request);
   p.initial_state = trim.state;
   p.initial_deflection_rad = trim.deflection_rad;
   p.initial_throttle = trim.throttle;
@@ -31,7 +31,7 @@ inline AircraftPlant::Input hold_initial(const AircraftPlant::Params& p) {
 }
 
 /// The 13 states stacked (position, velocity, quaternion w x y z, omega).
-inline Eigen::Matrix<double, 13, 1> stacked(const RigidBodyState& x) {
+inline Eigen::Matrix<double, 13, 1> stacked(const model::RigidBodyState& x) {
   Eigen::Matrix<double, 13, 1> s;
   s << x.position_N_m, x.velocity_B_mps, x.q_NB.w(), x.q_NB.vec(), x.omega_B_radps;
   return s;

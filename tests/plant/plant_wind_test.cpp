@@ -6,10 +6,12 @@
 #include <cmath>
 
 #include "plant/aircraft_plant.h"
-#include "plant/random.h"
+#include "numerics/random.h"
 #include "plant_test_util.h"
 
 using namespace fdisim::plant;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
 
 namespace {
 

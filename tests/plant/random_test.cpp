@@ -4,9 +4,9 @@
 #include <cmath>
 #include <vector>
 
-#include "plant/random.h"
+#include "numerics/random.h"
 
-using namespace fdisim::plant;
+using namespace fdisim::numerics;
 
 SCENARIO("A random stream is fixed by its seed", "[plant][random]") {
   GIVEN("two streams with the same seed and one with another") {

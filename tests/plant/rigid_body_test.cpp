@@ -8,7 +8,9 @@
 #include "smac_aircraft.h"
 
 using namespace fdisim::plant;
-using fdisim::plant::test::kDeg;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
+using fdisim::plant::test::kDegToRad;
 
 namespace {
 
@@ -81,10 +83,10 @@ SCENARIO("RK4 error falls with the fourth power of the step", "[plant][rk4]") {
   GIVEN("the SMAC aircraft from trim with a fixed aileron and elevator offset") {
     AircraftPlant::Params p = test::trimmed_smac_plant();
     p.dt_ns = 40'000'000;  // long base step so the substep sizes stay in the asymptotic range
-    p.initial_deflection_rad[0] -= 3.0 * kDeg;
-    p.initial_deflection_rad[1] += 3.0 * kDeg;
-    p.initial_deflection_rad[2] -= 2.0 * kDeg;
-    p.initial_deflection_rad[3] -= 2.0 * kDeg;
+    p.initial_deflection_rad[0] -= 3.0 * kDegToRad;
+    p.initial_deflection_rad[1] += 3.0 * kDegToRad;
+    p.initial_deflection_rad[2] -= 2.0 * kDegToRad;
+    p.initial_deflection_rad[3] -= 2.0 * kDegToRad;
     p.initial_state.omega_B_radps = Eigen::Vector3d(0.3, 0.1, -0.1);
     const AircraftPlant::Input in = test::hold_initial(p);  // controls stay fixed
 

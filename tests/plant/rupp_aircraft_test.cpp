@@ -8,10 +8,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "components/config/scenario.h"
-#include "plant/aircraft_model.h"
+#include "config/scenario.h"
+#include "model/aircraft_model.h"
 
 using namespace fdisim::plant;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
 
 namespace {
 

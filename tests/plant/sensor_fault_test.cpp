@@ -10,6 +10,8 @@
 #include "plant/sensor_suite.h"
 
 using namespace fdisim::plant;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
 
 namespace {
 

@@ -7,6 +7,8 @@
 #include "plant_test_util.h"
 
 using namespace fdisim::plant;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
 
 namespace {
 

@@ -4,19 +4,20 @@
 
 #include <string>
 
-#include "plant/aircraft_params.h"
+#include "model/aircraft_params.h"
 #include "tests/support/smac_aircraft.h"
+#include "numerics/units.h"
 
 namespace fdisim::plant::test {
 
-inline constexpr double kPi = 3.14159265358979323846;
-inline constexpr double kDeg = kPi / 180.0;
+using fdisim::numerics::kDegToRad;
+using fdisim::numerics::kPi;
 
-inline AircraftParams smac_aircraft() { return fdisim::testing::smac_aircraft(); }
+inline model::AircraftParams smac_aircraft() { return fdisim::testing::smac_aircraft(); }
 
 /// A surface with the aircraft's actuator (limits, rate, lag) and no aerodynamic effect.
-inline SurfaceParams smac_surface(const std::string& name, const std::string& group) {
-  SurfaceParams s = smac_aircraft().surfaces.front();
+inline model::SurfaceParams smac_surface(const std::string& name, const std::string& group) {
+  model::SurfaceParams s = smac_aircraft().surfaces.front();
   s.name = name;
   s.group = group;
   s.dCX = s.dCY = s.dCZ = s.dCl = s.dCm = s.dCn = 0.0;

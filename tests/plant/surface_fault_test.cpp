@@ -13,8 +13,10 @@
 #include "smac_aircraft.h"
 
 using namespace fdisim::plant;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
 using Catch::Matchers::Contains;
-using fdisim::plant::test::kDeg;
+using fdisim::plant::test::kDegToRad;
 
 // Counts heap allocations made through operator new, to show that step() makes none.
 namespace {
@@ -80,7 +82,7 @@ SCENARIO("A stuck surface stays put for its fault window, then follows again", "
     AircraftPlant::Params p = test::trimmed_smac_plant();
     SurfaceFault fault;  // kind defaults to stuck
     fault.surface = 2;
-    fault.angle_rad = 5.0 * kDeg;
+    fault.angle_rad = 5.0 * kDegToRad;
     fault.start_step = 100;
     fault.end_step = 300;
     p.faults = {fault};
@@ -96,8 +98,8 @@ SCENARIO("A stuck surface stays put for its fault window, then follows again", "
         AircraftPlant::Input in = test::hold_initial(p);
         const double command =
             k <= 300
-                ? 10.0 * kDeg * std::sin(2.0 * test::kPi * 0.5 * static_cast<double>(k) * 0.005)
-                : -8.0 * kDeg;
+                ? 10.0 * kDegToRad * std::sin(2.0 * test::kPi * 0.5 * static_cast<double>(k) * 0.005)
+                : -8.0 * kDegToRad;
         in.command_rad[2] = in.command_rad[3] = command;
         const AircraftPlant::Output& out = plant.step(k, in);
         const bool active = k >= 100 && k < 300;
@@ -122,7 +124,7 @@ SCENARIO("A stuck surface stays put for its fault window, then follows again", "
       THEN("after the window it moves toward its command, rate limited, and reaches it") {
         CHECK(worst_step_after <= max_step + 1e-12);
         CHECK(worst_step_after > 0.9 * max_step);  // leaving 5 deg for -8 deg hits the rate limit
-        CHECK(last == Approx(-8.0 * kDeg).epsilon(1e-9));
+        CHECK(last == Approx(-8.0 * kDegToRad).epsilon(1e-9));
       }
     }
   }
@@ -131,7 +133,7 @@ SCENARIO("A stuck surface stays put for its fault window, then follows again", "
     AircraftPlant::Params p = test::trimmed_smac_plant();
     SurfaceFault fault;
     fault.surface = 4;
-    fault.angle_rad = 40.0 * kDeg;
+    fault.angle_rad = 40.0 * kDegToRad;
     p.faults = {fault};
     AircraftPlant plant(p);
     THEN("the surface is stuck at its limit from the initial output on, for good") {
@@ -178,8 +180,8 @@ SCENARIO("A lock-in-place surface keeps the position it had when the fault began
     p.faults = {fault_of(SurfaceFaultKind::lock_in_place, 2, 100, 300)};
     AircraftPlant plant(p);
     const auto command = [](std::int64_t k) {
-      return k < 300 ? 10.0 * kDeg * std::sin(2.0 * test::kPi * 0.5 * static_cast<double>(k) * kDt)
-                     : -8.0 * kDeg;
+      return k < 300 ? 10.0 * kDegToRad * std::sin(2.0 * test::kPi * 0.5 * static_cast<double>(k) * kDt)
+                     : -8.0 * kDegToRad;
     };
     const std::vector<double> d = fly(plant, p, 2, 500, command);
     THEN("from step 100 to 299 it sits at its position of step 99 (Rupp Eq. 2.2), a moving one") {
@@ -189,7 +191,7 @@ SCENARIO("A lock-in-place surface keeps the position it had when the fault began
       CHECK(held);
     }
     THEN("from step 300 on it follows its command again, rate limited") {
-      check_resumes(d, 300, -8.0 * kDeg, max_step_rad(p, 2));
+      check_resumes(d, 300, -8.0 * kDegToRad, max_step_rad(p, 2));
     }
   }
   GIVEN("a lock-in-place fault from step 0") {
@@ -219,7 +221,7 @@ SCENARIO("A floating surface has no aerodynamic effect and trails toward zero", 
       bool same = true, trails = true, truth = true;
       double worst_moment = 0.0;
       for (std::int64_t k = 1; k < 400; ++k) {
-        in.command_rad[0] = 20.0 * kDeg * std::sin(0.1 * static_cast<double>(k));
+        in.command_rad[0] = 20.0 * kDegToRad * std::sin(0.1 * static_cast<double>(k));
         const AircraftPlant::Output& a = floating.step(k, in);
         const AircraftPlant::Output& b = reference.step(k, in);
         same = same && (test::stacked(a.state) - test::stacked(b.state)).norm() <= 1e-12;
@@ -247,12 +249,12 @@ SCENARIO("A floating surface has no aerodynamic effect and trails toward zero", 
   }
   GIVEN("elevator1 floating over [50, 250) from a deflected position, then commanded to 5 deg") {
     AircraftPlant::Params p = test::trimmed_smac_plant();
-    p.initial_deflection_rad[2] = 10.0 * kDeg;
+    p.initial_deflection_rad[2] = 10.0 * kDegToRad;
     p.faults = {fault_of(SurfaceFaultKind::floating, 2, 50, 250)};
     AircraftPlant plant(p);
-    const std::vector<double> d = fly(plant, p, 2, 450, [](std::int64_t) { return 5.0 * kDeg; });
+    const std::vector<double> d = fly(plant, p, 2, 450, [](std::int64_t) { return 5.0 * kDegToRad; });
     THEN("it trails from where it was toward 0 at most at the rate limit, then resumes") {
-      CHECK(d[49] == Approx(5.0 * kDeg).margin(1e-4));  // 8 time constants
+      CHECK(d[49] == Approx(5.0 * kDegToRad).margin(1e-4));  // 8 time constants
       bool toward_zero = true;
       for (std::size_t k = 50; k < 250; ++k) {
         toward_zero = toward_zero && std::abs(d[k]) <= std::abs(d[k - 1]) &&
@@ -261,7 +263,7 @@ SCENARIO("A floating surface has no aerodynamic effect and trails toward zero", 
       CHECK(toward_zero);
       CHECK(std::abs(d[249]) < 1e-6);
       CHECK(plant.initial_output().effectiveness[2] == 1.0);
-      check_resumes(d, 250, 5.0 * kDeg, max_step_rad(p, 2));
+      check_resumes(d, 250, 5.0 * kDegToRad, max_step_rad(p, 2));
     }
   }
 }
@@ -321,7 +323,7 @@ SCENARIO("Loss of effectiveness scales the surface's aerodynamic effect", "[plan
       bool moves_as_commanded = true, truth = true;
       double difference_to_weak = 0.0, difference_to_healthy = 0.0;
       for (std::int64_t k = 1; k < 300; ++k) {
-        in.command_rad[2] = trim + (k < 100 ? 5.0 : k < 200 ? -5.0 : 0.0) * kDeg;
+        in.command_rad[2] = trim + (k < 100 ? 5.0 : k < 200 ? -5.0 : 0.0) * kDegToRad;
         const AircraftPlant::Output& a = faulty.step(k, in);
         const AircraftPlant::Output& b = reference.step(k, in);
         const AircraftPlant::Output& c = healthy.step(k, in);
@@ -357,12 +359,12 @@ SCENARIO("An oscillating surface follows its waveform exactly, whatever its comm
     AircraftPlant::Params p = test::trimmed_smac_plant();
     SurfaceFault f = fault_of(SurfaceFaultKind::oscillating, 3, 50, 250);
     f.waveform = Waveform::square;
-    f.offset_rad = 1.0 * kDeg;
-    f.amplitude_rad = 3.0 * kDeg;
+    f.offset_rad = 1.0 * kDegToRad;
+    f.amplitude_rad = 3.0 * kDegToRad;
     f.period_ns = 100'000'000;  // 20 base steps
     p.faults = {f};
     AircraftPlant plant(p);
-    const std::vector<double> d = fly(plant, p, 3, 450, [](std::int64_t) { return -4.0 * kDeg; });
+    const std::vector<double> d = fly(plant, p, 3, 450, [](std::int64_t) { return -4.0 * kDegToRad; });
     THEN(
         "it is offset + amplitude for the first 10 steps of each period, offset - amplitude "
         "after") {
@@ -373,16 +375,16 @@ SCENARIO("An oscillating surface follows its waveform exactly, whatever its comm
         exact = exact && d[static_cast<std::size_t>(k)] == expected;
       }
       CHECK(exact);
-      CHECK(d[50] == 1.0 * kDeg + 3.0 * kDeg);
-      CHECK(d[60] == 1.0 * kDeg - 3.0 * kDeg);
-      check_resumes(d, 250, -4.0 * kDeg, max_step_rad(p, 3));
+      CHECK(d[50] == 1.0 * kDegToRad + 3.0 * kDegToRad);
+      CHECK(d[60] == 1.0 * kDegToRad - 3.0 * kDegToRad);
+      check_resumes(d, 250, -4.0 * kDegToRad, max_step_rad(p, 3));
     }
   }
   GIVEN("the rudder with a sine wave, amplitude 2 deg, period 0.4 s, from step 0") {
     AircraftPlant::Params p = test::trimmed_smac_plant();
     SurfaceFault f = fault_of(SurfaceFaultKind::oscillating, 4, 0, INT64_MAX);
     f.waveform = Waveform::sine;
-    f.amplitude_rad = 2.0 * kDeg;
+    f.amplitude_rad = 2.0 * kDegToRad;
     f.period_ns = 400'000'000;  // 80 base steps
     p.faults = {f};
     AircraftPlant plant(p);
@@ -396,7 +398,7 @@ SCENARIO("An oscillating surface follows its waveform exactly, whatever its comm
       }
       CHECK(exact);
       CHECK(d[0] == 0.0);
-      CHECK(d[20] == Approx(2.0 * kDeg).epsilon(1e-15));
+      CHECK(d[20] == Approx(2.0 * kDegToRad).epsilon(1e-15));
       CHECK(d[1940] == d[20]);  // no drift after 24 periods
       CHECK(plant.initial_output().fault_kind[4] == SurfaceFaultKind::oscillating);
     }
@@ -404,7 +406,7 @@ SCENARIO("An oscillating surface follows its waveform exactly, whatever its comm
   GIVEN("a period that is not a whole number of base steps (17.3 ms)") {
     AircraftPlant::Params p = test::trimmed_smac_plant();
     SurfaceFault f = fault_of(SurfaceFaultKind::oscillating, 0, 10, INT64_MAX);
-    f.amplitude_rad = 1.0 * kDeg;
+    f.amplitude_rad = 1.0 * kDegToRad;
     f.period_ns = 17'300'000;
     p.faults = {f};
     AircraftPlant plant(p);
@@ -426,7 +428,7 @@ SCENARIO("Every fault kind, one after another, reports its ground truth and ends
   GIVEN("each kind on its own surface over its own window") {
     AircraftPlant::Params p = test::trimmed_smac_plant();
     SurfaceFault stuck = fault_of(SurfaceFaultKind::stuck, 0, 10, 60);
-    stuck.angle_rad = 2.0 * kDeg;
+    stuck.angle_rad = 2.0 * kDegToRad;
     SurfaceFault lock = fault_of(SurfaceFaultKind::lock_in_place, 1, 60, 110);
     SurfaceFault floating = fault_of(SurfaceFaultKind::floating, 2, 110, 160);
     SurfaceFault hard_over = fault_of(SurfaceFaultKind::hard_over, 3, 160, 210);
@@ -434,7 +436,7 @@ SCENARIO("Every fault kind, one after another, reports its ground truth and ends
     SurfaceFault loe = fault_of(SurfaceFaultKind::loss_of_effectiveness, 4, 210, 260);
     loe.factor = 0.25;
     SurfaceFault osc = fault_of(SurfaceFaultKind::oscillating, 0, 260, 310);
-    osc.amplitude_rad = 1.0 * kDeg;
+    osc.amplitude_rad = 1.0 * kDegToRad;
     osc.period_ns = 50'000'000;
     p.faults = {stuck, lock, floating, hard_over, loe, osc};
     AircraftPlant plant(p);

@@ -3,11 +3,13 @@
 
 #include <cmath>
 
-#include "plant/trim.h"
+#include "model/trim.h"
 #include "smac_aircraft.h"
 
 using namespace fdisim::plant;
-using fdisim::plant::test::kDeg;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
+using fdisim::plant::test::kDegToRad;
 
 SCENARIO("Straight-and-level trim of the SMAC aircraft", "[plant][trim]") {
   GIVEN("the SMAC aircraft, 30 m/s at 100 m, heading 60 deg") {
@@ -15,7 +17,7 @@ SCENARIO("Straight-and-level trim of the SMAC aircraft", "[plant][trim]") {
     TrimRequest request;
     request.airspeed_mps = 30.0;
     request.altitude_m = 100.0;
-    request.heading_rad = 60.0 * kDeg;
+    request.heading_rad = 60.0 * kDegToRad;
 
     WHEN("it is trimmed") {
       const TrimPoint trim = trim_straight_and_level(model, request);
@@ -31,11 +33,11 @@ SCENARIO("Straight-and-level trim of the SMAC aircraft", "[plant][trim]") {
         CHECK(trim.residual_norm < 1e-9);
       }
       THEN("alpha, elevator and throttle are plausible for a 25 kg aircraft") {
-        CHECK(trim.alpha_rad > 4.0 * kDeg);
-        CHECK(trim.alpha_rad < 5.0 * kDeg);
+        CHECK(trim.alpha_rad > 4.0 * kDegToRad);
+        CHECK(trim.alpha_rad < 5.0 * kDegToRad);
         CHECK(trim.deflection_rad[2] == trim.deflection_rad[3]);  // symmetric elevator
-        CHECK(trim.deflection_rad[2] < -1.0 * kDeg);
-        CHECK(trim.deflection_rad[2] > -2.0 * kDeg);
+        CHECK(trim.deflection_rad[2] < -1.0 * kDegToRad);
+        CHECK(trim.deflection_rad[2] > -2.0 * kDegToRad);
         CHECK(trim.throttle > 0.35);
         CHECK(trim.throttle < 0.5);
         CHECK(std::abs(trim.deflection_rad[0]) < 1e-9);  // symmetric aircraft: no aileron
@@ -46,7 +48,7 @@ SCENARIO("Straight-and-level trim of the SMAC aircraft", "[plant][trim]") {
         const Eigen::Vector3d euler = euler_321_rad(trim.state.q_NB);
         CHECK(euler.x() == Approx(0.0).margin(1e-12));
         CHECK(euler.y() == Approx(trim.alpha_rad));
-        CHECK(euler.z() == Approx(60.0 * kDeg));
+        CHECK(euler.z() == Approx(60.0 * kDegToRad));
         CHECK(trim.state.velocity_B_mps.norm() == Approx(30.0));
         CHECK(trim.state.position_N_m.z() == -100.0);
         const Eigen::Vector3d v_N = trim.state.q_NB * trim.state.velocity_B_mps;

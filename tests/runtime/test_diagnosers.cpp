@@ -14,16 +14,17 @@
 #include <string>
 #include <vector>
 
-#include "components/config/config_error.h"
-#include "components/config/diagnoser_kinds.h"
-#include "components/config/scenario.h"
-#include "components/simulation.h"
+#include "config/config_error.h"
+#include "config/diagnoser_kinds.h"
+#include "config/scenario.h"
+#include "app/run/simulation.h"
+#include "numerics/units.h"
 
 using namespace fdisim;
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using fdisim::numerics::kDegToRad;
 
 // Flags a surface whose position departs from its command by more than a threshold for
 // `confirm` consecutive steps: the simplest actuator FDI there is.
@@ -91,7 +92,7 @@ void register_test_kinds() {
            const int confirm = p.optional<int>("confirm_steps", 3, config::at_least(1));
            p.finish();
            if (!c.trim) return nullptr;
-           return std::make_unique<TrackingResidual>(surface_names(c.scenario), threshold * kDeg,
+           return std::make_unique<TrackingResidual>(surface_names(c.scenario), threshold * kDegToRad,
                                                      confirm);
          },
          {}});
@@ -105,7 +106,7 @@ void register_test_kinds() {
            p.finish();
            if (!c.trim) return nullptr;
            return std::make_unique<ConstantExcitation>(surface_names(c.scenario), surface,
-                                                       value * kDeg, start);
+                                                       value * kDegToRad, start);
          },
          {}});
     return true;
@@ -188,7 +189,7 @@ SCENARIO("a diagnoser in the scenario is run, recorded and scored") {
   CHECK(isolated.size() == 1001);  // 50 Hz over 20 s, steps 0..4000
   const std::vector<double> residual =
       csv_column(options.record_dir + "/diagnosis_track.csv", "elevator1_residual_rad");
-  CHECK(std::abs(residual.at(400)) > 1.0 * kDeg);  // t = 8 s, stuck
+  CHECK(std::abs(residual.at(400)) > 1.0 * kDegToRad);  // t = 8 s, stuck
 }
 
 SCENARIO("a passive diagnoser leaves the flight bit-identical; an exciting one moves its surface") {
@@ -214,8 +215,8 @@ SCENARIO("a passive diagnoser leaves the flight bit-identical; an exciting one m
   const std::vector<double> position = csv_column(excited + "/surface_deflections.csv", "aileron1_rad");
   const std::vector<double> command = csv_column(excited + "/actuator_commands.csv", "aileron1_cmd_rad");
   const std::size_t row = 15 * 50;
-  CHECK(std::abs(position.at(row) - command.at(row) - 1.0 * kDeg) < 0.05 * kDeg);
-  CHECK(std::abs(position.at(200) - command.at(200)) < 0.05 * kDeg);  // 4 s: not yet
+  CHECK(std::abs(position.at(row) - command.at(row) - 1.0 * kDegToRad) < 0.05 * kDegToRad);
+  CHECK(std::abs(position.at(200) - command.at(200)) < 0.05 * kDegToRad);  // 4 s: not yet
 }
 
 SCENARIO("the diagnosers section is checked with file, line and key") {

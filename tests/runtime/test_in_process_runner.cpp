@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "components/runtime/in_process_runner.h"
+#include "runtime/in_process_runner.h"
 #include "fdisim_msgs.h"
 
 using namespace fdisim;

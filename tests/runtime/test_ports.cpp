@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
 
-#include "components/runtime/channel.h"
-#include "components/runtime/digest.h"
-#include "components/runtime/ports.h"
+#include "runtime/channel.h"
+#include "runtime/digest.h"
+#include "runtime/ports.h"
 #include "fdisim_msgs.h"
 
 using fdisim::runtime::Edge;

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "components/config/scenario.h"
-#include "components/simulation.h"
+#include "config/scenario.h"
+#include "app/run/simulation.h"
 
 using namespace fdisim;
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "components/config/scenario.h"
-#include "components/simulation.h"
+#include "config/scenario.h"
+#include "app/run/simulation.h"
 
 using namespace fdisim;
 

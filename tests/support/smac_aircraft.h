@@ -5,13 +5,13 @@
 
 #include <string>
 
-#include "components/config/scenario.h"
-#include "plant/aircraft_params.h"
+#include "config/scenario.h"
+#include "model/aircraft_params.h"
 
 namespace fdisim::testing {
 
-inline const plant::AircraftParams& smac_aircraft() {
-  static const plant::AircraftParams aircraft =
+inline const model::AircraftParams& smac_aircraft() {
+  static const model::AircraftParams aircraft =
       config::load_aircraft(std::string(FDISIM_SOURCE_DIR) + "/deploy/aircraft/smac-fdi.yaml");
   return aircraft;
 }

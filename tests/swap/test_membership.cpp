@@ -2,7 +2,7 @@
 // runtime::Membership: who is present when, which diagnoser is active, and the refusals.
 #include <catch2/catch.hpp>
 
-#include "components/runtime/membership.h"
+#include "runtime/membership.h"
 
 using fdisim::runtime::Membership;
 using fdisim::runtime::MembershipChange;

@@ -6,9 +6,9 @@
 #include <cstring>
 #include <fstream>
 
-#include "components/config/config_error.h"
-#include "components/config/scenario.h"
-#include "components/harness/harness.h"
+#include "config/config_error.h"
+#include "config/scenario.h"
+#include "app/harness/harness.h"
 #include "tests/support/temp_dir.h"
 
 using namespace fdisim;

@@ -6,13 +6,16 @@
 #include <cmath>
 #include <vector>
 
-#include "plant/wind_model.h"
+#include "model/wind_model.h"
+#include "numerics/units.h"
 
 using namespace fdisim::plant;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using fdisim::numerics::kPi;
 
 // The record. Straight flight at 25 m/s with explicit intensities, 50 Hz.
 // Record length: for a process with correlation time tau the mean-square estimate over T

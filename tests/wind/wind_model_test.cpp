@@ -6,13 +6,16 @@
 #include <cstdio>
 #include <limits>
 
-#include "plant/wind_model.h"
+#include "model/wind_model.h"
+#include "numerics/units.h"
 
 using namespace fdisim::plant;
+using namespace fdisim::model;
+using namespace fdisim::numerics;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using fdisim::numerics::kPi;
 
 Eigen::Quaterniond yaw_quaternion(double yaw_rad) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));

@@ -11,7 +11,7 @@
 
 #include "components/assembly.h"
 #include "components/block_params.h"
-#include "components/harness/harness.h"
+#include "app/harness/harness.h"
 #include "control/mrac/pitch_design.h"
 #include "control/mrac/rupp_pitch_model.h"
 
@@ -113,8 +113,8 @@ TEST_CASE("full simulation: MRAC holds pitch through two elevator jams better th
 TEST_CASE("design from the project's Rupp aircraft at the scenario's trim (vs Rupp Eq. 2.63)") {
   using namespace fdisim::control::mrac;
   const fdisim::config::Scenario s = fdisim::config::load_scenario(scenario("mrac-fig15"));
-  const fdisim::plant::TrimPoint trim = fdisim::setup::trim_for(s);
-  const PitchDesign d = design_pitch_mrac(fdisim::plant::AircraftModel(s.aircraft), trim,
+  const fdisim::model::TrimPoint trim = fdisim::setup::trim_for(s);
+  const PitchDesign d = design_pitch_mrac(fdisim::model::AircraftModel(s.aircraft), trim,
                                           {fdisim::assembly::mrac_surfaces(s), {-1.0}, {-10.0}, 2});
   const RuppPitchModel rupp = rupp_pitch_model();
   std::printf("project A (x = theta q u w):\n");

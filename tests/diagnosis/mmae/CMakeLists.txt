@@ -28,3 +28,7 @@ fdisim_add_test(test_mmae_scenarios
   SOURCES scenarios_test.cpp
   LIBS fdisim_harness
   LABELS e2e)
+
+# Cost per step of each bank (a benchmark command, not a test).
+add_executable(bench_mmae bench_mmae.cpp)
+target_link_libraries(bench_mmae PRIVATE fdisim_mmae fdisim_options)

@@ -17,7 +17,7 @@ TEST_CASE("mmae adapter: u is the command plus the test input, y the listed sens
   Observation in;
   in.t_s = 1.5;
   in.has_commands = true;
-  in.command_rad = fdisim::plant::SurfaceVector::Zero(2);
+  in.command_rad = fdisim::model::SurfaceVector::Zero(2);
   in.command_rad[0] = 0.01;
   in.command_rad[1] = -0.02;
   in.throttle_cmd = 0.3;

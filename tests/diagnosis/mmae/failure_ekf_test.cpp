@@ -5,7 +5,7 @@
 
 #include "diagnosis/mmae/failure_ekf.h"
 #include "diagnosis/mmae/rupp_model.h"
-#include "plant/random.h"
+#include "numerics/random.h"
 
 using namespace fdisim::diagnosis;
 
@@ -15,7 +15,7 @@ DiscreteModel rupp_discrete() {
   return euler_discretize(normalized(rupp_a8_model(), rupp_a9_normalization()), 0.005);
 }
 
-Eigen::VectorXd random_vector(int n, fdisim::plant::RandomStream& rng) {
+Eigen::VectorXd random_vector(int n, fdisim::numerics::RandomStream& rng) {
   Eigen::VectorXd v(n);
   for (int i = 0; i < n; ++i) v(i) = rng.normal();
   return v;
@@ -38,7 +38,7 @@ Eigen::MatrixXd finite_difference(const Fn& fn, const Eigen::VectorXd& at) {
 }  // namespace
 
 TEST_CASE("EKF Jacobians equal finite differences of f_z and h (Eq. 4.43-4.46, 4.54-4.57)") {
-  fdisim::plant::RandomStream rng(11);
+  fdisim::numerics::RandomStream rng(11);
   for (const auto& [kind, index] :
        {std::pair{FailureParameterKind::actuator_position, rupp::kAileron2},
         std::pair{FailureParameterKind::actuator_position, rupp::kRudder1},
@@ -106,7 +106,7 @@ TEST_CASE("The actuator EKF estimates a locked input of a small system") {
   p.Sigma10 = Eigen::MatrixXd::Identity(1, 1);
   p.Qp = 1e-6;
   FailureEkf ekf(FailureParameterModel(d, FailureParameterKind::actuator_position, 1), p);
-  fdisim::plant::RandomStream rng(3);
+  fdisim::numerics::RandomStream rng(3);
   double x = 0.0;
   for (int k = 0; k < 4000; ++k) {
     const double cmd = std::sin(0.01 * k);

@@ -29,7 +29,7 @@ struct Trace {
 Trace run(Mmae& bank, double t1, double t2, double t3, double duration) {
   const LinearModel m = rupp_a8_model();
   LinearTruth truth(m, 5);
-  fdisim::plant::RandomStream noise(6);
+  fdisim::numerics::RandomStream noise(6);
   // The inputs of Rupp Sec. 4.3: with the 0.0873 rad inputs of Sec. 3.5 the roll rate left
   // after an aileron 1 failure (about 0.03 rad/s) is close to the sensor noise and the second
   // (sensor) failure takes several seconds to tell apart.

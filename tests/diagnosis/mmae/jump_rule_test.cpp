@@ -7,7 +7,7 @@
 
 #include "diagnosis/mmae/chi_square.h"
 #include "diagnosis/mmae/failure_ekf.h"
-#include "plant/random.h"
+#include "numerics/random.h"
 
 using namespace fdisim::diagnosis;
 
@@ -50,7 +50,7 @@ FailureEkf scalar_lock_ekf(int window_steps, double tail) {
 // Runs the EKF on the locked truth with theta(k) from `theta_at`; returns nothing, the EKF
 // keeps its state. x starts at the equilibrium of theta(0).
 template <class ThetaAt, class Each>
-void run(FailureEkf& ekf, int steps, fdisim::plant::RandomStream& rng, double& x,
+void run(FailureEkf& ekf, int steps, fdisim::numerics::RandomStream& rng, double& x,
          const ThetaAt& theta_at, const Each& each) {
   const Eigen::VectorXd u = Eigen::VectorXd::Zero(1);
   for (int k = 0; k < steps; ++k) {
@@ -64,13 +64,13 @@ void run(FailureEkf& ekf, int steps, fdisim::plant::RandomStream& rng, double& x
 }  // namespace
 
 TEST_CASE("Jump rule: a jump of the locked position is absorbed in a few steps") {
-  fdisim::plant::RandomStream rng(5);
+  fdisim::numerics::RandomStream rng(5);
   FailureEkf with = scalar_lock_ekf(5, 1e-3);
   FailureEkf without = scalar_lock_ekf(0, 1e-3);
   CHECK(std::isinf(without.jump_bound()));
   CHECK(with.jump_bound() == Approx(chi_square_quantile_upper(5.0, 1e-3)));
   for (FailureEkf* ekf : {&with, &without}) {
-    fdisim::plant::RandomStream noise(5);
+    fdisim::numerics::RandomStream noise(5);
     double x = 0.3;
     const auto constant = [](int) { return 0.3; };
     run(*ekf, 2000, noise, x, constant, [](int) {});
@@ -111,7 +111,7 @@ TEST_CASE("Jump rule: a constant position is not inflated beyond the chi-square 
     int steps;
   };
   for (const Case c : {Case{1, 0.01, 40000}, Case{5, 0.01, 40000}, Case{5, 1e-3, 40000}}) {
-    fdisim::plant::RandomStream rng(17);
+    fdisim::numerics::RandomStream rng(17);
     FailureEkf ekf = scalar_lock_ekf(c.window, c.tail);
     double x = 0.3;
     const auto constant = [](int) { return 0.3; };

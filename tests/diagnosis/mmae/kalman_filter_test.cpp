@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "diagnosis/mmae/kalman_filter.h"
-#include "plant/random.h"
+#include "numerics/random.h"
 
 using namespace fdisim::diagnosis;
 
@@ -52,7 +52,7 @@ TEST_CASE("Scalar Kalman filter reaches the closed-form steady-state gain") {
 TEST_CASE("Scalar Kalman filter: the estimation error has the variance it claims") {
   const double a = 0.95, q = 0.1, R = 0.5;
   KalmanFilter kf = scalar_filter(a, q, R);
-  fdisim::plant::RandomStream rng(42);
+  fdisim::numerics::RandomStream rng(42);
   double x = 0.0, sum_sq = 0.0, sum_res = 0.0;
   const int steps = 20000;
   const Eigen::VectorXd u = Eigen::VectorXd::Zero(1);

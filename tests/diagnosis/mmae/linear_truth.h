@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Test harness: the linear model itself as the truth (x' = A x + B_fault u, RK4 with the
-// input held over each t_s), with the noise of Rupp Sec. 3.5 from plant::RandomStream, and a
+// input held over each t_s), with the noise of Rupp Sec. 3.5 from numerics::RandomStream, and a
 // runner that steps a bank over one thesis experiment and measures its delays.
 #pragma once
 
@@ -18,7 +18,7 @@
 #include "diagnosis/mmae/linear_model.h"
 #include "diagnosis/mmae/mmae.h"
 #include "diagnosis/mmae/rupp_model.h"
-#include "plant/random.h"
+#include "numerics/random.h"
 
 namespace fdisim::diagnosis::testing {
 
@@ -90,7 +90,7 @@ class LinearTruth {
 
  private:
   LinearModel m_;
-  plant::RandomStream rng_;
+  numerics::RandomStream rng_;
   TruthNoise noise_;
   int substeps_;
   Eigen::VectorXd x_;

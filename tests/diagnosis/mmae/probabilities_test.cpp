@@ -6,7 +6,7 @@
 #include "diagnosis/mmae/declaration.h"
 #include "diagnosis/mmae/gaussian.h"
 #include "diagnosis/mmae/hypothesis_probabilities.h"
-#include "plant/random.h"
+#include "numerics/random.h"
 
 using namespace fdisim::diagnosis;
 
@@ -81,7 +81,7 @@ TEST_CASE("The lower limit holds exactly and the probabilities still sum to one"
 }
 
 TEST_CASE("The floor rule: floored entries equal the floor, the others keep their ratios") {
-  fdisim::plant::RandomStream rng(5);
+  fdisim::numerics::RandomStream rng(5);
   for (int trial = 0; trial < 200; ++trial) {
     Eigen::VectorXd q(6);
     for (int k = 0; k < 6; ++k) q(k) = std::pow(10.0, -8.0 * rng.uniform());

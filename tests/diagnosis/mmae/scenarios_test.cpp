@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "components/config/scenario.h"
-#include "components/harness/harness.h"
+#include "config/scenario.h"
+#include "app/harness/harness.h"
 
 using namespace fdisim;
 

@@ -158,7 +158,7 @@ TEST_CASE("EMMAE Fig. 39-40: roll-rate sensor 1 emits 0.5 + 0.5 sin 2t, Qp 0.01"
   Experiment ex;
   ex.name = "roll-rate sensor 1 = 0.5 + 0.5 sin 2t";
   ex.command = sine_inputs(0.2618, 1.0, true);
-  auto rng = std::make_shared<fdisim::plant::RandomStream>(77);
+  auto rng = std::make_shared<fdisim::numerics::RandomStream>(77);
   ex.sensor_fault = [rng](double t, Eigen::VectorXd& y) {
     y(rupp::kRollRate1) = 0.5 + 0.5 * std::sin(2.0 * t) + 0.02 * rng->normal();
   };

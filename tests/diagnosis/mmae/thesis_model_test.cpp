@@ -8,15 +8,15 @@
 #include <string>
 #include <utility>
 
-#include "components/config/config_error.h"
-#include "components/config/diagnoser_kinds.h"
-#include "components/config/diagnosers/mmae_setup.h"
-#include "components/config/scenario.h"
+#include "config/config_error.h"
+#include "config/diagnoser_kinds.h"
+#include "config/diagnosers/mmae_setup.h"
+#include "config/scenario.h"
 #include "diagnosis/mmae/mmae_diagnoser.h"
 #include "diagnosis/mmae/rupp_model.h"
-#include "plant/aircraft_model.h"
-#include "plant/linearize.h"
-#include "plant/trim.h"
+#include "model/aircraft_model.h"
+#include "model/linearize.h"
+#include "model/trim.h"
 
 using namespace fdisim;
 
@@ -31,8 +31,8 @@ std::string file_text(const std::string& path) {
   return s.str();
 }
 
-plant::TrimPoint trim_of(const config::Scenario& s) {
-  return plant::trim_straight_and_level(plant::AircraftModel(s.aircraft), s.trim);
+model::TrimPoint trim_of(const config::Scenario& s) {
+  return model::trim_straight_and_level(model::AircraftModel(s.aircraft), s.trim);
 }
 
 // The thesis scenario's text with `from` replaced by `to` (for the refusals).
@@ -48,7 +48,7 @@ config::Scenario edited(const std::string& from, const std::string& to) {
 
 TEST_CASE("model thesis: the A.8 matrices, A.9 scales, about the simulator's trim", "[mmae]") {
   const config::Scenario s = config::load_scenario(kDir + "emmae-thesis-aileron2-lock.yaml");
-  const plant::TrimPoint trim = trim_of(s);
+  const model::TrimPoint trim = trim_of(s);
   const auto d = config::make_diagnoser(s, s.diagnosers.at(0), trim);
   const auto* emmae = dynamic_cast<const diagnosis::EmmaeDiagnoser*>(d.get());
   REQUIRE(emmae != nullptr);
@@ -76,16 +76,16 @@ TEST_CASE("model thesis: A.8's rate rows agree with the simulator's linearisatio
   // on should agree where the coordinates are the same (rows p', q', r'; columns p q r u v w
   // and the surfaces).
   const config::Scenario s = config::load_scenario(kDir + "emmae-thesis-aileron2-lock.yaml");
-  const plant::TrimPoint trim = trim_of(s);
-  const plant::AircraftModel aircraft(s.aircraft);
-  plant::LinearizationOptions options;
-  using plant::EulerState;
+  const model::TrimPoint trim = trim_of(s);
+  const model::AircraftModel aircraft(s.aircraft);
+  model::LinearizationOptions options;
+  using model::EulerState;
   options.states = {EulerState::p, EulerState::q, EulerState::r,
                     EulerState::u, EulerState::v, EulerState::w};
-  plant::ControlState u0;
+  model::ControlState u0;
   u0.deflection_rad = trim.deflection_rad;
   u0.throttle = trim.throttle;
-  const plant::LinearModel lin = plant::linearize(aircraft, trim.state, u0, options);
+  const model::LinearModel lin = model::linearize(aircraft, trim.state, u0, options);
   const diagnosis::LinearModel a8 = diagnosis::rupp_a8_model();
   const int a8_col[6] = {0, 1, 2, 5, 6, 7};  // p q r u v w in A.8's states
   const std::vector<int> layout_surface = config::mmae_setup::thesis_layout(s).input_surface;
@@ -138,13 +138,13 @@ TEST_CASE("model thesis: refused without Rupp's set-up, naming what is missing",
 TEST_CASE("rr_from_sensors: R_r of each output from the scenario's sensor noise", "[mmae]") {
   const config::Scenario s =
       edited("sensors: [p, p2, r, r2]", "sensors: [p, p2, r, r2], rr_from_sensors: true");
-  const plant::TrimPoint trim = trim_of(s);
+  const model::TrimPoint trim = trim_of(s);
   const auto d = config::make_diagnoser(s, s.diagnosers.at(0), trim);
   const auto* emmae = dynamic_cast<const diagnosis::EmmaeDiagnoser*>(d.get());
   REQUIRE(emmae != nullptr);
   const Eigen::VectorXd& rr = emmae->bank().params().rr_diag;
   REQUIRE(rr.size() == 8);  // p p2 q r r2 u v w
-  const plant::SensorNoise& n = s.sensors.sigma;
+  const model::SensorNoise& n = s.sensors.sigma;
   CHECK(n.gyro_radps == Approx(0.02));  // the scenario's Rupp noise, variance 0.0004
   for (int i = 0; i < 5; ++i) CHECK(rr(i) == Approx(0.04));  // 0.0004 / 0.1^2
   CHECK(rr(5) == Approx(std::pow(n.airspeed_mps / 5.0, 2)));

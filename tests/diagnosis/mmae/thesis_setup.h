@@ -69,7 +69,7 @@ inline auto square_actuator(int i, double a, double period, double t0) {
 }
 /// Hard sensor failure: the sensor delivers its zero-mean white noise only (Rupp Sec. 3.4).
 inline auto hard_sensor(int i, std::uint64_t seed) {
-  auto rng = std::make_shared<plant::RandomStream>(seed);
+  auto rng = std::make_shared<numerics::RandomStream>(seed);
   return [i, rng](double, Eigen::VectorXd& y) { y(i) = 0.02 * rng->normal(); };
 }
 

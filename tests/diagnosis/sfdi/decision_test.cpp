@@ -9,7 +9,7 @@
 #include "diagnosis/sfdi/decision.h"
 #include "diagnosis/sfdi/weight_tuner.h"
 #include "diagnosis/sfdi/weights_file.h"
-#include "plant/random.h"
+#include "numerics/random.h"
 
 using namespace fdisim::diagnosis::sfdi;
 
@@ -101,7 +101,7 @@ SCENARIO("A fault is declared after five consecutive samples above the threshold
 SCENARIO("The LP weights of Eq. (10) on synthetic residuals", "[sfdi][lp]") {
   GIVEN("residuals with a known peak on each channel") {
     WeightTuner t;
-    fdisim::plant::RandomStream rng(3);
+    fdisim::numerics::RandomStream rng(3);
     OutputVector peak;
     peak << 2.0, 0.05, 0.04, 0.01, 0.02, 0.03, 0.5, 0.25, 0.125;
     for (int k = 0; k < 1000; ++k) {
@@ -158,7 +158,7 @@ SCENARIO("The weights file round-trips and rejects bad input", "[sfdi][lp]") {
 SCENARIO("The decimator averages each observer period", "[sfdi][decision]") {
   Decimator d(4);
   SfdiObserver::Input in;
-  in.deflection_rad = fdisim::plant::SurfaceVector::Zero(2);
+  in.deflection_rad = fdisim::model::SurfaceVector::Zero(2);
   for (int k = 1; k <= 3; ++k) {
     in.y_m = OutputVector::Constant(k);
     in.throttle = k;
@@ -176,7 +176,7 @@ SCENARIO("The decimator averages each observer period", "[sfdi][decision]") {
 SCENARIO("The decimator averages the heading across the +-pi wrap", "[sfdi][decision]") {
   Decimator d(2);
   SfdiObserver::Input in;
-  in.deflection_rad = fdisim::plant::SurfaceVector::Zero(2);
+  in.deflection_rad = fdisim::model::SurfaceVector::Zero(2);
   in.heading_rad = M_PI - 0.01;
   CHECK_FALSE(d.add(in));
   in.heading_rad = -M_PI + 0.03;  // 0.04 rad further on, past the wrap

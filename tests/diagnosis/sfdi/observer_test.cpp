@@ -9,7 +9,7 @@
 #include "diagnosis/sfdi/model_uncertainty.h"
 #include "diagnosis/sfdi/sfdi_observer.h"
 #include "diagnosis/sfdi/turbulence_noise.h"
-#include "plant/wind_model.h"
+#include "model/wind_model.h"
 #include "tests/support/smac_aircraft.h"
 
 using namespace fdisim;
@@ -20,7 +20,7 @@ namespace {
 SfdiObserver::Params smac_params(ObserverVariant v = ObserverVariant::kfi) {
   SfdiObserver::Params p;
   p.aircraft = testing::smac_aircraft();
-  p.trim = plant::TrimRequest{30.0, 100.0, 0.0};
+  p.trim = model::TrimRequest{30.0, 100.0, 0.0};
   p.variant = v;
   p.warmup_steps = 0;
   return p;
@@ -40,14 +40,14 @@ SfdiObserver::Input trim_input(const SfdiObserver& obs) {
 SCENARIO("The observer model's Jacobians are those of its own f and h", "[sfdi][observer]") {
   const SfdiObserver obs(smac_params());
   const ObserverModel& m = obs.model();
-  const plant::LinearModel lm = m.linearize();
+  const model::LinearModel lm = m.linearize();
   REQUIRE(lm.A.rows() == kObserverStates);
   REQUIRE(lm.C.rows() == kOutputs);
-  const plant::ControlState u0 = m.trim_controls();
+  const model::ControlState u0 = m.trim_controls();
   const Eigen::VectorXd x0 = m.trim_state();
-  const Eigen::MatrixXd A = plant::central_difference_jacobian(
+  const Eigen::MatrixXd A = model::central_difference_jacobian(
       [&](const Eigen::VectorXd& x) { return Eigen::VectorXd(m.derivative(x, u0)); }, x0, 1e-6);
-  const Eigen::MatrixXd C = plant::central_difference_jacobian(
+  const Eigen::MatrixXd C = model::central_difference_jacobian(
       [&](const Eigen::VectorXd& x) { return Eigen::VectorXd(m.output(x, u0)); }, x0, 1e-6);
   CHECK((A - lm.A).cwiseAbs().maxCoeff() < 1e-5 * (1.0 + lm.A.cwiseAbs().maxCoeff()));
   CHECK((C - lm.C).cwiseAbs().maxCoeff() < 1e-5 * (1.0 + lm.C.cwiseAbs().maxCoeff()));
@@ -198,8 +198,8 @@ SCENARIO("The observer's contract", "[sfdi][observer]") {
 
 SCENARIO("Model uncertainty scales the derivatives of the diagnoser's copy only",
          "[sfdi][observer]") {
-  const plant::AircraftParams a = testing::smac_aircraft();
-  const plant::AircraftParams b = with_derivative_error(a, 0.1);
+  const model::AircraftParams a = testing::smac_aircraft();
+  const model::AircraftParams b = with_derivative_error(a, 0.1);
   CHECK(b.CZ.alpha == Approx(1.1 * a.CZ.alpha));
   CHECK(b.CZ.constant == a.CZ.constant);
   CHECK(b.surfaces[2].dCm == Approx(1.1 * a.surfaces[2].dCm));
@@ -211,16 +211,16 @@ SCENARIO("Turbulence as process noise: the plant's Dryden model at trim", "[sfdi
   const ObserverModel& m = obs.model();
   const TurbulenceNoise t = turbulence_noise(m, SfdiObserver::light_turbulence());
   THEN("the measured rms agree with MIL-F-8785C light turbulence at 100 m") {
-    plant::WindParams wp;
+    model::WindParams wp;
     wp.dryden = SfdiObserver::light_turbulence();
     wp.dryden.wingspan_m = m.aircraft().params().span_m;
-    const plant::DrydenIntensity in = plant::WindModel(wp).intensity(100.0);
+    const model::DrydenIntensity in = model::WindModel(wp).intensity(100.0);
     for (int i = 0; i < 3; ++i) CHECK(t.rms[i] == Approx(in.sigma_mps[i]).epsilon(0.25));
     CHECK(t.rms[3] == Approx(in.sigma_p_radps).epsilon(0.25));
     CHECK((t.intensity.array() > 0.0).all());
   }
   THEN("omega_g enters as minus the aerodynamic rate damping (at trim the rates are zero)") {
-    const plant::LinearModel lm = m.linearize();
+    const model::LinearModel lm = m.linearize();
     const Eigen::Matrix3d damping = lm.A.block(3, 3, 3, 3);
     CHECK((t.E.block<3, 3>(3, 3) + damping).cwiseAbs().maxCoeff() <
           1e-5 * (1.0 + damping.cwiseAbs().maxCoeff()));

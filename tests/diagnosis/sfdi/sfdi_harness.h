@@ -25,24 +25,25 @@
 #include "diagnosis/sfdi/weight_tuner.h"
 #include "plant/actuator.h"
 #include "plant/aircraft_plant.h"
-#include "plant/random.h"
+#include "numerics/random.h"
 #include "plant/sensor_suite.h"
-#include "plant/trim.h"
-#include "plant/wind_model.h"
+#include "model/trim.h"
+#include "model/wind_model.h"
 #include "tests/support/smac_aircraft.h"
+#include "numerics/units.h"
 
 namespace fdisim::sfdi_test {
 
 namespace sfdi = diagnosis::sfdi;
 
-inline constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using fdisim::numerics::kDegToRad;
 
 /// An additive sensor fault on one channel of y (SFDI Eq. 5 order): step (bias) of
 /// `amplitude` or drift of `amplitude` per second from start_s on.
 struct SensorFault {
   int channel = 3;
   bool drift = false;
-  double amplitude = 5.0 * kDeg;  ///< [unit] or [unit/s]
+  double amplitude = 5.0 * kDegToRad;  ///< [unit] or [unit/s]
   double start_s = 60.0;
   std::string name;
 };
@@ -107,7 +108,7 @@ inline RunSetup default_setup() {
 inline sfdi::SfdiObserver::Params observer_params(const RunSetup& s) {
   sfdi::SfdiObserver::Params p = s.observer;
   p.aircraft = testing::smac_aircraft();
-  p.trim = plant::TrimRequest{s.airspeed_mps, s.altitude_m, 0.0};
+  p.trim = model::TrimRequest{s.airspeed_mps, s.altitude_m, 0.0};
   p.dt_s = static_cast<double>(s.dt_ns * s.divider) * 1e-9;
   return p;
 }
@@ -117,7 +118,7 @@ inline double fault_value(const SensorFault& f, double t_s) {
   return f.drift ? f.amplitude * (t_s - f.start_s) : f.amplitude;
 }
 
-inline void add_to_channel(plant::SensorReadings& r, int channel, double value) {
+inline void add_to_channel(model::SensorReadings& r, int channel, double value) {
   switch (channel) {
     case 0:
       r.airspeed_mps += value;
@@ -142,10 +143,10 @@ inline void add_to_channel(plant::SensorReadings& r, int channel, double value) 
 /// One closed-loop flight with the observer; the observer's decision is armed after its
 /// warm-up (Params::warmup_steps).
 inline RunResult run(const RunSetup& s) {
-  const plant::AircraftParams aircraft = testing::smac_aircraft();
-  const plant::AircraftModel model(aircraft);
-  const plant::TrimPoint trim =
-      plant::trim_straight_and_level(model, plant::TrimRequest{s.airspeed_mps, s.altitude_m, 0.0});
+  const model::AircraftParams aircraft = testing::smac_aircraft();
+  const model::AircraftModel model(aircraft);
+  const model::TrimPoint trim =
+      model::trim_straight_and_level(model, model::TrimRequest{s.airspeed_mps, s.altitude_m, 0.0});
   const double dt_s = static_cast<double>(s.dt_ns) * 1e-9;
   const int n = static_cast<int>(aircraft.surfaces.size());
 
@@ -156,16 +157,16 @@ inline RunResult run(const RunSetup& s) {
   }
   const double throttle_gain = 1.0 - std::exp(-dt_s / aircraft.thrust.time_constant_s);
 
-  plant::WindParams wp;
+  model::WindParams wp;
   wp.dt_ns = s.dt_ns;
-  wp.seed = plant::derive_seed(s.seed, "wind");
+  wp.seed = numerics::derive_seed(s.seed, "wind");
   wp.dryden.enabled = s.turbulence;
   wp.dryden.wind_speed_20ft_mps = s.turbulence_w20_mps;
   wp.dryden.wingspan_m = aircraft.span_m;
-  plant::WindModel wind(wp);
+  model::WindModel wind(wp);
 
-  plant::SensorSuite sensors(plant::SensorSuite::Params{s.noise, plant::SensorNoise{},
-                                                        plant::derive_seed(s.seed, "sensors")});
+  plant::SensorSuite sensors(plant::SensorSuite::Params{s.noise, model::SensorNoise{},
+                                                        numerics::derive_seed(s.seed, "sensors")});
   control::Autopilot autopilot(control::autopilot_params_at_trim(
       aircraft, trim, control::AutopilotReference{s.airspeed_mps, s.altitude_m, 0.0}, dt_s));
   sfdi::SfdiObserver observer(observer_params(s));
@@ -175,7 +176,7 @@ inline RunResult run(const RunSetup& s) {
   truth.state = trim.state;
   truth.deflection_rad = trim.deflection_rad;
   truth.throttle = trim.throttle;
-  truth.effectiveness = plant::SurfaceVector::Ones(n);
+  truth.effectiveness = model::SurfaceVector::Ones(n);
   Eigen::Vector3d wind_N = wind.step(0, s.altitude_m, s.airspeed_mps, trim.state.q_NB).wind_N_mps;
 
   RunResult result;
@@ -185,7 +186,7 @@ inline RunResult run(const RunSetup& s) {
     const double t_s = static_cast<double>(k * s.dt_ns) * 1e-9;
     if (k > 0) {
       // Plant: actuators then RK4 over [t_{k-1}, t_k] with the wind of t_{k-1} held.
-      const plant::SurfaceVector d_prev = truth.deflection_rad;
+      const model::SurfaceVector d_prev = truth.deflection_rad;
       const double th_prev = truth.throttle;
       for (int i = 0; i < n; ++i) {
         actuators[static_cast<std::size_t>(i)].step(command.command_rad[i]);
@@ -194,9 +195,9 @@ inline RunResult run(const RunSetup& s) {
       truth.throttle = std::clamp(
           th_prev + throttle_gain * (std::clamp(command.throttle_cmd, 0.0, 1.0) - th_prev), 0.0,
           1.0);
-      plant::ControlState u;
+      model::ControlState u;
       u.effectiveness = truth.effectiveness;
-      auto f = [&](const plant::RigidBodyState& x, double tau) {
+      auto f = [&](const model::RigidBodyState& x, double tau) {
         u.deflection_rad = (1.0 - tau) * d_prev + tau * truth.deflection_rad;
         u.throttle = (1.0 - tau) * th_prev + tau * truth.throttle;
         return model.derivative(x, u, wind_N);
@@ -207,16 +208,16 @@ inline RunResult run(const RunSetup& s) {
     }
     truth.step = k;
     {
-      plant::ControlState u;
+      model::ControlState u;
       u.deflection_rad = truth.deflection_rad;
       u.throttle = truth.throttle;
       u.effectiveness = truth.effectiveness;
       truth.air = model.air_data(truth.state, wind_N);
       truth.specific_force_B_mps2 =
           model.specific_force_B(model.forces_moments(truth.state, u, truth.air));
-      truth.euler_rad = plant::euler_321_rad(truth.state.q_NB);
+      truth.euler_rad = model::euler_321_rad(truth.state.q_NB);
     }
-    plant::SensorReadings readings = sensors.step(truth);
+    model::SensorReadings readings = sensors.step(truth);
     if (s.fault) add_to_channel(readings, s.fault->channel, fault_value(*s.fault, t_s));
 
     control::AutopilotMeasurement y;
@@ -284,16 +285,16 @@ inline std::vector<SensorFault> table4_faults(double start_s) {
   std::vector<SensorFault> f;
   const char* names[] = {"V", "alpha", "beta", "p", "q", "r", "ax", "ay", "az"};
   for (int c = 3; c < 6; ++c) {
-    f.push_back({c, false, 5.0 * kDeg, start_s, std::string(names[c]) + "-step"});
-    f.push_back({c, true, 5.0 * kDeg, start_s, std::string(names[c]) + "-drift"});
+    f.push_back({c, false, 5.0 * kDegToRad, start_s, std::string(names[c]) + "-step"});
+    f.push_back({c, true, 5.0 * kDegToRad, start_s, std::string(names[c]) + "-drift"});
   }
   for (int c = 6; c < 9; ++c) {
     f.push_back({c, false, 5.0, start_s, std::string(names[c]) + "-step"});
     f.push_back({c, true, 2.0, start_s, std::string(names[c]) + "-drift"});
   }
   f.push_back({0, false, 10.0, start_s, "V-step"});  // 2 sigma of the pitot noise
-  f.push_back({1, false, 3.0 * kDeg, start_s, "alpha-step"});
-  f.push_back({2, false, 3.0 * kDeg, start_s, "beta-step"});
+  f.push_back({1, false, 3.0 * kDegToRad, start_s, "alpha-step"});
+  f.push_back({2, false, 3.0 * kDegToRad, start_s, "beta-step"});
   return f;
 }
 
@@ -330,7 +331,7 @@ inline CouplingResult coupling(
     if (t >= 10.0) clean.push_back(o.residual);
   };
   run(s);
-  s.fault = SensorFault{kP, false, 5.0 * kDeg, 10.0, "p-step"};
+  s.fault = SensorFault{kP, false, 5.0 * kDegToRad, 10.0, "p-step"};
   s.on_observer_step = [&](double t, const sfdi::SfdiObserver::Output& o) {
     if (t >= 10.0) faulty.push_back(o.residual);
     if (trace) trace(t, o);

@@ -10,11 +10,11 @@
 #include <fstream>
 #include <string>
 
-#include "components/config/config_error.h"
-#include "components/config/diagnoser_kinds.h"
-#include "components/config/scenario.h"
-#include "plant/aircraft_model.h"
-#include "plant/trim.h"
+#include "config/config_error.h"
+#include "config/diagnoser_kinds.h"
+#include "config/scenario.h"
+#include "model/aircraft_model.h"
+#include "model/trim.h"
 
 using namespace fdisim;
 
@@ -31,8 +31,8 @@ std::string scenario_text(const std::string& diagnoser) {
 }
 
 std::unique_ptr<diagnosis::Diagnoser> build(const config::Scenario& s) {
-  const plant::TrimPoint trim =
-      plant::trim_straight_and_level(plant::AircraftModel(s.aircraft), s.trim);
+  const model::TrimPoint trim =
+      model::trim_straight_and_level(model::AircraftModel(s.aircraft), s.trim);
   return config::make_diagnoser(s, s.diagnosers.at(0), trim);
 }
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "components/harness/harness.h"
+#include "app/harness/harness.h"
 
 using namespace fdisim;
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "components/cli/sfdi_tune_command.h"
+#include "app/cli/sfdi_tune_command.h"
 
 TEST_CASE("sfdi-tune regenerates deploy/sfdi/weights.txt identically", "[sfdi][e2e]") {
   fdisim::cli::SfdiTuneOptions o;

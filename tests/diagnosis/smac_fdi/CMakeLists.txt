@@ -25,14 +25,17 @@ fdisim_add_test(test_smac_fdi_e2e
   LIBS fdisim_harness
   LABELS e2e)
 
-# Tools, not tests: the AHE delay lambda found experimentally, and the cost of one step.
+# The cost of one SMAC-FDI step (a benchmark command, not a test).
+add_executable(bench_smac_fdi bench_smac_fdi.cpp)
+target_link_libraries(bench_smac_fdi PRIVATE ${SMAC_LIBS} fdisim_options)
+target_compile_definitions(bench_smac_fdi PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Research probes (-DFDISIM_BUILD_PROBES=ON): the AHE delay lambda found experimentally, ...
+if(FDISIM_BUILD_PROBES)
 add_executable(smac_fdi_lambda smac_fdi_lambda.cpp)
 target_link_libraries(smac_fdi_lambda PRIVATE ${SMAC_LIBS} fdisim_options)
 target_compile_definitions(smac_fdi_lambda PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(bench_smac_fdi bench_smac_fdi.cpp)
-target_link_libraries(bench_smac_fdi PRIVATE ${SMAC_LIBS} fdisim_options)
-target_compile_definitions(bench_smac_fdi PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The smac-fdi scenarios over seeds, params replaceable (the README's measurements).
 add_executable(smac_fdi_scenarios smac_fdi_scenarios.cpp)
@@ -58,6 +61,7 @@ target_compile_definitions(smac_fdi_yaw_response PRIVATE FDISIM_SOURCE_DIR="${PR
 add_executable(smac_fdi_forced_tests smac_fdi_forced_tests.cpp)
 target_link_libraries(smac_fdi_forced_tests PRIVATE fdisim_harness fdisim_options)
 target_compile_definitions(smac_fdi_forced_tests PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 
 # The tools' loop against the embedded run of smac-fdi-paper, sample for sample.
 fdisim_add_test(test_smac_loop_matches_run

@@ -24,7 +24,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "components/config/scenario.h"
+#include "config/scenario.h"
 #include "diagnosis/smac_fdi/fault_isolator.h"
 #include "smac_scenario_run.h"
 

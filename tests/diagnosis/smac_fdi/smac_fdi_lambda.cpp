@@ -24,7 +24,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "components/config/autopilot_gains_file.h"
+#include "config/autopilot_gains_file.h"
 #include "smac_loop.h"
 
 namespace {
@@ -34,7 +34,7 @@ using diagnosis::smac_fdi::ActuatorHealthEvaluator;
 using diagnosis::smac_fdi::AheSignal;
 
 struct Record {
-  std::vector<plant::SurfaceVector> command, excitation, reference_sin, reference_cos;
+  std::vector<model::SurfaceVector> command, excitation, reference_sin, reference_cos;
   std::vector<double> t_s;
 };
 
@@ -51,14 +51,14 @@ Record fly(int surface, bool stuck, std::uint64_t seed) {
   if (stuck) testing::stick_at_trim(setup, surface);
   testing::SmacLoop loop(setup);
   const double A = 2.0 * testing::kPi / 180.0, w = 2.0 * testing::kPi * g_frequency_hz;
-  plant::SurfaceVector ex = plant::SurfaceVector::Zero(5);
+  model::SurfaceVector ex = model::SurfaceVector::Zero(5);
   Record r;
   std::int64_t n = 0;  // diagnoser steps into the excitation
   for (std::int64_t k = 1; k <= 60 * 200; ++k) {
     loop.step(&ex);
     if (!loop.fdi_stepped()) continue;
     // As SmacFdi does: delta_s(k) is computed at the diagnoser step, sent from the next step.
-    plant::SurfaceVector s = plant::SurfaceVector::Zero(5), c = s;
+    model::SurfaceVector s = model::SurfaceVector::Zero(5), c = s;
     if (loop.t_s() >= 20.0) {
       const double phase = w * static_cast<double>(n++) * 0.02;
       ex[surface] = A * std::sin(phase);

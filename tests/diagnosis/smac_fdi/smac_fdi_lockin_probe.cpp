@@ -40,7 +40,7 @@ enum class Case { healthy, stuck, partner_stuck };
 
 struct Sample {
   double t_s;
-  plant::SurfaceVector command, excitation;
+  model::SurfaceVector command, excitation;
   sf::LockInHealthEvaluator::Input lock_in;
   double gyro_axis;
 };
@@ -59,12 +59,12 @@ std::vector<Sample> fly(int surface, Case c, std::uint64_t seed, bool wind) {
     setup.faults.push_back(f);
   }
   testing::SmacLoop loop(setup);
-  plant::SurfaceVector ex = plant::SurfaceVector::Zero(5);
+  model::SurfaceVector ex = model::SurfaceVector::Zero(5);
   std::vector<Sample> out;
   std::int64_t n = 0;
   Eigen::Vector3d prev_gyro = loop.readings().gyro_B_radps;
   sf::AirInput prev_air = loop.fdi().residual_generator().state().air_filtered;
-  plant::SurfaceVector prev_u = loop.fdi_command();
+  model::SurfaceVector prev_u = loop.fdi_command();
   for (std::int64_t k = 1; k <= 60 * 200; ++k) {
     loop.step(&ex);
     if (!loop.fdi_stepped()) continue;
@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
   if (argc > 5) lp.max_blocks = std::atoi(argv[5]);
   const double test_s = argc > 6 ? std::atof(argv[6]) : 10.0;
   if (argc > 7) lp.partner_ridge = std::atof(argv[7]);
-  if (argc > 8) kA = std::atof(argv[8]) * testing::kDeg;
+  if (argc > 8) kA = std::atof(argv[8]) * testing::kDegToRad;
   if (argc > 9) kW = 2.0 * testing::kPi * std::atof(argv[9]);
   lp.omega_radps = kW;
   // The kind's AHE tuning (smac_fdi_kind.cpp: elevators lambda 8).
@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
   std::printf(
       "%s, %d seed(s); A %.1f deg, %.2f Hz; lock-in z %.2f, blocks %d..%d, test %.1f s, "
       "ridge %.2f\n",
-      wind ? "Dryden W20 18.1 m/s" : "calm air", seeds, kA / testing::kDeg,
+      wind ? "Dryden W20 18.1 m/s" : "calm air", seeds, kA / testing::kDegToRad,
       kW / (2.0 * testing::kPi), lp.z, lp.min_blocks, lp.max_blocks, test_s, lp.partner_ridge);
   std::printf(
       "%-9s %-13s | Lambda mean  >thr  (thr) | |Z(y)|/A   sd  | react  sd  |c|/A | "
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
         for (const Sample& x : rec) {
           // Eq. (17) channels only: no coherent references.
           const double L =
-              ahe.step({x.command, x.excitation, plant::SurfaceVector(), plant::SurfaceVector()})
+              ahe.step({x.command, x.excitation, model::SurfaceVector(), model::SurfaceVector()})
                   .lambda_rad[s];
           if (x.t_s >= 21.0) {
             lam.add(L);

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "components/config/scenario.h"
+#include "config/scenario.h"
 #include "smac_scenario_run.h"
 
 using namespace fdisim;

@@ -20,15 +20,16 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "components/config/autopilot_gains_file.h"
-#include "components/config/scenario.h"
+#include "config/autopilot_gains_file.h"
+#include "config/scenario.h"
 #include "smac_scenario_run.h"
+#include "numerics/units.h"
 
 using namespace fdisim;
 
 namespace {
 
-constexpr double kDeg = 57.29577951308232;
+using fdisim::numerics::kRadToDeg;
 
 std::size_t row_at(const std::vector<double>& t, double t_s) {
   const auto it = std::lower_bound(t.begin(), t.end(), t_s - 1e-9);
@@ -50,10 +51,10 @@ Window handling(const harness::Result& r, double from_s, double to_s) {
   Window w;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] < from_s || t[i] >= to_s) continue;
-    w.max_beta_deg = std::max(w.max_beta_deg, std::abs(beta[i]) * kDeg);
-    w.max_bank_deg = std::max(w.max_bank_deg, std::abs(roll[i]) * kDeg);
+    w.max_beta_deg = std::max(w.max_beta_deg, std::abs(beta[i]) * kRadToDeg);
+    w.max_bank_deg = std::max(w.max_bank_deg, std::abs(roll[i]) * kRadToDeg);
     w.max_heading_deg = std::max(
-        w.max_heading_deg, std::abs(std::remainder(yaw[i] - ref.heading_rad, 2 * M_PI)) * kDeg);
+        w.max_heading_deg, std::abs(std::remainder(yaw[i] - ref.heading_rad, 2 * M_PI)) * kRadToDeg);
     w.max_altitude_m = std::max(w.max_altitude_m, std::abs(h[i] - ref.altitude_m));
   }
   return w;
@@ -130,7 +131,7 @@ int main(int argc, char** argv) {
           "sd %.3f deg\n",
           stem.c_str(), static_cast<unsigned long long>(seed), sc.false_alarm_times_ns().size(),
           sum / static_cast<double>(n), max,
-          std::sqrt(std::max(0.0, m2 / static_cast<double>(nc) - m * m)) * kDeg);
+          std::sqrt(std::max(0.0, m2 / static_cast<double>(nc) - m * m)) * kRadToDeg);
       print_window("run", handling(r, 20.0, end_s));
       continue;
     }
@@ -143,14 +144,14 @@ int main(int argc, char** argv) {
       std::printf("  rudder +dt:");
       for (double dt : {0.25, 0.5, 0.75, 1.0, 1.5, 2.0}) {
         const double gap = cmd[row_at(tc, t0 + dt)] - pos[row_at(tp, t0 + dt)];
-        std::printf("  %.2f s: gap %5.2f deg r~ %+.4f G2 %.4f", dt, gap * kDeg,
+        std::printf("  %.2f s: gap %5.2f deg r~ %+.4f G2 %.4f", dt, gap * kRadToDeg,
                     lp1r[row_at(td, t0 + dt)], gamma2[row_at(td, t0 + dt)]);
       }
       double peak = 0.0;
       for (std::size_t k = row_at(tc, t0); k < row_at(tc, t1); ++k)
         peak = std::max(peak, std::abs(cmd[k]));
       std::printf("\n  rudder peak |cmd| in window %.2f deg, cmd at release %.2f deg\n",
-                  peak * kDeg, cmd[row_at(tc, t1) - 1] * kDeg);
+                  peak * kRadToDeg, cmd[row_at(tc, t1) - 1] * kRadToDeg);
       print_window("rudder", handling(r, t0, t1));
     }
     print_window("run", handling(r, 20.0, end_s));

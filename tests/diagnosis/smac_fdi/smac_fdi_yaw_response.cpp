@@ -20,8 +20,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "components/config/autopilot_gains_file.h"
+#include "config/autopilot_gains_file.h"
 #include "smac_loop.h"
+#include "numerics/units.h"
 
 namespace {
 
@@ -41,7 +42,7 @@ Fit fly(const control::AutopilotGains& gains, int surface, bool stuck, double f_
   if (stuck) testing::stick_at_trim(setup, surface);
   testing::SmacLoop loop(setup);
   const double A = 2.0 * testing::kPi / 180.0, w = 2.0 * testing::kPi * f_hz, dt = 0.02;
-  plant::SurfaceVector ex = plant::SurfaceVector::Zero(5);
+  model::SurfaceVector ex = model::SurfaceVector::Zero(5);
   std::vector<double> t, c, s;
   std::int64_t n = 0;
   const double t_end = 24.0 + std::floor(36.0 * f_hz) / f_hz;  // whole periods
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
   std::vector<double> freqs;
   for (int a = 4; a < argc; ++a) freqs.push_back(std::atof(argv[a]));
   if (freqs.empty()) freqs = {0.3, 0.5, 0.7, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0};
-  constexpr double kDeg = 180.0 / testing::kPi;
+  using fdisim::numerics::kPi; using fdisim::numerics::kRadToDeg;
   std::printf("surface %d, A = 2 deg, %d seed(s); gain = |C/S|, phase = arg(C/S)\n", surface,
               seeds);
   std::printf("%6s | healthy gain (min-max)   phase  lambda  rest sd | ratio | stuck gain  rest sd\n",
@@ -105,11 +106,11 @@ int main(int argc, char** argv) {
       g_min = std::min(g_min, g);
       g_max = std::max(g_max, g);
       h_sum += H;
-      rest += h.rest_sd_rad * kDeg / seeds;
+      rest += h.rest_sd_rad * kRadToDeg / seeds;
       sg += std::abs(st.c / st.s) / seeds;
-      srest += st.rest_sd_rad * kDeg / seeds;
+      srest += st.rest_sd_rad * kRadToDeg / seeds;
     }
-    const double phase_deg = std::arg(h_sum) * kDeg;
+    const double phase_deg = std::arg(h_sum) * kRadToDeg;
     // delta_s(k - lambda) lags delta_s by lambda steps; opposite to C: -lambda w dt = phase + 180
     double lag_deg = -(phase_deg + 180.0);
     while (lag_deg < 0.0) lag_deg += 360.0;

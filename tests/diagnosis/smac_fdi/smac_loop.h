@@ -20,15 +20,16 @@
 #include "diagnosis/smac_fdi/smac_fdi.h"
 #include "diagnosis/smac_fdi/smac_fdi_setup.h"
 #include "plant/aircraft_plant.h"
-#include "plant/random.h"
+#include "numerics/random.h"
 #include "plant/sensor_suite.h"
-#include "plant/trim.h"
+#include "model/trim.h"
 #include "tests/support/smac_aircraft.h"
+#include "numerics/units.h"
 
 namespace fdisim::testing {
 
-inline constexpr double kPi = 3.14159265358979323846;
-inline constexpr double kDeg = kPi / 180.0;
+using fdisim::numerics::kPi;
+using fdisim::numerics::kDegToRad;
 
 struct SmacLoopSetup {
   double airspeed_mps = 30.0;
@@ -36,13 +37,13 @@ struct SmacLoopSetup {
   std::int64_t dt_ns = 5'000'000;  ///< 200 Hz base rate
   int fdi_divider = 4;             ///< 50 Hz diagnoser
   bool noise = true;               ///< SMAC-FDI Table 1 noise
-  plant::SensorNoise sensor_noise;  ///< defaults: Table 1
+  model::SensorNoise sensor_noise;  ///< defaults: Table 1
   std::uint64_t seed = 1;
   std::vector<plant::SurfaceFault> faults;
   diagnosis::smac_fdi::ControllerTuning tuning;
   double torque_factor = 0.75;  ///< Sec. 4
   /// Wind in the plant (e.g. dryden_wind()); its dt_ns and seed are set by the loop.
-  std::optional<plant::WindParams> wind;
+  std::optional<model::WindParams> wind;
   /// The autopilot's gains (a scenario's `components.autopilot.gains`); defaults: autopilot.h.
   control::AutopilotGains autopilot_gains;
   /// The diagnoser sees the autopilot's command of the previous base step, as in the framework.
@@ -59,15 +60,15 @@ inline plant::SurfaceFault stuck_fault(int surface, double angle_deg, double sta
                                        double end_s, std::int64_t dt_ns = 5'000'000) {
   plant::SurfaceFault f;
   f.surface = surface;
-  f.angle_rad = angle_deg * kDeg;
+  f.angle_rad = angle_deg * kDegToRad;
   f.start_step = static_cast<std::int64_t>(std::llround(start_s * 1e9)) / dt_ns;
   f.end_step = static_cast<std::int64_t>(std::llround(end_s * 1e9)) / dt_ns;
   return f;
 }
 
 /// Dryden turbulence of the smac-fdi-wind scenarios (W20 18.1 m/s: sigma_u,v 2.5 m/s at 100 m).
-inline plant::WindParams dryden_wind(double wind_speed_20ft_mps = 18.1) {
-  plant::WindParams w;
+inline model::WindParams dryden_wind(double wind_speed_20ft_mps = 18.1) {
+  model::WindParams w;
   w.dryden.enabled = true;
   w.dryden.wind_speed_20ft_mps = wind_speed_20ft_mps;
   w.dryden.wingspan_m = smac_aircraft().span_m;
@@ -86,22 +87,22 @@ class SmacLoop {
   explicit SmacLoop(const SmacLoopSetup& setup)
       : setup_(setup),
         aircraft_(smac_aircraft()),
-        trim_(plant::trim_straight_and_level(
-            plant::AircraftModel(aircraft_),
-            plant::TrimRequest{setup.airspeed_mps, setup.altitude_m, 0.0})),
+        trim_(model::trim_straight_and_level(
+            model::AircraftModel(aircraft_),
+            model::TrimRequest{setup.airspeed_mps, setup.altitude_m, 0.0})),
         plant_(plant_params()),
         sensors_(plant::SensorSuite::Params{setup.noise, setup.sensor_noise,
-                                            plant::derive_seed(setup.seed, "sensors")}),
+                                            numerics::derive_seed(setup.seed, "sensors")}),
         autopilot_(autopilot_params()),
         fdi_(fdi_params()) {
-    excitation_ = plant::SurfaceVector::Zero(static_cast<int>(aircraft_.surfaces.size()));
+    excitation_ = model::SurfaceVector::Zero(static_cast<int>(aircraft_.surfaces.size()));
     truth_ = &plant_.initial_output();
     react();
   }
 
   /// One base step. `forced_excitation` replaces the diagnoser's excitation when given (used
   /// to measure the loop's reaction to delta_s alone).
-  void step(const plant::SurfaceVector* forced_excitation = nullptr) {
+  void step(const model::SurfaceVector* forced_excitation = nullptr) {
     plant::AircraftPlant::Input in;
     in.command_rad = command_.command_rad +
                      (forced_excitation != nullptr ? *forced_excitation : excitation_);
@@ -116,14 +117,14 @@ class SmacLoop {
   /// True when the diagnoser stepped at the current base step.
   bool fdi_stepped() const { return k_ % setup_.fdi_divider == 0; }
   const plant::AircraftPlant::Output& truth() const { return *truth_; }
-  const plant::SensorReadings& readings() const { return readings_; }
+  const model::SensorReadings& readings() const { return readings_; }
   const control::Autopilot::Output& command() const { return command_; }
   /// The command the diagnoser was given at its last step (previous_step_command: the
   /// autopilot's of the base step before): what an offline AHE or model must pair with.
-  const plant::SurfaceVector& fdi_command() const { return fdi_command_; }
+  const model::SurfaceVector& fdi_command() const { return fdi_command_; }
   const diagnosis::smac_fdi::SmacFdi& fdi() const { return fdi_; }
   const diagnosis::smac_fdi::SmacFdi::Output& fdi_out() const { return fdi_.last(); }
-  const plant::AircraftParams& aircraft() const { return aircraft_; }
+  const model::AircraftParams& aircraft() const { return aircraft_; }
 
  private:
   void react() {
@@ -136,7 +137,7 @@ class SmacLoop {
     y.beta_rad = readings_.beta_rad;
     y.accel_B_mps2 = readings_.accel_B_mps2;
     // The framework's diagnoser, at step 0, has no command yet and takes the trim's.
-    const plant::SurfaceVector previous = k_ == 0 ? trim_.deflection_rad : command_.command_rad;
+    const model::SurfaceVector previous = k_ == 0 ? trim_.deflection_rad : command_.command_rad;
     command_ = autopilot_.step(y);
     if (k_ % setup_.fdi_divider == 0) {
       diagnosis::smac_fdi::SmacFdi::Input d;
@@ -160,7 +161,7 @@ class SmacLoop {
     if (setup_.wind) {
       p.wind = *setup_.wind;
       p.wind->dt_ns = setup_.dt_ns;
-      p.wind->seed = plant::derive_seed(setup_.seed, "wind");
+      p.wind->seed = numerics::derive_seed(setup_.seed, "wind");
     }
     return p;
   }
@@ -183,17 +184,17 @@ class SmacLoop {
   }
 
   SmacLoopSetup setup_;
-  plant::AircraftParams aircraft_;
-  plant::TrimPoint trim_;
+  model::AircraftParams aircraft_;
+  model::TrimPoint trim_;
   plant::AircraftPlant plant_;
   plant::SensorSuite sensors_;
   control::Autopilot autopilot_;
   diagnosis::smac_fdi::SmacFdi fdi_;
   const plant::AircraftPlant::Output* truth_ = nullptr;
-  plant::SensorReadings readings_;
+  model::SensorReadings readings_;
   control::Autopilot::Output command_;
-  plant::SurfaceVector excitation_;
-  plant::SurfaceVector fdi_command_;
+  model::SurfaceVector excitation_;
+  model::SurfaceVector fdi_command_;
   std::int64_t k_ = 0;
 };
 

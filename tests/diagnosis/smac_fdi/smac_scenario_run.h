@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string>
 
-#include "components/harness/harness.h"
+#include "app/harness/harness.h"
 
 namespace fdisim::testing {
 

@@ -4,14 +4,15 @@
 #include <cmath>
 
 #include "diagnosis/smac_fdi/actuator_health_evaluator.h"
-#include "plant/random.h"
+#include "numerics/random.h"
+#include "numerics/units.h"
 
 using fdisim::diagnosis::smac_fdi::ActuatorHealthEvaluator;
-using fdisim::plant::SurfaceVector;
+using fdisim::model::SurfaceVector;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using fdisim::numerics::kPi;
 constexpr double kA = 2.0 * kPi / 180.0;  // Remark 2
 constexpr int kLambda = 5;
 
@@ -134,7 +135,7 @@ double steady_lambda_with_noise(Detector detector, double noise_sd, Command comm
   ActuatorHealthEvaluator::Params p = params();
   p.channels[0].detector = detector;
   ActuatorHealthEvaluator ahe(p);
-  fdisim::plant::RandomStream rng(12345);
+  fdisim::numerics::RandomStream rng(12345);
   return steady_lambda(ahe, [&](int k) { return command(k) + noise_sd * rng.normal(); });
 }
 

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "diagnosis/smac_fdi/fault_detector.h"
-#include "plant/random.h"
+#include "numerics/random.h"
 
 using fdisim::diagnosis::smac_fdi::FaultDetector;
 
@@ -154,7 +154,7 @@ SCENARIO("The normalised statistic: each axis in units of its own fault-free spr
   p.norm_threshold = 6.5;
   // White residuals, roll shaken 10x more than pitch and yaw (turbulence on the roll axis).
   const Eigen::Vector3d sigma(0.5, 0.05, 0.05);
-  fdisim::plant::RandomStream rng(7);
+  fdisim::numerics::RandomStream rng(7);
   auto noise = [&] { return Eigen::Vector3d(sigma.x() * rng.normal(), sigma.y() * rng.normal(),
                                             sigma.z() * rng.normal()); };
   FaultDetector det(p);
@@ -201,7 +201,7 @@ SCENARIO("norm_average_s: the spread is a plain average only over the start (opt
     p.norm_average_s = average_s;
     p.norm_learn_hz = 0.001;
     FaultDetector det(p);
-    fdisim::plant::RandomStream rng(3);
+    fdisim::numerics::RandomStream rng(3);
     const double sigma = 0.1;
     auto residual = [&](double roll_factor) {
       // One draw per statement: the order of the draws must not depend on the compiler.

@@ -24,7 +24,7 @@ FaultIsolator::Input input(bool detected, Eigen::Vector3d lp1, int high_lambda =
   FaultIsolator::Input in;
   in.fault_detected = detected;
   in.lp1_residual_radps = lp1;
-  in.lambda_rad = fdisim::plant::SurfaceVector::Constant(5, 0.002);
+  in.lambda_rad = fdisim::model::SurfaceVector::Constant(5, 0.002);
   if (high_lambda >= 0) in.lambda_rad[high_lambda] = 0.02;
   return in;
 }

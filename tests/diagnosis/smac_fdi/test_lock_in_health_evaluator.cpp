@@ -9,15 +9,16 @@
 
 #include "diagnosis/smac_fdi/lock_in_health_evaluator.h"
 #include "diagnosis/smac_fdi/smac_fdi_setup.h"
-#include "plant/random.h"
+#include "numerics/random.h"
 #include "tests/support/smac_aircraft.h"
+#include "numerics/units.h"
 
 namespace sf = fdisim::diagnosis::smac_fdi;
 using Verdict = sf::LockInHealthEvaluator::Verdict;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using fdisim::numerics::kPi;
 constexpr double kDt = 0.02;
 constexpr double kW = 2.0 * kPi * 2.5;  // 20 steps per period
 
@@ -32,7 +33,7 @@ sf::LockInHealthEvaluator::Output run(Truth truth, double noise, int steps,
                                       std::uint64_t seed = 7) {
   p.omega_radps = kW;
   sf::LockInHealthEvaluator ev(p);
-  fdisim::plant::RandomStream rng(seed);
+  fdisim::numerics::RandomStream rng(seed);
   const double b_dt = 0.02 * 10.0 * 0.1;  // Ts x 10 rad/s^2 per rad x 0.1 rad
   sf::LockInHealthEvaluator::Output o;
   for (int k = 0; k < steps; ++k) {
@@ -95,7 +96,7 @@ SCENARIO("Lock-in on synthetic signals with broadband noise") {
       sf::LockInHealthEvaluator::Params p;
       p.omega_radps = kW;
       sf::LockInHealthEvaluator ev(p);
-      fdisim::plant::RandomStream rng(7);
+      fdisim::numerics::RandomStream rng(7);
       sf::LockInHealthEvaluator::Output o1;
       for (int k = 0; k < 500; ++k) {
         const double t = k * kDt;
@@ -151,11 +152,11 @@ TEST_CASE("Lock-in: its input from the model (Eq. 1)") {
   const sf::TurnRateModel model(params.residual.model);
   const Eigen::Vector3d w0(0.01, -0.02, 0.03), w1(0.02, -0.01, 0.01);
   const sf::AirInput air{30.0, 0.05, 0.01};
-  fdisim::plant::SurfaceVector u(5);
+  fdisim::model::SurfaceVector u(5);
   u << 0.02, -0.01, 0.03, 0.03, 0.01;
   const auto li = sf::lock_in_sample(model, 0.02, 0, 0, {1}, w0, air, u, w1);
   const Eigen::Vector3d f = model.omega_dot(w0, air, u);
-  fdisim::plant::SurfaceVector u0 = u, up = u;
+  fdisim::model::SurfaceVector u0 = u, up = u;
   u0[0] = 0.0;
   up[1] = 0.0;
   CHECK(li.response == Approx(w1.x() - w0.x() - 0.02 * f.x()));

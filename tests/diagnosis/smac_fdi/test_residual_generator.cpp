@@ -18,11 +18,11 @@ constexpr double kJ = 3.0, kClp = -0.02, kdCl = 0.05, kV = 20.0, kFactor = 0.75;
 
 ResidualGenerator::Params hand_params() {
   ResidualGenerator::Params p;
-  plant::AircraftParams a = testing::smac_aircraft();
+  model::AircraftParams a = testing::smac_aircraft();
   a.inertia_B_kgm2 = kJ * Eigen::Matrix3d::Identity();
-  a.CX = a.CY = a.CZ = a.Cl = a.Cm = a.Cn = plant::CoefficientTerms{};
+  a.CX = a.CY = a.CZ = a.Cl = a.Cm = a.Cn = model::CoefficientTerms{};
   a.Cl.p = kClp;
-  for (plant::SurfaceParams& s : a.surfaces) s.dCl = s.dCm = s.dCn = 0.0;
+  for (model::SurfaceParams& s : a.surfaces) s.dCl = s.dCm = s.dCn = 0.0;
   a.surfaces[0].dCl = kdCl;
   p.model.aircraft = a;
   p.model.torque_factor = kFactor;
@@ -39,7 +39,7 @@ SCENARIO("The EKF's first two steps match a hand computation (Sec. 3.1.1)") {
   const double k = kFactor * 0.5 * A.air_density_kgpm3 * kV * kV * A.wing_area_m2 * A.span_m / kJ;
   ResidualGenerator::Input in;
   in.air = {kV, 0.0, 0.0};
-  in.deflection_cmd_rad = plant::SurfaceVector::Zero(5);
+  in.deflection_cmd_rad = model::SurfaceVector::Zero(5);
   in.deflection_cmd_rad[0] = 0.1;
   in.gyro_B_radps = Eigen::Vector3d(0.5, -0.2, 0.1);
 
@@ -81,7 +81,7 @@ SCENARIO("The residual is the innovation y - x(k|k-1); bad input is reported, no
   ResidualGenerator rg(p);
   ResidualGenerator::Input in;
   in.air = {30.0, 0.0, 0.0};
-  in.deflection_cmd_rad = plant::SurfaceVector::Zero(5);
+  in.deflection_cmd_rad = model::SurfaceVector::Zero(5);
   // Level, no rates: the Cm constant and alpha terms are left; hold the state steady by
   // measuring what the model predicts, then a true roll acceleration it does not know.
   for (int i = 0; i < 200; ++i) {
@@ -115,11 +115,11 @@ SCENARIO("The model's sideslip from the lateral specific force (beta_from_accel)
   p.model.aircraft = testing::smac_aircraft();
   p.beta_from_accel = true;
   ResidualGenerator rg(p);
-  const plant::AircraftParams& A = p.model.aircraft;
+  const model::AircraftParams& A = p.model.aircraft;
   const double V = 30.0, beta = 0.02;
   ResidualGenerator::Input in;
   in.air = {V, 0.05, -0.3};  // the vane's beta is ignored
-  in.deflection_cmd_rad = plant::SurfaceVector::Zero(static_cast<int>(A.surfaces.size()));
+  in.deflection_cmd_rad = model::SurfaceVector::Zero(static_cast<int>(A.surfaces.size()));
   // What the plant's side force gives: a_y = qbar S C_Ybeta beta / m (C_Y of Table A1).
   in.accel_B_mps2.y() = 0.5 * A.air_density_kgpm3 * V * V * A.wing_area_m2 * A.CY.beta * beta /
                         A.mass_kg;

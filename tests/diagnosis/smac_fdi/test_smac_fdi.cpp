@@ -14,7 +14,7 @@ SCENARIO("SmacFdi names every signal it reports") {
   SmacFdi fdi(smac_fdi_params(testing::smac_aircraft()));
   SmacFdi::Input in;
   in.air = {30.0, 0.08, 0.0};
-  in.command_rad = plant::SurfaceVector::Zero(5);
+  in.command_rad = model::SurfaceVector::Zero(5);
   const auto out = fdi.step(in);
   const auto names = fdi.signal_names();
   CHECK(names.size() == fdi.signal_values(out).size());
@@ -38,7 +38,7 @@ SCENARIO("SmacFdi on a constant roll-moment discrepancy detects, excites and iso
   SmacFdi fdi(smac_fdi_params(testing::smac_aircraft()));
   SmacFdi::Input in;
   in.air = {30.0, 0.0, 0.0};
-  in.command_rad = plant::SurfaceVector::Zero(5);
+  in.command_rad = model::SurfaceVector::Zero(5);
   in.command_rad[0] = -0.02;  // aileron1 asks for roll; nothing happens
   in.command_rad[1] = 0.02;
   bool detected = false, excited = false;

@@ -7,12 +7,12 @@
 #include <cmath>
 #include <string>
 
-#include "components/config/config_error.h"
-#include "components/config/diagnoser_kinds.h"
-#include "components/config/scenario.h"
+#include "config/config_error.h"
+#include "config/diagnoser_kinds.h"
+#include "config/scenario.h"
 #include "diagnosis/smac_fdi/smac_fdi_diagnoser.h"
-#include "plant/aircraft_model.h"
-#include "plant/trim.h"
+#include "model/aircraft_model.h"
+#include "model/trim.h"
 #include "smac_scenario_run.h"
 
 using namespace fdisim;
@@ -21,8 +21,8 @@ namespace {
 
 struct Paper {
   config::Scenario scenario = config::load_scenario(testing::smac_scenario_path("smac-fdi-paper"));
-  plant::TrimPoint trim =
-      plant::trim_straight_and_level(plant::AircraftModel(scenario.aircraft), scenario.trim);
+  model::TrimPoint trim =
+      model::trim_straight_and_level(model::AircraftModel(scenario.aircraft), scenario.trim);
 
   std::unique_ptr<diagnosis::Diagnoser> make(const std::string& params_yaml) {
     config::DiagnoserSpec spec = scenario.diagnosers.at(0);

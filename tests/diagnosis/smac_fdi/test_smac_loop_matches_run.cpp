@@ -9,8 +9,8 @@
 #include <cmath>
 #include <string>
 
-#include "components/config/diagnoser_kinds.h"
-#include "components/harness/harness.h"
+#include "config/diagnoser_kinds.h"
+#include "app/harness/harness.h"
 #include "diagnosis/smac_fdi/smac_fdi_diagnoser.h"
 #include "smac_loop.h"
 #include "smac_scenario_run.h"
@@ -34,12 +34,12 @@ SCENARIO("SmacLoop reproduces the embedded run of smac-fdi-paper bit for bit", "
   for (const config::FaultSpec& f : scenario.faults) {
     REQUIRE(f.kind == "stuck");
     setup.faults.push_back(testing::stuck_fault(scenario.aircraft.surface_index(f.surface),
-                                                f.angle_rad / testing::kDeg,
+                                                f.angle_rad / testing::kDegToRad,
                                                 static_cast<double>(f.start_ns) * 1e-9,
                                                 static_cast<double>(f.end_ns) * 1e-9));
   }
-  const plant::TrimPoint trim =
-      plant::trim_straight_and_level(plant::AircraftModel(scenario.aircraft), scenario.trim);
+  const model::TrimPoint trim =
+      model::trim_straight_and_level(model::AircraftModel(scenario.aircraft), scenario.trim);
   const auto kind = config::make_diagnoser(scenario, scenario.diagnosers.at(0), trim);
   const auto params =
       dynamic_cast<const diagnosis::smac_fdi::SmacFdiDiagnoser&>(*kind).fdi().params();

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "diagnosis/smac_fdi/turn_rate_model.h"
-#include "plant/aircraft_model.h"
+#include "model/aircraft_model.h"
 #include "tests/support/smac_aircraft.h"
 
 using namespace fdisim;
@@ -20,8 +20,8 @@ TurnRateModel model(double factor) {
   return TurnRateModel(p);
 }
 
-plant::SurfaceVector deflections() {
-  plant::SurfaceVector d(5);
+model::SurfaceVector deflections() {
+  model::SurfaceVector d(5);
   d << 0.02, -0.01, -0.03, -0.025, 0.015;
   return d;
 }
@@ -69,14 +69,14 @@ SCENARIO("F(k) reproduces the legible terms of the paper's list (Sec. 3.1.2)") {
 }
 
 SCENARIO("With torque factor 1 the model is the plant's rotational dynamics") {
-  const plant::AircraftModel plant_model(testing::smac_aircraft());
+  const model::AircraftModel plant_model(testing::smac_aircraft());
   const TurnRateModel m = model(1.0);
-  plant::RigidBodyState x;
+  model::RigidBodyState x;
   x.velocity_B_mps = Eigen::Vector3d(29.0, 1.5, 2.2);
   x.omega_B_radps = Eigen::Vector3d(0.1, -0.05, 0.2);
-  plant::ControlState u;
+  model::ControlState u;
   u.deflection_rad = deflections();
-  const plant::AirData air = plant_model.air_data(x, Eigen::Vector3d::Zero());
+  const model::AirData air = plant_model.air_data(x, Eigen::Vector3d::Zero());
   const Eigen::Vector3d expected =
       plant_model.derivative(x, u, Eigen::Vector3d::Zero()).omega_B_radps2;
   const Eigen::Vector3d got =

@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: MIT
+#include "app/campaign/campaign_file.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/campaign/campaign_draw.h"
+#include "config/config_error.h"
+#include "config/diagnoser_kinds.h"
+#include "config/yaml_reader.h"
+#include "plant/sensor_fault.h"
+
+namespace fdisim::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+using config::MapReader;
+using config::Value;
+
+struct KindInfo {
+  const char* kind;
+  bool sensor;
+  const char* magnitude_key;  // "" = the kind takes no magnitude
+};
+// The fault kinds a campaign can draw (docs/SCENARIO.md, Faults). `oscillating` and `signal`
+// need more than one magnitude and are not offered.
+constexpr KindInfo kKinds[] = {
+    {"stuck", false, "angle_deg"},     {"lock_in_place", false, ""},
+    {"floating", false, ""},           {"hard_over", false, ""},
+    {"loss_of_effectiveness", false, "factor"},
+    {"bias", true, "value"},           {"drift", true, "rate"},
+    {"stuck", true, ""},               {"hard_failure", true, "sigma"},
+};
+
+Range read_range(const Value& v, const config::Bounds& bounds = config::Bounds{}) {
+  if (v.is_scalar()) {
+    const double x = v.as<double>(bounds);
+    return {x, x};
+  }
+  const std::vector<Value> items = v.as_sequence();
+  if (items.size() != 2) v.fail("expected a number or a range [min, max]");
+  const Range r{items[0].as<double>(bounds), items[1].as<double>(bounds)};
+  if (r.max < r.min) v.fail("expected [min, max] with min <= max");
+  return r;
+}
+
+bool is_sensor_name(const config::Scenario& s, const std::string& name) {
+  for (std::string_view c : model::kSensorChannelNames) {
+    if (c == name) return true;
+  }
+  for (const config::ExtraSensorSpec& e : s.sensors.extra) {
+    if (e.name == name) return true;
+  }
+  return false;
+}
+
+bool is_surface_name(const config::Scenario& s, const std::string& name) {
+  for (const model::SurfaceParams& p : s.aircraft.surfaces) {
+    if (p.name == name) return true;
+  }
+  return false;
+}
+
+FaultClass read_class(const Value& item, const config::Scenario& base) {
+  MapReader m = item.as_map();
+  FaultClass c;
+  c.line = item.line();
+  c.name = m.value("class").as_name();
+  const Value kind = m.value("kind");
+  c.kind = kind.as<std::string>();
+  if (c.kind != "none") {
+    const Value targets = m.value("targets");
+    for (const Value& t : targets.as_sequence()) {
+      const std::string name = t.as_name();
+      const bool surface = is_surface_name(base, name);
+      const bool sensor = is_sensor_name(base, name);
+      if (!surface && !sensor) {
+        t.fail("'" + name + "' is neither a surface of the base's aircraft nor a sensor");
+      }
+      if (!c.targets.empty() && sensor != c.sensor) {
+        t.fail("a class's targets are all surfaces or all sensors");
+      }
+      c.sensor = sensor;
+      c.targets.push_back(name);
+    }
+    if (c.targets.empty()) targets.fail("expected at least one target");
+    const KindInfo* info = nullptr;
+    std::string offered;
+    for (const KindInfo& k : kKinds) {
+      if (k.sensor != c.sensor) continue;
+      offered += (offered.empty() ? "" : ", ") + std::string(k.kind);
+      if (c.kind == k.kind) info = &k;
+    }
+    if (!info) {
+      kind.fail("expected a " + std::string(c.sensor ? "sensor" : "surface") +
+                " fault kind a campaign can draw (" + offered + ", or none), found '" + c.kind + "'");
+    }
+    c.magnitude_key = info->magnitude_key;
+    if (const std::optional<Value> mag = m.find("magnitude")) {
+      if (c.magnitude_key.empty()) mag->fail("kind '" + c.kind + "' takes no magnitude");
+      c.magnitude = read_range(*mag);
+    } else if (!c.magnitude_key.empty()) {
+      m.fail("kind '" + c.kind + "' needs 'magnitude' (its " + c.magnitude_key + ")");
+    }
+    c.random_sign = m.optional<bool>("random_sign", false);
+    c.start_s = read_range(m.value("start_s"), config::in_range(0.0, config::kMaxTime_s));
+    if (const std::optional<Value> d = m.find("duration_s")) {
+      c.duration_s = read_range(*d, config::Bounds{0.0, config::kMaxTime_s, true, false});
+    }
+  }
+  c.weight = m.optional<double>("weight", 1.0, config::positive());
+  m.finish();
+  return c;
+}
+
+// Every class at both ends of its ranges goes through the scenario reader now, so that a bad
+// magnitude is reported at the class's line, not as a failed run later.
+void check_class(const Value& item, const FaultClass& c, const Campaign& campaign) {
+  if (c.kind == "none") return;
+  const double run_s = static_cast<double>(campaign.base.duration_ns) * 1e-9;
+  const double last_end = c.start_s.max + (c.duration_s ? c.duration_s->max : 0.0);
+  if (last_end >= run_s) {
+    item.fail("the fault must start (and end) within the base's " + config::format_number(run_s) +
+              " s run; start_s + duration_s reaches " + config::format_number(last_end) + " s");
+  }
+  const double mags[2] = {c.magnitude ? c.magnitude->min : 0.0, c.magnitude ? c.magnitude->max : 0.0};
+  for (const std::string& target : c.targets) {
+    for (double mag : mags) {
+      for (bool negative : {false, c.random_sign}) {
+        const std::string text =
+            fault_yaml(c, target, mag, negative, c.start_s.max, c.duration_s ? c.duration_s->max : 0.0);
+        try {
+          YAML::Node node = YAML::Load(config::to_yaml(campaign.base));
+          node["faults"] = YAML::Load("[" + text + "]");
+          YAML::Emitter out;
+          out << node;
+          (void)config::load_scenario_text(out.c_str(), campaign.base.source_path);
+        } catch (const config::ConfigError& e) {
+          item.fail("class '" + c.name + "' draws a fault the scenario reader refuses (" + text +
+                    "): " + e.message());
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::string fnv1a_hex(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char b : bytes) {
+    h ^= b;
+    h *= 0x100000001b3ULL;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+Campaign load_campaign(const std::string& path) {
+  const YAML::Node node = config::read_yaml_file(path);
+  MapReader root = Value(node, node.Mark(), path, "").as_map();
+  Campaign c;
+  c.path = path;
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    c.file_hash = fnv1a_hex(bytes.str());
+  }
+  c.name = root.value("name").as_name();
+  const Value base = root.value("base");
+  c.base_path = (fs::path(path).parent_path() / base.as<std::string>()).lexically_normal().string();
+  try {
+    c.base = config::load_scenario(c.base_path);
+  } catch (const config::ConfigError& e) {
+    base.fail(std::string("base scenario: ") + e.what());
+  }
+  c.runs = root.required<int>("runs", config::in_range(1, 1'000'000));
+  c.seed = root.required<std::uint64_t>("seed");
+
+  if (const std::optional<Value> diagnosers = root.find("diagnosers")) {
+    c.base.diagnosers.clear();
+    config::detail::read_diagnosers(diagnosers->as_sequence(), c.base);
+  }
+
+  MapReader dispersions = root.map("dispersions");
+  c.draw_seed = dispersions.optional<bool>("seed", true);
+  if (std::optional<MapReader> wind = dispersions.optional_map("wind")) {
+    WindDispersion w;
+    if (const std::optional<Value> levels = wind->find("intensity")) {
+      for (const Value& level : levels->as_sequence()) {
+        w.intensities.push_back(level.as_choice({"light", "moderate", "severe"}));
+      }
+      if (w.intensities.empty()) levels->fail("expected at least one of light, moderate, severe");
+    }
+    if (const std::optional<Value> w20 = wind->find("wind_speed_20ft_mps")) {
+      if (!w.intensities.empty()) w20->fail("give 'intensity' or 'wind_speed_20ft_mps', not both");
+      w.wind_speed_20ft_mps = read_range(*w20, config::in_range(0.0, 100.0));
+    }
+    if (w.intensities.empty() && !w.wind_speed_20ft_mps) {
+      wind->fail("expected 'intensity: [light, moderate, severe]' or 'wind_speed_20ft_mps: [min, max]'");
+    }
+    wind->finish();
+    c.wind = w;
+  }
+  if (const std::optional<Value> mu = dispersions.find("model_uncertainty")) {
+    bool any = false;
+    for (const config::DiagnoserSpec& d : c.base.diagnosers) {
+      any = any || YAML::Load(d.params_yaml)["model_uncertainty"].IsDefined();
+    }
+    if (!any) mu->fail("no diagnoser of the base has a 'model_uncertainty' parameter to disperse");
+    c.model_uncertainty = read_range(*mu, config::in_range(0.0, 1.0));
+  }
+  const Value faults = dispersions.value("faults");
+  const std::vector<Value> items = faults.as_sequence();
+  if (items.empty()) faults.fail("expected at least one fault class");
+  for (const Value& item : items) {
+    FaultClass fc = read_class(item, c.base);
+    for (const FaultClass& other : c.classes) {
+      if (other.name == fc.name) item.fail("duplicate fault class '" + fc.name + "'");
+    }
+    check_class(item, fc, c);
+    c.classes.push_back(std::move(fc));
+  }
+  dispersions.finish();
+  root.finish();
+  return c;
+}
+
+}  // namespace fdisim::campaign

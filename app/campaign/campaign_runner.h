@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <vector>
+
+#include "app/campaign/campaign_db.h"
+#include "app/campaign/campaign_draw.h"
+#include "app/campaign/campaign_file.h"
+#include "app/run/simulation.h"
+
+namespace fdisim::campaign {
+
+struct RunnerOptions {
+  int jobs = 0;         ///< worker threads; 0: std::thread::hardware_concurrency()
+  int shard_index = 0;  ///< runs with index % shard_count == shard_index
+  int shard_count = 1;
+  /// Called on the calling thread after each run is written: (runs done now, runs to do now).
+  std::function<void(int, int)> progress;
+  /// Set (e.g. by a SIGINT handler) to stop: runs in flight are abandoned at their next
+  /// progress point and not recorded, so that re-running resumes them.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct RunnerSummary {
+  int in_shard = 0;  ///< runs of this shard
+  int skipped = 0;   ///< already in the database
+  int ran = 0;       ///< written now (ok or failed)
+  int failed = 0;    ///< of those, failed
+  bool interrupted = false;
+};
+
+/// Runs every run of the shard that the database does not hold yet, in `jobs` threads, and
+/// writes each one (its rows in one transaction) as it completes. A run that throws is written
+/// as failed with its message. Throws DbError (the database) and config::ConfigError.
+RunnerSummary run_campaign(const Campaign& campaign, Database& db, const RunnerOptions& options);
+
+/// The rows of one finished run (pure: used by run_campaign, exposed for tests).
+struct RunRows {
+  RunRow run;
+  std::vector<ResultRow> results;
+  std::vector<FalseAlarmRow> false_alarms;
+  std::vector<StepCostRow> costs;
+};
+RunRows rows_of(const DrawnRun& drawn, const RunResult& result);
+
+}  // namespace fdisim::campaign

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: MIT
+#include "app/cli/campaign_command.h"
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "app/campaign/campaign_db.h"
+#include "app/campaign/campaign_file.h"
+#include "app/campaign/campaign_report.h"
+#include "app/campaign/campaign_runner.h"
+#include "app/cli/progress.h"
+#include "config/config_error.h"
+
+namespace fdisim::cli {
+namespace {
+
+// Set by SIGINT; the runner polls it (a signal handler may only touch a lock-free atomic).
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted.store(true); }
+
+void parse_shard(const std::string& text, int& i, int& n) {
+  const std::size_t slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    std::size_t used = 0;
+    i = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("");
+    const std::string rest = text.substr(slash + 1);
+    n = std::stoi(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard: expected i/n (e.g. 0/2), found '" + text + "'");
+  }
+  if (n < 1 || i < 0 || i >= n) {
+    throw std::invalid_argument("--shard: expected i/n with 0 <= i < n, found '" + text + "'");
+  }
+}
+
+int merge_command(const CampaignOptions& o) {
+  campaign::Database out(o.merge_out);
+  for (const std::string& part : o.merge_parts) out.merge_from(part);
+  const std::size_t runs = out.recorded_runs().size();
+  std::printf("merged %zu part(s) into %s: %zu runs\n", o.merge_parts.size(),
+              o.merge_out.c_str(), runs);
+  return 0;
+}
+
+}  // namespace
+
+CLI::App* add_campaign_command(CLI::App& app, CampaignOptions& o) {
+  o.campaign = app.add_subcommand(
+      "campaign", "Run a Monte Carlo campaign in this process (threads) into a SQLite database; "
+                  "re-running resumes (docs/CAMPAIGNS.md)");
+  o.campaign->add_option("file", o.file, "Campaign file (YAML), e.g. deploy/campaigns/all-schemes.yaml");
+  o.campaign->add_option("--db", o.db, "Database to write (default: <campaign name>.sqlite)");
+  o.campaign->add_option("--jobs,-j", o.jobs, "Worker threads (default: the hardware's cores)")
+      ->check(CLI::Range(1, 1024));
+  o.campaign->add_option("--shard", o.shard,
+                         "Run only the runs with index % n == i (i/n, e.g. 1/4), for one machine of several");
+  o.campaign->add_flag("-q,--quiet", o.quiet, "No progress and no summary line");
+  o.merge = o.campaign->add_subcommand("merge", "Union shard databases of one campaign into OUT");
+  o.merge->add_option("out", o.merge_out, "Database to write (created if absent)")->required();
+  o.merge->add_option("parts", o.merge_parts, "Shard databases")->required()->check(CLI::ExistingFile);
+  return o.campaign;
+}
+
+int run_campaign_command(const CampaignOptions& o) {
+  if (*o.merge) return merge_command(o);
+  if (o.file.empty()) throw std::invalid_argument("campaign: a campaign FILE is required (see --help)");
+  // Installed first: a Ctrl-C while the campaign file is read (a few seconds on a loaded
+  // machine) must stop the command too, also when the shell started it with SIGINT ignored.
+  g_interrupted = false;
+  std::signal(SIGINT, on_sigint);
+  campaign::RunnerOptions options;
+  parse_shard(o.shard, options.shard_index, options.shard_count);
+  options.jobs = o.jobs;
+  campaign::Campaign c = campaign::load_campaign(o.file);  // ConfigError: bad input
+  const std::string db_path = o.db.empty() ? c.name + ".sqlite" : o.db;
+  campaign::Database db(db_path);
+  if (g_interrupted) return 130;
+  options.stop = &g_interrupted;
+  Progress progress("campaign " + c.name, o.quiet);
+  options.progress = [&](int done, int total) { progress.update(done, total); };
+  const campaign::RunnerSummary s = campaign::run_campaign(c, db, options);
+  std::signal(SIGINT, SIG_DFL);
+  if (!o.quiet) {
+    std::printf("campaign %s, shard %d/%d: %d runs, %d already in %s, %d run now (%d failed)%s\n",
+                c.name.c_str(), options.shard_index, options.shard_count, s.in_shard, s.skipped,
+                db_path.c_str(), s.ran, s.failed,
+                s.interrupted ? "; interrupted: run the same command again to resume" : "");
+  }
+  if (s.interrupted) return 130;
+  return s.failed > 0 ? 1 : 0;
+}
+
+CLI::App* add_report_command(CLI::App& app, CampaignOptions& o) {
+  CLI::App* report = app.add_subcommand(
+      "report", "Print and write (Markdown, PNG) the comparison of the schemes of a campaign database");
+  report->add_option("db", o.report_db, "Campaign database (fdisim campaign --db)")
+      ->required()->check(CLI::ExistingFile);
+  report->add_option("--out", o.report_out, "Folder for report.md and the figures (default: <db>-report)");
+  report->add_flag("--no-plots", o.no_plots, "Markdown only, no gnuplot figures");
+  return report;
+}
+
+int run_report_command(const CampaignOptions& o) {
+  const campaign::Database db(o.report_db);
+  if (!db.campaign()) throw std::invalid_argument(o.report_db + ": not a campaign database");
+  std::string out = o.report_out;
+  if (out.empty()) {
+    out = o.report_db;
+    const std::size_t dot = out.rfind(".sqlite");
+    if (dot != std::string::npos) out.erase(dot);
+    out += "-report";
+  }
+  const std::string md = campaign::write_report(campaign::build_report(db), out, !o.no_plots);
+  std::cout << md << "\nwritten: " << out << "/report.md\n";
+  return 0;
+}
+
+}  // namespace fdisim::cli

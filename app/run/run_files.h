@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+#include "config/scenario.h"
+#include "app/run/simulation.h"
+
+namespace fdisim::run {
+
+/// scenario.yaml: the resolved scenario (defaults filled, aircraft inlined).
+void write_resolved_scenario(const std::string& dir, const config::Scenario& scenario);
+/// manifest.json: versions, seed, time base, components, membership changes, fingerprint.
+void write_manifest(const std::string& dir, const config::Scenario& scenario,
+                    const RunResult& result);
+/// The text of summary.json: steps, sim_time_s, wall_time_s, fingerprint, the flight metrics
+/// and the FDI scores (README, "What a run writes").
+std::string summary_json(const config::Scenario& scenario, const RunResult& result);
+/// summary.json: summary_json() written into dir.
+void write_summary(const std::string& dir, const config::Scenario& scenario,
+                   const RunResult& result);
+
+/// diagnoser_changes.csv: one row per change applied (step, t_s, action, diagnoser), header
+/// only when there were none. Written when the scenario has diagnosers.
+void write_diagnoser_changes(const std::string& dir, const config::Scenario& scenario,
+                             const std::vector<runtime::MembershipChange>& changes);
+/// The manifest's `membership_changes` entries ({step, t_s, action, diagnoser}).
+std::string membership_changes_json(const config::Scenario& scenario,
+                                    const std::vector<runtime::MembershipChange>& changes);
+
+/// The file in which the recorder process of a launched run leaves its part of the summary
+/// (summary_json() of what it knows: trim, flight metrics, FDI scores) for the coordinator.
+constexpr const char* kRecorderPartFile = "recorder-summary.json";
+/// Writes summary_json(scenario, result) as dir/kRecorderPartFile (atomically: a temporary
+/// file renamed, so a reader never sees half of it).
+void write_recorder_part(const std::string& dir, const config::Scenario& scenario,
+                         const RunResult& result);
+
+}  // namespace fdisim::run

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "config/scenario.h"
+#include "components/record/fdi_scoring.h"
+#include "components/record/flight_metrics.h"
+#include "runtime/membership.h"
+#include "model/trim.h"
+
+namespace fdisim {
+
+/// How to run a scenario in one process.
+struct RunOptions {
+  std::string record_dir;   ///< where the recorder writes its CSVs; empty: no files
+  bool with_recorder = true; ///< false: no recorder at all (benchmarks of the flight itself)
+  /// Called now and then with (steps done, steps in all), from the stepping thread.
+  std::function<void(std::int64_t, std::int64_t)> progress;
+};
+
+/// What a run gives back.
+struct RunResult {
+  std::int64_t steps = 0;            ///< base steps advanced: steps 0..steps were computed
+  std::int64_t dt_ns = 0;
+  std::uint64_t run_id = 0;
+  std::uint64_t fingerprint = 0;
+  double wall_time_s = 0.0;
+  std::vector<std::string> schedule;  ///< component names in run order
+  model::TrimPoint trim;
+  bool has_metrics = false;
+  record::FlightMetrics metrics;
+  /// FDI scores per diagnoser (scenario order), when the recorder ran.
+  struct DiagnoserScores {
+    std::string name;
+    std::string kind;
+    record::FdiScorer scorer;
+    /// Base-step intervals [from, to) it was present (to = INT64_MAX: to the end); it is
+    /// scored only over them.
+    std::vector<std::pair<std::int64_t, std::int64_t>> present;
+  };
+  /// Every diagnoser change applied (scheduled and live), in order.
+  std::vector<runtime::MembershipChange> diagnoser_changes;
+  std::vector<DiagnoserScores> diagnosers;
+  /// Per diagnoser (scenario order): wall time in its step() [ns] and its steps. Timing only.
+  struct DiagnoserCost {
+    std::string name;
+    std::int64_t step_wall_ns = 0;
+    std::int64_t steps = 0;
+  };
+  std::vector<DiagnoserCost> diagnoser_costs;
+};
+
+/// Builds the scenario's components, wires them over the in-process bus and runs every step
+/// 0..scenario.steps(). Throws runtime::WiringError, std::runtime_error.
+RunResult run_in_process(const config::Scenario& scenario, const RunOptions& options);
+
+}  // namespace fdisim

@@ -1,5 +1,0 @@
-// SPDX-License-Identifier: MIT
-// fdisim-coordinator SCENARIO [--domain D] ...: admits the members, grants time, ends the run.
-#include "components/coordinator/coordinator.h"
-
-int main(int argc, char** argv) { return fdisim::coordinator::run_process(argc, argv); }

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+#include "config/diagnoser_kinds.h"
+
+#include <algorithm>
+#include <deque>
+#include <mutex>
+#include <stdexcept>
+
+namespace fdisim::config {
+namespace {
+
+// A deque: find_diagnoser_kind() hands out pointers, which must survive a later registration
+// (a plugin loaded by another scenario, possibly on another thread of a campaign). The mutex
+// makes registration and look-up safe from several threads; entries are never removed.
+std::deque<DiagnoserKind>& registry() {
+  static std::deque<DiagnoserKind> kinds = [] {
+    std::vector<DiagnoserKind> builtin;
+    detail::add_builtin_diagnoser_kinds(builtin);
+    return std::deque<DiagnoserKind>(std::make_move_iterator(builtin.begin()),
+                                     std::make_move_iterator(builtin.end()));
+  }();
+  return kinds;
+}
+
+std::mutex& registry_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+const DiagnoserKind* find_locked(const std::string& kind) {
+  for (const DiagnoserKind& k : registry()) {
+    if (k.kind == kind) return &k;
+  }
+  return nullptr;
+}
+
+bool plain_name(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '_' || c == '-';
+  });
+}
+
+}  // namespace
+
+void register_diagnoser_kind(DiagnoserKind kind) {
+  if (!plain_name(kind.kind)) {
+    throw std::invalid_argument("diagnoser kind '" + kind.kind +
+                                "': expected letters, digits, '_' or '-'");
+  }
+  if (!kind.make) throw std::invalid_argument("diagnoser kind '" + kind.kind + "': no make");
+  const std::lock_guard<std::mutex> lock(registry_mutex());
+  if (find_locked(kind.kind)) {
+    throw std::invalid_argument("diagnoser kind '" + kind.kind + "' is already registered");
+  }
+  registry().push_back(std::move(kind));
+}
+
+const DiagnoserKind* find_diagnoser_kind(const std::string& kind) {
+  const std::lock_guard<std::mutex> lock(registry_mutex());
+  return find_locked(kind);
+}
+
+std::vector<std::string> diagnoser_kind_names() {
+  const std::lock_guard<std::mutex> lock(registry_mutex());
+  std::vector<std::string> names;
+  for (const DiagnoserKind& k : registry()) names.push_back(k.kind);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::unique_ptr<diagnosis::Diagnoser> make_diagnoser(const Scenario& scenario,
+                                                     const DiagnoserSpec& spec,
+                                                     const model::TrimPoint& trim) {
+  const DiagnoserKind* kind = find_diagnoser_kind(spec.kind);
+  if (!kind) throw std::invalid_argument("diagnoser '" + spec.name + "': unknown kind '" + spec.kind + "'");
+  const YAML::Node node = YAML::Load(spec.params_yaml);
+  const std::string path = "diagnosers." + spec.name + ".params";
+  MapReader params = Value(node, node.Mark(), scenario.source_path, path).as_map();
+  const DiagnoserContext context{scenario, spec, &trim};
+  std::unique_ptr<diagnosis::Diagnoser> d = kind->make(params, context);
+  if (!d) throw std::logic_error("diagnoser kind '" + spec.kind + "' built nothing");
+  return d;
+}
+
+}  // namespace fdisim::config

@@ -1,0 +1,215 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "control/autopilot.h"
+#include "model/aircraft_params.h"
+#include "plant/sensor_suite.h"
+#include "model/trim.h"
+
+namespace fdisim::config {
+
+inline constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+
+/// A scheduled fault on one surface or one sensor, times already in integer nanoseconds.
+/// Exactly one of `surface` and `sensor` is set. `kind` says which of the kind-specific
+/// members are meaningful (docs/SCENARIO.md, Faults); the others keep their defaults and are
+/// neither read nor written.
+struct FaultSpec {
+  std::string surface;  ///< surface name, checked against the aircraft; empty for a sensor fault
+  /// Sensor fault: a channel name (model::kSensorChannelNames) or a redundant sensor's name.
+  std::string sensor;
+  /// Surface: stuck, lock_in_place, floating, hard_over, loss_of_effectiveness, oscillating.
+  /// Sensor: bias, drift, stuck, hard_failure, signal.
+  std::string kind = "stuck";
+  double angle_rad = 0.0;           ///< stuck: locked angle [rad] (file: angle_deg)
+  std::string to = "max";           ///< hard_over: "max" or "min", the limit it runs to
+  double factor = 0.0;              ///< loss_of_effectiveness: in [0, 1) [-]
+  std::string waveform = "square";  ///< oscillating: "square" or "sine"
+  double amplitude_rad = 0.0;       ///< oscillating [rad] (file: amplitude_deg)
+  std::int64_t period_ns = 0;       ///< oscillating [ns] (file: period_s)
+  double offset_rad = 0.0;          ///< oscillating: centre of the wave [rad] (file: offset_deg)
+  // Sensor kinds, SI inside (the file gives them in the channel's file units).
+  double value = 0.0;            ///< bias [SI]
+  double rate_per_s = 0.0;       ///< drift [SI/s]
+  double sigma = 0.0;            ///< hard_failure: noise standard deviation [SI]
+  double offset = 0.0;           ///< signal [SI]
+  double amplitude = 0.0;        ///< signal [SI]
+  double frequency_radps = 0.0;  ///< signal angular frequency [rad/s]
+  double phase_rad = 0.0;        ///< signal [rad] (file: phase_deg)
+  std::string mode = "add";      ///< signal: "add" or "replace"
+  std::int64_t start_ns = 0;        ///< [ns]
+  std::int64_t end_ns = kNever;     ///< [ns]; kNever: the fault does not end
+
+  bool is_sensor_fault() const { return !sensor.empty(); }
+};
+
+/// A redundant sensor (components.sensors.extra).
+struct ExtraSensorSpec {
+  std::string name;                  ///< not a channel name; faults name it
+  std::string channel = "p";         ///< one of model::kSensorChannelNames
+  double sigma = 0.0;                ///< [SI] (file: channel units); default the channel's sigma
+};
+
+/// A discrete 1-cosine gust (wind.gusts), model::GustParams with the start in ns.
+struct GustSpec {
+  Eigen::Vector3d amplitude_mps = Eigen::Vector3d::Zero();  ///< V_m per axis, in `frame` [m/s]
+  Eigen::Vector3d length_m{120.0, 120.0, 80.0};             ///< d_m per axis, > 0 [m]
+  std::int64_t start_ns = 0;                                ///< [ns] (file: start_s)
+  std::string frame = "body";                               ///< "body" or "ned"
+  std::string shape = "ramp_hold";                          ///< "ramp_hold" or "full_cosine"
+};
+
+/// The wind: section (docs/WIND.md). Absent: still air, no wind model, nothing drawn.
+struct WindConfig {
+  bool enabled = false;
+  Eigen::Vector3d constant_N_mps = Eigen::Vector3d::Zero();  ///< mean wind, NED [m/s]
+  bool dryden = false;                     ///< turbulence on (wind.dryden present)
+  double wind_speed_20ft_mps = 15.4;       ///< W20 (file: wind_speed_20ft_mps or intensity)
+  bool explicit_intensity = false;         ///< sigma_mps and scale_length_m given instead
+  Eigen::Vector3d sigma_mps{1.0, 1.0, 1.0};
+  Eigen::Vector3d scale_length_m{200.0, 200.0, 50.0};
+  std::vector<GustSpec> gusts;
+};
+
+struct PlantConfig {
+  int substeps = 1;  ///< RK4 substeps per base step
+};
+
+struct SensorsConfig {
+  bool enabled = true;
+  int rate_divider = 1;
+  bool noise = true;
+  model::SensorNoise sigma;  ///< per-channel standard deviations
+  std::vector<ExtraSensorSpec> extra;  ///< redundant sensors, at most model::kMaxExtraSensors
+};
+
+struct AutopilotConfig {
+  bool enabled = true;
+  int rate_divider = 1;
+  control::AutopilotReference reference;  ///< defaults to the trim point when not given
+  bool reference_given = false;
+  /// Re-allocate each surface group's demand around a surface the active diagnoser isolated
+  /// (docs/SCENARIO.md, Swapping diagnosers); consumes the diagnosis topics, previous step.
+  bool reconfigure = false;
+  /// The loop gains (docs/SCENARIO.md, Autopilot gains); the defaults of control/autopilot.h
+  /// unless the scenario gives `gains` (then written by to_yaml, otherwise left out).
+  control::AutopilotGains gains;
+  bool gains_given = false;
+};
+
+/// The MRAC reconfiguration of one surface group (Rupp ch. 2; docs/SCENARIO.md, MRAC). Absent:
+/// no `mrac` component, every surface follows the autopilot.
+struct MracConfig {
+  bool enabled = false;
+  int rate_divider = 1;
+  std::string group = "elevator";  ///< surface group it takes over (equal actuation)
+  /// Pitch attitude reference r, a deviation from the trim pitch [rad]: hold (r = 0),
+  /// step (amplitude from start_s on) or sine (amplitude sin(omega t), Rupp Fig. 17).
+  std::string reference = "hold";
+  double amplitude_rad = 0.0;
+  double start_s = 0.0;
+  double omega_radps = 0.1;
+  std::vector<double> P_m_roots{-1.0};      ///< reference model poles, Rupp Eq. 2.70
+  std::vector<double> Lambda_roots{-10.0};  ///< ASG poles, Rupp Eq. 2.73
+  int reduce_order = 2;                     ///< balanced truncation order; 0: full model
+  double Gamma = 0.2;                       ///< adaptation gain, every diagonal entry (Eq. 2.75)
+  double gamma = 1.0;                       ///< k1 law gain (Eq. 2.59), extended error only
+  double initial_error = 0.0;               ///< theta(0) = (1 + initial_error) theta* (Fig. 11)
+  bool adapt = true;
+};
+
+struct RecorderConfig {
+  bool enabled = true;
+  int rate_divider = 4;  ///< record every Nth base step
+};
+
+/// A prescribed test input (docs/SCENARIO.md, Test inputs): amplitude sin(omega (t - start))
+/// added to one surface's command by the plant from start on (Rupp Sec. 3.5 drives the
+/// ailerons with 0.0873 sin t). Deterministic in the step k.
+struct TestInputSpec {
+  std::string surface;           ///< surface name, checked against the aircraft
+  int surface_index = 0;         ///< its index in aircraft order
+  double amplitude_rad = 0.0;    ///< [rad] (file: amplitude_deg)
+  double frequency_radps = 0.0;  ///< omega [rad/s]
+  std::int64_t start_ns = 0;     ///< [ns] (file: start_s)
+};
+
+/// The value of a test input at time t [rad]: 0 before its start.
+double test_input_rad(const TestInputSpec& input, std::int64_t t_ns);
+
+/// One diagnoser instance of the scenario (docs/SCENARIO.md, Diagnosers). Its kind-specific
+/// `params` map is kept as YAML text, read and validated by the kind's reader
+/// (config/diagnoser_kinds.h) at load time and again when the diagnoser is built.
+struct DiagnoserSpec {
+  std::string name;          ///< instance name: topic diagnosis.<name>, diagnosis_<name>.csv
+  std::string kind;          ///< a registered kind (smac_fdi, ...)
+  int rate_divider = 1;      ///< runs at base steps k with k % rate_divider == 0
+  std::string params_yaml;   ///< the params map as YAML text ("{}" when not given)
+  int params_line = 0;       ///< where params began in the scenario file (for messages)
+  int kind_line = 0;         ///< where `kind:` is in the scenario file (for messages)
+  int kind_column = 0;
+};
+
+/// A scheduled change of the diagnosers taking part (docs/SCENARIO.md, Swapping diagnosers).
+struct DiagnoserChangeSpec {
+  std::string action;     ///< add, remove or activate
+  std::string name;       ///< a diagnoser of `diagnosers:`
+  std::int64_t step = 0;  ///< base step it takes effect at: ceil(at_s / dt) rounded up to a
+                          ///< multiple of the diagnoser's rate divider (or at_step as given)
+};
+
+/// A whole scenario: one struct, read from one YAML file (deploy/scenarios/*.yaml).
+struct Scenario {
+  std::string name;
+  std::string source_path;     ///< the scenario file as given
+  std::string aircraft_path;   ///< resolved path of the aircraft file
+  std::vector<std::string> plugins;  ///< as given in `plugins:` (docs/EXTENDING.md)
+  model::AircraftParams aircraft;
+
+  std::int64_t dt_ns = 5'000'000;       ///< base step [ns] (file: base_rate_hz, 1e9 divisible by it)
+  std::int64_t duration_ns = 0;         ///< [ns] (file: duration_s)
+  std::uint64_t seed = 1;
+  model::TrimRequest trim;              ///< initial condition: straight-and-level trim
+
+  PlantConfig plant;
+  SensorsConfig sensors;
+  AutopilotConfig autopilot;
+  MracConfig mrac;
+  RecorderConfig recorder;
+  std::vector<FaultSpec> faults;
+  WindConfig wind;
+  std::vector<DiagnoserSpec> diagnosers;  ///< in file order; names unique
+  std::vector<TestInputSpec> test_inputs;  ///< empty: none (and not written by to_yaml)
+  /// The diagnoser whose verdict counts (excites the plant, drives reconfiguration); empty:
+  /// the first diagnoser present at step 0.
+  std::string active_diagnoser;
+  std::vector<DiagnoserChangeSpec> diagnoser_changes;  ///< ascending step (stable)
+
+  /// Number of base steps after step 0: the run computes steps 0..steps().
+  std::int64_t steps() const { return duration_ns / dt_ns; }
+  /// First base step at or after t_ns (ceil(t_ns / dt_ns)).
+  std::int64_t step_at_or_after(std::int64_t t_ns) const;
+};
+
+/// Reads and validates a scenario file (and the aircraft file it names, relative to the
+/// scenario's folder). Throws ConfigError with file, line, key and what was expected.
+Scenario load_scenario(const std::string& path);
+
+/// The same for scenario text (e.g. a resolved scenario kept in a campaign database); relative
+/// paths in it (plugins, diagnoser files) are taken from source_path's folder, and errors name
+/// source_path.
+Scenario load_scenario_text(const std::string& yaml, const std::string& source_path);
+
+/// Reads and validates an aircraft parameter file (deploy/aircraft/*.yaml).
+model::AircraftParams load_aircraft(const std::string& path);
+
+/// The scenario with every default filled in, as YAML (written into the run directory;
+/// load_scenario() of this text gives the same Scenario, with the aircraft inlined).
+std::string to_yaml(const Scenario& scenario);
+
+}  // namespace fdisim::config

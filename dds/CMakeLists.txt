@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: MIT
+# The multi-process runtime over Fast DDS: DDS ports, member processes, the coordinator,
+# launch. The only targets that link Fast DDS (tests/layering checks the includes).
+add_library(fdisim_dds STATIC
+  component_process.cpp
+  control.cpp
+  dds_ports.cpp
+  participant.cpp
+  wiring.cpp
+  coordinator/coordinator.cpp
+  coordinator/ledger.cpp
+  launch/domain_claim.cpp
+  launch/launch.cpp
+  launch/shm_cleanup.cpp)
+target_link_libraries(fdisim_dds
+  PUBLIC fdisim_run fdisim_msgs_pubsub fdisim_run_control_pubsub fastrtps
+  PRIVATE fdisim_options fdisim_version nlohmann_json::nlohmann_json CLI11::CLI11)

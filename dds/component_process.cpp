@@ -1,0 +1,411 @@
+// SPDX-License-Identifier: MIT
+#include "dds/component_process.h"
+
+#include <chrono>
+#include <cstdio>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "components/assembly.h"
+#include "components/block_params.h"
+#include "config/config_error.h"
+#include "config/diagnosers/external_kind.h"
+#include "config/diagnoser_changes.h"
+#include "dds/control.h"
+#include "dds/dds_ports.h"
+#include "dds/wiring.h"
+#include "components/recorder_component.h"
+#include "app/run/run_files.h"
+#include "fdisim_run_controlPubSubTypes.h"
+
+namespace fdisim::dds {
+
+namespace fd = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr auto kKeepAlive = std::chrono::milliseconds(100);
+
+/// The grant as the stepping thread sees it (guarded by the inbox mutex).
+struct GrantState {
+  bool seen = false;
+  std::int64_t up_to = -1;
+  std::uint8_t state = ctl::GRANT_RUN;
+  std::string reason;
+  std::vector<runtime::MembershipChange> changes;  ///< the live changes granted so far
+};
+
+class GrantListener final : public fd::DataReaderListener {
+ public:
+  GrantListener(Inbox* inbox, GrantState* grant, std::uint64_t run_id, std::uint64_t token)
+      : inbox_(inbox), grant_(grant), run_id_(run_id), token_(token) {}
+  void on_data_available(fd::DataReader* reader) override {
+    ctl::Grant g;
+    fd::SampleInfo info;
+    bool any = false;
+    while (reader->take_next_sample(&g, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || g.run_id() != run_id_ || g.token() != token_) continue;
+      std::lock_guard<std::mutex> lock(inbox_->mutex);
+      // The coordinator's announcement (RUN, up_to_step -1, before admission) is not a grant.
+      if (g.up_to_step() >= 0 || g.state() != ctl::GRANT_RUN) grant_->seen = true;
+      if (g.up_to_step() > grant_->up_to) grant_->up_to = g.up_to_step();
+      if (g.changes().size() > grant_->changes.size()) grant_->changes = dds::from_msg(g.changes());
+      if (g.state() != ctl::GRANT_RUN) {
+        grant_->state = g.state();
+        grant_->reason = g.reason().to_string();
+      }
+      any = true;
+    }
+    if (any) inbox_->cv.notify_all();
+  }
+
+ private:
+  Inbox* inbox_;
+  GrantState* grant_;
+  std::uint64_t run_id_;
+  std::uint64_t token_;
+};
+
+/// Everything the member process owns on the bus.
+class Member {
+ public:
+  Member(const std::string& name, const ComponentOptions& o, const config::Scenario& s)
+      : name_(name), options_(o), scenario_(s), run_id_(setup::run_id_for(s)) {}
+
+  ~Member() { delete_participant(participant_); }
+
+  int run() {
+    trim_ = setup::trim_for(scenario_);
+    const Wiring wiring = wiring_of(scenario_, trim_);
+    membership_ = config::membership_of(scenario_);
+    component_ = assembly::make_component(
+        scenario_,
+        assembly::BuildContext{trim_, name_ == "recorder" ? options_.record_dir : "", &membership_},
+        name_);
+    participant_ = make_participant(options_.run, name_);
+    open_control();
+    ports_ = std::make_unique<DdsPorts>(participant_, options_.run, wiring, name_, run_id_,
+                                        &inbox_, options_.depth);
+    ports_->set_membership(&membership_);
+    component_->connect(*ports_);
+
+    if (!handshake()) return result_;
+    return step_loop();
+  }
+
+ private:
+  void open_control() {
+    fd::PublisherQos pq = fd::PUBLISHER_QOS_DEFAULT;
+    pq.partition().push_back(partition_of(options_.run).c_str());
+    fd::SubscriberQos sq = fd::SUBSCRIBER_QOS_DEFAULT;
+    sq.partition().push_back(partition_of(options_.run).c_str());
+    fd::Publisher* pub = participant_->create_publisher(pq);
+    fd::Subscriber* sub = participant_->create_subscriber(sq);
+    fd::TypeSupport report_type(new ctl::ReportPubSubType());
+    fd::TypeSupport grant_type(new ctl::GrantPubSubType());
+    report_type.register_type(participant_);
+    grant_type.register_type(participant_);
+    fd::Topic* report_topic =
+        participant_->create_topic(kReportTopic, report_type.get_type_name(), fd::TOPIC_QOS_DEFAULT);
+    fd::Topic* grant_topic =
+        participant_->create_topic(kGrantTopic, grant_type.get_type_name(), fd::TOPIC_QOS_DEFAULT);
+    if (!pub || !sub || !report_topic || !grant_topic) throw std::runtime_error("DDS set-up failed");
+    report_writer_ = pub->create_datawriter(report_topic, report_writer_qos());
+    grant_listener_ = std::make_unique<GrantListener>(&inbox_, &grant_, run_id_, options_.run.token);
+    grant_reader_ = sub->create_datareader(grant_topic, grant_reader_qos(), grant_listener_.get());
+    if (!report_writer_ || !grant_reader_) throw std::runtime_error("DDS control endpoints failed");
+    report_.run_id(run_id_);
+    report_.token(options_.run.token);
+    report_.member(name_);
+    report_.pid(static_cast<long long>(::getpid()));
+    report_.host(host_name());
+  }
+
+  bool control_matched(std::string* missing) const {
+    fd::PublicationMatchedStatus pub;
+    report_writer_->get_publication_matched_status(pub);
+    fd::SubscriptionMatchedStatus sub;
+    grant_reader_->get_subscription_matched_status(sub);
+    if (pub.current_count < 1 || sub.current_count < 1) {
+      *missing = "the coordinator";
+      return false;
+    }
+    return true;
+  }
+
+  void send(std::uint8_t kind, const std::string& detail = "") {
+    report_.kind(kind);
+    report_.completed_step(completed_);
+    report_.steps() = batch_;
+    report_.detail(detail.substr(0, 250));
+    batch_.clear();
+    if (!report_writer_->write(&report_)) throw std::runtime_error("report write failed");
+  }
+
+  // Start-up: every writer and reader matched all expected peers, then READY until granted
+  // (repeated: the first sample after a match can be lost).
+  //
+  // The matched statuses are read WITHOUT the inbox mutex: Fast DDS holds a reader's own mutex
+  // while it runs that reader's listener, and our listeners take the inbox mutex, so asking a
+  // reader for its status under the inbox mutex can deadlock the whole participant (seen: one
+  // member in 20-40 start-ups hung, its receive threads blocked, so its peers never matched it).
+  bool handshake() {
+    const auto deadline = Clock::now() + std::chrono::milliseconds(
+                                             static_cast<long long>(options_.join_timeout_s * 1000));
+    auto announced = Clock::now() - std::chrono::seconds(1);
+    for (;;) {
+      std::string missing, control_missing;
+      const bool control_ok = control_matched(&control_missing);
+      const bool ports_ok = ports_->all_matched(&missing);
+      if (ports_ok && control_ok) break;
+      if (ports_ok) missing = control_missing;
+      bool ended = false;
+      std::string reason;
+      {
+        std::lock_guard<std::mutex> lock(inbox_.mutex);
+        ended = grant_.state != ctl::GRANT_RUN;
+        reason = grant_.reason;
+      }
+      if (stop_requested()) return interrupted();
+      if (ended) return ended_early(reason);
+      if (control_ok && Clock::now() - announced > std::chrono::milliseconds(200)) {
+        // Present but not ready: tell the coordinator what is missing (its join message).
+        announced = Clock::now();
+        send(ctl::REPORT_WAITING, "matching: " + missing);
+      }
+      if (Clock::now() > deadline) {
+        std::fprintf(stderr, "%s: gave up after %.0f s waiting for %s\n", name_.c_str(),
+                     options_.join_timeout_s, missing.c_str());
+        result_ = kComponentFailed;
+        return false;
+      }
+      std::unique_lock<std::mutex> lock(inbox_.mutex);
+      inbox_.cv.wait_for(lock, std::chrono::milliseconds(10));
+    }
+    std::unique_lock<std::mutex> lock(inbox_.mutex);
+    while (!grant_.seen) {
+      lock.unlock();
+      send(ctl::REPORT_READY);
+      lock.lock();
+      inbox_.cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return grant_.seen; });
+      if (stop_requested()) return interrupted();
+      if (grant_.state != ctl::GRANT_RUN) return ended_early(grant_.reason);
+      if (Clock::now() > deadline) {
+        std::fprintf(stderr, "%s: no grant from the coordinator within %.0f s\n", name_.c_str(),
+                     options_.join_timeout_s);
+        result_ = kComponentFailed;
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool ended_early(const std::string& reason) {
+    std::fprintf(stderr, "%s: the run ended before it started: %s\n", name_.c_str(),
+                 reason.c_str());
+    result_ = kComponentFailed;
+    component_->finish();
+    return false;
+  }
+
+  bool interrupted() {
+    result_ = kComponentInterrupted;
+    component_->finish();
+    return false;
+  }
+
+  int step_loop() {
+    const int d = component_->rate_divider();
+    const std::int64_t last = scenario_.steps();
+    std::int64_t granted = -1;
+    bool here = true;
+    bool stepped = false;
+    for (std::int64_t k = 0; k <= last; k += d) {
+      {
+        std::unique_lock<std::mutex> lock(inbox_.mutex);
+        for (;;) {
+          ports_->absorb();
+          granted = grant_.up_to;
+          if (grant_.state != ctl::GRANT_RUN || stop_requested()) break;
+          // The live changes come with the grant that first covers their step: in force
+          // before anything at or beyond it is computed (the stepping thread owns membership_).
+          apply_live_changes();
+          std::string missing;
+          const bool grant_ok = granted >= k;
+          const void* channel = nullptr;
+          std::int64_t step = 0;
+          here = membership_.present(name_, k);
+          if (grant_ok && (!here || ports_->inputs_ready(k, &missing, &channel, &step))) break;
+          inbox_.wanted = grant_ok ? channel : Inbox::kGrantOnly;
+          inbox_.wanted_step = step;
+          const auto woke = inbox_.cv.wait_for(lock, kKeepAlive);
+          inbox_.wanted = nullptr;
+          if (woke == std::cv_status::timeout) {
+            const std::string what = grant_ok ? missing : "grant of step " + std::to_string(k);
+            lock.unlock();
+            send(batch_.empty() ? ctl::REPORT_WAITING : ctl::REPORT_PROGRESS, "waiting for " + what);
+            lock.lock();
+          }
+        }
+        if (grant_.state != ctl::GRANT_RUN) return leave(grant_.state, grant_.reason);
+        if (stop_requested()) {
+          lock.unlock();
+          return leave(ctl::GRANT_ABORT, "signal " + std::to_string(stop_signal()));
+        }
+      }
+      try {
+        if (here) {
+          // Absent: nothing computed, nothing published; the step still completes.
+          if (stepped && membership_.joins_at(name_, k)) component_->rejoin(k);
+          component_->step(k);
+          stepped = true;
+        }
+      } catch (const std::exception& e) {
+        send(ctl::REPORT_FAILED, "step " + std::to_string(k) + ": " + e.what());
+        std::fprintf(stderr, "%s: step %lld failed: %s\n", name_.c_str(),
+                     static_cast<long long>(k), e.what());
+        component_->finish();
+        return kComponentFailed;
+      }
+      ports_->prune(k);
+      runtime::StepDigest& digest = ports_->digest();
+      if (digest.published()) {
+        ctl::StepEntry e;
+        e.step(k);
+        e.digest(digest.take());
+        batch_.push_back(e);
+      }
+      completed_ = std::min<std::int64_t>(k + d - 1, last);
+      if (static_cast<int>(batch_.size()) >= options_.report_every || completed_ == last ||
+          k + d > granted) {
+        send(ctl::REPORT_PROGRESS);
+      }
+    }
+    component_->finish();
+    write_recorder_summary();
+    send(ctl::REPORT_FINISHED);
+    ports_->wait_for_acknowledgments(5.0);
+    report_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+    // Stay until the coordinator ends the run, so that it never sees a finished member vanish.
+    std::unique_lock<std::mutex> lock(inbox_.mutex);
+    inbox_.cv.wait_for(lock, std::chrono::seconds(5),
+                       [&] { return grant_.state != ctl::GRANT_RUN || stop_requested(); });
+    return kComponentOk;
+  }
+
+  void apply_live_changes() {
+    while (live_applied_ < grant_.changes.size()) membership_.apply(grant_.changes[live_applied_++]);
+  }
+
+  // The recorder's part of summary.json (trim, flight metrics, FDI scores), written before
+  // FINISHED is reported, so the coordinator finds it when every member has finished and
+  // merges it into the summary: a launched run's summary then equals the in-process one.
+  void write_recorder_summary() const {
+    if (name_ != "recorder" || options_.record_dir.empty()) return;
+    const auto* recorder = static_cast<const components::RecorderComponent*>(component_.get());
+    RunResult r;
+    r.steps = scenario_.steps();
+    r.dt_ns = scenario_.dt_ns;
+    r.run_id = run_id_;
+    r.trim = trim_;
+    r.has_metrics = true;
+    r.metrics = recorder->metrics();
+    for (std::size_t i = 0; i < scenario_.diagnosers.size(); ++i) {
+      r.diagnosers.push_back({scenario_.diagnosers[i].name, scenario_.diagnosers[i].kind,
+                              recorder->scores()[i], membership_.intervals(scenario_.diagnosers[i].name)});
+    }
+    run::write_recorder_part(options_.record_dir, scenario_, r);
+  }
+
+  int leave(std::uint8_t state, const std::string& reason) {
+    component_->finish();
+    if (state == ctl::GRANT_END) return kComponentOk;
+    std::fprintf(stderr, "%s: stopping after step %lld: %s\n", name_.c_str(),
+                 static_cast<long long>(completed_), reason.c_str());
+    return stop_requested() ? kComponentInterrupted : kComponentFailed;
+  }
+
+  std::string name_;
+  ComponentOptions options_;
+  const config::Scenario& scenario_;
+  std::uint64_t run_id_;
+  model::TrimPoint trim_;
+  Inbox inbox_;
+  GrantState grant_;
+  runtime::Membership membership_;
+  std::size_t live_applied_ = 0;
+  fd::DomainParticipant* participant_ = nullptr;
+  fd::DataWriter* report_writer_ = nullptr;
+  fd::DataReader* grant_reader_ = nullptr;
+  std::unique_ptr<GrantListener> grant_listener_;
+  std::unique_ptr<runtime::Component> component_;
+  std::unique_ptr<DdsPorts> ports_;
+  ctl::Report report_;
+  std::vector<ctl::StepEntry> batch_;
+  std::int64_t completed_ = -1;
+  int result_ = kComponentOk;
+};
+
+}  // namespace
+
+int run_component(const std::string& name, const ComponentOptions& options) {
+  install_stop_handlers();
+  config::Scenario scenario;
+  try {
+    scenario = config::load_scenario(options.scenario_path);
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "fdisim %s: %s\n", name.c_str(), e.what());
+    return kComponentBadInput;
+  }
+  for (const config::DiagnoserSpec* d : config::external_diagnosers(scenario)) {
+    if (d->name != name) continue;
+    std::fprintf(stderr, "fdisim %s: %s:%d: diagnoser '%s' is of kind external: fdisim has no "
+                 "code for it; start your own process (docs/PROTOCOL.md)\n", name.c_str(),
+                 scenario.source_path.c_str(), d->kind_line, name.c_str());
+    return kComponentBadInput;
+  }
+  try {
+    Member member(name, options, scenario);
+    return member.run();
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "fdisim %s: %s\n", name.c_str(), e.what());
+    return kComponentBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fdisim %s: %s\n", name.c_str(), e.what());
+    return kComponentFailed;
+  }
+}
+
+int run_component_process(const std::string& name, int argc, char** argv) {
+  CLI::App app{"fdisim component '" + name + "': one member of a launched run"};
+  ComponentOptions o;
+  std::string transport = "localhost";
+  app.add_option("scenario", o.scenario_path, "Scenario file (YAML)")->required();
+  app.add_option("--domain", o.run.domain, "DDS domain id of the run")->check(CLI::Range(0, kMaxDomain));
+  app.add_option("--token", o.run.token, "Run token (partition); default: the domain id");
+  app.add_option("--transport", transport, "localhost, shm, udp or profile");
+  app.add_option("--record-dir", o.record_dir, "Recorder output folder");
+  app.add_option("--join-timeout", o.join_timeout_s, "Seconds to wait for peers and the first grant");
+  bool token_given = false;
+  try {
+    app.parse(argc, argv);
+    token_given = app.count("--token") > 0;
+    o.run.transport = parse_transport(transport);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kComponentBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "fdisim %s: %s\n", name.c_str(), e.what());
+    return kComponentBadInput;
+  }
+  if (!token_given) o.run.token = static_cast<std::uint64_t>(o.run.domain);
+  return run_component(name, o);
+}
+
+}  // namespace fdisim::dds

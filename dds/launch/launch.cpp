@@ -1,0 +1,370 @@
+// SPDX-License-Identifier: MIT
+#include "dds/launch/launch.h"
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fcntl.h>
+#include <filesystem>
+#include <poll.h>
+#include <stdexcept>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/signalfd.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "components/assembly.h"
+#include "components/block_params.h"
+#include "config/config_error.h"
+#include "config/diagnosers/external_kind.h"
+#include "dds/coordinator/coordinator.h"
+#include "dds/launch/domain_claim.h"
+#include "dds/launch/shm_cleanup.h"
+#include "app/run/run_directory.h"
+
+namespace fdisim::launch {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Child {
+  std::string name;
+  pid_t pid = -1;
+  int out_fd = -1;
+  int err_fd = -1;
+  std::string out_buf, err_buf;
+  bool reaped = false;
+  int status = 0;
+  long max_rss_kb = 0;
+};
+
+std::string self_exe() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw std::runtime_error("cannot find /proc/self/exe");
+  buf[n] = '\0';
+  return buf;
+}
+
+// Forks and execs `args` in process group `pgid` (0: a new group led by the child).
+Child spawn(const std::string& name, const std::vector<std::string>& args, pid_t pgid) {
+  int out[2], err[2];
+  if (::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0) {
+    throw std::runtime_error("pipe failed");
+  }
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    ::setpgid(0, pgid);
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // the launch died: do not linger as an orphan
+    if (::getppid() != parent) ::_exit(127);
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    const int devnull = ::open("/dev/null", O_RDONLY);
+    ::dup2(devnull, 0);
+    ::dup2(out[1], 1);
+    ::dup2(err[1], 2);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    std::fprintf(stderr, "exec %s failed: %s\n", argv[0], std::strerror(errno));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pgid == 0 ? pid : pgid);  // both sides, against the race
+  ::close(out[1]);
+  ::close(err[1]);
+  Child c;
+  c.name = name;
+  c.pid = pid;
+  c.out_fd = out[0];
+  c.err_fd = err[0];
+  return c;
+}
+
+// Forwards complete lines with the child's prefix; `flush` also the last partial line.
+void forward(Child& c, int fd, std::string& buf, FILE* to, bool quiet, bool flush) {
+  char chunk[4096];
+  for (;;) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n > 0) {
+      buf.append(chunk, static_cast<std::size_t>(n));
+      if (n == static_cast<ssize_t>(sizeof chunk)) continue;
+    }
+    if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) {
+      ::close(fd);
+      (fd == c.out_fd ? c.out_fd : c.err_fd) = -1;
+      flush = true;
+    }
+    break;
+  }
+  std::size_t start = 0;
+  for (std::size_t nl; (nl = buf.find('\n', start)) != std::string::npos; start = nl + 1) {
+    if (!quiet || to == stderr) {
+      std::fprintf(to, "[%s] %.*s\n", c.name.c_str(), static_cast<int>(nl - start), buf.data() + start);
+    }
+  }
+  buf.erase(0, start);
+  if (flush && !buf.empty()) {
+    if (!quiet || to == stderr) std::fprintf(to, "[%s] %s\n", c.name.c_str(), buf.c_str());
+    buf.clear();
+  }
+  std::fflush(to);
+}
+
+std::string describe(int status) {
+  if (WIFEXITED(status)) return "exit code " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return std::string("killed by signal ") + std::to_string(WTERMSIG(status)) +
+                                  " (" + strsignal(WTERMSIG(status)) + ")";
+  return "status " + std::to_string(status);
+}
+
+}  // namespace
+
+Result run(const Options& o) {
+  Result result;
+  const config::Scenario scenario = config::load_scenario(o.scenario_path);  // throws ConfigError
+  const std::vector<std::string> members = assembly::component_names(scenario, true);
+  for (const auto& e : o.external) {
+    if (std::find(members.begin(), members.end(), e) == members.end()) {
+      throw std::invalid_argument("--external " + e + ": the scenario runs no such component");
+    }
+  }
+  std::vector<std::string> own_process;  // kind external: fdisim has no code to start
+  for (const config::DiagnoserSpec* d : config::external_diagnosers(scenario)) {
+    own_process.push_back(d->name);
+  }
+  dds::RunChannel rc;
+  rc.transport = o.transport;
+  // Without --domain: a domain no other claimant on this host holds (tests and other launches),
+  // held until this launch returns.
+  DomainClaim claim;
+  if (o.domain < 0) {
+    const int hint = 1 + static_cast<int>(::getpid() % dds::kMaxDomain);
+    claim = DomainClaim::claim(1, dds::kMaxDomain, hint);
+    if (!claim.held()) {
+      std::fprintf(stderr, "[launch] every domain 1..%d is claimed (%s): using %d from the pid\n",
+                   dds::kMaxDomain, DomainClaim::lock_dir().c_str(), hint);
+    }
+    rc.domain = claim.held() ? claim.domain() : hint;
+  } else {
+    rc.domain = o.domain;
+  }
+  rc.token = o.token != 0 ? o.token
+             : o.domain >= 0 ? static_cast<std::uint64_t>(o.domain)
+                             : (static_cast<std::uint64_t>(::getpid()) << 32) ^
+                                   static_cast<std::uint64_t>(std::time(nullptr));
+  const std::string out = o.out.empty() ? run::default_run_path(scenario.name) : o.out;
+  run::RunDirectory dir(out, o.force);
+  result.run_dir = out;
+
+  // SIGCHLD, SIGINT, SIGTERM arrive through a signalfd in the poll loop.
+  sigset_t mask, old_mask;
+  sigemptyset(&mask);
+  sigaddset(&mask, SIGCHLD);
+  sigaddset(&mask, SIGINT);
+  sigaddset(&mask, SIGTERM);
+  sigaddset(&mask, SIGHUP);
+  ::sigprocmask(SIG_BLOCK, &mask, &old_mask);
+  const int sfd = ::signalfd(-1, &mask, SFD_CLOEXEC | SFD_NONBLOCK);
+  const std::time_t started_at = std::time(nullptr) - 1;
+
+  const std::string exe = self_exe();
+  auto common = [&](std::vector<std::string> a) {
+    a.insert(a.end(), {o.scenario_path, "--domain", std::to_string(rc.domain), "--token",
+                       std::to_string(rc.token), "--transport", dds::to_string(rc.transport)});
+    return a;
+  };
+  std::vector<Child> children;
+  std::vector<std::string> coord_args =
+      common({exe, "coordinator"});
+  coord_args.insert(coord_args.end(),
+                    {"--run-dir", dir.staging(), "--join-timeout", std::to_string(o.join_timeout_s),
+                     "--stall-timeout", std::to_string(o.stall_timeout_s), "--window",
+                     std::to_string(o.window), "--speed", std::to_string(o.speed)});
+  children.push_back(spawn("coordinator", coord_args, 0));
+  const pid_t pgid = children.front().pid;
+  for (const auto& name : members) {
+    if (std::find(own_process.begin(), own_process.end(), name) != own_process.end()) {
+      std::printf("[launch] %s is an external diagnoser: start your process with domain %d, "
+                  "partition fdisim-%llu (docs/PROTOCOL.md)\n",
+                  name.c_str(), rc.domain, static_cast<unsigned long long>(rc.token));
+      continue;
+    }
+    if (std::find(o.external.begin(), o.external.end(), name) != o.external.end()) {
+      std::printf("[launch] %s is external: start it with\n[launch]   %s component %s %s --domain %d "
+                  "--token %llu --transport %s\n",
+                  name.c_str(), exe.c_str(), name.c_str(), o.scenario_path.c_str(), rc.domain,
+                  static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport));
+      continue;
+    }
+    std::vector<std::string> args = common({exe, "component", name});
+    if (name == "recorder") args.insert(args.end(), {"--record-dir", dir.staging()});
+    args.insert(args.end(), {"--join-timeout", std::to_string(o.join_timeout_s + 5)});
+    children.push_back(spawn(name, args, pgid));
+  }
+  if (!o.quiet) {
+    // What `fdisim ctl` needs to find this run.
+    std::printf("[launch] run '%s': domain %d, token %llu, run id %llu (fdisim ctl ACTION NAME "
+                "--domain %d --token %llu --transport %s)\n",
+                scenario.name.c_str(), rc.domain, static_cast<unsigned long long>(rc.token),
+                static_cast<unsigned long long>(setup::run_id_for(scenario)), rc.domain,
+                static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport));
+  }
+  std::fflush(stdout);
+
+  bool interrupted = false;
+  int coordinator_code = -1;
+  const Clock::time_point never = Clock::time_point::max();
+  Clock::time_point term_at = never, kill_at = never;
+  std::chrono::milliseconds kill_grace{2000};
+  auto alive = [&] {
+    int n = 0;
+    for (const auto& c : children) n += c.reaped ? 0 : 1;
+    return n;
+  };
+  auto open_fds = [&] {
+    int n = 0;
+    for (const auto& c : children) n += (c.out_fd >= 0) + (c.err_fd >= 0);
+    return n;
+  };
+  while (alive() > 0 || open_fds() > 0) {
+    std::vector<pollfd> fds{{sfd, POLLIN, 0}};
+    for (const auto& c : children) {
+      if (c.out_fd >= 0) fds.push_back({c.out_fd, POLLIN, 0});
+      if (c.err_fd >= 0) fds.push_back({c.err_fd, POLLIN, 0});
+    }
+    ::poll(fds.data(), fds.size(), 100);
+    for (std::size_t i = 1; i < fds.size(); ++i) {
+      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      for (auto& c : children) {
+        if (fds[i].fd == c.out_fd) forward(c, c.out_fd, c.out_buf, stdout, o.quiet, false);
+        else if (fds[i].fd == c.err_fd) forward(c, c.err_fd, c.err_buf, stderr, o.quiet, false);
+      }
+    }
+    signalfd_siginfo si;
+    while (::read(sfd, &si, sizeof si) == static_cast<ssize_t>(sizeof si)) {
+      if (si.ssi_signo == SIGCHLD) continue;
+      if (interrupted) {  // a second Ctrl-C: no more patience
+        ::kill(-pgid, SIGKILL);
+        continue;
+      }
+      interrupted = true;
+      std::fprintf(stderr, "[launch] interrupted: stopping the run\n");
+      if (!children.front().reaped) ::kill(children.front().pid, SIGINT);
+      if (term_at == never) term_at = Clock::now() + std::chrono::seconds(5);
+    }
+    for (;;) {
+      int status = 0;
+      rusage ru{};
+      const pid_t pid = ::wait4(-1, &status, WNOHANG, &ru);
+      if (pid <= 0) break;
+      for (auto& c : children) {
+        if (c.pid != pid) continue;
+        c.reaped = true;
+        c.status = status;
+        c.max_rss_kb = ru.ru_maxrss;
+        result.max_rss_kb[c.name] = ru.ru_maxrss;
+        result.cpu_s[c.name] = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                               1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+        result.context_switches[c.name] = ru.ru_nvcsw + ru.ru_nivcsw;
+        if (c.name == "coordinator") {
+          coordinator_code = WIFEXITED(status) ? WEXITSTATUS(status) : coordinator::kFailed;
+          if (!WIFEXITED(status)) {
+            std::fprintf(stderr, "[launch] coordinator %s\n", describe(status).c_str());
+          }
+          // The members got END or ABORT and leave by themselves; after a failure one of them
+          // may be stopped or hung, so wait less before SIGTERM (with SIGCONT) and SIGKILL:
+          // the stall verdict must reach the user within the stall timeout plus a second, and
+          // on a loaded machine the coordinator's own exit already takes part of that second.
+          // SIGTERM still lets every member flush its files.
+          const bool ok = coordinator_code == coordinator::kOk;
+          const auto grace = std::chrono::milliseconds(ok ? 3000 : 150);
+          if (term_at == never || term_at > Clock::now() + grace) term_at = Clock::now() + grace;
+          kill_grace = std::chrono::milliseconds(ok ? 2000 : 300);
+        } else if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+          std::fprintf(stderr, "[launch] %s %s\n", c.name.c_str(), describe(status).c_str());
+        }
+      }
+    }
+    const auto now = Clock::now();
+    if (now >= term_at && alive() > 0) {
+      for (const auto& c : children) {
+        if (!c.reaped) std::fprintf(stderr, "[launch] terminating %s\n", c.name.c_str());
+      }
+      ::kill(-pgid, SIGTERM);
+      ::kill(-pgid, SIGCONT);  // a stopped child handles SIGTERM only once continued
+      term_at = never;
+      kill_at = now + kill_grace;
+    }
+    if (now >= kill_at && alive() > 0) {
+      ::kill(-pgid, SIGKILL);
+      kill_at = never;
+    }
+  }
+  ::close(sfd);
+  ::sigprocmask(SIG_SETMASK, &old_mask, nullptr);
+
+  const int removed = remove_stale_shm(started_at, rc.domain);
+  if (removed > 0) {
+    std::fprintf(stderr, "[launch] removed %d stale shared-memory file(s) of dead processes\n", removed);
+  }
+  if (std::filesystem::exists(dir.staging() + "/summary.json")) {
+    dir.commit();
+    if (!o.quiet) std::printf("[launch] run directory: %s\n", out.c_str());
+  }
+  result.exit_code = coordinator_code < 0 ? coordinator::kFailed : coordinator_code;
+  if (interrupted && result.exit_code == coordinator::kOk) result.exit_code = coordinator::kInterrupted;
+  return result;
+}
+
+int run_process(int argc, char** argv) {
+  CLI::App app{"fdisim launch: the coordinator and one process per component on this host"};
+  Options o;
+  std::string transport = "localhost";
+  bool realtime = false;
+  app.add_option("scenario", o.scenario_path, "Scenario file (YAML)")->required();
+  app.add_option("--out", o.out, "Run directory (default: runs/<scenario>-<UTC time>)");
+  app.add_flag("--force", o.force, "Replace the run directory if it exists");
+  app.add_option("--domain", o.domain, "DDS domain id (default: a free one, claimed on this host)")
+      ->check(CLI::Range(0, dds::kMaxDomain));
+  app.add_option("--token", o.token, "Run token (partition; default: the domain when --domain is set)");
+  app.add_option("--transport", transport, "localhost (default), shm, udp or profile");
+  app.add_option("--external", o.external, "A member started by hand (repeatable)");
+  app.add_option("--join-timeout", o.join_timeout_s, "Seconds for every member to join");
+  app.add_option("--stall-timeout", o.stall_timeout_s, "Seconds without a report that end the run");
+  app.add_option("--window", o.window, "Grant window [steps]; 1 = lockstep")->check(CLI::Range(1, 512));
+  app.add_option("--speed", o.speed, "Pace at this factor of real time (default: as fast as possible)");
+  app.add_flag("--realtime", realtime, "Pace at real time");
+  app.add_flag("-q,--quiet", o.quiet, "Do not forward the children's standard output");
+  try {
+    app.parse(argc, argv);
+    o.transport = dds::parse_transport(transport);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : coordinator::kBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "fdisim launch: %s\n", e.what());
+    return coordinator::kBadInput;
+  }
+  if (realtime) o.speed = 1.0;
+  try {
+    return run(o).exit_code;
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "fdisim launch: %s\n", e.what());
+    return coordinator::kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fdisim launch: %s\n", e.what());
+    return coordinator::kBadInput;
+  }
+}
+
+}  // namespace fdisim::launch

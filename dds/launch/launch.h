@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dds/participant.h"
+
+namespace fdisim::launch {
+
+struct Options {
+  std::string scenario_path;
+  std::string out;                     ///< run directory (default runs/<scenario>-<UTC>)
+  bool force = false;
+  int domain = -1;                     ///< -1: chosen from the pid
+  std::uint64_t token = 0;             ///< 0: the domain when --domain is given, else unique
+  dds::Transport transport = dds::Transport::localhost;
+  std::vector<std::string> external;   ///< members the user starts by hand
+  double join_timeout_s = 20;
+  double stall_timeout_s = 5;
+  int window = 256;
+  double speed = 0;
+  bool quiet = false;                  ///< do not forward the children's stdout
+};
+
+struct Result {
+  int exit_code = 1;
+  std::string run_dir;
+  std::map<std::string, long> max_rss_kb;  ///< peak resident set of each child [KiB]
+  std::map<std::string, double> cpu_s;     ///< user + system CPU time of each child [s]
+  std::map<std::string, long> context_switches;  ///< voluntary + involuntary, of each child
+};
+
+/// Starts the coordinator and one process per member (except the external ones) in their own
+/// process group, forwards their output line by line with a `[name] ` prefix, and returns the
+/// coordinator's verdict. Every child is reaped before it returns (SIGTERM, then SIGKILL);
+/// shared-memory files our dead children left are removed.
+Result run(const Options& options);
+
+/// main() of `fdisim launch`.
+int run_process(int argc, char** argv);
+
+}  // namespace fdisim::launch
