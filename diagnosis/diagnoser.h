@@ -11,7 +11,7 @@
 #include "plant/surface_vector.h"
 
 // The step contract every FDI scheme offers the simulator (and a user's own scheme: see
-// docs/EXTENDING.md once it exists). Plain data in, plain data out; no middleware.
+// docs/EXTENDING.md). Plain data in, plain data out; no middleware.
 namespace fdisim::diagnosis {
 
 inline constexpr int kMaxRedundantSensors = 8;
