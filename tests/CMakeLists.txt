@@ -50,3 +50,4 @@ add_test(NAME install_executables COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT
 set_tests_properties(install_executables PROPERTIES LABELS "e2e;dds" RESOURCE_LOCK fdisim_dds_host)
 add_subdirectory(campaign)
 add_subdirectory(swap)
+add_subdirectory(docs)
