@@ -55,3 +55,4 @@ add_subdirectory(swap)
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.cmake)
 set_tests_properties(layering PROPERTIES LABELS unit)
+add_subdirectory(docs)
