@@ -199,10 +199,10 @@ int main(int argc, char** argv) {
   CLI::App* plot = cli::add_plot_command(app, plot_dir);
 
   std::string bench_scenario;  // empty: default_scenario_path(), looked up only for bench
-  int repeat = 5;
+  int repeat = 0;  // 0: the mode's default, 5 runs in one process, 3 with --modes
   CLI::App* bench = app.add_subcommand("bench", "Print steps per second and real-time factor of a scenario in one process");
   bench->add_option("scenario", bench_scenario, "Scenario file (default: the default scenario)");
-  bench->add_option("--repeat", repeat, "Runs per mode")->check(CLI::Range(1, 1000));
+  bench->add_option("--repeat", repeat, "Runs per mode (default 5; 3 with --modes)")->check(CLI::Range(1, 1000));
   cli::add_mrac_design_command(app);
   cli::add_mrac_plot_command(app);
   cli::add_sfdi_tune_command(app);
@@ -234,8 +234,8 @@ int main(int argc, char** argv) {
     if (*run) return run_command(scenario_path, out, force, quiet, plots);
     if (*plot) return cli::run_plot_command(plot_dir, false);
     if (*bench && bench_scenario.empty()) bench_scenario = default_scenario_path();
-    if (*bench && modes) return cli::bench_modes(bench_scenario, repeat == 5 ? 3 : repeat, window);
-    if (*bench) return bench_command(bench_scenario, repeat);
+    if (*bench && modes) return cli::bench_modes(bench_scenario, repeat > 0 ? repeat : 3, window);
+    if (*bench) return bench_command(bench_scenario, repeat > 0 ? repeat : 5);
     if (*campaign) return cli::run_campaign_command(campaign_options);
     if (*report) return cli::run_report_command(campaign_options);
     if (*ctl) return cli::run_ctl_command(ctl_options);
