@@ -5,6 +5,7 @@ add_library(fdisim_config STATIC
   config/yaml_reader.cpp
   config/aircraft_file.cpp
   config/scenario_file.cpp
+  config/scenario_base.cpp
   config/autopilot_gains_file.cpp
   config/diagnosers_file.cpp
   config/diagnoser_changes_file.cpp

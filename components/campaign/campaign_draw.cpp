@@ -100,6 +100,11 @@ DrawnRun draw_run(const Campaign& campaign, int index) {
   YAML::Emitter out;
   out << node;
   run.scenario = config::load_scenario_text(out.c_str(), campaign.base.source_path);
+  // The same diagnosers as the base's, so their relative paths (sfdi weights:) are taken from
+  // the files that wrote them, which need not be the base's own file (it may have a base:).
+  for (std::size_t i = 0; i < run.scenario.diagnosers.size(); ++i) {
+    run.scenario.diagnosers[i].source_file = campaign.base.diagnosers.at(i).source_file;
+  }
   run.scenario_yaml = config::to_yaml(run.scenario);
   return run;
 }

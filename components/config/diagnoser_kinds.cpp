@@ -76,7 +76,8 @@ std::unique_ptr<diagnosis::Diagnoser> make_diagnoser(const Scenario& scenario,
   if (!kind) throw std::invalid_argument("diagnoser '" + spec.name + "': unknown kind '" + spec.kind + "'");
   const YAML::Node node = YAML::Load(spec.params_yaml);
   const std::string path = "diagnosers." + spec.name + ".params";
-  MapReader params = Value(node, node.Mark(), scenario.source_path, path).as_map();
+  const std::string& file = spec.source_file.empty() ? scenario.source_path : spec.source_file;
+  MapReader params = Value(node, node.Mark(), file, path).as_map();
   const DiagnoserContext context{scenario, spec, &trim};
   std::unique_ptr<diagnosis::Diagnoser> d = kind->make(params, context);
   if (!d) throw std::logic_error("diagnoser kind '" + spec.kind + "' built nothing");

@@ -42,6 +42,7 @@ void read_diagnosers(const std::vector<Value>& items, Scenario& s) {
     for (const DiagnoserSpec& other : s.diagnosers) {
       if (other.name == d.name) name.fail("duplicate diagnoser name '" + d.name + "'");
     }
+    d.source_file = item.file();
     const Value kind = map.value("kind");
     d.kind = kind.as<std::string>();
     d.kind_line = kind.line();

@@ -150,8 +150,11 @@ struct DiagnoserSpec {
   std::string kind;          ///< a registered kind (smac_fdi, ...)
   int rate_divider = 1;      ///< runs at base steps k with k % rate_divider == 0
   std::string params_yaml;   ///< the params map as YAML text ("{}" when not given)
-  int params_line = 0;       ///< where params began in the scenario file (for messages)
-  int kind_line = 0;         ///< where `kind:` is in the scenario file (for messages)
+  /// The file that wrote this entry (the scenario's, or a base's): relative paths in params
+  /// (sfdi weights:) are taken from its folder, and the lines below are in it.
+  std::string source_file;
+  int params_line = 0;       ///< where params began in source_file (for messages)
+  int kind_line = 0;         ///< where `kind:` is in source_file (for messages)
   int kind_column = 0;
 };
 
@@ -163,7 +166,7 @@ struct DiagnoserChangeSpec {
                           ///< multiple of the diagnoser's rate divider (or at_step as given)
 };
 
-/// A whole scenario: one struct, read from one YAML file (deploy/scenarios/*.yaml).
+/// A whole scenario: one struct, read from one YAML file (deploy/scenarios/*.yaml) and its bases.
 struct Scenario {
   std::string name;
   std::string source_path;     ///< the scenario file as given
@@ -196,13 +199,14 @@ struct Scenario {
   std::int64_t step_at_or_after(std::int64_t t_ns) const;
 };
 
-/// Reads and validates a scenario file (and the aircraft file it names, relative to the
-/// scenario's folder). Throws ConfigError with file, line, key and what was expected.
+/// Reads and validates a scenario file, on its `base:` chain if it names one (scenario_base.h),
+/// and the aircraft file it names. Relative paths are taken from the folder of the file that
+/// wrote them. Throws ConfigError with file, line, key and what was expected.
 Scenario load_scenario(const std::string& path);
 
 /// The same for scenario text (e.g. a resolved scenario kept in a campaign database); relative
-/// paths in it (plugins, diagnoser files) are taken from source_path's folder, and errors name
-/// source_path.
+/// paths in it (base, plugins, diagnoser files) are taken from source_path's folder, and errors
+/// name source_path.
 Scenario load_scenario_text(const std::string& yaml, const std::string& source_path);
 
 /// Reads and validates an aircraft parameter file (deploy/aircraft/*.yaml).

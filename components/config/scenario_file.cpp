@@ -17,6 +17,7 @@
 #include "components/config/diagnoser_kinds.h"
 #include "components/config/plugins.h"
 #include "components/config/scenario.h"
+#include "components/config/scenario_base.h"
 #include "components/config/yaml_reader.h"
 #include "plant/fault_events.h"
 #include "plant/surface_vector.h"
@@ -87,21 +88,28 @@ void write_flight_point(YAML::Emitter& out, const Point& point) {
   out << YAML::EndMap;
 }
 
+// A relative path names a file relative to the file that wrote it (which, on a base:, need
+// not be the scenario's own file).
+std::string folder_of(const Value& v) {
+  return std::filesystem::path(v.file()).parent_path().string();
+}
+
 void read_aircraft_entry(const Value& v, Scenario& s) {
   if (v.is_map()) {
     s.aircraft = detail::read_aircraft(v);
-    s.aircraft_path = s.source_path;  // inlined: it came from this file
+    s.aircraft_path = v.file();  // inlined: it came from this file
     return;
   }
   if (!v.is_scalar()) v.fail("expected the path of an aircraft file or an aircraft map");
-  const std::filesystem::path folder = std::filesystem::path(s.source_path).parent_path();
-  s.aircraft_path = (folder / v.as<std::string>()).lexically_normal().string();
+  s.aircraft_path =
+      (std::filesystem::path(folder_of(v)) / v.as<std::string>()).lexically_normal().string();
   // Opened here so that a wrong path is reported at the scenario's `aircraft:` line.
   if (std::FILE* file = std::fopen(s.aircraft_path.c_str(), "rb")) {
     std::fclose(file);
   } else {
     v.fail("cannot open aircraft file '" + s.aircraft_path +
-           "' (named relative to the scenario's folder): " + std::strerror(errno));
+           "' (named relative to the folder of the file that names it): " +
+           std::strerror(errno));
   }
   s.aircraft = load_aircraft(s.aircraft_path);
 }
@@ -791,13 +799,15 @@ Scenario load_scenario_text(const std::string& yaml, const std::string& source_p
 
 namespace {
 Scenario load_scenario_node(const YAML::Node& node, const std::string& path) {
-  MapReader root = Value(node, node.Mark(), path, "").as_map();
+  MapReader root = scenario_root_on_bases(node, path).as_map();
   Scenario s;
   s.source_path = path;
   s.name = root.value("name").as_name();
+  (void)root.find("base");  // already followed by scenario_root_on_bases
   // First, so that the kinds they register are known when the diagnosers are read.
-  load_plugins(root.sequence("plugins"),
-               std::filesystem::path(path).parent_path().string(), s.plugins);
+  if (const std::optional<Value> plugins = root.find("plugins")) {
+    load_plugins(plugins->as_sequence(), folder_of(*plugins), s.plugins);
+  }
   read_aircraft_entry(root.value("aircraft"), s);
   read_surface_clones(root.sequence("surfaces"), s);
   read_base_rate(root, s);

@@ -135,6 +135,12 @@ Bounds in_range(double min, double max) { return Bounds{min, max, false, false};
 Value::Value(YAML::Node node, YAML::Mark mark, std::string file, std::string path)
     : node_(std::move(node)), mark_(mark), file_(std::move(file)), path_(std::move(path)) {}
 
+Value Value::on_base(const Value& base) const {
+  Value layered = *this;
+  if (node_.IsMap() && base.node_.IsMap()) layered.base_ = std::make_shared<const Value>(base);
+  return layered;
+}
+
 void Value::fail(const std::string& message) const {
   throw ConfigError(file_, one_based(mark_.line), one_based(mark_.column), path_, message);
 }
@@ -250,8 +256,34 @@ MapReader::MapReader(const Value& map) : self_(map) {
                               std::to_string(one_based(earlier.key_mark.line)) + ")");
       }
     }
-    entries_.push_back(Entry{key.Scalar(), key.Mark(), it->second, false});
+    entries_.push_back(Entry{key.Scalar(), key.Mark(), it->second, map.file(), nullptr, false});
   }
+  if (map.base_) add_base_entries(*map.base_);
+}
+
+void MapReader::add_base_entries(const Value& base) {
+  const MapReader below(base);  // itself merged with the bases under it
+  const std::size_t own = entries_.size();
+  for (const Entry& inherited : below.entries_) {
+    const auto set_here = std::find_if(entries_.begin(), entries_.begin() + own,
+                                       [&](const Entry& e) { return e.key == inherited.key; });
+    if (set_here == entries_.begin() + own) {
+      entries_.push_back(inherited);
+    } else if (set_here->value.IsMap() && inherited.value.IsMap()) {
+      set_here->base = std::make_shared<const Value>(below.value_of(inherited));
+    }
+  }
+}
+
+Value MapReader::value_of(const Entry& entry) const {
+  // An empty value has no useful mark of its own (yaml-cpp gives the next token's), and a
+  // block map or sequence starts on the line below its key: point at the key for both.
+  const bool block = (entry.value.IsMap() || entry.value.IsSequence()) &&
+                     entry.value.Style() == YAML::EmitterStyle::Block;
+  const YAML::Mark mark = entry.value.IsNull() || block ? entry.key_mark : entry.value.Mark();
+  Value v(entry.value, mark, entry.file, join_path(self_.path(), entry.key));
+  v.base_ = entry.base;
+  return v;
 }
 
 void MapReader::know(const std::string& key) {
@@ -263,12 +295,7 @@ std::optional<Value> MapReader::find(const std::string& key) {
   for (Entry& entry : entries_) {
     if (entry.key != key) continue;
     entry.read = true;
-    // An empty value has no useful mark of its own (yaml-cpp gives the next token's), and a
-    // block map or sequence starts on the line below its key: point at the key for both.
-    const bool block = (entry.value.IsMap() || entry.value.IsSequence()) &&
-                       entry.value.Style() == YAML::EmitterStyle::Block;
-    const YAML::Mark mark = entry.value.IsNull() || block ? entry.key_mark : entry.value.Mark();
-    return Value(entry.value, mark, self_.file(), join_path(self_.path(), key));
+    return value_of(entry);
   }
   return std::nullopt;
 }
@@ -312,9 +339,8 @@ void MapReader::finish(const std::string& noun) const {
     if (!closest.empty()) message += ", did you mean '" + closest + "'?";
     if (entry.key == "<<") message += " (YAML merge keys are not supported)";
     message += " (known " + noun + "s: " + join(known_) + ")";
-    throw ConfigError(self_.file(), one_based(entry.key_mark.line),
-                      one_based(entry.key_mark.column), join_path(self_.path(), entry.key),
-                      message);
+    throw ConfigError(entry.file, one_based(entry.key_mark.line), one_based(entry.key_mark.column),
+                      join_path(self_.path(), entry.key), message);
   }
 }
 

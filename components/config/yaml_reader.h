@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,9 +41,17 @@ class MapReader;
 
 /// One node of a file together with where it is (file, mark, key path), so that every error
 /// raised about it names file, line, column and key.
+///
+/// A map may sit on a base: the same key path's map in a `base:` file (scenario_base.h). Its
+/// MapReader then also offers the base's keys that this map does not set, each with the file
+/// and line that wrote it, and a key both set to a map merges the same way, recursively; any
+/// other value (scalar, sequence, empty) replaces the base's whole.
 class Value {
  public:
   Value(YAML::Node node, YAML::Mark mark, std::string file, std::string path);
+
+  /// This value on base (ignored unless both are maps).
+  Value on_base(const Value& base) const;
 
   /// The scalar converted to T, strictly: bool accepts true/false only; int, std::int64_t and
   /// std::uint64_t accept decimal digits only; double accepts finite numbers only; numbers may
@@ -73,10 +82,13 @@ class Value {
  private:
   [[noreturn]] void fail_expected(const std::string& expected) const;
 
+  friend class MapReader;
+
   YAML::Node node_;
   YAML::Mark mark_;  // of the value; of its key when the value is empty
   std::string file_;
   std::string path_;
+  std::shared_ptr<const Value> base_;  // a map's layer below, from a base file; may be null
 };
 
 template <>
@@ -132,9 +144,13 @@ class MapReader {
     std::string key;
     YAML::Mark key_mark;
     YAML::Node value;
+    std::string file;                   // the file that wrote this key (this map's or a base's)
+    std::shared_ptr<const Value> base;  // the base's map under this key, when both are maps
     bool read = false;
   };
 
+  void add_base_entries(const Value& base);
+  Value value_of(const Entry& entry) const;
   void know(const std::string& key);
 
   Value self_;

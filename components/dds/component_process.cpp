@@ -368,7 +368,8 @@ int run_component(const std::string& name, const ComponentOptions& options) {
     if (d->name != name) continue;
     std::fprintf(stderr, "fdisim %s: %s:%d: diagnoser '%s' is of kind external: fdisim has no "
                  "code for it; start your own process (docs/PROTOCOL.md)\n", name.c_str(),
-                 scenario.source_path.c_str(), d->kind_line, name.c_str());
+                 (d->source_file.empty() ? scenario.source_path : d->source_file).c_str(),
+                 d->kind_line, name.c_str());
     return kComponentBadInput;
   }
   try {

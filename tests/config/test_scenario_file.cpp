@@ -296,7 +296,7 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
   SECTION("unknown key at the top level") {
     check_error("unknown_key_top.yaml", 8, "descripton", "unknown key 'descripton'");
     CHECK_THAT(scenario_error(bad("unknown_key_top.yaml")).message(),
-               Contains("(known keys: name, plugins, aircraft, surfaces, base_rate_hz, duration_s, seed, initial, "
+               Contains("(known keys: name, base, plugins, aircraft, surfaces, base_rate_hz, duration_s, seed, initial, "
                         "components, faults, wind, test_inputs, diagnosers, active_diagnoser, diagnoser_changes)"));
   }
   SECTION("unknown key in a component") {
@@ -339,7 +339,8 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
   SECTION("missing aircraft file, named relative to the scenario") {
     check_error("missing_aircraft.yaml", 4, "aircraft",
                 "cannot open aircraft file '" + bad("no-such-aircraft.yaml") +
-                    "' (named relative to the scenario's folder): No such file or directory");
+                    "' (named relative to the folder of the file that names it): No such file or "
+                    "directory");
   }
   SECTION("a bad aircraft file is reported in that file") {
     const ConfigError e = scenario_error(bad("bad_aircraft_scenario.yaml"));

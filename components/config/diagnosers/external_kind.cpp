@@ -111,7 +111,8 @@ void refuse_external_diagnosers(const Scenario& s, const std::string& what) {
   const std::vector<const DiagnoserSpec*> external = external_diagnosers(s);
   if (external.empty()) return;
   const DiagnoserSpec& d = *external.front();
-  throw ConfigError(s.source_path, d.kind_line, d.kind_column, "diagnosers." + d.name + ".kind",
+  throw ConfigError(d.source_file.empty() ? s.source_path : d.source_file, d.kind_line,
+                    d.kind_column, "diagnosers." + d.name + ".kind",
                     "diagnoser '" + d.name +
                         "' is external: it runs as a process of your own "
                         "that fdisim does not start, so " +

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Kind `sfdi`: the SFDI observer (diagnosis/sfdi, README "SFDI observer").
-//   params: {variant: kfi|kf, weights: FILE (relative to the scenario's folder; absent: L = 1,
+//   params: {variant: kfi|kf, weights: FILE (relative to the folder of the file that wrote
+//            this diagnoser, the scenario's or a base's; absent: L = 1,
 //            for tuning runs), model_uncertainty: 0.05, warmup_s: 10, process_noise_scale: 1,
 //            design_turbulence_w20_mps: 7.7 (0: no turbulence in the gain design),
 //            attitude_aiding: true (roll and pitch as extra outputs, no integrators),
@@ -65,8 +66,11 @@ std::unique_ptr<diagnosis::Diagnoser> make_sfdi(MapReader& p, const DiagnoserCon
   o.design_turbulence.wind_speed_20ft_mps = design_w20;
   o.gain.process_std *= process_scale;
   if (weights) {
+    // Relative to the file that wrote this diagnoser (a base's, possibly).
+    const std::string& written_in =
+        c.spec.source_file.empty() ? c.scenario.source_path : c.spec.source_file;
     const std::filesystem::path path =
-        std::filesystem::path(c.scenario.source_path).parent_path() / weights_name;
+        std::filesystem::path(written_in).parent_path() / weights_name;
     try {
       o.weights = sfdi::read_weights_file(path.string());
     } catch (const std::exception& e) {

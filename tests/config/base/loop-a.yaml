@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+base: loop-b.yaml
+name: loop-a

@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+name: loop-self
+base: loop-self.yaml

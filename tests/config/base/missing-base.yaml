@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+name: missing-base
+base: no-such-file.yaml

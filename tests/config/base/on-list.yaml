@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+name: on-list
+base: list.yaml

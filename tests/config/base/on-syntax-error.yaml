@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+base: syntax-error.yaml
+name: on-syntax-error
