@@ -91,7 +91,7 @@ void add_sfdi_tune_command(CLI::App& app) {
       "(turbulence, sensor noise; the diagnoser's model uncertainty from its params) in this\n"
       "process, take the max |r_bar_i| of the moving-averaged residuals after warm-up and write\n"
       "L_i = margin / max |r_bar_i|, the file an `sfdi` diagnoser reads (params.weights), e.g.\n"
-      "  fdisim sfdi-tune deploy/scenarios/sfdi-tune.yaml --out deploy/sfdi/weights.txt");
+      "  fdisim sfdi-tune deploy/sfdi/sfdi-tune.yaml --out deploy/sfdi/weights.txt");
   cmd->add_option("scenarios", opts->scenarios, "Fault-free scenarios with an sfdi diagnoser")
       ->required()
       ->check(CLI::ExistingFile);

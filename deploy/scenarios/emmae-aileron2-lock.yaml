@@ -1,5 +1,8 @@
 # SPDX-License-Identifier: MIT
-# EMMAE, Rupp Fig. 33-34: aileron 2 locks in place at 4.5 s, inputs 0.2618 sin t.
+# EMMAE, Rupp Fig. 33-34: aileron 2 locks in place at 4.5 s, inputs 0.2618 sin t. The extended
+# bank isolates it in about 1.3 s and estimates where it stuck, which MMAE's hard-failure
+# hypotheses cannot (tests/papers/rupp/mmae-aileron2-lock.yaml). The thesis's other EMMAE runs
+# are short files on this one in tests/papers/rupp/ (README "MMAE and EMMAE").
 name: emmae-aileron2-lock
 aircraft: ../aircraft/rupp.yaml
 surfaces:
@@ -21,7 +24,7 @@ components:
   recorder: {rate_divider: 4}
 # Rupp Sec. 3.5 / 4.3 inputs: both ailerons a sin(w t), rudder 1 a sin(w t + pi). Open loop as
 # in the thesis (no autopilot): the plant holds the trim commands plus these inputs, and so do
-# the banks' u. emmae-aileron2-lock-autopilot runs the lock case with the autopilot on.
+# the banks' u. tests/papers/rupp/emmae-aileron2-lock-autopilot.yaml runs it with the autopilot on.
 test_inputs:
   - {surface: aileron, amplitude_deg: 15.0, frequency_radps: 1.0}
   - {surface: aileron2, amplitude_deg: 15.0, frequency_radps: 1.0}

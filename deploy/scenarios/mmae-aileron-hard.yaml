@@ -1,5 +1,8 @@
 # SPDX-License-Identifier: MIT
-# MMAE, Rupp Fig. 23-24: aileron 1 fails hard (floats: no effect at all, Sec. 3.4) at 4.5 s, inputs 0.0873 sin t.
+# MMAE, Rupp Fig. 23-24: aileron 1 fails hard (floats: no effect at all, Sec. 3.4) at 4.5 s,
+# inputs 0.0873 sin t, on Rupp's aircraft with redundant ailerons, rudders and rate gyros: the
+# bank of hard-failure hypotheses isolates it within 0.3 s. The thesis's other MMAE runs are
+# short files on this one in tests/papers/rupp/ (README "MMAE and EMMAE").
 name: mmae-aileron-hard
 aircraft: ../aircraft/rupp.yaml
 surfaces:
@@ -21,7 +24,8 @@ components:
   recorder: {rate_divider: 4}
 # Rupp Sec. 3.5 / 4.3 inputs: both ailerons a sin(w t), rudder 1 a sin(w t + pi). Open loop as
 # in the thesis (no autopilot): the plant holds the trim commands plus these inputs, and so do
-# the banks' u. emmae-aileron2-lock-autopilot runs the lock case with the autopilot on.
+# the banks' u. tests/papers/rupp/emmae-aileron2-lock-autopilot.yaml runs a lock with the
+# autopilot on.
 test_inputs:
   - {surface: aileron, amplitude_deg: 5.0, frequency_radps: 1.0}
   - {surface: aileron2, amplitude_deg: 5.0, frequency_radps: 1.0}

@@ -4,7 +4,8 @@
 # elevator locks at 2.1 deg (2 deg above its trim position 0.107 deg) at 20 s, elevator2 2 deg above trim at 40 s
 # (Rupp Eq. 2.2 with a position unknown to the controller; the "stuck" kind puts it there).
 # MRAC (reduced design, Eq. 2.73-2.75, theta(0) = theta*) holds the trim pitch attitude.
-# Twin: mrac-jam-autopilot.yaml (the comparison of README "MRAC").
+# Twin: tests/papers/rupp/mrac-jam-autopilot.yaml (the comparison of README "MRAC"); Rupp's
+# figures: tests/papers/rupp/mrac-fig*.yaml.
 name: mrac-jam-mrac
 aircraft: ../aircraft/rupp.yaml
 surfaces:

@@ -1,24 +1,9 @@
 # SPDX-License-Identifier: MIT
-# Closing the loop (README "Swapping diagnosers"): elevator1 sticks at 4 deg at 10 s and stays;
-# SMAC-FDI (active) isolates it. With components.autopilot.reconfigure the autopilot then
-# leaves elevator1 out of the pitch allocation and drives elevator2 alone; the pair
-# swap-reconfigure-off / -on differs only in that switch (here: on).
+# Closing the loop (README "Swapping diagnosers"): swap-reconfigure-off.yaml (elevator1 sticks at
+# 4 deg at 10 s and stays; SMAC-FDI, active, isolates it) with components.autopilot.reconfigure
+# on: the autopilot then leaves elevator1 out of the pitch allocation and drives elevator2 alone.
+# A file on a base: every key of swap-reconfigure-off.yaml but those set here.
+base: swap-reconfigure-off.yaml
 name: swap-reconfigure-on
-aircraft: ../aircraft/smac-fdi.yaml
-duration_s: 40
-base_rate_hz: 200
-seed: 1
-initial:
-  trim: {airspeed_mps: 30.0, altitude_m: 100.0, heading_deg: 0.0}
 components:
-  plant: {}
-  sensors: {noise: true}
   autopilot: {reconfigure: true}
-  recorder: {rate_divider: 4}
-faults:
-  - {surface: elevator1, kind: stuck, angle_deg: 4.0, start_s: 10}
-diagnosers:
-  - name: smac
-    kind: smac_fdi
-    rate_hz: 50
-    params: {torque_factor: 0.75}

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// The scenario file: the shipped scenarios, bad inputs (tests/config/bad), and to_yaml.
+// The scenario file: the shipped scenarios and test fixtures, bad inputs (tests/config/bad), and
+// to_yaml.
 #include <catch2/catch.hpp>
 
+#include "tests/support/scenario_files.h"
 #include "tests/support/temp_dir.h"
 
 #include <cstdlib>
@@ -19,6 +21,7 @@ using fdisim::config::kNever;
 using fdisim::config::load_scenario;
 using fdisim::config::Scenario;
 using fdisim::config::to_yaml;
+using fdisim::testing::scenario_file;
 
 namespace {
 
@@ -447,12 +450,12 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
     check_round_trip(load_scenario(deployed("stuck-elevator.yaml")));
     check_round_trip(load_scenario(deployed("fault-catalogue.yaml")));
     check_round_trip(load_scenario(deployed("sensor-faults.yaml")));
-    check_round_trip(load_scenario(deployed("redundant-gyros.yaml")));
+    check_round_trip(load_scenario(scenario_file("redundant-gyros")));
     check_round_trip(load_scenario(deployed("wind-dryden.yaml")));
-    check_round_trip(load_scenario(deployed("wind-gust-sfdi.yaml")));
-    check_round_trip(load_scenario(deployed("rupp-straight-and-level.yaml")));
-    check_round_trip(load_scenario(deployed("rupp-mrac-elevators.yaml")));
-    check_round_trip(load_scenario(deployed("rupp-mmae-redundant.yaml")));
+    check_round_trip(load_scenario(scenario_file("wind-gust-sfdi")));
+    check_round_trip(load_scenario(scenario_file("rupp-straight-and-level")));
+    check_round_trip(load_scenario(scenario_file("rupp-mrac-elevators")));
+    check_round_trip(load_scenario(scenario_file("rupp-mmae-redundant")));
   }
   GIVEN("autopilot gains, some given, the rest defaults") {
     const TempDir dir;

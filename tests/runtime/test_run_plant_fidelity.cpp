@@ -13,13 +13,14 @@
 
 #include "components/config/scenario.h"
 #include "components/simulation.h"
+#include "tests/support/scenario_files.h"
 
 using namespace fdisim;
 
 namespace {
 
-config::Scenario scenario(const std::string& file) {
-  return config::load_scenario(std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + file);
+config::Scenario scenario(const std::string& name) {
+  return config::load_scenario(testing::scenario_file(name));
 }
 
 struct TempDir {
@@ -45,7 +46,7 @@ SCENARIO("the default scenario keeps its fingerprint") {
   // A regression anchor for the whole team: no wind, no sensor faults, no redundant sensors
   // and no faults must leave every published sample (and the run id) as they were.
   RunOptions options;
-  const RunResult r = run_in_process(scenario("straight-and-level.yaml"), options);
+  const RunResult r = run_in_process(scenario("straight-and-level"), options);
   // cc0935380bd2e70f since the default autopilot runs at 50 Hz (53d014c0a2b29ca6 at 200 Hz;
   // 30fd9ff1a7beeaef before the digest zeroed its CDR buffer's padding bytes).
   CHECK(r.fingerprint == 0xcc0935380bd2e70full);
@@ -55,7 +56,7 @@ SCENARIO("sensor faults and redundant gyros are recorded with their ground truth
   const TempDir dir;
   RunOptions options;
   options.record_dir = dir.path.string();
-  const RunResult r = run_in_process(scenario("redundant-gyros.yaml"), options);
+  const RunResult r = run_in_process(scenario("redundant-gyros"), options);
   CHECK(r.metrics.max_abs_altitude_error_m < 3.0);  // the faults are on redundant gyros only
 
   const std::vector<std::string> events = lines_of(dir.path / "fault_events.csv");
@@ -81,7 +82,7 @@ SCENARIO("sensor faults and redundant gyros are recorded with their ground truth
 }
 
 SCENARIO("the sensor-fault catalogue flies through its faults") {
-  const RunResult r = run_in_process(scenario("sensor-faults.yaml"), RunOptions{});
+  const RunResult r = run_in_process(scenario("sensor-faults"), RunOptions{});
   // The last fault, an endless altitude drift of 0.5 m/s from 210 s, takes the aircraft
   // 15 m down by the end; the others hardly move it.
   CHECK(r.metrics.max_abs_altitude_error_m < 20.0);
@@ -92,7 +93,7 @@ SCENARIO("the SFDI gust is flown through and recorded on the wind topic") {
   const TempDir dir;
   RunOptions options;
   options.record_dir = dir.path.string();
-  const RunResult r = run_in_process(scenario("wind-gust-sfdi.yaml"), options);
+  const RunResult r = run_in_process(scenario("wind-gust-sfdi"), options);
   CHECK(r.metrics.max_abs_altitude_error_m < 10.0);
   CHECK(r.metrics.max_abs_airspeed_error_mps < 8.0);
   const std::vector<std::string> wind = lines_of(dir.path / "wind.csv");
@@ -113,7 +114,7 @@ SCENARIO("the SFDI gust is flown through and recorded on the wind topic") {
 }
 
 SCENARIO("the Rupp aircraft trims and flies straight and level") {
-  const RunResult r = run_in_process(scenario("rupp-straight-and-level.yaml"), RunOptions{});
+  const RunResult r = run_in_process(scenario("rupp-straight-and-level"), RunOptions{});
   INFO("max |dh| " << r.metrics.max_abs_altitude_error_m << " m, max |dV| "
                    << r.metrics.max_abs_airspeed_error_mps << " m/s");
   // Trim at Rupp's set point: u = 38.3988, w = 1.08312 m/s (sec. 3.5).
@@ -125,9 +126,9 @@ SCENARIO("the Rupp aircraft trims and flies straight and level") {
 }
 
 SCENARIO("redundant surfaces: three elevators with one locked, and the MMAE set-up") {
-  for (const char* file : {"rupp-mrac-elevators.yaml", "rupp-mmae-redundant.yaml"}) {
-    const RunResult r = run_in_process(scenario(file), RunOptions{});
-    INFO(file << ": max |dh| " << r.metrics.max_abs_altitude_error_m);
+  for (const char* name : {"rupp-mrac-elevators", "rupp-mmae-redundant"}) {
+    const RunResult r = run_in_process(scenario(name), RunOptions{});
+    INFO(name << ": max |dh| " << r.metrics.max_abs_altitude_error_m);
     CHECK(r.metrics.max_abs_altitude_error_m < 2.0);
     CHECK(r.metrics.max_abs_airspeed_error_mps < 1.0);
   }

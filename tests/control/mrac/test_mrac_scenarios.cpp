@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The MRAC inside the full simulation (deploy/scenarios/mrac-*.yaml, through the harness):
+// The MRAC inside the full simulation (tests/papers/rupp/mrac-*.yaml and
+// deploy/scenarios/mrac-jam-mrac.yaml, through the harness):
 // Rupp Figs. 11, 13, 15, 17 on the project's nonlinear Rupp aircraft, and the comparison with
 // the plain autopilot through two elevator jams. Bounds: see the README "MRAC" section.
 #include <catch2/catch.hpp>
@@ -14,14 +15,13 @@
 #include "components/harness/harness.h"
 #include "control/mrac/pitch_design.h"
 #include "control/mrac/rupp_pitch_model.h"
+#include "tests/support/scenario_files.h"
 
 using fdisim::harness::Result;
 
 namespace {
 
-std::string scenario(const std::string& name) {
-  return std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + name + ".yaml";
-}
+std::string scenario(const std::string& name) { return fdisim::testing::scenario_file(name); }
 
 /// max |column| of table over rows with t_s in [from_s, to_s).
 double max_abs(const fdisim::harness::Table& t, const std::string& column, double from_s, double to_s,

@@ -23,7 +23,7 @@ fdisim_add_test(test_mmae_e2e
   LIBS fdisim_mmae fdisim_plant
   LABELS e2e)
 
-# The thesis experiments as simulator scenarios (deploy/scenarios/mmae-*, emmae-*).
+# The thesis experiments as simulator scenarios (tests/papers/rupp/mmae-*, emmae-*).
 fdisim_add_test(test_mmae_scenarios
   SOURCES scenarios_test.cpp
   LIBS fdisim_harness

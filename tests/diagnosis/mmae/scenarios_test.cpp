@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The thesis experiments (Rupp Sec. 3.5, 4.3) on the simulator: deploy/scenarios/mmae-*.yaml
-// and emmae-*.yaml run in-process through the harness, scored by the project's scorer. The
-// assertions state what the measured runs show (README, "MMAE and EMMAE"), including the
-// limitations.
+// The thesis experiments (Rupp Sec. 3.5, 4.3) on the simulator: mmae-*.yaml and emmae-*.yaml
+// (tests/papers/rupp/, on bases in deploy/scenarios/) run in-process through the harness,
+// scored by the project's scorer. The assertions state what the measured runs show (README,
+// "MMAE and EMMAE"), including the limitations.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -13,6 +13,7 @@
 
 #include "components/config/scenario.h"
 #include "components/harness/harness.h"
+#include "tests/support/scenario_files.h"
 
 using namespace fdisim;
 
@@ -21,9 +22,7 @@ namespace {
 harness::Result run(const std::string& stem, std::uint64_t seed = 1) {
   harness::Overrides o;
   o.seed = seed;
-  return harness::run_scenario(std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + stem +
-                                   ".yaml",
-                               o);
+  return harness::run_scenario(testing::scenario_file(stem), o);
 }
 
 const record::FaultScore& score(const harness::Result& r) {
@@ -481,8 +480,7 @@ TEST_CASE("emmae scenario: square-wave failure with Q_p from the change rule", "
 }
 
 TEST_CASE("scenario test_inputs: read, resolved only when given", "[mmae]") {
-  const std::string dir = std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/";
-  const config::Scenario s = config::load_scenario(dir + "emmae-aileron2-lock.yaml");
+  const config::Scenario s = config::load_scenario(testing::scenario_file("emmae-aileron2-lock"));
   REQUIRE(s.test_inputs.size() == 3);
   CHECK(s.test_inputs[1].surface == "aileron2");
   CHECK(s.test_inputs[1].surface_index == 3);  // aileron, elevator, rudder, aileron2, rudder2
@@ -491,7 +489,8 @@ TEST_CASE("scenario test_inputs: read, resolved only when given", "[mmae]") {
         Approx(s.test_inputs[0].amplitude_rad * std::sin(0.5)));
   const std::string text = config::to_yaml(s);
   CHECK(text.find("test_inputs") != std::string::npos);
-  const config::Scenario plain = config::load_scenario(dir + "rupp-mmae-redundant.yaml");
+  const config::Scenario plain =
+      config::load_scenario(testing::scenario_file("rupp-mmae-redundant"));
   CHECK(plain.test_inputs.empty());
   CHECK(config::to_yaml(plain).find("test_inputs") == std::string::npos);
 }

@@ -3,8 +3,6 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <utility>
 
@@ -17,37 +15,34 @@
 #include "plant/aircraft_model.h"
 #include "plant/linearize.h"
 #include "plant/trim.h"
+#include "tests/support/scenario_files.h"
 
 using namespace fdisim;
 
 namespace {
 
-const std::string kDir = std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/";
+const std::string kThesisLock = testing::scenario_file("emmae-thesis-aileron2-lock");
 
-std::string file_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+// The thesis scenario resolved (a short file on bases: the keys to edit are in the bases).
+std::string resolved_text() { return config::to_yaml(config::load_scenario(kThesisLock)); }
 
 plant::TrimPoint trim_of(const config::Scenario& s) {
   return plant::trim_straight_and_level(plant::AircraftModel(s.aircraft), s.trim);
 }
 
-// The thesis scenario's text with `from` replaced by `to` (for the refusals).
+// The thesis scenario's resolved text with the first `from` replaced by `to` (for the refusals).
 config::Scenario edited(const std::string& from, const std::string& to) {
-  std::string text = file_text(kDir + "emmae-thesis-aileron2-lock.yaml");
+  std::string text = resolved_text();
   const std::size_t at = text.find(from);
   REQUIRE(at != std::string::npos);
   text.replace(at, from.size(), to);
-  return config::load_scenario_text(text, kDir + "edited.yaml");
+  return config::load_scenario_text(text, kThesisLock);
 }
 
 }  // namespace
 
 TEST_CASE("model thesis: the A.8 matrices, A.9 scales, about the simulator's trim", "[mmae]") {
-  const config::Scenario s = config::load_scenario(kDir + "emmae-thesis-aileron2-lock.yaml");
+  const config::Scenario s = config::load_scenario(kThesisLock);
   const plant::TrimPoint trim = trim_of(s);
   const auto d = config::make_diagnoser(s, s.diagnosers.at(0), trim);
   const auto* emmae = dynamic_cast<const diagnosis::EmmaeDiagnoser*>(d.get());
@@ -75,7 +70,7 @@ TEST_CASE("model thesis: A.8's rate rows agree with the simulator's linearisatio
   // rupp.yaml was rebuilt from A.7 (its header); the filters' matrices and the plant they run
   // on should agree where the coordinates are the same (rows p', q', r'; columns p q r u v w
   // and the surfaces).
-  const config::Scenario s = config::load_scenario(kDir + "emmae-thesis-aileron2-lock.yaml");
+  const config::Scenario s = config::load_scenario(kThesisLock);
   const plant::TrimPoint trim = trim_of(s);
   const plant::AircraftModel aircraft(s.aircraft);
   plant::LinearizationOptions options;
@@ -125,13 +120,13 @@ TEST_CASE("model thesis: u v w from the air data invert the plant's alpha and be
 }
 
 TEST_CASE("model thesis: refused without Rupp's set-up, naming what is missing", "[mmae]") {
-  CHECK_THROWS_WITH(edited("{name: p2, channel: p}", "{name: p2, channel: q}"),
+  CHECK_THROWS_WITH(edited("{name: p2, channel: p,", "{name: p2, channel: q,"),
                     Catch::Contains("redundant sensor on channel p"));
   CHECK_THROWS_WITH(edited("sensors: [p, p2, r, r2]", "sensors: [p, p2, r, r2], outputs: [p]"),
                     Catch::Contains("'outputs' is fixed by model 'thesis'"));
   CHECK_THROWS_WITH(edited("sensors: [p, p2, r, r2]", "sensors: [p, airspeed]"),
                     Catch::Contains("sensor 'airspeed' is not an output of model 'thesis'"));
-  CHECK_THROWS_WITH(edited("heading_deg: 0.0", "heading_deg: 30.0"),
+  CHECK_THROWS_WITH(edited("heading_deg: 0}", "heading_deg: 30}"),
                     Catch::Contains("heading_deg 0"));
 }
 
@@ -153,14 +148,14 @@ TEST_CASE("rr_from_sensors: R_r of each output from the scenario's sensor noise"
 }
 
 TEST_CASE("rr_from_sensors: refused without sensor noise", "[mmae]") {
-  std::string text = file_text(kDir + "emmae-thesis-aileron2-lock.yaml");
+  std::string text = resolved_text();
   for (const auto& [from, to] : {std::pair<std::string, std::string>{"noise: true", "noise: false"},
                                  {"sensors: [p, p2, r, r2]", "sensors: [p, p2, r, r2], rr_from_sensors: true"}}) {
     const std::size_t at = text.find(from);
     REQUIRE(at != std::string::npos);
     text.replace(at, from.size(), to);
   }
-  CHECK_THROWS_WITH(config::load_scenario_text(text, kDir + "edited.yaml"),
+  CHECK_THROWS_WITH(config::load_scenario_text(text, kThesisLock),
                     Catch::Contains("rr_from_sensors needs sensor noise"));
 }
 
@@ -183,7 +178,7 @@ TEST_CASE("emmae jump rule keys: read into every failure EKF, strict", "[mmae]")
   }
   CHECK(emmae->bank().ekf(1).params().Qp == 1.0e-6);
   // Off by default (Rupp's EKF).
-  const config::Scenario plain = config::load_scenario(kDir + "emmae-thesis-aileron2-lock.yaml");
+  const config::Scenario plain = config::load_scenario(kThesisLock);
   const auto d0 = config::make_diagnoser(plain, plain.diagnosers.at(0), trim_of(plain));
   const auto* e0 = dynamic_cast<const diagnosis::EmmaeDiagnoser*>(d0.get());
   REQUIRE(e0 != nullptr);

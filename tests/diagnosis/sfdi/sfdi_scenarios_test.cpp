@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The SFDI observer in the simulator (kind `sfdi`), through the project's harness and scorer:
 // the twelve Table 4 faults, the air-data bias steps, the 1800 s fault-free flight and the
-// KF/KFI coupling of Fig. 6. Scenarios: deploy/scenarios/sfdi-*.yaml.
+// KF/KFI coupling of Fig. 6. Scenarios: tests/papers/sfdi-observer/sfdi-*.yaml,
+// deploy/scenarios/sfdi-fault-free.yaml.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -11,14 +12,13 @@
 #include <vector>
 
 #include "components/harness/harness.h"
+#include "tests/support/scenario_files.h"
 
 using namespace fdisim;
 
 namespace {
 
-std::string scenario(const std::string& name) {
-  return std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + name + ".yaml";
-}
+std::string scenario(const std::string& name) { return testing::scenario_file(name); }
 
 const record::FdiScorer& sfdi_scorer(const harness::Result& r) {
   REQUIRE(r.run.diagnosers.size() == 1);

@@ -11,7 +11,7 @@
 
 TEST_CASE("sfdi-tune regenerates deploy/sfdi/weights.txt identically", "[sfdi][e2e]") {
   fdisim::cli::SfdiTuneOptions o;
-  o.scenarios = {std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/sfdi-tune.yaml"};
+  o.scenarios = {std::string(FDISIM_SOURCE_DIR) + "/deploy/sfdi/sfdi-tune.yaml"};
   o.runs = 2;
   o.seed = 1000;
   o.margin = 0.8;

@@ -1,19 +1,19 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Runs a deploy/scenarios/smac-fdi-*.yaml through the harness and prints the project scorer's
-// numbers for its diagnoser `smac` (shared by the e2e tests and smac_fdi_scenarios).
+// Runs a smac-fdi-* scenario (deploy/scenarios/smac-fdi-paper.yaml, tests/papers/smac-fdi/)
+// through the harness and prints the project scorer's numbers for its diagnoser `smac` (shared
+// by the e2e tests and smac_fdi_scenarios).
 
 #include <cstdio>
 #include <string>
 
 #include "components/harness/harness.h"
+#include "tests/support/scenario_files.h"
 
 namespace fdisim::testing {
 
-inline std::string smac_scenario_path(const std::string& stem) {
-  return std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + stem + ".yaml";
-}
+inline std::string smac_scenario_path(const std::string& stem) { return scenario_file(stem); }
 
 /// The scores of the diagnoser named `name`; throws if there is none.
 inline const record::FdiScorer& scorer_of(const harness::Result& r,

@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: MIT
+# SFDI Table 4: a 5 m/s^2 bias step on ay from 60 s. Paper's flight-data delay: 6.5 s.
+base: sfdi-table4-base.yaml
+name: sfdi-table4-ay-step
+faults:
+  - {sensor: ay, kind: bias, value: 5.0, start_s: 60}
