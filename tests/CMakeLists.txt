@@ -50,3 +50,9 @@ add_test(NAME install_executables COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT
 set_tests_properties(install_executables PROPERTIES LABELS "e2e;dds" RESOURCE_LOCK fdisim_dds_host)
 add_subdirectory(campaign)
 add_subdirectory(swap)
+
+# Every scenario of the table (all that existed when the scenarios became files on bases) gives
+# the fingerprint it gave then: all 71 rows, about a minute with two runs at a time.
+add_test(NAME scenario_fingerprints
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/check-fingerprints --fdisim $<TARGET_FILE:fdisim> --jobs 2)
+set_tests_properties(scenario_fingerprints PROPERTIES LABELS e2e PROCESSORS 2)

@@ -3,5 +3,5 @@
 # that their line numbers hold.
 fdisim_add_test(test_config
   SOURCES test_yaml_reader.cpp test_aircraft_file.cpp test_scenario_file.cpp
-    test_scenario_sensor_faults.cpp test_scenario_base.cpp
+    test_scenario_sensor_faults.cpp test_scenario_base.cpp test_scenario_table.cpp
   LIBS fdisim_config)
