@@ -6,6 +6,7 @@ add_library(fdisim_config STATIC
   yaml_reader.cpp
   aircraft_file.cpp
   scenario_file.cpp
+  scenario_base.cpp
   autopilot_gains_file.cpp
   diagnosers_file.cpp
   diagnoser_changes_file.cpp

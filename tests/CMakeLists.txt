@@ -56,3 +56,9 @@ add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DI
   -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.cmake)
 set_tests_properties(layering PROPERTIES LABELS unit)
 add_subdirectory(docs)
+
+# Every scenario of the table (all that existed when the scenarios became files on bases) gives
+# the fingerprint it gave then: all 71 rows, about a minute with two runs at a time.
+add_test(NAME scenario_fingerprints
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/check-fingerprints --fdisim $<TARGET_FILE:fdisim> --jobs 2)
+set_tests_properties(scenario_fingerprints PROPERTIES LABELS e2e PROCESSORS 2)

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// The scenario file: the shipped scenarios, bad inputs (tests/config/bad), and to_yaml.
+// The scenario file: the shipped scenarios and test fixtures, bad inputs (tests/config/bad), and
+// to_yaml.
 #include <catch2/catch.hpp>
 
+#include "tests/support/scenario_files.h"
 #include "tests/support/temp_dir.h"
 
 #include <cstdlib>
@@ -20,6 +22,7 @@ using fdisim::config::kNever;
 using fdisim::config::load_scenario;
 using fdisim::config::Scenario;
 using fdisim::config::to_yaml;
+using fdisim::testing::scenario_file;
 
 namespace {
 
@@ -297,7 +300,7 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
   SECTION("unknown key at the top level") {
     check_error("unknown_key_top.yaml", 8, "descripton", "unknown key 'descripton'");
     CHECK_THAT(scenario_error(bad("unknown_key_top.yaml")).message(),
-               Contains("(known keys: name, plugins, aircraft, surfaces, base_rate_hz, duration_s, seed, initial, "
+               Contains("(known keys: name, base, plugins, aircraft, surfaces, base_rate_hz, duration_s, seed, initial, "
                         "components, faults, wind, test_inputs, diagnosers, active_diagnoser, diagnoser_changes)"));
   }
   SECTION("unknown key in a component") {
@@ -340,7 +343,8 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
   SECTION("missing aircraft file, named relative to the scenario") {
     check_error("missing_aircraft.yaml", 4, "aircraft",
                 "cannot open aircraft file '" + bad("no-such-aircraft.yaml") +
-                    "' (named relative to the scenario's folder): No such file or directory");
+                    "' (named relative to the folder of the file that names it): No such file or "
+                    "directory");
   }
   SECTION("a bad aircraft file is reported in that file") {
     const ConfigError e = scenario_error(bad("bad_aircraft_scenario.yaml"));
@@ -447,12 +451,12 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
     check_round_trip(load_scenario(deployed("stuck-elevator.yaml")));
     check_round_trip(load_scenario(deployed("fault-catalogue.yaml")));
     check_round_trip(load_scenario(deployed("sensor-faults.yaml")));
-    check_round_trip(load_scenario(deployed("redundant-gyros.yaml")));
+    check_round_trip(load_scenario(scenario_file("redundant-gyros")));
     check_round_trip(load_scenario(deployed("wind-dryden.yaml")));
-    check_round_trip(load_scenario(deployed("wind-gust-sfdi.yaml")));
-    check_round_trip(load_scenario(deployed("rupp-straight-and-level.yaml")));
-    check_round_trip(load_scenario(deployed("rupp-mrac-elevators.yaml")));
-    check_round_trip(load_scenario(deployed("rupp-mmae-redundant.yaml")));
+    check_round_trip(load_scenario(scenario_file("wind-gust-sfdi")));
+    check_round_trip(load_scenario(scenario_file("rupp-straight-and-level")));
+    check_round_trip(load_scenario(scenario_file("rupp-mrac-elevators")));
+    check_round_trip(load_scenario(scenario_file("rupp-mmae-redundant")));
   }
   GIVEN("autopilot gains, some given, the rest defaults") {
     const TempDir dir;
