@@ -18,6 +18,7 @@ packages=(
   gnuplot-nox              # `fdisim plot`: PNG figures drawn from the run's CSVs
   libsqlite3-dev           # `fdisim campaign`: the results database (docs/CAMPAIGNS.md)
   sqlite3                  # querying campaign databases by hand (docs/CAMPAIGNS.md)
+  python3                  # tools/check-fingerprints (the scenario_fingerprints test)
 )
 
 missing=()

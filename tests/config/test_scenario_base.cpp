@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// `base: FILE` in a scenario (components/config/scenario_base.h): the merge, chains, loops,
+// `base: FILE` in a scenario (config/scenario_base.h): the merge, chains, loops,
 // where errors point, and relative paths taken from the file that wrote them. Fixtures:
 // tests/config/base/ (their line numbers are part of the tests).
 #include <catch2/catch.hpp>
@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <string>
 
-#include "components/config/config_error.h"
-#include "components/config/diagnoser_kinds.h"
-#include "components/config/scenario.h"
-#include "plant/aircraft_model.h"
-#include "plant/trim.h"
+#include "config/config_error.h"
+#include "config/diagnoser_kinds.h"
+#include "config/scenario.h"
+#include "model/aircraft_model.h"
+#include "model/trim.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
@@ -148,8 +148,8 @@ SCENARIO("relative paths are taken from the file that wrote them", "[base]") {
       REQUIRE(s.diagnosers.size() == 1);
       CHECK(s.diagnosers[0].source_file == fixture("sub/observer.yaml"));
       CHECK(s.diagnosers[0].params_line == 5);
-      const fdisim::plant::TrimPoint trim =
-          fdisim::plant::trim_straight_and_level(fdisim::plant::AircraftModel(s.aircraft), s.trim);
+      const fdisim::model::TrimPoint trim =
+          fdisim::model::trim_straight_and_level(fdisim::model::AircraftModel(s.aircraft), s.trim);
       CHECK(fdisim::config::make_diagnoser(s, s.diagnosers[0], trim) != nullptr);
     }
   }

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "components/config/scenario.h"
+#include "config/scenario.h"
 
 namespace {
 

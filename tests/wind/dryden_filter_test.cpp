@@ -5,9 +5,7 @@
 
 #include "model/dryden_filter.h"
 
-using namespace fdisim::plant;
 using namespace fdisim::model;
-using namespace fdisim::numerics;
 
 namespace {
 // Closed forms in long double: the reference where they do not cancel badly.

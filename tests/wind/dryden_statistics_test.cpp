@@ -9,7 +9,6 @@
 #include "model/wind_model.h"
 #include "numerics/units.h"
 
-using namespace fdisim::plant;
 using namespace fdisim::model;
 using namespace fdisim::numerics;
 

@@ -13,7 +13,7 @@ using diagnosis::smac_fdi::TurnRateModel;
 
 namespace {
 
-TurnRateModel model(double factor) {
+TurnRateModel turn_rate_model_at(double factor) {
   TurnRateModel::Params p;
   p.aircraft = testing::smac_aircraft();
   p.torque_factor = factor;
@@ -29,7 +29,7 @@ model::SurfaceVector deflections() {
 }  // namespace
 
 SCENARIO("F(k) of Sec. 3.1.2 matches finite differences of the model (Eq. 1)") {
-  const TurnRateModel m = model(0.75);
+  const TurnRateModel m = turn_rate_model_at(0.75);
   const AirInput air{27.0, 0.07, -0.03};
   for (const Eigen::Vector3d& w : {Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.3, -0.2, 0.5),
                                    Eigen::Vector3d(-1.0, 0.7, -0.4)}) {
@@ -48,7 +48,7 @@ SCENARIO("F(k) of Sec. 3.1.2 matches finite differences of the model (Eq. 1)") {
 }
 
 SCENARIO("F(k) reproduces the legible terms of the paper's list (Sec. 3.1.2)") {
-  const TurnRateModel m = model(1.0);
+  const TurnRateModel m = turn_rate_model_at(1.0);
   const auto& P = testing::smac_aircraft();
   const double Ixx = P.inertia_B_kgm2(0, 0), Iyy = P.inertia_B_kgm2(1, 1),
                Izz = P.inertia_B_kgm2(2, 2), Ixz = P.inertia_B_kgm2(0, 2);
@@ -70,7 +70,7 @@ SCENARIO("F(k) reproduces the legible terms of the paper's list (Sec. 3.1.2)") {
 
 SCENARIO("With torque factor 1 the model is the plant's rotational dynamics") {
   const model::AircraftModel plant_model(testing::smac_aircraft());
-  const TurnRateModel m = model(1.0);
+  const TurnRateModel m = turn_rate_model_at(1.0);
   model::RigidBodyState x;
   x.velocity_B_mps = Eigen::Vector3d(29.0, 1.5, 2.2);
   x.omega_B_radps = Eigen::Vector3d(0.1, -0.05, 0.2);
@@ -84,7 +84,7 @@ SCENARIO("With torque factor 1 the model is the plant's rotational dynamics") {
                   u.deflection_rad);
   CHECK((got - expected).norm() < 1e-12 * (1.0 + expected.norm()));
   AND_THEN("factor 0.75 scales the torques, not the gyroscopic term") {
-    const TurnRateModel m75 = model(0.75);
+    const TurnRateModel m75 = turn_rate_model_at(0.75);
     const Eigen::Vector3d w = x.omega_B_radps;
     const AirInput a{air.airspeed_mps, air.alpha_rad, air.beta_rad};
     CHECK((m75.moment_B_Nm(w, a, u.deflection_rad) - 0.75 * m.moment_B_Nm(w, a, u.deflection_rad))
