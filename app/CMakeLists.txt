@@ -17,6 +17,7 @@ target_include_directories(fdisim_version INTERFACE ${PROJECT_BINARY_DIR}/genera
 add_library(fdisim_run STATIC
   run/run_directory.cpp
   run/run_files.cpp
+  run/scores.cpp
   run/simulation.cpp)
 target_link_libraries(fdisim_run
   PUBLIC fdisim_components

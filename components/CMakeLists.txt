@@ -1,9 +1,12 @@
 # SPDX-License-Identifier: MIT
-# What the recorder writes and scores: CSV files, FDI scores, flight metrics.
+# What the recorder writes and what the scoring reads: CSV files, their replay, FDI scores,
+# flight metrics, the scoring of a run.
 add_library(fdisim_record STATIC
   record/csv_writer.cpp
   record/fdi_scoring.cpp
-  record/flight_metrics.cpp)
+  record/flight_metrics.cpp
+  record/record_replay.cpp
+  record/run_scoring.cpp)
 target_link_libraries(fdisim_record PUBLIC fdisim_control PRIVATE fdisim_options)
 
 # The component adapters: each binds one algorithm block to its topics (ports, conversions
@@ -14,7 +17,6 @@ add_library(fdisim_components STATIC
   mrac_component.cpp
   block_params.cpp
   diagnoser_component.cpp
-  external_diagnoser_component.cpp
   msg_convert.cpp
   plant_component.cpp
   recorder_component.cpp

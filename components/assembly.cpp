@@ -2,6 +2,7 @@
 #include "components/assembly.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "components/autopilot_component.h"
@@ -9,7 +10,6 @@
 #include "config/diagnoser_kinds.h"
 #include "config/diagnosers/external_kind.h"
 #include "components/diagnoser_component.h"
-#include "components/external_diagnoser_component.h"
 #include "components/mrac_component.h"
 #include "components/plant_component.h"
 #include "components/recorder_component.h"
@@ -19,18 +19,27 @@
 
 namespace fdisim::assembly {
 
-std::vector<std::string> component_names(const config::Scenario& s, bool with_recorder) {
+std::vector<std::string> component_names(const config::Scenario& s) {
   std::vector<std::string> names{"plant"};
   for (const config::DiagnoserSpec& d : s.diagnosers) names.push_back(d.name);
   if (s.sensors.enabled) names.emplace_back("sensors");
   if (s.autopilot.enabled) names.emplace_back("autopilot");
   if (s.mrac.enabled) names.emplace_back("mrac");
-  if (s.recorder.enabled && with_recorder) names.emplace_back("recorder");
+  if (s.recorder.enabled) names.emplace_back("recorder");
   std::sort(names.begin(), names.end());
   return names;
 }
 
 namespace {
+
+void check_runs(const config::Scenario& s, const std::string& name) {
+  const std::vector<std::string> known = component_names(s);
+  if (std::find(known.begin(), known.end(), name) != known.end()) return;
+  std::string list;
+  for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("scenario '" + s.name + "' runs no component '" + name +
+                              "' (it runs: " + list + ")");
+}
 
 const config::DiagnoserSpec* find_diagnoser(const config::Scenario& s, const std::string& name) {
   for (const config::DiagnoserSpec& d : s.diagnosers) {
@@ -39,12 +48,37 @@ const config::DiagnoserSpec* find_diagnoser(const config::Scenario& s, const std
   return nullptr;
 }
 
-std::vector<std::string> excitation_sources(const config::Scenario& s) {
-  std::vector<std::string> names;
+bool excites(const config::DiagnoserSpec& d) { return config::find_diagnoser_kind(d.kind)->excites; }
+
+components::PlantComponent::PortOptions plant_ports(const config::Scenario& s) {
+  components::PlantComponent::PortOptions o;
+  o.fault_events = !s.faults.empty();
+  o.wind = s.wind.enabled;
+  o.mrac = s.mrac.enabled;
   for (const config::DiagnoserSpec& d : s.diagnosers) {
-    if (config::find_diagnoser_kind(d.kind)->excites) names.push_back(d.name);
+    if (excites(d)) o.excitation_sources.push_back(d.name);
   }
+  return o;
+}
+
+std::vector<std::string> reconfiguration_sources(const config::Scenario& s) {
+  std::vector<std::string> names;
+  if (!s.autopilot.reconfigure) return names;
+  for (const config::DiagnoserSpec& d : s.diagnosers) names.push_back(d.name);
   return names;
+}
+
+// The diagnosis.<name> topics the recorder records: every diagnoser's, then the MRAC's
+// verdict-less one (its signals, written to diagnosis_mrac.csv).
+std::vector<std::string> recorded_diagnoses(const config::Scenario& s) {
+  std::vector<std::string> names;
+  for (const config::DiagnoserSpec& d : s.diagnosers) names.push_back(d.name);
+  if (s.mrac.enabled) names.emplace_back("mrac");
+  return names;
+}
+
+std::vector<DiagnoserNames> names_of(const config::Scenario& s, const BuildContext& context) {
+  return context.diagnoser_names ? *context.diagnoser_names : diagnoser_names(s, context.trim);
 }
 
 std::unique_ptr<components::MracComponent> make_mrac(const config::Scenario& s,
@@ -81,6 +115,8 @@ std::unique_ptr<runtime::Component> make_recorder(const config::Scenario& s,
   components::RecorderComponent::Params p;
   p.out_dir = context.record_dir;
   p.dt_ns = s.dt_ns;
+  p.record_divider = s.recorder.rate_divider;
+  p.sink = context.record_sink;
   for (const auto& surface : s.aircraft.surfaces) p.surface_names.push_back(surface.name);
   for (const auto& name : model::kSensorChannelNames) p.sensor_names.emplace_back(name);
   for (const auto& extra : s.sensors.extra) {
@@ -89,57 +125,85 @@ std::unique_ptr<runtime::Component> make_recorder(const config::Scenario& s,
     p.redundant_columns.push_back(
         extra.name + "_" + model::sensor_channel_unit(static_cast<model::SensorChannel>(channel)));
   }
-  p.has_redundant_sensors = s.sensors.enabled && !s.sensors.extra.empty();
-  p.has_sensor_faults = std::any_of(s.faults.begin(), s.faults.end(),
-                                    [](const config::FaultSpec& f) { return f.is_sensor_fault(); });
-  p.has_fault_events = !s.faults.empty();
-  p.has_wind = s.wind.enabled;
-  p.metrics.reference = s.autopilot.reference;
-  for (const config::DiagnoserSpec& d : s.diagnosers) {
-    // Built only to learn its names; a diagnoser's names are fixed at construction.
-    const auto diagnoser = config::make_diagnoser(s, d, context.trim);
-    p.diagnosers.push_back({d.name, d.kind, diagnoser->target_names(), diagnoser->signal_names()});
+  if (!s.diagnosers.empty()) {
+    for (const DiagnoserNames& d : names_of(s, context)) p.diagnosers.push_back({d.name, d.targets, d.signals});
   }
-  if (s.mrac.enabled) {
-    // The MRAC's signals travel as a verdict-less diagnosis.mrac, written to diagnosis_mrac.csv.
-    p.diagnosers.push_back({"mrac", "mrac", {}, make_mrac(s, context.trim)->signal_names()});
-  }
+  if (s.mrac.enabled) p.diagnosers.push_back({"mrac", {}, make_mrac(s, context.trim)->signal_names()});
   p.faults = scored_faults(s);
-  auto recorder = std::make_unique<components::RecorderComponent>(p, s.recorder.rate_divider);
-  recorder->set_membership(context.membership);
-  return recorder;
+  return std::make_unique<components::RecorderComponent>(std::move(p));
+}
+
+std::unique_ptr<runtime::Component> make_autopilot(const config::Scenario& s,
+                                                   const BuildContext& context) {
+  std::optional<components::AutopilotComponent::Reconfiguration> reconfiguration;
+  if (s.autopilot.reconfigure) {
+    reconfiguration.emplace();
+    reconfiguration->membership = context.membership;
+    if (!s.diagnosers.empty()) {
+      for (const DiagnoserNames& d : names_of(s, context)) {
+        components::AutopilotComponent::Reconfiguration::Source source{d.name, {}};
+        for (const std::string& target : d.targets) {
+          int surface = -1;
+          for (std::size_t i = 0; i < s.aircraft.surfaces.size(); ++i) {
+            if (s.aircraft.surfaces[i].name == target) surface = static_cast<int>(i);
+          }
+          source.target_surface.push_back(surface);
+        }
+        reconfiguration->sources.push_back(std::move(source));
+      }
+    }
+  }
+  return std::make_unique<components::AutopilotComponent>(
+      setup::autopilot_params(s, context.trim), s.autopilot.rate_divider, std::move(reconfiguration));
 }
 
 }  // namespace
 
+runtime::ComponentDecl declaration(const config::Scenario& s, const std::string& name) {
+  check_runs(s, name);
+  if (name == "plant") return components::PlantComponent::declaration(plant_ports(s), 1);
+  if (const config::DiagnoserSpec* d = find_diagnoser(s, name)) {
+    if (d->kind == config::kExternalKind) {
+      return components::DiagnoserComponent::external_declaration(
+          d->name, d->rate_divider, config::external_diagnoser(s, *d).inputs());
+    }
+    return components::DiagnoserComponent::declaration(d->name, d->rate_divider, excites(*d));
+  }
+  if (name == "sensors") {
+    return components::SensorsComponent::declaration(setup::sensor_params(s), s.sensors.rate_divider);
+  }
+  if (name == "mrac") return components::MracComponent::declaration(s.mrac.rate_divider);
+  if (name == "autopilot") {
+    return components::AutopilotComponent::declaration(s.autopilot.rate_divider,
+                                                       reconfiguration_sources(s));
+  }
+  return components::RecorderComponent::declaration(recorded_diagnoses(s));
+}
+
+std::vector<runtime::ComponentDecl> declarations(const config::Scenario& s) {
+  std::vector<runtime::ComponentDecl> all;
+  for (const std::string& name : component_names(s)) all.push_back(declaration(s, name));
+  return all;
+}
+
 std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
                                                    const BuildContext& context,
                                                    const std::string& name) {
-  const std::vector<std::string> known = component_names(s, true);
-  if (std::find(known.begin(), known.end(), name) == known.end()) {
-    std::string list;
-    for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("scenario '" + s.name + "' runs no component '" + name +
-                                "' (it runs: " + list + ")");
-  }
+  check_runs(s, name);
   if (name == "plant") {
-    auto plant = std::make_unique<components::PlantComponent>(setup::plant_params(s, context.trim), 1,
-                                                              setup::fault_schedule_params(s),
-                                                              excitation_sources(s), mrac_surfaces(s),
-                                                              s.test_inputs, s.dt_ns);
+    auto plant = std::make_unique<components::PlantComponent>(
+        setup::plant_params(s, context.trim), 1, plant_ports(s), setup::fault_schedule_params(s),
+        mrac_surfaces(s), s.test_inputs, s.dt_ns);
     plant->set_membership(context.membership);
     return plant;
   }
   if (const config::DiagnoserSpec* d = find_diagnoser(s, name)) {
     if (d->kind == config::kExternalKind) {
-      const auto built = config::make_diagnoser(s, *d, context.trim);
-      return std::make_unique<components::ExternalDiagnoserComponent>(
-          d->name, d->rate_divider,
-          static_cast<const config::ExternalDiagnoser&>(*built).inputs());
+      throw std::invalid_argument("diagnoser '" + name +
+                                  "' is external: fdisim has no code for it (docs/PROTOCOL.md)");
     }
     auto diagnoser = std::make_unique<components::DiagnoserComponent>(
-        d->name, d->rate_divider, s.dt_ns, config::make_diagnoser(s, *d, context.trim),
-        config::find_diagnoser_kind(d->kind)->excites);
+        d->name, d->rate_divider, s.dt_ns, config::make_diagnoser(s, *d, context.trim), excites(*d));
     // The scenario and the spec outlive the component (both belong to the run).
     diagnoser->set_factory([&s, d, trim = context.trim] { return config::make_diagnoser(s, *d, trim); });
     return diagnoser;
@@ -149,30 +213,22 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
                                                           s.sensors.rate_divider);
   }
   if (name == "mrac") return make_mrac(s, context.trim);
-  if (name == "autopilot") {
-    auto autopilot = std::make_unique<components::AutopilotComponent>(
-        setup::autopilot_params(s, context.trim), s.autopilot.rate_divider);
-    if (s.autopilot.reconfigure) {
-      components::AutopilotComponent::Reconfiguration r;
-      r.membership = context.membership;
-      for (const config::DiagnoserSpec& d : s.diagnosers) {
-        // Built only to learn its target names (fixed at construction).
-        const auto diagnoser = config::make_diagnoser(s, d, context.trim);
-        components::AutopilotComponent::Reconfiguration::Source source{d.name, {}};
-        for (const std::string& target : diagnoser->target_names()) {
-          int surface = -1;
-          for (std::size_t i = 0; i < s.aircraft.surfaces.size(); ++i) {
-            if (s.aircraft.surfaces[i].name == target) surface = static_cast<int>(i);
-          }
-          source.target_surface.push_back(surface);
-        }
-        r.sources.push_back(std::move(source));
-      }
-      autopilot->set_reconfiguration(std::move(r));
-    }
-    return autopilot;
-  }
+  if (name == "autopilot") return make_autopilot(s, context);
   return make_recorder(s, context);
+}
+
+std::vector<DiagnoserNames> diagnoser_names(const config::Scenario& s, const model::TrimPoint& trim) {
+  std::vector<DiagnoserNames> all;
+  for (const config::DiagnoserSpec& d : s.diagnosers) {
+    if (d.kind == config::kExternalKind) {
+      const config::ExternalDiagnoser e = config::external_diagnoser(s, d);
+      all.push_back({d.name, d.kind, e.target_names(), e.signal_names()});
+    } else {
+      const auto built = config::make_diagnoser(s, d, trim);
+      all.push_back({d.name, d.kind, built->target_names(), built->signal_names()});
+    }
+  }
+  return all;
 }
 
 std::vector<int> mrac_surfaces(const config::Scenario& s) {

@@ -8,25 +8,45 @@
 
 namespace fdisim::components {
 
-AutopilotComponent::AutopilotComponent(control::Autopilot::Params params, int rate_divider)
-    : Component("autopilot", rate_divider), autopilot_(std::move(params)) {}
+namespace {
 
-void AutopilotComponent::set_reconfiguration(Reconfiguration reconfiguration) {
-  reconfigure_ = true;
-  reconfiguration_ = std::move(reconfiguration);
+std::vector<std::string> source_names(const std::optional<AutopilotComponent::Reconfiguration>& r) {
+  std::vector<std::string> names;
+  if (r) {
+    for (const auto& source : r->sources) names.push_back(source.name);
+  }
+  return names;
+}
+
+}  // namespace
+
+AutopilotComponent::AutopilotComponent(control::Autopilot::Params params, int rate_divider,
+                                       std::optional<Reconfiguration> reconfiguration)
+    : Component(declaration(rate_divider, source_names(reconfiguration))),
+      autopilot_(std::move(params)),
+      reconfigure_(reconfiguration.has_value()),
+      reconfiguration_(reconfiguration ? std::move(*reconfiguration) : Reconfiguration{}) {}
+
+runtime::ComponentDecl AutopilotComponent::declaration(
+    int rate_divider, const std::vector<std::string>& reconfigure_from) {
+  runtime::ComponentDecl d{"autopilot", rate_divider};
+  d.input<msg::SensorReadings>(topics::kSensorReadings, runtime::Edge::same_step);
+  d.output<msg::ActuatorCommands>(topics::kActuatorCommands);
+  for (const std::string& source : reconfigure_from) {
+    // Previous step: the diagnosers read actuator_commands of the previous step, so a
+    // same-step edge here would close an algebraic loop.
+    d.input<msg::Diagnosis>(topics::diagnosis(source), runtime::Edge::previous_step,
+                            runtime::Need::optional, runtime::Use::while_active);
+  }
+  return d;
 }
 
 void AutopilotComponent::connect(runtime::Ports& ports) {
-  readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings, runtime::Edge::same_step);
+  readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings);
   commands_out_ = ports.output<msg::ActuatorCommands>(topics::kActuatorCommands);
   diagnoses_in_.clear();
-  if (!reconfigure_) return;  // declared only then: other scenarios keep their dataflow
   for (const Reconfiguration::Source& source : reconfiguration_.sources) {
-    // Previous step: the diagnosers read actuator_commands of the previous step, so a
-    // same-step edge here would close an algebraic loop.
-    diagnoses_in_.push_back(ports.input<msg::Diagnosis>(
-        topics::diagnosis(source.name), runtime::Edge::previous_step, runtime::Need::optional,
-        runtime::Use::while_active));
+    diagnoses_in_.push_back(ports.input<msg::Diagnosis>(topics::diagnosis(source.name)));
   }
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,14 @@ class AutopilotComponent final : public runtime::Component {
     const runtime::Membership* membership = nullptr;  ///< nullptr: every source counts
   };
 
-  AutopilotComponent(control::Autopilot::Params params, int rate_divider = 1);
+  /// Without a reconfiguration it ignores the diagnosers.
+  AutopilotComponent(control::Autopilot::Params params, int rate_divider = 1,
+                     std::optional<Reconfiguration> reconfiguration = std::nullopt);
 
-  void set_reconfiguration(Reconfiguration reconfiguration);
+  /// Its ports: `reconfigure_from` lists the diagnosers whose verdicts it reads (empty without
+  /// a reconfiguration). The constructor declares the same from its Reconfiguration.
+  static runtime::ComponentDecl declaration(int rate_divider,
+                                            const std::vector<std::string>& reconfigure_from);
 
   void connect(runtime::Ports& ports) override;
   void step(std::int64_t k) override;

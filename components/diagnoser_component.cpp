@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "components/diagnoser_component.h"
 
+#include <algorithm>
 #include <chrono>
-
 #include <stdexcept>
 
 #include "components/topics.h"
@@ -27,13 +27,37 @@ void fill_sensors(const msg::SensorReadings& r, diagnosis::Observation& o) {
   o.altitude_m = r.altitude_m();
 }
 
+// The inputs of a diagnoser, in one fixed order, with the edges it reads them over; `only`
+// (an external diagnoser's `inputs:`) keeps those, all required. The built-in one needs only
+// sensor_readings.
+void declare_inputs(runtime::ComponentDecl& d, const std::vector<std::string>* only) {
+  using runtime::Edge;
+  using runtime::Need;
+  auto wanted = [&](const char* topic) {
+    return !only || std::find(only->begin(), only->end(), topic) != only->end();
+  };
+  const Need optional = only ? Need::required : Need::optional;
+  if (wanted(topics::kSensorReadings)) {
+    d.input<msg::SensorReadings>(topics::kSensorReadings, Edge::same_step);
+  }
+  if (wanted(topics::kRedundantSensorReadings)) {
+    d.input<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings, Edge::same_step, optional);
+  }
+  if (wanted(topics::kActuatorCommands)) {
+    d.input<msg::ActuatorCommands>(topics::kActuatorCommands, Edge::previous_step, optional);
+  }
+  if (wanted(topics::kSurfaceDeflections)) {
+    d.input<msg::SurfaceDeflections>(topics::kSurfaceDeflections, Edge::same_step, optional);
+  }
+}
+
 }  // namespace
 
 DiagnoserComponent::DiagnoserComponent(std::string name, int rate_divider,
                                        std::int64_t base_dt_ns,
                                        std::unique_ptr<diagnosis::Diagnoser> diagnoser,
                                        bool excites)
-    : Component(std::move(name), rate_divider),
+    : Component(declaration(name, rate_divider, excites)),
       diagnoser_(std::move(diagnoser)),
       excites_(excites),
       dt_ns_(base_dt_ns) {
@@ -44,18 +68,30 @@ DiagnoserComponent::DiagnoserComponent(std::string name, int rate_divider,
   }
 }
 
+runtime::ComponentDecl DiagnoserComponent::declaration(const std::string& name, int rate_divider,
+                                                       bool excites) {
+  runtime::ComponentDecl d{name, rate_divider};
+  declare_inputs(d, nullptr);
+  d.output<msg::Diagnosis>(topics::diagnosis(name));
+  if (excites) d.output<msg::Excitation>(topics::excitation(name));
+  return d;
+}
+
+runtime::ComponentDecl DiagnoserComponent::external_declaration(
+    const std::string& name, int rate_divider, const std::vector<std::string>& inputs) {
+  runtime::ComponentDecl d{name, rate_divider};
+  declare_inputs(d, &inputs);
+  d.output<msg::Diagnosis>(topics::diagnosis(name));
+  return d;
+}
+
 void DiagnoserComponent::connect(runtime::Ports& ports) {
-  using runtime::Edge;
-  using runtime::Need;
-  readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings, Edge::same_step);
-  redundant_in_ = ports.input<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings,
-                                                            Edge::same_step, Need::optional);
-  commands_in_ = ports.input<msg::ActuatorCommands>(topics::kActuatorCommands,
-                                                    Edge::previous_step, Need::optional);
-  surfaces_in_ = ports.input<msg::SurfaceDeflections>(topics::kSurfaceDeflections,
-                                                      Edge::same_step, Need::optional);
+  readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings);
+  redundant_in_ = ports.input<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings);
+  commands_in_ = ports.input<msg::ActuatorCommands>(topics::kActuatorCommands);
+  surfaces_in_ = ports.input<msg::SurfaceDeflections>(topics::kSurfaceDeflections);
   diagnosis_out_ = ports.output<msg::Diagnosis>(topics::diagnosis(name()));
-  if (excites_) excitation_out_ = ports.output<msg::Excitation>(topics::excitation(name()));
+  excitation_out_ = ports.output_if_declared<msg::Excitation>(topics::excitation(name()));
 }
 
 void DiagnoserComponent::rejoin(std::int64_t k) {

@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "runtime/component.h"
 #include "diagnosis/diagnoser.h"
@@ -20,6 +21,15 @@ class DiagnoserComponent final : public runtime::Component {
  public:
   DiagnoserComponent(std::string name, int rate_divider, std::int64_t base_dt_ns,
                      std::unique_ptr<diagnosis::Diagnoser> diagnoser, bool excites);
+
+  /// Its ports (the constructor declares the same): they depend on its kind only through
+  /// whether it excites, never on the scheme, so no scheme is built to learn them.
+  static runtime::ComponentDecl declaration(const std::string& name, int rate_divider, bool excites);
+  /// The ports of a diagnoser of kind external (a process of the user's, docs/PROTOCOL.md),
+  /// which fdisim never builds: the topics of `inputs` with the edges a built-in diagnoser
+  /// reads them over (all required), and diagnosis.<name>.
+  static runtime::ComponentDecl external_declaration(const std::string& name, int rate_divider,
+                                                     const std::vector<std::string>& inputs);
 
   /// Builds the scheme afresh (from the scenario), for a diagnoser that is removed and added
   /// again: it rejoins from its initial state.

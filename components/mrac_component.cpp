@@ -14,7 +14,7 @@ constexpr std::size_t kMaxSignals = 48;  // msg::Diagnosis::signals
 }
 
 MracComponent::MracComponent(Params params, int rate_divider)
-    : Component("mrac", rate_divider), p_(std::move(params)), mrac_(p_.mrac) {
+    : Component(declaration(rate_divider)), p_(std::move(params)), mrac_(p_.mrac) {
   if (p_.group_surfaces.empty()) {
     throw std::invalid_argument("mrac: group_surfaces: expected at least one surface");
   }
@@ -44,8 +44,16 @@ double MracComponent::reference_at(std::int64_t k) const {
   return 0.0;
 }
 
+runtime::ComponentDecl MracComponent::declaration(int rate_divider) {
+  runtime::ComponentDecl d{"mrac", rate_divider};
+  d.input<msg::SensorReadings>(topics::kSensorReadings, runtime::Edge::same_step);
+  d.output<msg::ActuatorCommands>(topics::kMracCommands);
+  d.output<msg::Diagnosis>(topics::diagnosis(d.name));
+  return d;
+}
+
 void MracComponent::connect(runtime::Ports& ports) {
-  readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings, runtime::Edge::same_step);
+  readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings);
   commands_out_ = ports.output<msg::ActuatorCommands>(topics::kMracCommands);
   signals_out_ = ports.output<msg::Diagnosis>(topics::diagnosis(name()));
 }

@@ -35,6 +35,8 @@ class MracComponent final : public runtime::Component {
 
   MracComponent(Params params, int rate_divider = 1);
 
+  static runtime::ComponentDecl declaration(int rate_divider);
+
   /// Names of the recorded signals (r, y, then Mrac::signal_names()).
   std::vector<std::string> signal_names() const;
   /// r at base step k [rad, deviation from trim pitch].

@@ -9,43 +9,58 @@
 
 namespace fdisim::components {
 
+runtime::ComponentDecl PlantComponent::declaration(const PortOptions& o, int rate_divider) {
+  using runtime::Edge;
+  runtime::ComponentDecl d{"plant", rate_divider};
+  // Optional: without an autopilot the trim commands are held.
+  d.input<msg::ActuatorCommands>(topics::kActuatorCommands, Edge::previous_step,
+                                 runtime::Need::optional);
+  if (o.mrac) d.input<msg::ActuatorCommands>(topics::kMracCommands, Edge::previous_step);
+  d.output<msg::AircraftState>(topics::kAircraftState);
+  d.output<msg::SurfaceDeflections>(topics::kSurfaceDeflections);
+  d.output<msg::FaultTruth>(topics::kFaultTruth);
+  for (const std::string& source : o.excitation_sources) {
+    d.input<msg::Excitation>(topics::excitation(source), Edge::previous_step,
+                             runtime::Need::required, runtime::Use::while_active);
+  }
+  if (o.fault_events) d.output<msg::FaultEvents>(topics::kFaultEvents);
+  if (o.wind) d.output<msg::Wind>(topics::kWind);
+  return d;
+}
+
 PlantComponent::PlantComponent(plant::AircraftPlant::Params params, int rate_divider,
-                               plant::FaultEventSchedule::Params fault_schedule,
-                               std::vector<std::string> excitation_sources,
+                               PortOptions ports, plant::FaultEventSchedule::Params fault_schedule,
                                std::vector<int> mrac_surfaces,
                                std::vector<config::TestInputSpec> test_inputs, std::int64_t dt_ns)
-    : Component("plant", rate_divider),
+    : Component(declaration(ports, rate_divider)),
       plant_(std::move(params)),
       schedule_(std::move(fault_schedule)),
-      excitation_sources_(std::move(excitation_sources)),
+      excitation_sources_(std::move(ports.excitation_sources)),
       mrac_surfaces_(std::move(mrac_surfaces)),
       test_inputs_(std::move(test_inputs)),
       dt_ns_(dt_ns) {
+  if (ports.fault_events == schedule_.params().windows.empty() ||
+      ports.wind != plant_.params().wind.has_value() || ports.mrac == mrac_surfaces_.empty()) {
+    throw std::invalid_argument("plant: its ports disagree with its blocks (fault_events: " +
+                                std::to_string(ports.fault_events) + ", wind: " +
+                                std::to_string(ports.wind) + ", mrac: " + std::to_string(ports.mrac) + ")");
+  }
   held_.command_rad = plant_.params().initial_deflection_rad;
   held_.throttle_cmd = plant_.params().initial_throttle;
 }
 
 void PlantComponent::connect(runtime::Ports& ports) {
-  commands_in_ = ports.input<msg::ActuatorCommands>(topics::kActuatorCommands,
-                                                    runtime::Edge::previous_step,
-                                                    runtime::Need::optional);
-  if (!mrac_surfaces_.empty()) {
-    mrac_in_ = ports.input<msg::ActuatorCommands>(topics::kMracCommands, runtime::Edge::previous_step);
-  }
+  commands_in_ = ports.input<msg::ActuatorCommands>(topics::kActuatorCommands);
+  mrac_in_ = ports.input_if_declared<msg::ActuatorCommands>(topics::kMracCommands);
   state_out_ = ports.output<msg::AircraftState>(topics::kAircraftState);
   surfaces_out_ = ports.output<msg::SurfaceDeflections>(topics::kSurfaceDeflections);
   faults_out_ = ports.output<msg::FaultTruth>(topics::kFaultTruth);
   excitations_in_.clear();
   for (const std::string& source : excitation_sources_) {
-    excitations_in_.push_back(ports.input<msg::Excitation>(topics::excitation(source),
-                                                           runtime::Edge::previous_step,
-                                                           runtime::Need::required,
-                                                           runtime::Use::while_active));
+    excitations_in_.push_back(ports.input<msg::Excitation>(topics::excitation(source)));
   }
-  if (!schedule_.params().windows.empty()) {
-    events_out_ = ports.output<msg::FaultEvents>(topics::kFaultEvents);
-  }
-  if (plant_.params().wind) wind_out_ = ports.output<msg::Wind>(topics::kWind);
+  events_out_ = ports.output_if_declared<msg::FaultEvents>(topics::kFaultEvents);
+  wind_out_ = ports.output_if_declared<msg::Wind>(topics::kWind);
 }
 
 void PlantComponent::step(std::int64_t k) {
@@ -86,11 +101,11 @@ void PlantComponent::step(std::int64_t k) {
   state_out_.publish(k, state_msg_);
   surfaces_out_.publish(k, surfaces_msg_);
   faults_out_.publish(k, faults_msg_);
-  if (!schedule_.params().windows.empty()) {
+  if (events_out_.connected()) {
     convert::to_msg(schedule_.step(k), events_msg_);
     events_out_.publish(k, events_msg_);
   }
-  if (plant_.params().wind) {
+  if (wind_out_.connected()) {
     convert::to_msg(out.wind, wind_msg_);
     wind_out_.publish(k, wind_msg_);
   }

@@ -27,9 +27,20 @@ namespace fdisim::components {
 /// (value at t = k dt).
 class PlantComponent final : public runtime::Component {
  public:
-  PlantComponent(plant::AircraftPlant::Params params, int rate_divider = 1,
+  /// What decides the plant's ports besides the fixed ones; the assembly derives it from the
+  /// scenario without building a plant.
+  struct PortOptions {
+    bool fault_events = false;  ///< publish fault_events (the scenario has faults)
+    bool wind = false;          ///< publish wind
+    bool mrac = false;          ///< consume mrac_commands
+    std::vector<std::string> excitation_sources;  ///< the exciting diagnosers
+  };
+  static runtime::ComponentDecl declaration(const PortOptions& options, int rate_divider);
+
+  /// Throws std::invalid_argument when `ports` disagrees with what the blocks say (faults
+  /// without fault_events, wind without a wind model, mrac without mrac surfaces, ...).
+  PlantComponent(plant::AircraftPlant::Params params, int rate_divider, PortOptions ports,
                  plant::FaultEventSchedule::Params fault_schedule = {},
-                 std::vector<std::string> excitation_sources = {},
                  std::vector<int> mrac_surfaces = {},
                  std::vector<config::TestInputSpec> test_inputs = {}, std::int64_t dt_ns = 0);
 

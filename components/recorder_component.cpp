@@ -26,10 +26,42 @@ std::vector<std::string> per_surface(const std::vector<std::string>& names, cons
 
 }  // namespace
 
-RecorderComponent::RecorderComponent(Params params, int rate_divider)
-    : Component("recorder", 1), params_(std::move(params)), record_divider_(rate_divider) {
-  if (record_divider_ < 1) throw std::invalid_argument("recorder.rate_divider must be >= 1");
-  for (const Params::Diagnoser& d : params_.diagnosers) scorers_.emplace_back(params_.faults, d.targets);
+namespace {
+
+std::vector<std::string> diagnoser_names(const RecorderComponent::Params& p) {
+  std::vector<std::string> names;
+  for (const auto& d : p.diagnosers) names.push_back(d.name);
+  return names;
+}
+
+}  // namespace
+
+// At every base step: a divider would lose fault events and the verdicts of faster diagnosers.
+RecorderComponent::RecorderComponent(Params params)
+    : Component(declaration(diagnoser_names(params))), params_(std::move(params)) {
+  if (params_.record_divider < 1) throw std::invalid_argument("recorder.rate_divider must be >= 1");
+  for (const Params::Diagnoser& d : params_.diagnosers) truths_.emplace_back(params_.faults, d.targets);
+}
+
+runtime::ComponentDecl RecorderComponent::declaration(const std::vector<std::string>& diagnosers) {
+  using runtime::Edge;
+  using runtime::Need;
+  runtime::ComponentDecl d{"recorder", 1};
+  d.writes_files = true;
+  d.input<msg::AircraftState>(topics::kAircraftState, Edge::same_step, Need::optional);
+  d.input<msg::SurfaceDeflections>(topics::kSurfaceDeflections, Edge::same_step, Need::optional);
+  d.input<msg::ActuatorCommands>(topics::kActuatorCommands, Edge::same_step, Need::optional);
+  d.input<msg::SensorReadings>(topics::kSensorReadings, Edge::same_step, Need::optional);
+  d.input<msg::FaultTruth>(topics::kFaultTruth, Edge::same_step, Need::optional);
+  d.input<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings, Edge::same_step,
+                                        Need::optional);
+  d.input<msg::SensorFaultTruth>(topics::kSensorFaultTruth, Edge::same_step, Need::optional);
+  d.input<msg::FaultEvents>(topics::kFaultEvents, Edge::same_step, Need::optional);
+  d.input<msg::Wind>(topics::kWind, Edge::same_step, Need::optional);
+  for (const std::string& name : diagnosers) {
+    d.input<msg::Diagnosis>(topics::diagnosis(name), Edge::same_step);
+  }
+  return d;
 }
 
 std::unique_ptr<CsvWriter> RecorderComponent::open(const char* file,
@@ -39,25 +71,18 @@ std::unique_ptr<CsvWriter> RecorderComponent::open(const char* file,
 }
 
 void RecorderComponent::connect(runtime::Ports& ports) {
-  using runtime::Edge;
-  using runtime::Need;
-  state_in_ = ports.input<msg::AircraftState>(topics::kAircraftState, Edge::same_step, Need::optional);
-  surfaces_in_ = ports.input<msg::SurfaceDeflections>(topics::kSurfaceDeflections, Edge::same_step,
-                                                      Need::optional);
-  commands_in_ = ports.input<msg::ActuatorCommands>(topics::kActuatorCommands, Edge::same_step,
-                                                    Need::optional);
-  readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings, Edge::same_step,
-                                                  Need::optional);
-  faults_in_ = ports.input<msg::FaultTruth>(topics::kFaultTruth, Edge::same_step, Need::optional);
-  redundant_in_ = ports.input<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings,
-                                                            Edge::same_step, Need::optional);
-  sensor_faults_in_ = ports.input<msg::SensorFaultTruth>(topics::kSensorFaultTruth,
-                                                         Edge::same_step, Need::optional);
-  events_in_ = ports.input<msg::FaultEvents>(topics::kFaultEvents, Edge::same_step, Need::optional);
-  wind_in_ = ports.input<msg::Wind>(topics::kWind, Edge::same_step, Need::optional);
+  state_in_ = ports.input<msg::AircraftState>(topics::kAircraftState);
+  surfaces_in_ = ports.input<msg::SurfaceDeflections>(topics::kSurfaceDeflections);
+  commands_in_ = ports.input<msg::ActuatorCommands>(topics::kActuatorCommands);
+  readings_in_ = ports.input<msg::SensorReadings>(topics::kSensorReadings);
+  faults_in_ = ports.input<msg::FaultTruth>(topics::kFaultTruth);
+  redundant_in_ = ports.input<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings);
+  sensor_faults_in_ = ports.input<msg::SensorFaultTruth>(topics::kSensorFaultTruth);
+  events_in_ = ports.input<msg::FaultEvents>(topics::kFaultEvents);
+  wind_in_ = ports.input<msg::Wind>(topics::kWind);
 
   const auto& names = params_.surface_names;
-  state_csv_ = open("aircraft_state.csv",
+  state_csv_ = open(record::kAircraftStateFile,
                     {"north_m", "east_m", "down_m", "u_mps", "v_mps", "w_mps", "qw", "qx", "qy",
                      "qz", "p_radps", "q_radps", "r_radps", "roll_rad", "pitch_rad", "yaw_rad",
                      "fx_B_mps2", "fy_B_mps2", "fz_B_mps2", "airspeed_mps", "alpha_rad",
@@ -77,11 +102,12 @@ void RecorderComponent::connect(runtime::Ports& ports) {
   for (const std::string& c : per_surface(names, "_effectiveness")) columns.push_back(c);
   columns.push_back("active_faults");
   faults_csv_ = open("fault_truth.csv", columns);
-  // The files of the optional topics exist only when the scenario produces them.
-  if (params_.has_redundant_sensors) {
+  // The files of the optional topics exist only when a component publishes them (the
+  // dataflow is complete before connect(), so connected() says so).
+  if (redundant_in_.connected()) {
     redundant_csv_ = open("redundant_sensor_readings.csv", params_.redundant_columns);
   }
-  if (params_.has_sensor_faults) {
+  if (sensor_faults_in_.connected()) {
     columns = per_surface(params_.sensor_names, "_fault_kind");
     for (const std::string& c : per_surface(params_.sensor_names, "_fault_error")) {
       columns.push_back(c);
@@ -89,11 +115,11 @@ void RecorderComponent::connect(runtime::Ports& ports) {
     columns.push_back("active_faults");
     sensor_faults_csv_ = open("sensor_fault_truth.csv", columns);
   }
-  if (params_.has_fault_events) {
+  if (events_in_.connected()) {
     events_csv_ = open("fault_events.csv",
                        {"fault_index", "target_type", "target", "kind", "event"});
   }
-  if (params_.has_wind) {
+  if (wind_in_.connected()) {
     wind_csv_ = open("wind.csv", {"wind_north_mps", "wind_east_mps", "wind_down_mps",
                                   "gust_north_mps", "gust_east_mps", "gust_down_mps", "ug_B_mps",
                                   "vg_B_mps", "wg_B_mps", "pg_B_radps", "qg_B_radps",
@@ -102,10 +128,10 @@ void RecorderComponent::connect(runtime::Ports& ports) {
   diagnoses_in_.clear();
   diagnosis_csvs_.clear();
   for (const Params::Diagnoser& d : params_.diagnosers) {
-    diagnoses_in_.push_back(ports.input<msg::Diagnosis>(topics::diagnosis(d.name), Edge::same_step));
+    diagnoses_in_.push_back(ports.input<msg::Diagnosis>(topics::diagnosis(d.name)));
     columns = {"fault_detected", "isolated", "under_test", "truth_target"};
     columns.insert(columns.end(), d.signals.begin(), d.signals.end());
-    diagnosis_csvs_.push_back(open(("diagnosis_" + d.name + ".csv").c_str(), columns));
+    diagnosis_csvs_.push_back(open(record::diagnosis_file(d.name).c_str(), columns));
   }
 }
 
@@ -113,14 +139,15 @@ void RecorderComponent::record_diagnoses(std::int64_t k, std::int64_t t_ns) {
   for (std::size_t i = 0; i < diagnoses_in_.size(); ++i) {
     const msg::Diagnosis* d = diagnoses_in_[i].at(k);
     if (!d || static_cast<std::int64_t>(d->header().step()) != k) continue;  // not a step of its own
-    if (membership_ && k > 0 && membership_->joins_at(params_.diagnosers[i].name, k)) scorers_[i].rejoin();
-    scorers_[i].add(t_ns, d->fault_detected(), d->isolated_target());
+    if (params_.sink) {
+      params_.sink->verdict(params_.diagnosers[i].name, k, t_ns, d->fault_detected(), d->isolated_target());
+    }
     if (CsvWriter* csv = diagnosis_csvs_[i].get()) {
       csv->begin_row(t_ns, k);
       csv->add(static_cast<std::int64_t>(d->fault_detected() ? 1 : 0));
       csv->add(static_cast<std::int64_t>(d->isolated_target()));
       csv->add(static_cast<std::int64_t>(d->under_test()));
-      csv->add(static_cast<std::int64_t>(scorers_[i].truth_target(t_ns)));
+      csv->add(static_cast<std::int64_t>(truths_[i].target_at(t_ns)));
       for (std::size_t j = 0; j < params_.diagnosers[i].signals.size(); ++j) csv->add(d->signals()[j]);
       csv->end_row();
     }
@@ -131,7 +158,7 @@ void RecorderComponent::step(std::int64_t k) {
   const std::int64_t t_ns = k * params_.dt_ns;
   record_events(k, t_ns);
   record_diagnoses(k, t_ns);
-  if (k % record_divider_ == 0) record_periodic(k, t_ns);
+  if (k % params_.record_divider == 0) record_periodic(k, t_ns);
 }
 
 void RecorderComponent::record_events(std::int64_t k, std::int64_t t_ns) {
@@ -156,8 +183,10 @@ void RecorderComponent::record_events(std::int64_t k, std::int64_t t_ns) {
 
 void RecorderComponent::record_periodic(std::int64_t k, std::int64_t t_ns) {
   if (const msg::AircraftState* s = state_in_.at(k)) {
-    params_.metrics.add(t_ns, -s->position_N_m()[2], s->airspeed_mps(), s->euler_rad()[0],
-                        s->euler_rad()[2]);
+    if (params_.sink) {
+      params_.sink->flight(k, t_ns, -s->position_N_m()[2], s->airspeed_mps(), s->euler_rad()[0],
+                           s->euler_rad()[2]);
+    }
     if (state_csv_) {
       CsvWriter& csv = *state_csv_;
       csv.begin_row(t_ns, k);

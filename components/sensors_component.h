@@ -14,6 +14,10 @@ class SensorsComponent final : public runtime::Component {
  public:
   SensorsComponent(const plant::SensorSuite::Params& params, int rate_divider = 1);
 
+  /// Its ports, from the suite's Params alone (the constructor declares the same).
+  static runtime::ComponentDecl declaration(const plant::SensorSuite::Params& params,
+                                            int rate_divider);
+
   void connect(runtime::Ports& ports) override;
   void step(std::int64_t k) override;
 

@@ -20,8 +20,6 @@
 #include "dds/control.h"
 #include "dds/dds_ports.h"
 #include "dds/wiring.h"
-#include "components/recorder_component.h"
-#include "app/run/run_files.h"
 #include "fdisim_run_controlPubSubTypes.h"
 
 namespace fdisim::dds {
@@ -82,19 +80,21 @@ class Member {
   ~Member() { delete_participant(participant_); }
 
   int run() {
-    trim_ = setup::trim_for(scenario_);
-    const Wiring wiring = wiring_of(scenario_, trim_);
+    // The dataflow from the declarations; of the members only this one is built.
+    const Wiring wiring = wiring_of(scenario_);
+    const runtime::ComponentDecl& own = wiring.declaration(name_);
     membership_ = config::membership_of(scenario_);
-    component_ = assembly::make_component(
-        scenario_,
-        assembly::BuildContext{trim_, name_ == "recorder" ? options_.record_dir : "", &membership_},
-        name_);
+    assembly::BuildContext context;
+    context.trim = setup::trim_for(scenario_);
+    context.record_dir = own.writes_files ? options_.record_dir : "";
+    context.membership = &membership_;
+    component_ = assembly::make_component(scenario_, context, name_);
     participant_ = make_participant(options_.run, name_);
     open_control();
     ports_ = std::make_unique<DdsPorts>(participant_, options_.run, wiring, name_, run_id_,
                                         &inbox_, options_.depth);
     ports_->set_membership(&membership_);
-    component_->connect(*ports_);
+    ports_->connect(*component_);
 
     if (!handshake()) return result_;
     return step_loop();
@@ -289,7 +289,6 @@ class Member {
       }
     }
     component_->finish();
-    write_recorder_summary();
     send(ctl::REPORT_FINISHED);
     ports_->wait_for_acknowledgments(5.0);
     report_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
@@ -304,26 +303,6 @@ class Member {
     while (live_applied_ < grant_.changes.size()) membership_.apply(grant_.changes[live_applied_++]);
   }
 
-  // The recorder's part of summary.json (trim, flight metrics, FDI scores), written before
-  // FINISHED is reported, so the coordinator finds it when every member has finished and
-  // merges it into the summary: a launched run's summary then equals the in-process one.
-  void write_recorder_summary() const {
-    if (name_ != "recorder" || options_.record_dir.empty()) return;
-    const auto* recorder = static_cast<const components::RecorderComponent*>(component_.get());
-    RunResult r;
-    r.steps = scenario_.steps();
-    r.dt_ns = scenario_.dt_ns;
-    r.run_id = run_id_;
-    r.trim = trim_;
-    r.has_metrics = true;
-    r.metrics = recorder->metrics();
-    for (std::size_t i = 0; i < scenario_.diagnosers.size(); ++i) {
-      r.diagnosers.push_back({scenario_.diagnosers[i].name, scenario_.diagnosers[i].kind,
-                              recorder->scores()[i], membership_.intervals(scenario_.diagnosers[i].name)});
-    }
-    run::write_recorder_part(options_.record_dir, scenario_, r);
-  }
-
   int leave(std::uint8_t state, const std::string& reason) {
     component_->finish();
     if (state == ctl::GRANT_END) return kComponentOk;
@@ -336,7 +315,6 @@ class Member {
   ComponentOptions options_;
   const config::Scenario& scenario_;
   std::uint64_t run_id_;
-  model::TrimPoint trim_;
   Inbox inbox_;
   GrantState grant_;
   runtime::Membership membership_;
@@ -392,7 +370,7 @@ int run_component_process(const std::string& name, int argc, char** argv) {
   app.add_option("--domain", o.run.domain, "DDS domain id of the run")->check(CLI::Range(0, kMaxDomain));
   app.add_option("--token", o.run.token, "Run token (partition); default: the domain id");
   app.add_option("--transport", transport, "localhost, shm, udp or profile");
-  app.add_option("--record-dir", o.record_dir, "Recorder output folder");
+  app.add_option("--record-dir", o.record_dir, "Run directory of a component that writes files");
   app.add_option("--join-timeout", o.join_timeout_s, "Seconds to wait for peers and the first grant");
   bool token_given = false;
   try {

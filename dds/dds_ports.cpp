@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "dds/dds_ports.h"
 
-#include <cxxabi.h>
 #include <stdexcept>
 
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
@@ -9,7 +8,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "dds/type_support.h"
-#include "runtime/in_process_runner.h"
+#include "runtime/dataflow.h"
 
 namespace fdisim::dds {
 
@@ -38,14 +37,6 @@ ChannelFactory factory_for(std::type_index type, TypeList<Ts...>) {
   return found;
 }
 
-std::string type_name(std::type_index type) {
-  int status = 0;
-  char* demangled = abi::__cxa_demangle(type.name(), nullptr, nullptr, &status);
-  std::string name = status == 0 && demangled ? demangled : type.name();
-  std::free(demangled);
-  return name;
-}
-
 }  // namespace
 
 DdsPorts::DdsPorts(fd::DomainParticipant* participant, const RunChannel& run, const Wiring& wiring,
@@ -68,68 +59,55 @@ DdsPorts::DdsPorts(fd::DomainParticipant* participant, const RunChannel& run, co
   }
 }
 
-runtime::TopicBinding& DdsPorts::bind(std::string_view topic, std::type_index type, ChannelMaker) {
+DdsPorts::TopicState& DdsPorts::topic_state(const std::string& topic, std::type_index type) {
   auto it = topics_.find(topic);
-  if (it != topics_.end()) {
-    if (it->second->binding.type != type) {
-      throw runtime::WiringError("topic '" + std::string(topic) + "' used with two types");
-    }
-    return it->second->binding;
-  }
+  if (it != topics_.end()) return *it->second;
   const ChannelFactory factory = factory_for(type, TopicTypes{});
   if (factory == nullptr) {
-    throw runtime::WiringError("topic '" + std::string(topic) + "': type " + type_name(type) +
+    throw runtime::WiringError("topic '" + topic + "': type " + runtime::type_name(type) +
                                " has no TopicTypeSupport (add it in dds/type_support.h)");
   }
   auto state = std::make_unique<TopicState>();
-  state->binding.name = std::string(topic);
+  state->binding.name = topic;
   state->binding.type = type;
   state->binding.channel = factory(inbox_, run_id_, &state->channel);
-  if (const auto* info = wiring_.topic(state->binding.name); info && !info->producer.empty()) {
+  if (const auto* info = wiring_.topic(topic); info && !info->producer.empty()) {
     state->binding.producer = 0;  // "connected": the producer runs somewhere in this run
     state->binding.producer_divider = info->producer_divider;
   }
   fd::TypeSupport support(state->channel->make_type());
   support.register_type(participant_);
-  state->topic = participant_->create_topic(state->binding.name, support.get_type_name(),
-                                            fd::TOPIC_QOS_DEFAULT);
-  if (state->topic == nullptr) {
-    throw std::runtime_error("cannot create DDS topic '" + state->binding.name + "'");
-  }
-  return topics_.emplace(state->binding.name, std::move(state)).first->second->binding;
+  state->topic = participant_->create_topic(topic, support.get_type_name(), fd::TOPIC_QOS_DEFAULT);
+  if (state->topic == nullptr) throw std::runtime_error("cannot create DDS topic '" + topic + "'");
+  return *topics_.emplace(topic, std::move(state)).first->second;
 }
 
-void DdsPorts::declare_output(runtime::TopicBinding& binding) {
-  TopicState& state = *topics_.find(binding.name)->second;
-  if (state.writer != nullptr) {
-    throw runtime::WiringError("component '" + self_ + "' declares output '" + binding.name +
-                               "' twice");
-  }
-  state.writer = publisher_->create_datawriter(state.topic, data_writer_qos(depth_));
-  if (state.writer == nullptr) throw std::runtime_error("cannot create writer " + binding.name);
-  state.channel->set_writer(state.writer);
-  if (const auto* info = wiring_.topic(binding.name)) {
-    for (const auto& consumer : info->consumers) {
-      if (consumer == self_) {
-        state.channel->keep_own_samples();
-      } else {
-        ++state.expected_readers;
+runtime::TopicBinding& DdsPorts::bind(const runtime::PortDecl& port) {
+  TopicState& state = topic_state(port.topic, port.type);
+  const auto* info = wiring_.topic(port.topic);
+  if (port.direction == runtime::Direction::output) {
+    state.writer = publisher_->create_datawriter(state.topic, data_writer_qos(depth_));
+    if (state.writer == nullptr) throw std::runtime_error("cannot create writer " + port.topic);
+    state.channel->set_writer(state.writer);
+    if (info) {
+      for (const auto& consumer : info->consumers) {
+        if (consumer == self_) {
+          state.channel->keep_own_samples();
+        } else {
+          ++state.expected_readers;
+        }
       }
     }
+    return state.binding;
   }
-}
-
-void DdsPorts::declare_input(runtime::TopicBinding& binding, runtime::Edge edge, runtime::Need,
-                             runtime::Use use) {
-  TopicState& state = *topics_.find(binding.name)->second;
-  const auto* info = wiring_.topic(binding.name);
   const bool remote = info && !info->producer.empty() && info->producer != self_;
   if (remote && state.reader == nullptr) {
     state.reader = subscriber_->create_datareader(state.topic, data_reader_qos(depth_),
                                                   state.channel->listener());
-    if (state.reader == nullptr) throw std::runtime_error("cannot create reader " + binding.name);
+    if (state.reader == nullptr) throw std::runtime_error("cannot create reader " + port.topic);
   }
-  inputs_.push_back(InputPort{&state, edge, info ? info->producer : std::string(), use});
+  inputs_.push_back(InputPort{&state, port.edge, info ? info->producer : std::string(), port.use});
+  return state.binding;
 }
 
 bool DdsPorts::all_matched(std::string* missing) const {

@@ -21,11 +21,14 @@ namespace fdisim::dds {
 
 /// Ports of one component in its own process: every output is a DDS writer, every input a
 /// DDS reader whose samples are gathered by step. The wiring says who produces what at which
-/// divider (the producers run in other processes).
+/// divider (the producers run in other processes). Connect the component with connect().
 class DdsPorts final : public runtime::Ports {
  public:
   DdsPorts(eprosima::fastdds::dds::DomainParticipant* participant, const RunChannel& run,
            const Wiring& wiring, std::string self, std::uint64_t run_id, Inbox* inbox, int depth);
+
+  /// Binds the component's declared ports and has it take them (runtime::Ports::connect).
+  void connect(runtime::Component& component) { runtime::Ports::connect(component); }
 
   /// Whether every writer and reader matched all its expected peers; else names one missing.
   bool all_matched(std::string* missing) const;
@@ -47,11 +50,8 @@ class DdsPorts final : public runtime::Ports {
   runtime::StepDigest& digest() { return digest_; }
 
  protected:
-  runtime::TopicBinding& bind(std::string_view topic, std::type_index type,
-                              ChannelMaker make) override;
-  void declare_output(runtime::TopicBinding& binding) override;
-  void declare_input(runtime::TopicBinding& binding, runtime::Edge edge, runtime::Need need,
-                     runtime::Use use) override;
+  /// A writer for an output, a reader for an input whose producer is another member.
+  runtime::TopicBinding& bind(const runtime::PortDecl& port) override;
   runtime::StepDigest& current_digest() override { return digest_; }
   std::uint64_t run_id() const override { return run_id_; }
 
@@ -64,6 +64,8 @@ class DdsPorts final : public runtime::Ports {
     eprosima::fastdds::dds::DataReader* reader = nullptr;
     int expected_readers = 0;
   };
+  TopicState& topic_state(const std::string& topic, std::type_index type);
+
   struct InputPort {
     TopicState* state;
     runtime::Edge edge;

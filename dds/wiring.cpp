@@ -1,29 +1,35 @@
 // SPDX-License-Identifier: MIT
 #include "dds/wiring.h"
 
+#include <stdexcept>
+
 #include "components/assembly.h"
 
 namespace fdisim::dds {
 
-const runtime::InProcessRunner::TopicInfo* Wiring::topic(const std::string& name) const {
+const runtime::TopicInfo* Wiring::topic(const std::string& name) const {
   for (const auto& t : topics) {
     if (t.name == name) return &t;
   }
   return nullptr;
 }
 
-Wiring wiring_of(const config::Scenario& s, const model::TrimPoint& trim) {
-  Wiring w;
-  runtime::InProcessRunner runner(0);
-  const assembly::BuildContext context{trim, ""};  // no record dir: the probe writes no files
-  w.members = assembly::component_names(s, true);
-  for (const std::string& name : w.members) {
-    auto component = assembly::make_component(s, context, name);
-    w.dividers[name] = component->rate_divider();
-    runner.add(std::move(component));
+const runtime::ComponentDecl& Wiring::declaration(const std::string& member) const {
+  for (const auto& d : declarations) {
+    if (d.name == member) return d;
   }
-  runner.prepare();
-  w.topics = runner.topic_infos();
+  throw std::invalid_argument("the run has no member '" + member + "'");
+}
+
+Wiring wiring_of(const config::Scenario& s) {
+  const runtime::Dataflow flow = runtime::check_dataflow(assembly::declarations(s));
+  Wiring w;
+  w.declarations = flow.members;
+  for (const runtime::ComponentDecl& d : w.declarations) {
+    w.members.push_back(d.name);
+    w.dividers[d.name] = d.rate_divider;
+  }
+  w.topics = flow.topics;
   return w;
 }
 

@@ -4,9 +4,12 @@
 # (Fast CDR for their digests); no Fast DDS here.
 add_library(fdisim_runtime STATIC
   component.cpp
+  component_decl.cpp
+  dataflow.cpp
   digest.cpp
   in_process_runner.cpp
   membership.cpp
+  ports.cpp
   run_fingerprint.cpp)
 target_link_libraries(fdisim_runtime PUBLIC fdisim_msgs fastcdr PRIVATE fdisim_options)
 target_include_directories(fdisim_runtime PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,25 +4,30 @@
 #include <cstdint>
 #include <string>
 
+#include "runtime/component_decl.h"
 #include "runtime/ports.h"
 
 namespace fdisim::runtime {
 
 /// A deployable component: a thin adapter that binds an algorithm block to topics.
-/// The runtime calls connect() once, then step(k) at every base step k with
-/// k % rate_divider() == 0, in an order where every same-step producer runs first.
-/// Components never look at clocks: k is the only time they know.
+/// Its ports are data (ComponentDecl), fixed at construction by the same function its kind
+/// uses to declare it without being built. The runtime calls connect() once, then step(k) at
+/// every base step k with k % rate_divider() == 0, in an order where every same-step producer
+/// runs first. Components never look at clocks: k is the only time they know.
 class Component {
  public:
-  Component(std::string name, int rate_divider);
+  /// Throws std::invalid_argument for an empty name or a rate divider below 1.
+  explicit Component(ComponentDecl declaration);
   virtual ~Component() = default;
   Component(const Component&) = delete;
   Component& operator=(const Component&) = delete;
 
-  const std::string& name() const { return name_; }
-  int rate_divider() const { return rate_divider_; }
+  const std::string& name() const { return declaration_.name; }
+  int rate_divider() const { return declaration_.rate_divider; }
+  const ComponentDecl& declaration() const { return declaration_; }
 
-  /// Declares every input and output (one member per topic in the subclass).
+  /// Takes the handle of every declared port (one member per topic in the subclass); the
+  /// runtime has bound them all before (Ports::input, Ports::output).
   virtual void connect(Ports& ports) = 0;
   /// Computes step k from the inputs of the steps its edges declare, and publishes.
   virtual void step(std::int64_t k) = 0;
@@ -33,8 +38,7 @@ class Component {
   virtual void finish() {}
 
  private:
-  std::string name_;
-  int rate_divider_;
+  ComponentDecl declaration_;
 };
 
 }  // namespace fdisim::runtime

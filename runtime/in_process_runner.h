@@ -4,23 +4,16 @@
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "runtime/component.h"
+#include "runtime/dataflow.h"
 #include "runtime/membership.h"
 #include "runtime/ports.h"
 #include "runtime/run_fingerprint.h"
 
 namespace fdisim::runtime {
-
-/// A dataflow that cannot run: a topic without producer, two producers, a type clash, or a
-/// loop of same-step edges (an algebraic loop).
-class WiringError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Runs all components in one process over the in-process bus (`fdisim run`).
 /// Per step: every due component in dependency order (producers of same-step edges first,
@@ -35,7 +28,8 @@ class InProcessRunner final : public Ports {
   /// fingerprint only for those. nullptr (default): everyone always.
   void set_membership(const Membership* membership) { membership_ = membership; }
 
-  /// Connects every component, checks the wiring and fixes the schedule. Throws WiringError.
+  /// Checks the wiring of the components' declarations (check_dataflow), fixes the schedule
+  /// and connects every component. Throws WiringError.
   void prepare();
   /// Runs base step k (call with k = 0, 1, 2, ... in order).
   void step(std::int64_t k);
@@ -46,39 +40,16 @@ class InProcessRunner final : public Ports {
   /// Component names in schedule order.
   std::vector<std::string> schedule() const;
 
-  /// One topic of the prepared dataflow (what a multi-process runtime needs to know of the
-  /// components it does not run itself).
-  struct TopicInfo {
-    std::string name;
-    std::string producer;        ///< empty: no component publishes it
-    int producer_divider = 1;
-    std::vector<std::string> consumers;  ///< component names, ascending, no duplicates
-  };
-  /// Every topic, in ascending name order (after prepare()).
-  std::vector<TopicInfo> topic_infos() const;
-
  protected:
-  TopicBinding& bind(std::string_view topic, std::type_index type, ChannelMaker make) override;
-  void declare_output(TopicBinding& binding) override;
-  void declare_input(TopicBinding& binding, Edge edge, Need need, Use use) override;
+  TopicBinding& bind(const PortDecl& port) override;
   StepDigest& current_digest() override { return digests_[static_cast<std::size_t>(current_)]; }
   std::uint64_t run_id() const override { return run_id_; }
 
  private:
-  struct Consumer {
-    TopicBinding* binding;
-    int component;
-    Edge edge;
-    Need need;
-  };
-
-  void order_schedule();
-
   std::uint64_t run_id_;
   std::vector<std::unique_ptr<Component>> components_;
   std::vector<StepDigest> digests_;
   std::map<std::string, std::unique_ptr<TopicBinding>, std::less<>> topics_;
-  std::vector<Consumer> consumers_;
   std::vector<int> schedule_;     ///< component indices in run order
   std::vector<int> by_name_;      ///< component indices in name order (fingerprint order)
   std::vector<std::uint64_t> name_hashes_;

@@ -10,27 +10,10 @@
 #include <vector>
 
 #include "runtime/channel.h"
+#include "runtime/component_decl.h"
 #include "runtime/digest.h"
 
 namespace fdisim::runtime {
-
-/// How an input relates to its producer's step (ARCHITECTURE.md, "Time and determinism").
-enum class Edge {
-  same_step,      ///< input of step k is the producer's output of step k (or its latest before)
-  previous_step,  ///< the producer's latest output strictly before step k: cuts a feedback loop
-};
-
-/// Whether a missing producer is an error.
-enum class Need { required, optional };
-
-/// When a component reads an input. `while_active`: the producer is a diagnoser and the
-/// component uses its sample only when that diagnoser is the active one at the sample's step
-/// (runtime::Membership::active_at); a multi-process runtime then never waits for a shadow's
-/// sample, so a shadow is not on the consumer's critical path. Such an input may be absent at
-/// a step where its producer was a shadow even though the producer computed it: the component
-/// must ignore a sample whose producer was not active at the sample's step (it would see it
-/// in one process and maybe not in another).
-enum class Use { always, while_active };
 
 /// What the runtime knows of a topic once every component has declared its ports.
 struct TopicBinding {
@@ -77,6 +60,9 @@ class Output {
   Output(Channel<T>* channel, StepDigest* digest, std::uint64_t run_id)
       : channel_(channel), digest_(digest), run_id_(run_id) {}
 
+  /// False for the handle of a port the component does not declare (Ports::output_if_declared).
+  bool connected() const { return channel_ != nullptr; }
+
   /// Stamps the header (run id, step), publishes, and folds the sample into the step digest.
   void publish(std::int64_t k, T& sample) {
     sample.header().run_id(run_id_);
@@ -114,37 +100,70 @@ class Input {
   Edge edge_ = Edge::same_step;
 };
 
-/// Where components declare what they consume and produce; implemented by a runtime.
+class Component;
+
+/// Where a component takes the handles of the ports its declaration names (ComponentDecl):
+/// a runtime binds every declared port before it calls Component::connect(), and connect()
+/// can take only those, each once, with the declared type; the edge, need and use of an input
+/// come from the declaration. Implemented by a runtime.
 class Ports {
  public:
   virtual ~Ports() = default;
 
+  /// The declared output of that topic. Throws std::logic_error when the declaration has none
+  /// or declares another type.
   template <class T>
   Output<T> output(std::string_view topic) {
-    TopicBinding& b = bind(topic, typeid(T), &make_ring<T>);
-    declare_output(b);
-    return Output<T>(static_cast<Channel<T>*>(b.channel.get()), &current_digest(), run_id());
+    return make_output<T>(take(Direction::output, topic, typeid(T), true));
   }
-
+  /// The same, or an unconnected handle when the declaration has no such output (a port
+  /// declared only when the scenario has what it carries).
   template <class T>
-  Input<T> input(std::string_view topic, Edge edge, Need need = Need::required,
-                 Use use = Use::always) {
-    TopicBinding& b = bind(topic, typeid(T), &make_ring<T>);
-    declare_input(b, edge, need, use);
-    return Input<T>(&b, edge);
+  Output<T> output_if_declared(std::string_view topic) {
+    return make_output<T>(take(Direction::output, topic, typeid(T), false));
+  }
+  /// The declared input of that topic (throws as output()).
+  template <class T>
+  Input<T> input(std::string_view topic) {
+    return make_input<T>(take(Direction::input, topic, typeid(T), true));
+  }
+  template <class T>
+  Input<T> input_if_declared(std::string_view topic) {
+    return make_input<T>(take(Direction::input, topic, typeid(T), false));
   }
 
  protected:
-  template <class T>
-  static std::unique_ptr<ChannelBase> make_ring() {
-    return std::make_unique<RingChannel<T>>();
-  }
-  using ChannelMaker = std::unique_ptr<ChannelBase> (*)();
-  virtual TopicBinding& bind(std::string_view topic, std::type_index type, ChannelMaker make) = 0;
-  virtual void declare_output(TopicBinding& binding) = 0;
-  virtual void declare_input(TopicBinding& binding, Edge edge, Need need, Use use) = 0;
+  /// Binds every port `component` declares (bind()), has it take their handles
+  /// (Component::connect) and checks that it took every one. Throws std::logic_error naming a
+  /// port it did not take.
+  void connect(Component& component);
+
+  /// The runtime's binding of one declared port of the component being connected.
+  virtual TopicBinding& bind(const PortDecl& port) = 0;
   virtual StepDigest& current_digest() = 0;
   virtual std::uint64_t run_id() const = 0;
+
+ private:
+  struct Taken {
+    TopicBinding* binding = nullptr;
+    const PortDecl* port = nullptr;
+  };
+  Taken take(Direction direction, std::string_view topic, std::type_index type, bool required);
+
+  template <class T>
+  Output<T> make_output(const Taken& t) {
+    if (t.binding == nullptr) return Output<T>();
+    return Output<T>(static_cast<Channel<T>*>(t.binding->channel.get()), &current_digest(), run_id());
+  }
+  template <class T>
+  Input<T> make_input(const Taken& t) {
+    if (t.binding == nullptr) return Input<T>();
+    return Input<T>(t.binding, t.port->edge);
+  }
+
+  const ComponentDecl* connecting_ = nullptr;
+  std::vector<TopicBinding*> bindings_;  // per declared port of the component being connected
+  std::vector<bool> taken_;
 };
 
 }  // namespace fdisim::runtime

@@ -112,7 +112,7 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
   const config::Scenario s = config::load_scenario(scenario_path);
   const double steps = static_cast<double>(s.steps());
   const double sim_s = steps * static_cast<double>(s.dt_ns) * 1e-9;
-  const dds::Wiring w = dds::wiring_of(s, setup::trim_for(s));
+  const dds::Wiring w = dds::wiring_of(s);
   const std::string tmp = (std::filesystem::temp_directory_path() /
                            ("fdisim-bench-modes-" + std::to_string(::getpid()))).string();
   std::filesystem::create_directories(tmp);

@@ -140,7 +140,7 @@ int bench_command(const std::string& scenario_path, int repeat) {
     std::vector<double> walls;
     for (int i = 0; i < repeat; ++i) {
       RunOptions options;
-      options.with_recorder = mode.recorder;
+      options.with_sinks = mode.recorder;
       if (mode.files) {
         std::filesystem::remove_all(tmp);
         std::filesystem::create_directories(tmp);

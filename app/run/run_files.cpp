@@ -3,7 +3,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
@@ -178,14 +177,6 @@ void write_diagnoser_changes(const std::string& dir, const config::Scenario& s,
             runtime::action_name(c.action) + "," + c.name + "\n";
   }
   write_text(dir + "/diagnoser_changes.csv", text);
-}
-
-void write_recorder_part(const std::string& dir, const config::Scenario& s, const RunResult& r) {
-  const std::string path = dir + "/" + kRecorderPartFile;
-  write_text(path + ".tmp", summary_json(s, r));
-  if (std::rename((path + ".tmp").c_str(), path.c_str()) != 0) {
-    throw std::runtime_error(path + ": rename failed");
-  }
 }
 
 }  // namespace fdisim::run

@@ -28,12 +28,4 @@ void write_diagnoser_changes(const std::string& dir, const config::Scenario& sce
 std::string membership_changes_json(const config::Scenario& scenario,
                                     const std::vector<runtime::MembershipChange>& changes);
 
-/// The file in which the recorder process of a launched run leaves its part of the summary
-/// (summary_json() of what it knows: trim, flight metrics, FDI scores) for the coordinator.
-constexpr const char* kRecorderPartFile = "recorder-summary.json";
-/// Writes summary_json(scenario, result) as dir/kRecorderPartFile (atomically: a temporary
-/// file renamed, so a reader never sees half of it).
-void write_recorder_part(const std::string& dir, const config::Scenario& scenario,
-                         const RunResult& result);
-
 }  // namespace fdisim::run

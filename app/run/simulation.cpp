@@ -3,12 +3,12 @@
 
 #include <chrono>
 
+#include "app/run/scores.h"
 #include "components/assembly.h"
 #include "components/block_params.h"
-#include "config/diagnosers/external_kind.h"
 #include "components/diagnoser_component.h"
 #include "config/diagnoser_changes.h"
-#include "components/recorder_component.h"
+#include "config/diagnosers/external_kind.h"
 #include "runtime/in_process_runner.h"
 
 namespace fdisim {
@@ -23,12 +23,16 @@ RunResult run_in_process(const config::Scenario& s, const RunOptions& options) {
   runtime::InProcessRunner runner(result.run_id);
   const runtime::Membership membership = config::membership_of(s);
   runner.set_membership(&membership);
-  const assembly::BuildContext context{result.trim, options.record_dir, &membership};
-  components::RecorderComponent* recorder = nullptr;
+  // Built once here for the scoring, the recorder and a reconfiguring autopilot.
+  const std::vector<assembly::DiagnoserNames> names =
+      s.diagnosers.empty() ? std::vector<assembly::DiagnoserNames>{}
+                           : assembly::diagnoser_names(s, result.trim);
+  record::RunScoring scoring = run::make_scoring(s, names, membership);
+  assembly::BuildContext context{result.trim, options.record_dir, &membership, &scoring, &names};
   std::vector<const components::DiagnoserComponent*> diagnosers;
-  for (const std::string& name : assembly::component_names(s, options.with_recorder)) {
+  for (const std::string& name : assembly::component_names(s)) {
+    if (!options.with_sinks && !assembly::declaration(s, name).publishes()) continue;
     auto component = assembly::make_component(s, context, name);
-    if (name == "recorder") recorder = static_cast<components::RecorderComponent*>(component.get());
     if (auto* d = dynamic_cast<components::DiagnoserComponent*>(component.get())) {
       diagnosers.push_back(d);
     }
@@ -54,14 +58,7 @@ RunResult run_in_process(const config::Scenario& s, const RunOptions& options) {
   for (const components::DiagnoserComponent* d : diagnosers) {
     result.diagnoser_costs.push_back({d->name(), d->step_wall_ns(), d->steps_run()});
   }
-  if (recorder) {
-    result.has_metrics = true;
-    result.metrics = recorder->metrics();
-    for (std::size_t i = 0; i < s.diagnosers.size(); ++i) {
-      result.diagnosers.push_back({s.diagnosers[i].name, s.diagnosers[i].kind, recorder->scores()[i],
-                                   membership.intervals(s.diagnosers[i].name)});
-    }
-  }
+  run::add_scores(s, scoring, membership, result);
   result.diagnoser_changes = membership.changes();
   return result;
 }

@@ -16,8 +16,10 @@ namespace fdisim {
 
 /// How to run a scenario in one process.
 struct RunOptions {
-  std::string record_dir;   ///< where the recorder writes its CSVs; empty: no files
-  bool with_recorder = true; ///< false: no recorder at all (benchmarks of the flight itself)
+  std::string record_dir;   ///< the run directory for the components that write files; empty: no files
+  /// false: leave out the components that publish nothing (the recorder), and so the scores
+  /// (benchmarks of the flight itself).
+  bool with_sinks = true;
   /// Called now and then with (steps done, steps in all), from the stepping thread.
   std::function<void(std::int64_t, std::int64_t)> progress;
 };
@@ -33,7 +35,7 @@ struct RunResult {
   model::TrimPoint trim;
   bool has_metrics = false;
   record::FlightMetrics metrics;
-  /// FDI scores per diagnoser (scenario order), when the recorder ran.
+  /// FDI scores per diagnoser (scenario order), when anything was recorded.
   struct DiagnoserScores {
     std::string name;
     std::string kind;

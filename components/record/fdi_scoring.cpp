@@ -5,11 +5,30 @@
 #include <limits>
 
 namespace fdisim::record {
+namespace {
+
+std::vector<ScoredFault> by_start(std::vector<ScoredFault> faults) {
+  std::stable_sort(faults.begin(), faults.end(),
+                   [](const ScoredFault& a, const ScoredFault& b) { return a.start_ns < b.start_ns; });
+  return faults;
+}
+
+}  // namespace
+
+FaultTruth::FaultTruth(std::vector<ScoredFault> faults, std::vector<std::string> targets)
+    : faults_(by_start(std::move(faults))), targets_(std::move(targets)) {}
+
+int FaultTruth::target_at(std::int64_t t_ns) const {
+  for (const ScoredFault& f : faults_) {
+    if (t_ns < f.start_ns || t_ns >= f.end_ns) continue;
+    const auto it = std::find(targets_.begin(), targets_.end(), f.target);
+    return it == targets_.end() ? -2 : static_cast<int>(it - targets_.begin());
+  }
+  return -1;
+}
 
 FdiScorer::FdiScorer(std::vector<ScoredFault> faults, std::vector<std::string> targets)
-    : faults_(std::move(faults)), targets_(std::move(targets)) {
-  std::stable_sort(faults_.begin(), faults_.end(),
-                   [](const ScoredFault& a, const ScoredFault& b) { return a.start_ns < b.start_ns; });
+    : faults_(by_start(std::move(faults))), targets_(std::move(targets)) {
   for (std::size_t f = 0; f < faults_.size(); ++f) {
     std::int64_t end = std::numeric_limits<std::int64_t>::max();
     for (std::size_t g = f + 1; g < faults_.size(); ++g) {
@@ -26,15 +45,6 @@ FdiScorer::FdiScorer(std::vector<ScoredFault> faults, std::vector<std::string> t
 
 bool FdiScorer::in_window(std::size_t f, std::int64_t t_ns) const {
   return t_ns >= faults_[f].start_ns && t_ns < window_end_ns_[f];
-}
-
-int FdiScorer::truth_target(std::int64_t t_ns) const {
-  for (const ScoredFault& f : faults_) {
-    if (t_ns < f.start_ns || t_ns >= f.end_ns) continue;
-    const auto it = std::find(targets_.begin(), targets_.end(), f.target);
-    return it == targets_.end() ? -2 : static_cast<int>(it - targets_.begin());
-  }
-  return -1;
 }
 
 void FdiScorer::rejoin() {

@@ -49,6 +49,20 @@ struct FaultScore {
   }
 };
 
+/// Which of a diagnoser's targets the scenario's faults concern at a time (the recorder's
+/// truth_target column).
+class FaultTruth {
+ public:
+  FaultTruth(std::vector<ScoredFault> faults, std::vector<std::string> targets);
+  /// The index in the target list of the fault active at t_ns (the earliest-started one),
+  /// -1 when no fault is active, -2 when its target is not one this diagnoser can isolate.
+  int target_at(std::int64_t t_ns) const;
+
+ private:
+  std::vector<ScoredFault> faults_;  // sorted by start
+  std::vector<std::string> targets_;
+};
+
 class FdiScorer {
  public:
   FdiScorer(std::vector<ScoredFault> faults, std::vector<std::string> targets);
@@ -60,10 +74,6 @@ class FdiScorer {
   /// its first alarm then counts as a new one. Its absence is not scored: only add() is.
   /// An open stretch of ambiguity ends at the absence.
   void rejoin();
-
-  /// The index in the target list of the fault active at t_ns (the earliest-started one),
-  /// -1 when no fault is active, -2 when its target is not one this diagnoser can isolate.
-  int truth_target(std::int64_t t_ns) const;
 
   const std::vector<ScoredFault>& faults() const { return faults_; }
   const std::vector<FaultScore>& scores() const { return scores_; }

@@ -99,6 +99,15 @@ DiagnoserKind external_kind() {
   return kind;
 }
 
+ExternalDiagnoser external_diagnoser(const Scenario& s, const DiagnoserSpec& spec) {
+  if (spec.kind != kExternalKind) {
+    throw std::invalid_argument("diagnoser '" + spec.name + "' is of kind " + spec.kind + ", not external");
+  }
+  const model::TrimPoint unused;  // the kind reads its params only; a trim asks it to build
+  const auto built = make_diagnoser(s, spec, unused);
+  return static_cast<const ExternalDiagnoser&>(*built);
+}
+
 std::vector<const DiagnoserSpec*> external_diagnosers(const Scenario& s) {
   std::vector<const DiagnoserSpec*> found;
   for (const DiagnoserSpec& d : s.diagnosers) {

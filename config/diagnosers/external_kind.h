@@ -45,6 +45,10 @@ DiagnoserKind external_kind();
 
 inline constexpr const char* kExternalKind = "external";
 
+/// The stand-in of the external diagnoser `spec` (its targets, signals and inputs, read from
+/// its params; there is no scheme to build). Throws std::invalid_argument for another kind.
+ExternalDiagnoser external_diagnoser(const Scenario& scenario, const DiagnoserSpec& spec);
+
 /// The scenario's diagnosers of kind `external`, in scenario order.
 std::vector<const DiagnoserSpec*> external_diagnosers(const Scenario& scenario);
 

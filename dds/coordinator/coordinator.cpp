@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "dds/coordinator/coordinator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -31,6 +32,7 @@
 #include "dds/control.h"
 #include "dds/wiring.h"
 #include "app/run/run_files.h"
+#include "app/run/scores.h"
 #include "runtime/run_fingerprint.h"
 #include "app/version.h"
 #include "fdisim_ctlPubSubTypes.h"
@@ -605,29 +607,35 @@ class Coordinator {
     ordered_json done = ordered_json::object();
     for (const auto& name : w_.members) done[name] = ledger_.completed(name);
     j["completed_step"] = done;
-    merge_recorder_part(j);
+    add_scores(j);
     std::ofstream(o_.run_dir + "/summary.json") << j.dump(2) << "\n";
   }
 
-  // The recorder process left trim, flight metrics and FDI scores (run::write_recorder_part)
-  // before it reported FINISHED; after a failure it may not have (it was aborted or crashed,
-  // and its metrics would not cover the complete steps only), so they are merged after a
-  // complete run only. The part file is removed: the run directory looks as in-process.
-  void merge_recorder_part(nlohmann::ordered_json& j) const {
-    const std::string path = o_.run_dir + "/" + run::kRecorderPartFile;
-    if (verdict_.code == kOk && members_.count("recorder")) {
-      std::ifstream in(path);
-      const auto part = nlohmann::ordered_json::parse(in, nullptr, false);
-      if (part.is_discarded() || !part.is_object()) {
-        std::fprintf(stderr, "coordinator: %s missing or unreadable: no flight metrics in the "
-                             "summary\n", path.c_str());
-      } else {
-        for (const char* key : {"trim", "flight", "diagnosis"}) {
-          if (part.contains(key)) j[key] = part[key];
-        }
+  // The trim and the scoring step over what the recorder wrote into the run directory
+  // (run::score_run_directory), as summary_json() writes them in one process. After a complete
+  // run only: after a failure the files may hold steps beyond the last complete one, so a
+  // failed or interrupted run's summary has neither.
+  void add_scores(nlohmann::ordered_json& j) const {
+    if (verdict_.code != kOk) return;
+    RunResult r;
+    r.steps = s_.steps();
+    r.dt_ns = s_.dt_ns;
+    r.run_id = run_id_;
+    r.trim = setup::trim_for(s_);
+    try {
+      const bool records = std::any_of(w_.declarations.begin(), w_.declarations.end(),
+                                       [](const runtime::ComponentDecl& d) { return d.writes_files; });
+      if (!run::score_run_directory(o_.run_dir, s_, membership_, r.trim, r) && records) {
+        std::fprintf(stderr, "coordinator: nothing recorded in %s: no flight metrics in the "
+                             "summary\n", o_.run_dir.c_str());
       }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "coordinator: no scores in the summary: %s\n", e.what());
     }
-    std::remove(path.c_str());
+    const auto part = nlohmann::ordered_json::parse(run::summary_json(s_, r));
+    for (const char* key : {"trim", "flight", "diagnosis"}) {
+      if (part.contains(key)) j[key] = part[key];
+    }
   }
 
   Options o_;
@@ -669,7 +677,7 @@ int run(const Options& o) {
   }
   dds::Wiring wiring;
   try {
-    wiring = dds::wiring_of(scenario, setup::trim_for(scenario));
+    wiring = dds::wiring_of(scenario);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "coordinator: %s: %s\n", o.scenario_path.c_str(), e.what());
     return kBadInput;

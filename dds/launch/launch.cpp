@@ -133,7 +133,7 @@ std::string describe(int status) {
 Result run(const Options& o) {
   Result result;
   const config::Scenario scenario = config::load_scenario(o.scenario_path);  // throws ConfigError
-  const std::vector<std::string> members = assembly::component_names(scenario, true);
+  const std::vector<std::string> members = assembly::component_names(scenario);
   for (const auto& e : o.external) {
     if (std::find(members.begin(), members.end(), e) == members.end()) {
       throw std::invalid_argument("--external " + e + ": the scenario runs no such component");
@@ -208,7 +208,9 @@ Result run(const Options& o) {
       continue;
     }
     std::vector<std::string> args = common({exe, "component", name});
-    if (name == "recorder") args.insert(args.end(), {"--record-dir", dir.staging()});
+    if (assembly::declaration(scenario, name).writes_files) {
+      args.insert(args.end(), {"--record-dir", dir.staging()});
+    }
     args.insert(args.end(), {"--join-timeout", std::to_string(o.join_timeout_s + 5)});
     children.push_back(spawn(name, args, pgid));
   }

@@ -6,6 +6,7 @@ fdisim_add_test(test_runtime
 # End to end: whole scenarios in one process, and the `fdisim` command line.
 fdisim_add_test(test_run
   SOURCES test_run_scenario.cpp test_cli.cpp test_diagnosers.cpp test_run_plant_fidelity.cpp
+    test_wiring_as_data.cpp
   LIBS fdisim_run
   LABELS e2e)
 add_dependencies(test_run fdisim)

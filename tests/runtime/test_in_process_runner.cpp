@@ -23,11 +23,19 @@ class Toy final : public runtime::Component {
   };
   Toy(std::string name, int divider, std::vector<In> inputs, std::string output,
       std::vector<std::string>* log)
-      : Component(std::move(name), divider), specs_(std::move(inputs)), out_topic_(std::move(output)),
-        log_(log) {}
+      : Component(declaration(std::move(name), divider, inputs, output)), specs_(std::move(inputs)),
+        out_topic_(std::move(output)), log_(log) {}
+
+  static runtime::ComponentDecl declaration(std::string name, int divider,
+                                            const std::vector<In>& inputs, const std::string& output) {
+    runtime::ComponentDecl d{std::move(name), divider};
+    for (const In& in : inputs) d.input<msg::SensorReadings>(in.topic, in.edge);
+    if (!output.empty()) d.output<msg::SensorReadings>(output);
+    return d;
+  }
 
   void connect(runtime::Ports& ports) override {
-    for (const In& in : specs_) inputs_.push_back(ports.input<msg::SensorReadings>(in.topic, in.edge));
+    for (const In& in : specs_) inputs_.push_back(ports.input<msg::SensorReadings>(in.topic));
     if (!out_topic_.empty()) out_ = ports.output<msg::SensorReadings>(out_topic_);
   }
   void step(std::int64_t k) override {
@@ -128,7 +136,8 @@ SCENARIO("the fingerprint sees any change of any published value") {
   auto run = [](double offset) {
     runtime::InProcessRunner runner(1);
     struct Source final : runtime::Component {
-      explicit Source(double o) : Component("source", 1), offset(o) {}
+      explicit Source(double o)
+          : Component(runtime::ComponentDecl{"source", 1}.output<msg::SensorReadings>("s")), offset(o) {}
       void connect(runtime::Ports& p) override { out = p.output<msg::SensorReadings>("s"); }
       void step(std::int64_t k) override {
         s.altitude_m(static_cast<double>(k) + (k == 3 ? offset : 0.0));
@@ -145,4 +154,91 @@ SCENARIO("the fingerprint sees any change of any published value") {
   };
   CHECK(run(0.0) == run(0.0));
   CHECK(run(0.0) != run(1e-12));
+}
+
+SCENARIO("the wiring check needs the declarations only, no component") {
+  using runtime::ComponentDecl;
+  auto decl = [](std::string name, const char* in, Edge edge, const char* out) {
+    ComponentDecl d(std::move(name));
+    if (in) d.input<msg::SensorReadings>(in, edge);
+    if (out) d.output<msg::SensorReadings>(out);
+    return d;
+  };
+  WHEN("a loop is made of same-step edges only") {
+    THEN("it names the loop") {
+      CHECK_THROWS_WITH(runtime::check_dataflow({decl("a", "c_out", Edge::same_step, "a_out"),
+                                                 decl("b", "a_out", Edge::same_step, "b_out"),
+                                                 decl("c", "b_out", Edge::same_step, "c_out")}),
+                        Catch::Contains("a -> b -> c -> a"));
+    }
+  }
+  WHEN("one edge of the loop is previous_step") {
+    const runtime::Dataflow flow =
+        runtime::check_dataflow({decl("plant", "cmd", Edge::previous_step, "state"),
+                                 decl("sensors", "state", Edge::same_step, "meas"),
+                                 decl("controller", "meas", Edge::same_step, "cmd")});
+    THEN("producers run first and every topic knows its producer and consumers") {
+      CHECK(flow.schedule == std::vector<std::string>{"plant", "sensors", "controller"});
+      REQUIRE(flow.topic("cmd") != nullptr);
+      CHECK(flow.topic("cmd")->producer == "controller");
+      CHECK(flow.topic("cmd")->consumers == std::vector<std::string>{"plant"});
+    }
+  }
+  WHEN("two declarations use one topic with two types") {
+    ComponentDecl a("a");
+    a.output<msg::SensorReadings>("x");
+    ComponentDecl b("b");
+    b.input<msg::AircraftState>("x", Edge::same_step);
+    THEN("both types are named") {
+      CHECK_THROWS_WITH(runtime::check_dataflow({a, b}),
+                        Catch::Contains("topic 'x' is used as") && Catch::Contains("AircraftState"));
+    }
+  }
+  WHEN("a declaration names a port twice") {
+    ComponentDecl a("a");
+    a.output<msg::SensorReadings>("x");
+    THEN("it is refused at once") {
+      CHECK_THROWS_WITH(a.output<msg::SensorReadings>("x"), Catch::Contains("declares output 'x' twice"));
+    }
+  }
+}
+
+namespace {
+
+/// Declares an output "x"; its connect() takes what `take` says.
+class Taker final : public runtime::Component {
+ public:
+  enum class Take { declared, undeclared, nothing, wrong_type };
+  explicit Taker(Take take)
+      : Component(runtime::ComponentDecl("taker").output<msg::SensorReadings>("x")), take_(take) {}
+  void connect(runtime::Ports& ports) override {
+    if (take_ == Take::declared || take_ == Take::undeclared) out_ = ports.output<msg::SensorReadings>("x");
+    if (take_ == Take::undeclared) ports.output<msg::SensorReadings>("y");
+    if (take_ == Take::wrong_type) ports.output<msg::AircraftState>("x");
+    optional_ = ports.output_if_declared<msg::SensorReadings>("z");
+  }
+  void step(std::int64_t k) override { out_.publish(k, sample_); }
+
+ private:
+  Take take_;
+  runtime::Output<msg::SensorReadings> out_;
+  runtime::Output<msg::SensorReadings> optional_;
+  msg::SensorReadings sample_;
+};
+
+void prepare_with(Taker::Take take) {
+  runtime::InProcessRunner runner(1);
+  runner.add(std::make_unique<Taker>(take));
+  runner.prepare();
+}
+
+}  // namespace
+
+SCENARIO("a component's connect() can take only the ports it declares") {
+  CHECK_NOTHROW(prepare_with(Taker::Take::declared));
+  CHECK_THROWS_WITH(prepare_with(Taker::Take::undeclared),
+                    Catch::Contains("'taker' takes output 'y' that its declaration does not have"));
+  CHECK_THROWS_WITH(prepare_with(Taker::Take::nothing),
+                    Catch::Contains("'taker' declares output 'x' but its connect() does not take it"));
+  CHECK_THROWS_WITH(prepare_with(Taker::Take::wrong_type), Catch::Contains("but declares"));
 }
