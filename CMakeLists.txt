@@ -22,6 +22,7 @@ include(cmake/fdisim_options.cmake)
 include(cmake/fastddsgen.cmake)
 
 add_subdirectory(idl)
+add_subdirectory(fields)
 add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(diagnosis)

@@ -14,6 +14,7 @@ set(FDISIM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/fdisim)
 # PRIVATE dependencies ($<LINK_ONLY:...>); it carries no usage requirement a consumer sees.
 set(fdisim_exported
   options=fdisim_options
+  fields=fdisim_fields
   plant=fdisim_plant
   control=fdisim_control
   mrac=fdisim_mrac
@@ -61,7 +62,7 @@ install(TARGETS ${fdisim_install_targets} EXPORT fdisimTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${FDISIM_INSTALL_INCLUDEDIR})
 
-foreach(dir plant control diagnosis components)
+foreach(dir fields plant control diagnosis components)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${FDISIM_INSTALL_INCLUDEDIR}/${dir}
     FILES_MATCHING PATTERN "*.h" PATTERN "*.inl")
 endforeach()

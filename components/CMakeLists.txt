@@ -3,6 +3,7 @@
 add_library(fdisim_config STATIC
   config/config_error.cpp
   config/yaml_reader.cpp
+  config/field_visitors.cpp
   config/aircraft_file.cpp
   config/scenario_file.cpp
   config/autopilot_gains_file.cpp
@@ -20,7 +21,7 @@ add_library(fdisim_config STATIC
   config/diagnosers/emmae_kind.cpp
   config/diagnosers/external_kind.cpp)
 target_link_libraries(fdisim_config
-  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api fdisim_sfdi fdisim_smac_fdi fdisim_mmae
+  PUBLIC fdisim_fields fdisim_plant fdisim_control fdisim_diagnosis_api fdisim_sfdi fdisim_smac_fdi fdisim_mmae
          yaml-cpp ${CMAKE_DL_LIBS}
   PRIVATE fdisim_options)
 

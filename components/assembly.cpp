@@ -192,7 +192,7 @@ std::vector<record::ScoredFault> scored_faults(const config::Scenario& s) {
   std::vector<record::ScoredFault> faults;
   for (std::size_t i = 0; i < s.faults.size(); ++i) {
     const config::FaultSpec& f = s.faults[i];
-    faults.push_back({static_cast<int>(i), f.is_sensor_fault() ? f.sensor : f.surface, f.kind,
+    faults.push_back({static_cast<int>(i), f.is_sensor_fault() ? f.sensor : f.surface, f.kind_name(),
                       f.start_ns, f.end_ns});
   }
   return faults;

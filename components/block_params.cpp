@@ -11,26 +11,14 @@
 namespace fdisim::setup {
 namespace {
 
-// The reader has checked kind, to and waveform against these names.
-plant::SurfaceFaultKind fault_kind(const std::string& kind) {
-  using K = plant::SurfaceFaultKind;
-  if (kind == "stuck") return K::stuck;
-  if (kind == "lock_in_place") return K::lock_in_place;
-  if (kind == "floating") return K::floating;
-  if (kind == "hard_over") return K::hard_over;
-  if (kind == "loss_of_effectiveness") return K::loss_of_effectiveness;
-  if (kind == "oscillating") return K::oscillating;
-  throw std::invalid_argument("fault kind '" + kind + "' is not known to the plant");
-}
-
 plant::SurfaceFault surface_fault(const config::Scenario& s, const config::FaultSpec& f) {
   plant::SurfaceFault fault;
   fault.surface = s.aircraft.surface_index(f.surface);
-  fault.kind = fault_kind(f.kind);
+  fault.kind = f.surface_kind;
   fault.angle_rad = f.angle_rad;
-  fault.to = f.to == "min" ? plant::HardOverLimit::min : plant::HardOverLimit::max;
+  fault.to = f.to;
   fault.factor = fault.kind == plant::SurfaceFaultKind::loss_of_effectiveness ? f.factor : 1.0;
-  fault.waveform = f.waveform == "sine" ? plant::Waveform::sine : plant::Waveform::square;
+  fault.waveform = f.waveform;
   fault.amplitude_rad = f.amplitude_rad;
   fault.period_ns = f.period_ns;
   fault.offset_rad = f.offset_rad;
@@ -38,16 +26,6 @@ plant::SurfaceFault surface_fault(const config::Scenario& s, const config::Fault
   fault.start_step = s.step_at_or_after(f.start_ns);
   fault.end_step = f.end_ns == config::kNever ? INT64_MAX : s.step_at_or_after(f.end_ns);
   return fault;
-}
-
-plant::SensorFaultKind sensor_fault_kind(const std::string& kind) {
-  using K = plant::SensorFaultKind;
-  if (kind == "bias") return K::bias;
-  if (kind == "drift") return K::drift;
-  if (kind == "stuck") return K::stuck;
-  if (kind == "hard_failure") return K::hard_failure;
-  if (kind == "signal") return K::signal;
-  throw std::invalid_argument("sensor fault kind '" + kind + "' is not known to the sensors");
 }
 
 std::vector<plant::ExtraSensor> extra_sensors(const config::Scenario& s) {
@@ -74,7 +52,7 @@ int sensor_of(const config::Scenario& s, const config::FaultSpec& f) {
 plant::SensorFault sensor_fault(const config::Scenario& s, const config::FaultSpec& f) {
   plant::SensorFault fault;
   fault.sensor = sensor_of(s, f);
-  fault.kind = sensor_fault_kind(f.kind);
+  fault.kind = f.sensor_kind;
   fault.value = f.value;
   fault.rate_per_s = f.rate_per_s;
   fault.sigma = f.sigma;
@@ -82,7 +60,7 @@ plant::SensorFault sensor_fault(const config::Scenario& s, const config::FaultSp
   fault.amplitude = f.amplitude;
   fault.omega_radps = f.frequency_radps;
   fault.phase_rad = f.phase_rad;
-  fault.mode = f.mode == "replace" ? plant::SignalMode::replace : plant::SignalMode::add;
+  fault.mode = f.mode;
   fault.start_step = s.step_at_or_after(f.start_ns);
   fault.end_step = f.end_ns == config::kNever ? INT64_MAX : s.step_at_or_after(f.end_ns);
   return fault;

@@ -32,15 +32,21 @@ void require_non_negative(const std::string& field, double value) {
   if (!(value >= 0.0) || !std::isfinite(value)) fail(field, ">= 0 and finite", value);
 }
 
-void validate_gains(const AutopilotGains& g) {
-  for (const AutopilotGainField& f : autopilot_gain_fields()) {
-    const std::string field = std::string("gains.") + f.name;
-    if (f.positive) {
-      require_positive(field, g.*f.member);
+// Every gain within its table's range, finite.
+struct GainCheck {
+  void field(const fields::Field& f, double value) const {
+    const std::string name = std::string("gains.") + f.name;
+    if (f.range.min_open) {
+      require_positive(name, value);
     } else {
-      require_non_negative(field, g.*f.member);
+      require_non_negative(name, value);
     }
   }
+};
+
+void validate_gains(AutopilotGains g) {
+  GainCheck check;
+  visit_fields(check, g);
 }
 
 // Discrete first-order low-pass y += a (x - y): exact for a piecewise-constant input.
@@ -73,44 +79,6 @@ void integrate(double& state, double increment, double limit, bool saturated_hig
 }
 
 }  // namespace
-
-const std::vector<AutopilotGainField>& autopilot_gain_fields() {
-  using G = AutopilotGains;
-  static const std::vector<AutopilotGainField> fields = {
-      {"tau_gyro_s", &G::tau_gyro_s, false},
-      {"tau_attitude_s", &G::tau_attitude_s, false},
-      {"tau_heading_s", &G::tau_heading_s, false},
-      {"tau_altitude_s", &G::tau_altitude_s, false},
-      {"tau_airspeed_s", &G::tau_airspeed_s, false},
-      {"tau_yaw_washout_s", &G::tau_yaw_washout_s, false},
-      {"k_airspeed", &G::k_airspeed, false},
-      {"ki_airspeed", &G::ki_airspeed, false},
-      {"i_airspeed_limit", &G::i_airspeed_limit, false},
-      {"k_altitude", &G::k_altitude, false},
-      {"ki_altitude", &G::ki_altitude, false},
-      {"i_altitude_limit", &G::i_altitude_limit, false},
-      {"pitch_cmd_limit_rad", &G::pitch_cmd_limit_rad, true},
-      {"k_pitch", &G::k_pitch, false},
-      {"ki_pitch", &G::ki_pitch, false},
-      {"k_pitch_rate", &G::k_pitch_rate, false},
-      {"i_pitch_limit", &G::i_pitch_limit, false},
-      {"k_heading", &G::k_heading, false},
-      {"ki_heading", &G::ki_heading, false},
-      {"i_heading_limit", &G::i_heading_limit, false},
-      {"bank_cmd_limit_rad", &G::bank_cmd_limit_rad, true},
-      {"k_roll", &G::k_roll, false},
-      {"ki_roll", &G::ki_roll, false},
-      {"k_roll_rate", &G::k_roll_rate, false},
-      {"i_roll_limit", &G::i_roll_limit, false},
-      {"k_yaw_rate", &G::k_yaw_rate, false},
-      {"ki_sideslip", &G::ki_sideslip, false},
-      {"i_sideslip_limit", &G::i_sideslip_limit, false},
-      {"k_lateral_accel", &G::k_lateral_accel, false},
-      {"ki_lateral_accel", &G::ki_lateral_accel, false},
-      {"tau_lateral_accel_s", &G::tau_lateral_accel_s, false},
-  };
-  return fields;
-}
 
 Autopilot::Autopilot(Params params) : params_(std::move(params)) {
   const Params& p = params_;

@@ -13,6 +13,6 @@ add_library(fdisim_plant STATIC
   sensor_suite.cpp
   trim.cpp
   wind_model.cpp)
-target_link_libraries(fdisim_plant PUBLIC Eigen3::Eigen PRIVATE fdisim_options)
+target_link_libraries(fdisim_plant PUBLIC Eigen3::Eigen fdisim_fields PRIVATE fdisim_options)
 target_include_directories(fdisim_plant PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fdisim_plant PUBLIC EIGEN_DONT_VECTORIZE EIGEN_MAX_ALIGN_BYTES=0)

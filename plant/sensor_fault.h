@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "fields/field.h"
+
 namespace fdisim::plant {
 
 /// The measured channels, in the fixed order diagnosers isolate to (names below). Sensor index
@@ -47,12 +49,20 @@ enum class SensorFaultKind : std::uint8_t {
   signal,        ///< y = y_healthy + s(t) (add) or y = s(t) (replace, Rupp Eq. 4.4), see below
 };
 
-/// The scenario file's name of a kind ("none" for none).
-inline const char* sensor_fault_kind_name(SensorFaultKind kind) {
-  constexpr const char* kNames[] = {"none", "bias", "drift", "stuck", "hard_failure", "signal"};
-  const auto i = static_cast<std::size_t>(kind);
-  return i < sizeof(kNames) / sizeof(kNames[0]) ? kNames[i] : "unknown";
+/// The one name table of the kinds: scenario files, ground truth, errors, docs.
+inline fields::EnumNames<SensorFaultKind> enum_names(SensorFaultKind) {
+  using K = SensorFaultKind;
+  static constexpr fields::EnumName<K> kNames[] = {{K::none, "none"},
+                                                   {K::bias, "bias"},
+                                                   {K::drift, "drift"},
+                                                   {K::stuck, "stuck"},
+                                                   {K::hard_failure, "hard_failure"},
+                                                   {K::signal, "signal"}};
+  return fields::names_of(kNames);
 }
+
+/// The scenario file's name of a kind ("none" for none).
+inline const char* sensor_fault_kind_name(SensorFaultKind kind) { return fields::name_of(kind); }
 
 /// SI unit suffix of a channel's values, for column names ("mps", "rad", "radps", "mps2", "m").
 inline const char* sensor_channel_unit(SensorChannel channel) {
@@ -65,6 +75,11 @@ enum class SignalMode : std::uint8_t {
   add,      ///< the signal is added to the healthy reading
   replace,  ///< the sensor outputs the signal alone (Rupp Eq. 4.4 with y_bar = s(t))
 };
+inline fields::EnumNames<SignalMode> enum_names(SignalMode) {
+  static constexpr fields::EnumName<SignalMode> kNames[] = {{SignalMode::add, "add"},
+                                                            {SignalMode::replace, "replace"}};
+  return fields::names_of(kNames);
+}
 
 /// One fault on one sensor over the base steps [start_step, end_step) (end_step = INT64_MAX:
 /// never ends). Magnitudes in SI units of the channel (rad, rad/s, m/s, m/s^2, m). Members a

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "fields/field.h"
 #include "plant/aircraft_plant.h"
 #include "plant/random.h"
 #include "plant/sensor_fault.h"
@@ -25,6 +26,20 @@ struct SensorNoise {
   double attitude_rad = 0.005;    ///< not in the paper: AHRS attitude, about 0.3 deg
   double altitude_m = 0.5;        ///< not in the paper: baro/GPS altitude
 };
+
+template <class V>
+void visit_fields(V& v, SensorNoise& n) {
+  const fields::Range r = fields::non_negative();
+  v.field({"gyro_radps", "rad/s", "rate gyros (SMAC-FDI Table 1)", r}, n.gyro_radps);
+  v.field({"accel_mps2", "m/s^2", "accelerometers (not in the paper: a MEMS part)", r},
+          n.accel_mps2);
+  v.field({"airspeed_mps", "m/s", "pitot tube (Table 1)", r}, n.airspeed_mps);
+  v.field({"alpha_rad", "rad", "flow vane (Table 1)", r}, n.alpha_rad);
+  v.field({"beta_rad", "rad", "flow vane (Table 1)", r}, n.beta_rad);
+  v.field({"attitude_rad", "rad", "AHRS roll, pitch, yaw (not in the paper: about 0.3 deg)", r},
+          n.attitude_rad);
+  v.field({"altitude_m", "m", "baro/GPS altitude (not in the paper)", r}, n.altitude_m);
+}
 
 /// One step of sensor readings.
 struct SensorReadings {

@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "fields/field.h"
+
 namespace fdisim::plant {
 
 /// What a faulty surface does. `none` only appears in the plant's ground truth.
@@ -17,16 +19,36 @@ enum class SurfaceFaultKind : std::uint8_t {
   oscillating,            ///< time-varying stuck position u_bar(t) (Rupp sec. 4.3, Eq. 4.1)
 };
 
-/// The scenario file's name of a kind ("none" for none).
-inline const char* surface_fault_kind_name(SurfaceFaultKind kind) {
-  constexpr const char* kNames[] = {"none",     "stuck",     "lock_in_place",        "floating",
-                                    "hard_over", "loss_of_effectiveness", "oscillating"};
-  const auto i = static_cast<std::size_t>(kind);
-  return i < sizeof(kNames) / sizeof(kNames[0]) ? kNames[i] : "unknown";
+/// The one name table of the kinds: scenario files, fault events, ground truth, errors, docs.
+inline fields::EnumNames<SurfaceFaultKind> enum_names(SurfaceFaultKind) {
+  using K = SurfaceFaultKind;
+  static constexpr fields::EnumName<K> kNames[] = {
+      {K::none, "none"},
+      {K::stuck, "stuck"},
+      {K::lock_in_place, "lock_in_place"},
+      {K::floating, "floating"},
+      {K::hard_over, "hard_over"},
+      {K::loss_of_effectiveness, "loss_of_effectiveness"},
+      {K::oscillating, "oscillating"}};
+  return fields::names_of(kNames);
 }
 
+/// The scenario file's name of a kind ("none" for none).
+inline const char* surface_fault_kind_name(SurfaceFaultKind kind) { return fields::name_of(kind); }
+
 enum class HardOverLimit : std::uint8_t { max, min };
+inline fields::EnumNames<HardOverLimit> enum_names(HardOverLimit) {
+  static constexpr fields::EnumName<HardOverLimit> kNames[] = {{HardOverLimit::max, "max"},
+                                                               {HardOverLimit::min, "min"}};
+  return fields::names_of(kNames);
+}
+
 enum class Waveform : std::uint8_t { square, sine };
+inline fields::EnumNames<Waveform> enum_names(Waveform) {
+  static constexpr fields::EnumName<Waveform> kNames[] = {{Waveform::square, "square"},
+                                                          {Waveform::sine, "sine"}};
+  return fields::names_of(kNames);
+}
 
 /// One fault on one surface over the base steps [start_step, end_step); end_step = INT64_MAX
 /// means it never ends. Times are integer steps (the scenario reader converts seconds once).

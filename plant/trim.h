@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "fields/field.h"
 #include "plant/aircraft_model.h"
 
 namespace fdisim::plant {
@@ -11,6 +12,15 @@ struct TrimRequest {
   double altitude_m = 100.0;   ///< [m]
   double heading_rad = 0.0;    ///< [rad]
 };
+
+template <class V>
+void visit_fields(V& v, TrimRequest& t) {
+  v.field({"airspeed_mps", "m/s", "true airspeed V_T", fields::positive()}, t.airspeed_mps);
+  v.field({"altitude_m", "m", "altitude"}, t.altitude_m);
+  v.field(fields::Field{"heading_deg", "deg", "heading", fields::in_range(-360, 360)}.scaled(
+              3.14159265358979323846 / 180.0),
+          t.heading_rad);
+}
 
 /// The trim solution: state plus surface deflections and throttle.
 struct TrimPoint {

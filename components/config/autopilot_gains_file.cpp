@@ -1,22 +1,21 @@
 // SPDX-License-Identifier: MIT
 #include "components/config/autopilot_gains_file.h"
 
+#include "components/config/field_visitors.h"
+
 namespace fdisim::config {
 
-// The keys are control::autopilot_gain_fields(), in its order (the order written).
+// The keys are control::AutopilotGains' table (control/autopilot.h), in its order.
 void read_autopilot_gains(MapReader& map, control::AutopilotGains& gains) {
-  for (const control::AutopilotGainField& f : control::autopilot_gain_fields()) {
-    gains.*f.member =
-        map.optional<double>(f.name, gains.*f.member, f.positive ? positive() : non_negative());
-  }
+  read_fields(map, gains);
   map.finish();
 }
 
 void write_autopilot_gains(YAML::Emitter& out, const control::AutopilotGains& gains) {
+  control::AutopilotGains copy = gains;
   out << YAML::BeginMap;
-  for (const control::AutopilotGainField& f : control::autopilot_gain_fields()) {
-    out << YAML::Key << f.name << YAML::Value << format_number(gains.*f.member);
-  }
+  FieldWriter writer(out);
+  visit_fields(writer, copy);
   out << YAML::EndMap;
 }
 

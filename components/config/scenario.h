@@ -8,7 +8,9 @@
 
 #include "control/autopilot.h"
 #include "plant/aircraft_params.h"
+#include "plant/sensor_fault.h"
 #include "plant/sensor_suite.h"
+#include "plant/surface_fault.h"
 #include "plant/trim.h"
 
 namespace fdisim::config {
@@ -23,13 +25,14 @@ struct FaultSpec {
   std::string surface;  ///< surface name, checked against the aircraft; empty for a sensor fault
   /// Sensor fault: a channel name (plant::kSensorChannelNames) or a redundant sensor's name.
   std::string sensor;
-  /// Surface: stuck, lock_in_place, floating, hard_over, loss_of_effectiveness, oscillating.
-  /// Sensor: bias, drift, stuck, hard_failure, signal.
-  std::string kind = "stuck";
+  /// A surface fault's kind (names: plant/surface_fault.h); `stuck` when the file gives none.
+  plant::SurfaceFaultKind surface_kind = plant::SurfaceFaultKind::stuck;
+  /// A sensor fault's kind (names: plant/sensor_fault.h); the file must give it.
+  plant::SensorFaultKind sensor_kind = plant::SensorFaultKind::bias;
   double angle_rad = 0.0;           ///< stuck: locked angle [rad] (file: angle_deg)
-  std::string to = "max";           ///< hard_over: "max" or "min", the limit it runs to
+  plant::HardOverLimit to = plant::HardOverLimit::max;  ///< hard_over: the limit it runs to
   double factor = 0.0;              ///< loss_of_effectiveness: in [0, 1) [-]
-  std::string waveform = "square";  ///< oscillating: "square" or "sine"
+  plant::Waveform waveform = plant::Waveform::square;   ///< oscillating
   double amplitude_rad = 0.0;       ///< oscillating [rad] (file: amplitude_deg)
   std::int64_t period_ns = 0;       ///< oscillating [ns] (file: period_s)
   double offset_rad = 0.0;          ///< oscillating: centre of the wave [rad] (file: offset_deg)
@@ -41,11 +44,15 @@ struct FaultSpec {
   double amplitude = 0.0;        ///< signal [SI]
   double frequency_radps = 0.0;  ///< signal angular frequency [rad/s]
   double phase_rad = 0.0;        ///< signal [rad] (file: phase_deg)
-  std::string mode = "add";      ///< signal: "add" or "replace"
+  plant::SignalMode mode = plant::SignalMode::add;  ///< signal
   std::int64_t start_ns = 0;        ///< [ns]
   std::int64_t end_ns = kNever;     ///< [ns]; kNever: the fault does not end
 
   bool is_sensor_fault() const { return !sensor.empty(); }
+  /// The kind's name in files ("stuck", "bias", ...).
+  std::string kind_name() const {
+    return is_sensor_fault() ? fields::name_of(sensor_kind) : fields::name_of(surface_kind);
+  }
 };
 
 /// A redundant sensor (components.sensors.extra).

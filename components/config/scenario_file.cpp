@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "components/config/autopilot_gains_file.h"
+#include "components/config/component_fields.h"
+#include "components/config/field_visitors.h"
 #include "components/config/diagnoser_kinds.h"
 #include "components/config/plugins.h"
 #include "components/config/scenario.h"
@@ -43,21 +45,6 @@ constexpr std::int64_t kNsPerS = 1'000'000'000;
 constexpr std::int64_t kDefaultBaseRate_hz = 200;
 
 const Bounds kTime = in_range(0.0, kMaxTime_s);
-const Bounds kRateDivider = in_range(1, 1'000'000);
-
-struct SigmaKey {
-  const char* key;
-  double plant::SensorNoise::*member;
-};
-const SigmaKey kSigmas[] = {
-    {"gyro_radps", &plant::SensorNoise::gyro_radps},
-    {"accel_mps2", &plant::SensorNoise::accel_mps2},
-    {"airspeed_mps", &plant::SensorNoise::airspeed_mps},
-    {"alpha_rad", &plant::SensorNoise::alpha_rad},
-    {"beta_rad", &plant::SensorNoise::beta_rad},
-    {"attitude_rad", &plant::SensorNoise::attitude_rad},
-    {"altitude_m", &plant::SensorNoise::altitude_m},
-};
 
 std::string join(const std::vector<std::string>& items) {
   std::string text;
@@ -65,25 +52,30 @@ std::string join(const std::vector<std::string>& items) {
   return text;
 }
 
-// TrimRequest and AutopilotReference share these three keys.
+// TrimRequest and AutopilotReference: their tables (plant/trim.h, control/autopilot.h).
 template <class Point>
 Point read_flight_point(MapReader map, Point point) {
-  point.airspeed_mps = map.optional<double>("airspeed_mps", point.airspeed_mps, positive());
-  point.altitude_m = map.optional<double>("altitude_m", point.altitude_m);
-  if (const std::optional<Value> heading = map.find("heading_deg")) {
-    point.heading_rad = from_file_units(heading->as<double>(in_range(-360.0, 360.0)), kDegToRad);
-  }
+  read_fields(map, point);
   map.finish();
   return point;
 }
 
 template <class Point>
-void write_flight_point(YAML::Emitter& out, const Point& point) {
+void write_flight_point(YAML::Emitter& out, Point point) {
   out << YAML::Flow << YAML::BeginMap;
-  out << YAML::Key << "airspeed_mps" << YAML::Value << format_number(point.airspeed_mps);
-  out << YAML::Key << "altitude_m" << YAML::Value << format_number(point.altitude_m);
-  out << YAML::Key << "heading_deg" << YAML::Value
-      << format_number(to_file_units(point.heading_rad, kDegToRad));
+  FieldWriter writer(out);
+  visit_fields(writer, point);
+  out << YAML::EndMap;
+}
+
+// The whole table of a section as a map of its own (flow: on one line).
+template <class Section>
+void write_section(YAML::Emitter& out, const char* key, Section section, bool flow) {
+  out << YAML::Key << key << YAML::Value;
+  if (flow) out << YAML::Flow;
+  out << YAML::BeginMap;
+  FieldWriter writer(out);
+  visit_fields(writer, section);
   out << YAML::EndMap;
 }
 
@@ -229,56 +221,29 @@ void read_extra_sensors(const std::vector<Value>& items, Scenario& s) {
   }
 }
 
-std::vector<double> read_roots(MapReader& map, const std::string& key, std::vector<double> fallback) {
-  const std::optional<Value> v = map.find(key);
-  if (!v) return fallback;
-  std::vector<double> roots;
-  for (const Value& item : v->as_sequence()) {
-    roots.push_back(item.as<double>(Bounds{-std::numeric_limits<double>::infinity(), 0.0, false, true}));
-  }
-  if (roots.empty()) v->fail("expected a non-empty list of negative real roots");
-  return roots;
-}
-
 // components.mrac (docs/SCENARIO.md, MRAC).
 void read_mrac(std::optional<MapReader> mrac, Scenario& s) {
   s.mrac.enabled = mrac.has_value();
   if (!mrac) return;
-  MracConfig& m = s.mrac;
-  m.rate_divider = mrac->optional<int>("rate_divider", m.rate_divider, kRateDivider);
-  m.group = mrac->choice("group", {"aileron", "elevator", "rudder"}, m.group);
-  m.reference = mrac->choice("reference", {"hold", "step", "sine"}, m.reference);
-  m.amplitude_rad = mrac->optional<double>("amplitude_rad", m.amplitude_rad, in_range(-0.5, 0.5));
-  m.start_s = mrac->optional<double>("start_s", m.start_s, non_negative());
-  m.omega_radps = mrac->optional<double>("omega_radps", m.omega_radps, positive());
-  m.P_m_roots = read_roots(*mrac, "P_m_roots", m.P_m_roots);
-  m.Lambda_roots = read_roots(*mrac, "Lambda_roots", m.Lambda_roots);
-  m.reduce_order = mrac->optional<int>("reduce_order", m.reduce_order, in_range(0, 3));
-  m.Gamma = mrac->optional<double>("Gamma", m.Gamma, non_negative());
-  m.gamma = mrac->optional<double>("gamma", m.gamma, non_negative());
-  m.initial_error = mrac->optional<double>("initial_error", m.initial_error, in_range(-0.9, 10.0));
-  m.adapt = mrac->optional<bool>("adapt", m.adapt);
+  read_fields(*mrac, s.mrac);
+  for (const char* key : {"P_m_roots", "Lambda_roots"}) {
+    const std::optional<Value> roots = mrac->find(key);
+    if (roots && roots->as_sequence().empty()) {
+      roots->fail("expected a non-empty list of negative real roots");
+    }
+  }
   mrac->finish();
 }
 
 void read_components(MapReader components, Scenario& s) {
   MapReader plant = components.map("plant");
-  s.plant.substeps = plant.optional<int>("substeps", s.plant.substeps, in_range(1, 1000));
+  read_fields(plant, s.plant);
   plant.finish();
 
   std::optional<MapReader> sensors = components.optional_map("sensors");
   s.sensors.enabled = sensors.has_value();
   if (sensors) {
-    s.sensors.rate_divider =
-        sensors->optional<int>("rate_divider", s.sensors.rate_divider, kRateDivider);
-    s.sensors.noise = sensors->optional<bool>("noise", s.sensors.noise);
-    if (std::optional<MapReader> sigma = sensors->optional_map("sigma")) {
-      for (const SigmaKey& k : kSigmas) {
-        s.sensors.sigma.*k.member =
-            sigma->optional<double>(k.key, s.sensors.sigma.*k.member, non_negative());
-      }
-      sigma->finish();
-    }
+    read_fields(*sensors, s.sensors);
     read_extra_sensors(sensors->sequence("extra"), s);
     sensors->finish();
   }
@@ -289,17 +254,9 @@ void read_components(MapReader components, Scenario& s) {
   std::optional<MapReader> autopilot = components.optional_map("autopilot");
   s.autopilot.enabled = autopilot.has_value();
   if (autopilot) {
-    s.autopilot.rate_divider =
-        autopilot->optional<int>("rate_divider", s.autopilot.rate_divider, kRateDivider);
-    if (std::optional<MapReader> reference = autopilot->optional_map("reference")) {
-      s.autopilot.reference = read_flight_point(*reference, s.autopilot.reference);
-      s.autopilot.reference_given = true;
-    }
-    s.autopilot.reconfigure = autopilot->optional<bool>("reconfigure", false);
-    if (std::optional<MapReader> gains = autopilot->optional_map("gains")) {
-      read_autopilot_gains(*gains, s.autopilot.gains);
-      s.autopilot.gains_given = true;
-    }
+    read_fields(*autopilot, s.autopilot);
+    s.autopilot.reference_given = autopilot->find("reference").has_value();
+    s.autopilot.gains_given = autopilot->find("gains").has_value();
     autopilot->finish();
   }
 
@@ -308,8 +265,7 @@ void read_components(MapReader components, Scenario& s) {
   std::optional<MapReader> recorder = components.optional_map("recorder");
   s.recorder.enabled = recorder.has_value();
   if (recorder) {
-    s.recorder.rate_divider =
-        recorder->optional<int>("rate_divider", s.recorder.rate_divider, kRateDivider);
+    read_fields(*recorder, s.recorder);
     recorder->finish();
   }
   components.finish("component");
@@ -321,69 +277,72 @@ std::string window_text(const FaultSpec& f) {
 }
 
 // The keys each fault kind takes besides surface, kind, start_s and end_s (docs/SCENARIO.md).
+template <class Kind>
 struct FaultKindKeys {
-  const char* kind;
+  Kind kind;
   std::vector<std::string> keys;
 };
-const FaultKindKeys kFaultKinds[] = {
-    {"stuck", {"angle_deg"}},
-    {"lock_in_place", {}},
-    {"floating", {}},
-    {"hard_over", {"to"}},
-    {"loss_of_effectiveness", {"factor"}},
-    {"oscillating", {"waveform", "amplitude_deg", "period_s", "offset_deg"}},
+using SurfaceKind = plant::SurfaceFaultKind;
+using SensorKind = plant::SensorFaultKind;
+const FaultKindKeys<SurfaceKind> kFaultKinds[] = {
+    {SurfaceKind::stuck, {"angle_deg"}},
+    {SurfaceKind::lock_in_place, {}},
+    {SurfaceKind::floating, {}},
+    {SurfaceKind::hard_over, {"to"}},
+    {SurfaceKind::loss_of_effectiveness, {"factor"}},
+    {SurfaceKind::oscillating, {"waveform", "amplitude_deg", "period_s", "offset_deg"}},
 };
-
-std::vector<std::string> fault_kind_names() {
-  std::vector<std::string> names;
-  for (const FaultKindKeys& k : kFaultKinds) names.push_back(k.kind);
-  return names;
-}
 
 // The keys of each sensor fault kind besides sensor, kind, start_s and end_s.
-const FaultKindKeys kSensorFaultKinds[] = {
-    {"bias", {"value"}},
-    {"drift", {"rate"}},
-    {"stuck", {}},
-    {"hard_failure", {"sigma"}},
-    {"signal", {"offset", "amplitude", "frequency_radps", "phase_deg", "mode"}},
+const FaultKindKeys<SensorKind> kSensorFaultKinds[] = {
+    {SensorKind::bias, {"value"}},
+    {SensorKind::drift, {"rate"}},
+    {SensorKind::stuck, {}},
+    {SensorKind::hard_failure, {"sigma"}},
+    {SensorKind::signal, {"offset", "amplitude", "frequency_radps", "phase_deg", "mode"}},
 };
 
-std::vector<std::string> sensor_fault_kind_names() {
-  std::vector<std::string> names;
-  for (const FaultKindKeys& k : kSensorFaultKinds) names.push_back(k.kind);
-  return names;
+// A value of an enum by its name table (plant/surface_fault.h, plant/sensor_fault.h); "none"
+// names no fault and is not a choice.
+template <class E>
+E read_enum(const Value& v) {
+  std::vector<std::string> names = fields::names_list<E>();
+  names.erase(std::remove(names.begin(), names.end(), "none"), names.end());
+  E value{};
+  fields::parse_name(v.as_choice(names), value);
+  return value;
 }
 
-template <std::size_t N>
-const FaultKindKeys& kind_keys(const FaultKindKeys (&table)[N], const std::string& kind) {
-  for (const FaultKindKeys& k : table) {
+template <class Kind, std::size_t N>
+const FaultKindKeys<Kind>& kind_keys(const FaultKindKeys<Kind> (&table)[N], Kind kind) {
+  for (const FaultKindKeys<Kind>& k : table) {
     if (kind == k.kind) return k;
   }
-  assert(false && "kind was checked against the table");
+  assert(false && "every kind of the name table has its keys");
   return table[0];
 }
 
 // A key of another kind (angle_deg on a floating fault) is an unknown key; say whose it is,
 // which finish() alone cannot.
-template <std::size_t N>
-void refuse_other_kinds_keys(const Value& item, const std::string& kind,
-                             const FaultKindKeys (&table)[N], const char* target_key) {
-  const FaultKindKeys& own = kind_keys(table, kind);
+template <class Kind, std::size_t N>
+void refuse_other_kinds_keys(const Value& item, Kind kind, const FaultKindKeys<Kind> (&table)[N],
+                             const char* target_key) {
+  const FaultKindKeys<Kind>& own = kind_keys(table, kind);
+  const std::string kind_name = fields::name_of(kind);
   for (auto it = item.node().begin(); it != item.node().end(); ++it) {
     if (!it->first.IsScalar()) continue;
     const std::string key = it->first.Scalar();
     if (std::find(own.keys.begin(), own.keys.end(), key) != own.keys.end()) continue;
-    for (const FaultKindKeys& other : table) {
+    for (const FaultKindKeys<Kind>& other : table) {
       if (std::find(other.keys.begin(), other.keys.end(), key) == other.keys.end()) continue;
       std::vector<std::string> keys = {target_key, "kind"};
       keys.insert(keys.end(), own.keys.begin(), own.keys.end());
       keys.insert(keys.end(), {"start_s", "end_s"});
       const YAML::Mark mark = it->first.Mark();
       throw ConfigError(item.file(), mark.line + 1, mark.column + 1, item.path() + "." + key,
-                        "unknown key '" + key + "' for a fault of kind '" + kind +
-                            "' (it belongs to kind " + other.kind + "; known keys of " + kind +
-                            ": " + join(keys) + ")");
+                        "unknown key '" + key + "' for a fault of kind '" + kind_name +
+                            "' (it belongs to kind " + fields::name_of(other.kind) +
+                            "; known keys of " + kind_name + ": " + join(keys) + ")");
     }
   }
 }
@@ -397,7 +356,7 @@ std::string limits_text(const plant::SurfaceParams& params) {
 // The keys of f.kind, each checked; the caller reads the window.
 void read_fault_kind_keys(MapReader& map, const Value& item, const plant::SurfaceParams& params,
                           const Scenario& s, FaultSpec& f) {
-  if (f.kind == "stuck") {
+  if (f.surface_kind == SurfaceKind::stuck) {
     const std::optional<Value> angle = map.find("angle_deg");
     if (!angle) {
       item.fail(
@@ -409,13 +368,13 @@ void read_fault_kind_keys(MapReader& map, const Value& item, const plant::Surfac
       angle->fail("expected an angle within the limits of '" + f.surface + "' " +
                   limits_text(params) + ", found " + angle->node().Scalar());
     }
-  } else if (f.kind == "hard_over") {
-    f.to = map.value("to").as_choice({"max", "min"});
-  } else if (f.kind == "loss_of_effectiveness") {
+  } else if (f.surface_kind == SurfaceKind::hard_over) {
+    f.to = read_enum<plant::HardOverLimit>(map.value("to"));
+  } else if (f.surface_kind == SurfaceKind::loss_of_effectiveness) {
     // factor 1 would be no fault; 0 is floating with the surface still following its command.
     f.factor = map.value("factor").as<double>(Bounds{0.0, 1.0, false, true});
-  } else if (f.kind == "oscillating") {
-    f.waveform = map.value("waveform").as_choice({"square", "sine"});
+  } else if (f.surface_kind == SurfaceKind::oscillating) {
+    f.waveform = read_enum<plant::Waveform>(map.value("waveform"));
     const Value amplitude = map.value("amplitude_deg");
     f.amplitude_rad =
         from_file_units(amplitude.as<double>(Bounds{0.0, 90.0, true, false}), kDegToRad);
@@ -442,13 +401,13 @@ void read_fault_kind_keys(MapReader& map, const Value& item, const plant::Surfac
 void read_sensor_fault_kind_keys(MapReader& map, const Value& item, const ChannelInfo& c,
                                  FaultSpec& f) {
   const std::string units = std::string(" (channel '") + c.name + "', in " + c.unit;
-  if (f.kind == "bias") {
+  if (f.sensor_kind == SensorKind::bias) {
     f.value = from_file_units(map.value("value").as<double>(), c.scale);
-  } else if (f.kind == "drift") {
+  } else if (f.sensor_kind == SensorKind::drift) {
     f.rate_per_s = from_file_units(map.value("rate").as<double>(), c.scale);
-  } else if (f.kind == "hard_failure") {
+  } else if (f.sensor_kind == SensorKind::hard_failure) {
     f.sigma = from_file_units(map.value("sigma").as<double>(non_negative()), c.scale);
-  } else if (f.kind == "signal") {
+  } else if (f.sensor_kind == SensorKind::signal) {
     const std::optional<Value> offset = map.find("offset");
     const std::optional<Value> amplitude = map.find("amplitude");
     if (!offset && !amplitude) {
@@ -460,7 +419,7 @@ void read_sensor_fault_kind_keys(MapReader& map, const Value& item, const Channe
     if (const std::optional<Value> phase = map.find("phase_deg")) {
       f.phase_rad = from_file_units(phase->as<double>(in_range(-360.0, 360.0)), kDegToRad);
     }
-    f.mode = map.choice("mode", {"add", "replace"}, f.mode);
+    if (const std::optional<Value> mode = map.find("mode")) f.mode = read_enum<plant::SignalMode>(*mode);
   }
 }
 
@@ -505,10 +464,10 @@ FaultSpec read_surface_fault(MapReader& map, const Value& item, const Value& sur
                  "': " + join(surface_names) + ")");
   }
   const plant::SurfaceParams& params = s.aircraft.surfaces[found - surface_names.begin()];
-  f.kind = map.choice("kind", fault_kind_names(), f.kind);
+  if (const std::optional<Value> kind = map.find("kind")) f.surface_kind = read_enum<SurfaceKind>(*kind);
   read_fault_kind_keys(map, item, params, s, f);
   read_window(map, s, f);
-  refuse_other_kinds_keys(item, f.kind, kFaultKinds, "surface");
+  refuse_other_kinds_keys(item, f.surface_kind, kFaultKinds, "surface");
   return f;
 }
 
@@ -527,10 +486,10 @@ FaultSpec read_sensor_fault(MapReader& map, const Value& item, const Value& sens
   }
   if (!s.sensors.enabled) sensor.fail("a sensor fault needs the sensors component (components.sensors)");
   // No default kind: a sensor fault says what it is.
-  f.kind = map.value("kind").as_choice(sensor_fault_kind_names());
+  f.sensor_kind = read_enum<SensorKind>(map.value("kind"));
   read_sensor_fault_kind_keys(map, item, channel_info(channel_of_sensor(s, f.sensor)), f);
   read_window(map, s, f);
-  refuse_other_kinds_keys(item, f.kind, kSensorFaultKinds, "sensor");
+  refuse_other_kinds_keys(item, f.sensor_kind, kSensorFaultKinds, "sensor");
   return f;
 }
 
@@ -600,19 +559,19 @@ void write_sensor_fault(YAML::Emitter& out, const Scenario& s, const FaultSpec& 
     out << YAML::Key << key << YAML::Value << format_number(to_file_units(si, scale));
   };
   out << YAML::Key << "sensor" << YAML::Value << f.sensor;
-  out << YAML::Key << "kind" << YAML::Value << f.kind;
-  if (f.kind == "bias") {
+  out << YAML::Key << "kind" << YAML::Value << fields::name_of(f.sensor_kind);
+  if (f.sensor_kind == SensorKind::bias) {
     number("value", f.value);
-  } else if (f.kind == "drift") {
+  } else if (f.sensor_kind == SensorKind::drift) {
     number("rate", f.rate_per_s);
-  } else if (f.kind == "hard_failure") {
+  } else if (f.sensor_kind == SensorKind::hard_failure) {
     number("sigma", f.sigma);
-  } else if (f.kind == "signal") {
+  } else if (f.sensor_kind == SensorKind::signal) {
     number("offset", f.offset);
     number("amplitude", f.amplitude);
     out << YAML::Key << "frequency_radps" << YAML::Value << format_number(f.frequency_radps);
     out << YAML::Key << "phase_deg" << YAML::Value << degrees_text(f.phase_rad);
-    out << YAML::Key << "mode" << YAML::Value << f.mode;
+    out << YAML::Key << "mode" << YAML::Value << fields::name_of(f.mode);
   }
   out << YAML::Key << "start_s" << YAML::Value << format_seconds(f.start_ns);
   if (f.end_ns != kNever) out << YAML::Key << "end_s" << YAML::Value << format_seconds(f.end_ns);
@@ -845,17 +804,12 @@ std::string to_yaml(const Scenario& s) {
 
   // A component left out is not enabled.
   out << YAML::Key << "components" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "plant" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  out << YAML::Key << "substeps" << YAML::Value << s.plant.substeps << YAML::EndMap;
+  write_section(out, "plant", s.plant, true);
   if (s.sensors.enabled) {
     out << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "rate_divider" << YAML::Value << s.sensors.rate_divider;
-    out << YAML::Key << "noise" << YAML::Value << s.sensors.noise;
-    out << YAML::Key << "sigma" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    for (const SigmaKey& k : kSigmas) {
-      out << YAML::Key << k.key << YAML::Value << format_number(s.sensors.sigma.*k.member);
-    }
-    out << YAML::EndMap;
+    SensorsConfig sensors = s.sensors;
+    FieldWriter writer(out);
+    visit_fields(writer, sensors);
     // Only when there are any, so that a scenario without them keeps its text (and run id).
     if (!s.sensors.extra.empty()) {
       out << YAML::Key << "extra" << YAML::Value << YAML::BeginSeq;
@@ -887,32 +841,8 @@ std::string to_yaml(const Scenario& s) {
     }
     out << YAML::EndMap;
   }
-  if (s.mrac.enabled) {
-    const MracConfig& m = s.mrac;
-    out << YAML::Key << "mrac" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "rate_divider" << YAML::Value << m.rate_divider;
-    out << YAML::Key << "group" << YAML::Value << m.group;
-    out << YAML::Key << "reference" << YAML::Value << m.reference;
-    out << YAML::Key << "amplitude_rad" << YAML::Value << format_number(m.amplitude_rad);
-    out << YAML::Key << "start_s" << YAML::Value << format_number(m.start_s);
-    out << YAML::Key << "omega_radps" << YAML::Value << format_number(m.omega_radps);
-    for (const auto& [key, roots] : {std::pair<const char*, const std::vector<double>*>{"P_m_roots", &m.P_m_roots},
-                                     {"Lambda_roots", &m.Lambda_roots}}) {
-      out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-      for (double r : *roots) out << format_number(r);
-      out << YAML::EndSeq;
-    }
-    out << YAML::Key << "reduce_order" << YAML::Value << m.reduce_order;
-    out << YAML::Key << "Gamma" << YAML::Value << format_number(m.Gamma);
-    out << YAML::Key << "gamma" << YAML::Value << format_number(m.gamma);
-    out << YAML::Key << "initial_error" << YAML::Value << format_number(m.initial_error);
-    out << YAML::Key << "adapt" << YAML::Value << m.adapt;
-    out << YAML::EndMap;
-  }
-  if (s.recorder.enabled) {
-    out << YAML::Key << "recorder" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "rate_divider" << YAML::Value << s.recorder.rate_divider << YAML::EndMap;
-  }
+  if (s.mrac.enabled) write_section(out, "mrac", s.mrac, false);
+  if (s.recorder.enabled) write_section(out, "recorder", s.recorder, true);
   out << YAML::EndMap;
 
   out << YAML::Key << "faults" << YAML::Value << YAML::BeginSeq;
@@ -924,16 +854,16 @@ std::string to_yaml(const Scenario& s) {
       continue;
     }
     out << YAML::Key << "surface" << YAML::Value << YAML::DoubleQuoted << f.surface;
-    out << YAML::Key << "kind" << YAML::Value << f.kind;
+    out << YAML::Key << "kind" << YAML::Value << fields::name_of(f.surface_kind);
     // Only the keys of the kind, as the reader wants them.
-    if (f.kind == "stuck") {
+    if (f.surface_kind == SurfaceKind::stuck) {
       out << YAML::Key << "angle_deg" << YAML::Value << degrees_text(f.angle_rad);
-    } else if (f.kind == "hard_over") {
-      out << YAML::Key << "to" << YAML::Value << f.to;
-    } else if (f.kind == "loss_of_effectiveness") {
+    } else if (f.surface_kind == SurfaceKind::hard_over) {
+      out << YAML::Key << "to" << YAML::Value << fields::name_of(f.to);
+    } else if (f.surface_kind == SurfaceKind::loss_of_effectiveness) {
       out << YAML::Key << "factor" << YAML::Value << format_number(f.factor);
-    } else if (f.kind == "oscillating") {
-      out << YAML::Key << "waveform" << YAML::Value << f.waveform;
+    } else if (f.surface_kind == SurfaceKind::oscillating) {
+      out << YAML::Key << "waveform" << YAML::Value << fields::name_of(f.waveform);
       out << YAML::Key << "amplitude_deg" << YAML::Value << degrees_text(f.amplitude_rad);
       out << YAML::Key << "period_s" << YAML::Value << format_seconds(f.period_ns);
       out << YAML::Key << "offset_deg" << YAML::Value << degrees_text(f.offset_rad);

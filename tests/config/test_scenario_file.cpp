@@ -108,7 +108,8 @@ void check_same(const Scenario& a, const Scenario& b) {
   REQUIRE(a.faults.size() == b.faults.size());
   for (std::size_t i = 0; i < a.faults.size(); ++i) {
     CHECK(a.faults[i].surface == b.faults[i].surface);
-    CHECK(a.faults[i].kind == b.faults[i].kind);
+    CHECK(a.faults[i].surface_kind == b.faults[i].surface_kind);
+    CHECK(a.faults[i].sensor_kind == b.faults[i].sensor_kind);
     CHECK(a.faults[i].angle_rad == b.faults[i].angle_rad);
     CHECK(a.faults[i].to == b.faults[i].to);
     CHECK(a.faults[i].factor == b.faults[i].factor);
@@ -225,7 +226,7 @@ SCENARIO("The shipped scenarios load with the expected values") {
     REQUIRE(s.faults.size() == 1);
     const auto& f = s.faults[0];
     CHECK(f.surface == "elevator1");
-    CHECK(f.kind == "stuck");
+    CHECK(f.kind_name() == "stuck");
     CHECK(f.angle_rad == 2.0 * kDeg);
     CHECK(f.start_ns == 60'000'000'000);
     CHECK(f.end_ns == 240'000'000'000);
@@ -239,33 +240,33 @@ SCENARIO("The fault catalogue reads every fault kind with its keys") {
   REQUIRE(s.faults.size() == 7);
   const auto& stuck = s.faults[0];
   CHECK(stuck.surface == "aileron1");
-  CHECK(stuck.kind == "stuck");
+  CHECK(stuck.kind_name() == "stuck");
   CHECK(stuck.angle_rad == 1.0 * kDeg);
   CHECK(stuck.start_ns == 10'000'000'000);
   CHECK(stuck.end_ns == 40'000'000'000);
   const auto& lock = s.faults[1];
   CHECK(lock.surface == "aileron2");
-  CHECK(lock.kind == "lock_in_place");
+  CHECK(lock.kind_name() == "lock_in_place");
   CHECK(lock.angle_rad == 0.0);  // unused: it locks where the surface is
-  CHECK(s.faults[2].kind == "floating");
+  CHECK(s.faults[2].kind_name() == "floating");
   CHECK(s.faults[2].surface == "rudder");
   const auto& loe = s.faults[3];
-  CHECK(loe.kind == "loss_of_effectiveness");
+  CHECK(loe.kind_name() == "loss_of_effectiveness");
   CHECK(loe.factor == 0.3);
   const auto& square = s.faults[4];
   CHECK(square.surface == "elevator2");
-  CHECK(square.kind == "oscillating");
-  CHECK(square.waveform == "square");
+  CHECK(square.kind_name() == "oscillating");
+  CHECK(fdisim::fields::name_of(square.waveform) == std::string("square"));
   CHECK(square.amplitude_rad == 2.0 * kDeg);
   CHECK(square.offset_rad == 2.0 * kDeg);
   CHECK(square.period_ns == 4'000'000'000);
   CHECK(square.start_ns == 250'000'000'000);
   CHECK(square.end_ns == 280'000'000'000);
   const auto& hard_over = s.faults[5];
-  CHECK(hard_over.kind == "hard_over");
-  CHECK(hard_over.to == "min");
+  CHECK(hard_over.kind_name() == "hard_over");
+  CHECK(fdisim::fields::name_of(hard_over.to) == std::string("min"));
   const auto& sine = s.faults[6];
-  CHECK(sine.waveform == "sine");
+  CHECK(fdisim::fields::name_of(sine.waveform) == std::string("sine"));
   CHECK(sine.offset_rad == 0.0);  // default
   CHECK(sine.period_ns == 2'000'000'000);
   // Consecutive faults use different surfaces.
@@ -499,7 +500,7 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
             "     period_s: 1.7, start_s: 5}\n");
     const Scenario s = load_scenario(path);
     REQUIRE(s.faults.size() == 6);
-    CHECK(s.faults[2].to == "min");
+    CHECK(fdisim::fields::name_of(s.faults[2].to) == std::string("min"));
     CHECK(s.faults[3].factor == 0.1);
     CHECK(s.faults[4].period_ns == 17'300'000);
     CHECK(s.faults[4].offset_rad == -1.3 * kDeg);

@@ -90,12 +90,12 @@ SCENARIO("Sensor faults are read in the channel's file units and kept in SI") {
   CHECK(s.faults[0].value == 5 * kDeg);  // deg/s in the file
   CHECK(s.faults[1].value == 1.0);       // m/s^2
   CHECK(s.faults[2].rate_per_s == 2 * kDeg);
-  CHECK(s.faults[3].kind == "stuck");
+  CHECK(s.faults[3].kind_name() == "stuck");
   CHECK(s.faults[4].sigma == 4.58 * kDeg);
-  CHECK(s.faults[5].mode == "replace");
+  CHECK(fdisim::fields::name_of(s.faults[5].mode) == std::string("replace"));
   CHECK(s.faults[5].offset == Approx(0.5).epsilon(1e-15));  // Rupp's 0.5 rad/s
   CHECK(s.faults[5].frequency_radps == 2.0);
-  CHECK(s.faults[6].mode == "add");
+  CHECK(fdisim::fields::name_of(s.faults[6].mode) == std::string("add"));
   CHECK(s.faults[6].offset == 0.0);
   CHECK(s.faults[6].amplitude == 0.7);  // m
   CHECK(s.faults[6].phase_rad == 90 * kDeg);

@@ -32,7 +32,7 @@ SCENARIO("SmacLoop reproduces the embedded run of smac-fdi-paper bit for bit", "
   setup.autopilot_gains = scenario.autopilot.gains;
   REQUIRE(scenario.faults.size() == 5);
   for (const config::FaultSpec& f : scenario.faults) {
-    REQUIRE(f.kind == "stuck");
+    REQUIRE(f.kind_name() == "stuck");
     setup.faults.push_back(testing::stuck_fault(scenario.aircraft.surface_index(f.surface),
                                                 f.angle_rad / testing::kDeg,
                                                 static_cast<double>(f.start_ns) * 1e-9,

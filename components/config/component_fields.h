@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The tables of the scenario's `components:` sections (fields/field.h): the reader, the writer
+// of the resolved scenario and `fdisim describe <component>` walk them. Sections not listed here
+// (sensors.extra, faults, wind, diagnosers) are read by hand in scenario_file.cpp.
+
+#include "components/config/scenario.h"
+#include "fields/field.h"
+
+namespace fdisim::config {
+
+/// 1 .. 10^6 base steps.
+inline fields::Range rate_divider_range() { return fields::in_range(1, 1'000'000); }
+
+template <class V>
+void visit_fields(V& v, PlantConfig& p) {
+  v.field({"substeps", "", "RK4 substeps per base step", fields::in_range(1, 1000)}, p.substeps);
+}
+
+template <class V>
+void visit_fields(V& v, SensorsConfig& s) {
+  v.field({"rate_divider", "base steps", "runs at every Nth base step", rate_divider_range()},
+          s.rate_divider);
+  v.field({"noise", "", "white Gaussian noise on the readings"}, s.noise);
+  v.group({"sigma", "", "the noise's standard deviation per kind of sensor"}, s.sigma);
+}
+
+/// `reference` and `gains` are written only when given (AutopilotConfig::*_given), so that a
+/// scenario without them keeps its text and run id; the describer shows them all.
+template <class V>
+void visit_fields(V& v, AutopilotConfig& a) {
+  v.field({"rate_divider", "base steps", "runs at every Nth base step", rate_divider_range()},
+          a.rate_divider);
+  v.group({"reference", "", "what the autopilot holds; absent: initial.trim"}, a.reference);
+  v.field({"reconfigure", "", "re-allocate around a surface the active diagnoser isolated"},
+          a.reconfigure);
+  v.group({"gains", "", "the loop gains (control/autopilot.h)"}, a.gains);
+}
+
+template <class V>
+void visit_fields(V& v, MracConfig& m) {
+  using fields::Field;
+  v.field({"rate_divider", "base steps", "runs at every Nth base step", rate_divider_range()},
+          m.rate_divider);
+  v.field(Field{"group", "", "the surface group it takes over"}.one_of(
+              {"aileron", "elevator", "rudder"}),
+          m.group);
+  v.field(Field{"reference", "", "pitch reference: hold (0), step (from start_s), sine"}.one_of(
+              {"hold", "step", "sine"}),
+          m.reference);
+  v.field({"amplitude_rad", "rad", "amplitude of the step or sine", fields::in_range(-0.5, 0.5)},
+          m.amplitude_rad);
+  v.field({"start_s", "s", "start of the step", fields::non_negative()}, m.start_s);
+  v.field({"omega_radps", "rad/s", "frequency of the sine", fields::positive()}, m.omega_radps);
+  const fields::Range negative{-std::numeric_limits<double>::infinity(), 0.0, false, true};
+  v.field({"P_m_roots", "1/s", "reference model poles (Rupp Eq. 2.70), not empty", negative},
+          m.P_m_roots);
+  v.field({"Lambda_roots", "1/s", "ASG poles (Rupp Eq. 2.73), not empty", negative},
+          m.Lambda_roots);
+  v.field({"reduce_order", "", "balanced truncation order; 0: the full model",
+           fields::in_range(0, 3)},
+          m.reduce_order);
+  v.field({"Gamma", "", "adaptation gain, every diagonal entry (Eq. 2.75)",
+           fields::non_negative()},
+          m.Gamma);
+  v.field({"gamma", "", "k1 law gain (Eq. 2.59), extended error only", fields::non_negative()},
+          m.gamma);
+  v.field({"initial_error", "", "theta(0) = (1 + initial_error) theta* (Fig. 11: 0.5)",
+           fields::in_range(-0.9, 10.0)},
+          m.initial_error);
+  v.field({"adapt", "", "false: theta fixed at theta(0)"}, m.adapt);
+}
+
+template <class V>
+void visit_fields(V& v, RecorderConfig& r) {
+  v.field({"rate_divider", "base steps", "records every Nth base step (fault events every step)",
+           rate_divider_range()},
+          r.rate_divider);
+}
+
+}  // namespace fdisim::config
