@@ -83,4 +83,28 @@ std::unique_ptr<diagnosis::Diagnoser> make_diagnoser(const Scenario& scenario,
   return d;
 }
 
+std::string resolved_diagnoser_params(const Scenario& scenario) {
+  YAML::Emitter out;
+  out << YAML::Comment("Each diagnoser's params with every key of its kind's table (fdisim)");
+  out << YAML::BeginMap;
+  for (const DiagnoserSpec& spec : scenario.diagnosers) {
+    const DiagnoserKind* kind = find_diagnoser_kind(spec.kind);
+    const YAML::Node node = YAML::Load(spec.params_yaml);
+    out << YAML::Key << spec.name << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "kind" << YAML::Value << spec.kind;
+    out << YAML::Key << "params" << YAML::Value;
+    if (kind && kind->params.resolve) {
+      MapReader params =
+          Value(node, node.Mark(), scenario.source_path, "diagnosers." + spec.name + ".params")
+              .as_map();
+      out << YAML::Load(kind->params.resolve(params));
+    } else {
+      out << YAML::Flow << node;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
 }  // namespace fdisim::config

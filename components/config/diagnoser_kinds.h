@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "components/config/field_visitors.h"
 #include "components/config/scenario.h"
 #include "components/config/yaml_reader.h"
 #include "diagnosis/diagnoser.h"
@@ -33,6 +34,49 @@ struct DiagnoserPlot {
   double scale = 1.0;                ///< e.g. 180/pi to show radians in degrees
 };
 
+/// A kind's `params` declared by a field table (components/config/field_visitors.h): what
+/// `fdisim describe KIND` and docs/SCENARIO.md show, and the resolved params of a run.
+struct KindParams {
+  /// Keys, defaults, units, ranges, docs and presets; empty: the kind declares no table.
+  std::function<ParamsTable()> table;
+  /// The table's every key with the value it takes from `params` (preset and defaults
+  /// filled in), as a YAML map. Not in the run id: the resolved scenario keeps params as given.
+  std::function<std::string(MapReader& params)> resolve;
+};
+
+/// KindParams of a struct with a table and presets (the first the default): the kind's reader
+/// calls read_preset_fields(params, presets).
+template <class S>
+KindParams table_params(const std::vector<fields::Preset<S>>& presets) {
+  KindParams k;
+  k.table = [&presets] { return params_table(presets); };
+  k.resolve = [&presets](MapReader& params) {
+    std::string preset;
+    const S value = read_preset_fields(params, presets, &preset);
+    return write_preset_fields(preset, value);
+  };
+  return k;
+}
+
+/// KindParams of a struct with a table and no presets: the kind's reader calls
+/// read_fields(params, value) over `defaults`.
+template <class S>
+KindParams table_params(S defaults) {
+  KindParams k;
+  k.table = [defaults] { return params_table(defaults); };
+  k.resolve = [defaults](MapReader& params) {
+    S value = defaults;
+    read_fields(params, value);
+    YAML::Emitter out;
+    out << YAML::BeginMap;
+    FieldWriter writer(out);
+    visit_fields(writer, value);
+    out << YAML::EndMap;
+    return std::string(out.c_str());
+  };
+  return k;
+}
+
 struct DiagnoserKind {
   std::string kind;         ///< the name scenarios use
   std::string description;  ///< one line, shown when a kind is unknown
@@ -44,6 +88,8 @@ struct DiagnoserKind {
       make;
   /// The figure's panels after the verdict panels; empty: one panel per signal (at most 8).
   std::vector<DiagnoserPlot> plots;
+  /// Its params table (table_params); a kind without one is described by `description` only.
+  KindParams params;
 };
 
 /// Adds a kind (a user's own scheme: docs/EXTENDING.md). Throws std::invalid_argument if the
@@ -57,6 +103,12 @@ std::vector<std::string> diagnoser_kind_names();
 std::unique_ptr<diagnosis::Diagnoser> make_diagnoser(const Scenario& scenario,
                                                      const DiagnoserSpec& spec,
                                                      const plant::TrimPoint& trim);
+
+/// Every diagnoser's params with each key of its kind's table filled in (preset and defaults),
+/// as YAML: `<name>: {kind: K, params: {...}}`; a kind without a table keeps its params as
+/// given. Written beside the resolved scenario (diagnoser_params.yaml), never into it: the run
+/// id hashes the scenario's text, where params stay as given.
+std::string resolved_diagnoser_params(const Scenario& scenario);
 
 namespace detail {
 /// The built-in kinds, registered on first use of the registry (diagnoser_builtin_kinds.cpp).

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "components/run/run_files.h"
 
+#include "components/config/diagnoser_kinds.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -86,6 +88,9 @@ ordered_json diagnosis_summary(const RunResult& r) {
 
 void write_resolved_scenario(const std::string& dir, const config::Scenario& s) {
   write_text(dir + "/scenario.yaml", config::to_yaml(s));
+  if (!s.diagnosers.empty()) {
+    write_text(dir + "/diagnoser_params.yaml", config::resolved_diagnoser_params(s));
+  }
 }
 
 void write_manifest(const std::string& dir, const config::Scenario& s, const RunResult& r) {

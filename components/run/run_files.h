@@ -8,7 +8,8 @@
 
 namespace fdisim::run {
 
-/// scenario.yaml: the resolved scenario (defaults filled, aircraft inlined).
+/// scenario.yaml: the resolved scenario (defaults filled, aircraft inlined); with diagnosers
+/// also diagnoser_params.yaml (their params with every table key, not in the run id).
 void write_resolved_scenario(const std::string& dir, const config::Scenario& scenario);
 /// manifest.json: versions, seed, time base, components, membership changes, fingerprint.
 void write_manifest(const std::string& dir, const config::Scenario& scenario,

@@ -14,7 +14,7 @@ add_library(fdisim_mmae STATIC
   mmae_diagnoser.cpp
   rupp_model.cpp
   scaled_model.cpp)
-target_link_libraries(fdisim_mmae PUBLIC Eigen3::Eigen fdisim_diagnosis_api PRIVATE fdisim_options)
+target_link_libraries(fdisim_mmae PUBLIC Eigen3::Eigen fdisim_diagnosis_api fdisim_fields PRIVATE fdisim_options)
 target_include_directories(fdisim_mmae PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fdisim_mmae PUBLIC EIGEN_DONT_VECTORIZE EIGEN_MAX_ALIGN_BYTES=0)
 

@@ -8,10 +8,11 @@ add_library(fdisim_sfdi STATIC
   model_uncertainty.cpp
   observer_gain.cpp
   observer_model.cpp
+  sfdi_config.cpp
   turbulence_noise.cpp
   sfdi_diagnoser.cpp
   sfdi_observer.cpp
   weight_tuner.cpp
   weights_file.cpp)
-target_link_libraries(fdisim_sfdi PUBLIC fdisim_plant fdisim_diagnosis_api Eigen3::Eigen PRIVATE fdisim_options)
+target_link_libraries(fdisim_sfdi PUBLIC fdisim_plant fdisim_diagnosis_api fdisim_fields Eigen3::Eigen PRIVATE fdisim_options)
 target_include_directories(fdisim_sfdi PUBLIC ${PROJECT_SOURCE_DIR})

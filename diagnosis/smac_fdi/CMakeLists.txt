@@ -13,4 +13,4 @@ add_library(fdisim_smac_fdi STATIC
   smac_fdi_diagnoser.cpp
   smac_fdi_setup.cpp
   turn_rate_model.cpp)
-target_link_libraries(fdisim_smac_fdi PUBLIC fdisim_plant fdisim_diagnosis_api PRIVATE fdisim_options)
+target_link_libraries(fdisim_smac_fdi PUBLIC fdisim_plant fdisim_diagnosis_api fdisim_fields PRIVATE fdisim_options)

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "diagnosis/smac_fdi/low_pass.h"
+#include "fields/field.h"
 #include "plant/surface_vector.h"
 
 namespace fdisim::diagnosis::smac_fdi {
@@ -87,5 +88,14 @@ class ActuatorHealthEvaluator {
   bool coherent_ = false;  ///< some channel is coherent: the references are required
   plant::SurfaceVector mean_;
 };
+
+/// Names of the AHE's detectors (kind key `ahe_detector`).
+inline fields::EnumNames<ActuatorHealthEvaluator::Detector> enum_names(
+    ActuatorHealthEvaluator::Detector) {
+  using D = ActuatorHealthEvaluator::Detector;
+  static constexpr fields::EnumName<D> kNames[] = {{D::rectified, "rectified"},
+                                                   {D::coherent, "coherent"}};
+  return fields::names_of(kNames);
+}
 
 }  // namespace fdisim::diagnosis::smac_fdi

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <vector>
+#include "fields/field.h"
 
 namespace fdisim::diagnosis::smac_fdi {
 
@@ -46,5 +47,18 @@ class ExcitationGenerator {
   int surface_ = -1;
   std::int64_t n_ = 0;
 };
+
+template <class V>
+void visit_fields(V& v, ExcitationGenerator::Params& p) {
+  constexpr double kPi = 3.14159265358979323846;
+  v.field(fields::Field{"excitation_amplitude_deg", "deg", "A of delta_s (Remark 2)",
+                        fields::at_least(0)}
+              .scaled(kPi / 180.0),
+          p.amplitude_rad);
+  v.field(fields::Field{"excitation_frequency_hz", "Hz", "omega / 2 pi of delta_s (Remark 2)",
+                        fields::positive()}
+              .scaled(2.0 * kPi),
+          p.omega_radps);
+}
 
 }  // namespace fdisim::diagnosis::smac_fdi

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "diagnosis/smac_fdi/low_pass.h"
+#include "fields/field.h"
 
 namespace fdisim::diagnosis::smac_fdi {
 
@@ -102,5 +103,44 @@ class FaultDetector {
   long long steps_ = 0;
   long long arm_steps_ = 0;
 };
+
+template <class V>
+void visit_fields(V& v, FaultDetector::Params& p) {
+  using fields::at_least;
+  using fields::in_range;
+  using fields::positive;
+  v.field({"lp1_hz", "Hz", "LP1 cut-off f_1 (Sec. 3.2.2)", positive()}, p.f1_hz);
+  v.field({"lp1_order", "", "LP1 order: 1 the paper's, 2 two cascaded", at_least(1)},
+          p.lp1_order);
+  v.field({"lp2_hz", "Hz", "LP2 cut-off f_2 (Sec. 3.2.2)", positive()}, p.f2_hz);
+  v.field({"arm_s", "s", "ThereIsaFault held low this long after start (EKF convergence)",
+           at_least(0)},
+          p.arm_s);
+  v.field({"adaptive_threshold_gain", "",
+           "adaptive Gamma2,thresh: max(threshold, gain x fault-free level); 0: off", at_least(0)},
+          p.adaptive_gain);
+  v.field({"adaptive_threshold_hz", "Hz", "cut-off of the adaptive threshold's level filter",
+           positive()},
+          p.adaptive_f_hz);
+  v.field({"normalized", "", "Gamma1 from each axis' residual over its running RMS"},
+          p.normalized);
+  v.field({"norm_threshold", "", "the threshold of the normalised Gamma2", positive()},
+          p.norm_threshold);
+  v.field({"norm_floor_radps", "rad/s", "lower bound of the running RMS", positive()},
+          p.norm_floor_radps);
+  v.field({"norm_learn_hz", "Hz", "forgetting rate of the running RMS", positive()},
+          p.norm_learn_hz);
+  v.field({"norm_clip", "", "samples clipped at this x RMS before they are learned", positive()},
+          p.norm_clip);
+  v.field({"norm_learn_below", "", "learn only while Gamma2 < this x threshold", positive()},
+          p.norm_learn_below);
+  v.field({"norm_average_s", "s", "plain average of the RMS this long; 0: until forgetting wins",
+           at_least(0)},
+          p.norm_average_s);
+  v.field({"release_fraction", "",
+           "ThereIsaFault clears below this x threshold; 1: the paper's single threshold",
+           in_range(0.0, 1.0)},
+          p.release_fraction);
+}
 
 }  // namespace fdisim::diagnosis::smac_fdi

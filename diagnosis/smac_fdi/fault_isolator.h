@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "diagnosis/smac_fdi/lock_in_health_evaluator.h"
+#include "fields/field.h"
 #include "plant/surface_vector.h"
 
 namespace fdisim::diagnosis::smac_fdi {
@@ -114,5 +115,23 @@ class FaultIsolator {
   std::int64_t quiet_ = 0;     ///< consecutive steps ThereIsaFault low
   std::int64_t recovered_ = 0; ///< consecutive steps Lambda below the clear level
 };
+
+template <class V>
+void visit_fields(V& v, FaultIsolator::Params& p) {
+  using fields::at_least;
+  using fields::positive;
+  v.field({"settle_s", "s", "no failed verdict earlier in a test", at_least(0)}, p.settle_s);
+  v.field({"confirm_s", "s", "Lambda above threshold this long declares the fault", at_least(0)},
+          p.confirm_s);
+  v.field({"test_s", "s", "a tested surface passes after this long", positive()}, p.test_s);
+  v.field({"abort_s", "s", "ThereIsaFault low this long ends a search", at_least(0)}, p.abort_s);
+  v.field({"clear_s", "s", "evidence of recovery this long clears a declared fault",
+           at_least(0)},
+          p.clear_s);
+  v.field({"declare_needs_alarm", "", "declare only while ThereIsaFault is high"},
+          p.declare_needs_alarm);
+  v.field({"lockin_test_s", "s", "longest test with the lock-in (health: lock_in)", positive()},
+          p.verdict_test_s);
+}
 
 }  // namespace fdisim::diagnosis::smac_fdi

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "diagnosis/smac_fdi/turn_rate_model.h"
+#include "fields/field.h"
 
 namespace fdisim::diagnosis::smac_fdi {
 
@@ -106,5 +107,20 @@ LockInHealthEvaluator::Input lock_in_sample(const TurnRateModel& model, double d
                                             const AirInput& previous_air,
                                             const plant::SurfaceVector& previous_u_rad,
                                             const Eigen::Vector3d& gyro_radps);
+
+template <class V>
+void visit_fields(V& v, LockInHealthEvaluator::Params& p) {
+  using fields::at_least;
+  using fields::positive;
+  v.field({"lockin_settle_s", "s", "samples of a test before the first block", at_least(0)},
+          p.settle_s);
+  v.field({"lockin_min_blocks", "", "blocks before a verdict", at_least(2)}, p.min_blocks);
+  v.field({"lockin_max_blocks", "", "blocks kept", at_least(2)}, p.max_blocks);
+  v.field({"lockin_failed_fraction", "", "phi threshold: failed above it", positive()},
+          p.failed_fraction);
+  v.field({"lockin_z", "", "margin in standard deviations", positive()}, p.z);
+  v.field({"lockin_partner_ridge", "", "shrinkage of the partner's phi_p", at_least(0)},
+          p.partner_ridge);
+}
 
 }  // namespace fdisim::diagnosis::smac_fdi

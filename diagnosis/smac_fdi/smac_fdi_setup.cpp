@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "diagnosis/smac_fdi/smac_fdi_setup.h"
 
+#include "diagnosis/smac_fdi/smac_fdi_config.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -63,6 +65,52 @@ SmacFdi::Params smac_fdi_params(const plant::AircraftParams& aircraft,
     }
   }
   return p;
+}
+
+SmacFdi::Params smac_fdi_params(const plant::AircraftParams& aircraft, const SmacFdiConfig& c,
+                                double dt_s) {
+  const SmacFdi::Params from_tuning = smac_fdi_params(aircraft, c.tuning);
+  SmacFdi::Params p = from_tuning;
+  p.dt_s = dt_s;
+  p.residual.model.torque_factor = c.torque_factor;
+  // The blocks' Params as configured, with what the tuning and the aircraft decide kept.
+  p.detector = c.detector;
+  p.detector.gamma2_threshold_radps = from_tuning.detector.gamma2_threshold_radps;
+  p.excitation = c.excitation;
+  p.excitation.surface_omega_radps = from_tuning.excitation.surface_omega_radps;
+  p.isolator = c.isolator;
+  p.isolator.axis_threshold_radps = from_tuning.isolator.axis_threshold_radps;
+  p.isolator.surfaces = from_tuning.isolator.surfaces;
+  p.use_lock_in = c.use_lock_in;
+  p.lock_in = c.lock_in;
+  return p;
+}
+
+const std::vector<fields::Preset<SmacFdiConfig>>& smac_fdi_presets() {
+  static const std::vector<fields::Preset<SmacFdiConfig>> presets = [] {
+    const SmacFdiConfig loop;
+    // Ducard (2015) where it prints a value: Lambda_thresh 0.01 rad for every actuator
+    // (Example 1), p~, q~, r~ thresholds 0.03, 0.2, 0.5 (Sec. 3.5), the measured sideslip and
+    // no air-data prefilter (Sec. 3.1), Eq. (17) without a signal gain. Gamma2,thresh 0.025,
+    // LP1/LP2 0.4 Hz, A 2 deg, 1 Hz and the torques x 0.75 are the paper's in both. What the
+    // paper leaves to experiment (lambda, f_i3, the isolator's timing) keeps the loop's.
+    SmacFdiConfig paper = loop;
+    paper.tuning.beta_from_accel = false;
+    paper.tuning.air_filter_hz = 0.0;
+    paper.tuning.axis_threshold_radps = Eigen::Vector3d(0.03, 0.2, 0.5);
+    for (GroupTuning* g : {&paper.tuning.aileron, &paper.tuning.elevator, &paper.tuning.rudder}) {
+      g->lambda_threshold_rad = 0.01;
+      g->signal_gain = 1.0;
+    }
+    return std::vector<fields::Preset<SmacFdiConfig>>{
+        {"loop", "the paper's values where this project's loop allows them, the rest measured "
+                 "with it (diagnosis/smac_fdi/README.md, Deviations from the paper)",
+         loop},
+        {"paper", "the values Ducard (2015) prints (Sec. 3-4, Example 1); the rest the loop's",
+         paper},
+    };
+  }();
+  return presets;
 }
 
 }  // namespace fdisim::diagnosis::smac_fdi

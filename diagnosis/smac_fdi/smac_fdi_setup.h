@@ -2,6 +2,7 @@
 #pragma once
 
 #include "diagnosis/smac_fdi/smac_fdi.h"
+#include "fields/field.h"
 #include "plant/aircraft_params.h"
 
 namespace fdisim::diagnosis::smac_fdi {
@@ -64,8 +65,12 @@ struct ControllerTuning {
   // Lambda mean 0.0105 / 0.0113, max 0.0134 / 0.0144; failed min 0.0189 / 0.0177. Rudder with
   // signal gain 2.5 (its loop cancels only ~40% of delta_s at 1 Hz): healthy max 0.0101,
   // failed min 0.0172.
+  // The framework's Observation carries the autopilot's command of the previous base step, one
+  // base step older than the phase-1 loop the AHE delays were found with: the elevators' lambda
+  // grows from 7 to 8 diagnoser steps (smac_fdi_scenarios smac-fdi-paper 1 5: with 7, elevator2
+  // is misisolated as elevator1 at seeds 1, 2, 4; with 8 right at all five). Ailerons: 4-6 alike.
   GroupTuning aileron{4, 0.016, 1.0};
-  GroupTuning elevator{7, 0.016, 1.0};
+  GroupTuning elevator{8, 0.016, 1.0};
   GroupTuning rudder{2, 0.0135, 2.5};
 };
 
@@ -80,5 +85,62 @@ SmacFdi::Params smac_fdi_params(const plant::AircraftParams& aircraft,
 
 /// The axis (0 roll, 1 pitch, 2 yaw) of a surface group name; throws for an unknown one.
 int group_axis(const std::string& group);
+
+/// Names of the AHE's watched signals (kind key `ahe_signal`).
+inline fields::EnumNames<AheSignal> enum_names(AheSignal) {
+  static constexpr fields::EnumName<AheSignal> kNames[] = {
+      {AheSignal::own_command, "own_command"}, {AheSignal::group_equivalent, "group_equivalent"}};
+  return fields::names_of(kNames);
+}
+
+template <class V>
+void visit_fields(V& v, GroupTuning& g) {
+  using fields::at_least;
+  using fields::positive;
+  v.field({"lambda_steps", "diagnoser steps",
+           "AHE delay lambda (Eq. 17), found with smac_fdi_lambda", at_least(1)},
+          g.lambda_steps);
+  v.field({"lambda_threshold_rad", "rad",
+           "Lambda_i,thresh: a tested surface whose Lambda_i stays above it is failed", positive()},
+          g.lambda_threshold_rad);
+  v.field({"signal_gain", "",
+           "multiplies the watched command: 1 / the share of delta_s the loop cancels",
+           positive()},
+          g.signal_gain);
+  v.field({"excitation_frequency_hz", "Hz",
+           "the group's own excitation frequency; 0: excitation_frequency_hz", at_least(0)},
+          g.excitation_frequency_hz);
+  v.field({"ahe_f3_hz", "Hz", "the group's f_i3; 0: ahe_f3_hz", at_least(0)}, g.f3_hz);
+  v.field({"test_s", "s", "the group's isolator test duration; 0: test_s", at_least(0)},
+          g.test_s);
+  v.field({"ahe_detector", "", "the AHE's detector: Eq. (17)'s rectifier or the coherent one"},
+          g.ahe_detector);
+}
+
+template <class V>
+void visit_fields(V& v, ControllerTuning& t) {
+  using fields::at_least;
+  using fields::positive;
+  v.field({"air_filter_hz", "Hz", "low-pass of V_T, alpha, beta before the model; 0: none",
+           at_least(0)},
+          t.air_filter_hz);
+  v.field(fields::Field{"beta_source", "",
+                        "the model's sideslip: the vane or the lateral accelerometer"}
+              .named("vane", "accelerometer"),
+          t.beta_from_accel);
+  v.field({"gamma2_threshold_radps", "rad/s", "Gamma2,thresh (Remark 1)", positive()},
+          t.gamma2_threshold_radps);
+  v.field(fields::Field{"axis_threshold_radps", "rad/s",
+                        "p~, q~, r~ group-selection thresholds on |LP1| (Sec. 3.5)", positive()}
+              .list_of(3),
+          t.axis_threshold_radps);
+  v.field({"ahe_f3_hz", "Hz", "f_i3 of the AHE's low-pass", positive()}, t.f3_hz);
+  v.field({"ahe_signal", "",
+           "what the AHE watches: the surface's own command (Eq. 17) or the group's equivalent"},
+          t.signal);
+  v.group({"aileron", "", "AHE delay, threshold and options of the aileron group"}, t.aileron);
+  v.group({"elevator", "", "the same for the elevator group"}, t.elevator);
+  v.group({"rudder", "", "the same for the rudder group"}, t.rudder);
+}
 
 }  // namespace fdisim::diagnosis::smac_fdi

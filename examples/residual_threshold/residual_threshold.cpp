@@ -19,10 +19,10 @@ using fdisim::diagnosis::Verdict;
 class ResidualThreshold final : public fdisim::diagnosis::Diagnoser {
  public:
   struct Params {
-    double dt_s = 0.02;             // diagnoser step [s]
-    double time_constant_s = 1.0;   // low-pass of each rate [s]
-    double threshold_radps = 0.035; // on the low-passed rate [rad/s]
-    int confirm_steps = 10;         // beyond the threshold this many steps in a row
+    double dt_s = 0.02;                            // diagnoser step [s]
+    double time_constant_s = 1.0;                  // low-pass of each rate [s]
+    double threshold_radps = 2.0 * M_PI / 180.0;   // on the low-passed rate [rad/s]
+    int confirm_steps = 10;                        // beyond the threshold this many steps in a row
   };
 
   explicit ResidualThreshold(Params p) : p_(p), alpha_(p.dt_s / (p.time_constant_s + p.dt_s)) {}
@@ -55,6 +55,21 @@ class ResidualThreshold final : public fdisim::diagnosis::Diagnoser {
                                     "threshold_radps"};
 };
 
+// The params table: the kind's reader, `fdisim describe residual_threshold --scenario FILE` and
+// the run's diagnoser_params.yaml all walk it (fields/field.h).
+template <class V>
+void visit_fields(V& v, ResidualThreshold::Params& p) {
+  v.field({"time_constant_s", "s", "low-pass of each rate", fdisim::fields::positive()},
+          p.time_constant_s);
+  v.field(fdisim::fields::Field{"threshold_deg_s", "deg/s", "on the low-passed rate",
+                                fdisim::fields::positive()}
+              .scaled(M_PI / 180.0),
+          p.threshold_radps);
+  v.field({"confirm_steps", "diagnoser steps", "beyond the threshold this many steps in a row",
+           fdisim::fields::at_least(1)},
+          p.confirm_steps);
+}
+
 }  // namespace
 
 FDISIM_PLUGIN {
@@ -65,14 +80,13 @@ FDISIM_PLUGIN {
   kind.make = [](config::MapReader& params, const config::DiagnoserContext& context)
       -> std::unique_ptr<fdisim::diagnosis::Diagnoser> {
     ResidualThreshold::Params p;
-    p.time_constant_s = params.optional<double>("time_constant_s", p.time_constant_s, config::positive());
-    p.threshold_radps = params.optional<double>("threshold_deg_s", 2.0, config::positive()) * M_PI / 180.0;
-    p.confirm_steps = params.optional<int>("confirm_steps", p.confirm_steps, config::at_least(1));
+    config::read_fields(params, p);
     params.finish();
     if (!context.trim) return nullptr;  // validation only
     p.dt_s = static_cast<double>(context.dt_ns()) * 1e-9;
     return std::make_unique<ResidualThreshold>(p);
   };
+  kind.params = config::table_params(ResidualThreshold::Params{});
   kind.plots = {{"low-passed rates [deg/s]",
                  {"p_lowpass_radps", "q_lowpass_radps", "r_lowpass_radps", "threshold_radps"},
                  180.0 / M_PI}};

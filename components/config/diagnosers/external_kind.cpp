@@ -7,12 +7,31 @@
 #include <stdexcept>
 
 #include "components/config/config_error.h"
+#include "components/config/field_visitors.h"
 #include "plant/sensor_suite.h"
 
 namespace fdisim::config {
 namespace {
 
 constexpr std::size_t kMaxSignals = 48;  // msg::Diagnosis::signals
+
+struct ExternalParams {
+  std::vector<std::string> targets;
+  std::vector<std::string> signals;
+  std::vector<std::string> inputs{"sensor_readings"};
+};
+
+template <class V>
+void visit_fields(V& v, ExternalParams& p) {
+  v.field(fields::Field{"targets", "", "what it may isolate: surfaces, sensor channels, redundant "
+                                       "sensors"}
+              .must_be_given(),
+          p.targets);
+  v.field({"signals", "", "names of its signal columns (at most 48)"}, p.signals);
+  v.field({"inputs", "", "topics it reads: sensor_readings, redundant_sensor_readings, "
+                         "actuator_commands, surface_deflections"},
+          p.inputs);
+}
 
 bool is_target_name(const Scenario& s, const std::string& name) {
   for (const auto& surface : s.aircraft.surfaces) {
@@ -27,16 +46,18 @@ bool is_target_name(const Scenario& s, const std::string& name) {
   return false;
 }
 
-std::vector<std::string> read_names(MapReader& params, const std::string& key) {
+// The names under `key` (read by the table): plain names, each listed once.
+void check_names(MapReader& params, const std::string& key) {
+  const std::optional<Value> given = params.find(key);
+  if (!given) return;
   std::vector<std::string> names;
-  for (const Value& v : params.sequence(key)) {
+  for (const Value& v : given->as_sequence()) {
     const std::string name = v.as_name();
     if (std::find(names.begin(), names.end(), name) != names.end()) {
       v.fail("duplicate name '" + name + "' in " + key);
     }
     names.push_back(name);
   }
-  return names;
 }
 
 }  // namespace
@@ -59,43 +80,46 @@ DiagnoserKind external_kind() {
   kind.description = "a process of your own that joins fdisim launch (docs/PROTOCOL.md)";
   kind.make = [](MapReader& params,
                  const DiagnoserContext& context) -> std::unique_ptr<diagnosis::Diagnoser> {
+    ExternalParams p;
+    read_fields(params, p);
+    params.finish();
     const Value targets_value = params.value("targets");
-    std::vector<std::string> targets = read_names(params, "targets");
-    if (targets.empty()) targets_value.fail("expected at least one target name");
-    for (const std::string& t : targets) {
+    check_names(params, "targets");
+    if (p.targets.empty()) targets_value.fail("expected at least one target name");
+    for (const std::string& t : p.targets) {
       if (!is_target_name(context.scenario, t)) {
         targets_value.fail("target '" + t +
                            "' is neither a surface of the aircraft, a sensor "
                            "channel nor a redundant sensor of the scenario");
       }
     }
-    const std::optional<Value> signals_value = params.find("signals");
-    std::vector<std::string> signals = read_names(params, "signals");
-    if (signals.size() > kMaxSignals) {
-      signals_value->fail(std::to_string(signals.size()) + " signals, at most " +
-                          std::to_string(kMaxSignals) + " fit a Diagnosis sample");
+    check_names(params, "signals");
+    if (p.signals.size() > kMaxSignals) {
+      params.value("signals").fail(std::to_string(p.signals.size()) + " signals, at most " +
+                                   std::to_string(kMaxSignals) + " fit a Diagnosis sample");
     }
-    std::vector<std::string> inputs{"sensor_readings"};
     if (const std::optional<Value> given = params.find("inputs")) {
-      inputs.clear();
+      std::vector<std::string> seen;
       for (const Value& v : given->as_sequence()) {
         const std::string topic = v.as_choice(kExternalInputs);
-        if (std::find(inputs.begin(), inputs.end(), topic) != inputs.end()) {
+        if (std::find(seen.begin(), seen.end(), topic) != seen.end()) {
           v.fail("duplicate input '" + topic + "'");
         }
-        inputs.push_back(topic);
+        seen.push_back(topic);
       }
-      if (inputs.empty()) given->fail("expected at least one input topic");
+      if (seen.empty()) given->fail("expected at least one input topic");
     }
     std::vector<std::string> ordered;  // kExternalInputs order: the order ports are declared
     for (const std::string& topic : kExternalInputs) {
-      if (std::find(inputs.begin(), inputs.end(), topic) != inputs.end()) ordered.push_back(topic);
+      if (std::find(p.inputs.begin(), p.inputs.end(), topic) != p.inputs.end()) {
+        ordered.push_back(topic);
+      }
     }
-    params.finish();
     if (!context.trim) return nullptr;
-    return std::make_unique<ExternalDiagnoser>(context.spec.name, std::move(targets),
-                                               std::move(signals), std::move(ordered));
+    return std::make_unique<ExternalDiagnoser>(context.spec.name, std::move(p.targets),
+                                               std::move(p.signals), std::move(ordered));
   };
+  kind.params = table_params(ExternalParams{});
   return kind;
 }
 

@@ -14,12 +14,12 @@ DiagnoserKind mmae_kind() {
   kind.description = "MMAE: Kalman filter bank, hard actuator/sensor failures (Rupp ch. 3)";
   kind.make = [](MapReader& params,
                  const DiagnoserContext& context) -> std::unique_ptr<diagnosis::Diagnoser> {
-    const mmae_setup::Selection sel = mmae_setup::read_selection(params, context);
-    diagnosis::Mmae::Params p;
-    p.sigma0 = params.optional<double>("sigma0", p.sigma0, positive());
-    mmae_setup::read_shared_params(params, p);
-    p.dual_failures = params.optional<bool>("dual_failures", false);
+    mmae_setup::BankKindParams<diagnosis::Mmae::Params> k;
+    read_fields(params, k);
     params.finish();
+    mmae_setup::check_selection(params, context, k.selection);
+    const mmae_setup::Selection& sel = k.selection;
+    diagnosis::Mmae::Params p = k.bank;
     if (!context.trim) return nullptr;
     mmae_setup::Bank bank = mmae_setup::build_bank(sel, context);
     p.model = bank.model;
@@ -28,11 +28,11 @@ DiagnoserKind mmae_kind() {
     p.monitored_actuators = bank.actuator_inputs;
     p.monitored_sensors = bank.sensor_outputs;
     p.ts_s = static_cast<double>(context.dt_ns()) * 1e-9;
-    p.declaration = sel.declaration;
     return std::make_unique<diagnosis::MmaeDiagnoser>(std::move(p), std::move(bank.map),
                                                       std::move(bank.targets));
   };
   kind.plots = mmae_setup::probability_plots();
+  kind.params = table_params(mmae_setup::BankKindParams<diagnosis::Mmae::Params>{});
   return kind;
 }
 

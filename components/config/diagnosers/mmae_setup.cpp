@@ -43,11 +43,13 @@ std::string join(const std::vector<std::string>& items) {
   return out;
 }
 
-std::vector<std::string> read_names(MapReader& params, const std::string& key,
-                                    const std::vector<std::string>& allowed,
-                                    const std::string& what) {
+// The names under `key` (read by the table), each one of `allowed` and listed once.
+void check_names(MapReader& params, const std::string& key,
+                 const std::vector<std::string>& allowed, const std::string& what) {
+  const std::optional<Value> given = params.find(key);
+  if (!given) return;
   std::vector<std::string> names;
-  for (const Value& v : params.sequence(key)) {
+  for (const Value& v : given->as_sequence()) {
     const std::string name = v.as<std::string>();
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       v.fail("unknown " + what + " '" + name + "' (expected one of: " + join(allowed) + ")");
@@ -57,7 +59,6 @@ std::vector<std::string> read_names(MapReader& params, const std::string& key,
     }
     names.push_back(name);
   }
-  return names;
 }
 
 // Channel index of a sensor name: a channel, or the channel a redundant sensor measures.
@@ -83,20 +84,18 @@ int observation_code(const Scenario& s, const std::string& sensor) {
 
 }  // namespace
 
-Selection read_selection(MapReader& params, const DiagnoserContext& context) {
+void check_selection(MapReader& params, const DiagnoserContext& context, Selection& sel) {
   const Scenario& s = context.scenario;
   std::vector<std::string> surfaces;
   for (const auto& p : s.aircraft.surfaces) surfaces.push_back(p.name);
   const std::vector<std::string> sensors = sensor_names(s);
-  Selection sel;
-  sel.actuators = read_names(params, "actuators", surfaces, "surface");
-  sel.sensors = read_names(params, "sensors", sensors, "sensor");
+  check_names(params, "actuators", surfaces, "surface");
+  check_names(params, "sensors", sensors, "sensor");
   if (sel.actuators.empty() && sel.sensors.empty()) {
     params.fail("expected at least one monitored component in 'actuators' or 'sensors'");
   }
-  sel.model = params.choice("model", {"linearized", "thesis"}, "linearized");
-  sel.outputs = read_names(params, "outputs", sensors, "sensor");
-  if (sel.model == "thesis") {
+  check_names(params, "outputs", sensors, "sensor");
+  if (sel.model == BankModel::thesis) {
     // Rupp Eq. 3.35: the outputs are the model's; the monitored components must be among its
     // inputs and outputs.
     const ThesisLayout layout = thesis_layout(s);
@@ -127,20 +126,9 @@ Selection read_selection(MapReader& params, const DiagnoserContext& context) {
       sel.outputs.push_back(m);
     }
   }
-  sel.rr_from_sensors = params.optional<bool>("rr_from_sensors", false);
-  sel.actuator_lag = params.optional<bool>("actuator_lag", false);
   if (sel.rr_from_sensors && !s.sensors.noise) {
     params.fail("rr_from_sensors needs sensor noise (components.sensors.noise: true)");
   }
-  sel.declaration.detect_threshold =
-      params.optional<double>("detect_threshold", sel.declaration.detect_threshold,
-                              Bounds{0.0, 1.0, true, true});
-  sel.declaration.isolate_threshold =
-      params.optional<double>("isolate_threshold", sel.declaration.isolate_threshold,
-                              Bounds{0.5, 1.0, false, true});
-  sel.declaration.dwell_steps =
-      params.optional<int>("dwell_steps", sel.declaration.dwell_steps, at_least(1));
-  return sel;
 }
 
 namespace {
@@ -168,7 +156,7 @@ Bank build_model_bank(const Selection& sel, const DiagnoserContext& context);
 
 Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
   const Scenario& s = context.scenario;
-  Bank bank = sel.model == "thesis" ? build_thesis_bank(context) : build_model_bank(sel, context);
+  Bank bank = sel.model == BankModel::thesis ? build_thesis_bank(context) : build_model_bank(sel, context);
   const diagnosis::LinearModel& m = bank.model;
   // Without commands the plant holds its initial (trim) commands.
   bank.map.held_input.assign(m.u_op.data(), m.u_op.data() + m.u_op.size());

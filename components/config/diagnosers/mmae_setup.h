@@ -1,44 +1,71 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "components/config/diagnoser_kinds.h"
 #include "diagnosis/mmae/declaration.h"
 #include "diagnosis/mmae/linear_model.h"
+#include "diagnosis/mmae/mmae_config.h"
 #include "diagnosis/mmae/mmae_diagnoser.h"
+#include "fields/field.h"
 
 // What the mmae and emmae kinds share: the monitored components, the bank's outputs, the
 // linear model (the scenario's aircraft linearised at its trim) and the observation map.
 namespace fdisim::config::mmae_setup {
 
+/// The bank's model (`model:`): the scenario's aircraft linearised at its trim, or Rupp's A.8.
+enum class BankModel { linearized, thesis };
+inline fields::EnumNames<BankModel> enum_names(BankModel) {
+  static constexpr fields::EnumName<BankModel> kNames[] = {{BankModel::linearized, "linearized"},
+                                                           {BankModel::thesis, "thesis"}};
+  return fields::names_of(kNames);
+}
+
 struct Selection {
   std::vector<std::string> actuators;  ///< monitored surface names
   std::vector<std::string> sensors;    ///< monitored sensor names
   std::vector<std::string> outputs;    ///< the bank's y, sensor names (monitored ones included)
-  std::string model = "linearized";
+  BankModel model = BankModel::linearized;
   /// R_r from the sensors' noise (diag sigma_i^2 / T_y,i^2) instead of rr I (Rupp Eq. 3.38).
   bool rr_from_sensors = false;
   /// The surfaces' actuator lags (aircraft time_constant_s) in the bank's model
   /// (diagnosis::with_input_lag); false: none, as in Rupp.
   bool actuator_lag = false;
-  diagnosis::DeclarationParams declaration;
 };
 
-/// Reads actuators, sensors, outputs, model and the declaration keys (not finish()).
-Selection read_selection(MapReader& params, const DiagnoserContext& context);
-
-/// The noise and probability parameters MMAE and EMMAE share (Rupp Eqs. 3.38-3.39, 4.61):
-/// rv, rr, p_floor, p_initial_failure, read into either bank's Params.
-template <class BankParams>
-void read_shared_params(MapReader& params, BankParams& p) {
-  p.rv = params.optional<double>("rv", p.rv, positive());
-  p.rr = params.optional<double>("rr", p.rr, positive());
-  p.p_floor = params.optional<double>("p_floor", p.p_floor, Bounds{0.0, 0.1, false, false});
-  p.p_initial_failure = params.optional<double>("p_initial_failure", p.p_initial_failure,
-                                                Bounds{0.0, 0.1, true, false});
+template <class V>
+void visit_fields(V& v, Selection& s) {
+  v.field({"actuators", "", "monitored surfaces (names of the aircraft's)"}, s.actuators);
+  v.field({"sensors", "", "monitored sensors (channels or redundant sensors)"}, s.sensors);
+  v.field({"model", "", "linearized: the aircraft at its trim; thesis: Rupp's A.8"}, s.model);
+  v.field({"outputs", "", "the bank's outputs; []: air data, gyros, redundant sensors"},
+          s.outputs);
+  v.field({"rr_from_sensors", "", "R_r from the sensors' noise instead of rr I"},
+          s.rr_from_sensors);
+  v.field({"actuator_lag", "", "the actuators' lags in the bank's model"}, s.actuator_lag);
 }
+
+/// A kind's whole params: the selection, then the bank's keys (and EMMAE's Q_p).
+template <class BankParams, class Extra = std::nullptr_t>
+struct BankKindParams {
+  Selection selection;
+  BankParams bank;
+  Extra extra{};
+};
+template <class V, class BankParams, class Extra>
+void visit_fields(V& v, BankKindParams<BankParams, Extra>& k) {
+  visit_fields(v, k.selection);
+  diagnosis::visit_fields(v, k.bank);
+  if constexpr (!std::is_same_v<Extra, std::nullptr_t>) diagnosis::visit_fields(v, k.extra);
+}
+
+/// Checks the selection read by the table against the scenario (names, the thesis model's
+/// layout) and completes its outputs; errors at the offending key of `params`.
+void check_selection(MapReader& params, const DiagnoserContext& context, Selection& selection);
 
 struct Bank {
   diagnosis::LinearModel model;  ///< inputs: every surface then throttle; outputs: Selection

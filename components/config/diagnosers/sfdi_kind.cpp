@@ -1,10 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Kind `sfdi`: the SFDI observer (diagnosis/sfdi, README "SFDI observer").
-//   params: {variant: kfi|kf, weights: FILE (relative to the scenario's folder; absent: L = 1,
-//            for tuning runs), model_uncertainty: 0.05, warmup_s: 10, process_noise_scale: 1,
-//            design_turbulence_w20_mps: 7.7 (0: no turbulence in the gain design),
-//            attitude_aiding: true (roll and pitch as extra outputs, no integrators),
-//            heading_aiding: true (the yaw too, psi as a state; needs attitude_aiding)}
+// Kind `sfdi`: the SFDI observer (diagnosis/sfdi, README "SFDI observer"). Its params are the
+// table and presets of diagnosis/sfdi/sfdi_config.h (`fdisim describe sfdi`).
 // Runs at the base rate (rate_hz = base_rate_hz) and decimates to its 0.1 s step itself.
 #include "components/config/diagnosers/sfdi_kind.h"
 
@@ -15,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "components/config/field_visitors.h"
+#include "diagnosis/sfdi/sfdi_config.h"
 #include "diagnosis/sfdi/sfdi_diagnoser.h"
 #include "diagnosis/sfdi/weights_file.h"
 
@@ -23,22 +21,13 @@ namespace {
 
 namespace sfdi = diagnosis::sfdi;
 
-constexpr double kObserverDt_s = 0.1;  // SFDI Sec. 5.1
-constexpr std::int64_t kObserverDt_ns = 100'000'000;
+constexpr std::int64_t kObserverDt_ns = 100'000'000;  // sfdi::kObserverDt_s
 
 std::unique_ptr<diagnosis::Diagnoser> make_sfdi(MapReader& p, const DiagnoserContext& c) {
-  const std::string variant = p.choice("variant", {"kfi", "kf"}, "kfi");
+  const sfdi::SfdiConfig config = read_preset_fields(p, sfdi::sfdi_presets());
   const std::optional<Value> weights = p.find("weights");
-  const std::string weights_name = weights ? weights->as<std::string>() : std::string();
-  const double uncertainty = p.optional<double>("model_uncertainty", 0.05, in_range(-0.5, 0.5));
-  const double warmup_s = p.optional<double>("warmup_s", 10.0, non_negative());
-  const double process_scale = p.optional<double>("process_noise_scale", 1.0, positive());
-  const bool attitude_aiding = p.optional<bool>("attitude_aiding", true);
-  const bool heading_aiding = p.optional<bool>("heading_aiding", true);
-  const double design_w20 =
-      p.optional<double>("design_turbulence_w20_mps", 7.7, in_range(0.0, 100.0));
   p.finish();
-  if (heading_aiding && !attitude_aiding) p.fail("heading_aiding needs attitude_aiding");
+  if (config.heading_aiding && !config.attitude_aiding) p.fail("heading_aiding needs attitude_aiding");
   if (c.spec.rate_divider != 1) {
     p.fail(
         "sfdi runs at the base rate (rate_hz = base_rate_hz) and decimates to its 0.1 s "
@@ -51,24 +40,12 @@ std::unique_ptr<diagnosis::Diagnoser> make_sfdi(MapReader& p, const DiagnoserCon
 
   sfdi::SfdiDiagnoser::Params d;
   d.decimation = static_cast<int>(kObserverDt_ns / c.scenario.dt_ns);
-  sfdi::SfdiObserver::Params& o = d.observer;
-  o.aircraft = c.scenario.aircraft;
-  o.trim = c.scenario.trim;
-  o.dt_s = kObserverDt_s;
-  o.variant = variant == "kf" ? sfdi::ObserverVariant::kf : sfdi::ObserverVariant::kfi;
-  o.model_uncertainty = uncertainty;
-  o.warmup_steps = static_cast<int>(std::lround(warmup_s / kObserverDt_s));
-  o.attitude_aiding = attitude_aiding;
-  o.heading_aiding = heading_aiding;
-  o.gain = sfdi::default_gain_design(kObserverDt_s, d.decimation, attitude_aiding, heading_aiding);
-  o.design_turbulence.enabled = design_w20 > 0.0;
-  o.design_turbulence.wind_speed_20ft_mps = design_w20;
-  o.gain.process_std *= process_scale;
-  if (weights) {
+  d.observer = sfdi::observer_params(config, c.scenario.aircraft, c.scenario.trim, d.decimation);
+  if (!config.weights.empty()) {
     const std::filesystem::path path =
-        std::filesystem::path(c.scenario.source_path).parent_path() / weights_name;
+        std::filesystem::path(c.scenario.source_path).parent_path() / config.weights;
     try {
-      o.weights = sfdi::read_weights_file(path.string());
+      d.observer.weights = sfdi::read_weights_file(path.string());
     } catch (const std::exception& e) {
       weights->fail("weights file " + path.string() + ": " + e.what());
     }
@@ -84,6 +61,7 @@ DiagnoserKind sfdi_kind() {
   k.description = "SFDI observer: integrator-augmented EKF, sensor faults (Ariola et al. 2015)";
   k.excites = false;
   k.make = make_sfdi;
+  k.params = table_params(sfdi::sfdi_presets());
   k.plots = {
       {"weighted residual, air data [-]",
        {"weighted.airspeed", "weighted.alpha", "weighted.beta", "threshold"},
