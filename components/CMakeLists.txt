@@ -4,6 +4,7 @@ add_library(fdisim_config STATIC
   config/config_error.cpp
   config/yaml_reader.cpp
   config/field_visitors.cpp
+  config/describe.cpp
   config/aircraft_file.cpp
   config/scenario_file.cpp
   config/autopilot_gains_file.cpp
@@ -86,6 +87,7 @@ target_link_libraries(fdisim_plot PUBLIC fdisim_config PRIVATE fdisim_options)
 
 add_executable(fdisim
   cli/fdisim_main.cpp
+  cli/describe_command.cpp
   cli/mrac_design_command.cpp
   cli/mrac_plot_command.cpp
   cli/plot_command.cpp

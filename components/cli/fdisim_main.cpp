@@ -16,6 +16,7 @@
 #include "components/cli/bench_modes.h"
 #include "components/cli/campaign_command.h"
 #include "components/cli/ctl_command.h"
+#include "components/cli/describe_command.h"
 #include "components/cli/mrac_design_command.h"
 #include "components/cli/mrac_plot_command.h"
 #include "components/cli/plot_command.h"
@@ -211,6 +212,8 @@ int main(int argc, char** argv) {
   CLI::App* report = cli::add_report_command(app, campaign_options);
   cli::CtlOptions ctl_options;
   CLI::App* ctl = cli::add_ctl_command(app, ctl_options);
+  cli::DescribeOptions describe_options;
+  CLI::App* describe = cli::add_describe_command(app, describe_options);
   bool modes = false;
   int window = 256;
   bench->add_flag("--modes", modes, "Compare one process, launched over shared memory and over UDP, and a pipe");
@@ -239,6 +242,7 @@ int main(int argc, char** argv) {
     if (*campaign) return cli::run_campaign_command(campaign_options);
     if (*report) return cli::run_report_command(campaign_options);
     if (*ctl) return cli::run_ctl_command(ctl_options);
+    if (*describe) return cli::run_describe_command(describe_options);
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "fdisim: %s\n", e.what());
     return kExitBadInput;

@@ -2,5 +2,5 @@
 # Configuration readers; bad inputs are fixture files in bad/ so that their line numbers hold.
 fdisim_add_test(test_config
   SOURCES test_yaml_reader.cpp test_aircraft_file.cpp test_scenario_file.cpp
-    test_scenario_sensor_faults.cpp
+    test_scenario_sensor_faults.cpp test_field_tables.cpp
   LIBS fdisim_config)
