@@ -18,6 +18,9 @@
 //                                   knows (std::vector<double>, std::vector<std::string>,
 //                                   Eigen::Vector3d)
 //   group(const Field&, S& member)  a sub-map: visit_fields(visitor, member) under the key
+//   list(const Field&, std::vector<S>& items)  a list of such maps
+//   elsewhere(const Field&)         a key of the map that code of its own reads and writes
+//                                   (listed among the known keys and in the docs)
 // Nothing here knows YAML (algorithm libraries never include it): the descriptors are data.
 
 #include <cstddef>
@@ -58,6 +61,8 @@ struct Field {
   bool required = false;
   /// A string that must be one of these (empty: any string).
   std::vector<std::string> choices = {};
+  /// An std::int64_t member holding integer nanoseconds of a file value in seconds.
+  bool nanoseconds = false;
 
   Field scaled(double s) const { Field f = *this; f.scale = s; return f; }
   Field named(const char* when_false, const char* when_true) const {
@@ -68,6 +73,7 @@ struct Field {
   }
   Field list_of(std::size_t n) const { Field f = *this; f.length = n; return f; }
   Field must_be_given() const { Field f = *this; f.required = true; return f; }
+  Field in_nanoseconds() const { Field f = *this; f.nanoseconds = true; return f; }
   Field one_of(std::vector<std::string> names) const {
     Field f = *this;
     f.choices = std::move(names);

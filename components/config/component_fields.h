@@ -3,9 +3,10 @@
 
 // The tables of the scenario's `components:` sections (fields/field.h): the reader, the writer
 // of the resolved scenario and `fdisim describe <component>` walk them. Sections not listed here
-// (sensors.extra, faults, wind, diagnosers) are read by hand in scenario_file.cpp.
+// (sensors.extra, faults, wind.dryden, diagnosers) are read by hand in scenario_file.cpp.
 
 #include "components/config/scenario.h"
+#include "components/config/yaml_reader.h"
 #include "fields/field.h"
 
 namespace fdisim::config {
@@ -77,6 +78,39 @@ void visit_fields(V& v, RecorderConfig& r) {
   v.field({"rate_divider", "base steps", "records every Nth base step (fault events every step)",
            rate_divider_range()},
           r.rate_divider);
+}
+
+template <class V>
+void visit_fields(V& v, GustSpec& g) {
+  using fields::Field;
+  v.field(Field{"amplitude_mps", "m/s", "V_m per axis, in `frame`", fields::in_range(-100, 100)}
+              .must_be_given(),
+          g.amplitude_mps);
+  v.field({"length_m", "m", "d_m per axis: the gust follows the distance flown through the air",
+           fields::Range{0.0, 1e6, true, false}},
+          g.length_m);
+  v.field(Field{"start_s", "s", "its start, within the run", fields::in_range(0, kMaxTime_s)}
+              .must_be_given()
+              .in_nanoseconds(),
+          g.start_ns);
+  v.field(Field{"frame", "", "body: rotates with the aircraft (the SFDI v_Bwind); ned"}.one_of(
+              {"body", "ned"}),
+          g.frame);
+  v.field(Field{"shape", "", "ramp to V_m over d_m and hold (MIL-F-8785C), or back to 0 at 2 d_m"}
+              .one_of({"ramp_hold", "full_cosine"}),
+          g.shape);
+}
+
+/// `dryden` has three exclusive forms and is read and written by scenario_file.cpp.
+template <class V>
+void visit_fields(V& v, WindConfig& w) {
+  v.field({"constant_N_mps", "m/s", "mean wind, north east down", fields::in_range(-100, 100)},
+          w.constant_N_mps);
+  v.elsewhere({"dryden", "",
+               "turbulence, exactly one of: intensity (light, moderate, severe: W20 7.7, 15.4, "
+               "23.2 m/s), wind_speed_20ft_mps (0 .. 100), sigma_mps with scale_length_m (3 "
+               "numbers each); absent: none"});
+  v.list({"gusts", "", "discrete 1-cosine gusts; each adds"}, w.gusts);
 }
 
 }  // namespace fdisim::config

@@ -14,7 +14,7 @@ namespace {
 const char* const kBuiltinKinds[] = {"emmae", "external", "mmae", "sfdi", "smac_fdi"};
 
 std::string value_with_unit(const FieldDoc& f) {
-  if (f.unit.empty() || f.value.empty()) return f.value;
+  if (f.unit.empty() || f.value.empty() || f.value == "required") return f.value;
   return f.value + " " + f.unit;
 }
 
@@ -65,6 +65,8 @@ std::string markdown(const DescribedSection& s) {
 
 std::vector<DescribedSection> component_sections() {
   return {
+      {"trim", "initial.trim", "the straight-and-level trim the run starts from",
+       params_table(plant::TrimRequest{})},
       {"plant", "components.plant", "the aircraft, its actuators, faults and wind (required)",
        params_table(PlantConfig{})},
       {"sensors", "components.sensors",
@@ -77,6 +79,8 @@ std::vector<DescribedSection> component_sections() {
        params_table(MracConfig{})},
       {"recorder", "components.recorder", "the files of the run directory",
        params_table(RecorderConfig{})},
+      {"wind", "wind", "still air when absent; constant wind, Dryden turbulence, gusts (WIND.md)",
+       params_table(WindConfig{})},
   };
 }
 
@@ -122,7 +126,7 @@ std::string describe_text(const DescribedSection& s) {
 }
 
 std::string describe_index() {
-  std::string text = "components:\n";
+  std::string text = "sections:\n";
   for (const DescribedSection& s : component_sections()) {
     text += "  " + s.name + std::string(12 - std::min<std::size_t>(11, s.name.size()), ' ') +
             s.what + "\n";

@@ -21,7 +21,8 @@ struct DescribedSection {
   ParamsTable table;
 };
 
-/// The components with a table: plant, sensors, autopilot, mrac, recorder.
+/// The sections with a table: initial.trim, the components (plant, sensors, autopilot, mrac,
+/// recorder) and wind.
 std::vector<DescribedSection> component_sections();
 /// The registered diagnoser kinds, by name; a kind without a table has no fields.
 std::vector<DescribedSection> diagnoser_sections();

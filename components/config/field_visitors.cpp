@@ -32,7 +32,7 @@ void check_length(const fields::Field& f, const Value& v, std::size_t n) {
 // ---- FieldReader ----
 
 void FieldReader::field(const fields::Field& f, bool& member) {
-  const std::optional<Value> v = map_.find(f.name);
+  const std::optional<Value> v = get(f);
   if (!v) return;
   if (f.true_name) {
     member = v->as_choice({f.false_name, f.true_name}) == f.true_name;
@@ -42,23 +42,30 @@ void FieldReader::field(const fields::Field& f, bool& member) {
 }
 
 void FieldReader::field(const fields::Field& f, int& member) {
-  if (const std::optional<Value> v = map_.find(f.name)) member = v->as<int>(bounds_of(f.range));
+  if (const std::optional<Value> v = get(f)) member = v->as<int>(bounds_of(f.range));
+}
+
+void FieldReader::field(const fields::Field& f, std::int64_t& member) {
+  const std::optional<Value> v = get(f);
+  if (!v) return;
+  member = f.nanoseconds ? seconds_to_ns(v->as<double>(bounds_of(f.range)))
+                         : v->as<std::int64_t>(bounds_of(f.range));
 }
 
 void FieldReader::field(const fields::Field& f, double& member) {
-  if (const std::optional<Value> v = map_.find(f.name)) {
+  if (const std::optional<Value> v = get(f)) {
     member = from_file_units(v->as<double>(bounds_of(f.range)), f.scale);
   }
 }
 
 void FieldReader::field(const fields::Field& f, std::string& member) {
-  if (const std::optional<Value> v = map_.find(f.name)) {
+  if (const std::optional<Value> v = get(f)) {
     member = f.choices.empty() ? v->as<std::string>() : v->as_choice(f.choices);
   }
 }
 
 void FieldReader::field(const fields::Field& f, std::vector<double>& member) {
-  const std::optional<Value> v = map_.find(f.name);
+  const std::optional<Value> v = get(f);
   if (!v) return;
   const std::vector<Value> items = v->as_sequence();
   check_length(f, *v, items.size());
@@ -69,7 +76,7 @@ void FieldReader::field(const fields::Field& f, std::vector<double>& member) {
 }
 
 void FieldReader::field(const fields::Field& f, std::vector<std::string>& member) {
-  const std::optional<Value> v = f.required ? map_.value(f.name) : map_.find(f.name);
+  const std::optional<Value> v = get(f);
   if (!v) return;
   const std::vector<Value> items = v->as_sequence();
   check_length(f, *v, items.size());
@@ -78,7 +85,7 @@ void FieldReader::field(const fields::Field& f, std::vector<std::string>& member
 }
 
 void FieldReader::field(const fields::Field& f, Eigen::Vector3d& member) {
-  const std::optional<Value> v = map_.find(f.name);
+  const std::optional<Value> v = get(f);
   if (!v) return;
   const std::vector<Value> items = v->as_sequence();
   if (items.size() != 3) {
@@ -103,6 +110,11 @@ void FieldWriter::field(const fields::Field& f, const bool& member) {
 
 void FieldWriter::field(const fields::Field& f, const int& member) {
   out_ << YAML::Key << f.name << YAML::Value << member;
+}
+
+void FieldWriter::field(const fields::Field& f, const std::int64_t& member) {
+  out_ << YAML::Key << f.name << YAML::Value
+       << (f.nanoseconds ? format_seconds(member) : std::to_string(member));
 }
 
 void FieldWriter::field(const fields::Field& f, const double& member) {
@@ -139,6 +151,9 @@ std::string FieldDescriber::type_of(const fields::Field& f, bool) {
   return f.true_name ? std::string("one of: ") + f.false_name + ", " + f.true_name : "boolean";
 }
 std::string FieldDescriber::type_of(const fields::Field&, int) { return "integer"; }
+std::string FieldDescriber::type_of(const fields::Field& f, std::int64_t) {
+  return f.nanoseconds ? "number" : "integer";
+}
 std::string FieldDescriber::type_of(const fields::Field&, double) { return "number"; }
 std::string FieldDescriber::type_of(const fields::Field& f, const std::string&) {
   return f.choices.empty() ? "string" : "one of: " + detail::join_names(f.choices);

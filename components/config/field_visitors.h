@@ -5,6 +5,7 @@
 // struct strictly, write it back, and describe it (fdisim describe, docs/SCENARIO.md). A struct
 // with a table needs no reader, writer or doc of its own.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -40,6 +41,7 @@ class FieldReader {
 
   void field(const fields::Field& f, bool& member);
   void field(const fields::Field& f, int& member);
+  void field(const fields::Field& f, std::int64_t& member);
   void field(const fields::Field& f, double& member);
   void field(const fields::Field& f, std::string& member);
   void field(const fields::Field& f, std::vector<double>& member);
@@ -47,7 +49,7 @@ class FieldReader {
   void field(const fields::Field& f, Eigen::Vector3d& member);
   template <class E, std::enable_if_t<detail::is_named_enum<E>, int> = 0>
   void field(const fields::Field& f, E& member) {
-    if (const std::optional<Value> v = map_.find(f.name)) {
+    if (const std::optional<Value> v = get(f)) {
       fields::parse_name(v->as_choice(fields::names_list<E>()), member);
     }
   }
@@ -59,8 +61,27 @@ class FieldReader {
       sub->finish();
     }
   }
+  /// Each item over a default-constructed S.
+  template <class S>
+  void list(const fields::Field& f, std::vector<S>& items) {
+    const std::optional<Value> v = get(f);
+    if (!v) return;
+    items.clear();
+    for (const Value& item : v->as_sequence()) {
+      MapReader sub = item.as_map();
+      S value{};
+      FieldReader reader(sub);
+      visit_fields(reader, value);
+      sub.finish();
+      items.push_back(std::move(value));
+    }
+  }
+  void elsewhere(const fields::Field& f) { map_.find(f.name); }
 
  private:
+  std::optional<Value> get(const fields::Field& f) {
+    return f.required ? std::optional<Value>(map_.value(f.name)) : map_.find(f.name);
+  }
   MapReader& map_;
 };
 
@@ -72,6 +93,7 @@ class FieldWriter {
 
   void field(const fields::Field& f, const bool& member);
   void field(const fields::Field& f, const int& member);
+  void field(const fields::Field& f, const std::int64_t& member);
   void field(const fields::Field& f, const double& member);
   void field(const fields::Field& f, const std::string& member);
   void field(const fields::Field& f, const std::vector<double>& member);
@@ -87,6 +109,18 @@ class FieldWriter {
     visit_fields(*this, member);
     out_ << YAML::EndMap;
   }
+  /// A block list of one-line maps.
+  template <class S>
+  void list(const fields::Field& f, std::vector<S>& items) {
+    out_ << YAML::Key << f.name << YAML::Value << YAML::BeginSeq;
+    for (S& item : items) {
+      out_ << YAML::Flow << YAML::BeginMap;
+      visit_fields(*this, item);
+      out_ << YAML::EndMap;
+    }
+    out_ << YAML::EndSeq;
+  }
+  void elsewhere(const fields::Field&) {}  // its own code writes it
 
  private:
   YAML::Emitter& out_;
@@ -118,6 +152,16 @@ class FieldDescriber {
     FieldDescriber sub(rows_, prefix_ + f.name + ".");
     visit_fields(sub, member);
   }
+  template <class S>
+  void list(const fields::Field& f, std::vector<S>&) {
+    rows_.push_back({prefix_ + f.name, "list of maps", "", "[]", "", f.doc});
+    S item{};
+    FieldDescriber sub(rows_, prefix_ + f.name + "[].");
+    visit_fields(sub, item);
+  }
+  void elsewhere(const fields::Field& f) {
+    rows_.push_back({prefix_ + f.name, "map", "", "", "", f.doc});
+  }
 
  private:
   template <class T>
@@ -133,6 +177,7 @@ class FieldDescriber {
   }
   static std::string type_of(const fields::Field& f, bool);
   static std::string type_of(const fields::Field& f, int);
+  static std::string type_of(const fields::Field& f, std::int64_t);
   static std::string type_of(const fields::Field& f, double);
   static std::string type_of(const fields::Field& f, const std::string&);
   static std::string type_of(const fields::Field& f, const std::vector<double>&);

@@ -635,27 +635,17 @@ void read_dryden(MapReader map, WindConfig& w) {
 void read_wind(MapReader map, Scenario& s) {
   WindConfig& w = s.wind;
   w.enabled = true;
-  if (const std::optional<Value> c = map.find("constant_N_mps")) {
-    w.constant_N_mps = read_vector3(*c, in_range(-100.0, 100.0));
-  }
+  read_fields(map, w);
   if (std::optional<MapReader> dryden = map.optional_map("dryden")) read_dryden(*dryden, w);
-  for (const Value& item : map.sequence("gusts")) {
-    MapReader g = item.as_map();
-    GustSpec gust;
-    gust.amplitude_mps = read_vector3(g.value("amplitude_mps"), in_range(-100.0, 100.0));
-    if (const std::optional<Value> length = g.find("length_m")) {
-      gust.length_m = read_vector3(*length, Bounds{0.0, 1e6, true, false});
+  if (const std::optional<Value> gusts = map.find("gusts")) {
+    const std::vector<Value> items = gusts->as_sequence();
+    for (std::size_t i = 0; i < w.gusts.size(); ++i) {
+      if (w.gusts[i].start_ns > s.duration_ns) {
+        const Value start = items[i].as_map().value("start_s");
+        start.fail("expected a start within the run (duration_s " + format_seconds(s.duration_ns) +
+                   "), found " + start.node().Scalar());
+      }
     }
-    const Value start = g.value("start_s");
-    gust.start_ns = seconds_to_ns(start.as<double>(kTime));
-    if (gust.start_ns > s.duration_ns) {
-      start.fail("expected a start within the run (duration_s " + format_seconds(s.duration_ns) +
-                 "), found " + start.node().Scalar());
-    }
-    gust.frame = g.choice("frame", {"body", "ned"}, gust.frame);
-    gust.shape = g.choice("shape", {"ramp_hold", "full_cosine"}, gust.shape);
-    g.finish();
-    w.gusts.push_back(gust);
   }
   map.finish();
 }
@@ -677,19 +667,9 @@ void write_wind(YAML::Emitter& out, const WindConfig& w) {
     }
     out << YAML::EndMap;
   }
-  out << YAML::Key << "gusts" << YAML::Value << YAML::BeginSeq;
-  for (const GustSpec& g : w.gusts) {
-    out << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "amplitude_mps" << YAML::Value;
-    write_vector3(out, g.amplitude_mps);
-    out << YAML::Key << "length_m" << YAML::Value;
-    write_vector3(out, g.length_m);
-    out << YAML::Key << "start_s" << YAML::Value << format_seconds(g.start_ns);
-    out << YAML::Key << "frame" << YAML::Value << g.frame;
-    out << YAML::Key << "shape" << YAML::Value << g.shape;
-    out << YAML::EndMap;
-  }
-  out << YAML::EndSeq << YAML::EndMap;
+  WindConfig copy = w;
+  FieldWriter(out).list({"gusts", "", ""}, copy.gusts);
+  out << YAML::EndMap;
 }
 
 void read_test_inputs(const std::vector<Value>& items, Scenario& s) {

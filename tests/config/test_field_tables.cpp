@@ -236,8 +236,8 @@ SCENARIO("SMAC-FDI's presets are values of its config, overridable key by key") 
 }
 
 TEST_CASE("fdisim describe: every built-in kind and component has a table") {
-  for (const char* name : {"smac_fdi", "sfdi", "mmae", "emmae", "external", "plant", "sensors",
-                           "autopilot", "mrac", "recorder"}) {
+  for (const char* name : {"smac_fdi", "sfdi", "mmae", "emmae", "external", "trim", "plant",
+                           "sensors", "autopilot", "mrac", "recorder", "wind"}) {
     INFO(name);
     const std::optional<config::DescribedSection> s = config::find_section(name);
     REQUIRE(s.has_value());
@@ -248,6 +248,9 @@ TEST_CASE("fdisim describe: every built-in kind and component has a table") {
                        Catch::Contains("presets:") && Catch::Contains("paper"));
   const std::string sensors = config::describe_text(*config::find_section("sensors"));
   CHECK_THAT(sensors, Catch::Contains("sigma.gyro_radps = 0.08 rad/s"));
+  const std::string wind = config::describe_text(*config::find_section("wind"));
+  CHECK_THAT(wind, Catch::Contains("gusts[].start_s = required  (number") &&
+                       Catch::Contains("gusts[].frame = body") && Catch::Contains("dryden  (map)"));
   CHECK_FALSE(config::find_section("nosuchkind").has_value());
 }
 
