@@ -5,8 +5,8 @@
 
 namespace fdisim::diagnosis::sfdi {
 
-SfdiObserver::Params observer_params(const SfdiConfig& c, const plant::AircraftParams& aircraft,
-                                     const plant::TrimRequest& trim, int decimation) {
+SfdiObserver::Params observer_params(const SfdiConfig& c, const model::AircraftParams& aircraft,
+                                     const model::TrimRequest& trim, int decimation) {
   SfdiObserver::Params o;
   o.aircraft = aircraft;
   o.trim = trim;

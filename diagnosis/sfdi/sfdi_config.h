@@ -36,8 +36,8 @@ inline constexpr double kObserverDt_s = 0.1;
 
 /// The observer's Params for `config` (weights left empty: the caller reads the file), with
 /// `decimation` base steps per observer step.
-SfdiObserver::Params observer_params(const SfdiConfig& config, const plant::AircraftParams& aircraft,
-                                     const plant::TrimRequest& trim, int decimation);
+SfdiObserver::Params observer_params(const SfdiConfig& config, const model::AircraftParams& aircraft,
+                                     const model::TrimRequest& trim, int decimation);
 
 /// `project` (the default): Eq. (5) with attitude and heading aiding, the design for light
 /// turbulence and 5 % model uncertainty; `paper`: the outputs of Eq. (5) only.

@@ -28,7 +28,7 @@ struct SmacFdiConfig {
 };
 
 /// The scheme's Params for this aircraft at a diagnoser step of dt_s.
-SmacFdi::Params smac_fdi_params(const plant::AircraftParams& aircraft, const SmacFdiConfig& config,
+SmacFdi::Params smac_fdi_params(const model::AircraftParams& aircraft, const SmacFdiConfig& config,
                                 double dt_s);
 
 /// `loop` (the default): the paper's values where this project's loop allows them, the rest

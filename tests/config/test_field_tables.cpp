@@ -8,12 +8,12 @@
 #include <sstream>
 #include <string>
 
-#include "components/config/config_error.h"
-#include "components/config/describe.h"
-#include "components/config/diagnoser_kinds.h"
-#include "components/config/diagnosers/mmae_setup.h"
-#include "components/config/field_visitors.h"
-#include "components/config/scenario.h"
+#include "config/config_error.h"
+#include "config/describe.h"
+#include "config/diagnoser_kinds.h"
+#include "config/diagnosers/mmae_setup.h"
+#include "config/field_visitors.h"
+#include "config/scenario.h"
 #include "diagnosis/sfdi/sfdi_config.h"
 #include "diagnosis/smac_fdi/smac_fdi_config.h"
 #include "plant/sensor_fault.h"

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// The scenario file: the shipped scenarios, bad inputs (tests/config/bad), and to_yaml.
+// The scenario file: the shipped scenarios and test fixtures, bad inputs (tests/config/bad), and
+// to_yaml.
 #include <catch2/catch.hpp>
 
+#include "tests/support/scenario_files.h"
 #include "tests/support/temp_dir.h"
 
 #include <cstdlib>
@@ -9,8 +11,9 @@
 #include <fstream>
 #include <string>
 
-#include "components/config/config_error.h"
-#include "components/config/scenario.h"
+#include "config/config_error.h"
+#include "config/scenario.h"
+#include "numerics/units.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
@@ -19,6 +22,7 @@ using fdisim::config::kNever;
 using fdisim::config::load_scenario;
 using fdisim::config::Scenario;
 using fdisim::config::to_yaml;
+using fdisim::testing::scenario_file;
 
 namespace {
 
@@ -26,7 +30,7 @@ const std::string kSource = FDISIM_SOURCE_DIR;
 std::string deployed(const std::string& name) { return kSource + "/deploy/scenarios/" + name; }
 std::string bad(const std::string& name) { return kSource + "/tests/config/bad/" + name; }
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using fdisim::numerics::kDegToRad;
 
 ConfigError scenario_error(const std::string& path) {
   try {
@@ -141,9 +145,9 @@ void check_same(const Scenario& a, const Scenario& b) {
   CHECK(x.gravity_mps2 == y.gravity_mps2);
   CHECK(x.force_axes == y.force_axes);
   for (const auto member :
-       {&fdisim::plant::AircraftParams::CX, &fdisim::plant::AircraftParams::CY,
-        &fdisim::plant::AircraftParams::CZ, &fdisim::plant::AircraftParams::Cl,
-        &fdisim::plant::AircraftParams::Cm, &fdisim::plant::AircraftParams::Cn}) {
+       {&fdisim::model::AircraftParams::CX, &fdisim::model::AircraftParams::CY,
+        &fdisim::model::AircraftParams::CZ, &fdisim::model::AircraftParams::Cl,
+        &fdisim::model::AircraftParams::Cm, &fdisim::model::AircraftParams::Cn}) {
     const auto& c = x.*member;
     const auto& d = y.*member;
     CHECK(c.constant == d.constant);
@@ -227,7 +231,7 @@ SCENARIO("The shipped scenarios load with the expected values") {
     const auto& f = s.faults[0];
     CHECK(f.surface == "elevator1");
     CHECK(f.kind_name() == "stuck");
-    CHECK(f.angle_rad == 2.0 * kDeg);
+    CHECK(f.angle_rad == 2.0 * kDegToRad);
     CHECK(f.start_ns == 60'000'000'000);
     CHECK(f.end_ns == 240'000'000'000);
     CHECK(s.step_at_or_after(f.start_ns) == 12'000);
@@ -241,7 +245,7 @@ SCENARIO("The fault catalogue reads every fault kind with its keys") {
   const auto& stuck = s.faults[0];
   CHECK(stuck.surface == "aileron1");
   CHECK(stuck.kind_name() == "stuck");
-  CHECK(stuck.angle_rad == 1.0 * kDeg);
+  CHECK(stuck.angle_rad == 1.0 * kDegToRad);
   CHECK(stuck.start_ns == 10'000'000'000);
   CHECK(stuck.end_ns == 40'000'000'000);
   const auto& lock = s.faults[1];
@@ -257,8 +261,8 @@ SCENARIO("The fault catalogue reads every fault kind with its keys") {
   CHECK(square.surface == "elevator2");
   CHECK(square.kind_name() == "oscillating");
   CHECK(fdisim::fields::name_of(square.waveform) == std::string("square"));
-  CHECK(square.amplitude_rad == 2.0 * kDeg);
-  CHECK(square.offset_rad == 2.0 * kDeg);
+  CHECK(square.amplitude_rad == 2.0 * kDegToRad);
+  CHECK(square.offset_rad == 2.0 * kDegToRad);
   CHECK(square.period_ns == 4'000'000'000);
   CHECK(square.start_ns == 250'000'000'000);
   CHECK(square.end_ns == 280'000'000'000);
@@ -297,7 +301,7 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
   SECTION("unknown key at the top level") {
     check_error("unknown_key_top.yaml", 8, "descripton", "unknown key 'descripton'");
     CHECK_THAT(scenario_error(bad("unknown_key_top.yaml")).message(),
-               Contains("(known keys: name, plugins, aircraft, surfaces, base_rate_hz, duration_s, seed, initial, "
+               Contains("(known keys: name, base, plugins, aircraft, surfaces, base_rate_hz, duration_s, seed, initial, "
                         "components, faults, wind, test_inputs, diagnosers, active_diagnoser, diagnoser_changes)"));
   }
   SECTION("unknown key in a component") {
@@ -340,7 +344,8 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
   SECTION("missing aircraft file, named relative to the scenario") {
     check_error("missing_aircraft.yaml", 4, "aircraft",
                 "cannot open aircraft file '" + bad("no-such-aircraft.yaml") +
-                    "' (named relative to the scenario's folder): No such file or directory");
+                    "' (named relative to the folder of the file that names it): No such file or "
+                    "directory");
   }
   SECTION("a bad aircraft file is reported in that file") {
     const ConfigError e = scenario_error(bad("bad_aircraft_scenario.yaml"));
@@ -447,12 +452,12 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
     check_round_trip(load_scenario(deployed("stuck-elevator.yaml")));
     check_round_trip(load_scenario(deployed("fault-catalogue.yaml")));
     check_round_trip(load_scenario(deployed("sensor-faults.yaml")));
-    check_round_trip(load_scenario(deployed("redundant-gyros.yaml")));
+    check_round_trip(load_scenario(scenario_file("redundant-gyros")));
     check_round_trip(load_scenario(deployed("wind-dryden.yaml")));
-    check_round_trip(load_scenario(deployed("wind-gust-sfdi.yaml")));
-    check_round_trip(load_scenario(deployed("rupp-straight-and-level.yaml")));
-    check_round_trip(load_scenario(deployed("rupp-mrac-elevators.yaml")));
-    check_round_trip(load_scenario(deployed("rupp-mmae-redundant.yaml")));
+    check_round_trip(load_scenario(scenario_file("wind-gust-sfdi")));
+    check_round_trip(load_scenario(scenario_file("rupp-straight-and-level")));
+    check_round_trip(load_scenario(scenario_file("rupp-mrac-elevators")));
+    check_round_trip(load_scenario(scenario_file("rupp-mmae-redundant")));
   }
   GIVEN("autopilot gains, some given, the rest defaults") {
     const TempDir dir;
@@ -503,8 +508,8 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
     CHECK(fdisim::fields::name_of(s.faults[2].to) == std::string("min"));
     CHECK(s.faults[3].factor == 0.1);
     CHECK(s.faults[4].period_ns == 17'300'000);
-    CHECK(s.faults[4].offset_rad == -1.3 * kDeg);
-    CHECK(s.faults[4].amplitude_rad == 0.7 * kDeg);
+    CHECK(s.faults[4].offset_rad == -1.3 * kDegToRad);
+    CHECK(s.faults[4].amplitude_rad == 0.7 * kDegToRad);
     CHECK(s.faults[5].offset_rad == 0.0);
     check_round_trip(s);
     THEN("each fault is written with its own keys only") {

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "plant/dryden_filter.h"
+#include "model/dryden_filter.h"
 
-using namespace fdisim::plant;
+using namespace fdisim::model;
 
 namespace {
 // Closed forms in long double: the reference where they do not cancel badly.

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The MRAC inside the full simulation (deploy/scenarios/mrac-*.yaml, through the harness):
+// The MRAC inside the full simulation (tests/papers/rupp/mrac-*.yaml and
+// deploy/scenarios/mrac-jam-mrac.yaml, through the harness):
 // Rupp Figs. 11, 13, 15, 17 on the project's nonlinear Rupp aircraft, and the comparison with
 // the plain autopilot through two elevator jams. Bounds: see the README "MRAC" section.
 #include <catch2/catch.hpp>
@@ -11,17 +12,16 @@
 
 #include "components/assembly.h"
 #include "components/block_params.h"
-#include "components/harness/harness.h"
+#include "app/harness/harness.h"
 #include "control/mrac/pitch_design.h"
 #include "control/mrac/rupp_pitch_model.h"
+#include "tests/support/scenario_files.h"
 
 using fdisim::harness::Result;
 
 namespace {
 
-std::string scenario(const std::string& name) {
-  return std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + name + ".yaml";
-}
+std::string scenario(const std::string& name) { return fdisim::testing::scenario_file(name); }
 
 /// max |column| of table over rows with t_s in [from_s, to_s).
 double max_abs(const fdisim::harness::Table& t, const std::string& column, double from_s, double to_s,
@@ -113,8 +113,8 @@ TEST_CASE("full simulation: MRAC holds pitch through two elevator jams better th
 TEST_CASE("design from the project's Rupp aircraft at the scenario's trim (vs Rupp Eq. 2.63)") {
   using namespace fdisim::control::mrac;
   const fdisim::config::Scenario s = fdisim::config::load_scenario(scenario("mrac-fig15"));
-  const fdisim::plant::TrimPoint trim = fdisim::setup::trim_for(s);
-  const PitchDesign d = design_pitch_mrac(fdisim::plant::AircraftModel(s.aircraft), trim,
+  const fdisim::model::TrimPoint trim = fdisim::setup::trim_for(s);
+  const PitchDesign d = design_pitch_mrac(fdisim::model::AircraftModel(s.aircraft), trim,
                                           {fdisim::assembly::mrac_surfaces(s), {-1.0}, {-10.0}, 2});
   const RuppPitchModel rupp = rupp_pitch_model();
   std::printf("project A (x = theta q u w):\n");

@@ -3,52 +3,47 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <utility>
 
-#include "components/config/config_error.h"
-#include "components/config/diagnoser_kinds.h"
-#include "components/config/diagnosers/mmae_setup.h"
-#include "components/config/scenario.h"
+#include "config/config_error.h"
+#include "config/diagnoser_kinds.h"
+#include "config/diagnosers/mmae_setup.h"
+#include "config/scenario.h"
 #include "diagnosis/mmae/mmae_diagnoser.h"
 #include "diagnosis/mmae/rupp_model.h"
-#include "plant/aircraft_model.h"
-#include "plant/linearize.h"
-#include "plant/trim.h"
+#include "model/aircraft_model.h"
+#include "model/linearize.h"
+#include "model/trim.h"
+#include "tests/support/scenario_files.h"
 
 using namespace fdisim;
 
 namespace {
 
-const std::string kDir = std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/";
+const std::string kThesisLock = testing::scenario_file("emmae-thesis-aileron2-lock");
 
-std::string file_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+// The thesis scenario resolved (a short file on bases: the keys to edit are in the bases).
+std::string resolved_text() { return config::to_yaml(config::load_scenario(kThesisLock)); }
+
+model::TrimPoint trim_of(const config::Scenario& s) {
+  return model::trim_straight_and_level(model::AircraftModel(s.aircraft), s.trim);
 }
 
-plant::TrimPoint trim_of(const config::Scenario& s) {
-  return plant::trim_straight_and_level(plant::AircraftModel(s.aircraft), s.trim);
-}
-
-// The thesis scenario's text with `from` replaced by `to` (for the refusals).
+// The thesis scenario's resolved text with the first `from` replaced by `to` (for the refusals).
 config::Scenario edited(const std::string& from, const std::string& to) {
-  std::string text = file_text(kDir + "emmae-thesis-aileron2-lock.yaml");
+  std::string text = resolved_text();
   const std::size_t at = text.find(from);
   REQUIRE(at != std::string::npos);
   text.replace(at, from.size(), to);
-  return config::load_scenario_text(text, kDir + "edited.yaml");
+  return config::load_scenario_text(text, kThesisLock);
 }
 
 }  // namespace
 
 TEST_CASE("model thesis: the A.8 matrices, A.9 scales, about the simulator's trim", "[mmae]") {
-  const config::Scenario s = config::load_scenario(kDir + "emmae-thesis-aileron2-lock.yaml");
-  const plant::TrimPoint trim = trim_of(s);
+  const config::Scenario s = config::load_scenario(kThesisLock);
+  const model::TrimPoint trim = trim_of(s);
   const auto d = config::make_diagnoser(s, s.diagnosers.at(0), trim);
   const auto* emmae = dynamic_cast<const diagnosis::EmmaeDiagnoser*>(d.get());
   REQUIRE(emmae != nullptr);
@@ -75,17 +70,17 @@ TEST_CASE("model thesis: A.8's rate rows agree with the simulator's linearisatio
   // rupp.yaml was rebuilt from A.7 (its header); the filters' matrices and the plant they run
   // on should agree where the coordinates are the same (rows p', q', r'; columns p q r u v w
   // and the surfaces).
-  const config::Scenario s = config::load_scenario(kDir + "emmae-thesis-aileron2-lock.yaml");
-  const plant::TrimPoint trim = trim_of(s);
-  const plant::AircraftModel aircraft(s.aircraft);
-  plant::LinearizationOptions options;
-  using plant::EulerState;
+  const config::Scenario s = config::load_scenario(kThesisLock);
+  const model::TrimPoint trim = trim_of(s);
+  const model::AircraftModel aircraft(s.aircraft);
+  model::LinearizationOptions options;
+  using model::EulerState;
   options.states = {EulerState::p, EulerState::q, EulerState::r,
                     EulerState::u, EulerState::v, EulerState::w};
-  plant::ControlState u0;
+  model::ControlState u0;
   u0.deflection_rad = trim.deflection_rad;
   u0.throttle = trim.throttle;
-  const plant::LinearModel lin = plant::linearize(aircraft, trim.state, u0, options);
+  const model::LinearModel lin = model::linearize(aircraft, trim.state, u0, options);
   const diagnosis::LinearModel a8 = diagnosis::rupp_a8_model();
   const int a8_col[6] = {0, 1, 2, 5, 6, 7};  // p q r u v w in A.8's states
   const std::vector<int> layout_surface = config::mmae_setup::thesis_layout(s).input_surface;
@@ -125,26 +120,26 @@ TEST_CASE("model thesis: u v w from the air data invert the plant's alpha and be
 }
 
 TEST_CASE("model thesis: refused without Rupp's set-up, naming what is missing", "[mmae]") {
-  CHECK_THROWS_WITH(edited("{name: p2, channel: p}", "{name: p2, channel: q}"),
+  CHECK_THROWS_WITH(edited("{name: p2, channel: p,", "{name: p2, channel: q,"),
                     Catch::Contains("redundant sensor on channel p"));
   CHECK_THROWS_WITH(edited("sensors: [p, p2, r, r2]", "sensors: [p, p2, r, r2], outputs: [p]"),
                     Catch::Contains("'outputs' is fixed by model 'thesis'"));
   CHECK_THROWS_WITH(edited("sensors: [p, p2, r, r2]", "sensors: [p, airspeed]"),
                     Catch::Contains("sensor 'airspeed' is not an output of model 'thesis'"));
-  CHECK_THROWS_WITH(edited("heading_deg: 0.0", "heading_deg: 30.0"),
+  CHECK_THROWS_WITH(edited("heading_deg: 0}", "heading_deg: 30}"),
                     Catch::Contains("heading_deg 0"));
 }
 
 TEST_CASE("rr_from_sensors: R_r of each output from the scenario's sensor noise", "[mmae]") {
   const config::Scenario s =
       edited("sensors: [p, p2, r, r2]", "sensors: [p, p2, r, r2], rr_from_sensors: true");
-  const plant::TrimPoint trim = trim_of(s);
+  const model::TrimPoint trim = trim_of(s);
   const auto d = config::make_diagnoser(s, s.diagnosers.at(0), trim);
   const auto* emmae = dynamic_cast<const diagnosis::EmmaeDiagnoser*>(d.get());
   REQUIRE(emmae != nullptr);
   const Eigen::VectorXd& rr = emmae->bank().params().rr_diag;
   REQUIRE(rr.size() == 8);  // p p2 q r r2 u v w
-  const plant::SensorNoise& n = s.sensors.sigma;
+  const model::SensorNoise& n = s.sensors.sigma;
   CHECK(n.gyro_radps == Approx(0.02));  // the scenario's Rupp noise, variance 0.0004
   for (int i = 0; i < 5; ++i) CHECK(rr(i) == Approx(0.04));  // 0.0004 / 0.1^2
   CHECK(rr(5) == Approx(std::pow(n.airspeed_mps / 5.0, 2)));
@@ -153,14 +148,14 @@ TEST_CASE("rr_from_sensors: R_r of each output from the scenario's sensor noise"
 }
 
 TEST_CASE("rr_from_sensors: refused without sensor noise", "[mmae]") {
-  std::string text = file_text(kDir + "emmae-thesis-aileron2-lock.yaml");
+  std::string text = resolved_text();
   for (const auto& [from, to] : {std::pair<std::string, std::string>{"noise: true", "noise: false"},
                                  {"sensors: [p, p2, r, r2]", "sensors: [p, p2, r, r2], rr_from_sensors: true"}}) {
     const std::size_t at = text.find(from);
     REQUIRE(at != std::string::npos);
     text.replace(at, from.size(), to);
   }
-  CHECK_THROWS_WITH(config::load_scenario_text(text, kDir + "edited.yaml"),
+  CHECK_THROWS_WITH(config::load_scenario_text(text, kThesisLock),
                     Catch::Contains("rr_from_sensors needs sensor noise"));
 }
 
@@ -183,7 +178,7 @@ TEST_CASE("emmae jump rule keys: read into every failure EKF, strict", "[mmae]")
   }
   CHECK(emmae->bank().ekf(1).params().Qp == 1.0e-6);
   // Off by default (Rupp's EKF).
-  const config::Scenario plain = config::load_scenario(kDir + "emmae-thesis-aileron2-lock.yaml");
+  const config::Scenario plain = config::load_scenario(kThesisLock);
   const auto d0 = config::make_diagnoser(plain, plain.diagnosers.at(0), trim_of(plain));
   const auto* e0 = dynamic_cast<const diagnosis::EmmaeDiagnoser*>(d0.get());
   REQUIRE(e0 != nullptr);
