@@ -25,6 +25,7 @@ include(cmake/fastddsgen.cmake)
 # Layers, lowest first (docs/ARCHITECTURE.md): algorithm libraries, then the runtime, the
 # configuration, the component adapters, the application and the DDS layer.
 add_subdirectory(idl)
+add_subdirectory(fields)
 add_subdirectory(numerics)
 add_subdirectory(model)
 add_subdirectory(plant)

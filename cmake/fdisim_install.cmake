@@ -14,6 +14,7 @@ set(FDISIM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/fdisim)
 # PRIVATE dependencies ($<LINK_ONLY:...>); it carries no usage requirement a consumer sees.
 set(fdisim_exported
   options=fdisim_options
+  fields=fdisim_fields
   numerics=fdisim_numerics
   model=fdisim_model
   plant=fdisim_plant
@@ -67,7 +68,7 @@ install(TARGETS ${fdisim_install_targets} EXPORT fdisimTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${FDISIM_INSTALL_INCLUDEDIR})
 
-foreach(dir numerics model plant control diagnosis runtime config components app)
+foreach(dir fields numerics model plant control diagnosis runtime config components app)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${FDISIM_INSTALL_INCLUDEDIR}/${dir}
     FILES_MATCHING PATTERN "*.h" PATTERN "*.inl")
 endforeach()

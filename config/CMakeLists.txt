@@ -4,6 +4,8 @@
 add_library(fdisim_config STATIC
   config_error.cpp
   yaml_reader.cpp
+  field_visitors.cpp
+  describe.cpp
   aircraft_file.cpp
   scenario_file.cpp
   scenario_base.cpp
@@ -21,6 +23,6 @@ add_library(fdisim_config STATIC
   diagnosers/emmae_kind.cpp
   diagnosers/external_kind.cpp)
 target_link_libraries(fdisim_config
-  PUBLIC fdisim_plant fdisim_control fdisim_diagnosis_api fdisim_sfdi fdisim_smac_fdi fdisim_mmae
+  PUBLIC fdisim_fields fdisim_plant fdisim_control fdisim_diagnosis_api fdisim_sfdi fdisim_smac_fdi fdisim_mmae
          fdisim_runtime yaml-cpp ${CMAKE_DL_LIBS}
   PRIVATE fdisim_options)

@@ -11,4 +11,4 @@ add_library(fdisim_model STATIC
   sensor_readings.cpp
   trim.cpp
   wind_model.cpp)
-target_link_libraries(fdisim_model PUBLIC fdisim_numerics PRIVATE fdisim_options)
+target_link_libraries(fdisim_model PUBLIC fdisim_numerics fdisim_fields PRIVATE fdisim_options)

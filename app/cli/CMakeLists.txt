@@ -6,6 +6,7 @@ add_executable(fdisim
   bench_modes.cpp
   campaign_command.cpp
   ctl_command.cpp
+  describe_command.cpp
   mrac_design_command.cpp
   mrac_plot_command.cpp
   plot_command.cpp

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "app/run/run_files.h"
 
+#include "config/diagnoser_kinds.h"
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -85,6 +87,9 @@ ordered_json diagnosis_summary(const RunResult& r) {
 
 void write_resolved_scenario(const std::string& dir, const config::Scenario& s) {
   write_text(dir + "/scenario.yaml", config::to_yaml(s));
+  if (!s.diagnosers.empty()) {
+    write_text(dir + "/diagnoser_params.yaml", config::resolved_diagnoser_params(s));
+  }
 }
 
 void write_manifest(const std::string& dir, const config::Scenario& s, const RunResult& r) {

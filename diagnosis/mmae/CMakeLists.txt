@@ -14,5 +14,5 @@ add_library(fdisim_mmae STATIC
   mmae_diagnoser.cpp
   rupp_model.cpp
   scaled_model.cpp)
-target_link_libraries(fdisim_mmae PUBLIC fdisim_diagnosis_api PRIVATE fdisim_options)
+target_link_libraries(fdisim_mmae PUBLIC fdisim_diagnosis_api fdisim_fields PRIVATE fdisim_options)
 
