@@ -94,7 +94,7 @@ struct ThesisLayout {
 ThesisLayout thesis_layout(const Scenario& s);
 
 /// The filters of Rupp's experiments: the A.8 matrices normalised by A.9, about the scenario's
-/// trim, on the nonlinear plant (diagnosis/mmae/README.md, "model: thesis"): model,
+/// trim, on the nonlinear plant (docs/schemes/mmae.md, "model: thesis"): model,
 /// normalisation, inputs and outputs of the map; build_bank adds the rest.
 Bank build_thesis_bank(const DiagnoserContext& context);
 

@@ -32,7 +32,7 @@ const std::vector<fields::Preset<SfdiConfig>>& sfdi_presets() {
     paper.attitude_aiding = false;
     paper.heading_aiding = false;
     return std::vector<fields::Preset<SfdiConfig>>{
-        {"project", "Eq. (5) with attitude and heading aiding (diagnosis/sfdi/README.md)",
+        {"project", "Eq. (5) with attitude and heading aiding (docs/schemes/sfdi-observer.md)",
          project},
         {"paper", "the outputs of Ariola et al. (2015) Eq. (5) only", paper},
     };

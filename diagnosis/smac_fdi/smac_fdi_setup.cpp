@@ -105,7 +105,7 @@ const std::vector<fields::Preset<SmacFdiConfig>>& smac_fdi_presets() {
     }
     return std::vector<fields::Preset<SmacFdiConfig>>{
         {"loop", "the paper's values where this project's loop allows them, the rest measured "
-                 "with it (diagnosis/smac_fdi/README.md, Deviations from the paper)",
+                 "with it (docs/schemes/smac-fdi.md, Deviations)",
          loop},
         {"paper", "the values Ducard (2015) prints (Sec. 3-4, Example 1); the rest the loop's",
          paper},

@@ -2,7 +2,7 @@
 // The hierarchical bank of Rupp Sec. 3.6 (Fig. 29) on the linear truth. The thesis made no
 // dual-failure simulations; these are ours. The first failure comes at 4.5 s as in the
 // thesis; a failure near a zero crossing of the excitation (e.g. 3.0 s) is first declared as
-// the wrong aileron, and level 1 then stays on the wrong branch (diagnosis/mmae/README.md).
+// the wrong aileron, and level 1 then stays on the wrong branch (docs/notes/mmae-history.md).
 #include <catch2/catch.hpp>
 
 #include "thesis_setup.h"

@@ -254,7 +254,7 @@ TEST_CASE("emmae scenario: roll-rate sensor emitting 0.5 + 0.5 sin 2t (Rupp Fig.
   check_rollrate_isolated("emmae", "rollrate-signal", 0.2);
 }
 
-// The jump (Fig. 36) and why aileron 2 takes over only after about 3 s (diagnosis/mmae/README.md,
+// The jump (Fig. 36) and why aileron 2 takes over only after about 3 s (docs/schemes/emmae.md,
 // "Clones: the jump and the square wave"): the clones' B columns are parallel (aileron 2 = 0.6 x
 // aileron 1), so "aileron 1 stuck with a moving parameter theta1 = 0.4 a1 + 0.6 a2" explains the
 // data as well as "aileron 2 stuck"; only the pseudo-noise prior separates them.

@@ -25,7 +25,7 @@ RunSetup tuned_setup() {
   return s;
 }
 
-// Known gaps (see tests/diagnosis/sfdi/README.md): detected, but first charging the
+// Known gaps (see docs/schemes/sfdi-observer.md, Not met): detected, but first charging the
 // integrator of a coupled channel, so isolated wrongly.
 bool known_gap(const SensorFault& f) {
   return f.name == "r-step" || f.name == "r-drift" || f.name == "V-step";

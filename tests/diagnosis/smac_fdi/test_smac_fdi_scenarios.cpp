@@ -133,7 +133,7 @@ SCENARIO("smac-fdi-wind-lockin: no false alarm, no misisolation, all five found 
   // Seed 1: aileron1 3.28 s, aileron2 19.72 s, rudder 11.80 s, elevator1 4.60 s, elevator2
   // 9.30 s (phase 5: the rudder not detected). Seeds 1-10: 49 detected, 47 isolated right,
   // none wrong, no false alarm; held-out seeds 11-20: 49 right, none wrong, 2 false alarms
-  // (diagnosis/smac_fdi/README.md, Phase 7: seed 15's a late lock-in verdict, seed 17's the
+  // (docs/notes/smac-fdi-history.md, phase 7: seed 15's a late lock-in verdict, seed 17's the
   // detector; Phase 8: no option tried removes them without losing right isolations);
   // held-out seeds 21-30 (phase 8, run once): 49 right, none wrong, no false alarm.
   static const harness::Result r = run("smac-fdi-wind-lockin");  // once, not once per THEN
