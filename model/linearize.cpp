@@ -122,8 +122,8 @@ Eigen::MatrixXd central_difference_jacobian(
   return J;
 }
 
-LinearModel linearize(const AircraftModel& model, const RigidBodyState& x0, const ControlState& u0,
-                      const LinearizationOptions& options) {
+numerics::LinearModel linearize(const AircraftModel& model, const RigidBodyState& x0,
+                                const ControlState& u0, const LinearizationOptions& options) {
   const int n_surfaces = static_cast<int>(model.params().surfaces.size());
   if (u0.deflection_rad.size() != n_surfaces) {
     std::ostringstream msg;
@@ -177,7 +177,7 @@ LinearModel linearize(const AircraftModel& model, const RigidBodyState& x0, cons
     J.col(j) = (f(ap) - f(am)) / (2.0 * h);
   }
 
-  LinearModel lm;
+  numerics::LinearModel lm;
   lm.A = J.topLeftCorner(n, n);
   lm.B = J.topRightCorner(n, m);
   lm.C = J.bottomLeftCorner(p, n);
@@ -188,6 +188,13 @@ LinearModel linearize(const AircraftModel& model, const RigidBodyState& x0, cons
   }
   if (options.throttle_input) lm.input_names.push_back("throttle");
   for (OutputChannel c : options.outputs) lm.output_names.push_back(name_of(c));
+  lm.x_op = scale.head(n);
+  lm.u_op = scale.tail(m);
+  lm.y_op.resize(p);
+  for (int k = 0; k < p; ++k) {
+    lm.y_op[k] = output_value(model, z0, u0, options.wind_N_mps,
+                              options.outputs[static_cast<std::size_t>(k)]);
+  }
   return lm;
 }
 

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "model/aircraft_model.h"
+#include "numerics/linear_model.h"
 
 namespace fdisim::model {
 
@@ -40,13 +41,6 @@ std::string name_of(OutputChannel c);
 
 /// The outputs of SFDI Eq. (5): y = (V alpha beta p q r ax ay az).
 std::vector<OutputChannel> sfdi_outputs();
-
-/// Continuous-time linear model d(dx)/dt = A dx + B du, dy = C dx + D du (SFDI Eq. 7), with
-/// the names of its coordinates so that any consumer can check what it got.
-struct LinearModel {
-  Eigen::MatrixXd A, B, C, D;
-  std::vector<std::string> state_names, input_names, output_names;
-};
 
 /// What to linearise. States left out are held at their operating-point values (for example
 /// psi and the position, which the aerodynamics do not see without wind). Inputs: every
@@ -81,10 +75,12 @@ Eigen::MatrixXd central_difference_jacobian(
     const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f, const Eigen::VectorXd& z0,
     double relative_step = 1e-5);
 
-/// SFDI Eq. (7): A, B, C, D of the model at (x0, u0), by central differences.
+/// SFDI Eq. (7): d(dx)/dt = A dx + B du, dy = C dx + D du of the model at (x0, u0), by central
+/// differences, with the names of the coordinates and the operating point (x_op: the chosen
+/// Euler states of x0, u_op: u0's deflections and throttle, y_op: the outputs there).
 /// Throws std::invalid_argument if u0 does not have one deflection per surface, a state is
 /// listed twice, or no state or output is asked for.
-LinearModel linearize(const AircraftModel& model, const RigidBodyState& x0, const ControlState& u0,
-                      const LinearizationOptions& options = {});
+numerics::LinearModel linearize(const AircraftModel& model, const RigidBodyState& x0,
+                                const ControlState& u0, const LinearizationOptions& options = {});
 
 }  // namespace fdisim::model

@@ -28,6 +28,7 @@ function(fdisim_add_test name)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${properties_file})
 endfunction()
 
+add_subdirectory(numerics)
 add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(diagnosis)

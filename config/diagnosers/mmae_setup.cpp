@@ -169,7 +169,7 @@ Bank build_model_bank(const Selection& sel, const DiagnoserContext& context);
 Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
   const Scenario& s = context.scenario;
   Bank bank = sel.model == "thesis" ? build_thesis_bank(context) : build_model_bank(sel, context);
-  const diagnosis::LinearModel& m = bank.model;
+  const numerics::LinearModel& m = bank.model;
   // Without commands the plant holds its initial (trim) commands.
   bank.map.held_input.assign(m.u_op.data(), m.u_op.data() + m.u_op.size());
   for (const TestInputSpec& t : s.test_inputs) {
@@ -208,11 +208,10 @@ Bank build_model_bank(const Selection& sel, const DiagnoserContext& context) {
   model::ControlState u0;
   u0.deflection_rad = trim.deflection_rad;
   u0.throttle = trim.throttle;
-  const model::LinearModel lin = model::linearize(aircraft, trim.state, u0, options);
-  const model::EulerStateVector x0 = model::euler_state_of(trim.state);
+  const numerics::LinearModel lin = model::linearize(aircraft, trim.state, u0, options);
 
   Bank bank;
-  diagnosis::LinearModel& m = bank.model;
+  numerics::LinearModel& m = bank.model;
   const Eigen::Index n = static_cast<Eigen::Index>(kStates.size());
   const Eigen::Index inputs = surfaces + 1;
   const Eigen::Index outputs = static_cast<Eigen::Index>(sel.outputs.size());
@@ -221,16 +220,10 @@ Bank build_model_bank(const Selection& sel, const DiagnoserContext& context) {
   m.C.resize(outputs, n);
   m.D.resize(outputs, inputs);
   m.state_names = kStateNames;
-  m.x_op.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) m.x_op(i) = x0(static_cast<int>(kStates[static_cast<std::size_t>(i)]));
-  m.u_op.resize(inputs);
-  for (int j = 0; j < surfaces; ++j) {
-    m.input_names.push_back(s.aircraft.surfaces[static_cast<std::size_t>(j)].name);
-    m.u_op(j) = trim.deflection_rad[j];
-    bank.map.input_surface.push_back(j);
-  }
-  m.input_names.push_back("throttle");
-  m.u_op(surfaces) = trim.throttle;
+  m.x_op = lin.x_op;  // the trim's Euler states
+  m.input_names = lin.input_names;  // every surface, then "throttle"
+  m.u_op = lin.u_op;
+  for (int j = 0; j < surfaces; ++j) bank.map.input_surface.push_back(j);
   bank.map.input_surface.push_back(-1);
   m.y_op.resize(outputs);
   bank.normalization.x_scale = Eigen::Map<const Eigen::VectorXd>(kStateScales.data(), n);
@@ -242,8 +235,7 @@ Bank build_model_bank(const Selection& sel, const DiagnoserContext& context) {
     const int c = channel_of(s, name);
     m.C.row(i) = lin.C.row(c);
     m.D.row(i) = lin.D.row(c);
-    m.y_op(i) = model::output_value(aircraft, x0, u0, Eigen::Vector3d::Zero(),
-                                    static_cast<model::OutputChannel>(c));
+    m.y_op(i) = lin.y_op(c);
     m.output_names.push_back(name);
     bank.map.output_channel.push_back(observation_code(s, name));
     bank.normalization.y_scale(i) = kChannelScales[static_cast<std::size_t>(c)];

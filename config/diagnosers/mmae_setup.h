@@ -6,8 +6,9 @@
 
 #include "config/diagnoser_kinds.h"
 #include "diagnosis/mmae/declaration.h"
-#include "diagnosis/mmae/linear_model.h"
 #include "diagnosis/mmae/mmae_diagnoser.h"
+#include "diagnosis/mmae/model_variants.h"
+#include "numerics/linear_model.h"
 
 // What the mmae and emmae kinds share: the monitored components, the bank's outputs, the
 // linear model (the scenario's aircraft linearised at its trim) and the observation map.
@@ -41,7 +42,7 @@ void read_shared_params(MapReader& params, BankParams& p) {
 }
 
 struct Bank {
-  diagnosis::LinearModel model;  ///< inputs: every surface then throttle; outputs: Selection
+  numerics::LinearModel model;  ///< inputs: every surface then throttle; outputs: Selection
   diagnosis::Normalization normalization;
   diagnosis::MmaeObservationMap map;
   std::vector<int> actuator_inputs;  ///< model input index per monitored actuator
@@ -49,7 +50,7 @@ struct Bank {
   std::vector<std::string> targets;  ///< actuators then sensors
 };
 
-/// `model: linearized`: the scenario's aircraft linearised at the trim with plant/linearize
+/// `model: linearized`: the scenario's aircraft linearised at the trim with model::linearize
 /// (states u v w p q r phi theta), normalised with the scales of Rupp App. A.9 carried over to
 /// these coordinates. `model: thesis`: build_thesis_bank.
 Bank build_bank(const Selection& selection, const DiagnoserContext& context);

@@ -76,7 +76,7 @@ Bank build_thesis_bank(const DiagnoserContext& context) {
   const ThesisLayout layout = thesis_layout(s);  // checked by read_selection
 
   Bank bank;
-  diagnosis::LinearModel& m = bank.model;
+  numerics::LinearModel& m = bank.model;
   m = diagnosis::rupp_a8_model();  // Rupp App. A.8 (A, B, C as printed, rebuilt)
   m.input_names = layout.input_names;
   m.output_names = layout.output_names;

@@ -19,7 +19,7 @@ PitchDesign design_pitch_mrac(const model::AircraftModel& model, const model::Tr
   model::ControlState u0;
   u0.deflection_rad = trim.deflection_rad;
   u0.throttle = trim.throttle;
-  const model::LinearModel lin = model::linearize(model, trim.state, u0, lo);
+  const numerics::LinearModel lin = model::linearize(model, trim.state, u0, lo);
 
   PitchDesign d;
   const int n_group = static_cast<int>(options.group_surfaces.size());

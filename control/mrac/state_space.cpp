@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "control/mrac/state_space.h"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -49,40 +48,6 @@ StateSpace controllable_canonical(const TransferFunction& tf) {
   // num/den = D + (num - D den)/den; the strictly proper rest reads off the state x_i = s^i/den.
   for (int i = 0; i < n; ++i) ss.C(i) = tf.num.coeff(i) * scale - ss.D * den.coeff(i);
   return ss;
-}
-
-Eigen::MatrixXd matrix_exponential(const Eigen::MatrixXd& M) {
-  // Scaling and squaring (Higham 2005 style, fixed degree 8 for simplicity): scale so that
-  // ||M/2^s||_1 <= 0.5, where the [8/8] Pade error is far below double precision.
-  const double norm = M.cwiseAbs().colwise().sum().maxCoeff();
-  int s = 0;
-  if (norm > 0.5) s = static_cast<int>(std::ceil(std::log2(norm / 0.5)));
-  const Eigen::MatrixXd X = M / std::ldexp(1.0, s);
-  const int q = 8;
-  const int n = static_cast<int>(M.rows());
-  Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n);
-  Eigen::MatrixXd D = Eigen::MatrixXd::Identity(n, n);
-  Eigen::MatrixXd Xk = Eigen::MatrixXd::Identity(n, n);
-  double c = 1.0;
-  for (int k = 1; k <= q; ++k) {
-    c = c * (q - k + 1) / (k * (2.0 * q - k + 1));
-    Xk = Xk * X;
-    N += c * Xk;
-    D += ((k % 2 == 0) ? c : -c) * Xk;
-  }
-  Eigen::MatrixXd E = D.partialPivLu().solve(N);
-  for (int i = 0; i < s; ++i) E = E * E;
-  return E;
-}
-
-DiscreteModel zoh_discretise(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt_s) {
-  const int n = static_cast<int>(A.rows());
-  const int m = static_cast<int>(B.cols());
-  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(n + m, n + m);
-  aug.topLeftCorner(n, n) = A * dt_s;
-  aug.topRightCorner(n, m) = B * dt_s;
-  const Eigen::MatrixXd E = matrix_exponential(aug);
-  return {E.topLeftCorner(n, n), E.topRightCorner(n, m)};
 }
 
 }  // namespace fdisim::control::mrac

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Single-input single-output linear models for the MRAC design: state space, transfer
-// function, exact zero-order-hold discretisation.
+// Single-input single-output linear models for the MRAC design: state space and transfer
+// function (their discretisation is numerics/discretize.h).
 #pragma once
 
 #include <Eigen/Dense>
@@ -45,16 +45,5 @@ TransferFunction to_transfer_function(const StateSpace& ss, int input = 0, doubl
 /// Controllable canonical realisation of num/den (den monic, deg num < deg den, or equal with
 /// a direct feedthrough D).
 StateSpace controllable_canonical(const TransferFunction& tf);
-
-/// Zero-order-hold discretisation x[k+1] = Ad x[k] + Bd u[k], exact when u is held constant
-/// over each step: [Ad Bd; 0 1] = expm([A B; 0 0] dt).
-struct DiscreteModel {
-  Eigen::MatrixXd Ad;
-  Eigen::MatrixXd Bd;
-};
-DiscreteModel zoh_discretise(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt_s);
-
-/// Matrix exponential by scaling and squaring with a [8/8] Pade approximant.
-Eigen::MatrixXd matrix_exponential(const Eigen::MatrixXd& M);
 
 }  // namespace fdisim::control::mrac

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "control/mrac/state_space.h"
+#include "numerics/discretize.h"
 
 namespace fdisim::control::mrac {
 
@@ -17,9 +18,9 @@ ZohFilterBank::ZohFilterBank(const Polynomial& den, int channels, double dt_s) {
     throw std::invalid_argument("ZohFilterBank: dt_s: expected a positive step");
   }
   const StateSpace ss = controllable_canonical({Polynomial::constant(1.0), den});
-  const DiscreteModel d = zoh_discretise(ss.A, ss.B, dt_s);
-  Ad_ = d.Ad;
-  Bd_ = d.Bd.col(0);
+  const numerics::DiscreteModel d = numerics::zoh_discretize(ss.A, ss.B, dt_s);
+  Ad_ = d.Phi;
+  Bd_ = d.Gamma.col(0);
   x_ = Eigen::MatrixXd::Zero(den.degree(), channels);
 }
 

@@ -1,18 +1,16 @@
 # SPDX-License-Identifier: MIT
-# MMAE and EMMAE (Rupp ch. 3-4): Kalman / EKF banks with Bayesian hypothesis testing.
+# MMAE and EMMAE (Rupp ch. 3-4): Kalman / EKF banks with Bayesian hypothesis testing. The
+# Kalman filter, Euler discretisation and the densities are numerics/'s.
 add_library(fdisim_mmae STATIC
-  chi_square.cpp
   declaration.cpp
   emmae.cpp
   failure_ekf.cpp
-  gaussian.cpp
   hypothesis.cpp
   hypothesis_probabilities.cpp
-  kalman_filter.cpp
-  linear_model.cpp
+  measurement_noise.cpp
   mmae.cpp
   mmae_diagnoser.cpp
+  model_variants.cpp
   rupp_model.cpp
   scaled_model.cpp)
 target_link_libraries(fdisim_mmae PUBLIC fdisim_diagnosis_api PRIVATE fdisim_options)
-

@@ -5,7 +5,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "diagnosis/mmae/measurement_noise.h"
+#include "numerics/discretize.h"
+
 namespace fdisim::diagnosis {
+
+using numerics::KalmanFilter;
+using numerics::LinearModel;
+
 namespace {
 
 void require(bool ok, const char* field, const std::string& expected, double found) {
@@ -49,8 +56,8 @@ std::vector<int> indices(const std::vector<Emmae::Monitored>& list) {
 KalmanFilter make_nf(const Emmae::Params& p, const ScaledModel& model) {
   const LinearModel& m = model.normalized();
   KalmanFilter::Params kf;
-  kf.model = euler_discretize(m, p.ts_s);  // Rupp Eq. 3.37
-  kf.Gv = kf.model.G;
+  kf.model = numerics::euler_discretize(m, p.ts_s);  // Rupp Eq. 3.37
+  kf.Gv = kf.model.Gamma;
   kf.Rv = p.rv * Eigen::MatrixXd::Identity(m.inputs(), m.inputs());
   kf.Rr = measurement_noise(p.rr, p.rr_diag, m.outputs());
   kf.Sigma0 = p.sigma10 * Eigen::MatrixXd::Identity(m.states(), m.states());
@@ -60,7 +67,7 @@ KalmanFilter make_nf(const Emmae::Params& p, const ScaledModel& model) {
 FailureEkf make_ekf(const Emmae::Params& p, const ScaledModel& model, FailureParameterKind kind,
                     const Emmae::Monitored& monitored) {
   const LinearModel& m = model.normalized();
-  FailureParameterModel fm(euler_discretize(m, p.ts_s), kind, monitored.index);
+  FailureParameterModel fm(numerics::euler_discretize(m, p.ts_s), kind, monitored.index);
   FailureEkf::Params ekf;
   ekf.Rv = p.rv * Eigen::MatrixXd::Identity(fm.Gv().cols(), fm.Gv().cols());    // Eq. 4.61
   ekf.Rr = measurement_noise(p.rr, p.rr_diag, m.outputs());                     // Eq. 4.61

@@ -10,8 +10,8 @@
 #include "diagnosis/mmae/declaration.h"
 #include "diagnosis/mmae/failure_ekf.h"
 #include "diagnosis/mmae/hypothesis_probabilities.h"
-#include "diagnosis/mmae/kalman_filter.h"
 #include "diagnosis/mmae/scaled_model.h"
+#include "numerics/kalman_filter.h"
 
 namespace fdisim::diagnosis {
 
@@ -29,7 +29,7 @@ class Emmae {
   };
 
   struct Params {
-    LinearModel model;            ///< physical units, with operating point
+    numerics::LinearModel model;  ///< physical units, with operating point
     Normalization normalization;  ///< empty = identity
     std::vector<Monitored> actuators;
     std::vector<Monitored> sensors;
@@ -81,7 +81,7 @@ class Emmae {
 
   const Params& params() const { return params_; }
   const ScaledModel& scaled_model() const { return model_; }
-  const KalmanFilter& no_failure_filter() const { return nf_; }
+  const numerics::KalmanFilter& no_failure_filter() const { return nf_; }
   /// EKF of failure hypothesis k (1 .. hypotheses-1).
   const FailureEkf& ekf(int k) const { return ekfs_.at(static_cast<std::size_t>(k - 1)); }
 
@@ -89,7 +89,7 @@ class Emmae {
   Params params_;
   ScaledModel model_;
   std::vector<std::string> names_;
-  KalmanFilter nf_;
+  numerics::KalmanFilter nf_;
   std::vector<FailureEkf> ekfs_;
   HypothesisProbabilities probabilities_;
   Declaration declaration_;

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "diagnosis/mmae/chi_square.h"
-#include "diagnosis/mmae/gaussian.h"
+#include "numerics/chi_square.h"
+#include "numerics/gaussian.h"
 
 namespace fdisim::diagnosis {
 namespace {
@@ -21,38 +21,39 @@ void require(bool ok, const char* where, const char* field, const std::string& e
 
 }  // namespace
 
-FailureParameterModel::FailureParameterModel(DiscreteModel d, FailureParameterKind kind, int index)
+FailureParameterModel::FailureParameterModel(numerics::DiscreteModel d, FailureParameterKind kind,
+                                             int index)
     : kind_(kind), index_(index) {
-  const Eigen::Index n = d.F.rows();
-  const Eigen::Index m = d.G.cols();
-  const Eigen::Index p = d.H.rows();
-  require(n > 0 && d.F.cols() == n && d.G.rows() == n && d.H.cols() == n, "FailureParameterModel",
-          "model", "consistent F, G, H");
+  const Eigen::Index n = d.Phi.rows();
+  const Eigen::Index m = d.Gamma.cols();
+  const Eigen::Index p = d.C.rows();
+  require(n > 0 && d.Phi.cols() == n && d.Gamma.rows() == n && d.C.cols() == n,
+          "FailureParameterModel", "model", "consistent Phi, Gamma, C");
   if (d.D.size() == 0) d.D = Eigen::MatrixXd::Zero(p, m);
   const Eigen::Index limit = kind == FailureParameterKind::actuator_position ? m : p;
   require(index >= 0 && index < limit, "FailureParameterModel", "index",
           "an index below " + std::to_string(limit));
   F_z_ = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  F_z_.topLeftCorner(n, n) = d.F;
+  F_z_.topLeftCorner(n, n) = d.Phi;
   F_z_(n, n) = 1.0;  // theta(t+1) = theta(t)
   G_z_ = Eigen::MatrixXd::Zero(n + 1, m);
   H_z_ = Eigen::MatrixXd::Zero(p, n + 1);
   D_z_ = d.D;
   if (kind == FailureParameterKind::actuator_position) {
-    F_z_.block(0, n, n, 1) = d.G.col(index);  // Rupp Eq. 4.44: M = G_u^(i)
-    G_z_.topRows(n) = d.G;
+    F_z_.block(0, n, n, 1) = d.Gamma.col(index);  // Rupp Eq. 4.44: M = G_u^(i)
+    G_z_.topRows(n) = d.Gamma;
     G_z_.col(index).setZero();     // Rupp Eq. 4.45: (0,i) G_u
-    H_z_.leftCols(n) = d.H;        // Rupp Eq. 4.46: C_x = H
+    H_z_.leftCols(n) = d.C;        // Rupp Eq. 4.46: C_x = H
     H_z_.col(n) = d.D.col(index);  // C_theta = 0 for D = 0 (Eq. 4.46)
     D_z_.col(index).setZero();
     Gv_ = G_z_.topRows(n);
   } else {
-    G_z_.topRows(n) = d.G;  // Rupp Eq. 4.56
-    H_z_.leftCols(n) = d.H;
+    G_z_.topRows(n) = d.Gamma;  // Rupp Eq. 4.56
+    H_z_.leftCols(n) = d.C;
     H_z_.row(index).setZero();  // Rupp Eq. 4.57: C_x = (i,0) H
     H_z_(index, n) = 1.0;       // Rupp Eq. 4.57: C_theta = e_i
     D_z_.row(index).setZero();
-    Gv_ = d.G;
+    Gv_ = d.Gamma;
   }
 }
 
@@ -99,8 +100,8 @@ FailureEkf::FailureEkf(FailureParameterModel model, Params params)
   require(params_.jump_qp > 0.0, "FailureEkf", "jump_qp", "> 0");
   jump_bound_ = std::numeric_limits<double>::infinity();
   if (params_.jump_window_steps > 0) {
-    jump_bound_ = chi_square_quantile_upper(static_cast<double>(p * params_.jump_window_steps),
-                                            params_.jump_tail);
+    jump_bound_ = numerics::chi_square_quantile_upper(
+        static_cast<double>(p * params_.jump_window_steps), params_.jump_tail);
     window_.assign(static_cast<std::size_t>(params_.jump_window_steps), 0.0);
   }
   if (params_.z0.size() == 0) params_.z0 = Eigen::VectorXd::Zero(n + 1);
@@ -124,8 +125,8 @@ void FailureEkf::update(const Eigen::VectorXd& y, const Eigen::VectorXd& u) {
   const Eigen::LLT<Eigen::MatrixXd> llt(Q_);
   const Eigen::MatrixXd L = llt.solve(HS).transpose();  // Rupp Eq. 4.19
   r_ = y - model_.h(z_pred_, u);
-  log_density_ = gaussian_log_density(r_, llt);  // Rupp Eq. 3.31
-  z_filt_ = z_pred_ + L * r_;                    // Rupp Eq. 4.17
+  log_density_ = numerics::gaussian_log_density(r_, llt);  // Rupp Eq. 3.31
+  z_filt_ = z_pred_ + L * r_;                              // Rupp Eq. 4.17
   const Eigen::Index nz = z_pred_.size();
   const Eigen::MatrixXd I_LH = Eigen::MatrixXd::Identity(nz, nz) - L * Hz;
   // Rupp Eq. 4.18 (Joseph form); its parameter block is Eq. 4.60 without Q_p

@@ -5,7 +5,7 @@
 
 #include <Eigen/Dense>
 
-#include "diagnosis/mmae/linear_model.h"
+#include "numerics/discrete_model.h"
 
 namespace fdisim::diagnosis {
 
@@ -27,7 +27,7 @@ enum class FailureParameterKind {
 /// are still written out and tested against finite differences of f_z and h.
 class FailureParameterModel {
  public:
-  FailureParameterModel(DiscreteModel healthy, FailureParameterKind kind, int index);
+  FailureParameterModel(numerics::DiscreteModel healthy, FailureParameterKind kind, int index);
 
   Eigen::VectorXd f(const Eigen::VectorXd& z, const Eigen::VectorXd& u) const;
   Eigen::VectorXd h(const Eigen::VectorXd& z, const Eigen::VectorXd& u) const;

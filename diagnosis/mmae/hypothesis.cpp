@@ -5,6 +5,8 @@
 
 namespace fdisim::diagnosis {
 
+using numerics::LinearModel;
+
 bool Hypothesis::contains(const Hypothesis& single) const {
   const auto has = [](const std::vector<int>& set, const std::vector<int>& sub) {
     return std::all_of(sub.begin(), sub.end(),

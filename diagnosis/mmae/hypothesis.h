@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "diagnosis/mmae/linear_model.h"
+#include "diagnosis/mmae/model_variants.h"
 
 namespace fdisim::diagnosis {
 
@@ -19,11 +19,11 @@ struct Hypothesis {
 };
 
 /// "no_failure", or the failed input/output names joined by '+'.
-std::string hypothesis_name(const Hypothesis& h, const LinearModel& model);
+std::string hypothesis_name(const Hypothesis& h, const numerics::LinearModel& model);
 
 /// The model of the failed plant under hard failures (Rupp Sec. 3.4): B columns of the failed
 /// actuators and C rows of the failed sensors zeroed.
-LinearModel hard_failure_model(const LinearModel& model, const Hypothesis& h);
+numerics::LinearModel hard_failure_model(const numerics::LinearModel& model, const Hypothesis& h);
 
 /// no failure, each single failure (actuators then sensors), and if `dual` every pair of them
 /// (Rupp Sec. 3.6, Fig. 29 "Level 1"), in a fixed order.

@@ -6,7 +6,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "diagnosis/mmae/measurement_noise.h"
+#include "numerics/discretize.h"
+
 namespace fdisim::diagnosis {
+
+using numerics::KalmanFilter;
+using numerics::LinearModel;
+
 namespace {
 
 void require(bool ok, const char* field, const std::string& expected, double found) {
@@ -64,8 +71,8 @@ KalmanFilter Mmae::make_filter(int k) const {
   const LinearModel failed =
       hard_failure_model(model_.normalized(), hypotheses_[static_cast<std::size_t>(k)]);
   KalmanFilter::Params kf;
-  kf.model = euler_discretize(failed, params_.ts_s);  // Rupp Eq. 3.37
-  kf.Gv = kf.model.G;  // input noise enters with the inputs; a failed actuator passes none
+  kf.model = numerics::euler_discretize(failed, params_.ts_s);  // Rupp Eq. 3.37
+  kf.Gv = kf.model.Gamma;  // input noise enters with the inputs; a failed actuator passes none
   const int n = failed.states(), m = failed.inputs(), p = failed.outputs();
   kf.Rv = params_.rv * Eigen::MatrixXd::Identity(m, m);          // Rupp Eq. 3.38
   kf.Rr = measurement_noise(params_.rr, params_.rr_diag, p);     // Rupp Eq. 3.38

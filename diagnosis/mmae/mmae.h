@@ -10,8 +10,8 @@
 #include "diagnosis/mmae/declaration.h"
 #include "diagnosis/mmae/hypothesis.h"
 #include "diagnosis/mmae/hypothesis_probabilities.h"
-#include "diagnosis/mmae/kalman_filter.h"
 #include "diagnosis/mmae/scaled_model.h"
+#include "numerics/kalman_filter.h"
 
 namespace fdisim::diagnosis {
 
@@ -32,7 +32,7 @@ namespace fdisim::diagnosis {
 class Mmae {
  public:
   struct Params {
-    LinearModel model;                     ///< physical units, with operating point
+    numerics::LinearModel model;           ///< physical units, with operating point
     Normalization normalization;           ///< empty = identity
     std::vector<int> monitored_actuators;  ///< model input indices
     std::vector<int> monitored_sensors;    ///< model output indices
@@ -75,12 +75,12 @@ class Mmae {
   const Params& params() const { return params_; }
   const ScaledModel& scaled_model() const { return model_; }
   /// The filter of hypothesis k, or nullptr while it is off line.
-  const KalmanFilter* filter(int k) const;
+  const numerics::KalmanFilter* filter(int k) const;
   int level() const { return level_; }
   int filters_on_line() const { return static_cast<int>(active_.size()); }
 
  private:
-  KalmanFilter make_filter(int k) const;
+  numerics::KalmanFilter make_filter(int k) const;
   void enter_level_1(int single);
   void back_out();
   Eigen::VectorXd initial_p_on(const std::vector<int>& active, int favoured) const;
@@ -89,7 +89,7 @@ class Mmae {
   ScaledModel model_;
   std::vector<Hypothesis> hypotheses_;
   std::vector<std::string> names_;
-  std::vector<std::optional<KalmanFilter>> filters_;
+  std::vector<std::optional<numerics::KalmanFilter>> filters_;
   std::vector<int> active_;  // indices into hypotheses_, ascending; active_[0] = 0 (no failure)
   std::optional<HypothesisProbabilities> probabilities_;  // over active_
   Declaration declaration_;

@@ -2,6 +2,9 @@
 #include "diagnosis/mmae/rupp_model.h"
 
 namespace fdisim::diagnosis {
+
+using numerics::LinearModel;
+
 namespace {
 
 // Trim of Rupp Eq. 3.33-3.34. The extracted state vector is garbled; u0 and w0 are read off
@@ -58,7 +61,7 @@ LinearModel rupp_a7_model() {
   m.u_op = Eigen::VectorXd::Zero(6);
   m.u_op(5) = kThrust0_N;
   m.y_op = m.C * m.x_op;
-  return validated(m, "rupp_a7_model");
+  return numerics::validated(m, "rupp_a7_model");
 }
 
 LinearModel rupp_a8_model() {
@@ -80,7 +83,7 @@ LinearModel rupp_a8_model() {
   m.output_names = full.output_names;
   m.u_op = full.u_op;
   m.y_op = m.C * m.x_op;
-  return validated(m, "rupp_a8_model");
+  return numerics::validated(m, "rupp_a8_model");
 }
 
 Normalization rupp_a9_normalization() {

@@ -7,9 +7,9 @@
 
 namespace fdisim::diagnosis {
 
-ScaledModel::ScaledModel(const LinearModel& physical, const Normalization& scaling,
+ScaledModel::ScaledModel(const numerics::LinearModel& physical, const Normalization& scaling,
                          const std::string& what)
-    : physical_(validated(physical, what + ": model")),
+    : physical_(numerics::validated(physical, what + ": model")),
       scaling_(validated(scaling, physical_)),
       normalized_(diagnosis::normalized(physical_, scaling_)) {}
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "diagnosis/mmae/linear_model.h"
+#include "diagnosis/mmae/model_variants.h"
 
 namespace fdisim::diagnosis {
 
@@ -12,10 +12,11 @@ namespace fdisim::diagnosis {
 /// coordinates (Rupp Sec. 3.5, App. A.9) and talk to the outside in physical absolute units.
 class ScaledModel {
  public:
-  ScaledModel(const LinearModel& physical, const Normalization& scaling, const std::string& what);
+  ScaledModel(const numerics::LinearModel& physical, const Normalization& scaling,
+              const std::string& what);
 
-  const LinearModel& physical() const { return physical_; }
-  const LinearModel& normalized() const { return normalized_; }
+  const numerics::LinearModel& physical() const { return physical_; }
+  const numerics::LinearModel& normalized() const { return normalized_; }
   const Normalization& scaling() const { return scaling_; }
 
   /// u_n = T_u^-1 (u - u_op), y_n = T_y^-1 (y - y_op)
@@ -35,9 +36,9 @@ class ScaledModel {
                             const char* field);
 
  private:
-  LinearModel physical_;
+  numerics::LinearModel physical_;
   Normalization scaling_;
-  LinearModel normalized_;
+  numerics::LinearModel normalized_;
 };
 
 }  // namespace fdisim::diagnosis

@@ -1,10 +1,8 @@
 # SPDX-License-Identifier: MIT
 # SFDI observer (Ariola et al., AMCS 2015). Eigen and model/.
 add_library(fdisim_sfdi STATIC
-  dare.cpp
   decimator.cpp
   decision.cpp
-  discretize.cpp
   model_uncertainty.cpp
   observer_gain.cpp
   observer_model.cpp

@@ -2,28 +2,10 @@
 #include "diagnosis/sfdi/decision.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
 namespace fdisim::diagnosis::sfdi {
-
-MovingAverage::MovingAverage(int window) : window_(window) {
-  if (window < 1 || window > kMaxWindow) {
-    std::ostringstream msg;
-    msg << "sfdi.moving_average_window must be in [1, " << kMaxWindow << "], found " << window;
-    throw std::invalid_argument(msg.str());
-  }
-}
-
-OutputVector MovingAverage::step(const OutputVector& x) {
-  buffer_[static_cast<std::size_t>(next_)] = x;
-  next_ = (next_ + 1) % window_;
-  if (count_ < window_) ++count_;
-  OutputVector sum = OutputVector::Zero();
-  for (int i = 0; i < count_; ++i) sum += buffer_[static_cast<std::size_t>(i)];
-  return sum / static_cast<double>(count_);
-}
 
 DecisionLogic::DecisionLogic(Params params) : params_(std::move(params)) {
   if (!(params_.threshold > 0.0) || !std::isfinite(params_.threshold)) {

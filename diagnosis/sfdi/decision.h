@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "diagnosis/sfdi/observer_model.h"
+#include "numerics/moving_average.h"
 
 namespace fdisim::diagnosis::sfdi {
 
@@ -13,22 +14,8 @@ struct SfdiWeights {
   OutputVector L = OutputVector::Ones();
 };
 
-/// Moving average over the last `window` samples of each channel (SFDI Sec. 5.1). Until the
-/// window is full, the mean of the samples seen so far. Kept as a ring buffer with a running
-/// sum recomputed from the buffer each step (no drift of a running sum over long runs).
-class MovingAverage {
- public:
-  static constexpr int kMaxWindow = 64;
-  explicit MovingAverage(int window);  // 1 <= window <= kMaxWindow
-  OutputVector step(const OutputVector& x);
-  int window() const { return window_; }
-
- private:
-  int window_;
-  int count_ = 0;
-  int next_ = 0;
-  std::array<OutputVector, kMaxWindow> buffer_{};
-};
+/// The moving average of the residuals, each channel on its own (SFDI Sec. 5.1: ten points).
+using ResidualAverage = numerics::MovingAverage<kOutputs>;
 
 /// SFDI Sec. 5.1 decision making: weighted residual w_i = L_i r_bar_i against the threshold 1;
 /// a channel fires when |w_i| > threshold for `consecutive` samples in a row; the fault is

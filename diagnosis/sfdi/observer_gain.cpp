@@ -7,7 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include "diagnosis/sfdi/discretize.h"
+#include "numerics/discretize.h"
 
 namespace fdisim::diagnosis::sfdi {
 namespace {
@@ -18,7 +18,7 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-ObserverGain design_observer_gain(const model::LinearModel& model, double dt_s,
+ObserverGain design_observer_gain(const numerics::LinearModel& model, double dt_s,
                                   const GainDesign& design, ObserverVariant variant) {
   const auto n = model.A.rows(), m = model.B.cols(), p = model.C.rows();
   require(model.A.cols() == n && model.B.rows() == n && model.C.cols() == n &&
@@ -54,7 +54,7 @@ ObserverGain design_observer_gain(const model::LinearModel& model, double dt_s,
     Ca.topRightCorner(pI, pI) = Eigen::MatrixXd::Identity(pI, pI);  // SFDI Eq. (9e): y_hat + y_I
     Qc.bottomRightCorner(pI, pI) = design.integrator_std.array().square().matrix().asDiagonal();
   }
-  const DiscreteModel dm = discretize(Aa, Ba, Qc, dt_s);
+  const numerics::DiscreteModel dm = numerics::zoh_discretize(Aa, Ba, Qc, dt_s);
   const Eigen::MatrixXd R = design.measurement_std.array().square().matrix().asDiagonal();
 
   ObserverGain g;
@@ -64,7 +64,7 @@ ObserverGain design_observer_gain(const model::LinearModel& model, double dt_s,
   g.C = Ca;
   g.D = model.D;
   // Filter Riccati equation = control DARE of the dual (Phi', C').
-  g.dare = solve_dare(dm.Phi.transpose(), Ca.transpose(), dm.Qd, R);
+  g.dare = numerics::solve_dare(dm.Phi.transpose(), Ca.transpose(), dm.Qd, R);
   g.P_prior = g.dare.X;
   const Eigen::MatrixXd S = Ca * g.P_prior * Ca.transpose() + R;
   g.K = S.partialPivLu().solve(Ca * g.P_prior).transpose();  // P C' S^-1 (S symmetric)

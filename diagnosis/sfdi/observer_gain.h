@@ -3,8 +3,8 @@
 
 #include <Eigen/Core>
 
-#include "diagnosis/sfdi/dare.h"
-#include "model/linearize.h"
+#include "numerics/dare.h"
+#include "numerics/linear_model.h"
 
 namespace fdisim::diagnosis::sfdi {
 
@@ -37,7 +37,7 @@ struct ObserverGain {
   Eigen::MatrixXd K;
   Eigen::MatrixXd Phi, Gamma, C, D;  ///< the (augmented) discrete model the gain is for
   Eigen::MatrixXd P_prior;           ///< steady-state prediction covariance
-  DareSolution dare;
+  numerics::DareSolution dare;
   /// Spectral radius of (I - K C) Phi, the error dynamics of the filter; < 1 when stable.
   double closed_loop_radius = 0.0;
 };
@@ -45,7 +45,7 @@ struct ObserverGain {
 /// Steady-state Kalman gain for the discretised linear model (SFDI Eq. 7; augmented by one
 /// integrator per output for KFI: x_I' = w_I, y = C x + D u + x_I). Throws
 /// std::invalid_argument on sizes that do not match the model or non-positive noise.
-ObserverGain design_observer_gain(const model::LinearModel& model, double dt_s,
+ObserverGain design_observer_gain(const numerics::LinearModel& model, double dt_s,
                                   const GainDesign& design, ObserverVariant variant);
 
 }  // namespace fdisim::diagnosis::sfdi

@@ -61,7 +61,7 @@ double ObserverModel::heading_rate(const ObserverState& x) const {
   return (x[4] * std::sin(phi) + x[5] * std::cos(phi)) / std::cos(theta);  // SFDI Eq. (2c)
 }
 
-model::LinearModel ObserverModel::linearize(bool attitude_outputs, bool heading) const {
+numerics::LinearModel ObserverModel::linearize(bool attitude_outputs, bool heading) const {
   model::LinearizationOptions opt;
   opt.states = {EulerState::u, EulerState::v, EulerState::w,   EulerState::p,
                 EulerState::q, EulerState::r, EulerState::phi, EulerState::theta};

@@ -38,7 +38,7 @@ class ObserverModel {
   /// then roll and pitch when attitude_outputs (the attitude aiding of SfdiObserver).
   /// With heading (the heading aiding of SfdiObserver, needs attitude_outputs): psi is a
   /// ninth state and a last output.
-  model::LinearModel linearize(bool attitude_outputs = false, bool heading = false) const;
+  numerics::LinearModel linearize(bool attitude_outputs = false, bool heading = false) const;
   /// d psi / dt of SFDI Eq. (2c) (Euler kinematics) at x [rad/s].
   double heading_rate(const ObserverState& x) const;
   double trim_heading_rad() const { return trim_full_[static_cast<int>(model::EulerState::psi)]; }

@@ -125,7 +125,7 @@ SfdiObserver::SfdiObserver(Params params)
       design_(design_of(params_, model_)),
       gain_(design_observer_gain(model_.linearize(params_.attitude_aiding, params_.heading_aiding),
                                  params_.dt_s, design_, params_.variant)),
-      average_(params_.moving_average_window),
+      average_(params_.moving_average_window, "sfdi.moving_average_window"),
       decision_(decision_params(params_)),
       x_hat_(model_.trim_state()),
       psi_hat_(model_.trim_heading_rad()) {

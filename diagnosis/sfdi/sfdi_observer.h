@@ -140,7 +140,7 @@ class SfdiObserver {
   ObserverModel model_;
   GainDesign design_;
   ObserverGain gain_;
-  MovingAverage average_;
+  ResidualAverage average_;
   DecisionLogic decision_;
   ObserverState x_hat_;
   double psi_hat_ = 0.0;

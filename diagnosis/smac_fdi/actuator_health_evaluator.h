@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "diagnosis/smac_fdi/low_pass.h"
 #include "model/surface_vector.h"
+#include "numerics/low_pass.h"
 
 namespace fdisim::diagnosis::smac_fdi {
 
@@ -79,8 +79,8 @@ class ActuatorHealthEvaluator {
  private:
   Params params_;
   int n_ = 0;
-  std::vector<LowPass> lp1_, lp3_;
-  std::vector<LowPass> lp3_cos_;  ///< coherent channels: lp3_ smooths the sin product
+  std::vector<numerics::LowPass> lp1_, lp3_;
+  std::vector<numerics::LowPass> lp3_cos_;  ///< coherent channels: lp3_ smooths the sin product
   std::vector<model::SurfaceVector> history_;  ///< ring of delta_s, kMaxLambda + 1 deep
   int head_ = 0;                               ///< slot of delta_s(k)
   bool seeded_ = false;

@@ -7,6 +7,8 @@
 
 namespace fdisim::diagnosis::smac_fdi {
 
+using numerics::LowPass;
+
 FaultDetector::FaultDetector(const Params& params) : params_(params) {
   if (!(params_.dt_s > 0.0)) throw std::invalid_argument("FaultDetector.dt_s: expected > 0");
   if (!(params_.gamma2_threshold_radps > 0.0)) {

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "diagnosis/smac_fdi/low_pass.h"
+#include "numerics/low_pass.h"
 
 namespace fdisim::diagnosis::smac_fdi {
 
@@ -89,14 +89,14 @@ class FaultDetector {
 
  private:
   Params params_;
-  std::array<LowPass, 3> lp1_;
-  std::array<LowPass, 3> lp1b_;  ///< second stage (lp1_order 2)
+  std::array<numerics::LowPass, 3> lp1_;
+  std::array<numerics::LowPass, 3> lp1b_;  ///< second stage (lp1_order 2)
   Eigen::Vector3d var_ = Eigen::Vector3d::Zero();  ///< s_i^2 (normalized) [(rad/s)^2]
   long long learned_ = 0;                           ///< samples in var_
   long long average_steps_ = 0;  ///< steps of the plain average (norm_average_s), 0 = none
   double learn_gain_ = 0.0;
-  LowPass lp2_;
-  LowPass level_;
+  numerics::LowPass lp2_;
+  numerics::LowPass level_;
   double threshold_radps_ = 0.0;
   Output last_;
   long long steps_ = 0;

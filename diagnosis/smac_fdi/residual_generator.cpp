@@ -12,6 +12,9 @@
 #include "diagnosis/smac_fdi/process_noise.h"
 
 namespace fdisim::diagnosis::smac_fdi {
+
+using numerics::LowPass;
+
 namespace {
 
 bool finite(const ResidualGenerator::Input& in) {

@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "diagnosis/smac_fdi/low_pass.h"
 #include "diagnosis/smac_fdi/turn_rate_model.h"
+#include "numerics/low_pass.h"
 
 namespace fdisim::diagnosis::smac_fdi {
 
@@ -80,7 +80,7 @@ class ResidualGenerator {
   Params params_;
   TurnRateModel model_;
   State state_;
-  std::array<LowPass, 3> air_lp_;
+  std::array<numerics::LowPass, 3> air_lp_;
   bool air_seeded_ = false;
 };
 

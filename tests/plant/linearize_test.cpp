@@ -48,6 +48,17 @@ SCENARIO("The linearisation at trim matches the analytic derivatives", "[plant][
   CHECK(lm.output_names.at(0) == "V");
   CHECK(lm.input_names.back() == "throttle");
 
+  THEN("the operating point is the trim: its states, commands and outputs") {
+    REQUIRE(validated(lm, "linearize").x_op.size() == 12);
+    const EulerStateVector z0 = euler_state_of(t.trim.state);
+    CHECK(lm.x_op == Eigen::VectorXd(z0));
+    for (int i = 0; i < n_surfaces; ++i) CHECK(lm.u_op(i) == t.trim.deflection_rad[i]);
+    CHECK(lm.u_op(n_surfaces) == t.trim.throttle);
+    CHECK(lm.y_op(row(OutputChannel::airspeed)) == Approx(V));
+    CHECK(lm.y_op(row(OutputChannel::alpha)) == Approx(t.trim.alpha_rad));
+    CHECK(lm.y_op(row(OutputChannel::q)) == Approx(0.0).margin(1e-12));
+  }
+
   THEN("the control columns are I^-1 qbar S (b dCl, c dCm, b dCn) and T_max / m") {
     for (int i = 0; i < n_surfaces; ++i) {
       const SurfaceParams& s = P.surfaces[static_cast<std::size_t>(i)];

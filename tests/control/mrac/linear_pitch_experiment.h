@@ -15,6 +15,7 @@
 #include "control/mrac/mrac.h"
 #include "control/mrac/rupp_pitch_model.h"
 #include "control/mrac/state_space.h"
+#include "numerics/discretize.h"
 
 namespace fdisim::testing {
 
@@ -45,7 +46,7 @@ inline PitchTrace run_linear_pitch(control::mrac::Mrac& mrac, std::int64_t steps
   using namespace control::mrac;
   const RuppPitchModel model = rupp_pitch_model();
   const double dt = mrac.params().dt_s;
-  const DiscreteModel d = zoh_discretise(model.A, model.B, dt);
+  const numerics::DiscreteModel d = numerics::zoh_discretize(model.A, model.B, dt);
   Eigen::Vector4d x = Eigen::Vector4d::Zero();
   Eigen::Vector3d u = Eigen::Vector3d::Zero();  // elevator positions (deviation from trim)
   bool locked[3] = {false, false, false};
@@ -67,7 +68,7 @@ inline PitchTrace run_linear_pitch(control::mrac::Mrac& mrac, std::int64_t steps
     tr.y_m.push_back(out.y_m);
     tr.v0.push_back(out.v0);
     tr.theta.push_back(out.theta);
-    x = d.Ad * x + d.Bd * u;
+    x = d.Phi * x + d.Gamma * u;
   }
   return tr;
 }

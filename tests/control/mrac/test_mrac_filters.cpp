@@ -5,20 +5,9 @@
 #include <cmath>
 #include <complex>
 
-#include "control/mrac/state_space.h"
 #include "control/mrac/zoh_filter.h"
 
 using namespace fdisim::control::mrac;
-
-TEST_CASE("Matrix exponential of a rotation generator") {
-  Eigen::MatrixXd M(2, 2);
-  const double w = 7.3;  // large enough to need squaring
-  M << 0, w, -w, 0;
-  const Eigen::MatrixXd E = matrix_exponential(M);
-  Eigen::MatrixXd want(2, 2);
-  want << std::cos(w), std::sin(w), -std::sin(w), std::cos(w);
-  CHECK((E - want).norm() < 1e-13);
-}
 
 TEST_CASE("ASG a(s)/Lambda(s) with Lambda = (s+10)^3: step response equals the continuous one") {
   // Exact ZOH: with a held step input the samples equal the continuous step response.

@@ -5,8 +5,7 @@ fdisim_add_test(test_mmae
     bank_test.cpp
     failure_ekf_test.cpp
     jump_rule_test.cpp
-    kalman_filter_test.cpp
-    linear_model_test.cpp
+    model_variants_test.cpp
     probabilities_test.cpp
   LIBS fdisim_mmae fdisim_plant)
 

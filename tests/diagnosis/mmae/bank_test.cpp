@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
 
+#include "diagnosis/mmae/measurement_noise.h"
 #include "thesis_setup.h"
 
 using namespace fdisim::diagnosis;
 using namespace fdisim::diagnosis::testing;
+using fdisim::numerics::LinearModel;
 
 TEST_CASE("MMAE bank: hypotheses, signals and initial probabilities of Eq. 3.39") {
   Mmae bank(thesis_mmae_params());

@@ -13,11 +13,12 @@
 #include "diagnosis/mmae/emmae.h"
 #include "diagnosis/mmae/mmae.h"
 #include "diagnosis/mmae/rupp_model.h"
+#include "numerics/discretize.h"
 
 namespace {
 
-using fdisim::diagnosis::DiscreteModel;
-using fdisim::diagnosis::LinearModel;
+using fdisim::numerics::DiscreteModel;
+using fdisim::numerics::LinearModel;
 namespace rupp = fdisim::diagnosis::rupp;
 
 struct Signals {
@@ -25,7 +26,7 @@ struct Signals {
 };
 
 Signals make_signals(const LinearModel& m, int steps, double ts) {
-  const DiscreteModel d = fdisim::diagnosis::euler_discretize(m, ts);
+  const DiscreteModel d = fdisim::numerics::euler_discretize(m, ts);
   Signals s;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(m.states());
   for (int k = 0; k < steps; ++k) {
@@ -35,7 +36,7 @@ Signals make_signals(const LinearModel& m, int steps, double ts) {
     du(rupp::kRudder1) = du(rupp::kRudder2) = -0.2618 * std::sin(t);
     s.y.push_back(m.y_op + m.C * x);
     s.u.push_back(m.u_op + du);
-    x = d.F * x + d.G * du;
+    x = d.Phi * x + d.Gamma * du;
   }
   return s;
 }

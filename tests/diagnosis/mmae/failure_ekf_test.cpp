@@ -5,14 +5,17 @@
 
 #include "diagnosis/mmae/failure_ekf.h"
 #include "diagnosis/mmae/rupp_model.h"
+#include "numerics/discretize.h"
 #include "numerics/random.h"
 
 using namespace fdisim::diagnosis;
+using fdisim::numerics::DiscreteModel;
 
 namespace {
 
 DiscreteModel rupp_discrete() {
-  return euler_discretize(normalized(rupp_a8_model(), rupp_a9_normalization()), 0.005);
+  return fdisim::numerics::euler_discretize(normalized(rupp_a8_model(), rupp_a9_normalization()),
+                                            0.005);
 }
 
 Eigen::VectorXd random_vector(int n, fdisim::numerics::RandomStream& rng) {
@@ -60,9 +63,9 @@ TEST_CASE("EKF Jacobians equal finite differences of f_z and h (Eq. 4.43-4.46, 4
 TEST_CASE("Structure of the failure models (Eq. 4.44-4.47, 4.57-4.58)") {
   const DiscreteModel d = rupp_discrete();
   const FailureParameterModel act(d, FailureParameterKind::actuator_position, rupp::kAileron2);
-  CHECK(act.F_z().block(0, 8, 8, 1) == d.G.col(rupp::kAileron2));  // M = G_u^(i)
-  CHECK(act.G_z().col(rupp::kAileron2).isZero());                  // (0,i) G_u
-  CHECK(act.G_z().col(rupp::kAileron1).head(8) == d.G.col(rupp::kAileron1));
+  CHECK(act.F_z().block(0, 8, 8, 1) == d.Gamma.col(rupp::kAileron2));  // M = G_u^(i)
+  CHECK(act.G_z().col(rupp::kAileron2).isZero());                      // (0,i) G_u
+  CHECK(act.G_z().col(rupp::kAileron1).head(8) == d.Gamma.col(rupp::kAileron1));
   CHECK(act.H_z().col(8).isZero());  // C_theta = 0
   CHECK(act.F_z()(8, 8) == 1.0);
   CHECK(act.Gv().col(rupp::kAileron2).isZero());
@@ -97,9 +100,9 @@ TEST_CASE("Pseudo-noise Q_p enters the parameter variance of the data update (Eq
 TEST_CASE("The actuator EKF estimates a locked input of a small system") {
   // x+ = 0.9 x + 0.1 (u1 + u2), y = x + r; input 2 locked at 0.3 while u1 = u2 = sin.
   DiscreteModel d;
-  d.F = Eigen::MatrixXd::Constant(1, 1, 0.9);
-  d.G = Eigen::MatrixXd::Constant(1, 2, 0.1);
-  d.H = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  d.Phi = Eigen::MatrixXd::Constant(1, 1, 0.9);
+  d.Gamma = Eigen::MatrixXd::Constant(1, 2, 0.1);
+  d.C = Eigen::MatrixXd::Constant(1, 1, 1.0);
   FailureEkf::Params p;
   p.Rv = 0.0001 * Eigen::MatrixXd::Identity(2, 2);
   p.Rr = Eigen::MatrixXd::Constant(1, 1, 0.0004);

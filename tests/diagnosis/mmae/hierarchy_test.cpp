@@ -9,6 +9,7 @@
 
 using namespace fdisim::diagnosis;
 using namespace fdisim::diagnosis::testing;
+using fdisim::numerics::LinearModel;
 
 namespace {
 

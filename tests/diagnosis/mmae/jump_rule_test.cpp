@@ -1,40 +1,26 @@
 // SPDX-License-Identifier: MIT
-// The jump rule of FailureEkf (ours, diagnosis/mmae/failure_ekf.h) on scalar systems, and the
-// chi-square bound it uses.
+// The jump rule of FailureEkf (ours, diagnosis/mmae/failure_ekf.h) on scalar systems (its
+// chi-square bound is tested in tests/numerics).
 #include <cmath>
 
 #include <catch2/catch.hpp>
 
-#include "diagnosis/mmae/chi_square.h"
 #include "diagnosis/mmae/failure_ekf.h"
+#include "numerics/chi_square.h"
 #include "numerics/random.h"
 
 using namespace fdisim::diagnosis;
-
-TEST_CASE("Chi-square upper tail and quantile against tabulated values") {
-  // Tabulated chi-square quantiles (e.g. NIST/SEMATECH e-Handbook, Table 1.3.6.7.4).
-  CHECK(chi_square_quantile_upper(1.0, 0.05) == Approx(3.841459).epsilon(1e-6));
-  CHECK(chi_square_quantile_upper(2.0, 0.01) == Approx(9.210340).epsilon(1e-6));
-  CHECK(chi_square_quantile_upper(8.0, 0.001) == Approx(26.124).epsilon(1e-4));
-  CHECK(chi_square_quantile_upper(40.0, 0.001) == Approx(73.402).epsilon(1e-4));
-  CHECK(chi_square_quantile_upper(100.0, 0.05) == Approx(124.342).epsilon(1e-4));
-  // Two degrees of freedom: the tail is exp(-x/2) in closed form.
-  for (double x : {0.1, 1.0, 5.0, 30.0}) {
-    CHECK(chi_square_upper_tail(2.0, x) == Approx(std::exp(-0.5 * x)).epsilon(1e-12));
-  }
-  CHECK(chi_square_upper_tail(3.0, 0.0) == 1.0);
-  CHECK_THROWS_AS(chi_square_quantile_upper(3.0, 0.0), std::invalid_argument);
-  CHECK_THROWS_AS(chi_square_quantile_upper(3.0, 1.0), std::invalid_argument);
-}
+using fdisim::numerics::chi_square_quantile_upper;
+using fdisim::numerics::DiscreteModel;
 
 namespace {
 
 // x+ = 0.9 x + 0.1 theta, y = x + r: the actuator (its only input) locked at theta.
 FailureEkf scalar_lock_ekf(int window_steps, double tail) {
   DiscreteModel d;
-  d.F = Eigen::MatrixXd::Constant(1, 1, 0.9);
-  d.G = Eigen::MatrixXd::Constant(1, 1, 0.1);
-  d.H = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  d.Phi = Eigen::MatrixXd::Constant(1, 1, 0.9);
+  d.Gamma = Eigen::MatrixXd::Constant(1, 1, 0.1);
+  d.C = Eigen::MatrixXd::Constant(1, 1, 1.0);
   FailureEkf::Params p;
   p.Rv = Eigen::MatrixXd::Constant(1, 1, 0.0001);  // the locked input passes no noise
   p.Rr = Eigen::MatrixXd::Constant(1, 1, 0.0004);

@@ -15,12 +15,14 @@
 #include <Eigen/Dense>
 
 #include "diagnosis/mmae/emmae.h"
-#include "diagnosis/mmae/linear_model.h"
 #include "diagnosis/mmae/mmae.h"
 #include "diagnosis/mmae/rupp_model.h"
+#include "numerics/linear_model.h"
 #include "numerics/random.h"
 
 namespace fdisim::diagnosis::testing {
+
+using numerics::LinearModel;
 
 /// One experiment: commanded deviations from trim, what the fault does to the actual inputs or
 /// to the measurements from fault_time_s on, and which hypothesis is the truth.
@@ -49,7 +51,10 @@ struct TruthNoise {
 class LinearTruth {
  public:
   LinearTruth(LinearModel model, std::uint64_t seed, TruthNoise noise = {}, int substeps = 5)
-      : m_(validated(model, "LinearTruth")), rng_(seed), noise_(noise), substeps_(substeps) {
+      : m_(numerics::validated(model, "LinearTruth")),
+        rng_(seed),
+        noise_(noise),
+        substeps_(substeps) {
     x_ = Eigen::VectorXd::Zero(m_.states());
   }
 

@@ -4,11 +4,12 @@
 #include <catch2/catch.hpp>
 
 #include "diagnosis/mmae/declaration.h"
-#include "diagnosis/mmae/gaussian.h"
 #include "diagnosis/mmae/hypothesis_probabilities.h"
+#include "numerics/gaussian.h"
 #include "numerics/random.h"
 
 using namespace fdisim::diagnosis;
+using fdisim::numerics::gaussian_log_density;
 
 namespace {
 
@@ -28,16 +29,6 @@ TEST_CASE("Initial values of Rupp Eq. 3.39-3.40") {
   CHECK(p(0) == Approx(0.992));
   CHECK(p.tail(8).isConstant(0.001));
   CHECK_THROWS_AS(initial_probabilities(9, 9, 0.001), std::invalid_argument);
-}
-
-TEST_CASE("Gaussian log density of Eq. 3.31 in two dimensions") {
-  Eigen::MatrixXd Q(2, 2);
-  Q << 2.0, 0.5, 0.5, 1.0;
-  Eigen::VectorXd r(2);
-  r << 0.3, -1.2;
-  const double expected = std::log(1.0 / (2.0 * M_PI * std::sqrt(Q.determinant())) *
-                                   std::exp(-0.5 * r.dot(Q.inverse() * r)));
-  CHECK(gaussian_log_density(r, Q) == Approx(expected).epsilon(1e-12));
 }
 
 TEST_CASE("Bayes update of Eq. 3.30 on hand-made residuals") {

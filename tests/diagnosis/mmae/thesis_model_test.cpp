@@ -47,8 +47,8 @@ TEST_CASE("model thesis: the A.8 matrices, A.9 scales, about the simulator's tri
   const auto d = config::make_diagnoser(s, s.diagnosers.at(0), trim);
   const auto* emmae = dynamic_cast<const diagnosis::EmmaeDiagnoser*>(d.get());
   REQUIRE(emmae != nullptr);
-  const diagnosis::LinearModel& m = emmae->bank().params().model;
-  const diagnosis::LinearModel a8 = diagnosis::rupp_a8_model();
+  const numerics::LinearModel& m = emmae->bank().params().model;
+  const numerics::LinearModel a8 = diagnosis::rupp_a8_model();
   CHECK(m.A == a8.A);
   CHECK(m.B == a8.B);
   CHECK(m.C == a8.C);
@@ -80,8 +80,8 @@ TEST_CASE("model thesis: A.8's rate rows agree with the simulator's linearisatio
   model::ControlState u0;
   u0.deflection_rad = trim.deflection_rad;
   u0.throttle = trim.throttle;
-  const model::LinearModel lin = model::linearize(aircraft, trim.state, u0, options);
-  const diagnosis::LinearModel a8 = diagnosis::rupp_a8_model();
+  const numerics::LinearModel lin = model::linearize(aircraft, trim.state, u0, options);
+  const numerics::LinearModel a8 = diagnosis::rupp_a8_model();
   const int a8_col[6] = {0, 1, 2, 5, 6, 7};  // p q r u v w in A.8's states
   const std::vector<int> layout_surface = config::mmae_setup::thesis_layout(s).input_surface;
   for (int row = 0; row < 3; ++row) {

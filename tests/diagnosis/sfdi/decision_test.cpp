@@ -23,16 +23,6 @@ OutputVector on_channel(int i, double value) {
 
 }  // namespace
 
-SCENARIO("The moving average covers the last ten samples", "[sfdi][decision]") {
-  MovingAverage avg(10);
-  OutputVector last;
-  for (int k = 1; k <= 15; ++k) last = avg.step(OutputVector::Constant(k));
-  CHECK(last[0] == Approx((6.0 + 15.0) / 2.0));  // mean of 6..15
-  MovingAverage fresh(10);
-  CHECK(fresh.step(OutputVector::Constant(4.0))[3] == Approx(4.0));
-  CHECK_THROWS_AS(MovingAverage(0), std::invalid_argument);
-}
-
 SCENARIO("A fault is declared after five consecutive samples above the threshold",
          "[sfdi][decision]") {
   DecisionLogic::Params p;

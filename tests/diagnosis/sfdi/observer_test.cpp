@@ -40,7 +40,7 @@ SfdiObserver::Input trim_input(const SfdiObserver& obs) {
 SCENARIO("The observer model's Jacobians are those of its own f and h", "[sfdi][observer]") {
   const SfdiObserver obs(smac_params());
   const ObserverModel& m = obs.model();
-  const model::LinearModel lm = m.linearize();
+  const numerics::LinearModel lm = m.linearize();
   REQUIRE(lm.A.rows() == kObserverStates);
   REQUIRE(lm.C.rows() == kOutputs);
   const model::ControlState u0 = m.trim_controls();
@@ -220,7 +220,7 @@ SCENARIO("Turbulence as process noise: the plant's Dryden model at trim", "[sfdi
     CHECK((t.intensity.array() > 0.0).all());
   }
   THEN("omega_g enters as minus the aerodynamic rate damping (at trim the rates are zero)") {
-    const model::LinearModel lm = m.linearize();
+    const numerics::LinearModel lm = m.linearize();
     const Eigen::Matrix3d damping = lm.A.block(3, 3, 3, 3);
     CHECK((t.E.block<3, 3>(3, 3) + damping).cwiseAbs().maxCoeff() <
           1e-5 * (1.0 + damping.cwiseAbs().maxCoeff()));

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-#include "diagnosis/mmae/kalman_filter.h"
+#include "numerics/kalman_filter.h"
 
 #include <sstream>
 #include <stdexcept>
 
-#include "diagnosis/mmae/gaussian.h"
+#include "numerics/gaussian.h"
 
-namespace fdisim::diagnosis {
+namespace fdisim::numerics {
 namespace {
 
 void require(bool ok, const char* field, const std::string& expected) {
@@ -20,16 +20,16 @@ void require(bool ok, const char* field, const std::string& expected) {
 
 KalmanFilter::KalmanFilter(Params params) : params_(std::move(params)) {
   const DiscreteModel& d = params_.model;
-  const Eigen::Index n = d.F.rows();
-  const Eigen::Index m = d.G.cols();
-  const Eigen::Index p = d.H.rows();
-  require(n > 0 && d.F.cols() == n, "model.F", "a non-empty square matrix");
-  require(d.G.rows() == n, "model.G", std::to_string(n) + " rows");
-  require(d.H.cols() == n && p > 0, "model.H", std::to_string(n) + " columns");
+  const Eigen::Index n = d.Phi.rows();
+  const Eigen::Index m = d.Gamma.cols();
+  const Eigen::Index p = d.C.rows();
+  require(n > 0 && d.Phi.cols() == n, "model.Phi", "a non-empty square matrix");
+  require(d.Gamma.rows() == n, "model.Gamma", std::to_string(n) + " rows");
+  require(d.C.cols() == n && p > 0, "model.C", std::to_string(n) + " columns");
   if (d.D.size() == 0) params_.model.D = Eigen::MatrixXd::Zero(p, m);
   require(params_.model.D.rows() == p && params_.model.D.cols() == m, "model.D",
           std::to_string(p) + "x" + std::to_string(m));
-  if (params_.Gv.size() == 0) params_.Gv = d.G;
+  if (params_.Gv.size() == 0) params_.Gv = d.Gamma;
   require(params_.Gv.rows() == n, "Gv", std::to_string(n) + " rows");
   const Eigen::Index nv = params_.Gv.cols();
   require(params_.Rv.rows() == nv && params_.Rv.cols() == nv, "Rv",
@@ -54,24 +54,24 @@ KalmanFilter::KalmanFilter(Params params) : params_(std::move(params)) {
 
 void KalmanFilter::update(const Eigen::VectorXd& y, const Eigen::VectorXd& u) {
   const DiscreteModel& d = params_.model;
-  const Eigen::MatrixXd HS = d.H * S_pred_;
-  Q_ = HS * d.H.transpose() + params_.Rr;  // Rupp Eq. 3.15
+  const Eigen::MatrixXd CS = d.C * S_pred_;
+  Q_ = CS * d.C.transpose() + params_.Rr;  // Rupp Eq. 3.15
   const Eigen::LLT<Eigen::MatrixXd> llt(Q_);
-  L_ = llt.solve(HS).transpose();  // Rupp Eq. 3.14: L = Sigma H^T Q^-1 (Sigma, Q symmetric)
-  r_ = y - d.H * x_pred_ - d.D * u;
+  L_ = llt.solve(CS).transpose();  // Rupp Eq. 3.14: L = Sigma C^T Q^-1 (Sigma, Q symmetric)
+  r_ = y - d.C * x_pred_ - d.D * u;
   log_density_ = gaussian_log_density(r_, llt);  // Rupp Eq. 3.31
   nis_ = llt.matrixL().solve(r_).squaredNorm();  // r^T Q^-1 r
   x_filt_ = x_pred_ + L_ * r_;                   // Rupp Eq. 3.12
-  const Eigen::Index n = d.F.rows();
-  const Eigen::MatrixXd I_LH = Eigen::MatrixXd::Identity(n, n) - L_ * d.H;
+  const Eigen::Index n = d.Phi.rows();
+  const Eigen::MatrixXd I_LH = Eigen::MatrixXd::Identity(n, n) - L_ * d.C;
   // Rupp Eq. 3.13 (Joseph form)
   S_filt_ = I_LH * S_pred_ * I_LH.transpose() + L_ * params_.Rr * L_.transpose();
 }
 
 void KalmanFilter::predict(const Eigen::VectorXd& u) {
   const DiscreteModel& d = params_.model;
-  x_pred_ = d.F * x_filt_ + d.G * u;                     // Rupp Eq. 3.16 with R_vr = 0
-  S_pred_ = d.F * S_filt_ * d.F.transpose() + GvRvGvT_;  // Rupp Eq. 3.17 with R_vr = 0
+  x_pred_ = d.Phi * x_filt_ + d.Gamma * u;                   // Rupp Eq. 3.16 with R_vr = 0
+  S_pred_ = d.Phi * S_filt_ * d.Phi.transpose() + GvRvGvT_;  // Rupp Eq. 3.17 with R_vr = 0
 }
 
 void KalmanFilter::set_prediction(const Eigen::VectorXd& x_pred,
@@ -80,9 +80,4 @@ void KalmanFilter::set_prediction(const Eigen::VectorXd& x_pred,
   S_pred_ = Sigma_pred;
 }
 
-Eigen::MatrixXd measurement_noise(double rr, const Eigen::VectorXd& rr_diag, int outputs) {
-  if (rr_diag.size() == 0) return rr * Eigen::MatrixXd::Identity(outputs, outputs);
-  return rr_diag.asDiagonal();
-}
-
-}  // namespace fdisim::diagnosis
+}  // namespace fdisim::numerics

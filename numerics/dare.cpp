@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-#include "diagnosis/sfdi/dare.h"
+#include "numerics/dare.h"
 
 #include <sstream>
 #include <stdexcept>
 
 #include <Eigen/LU>
 
-namespace fdisim::diagnosis::sfdi {
+namespace fdisim::numerics {
 namespace {
 
 void check_sizes(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
@@ -36,8 +36,10 @@ DareSolution solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
 
   Eigen::MatrixXd Ak = A;
-  Eigen::MatrixXd Gk = B * R_lu.solve(B.transpose());
-  Gk = 0.5 * (Gk + Gk.transpose());
+  // Symmetrised from a separate matrix: in place, (Gk + Gk') would read entries it has already
+  // overwritten (Eigen evaluates it without a temporary) and leave Gk unsymmetric.
+  const Eigen::MatrixXd BRB = B * R_lu.solve(B.transpose());
+  Eigen::MatrixXd Gk = 0.5 * (BRB + BRB.transpose());
   Eigen::MatrixXd Hk = 0.5 * (Q + Q.transpose());
 
   DareSolution out;
@@ -73,4 +75,4 @@ double dare_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const E
   return res.cwiseAbs().maxCoeff();
 }
 
-}  // namespace fdisim::diagnosis::sfdi
+}  // namespace fdisim::numerics

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-#include "diagnosis/mmae/chi_square.h"
+#include "numerics/chi_square.h"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace fdisim::diagnosis {
+namespace fdisim::numerics {
 namespace {
 
 constexpr int kMaxIterations = 1000;
@@ -62,4 +62,4 @@ double chi_square_quantile_upper(double dof, double tail) {
   return 0.5 * (lo + hi);
 }
 
-}  // namespace fdisim::diagnosis
+}  // namespace fdisim::numerics

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
 
+#include <Eigen/LU>
+
 #include "diagnosis/mmae/hypothesis.h"
-#include "diagnosis/mmae/linear_model.h"
+#include "diagnosis/mmae/model_variants.h"
 #include "diagnosis/mmae/rupp_model.h"
 
 using namespace fdisim::diagnosis;
+using fdisim::numerics::LinearModel;
 
 TEST_CASE("Rupp A.8 equals A.7 without q0 and q3, and matches the legible A.8 entries") {
   const LinearModel full = rupp_a7_model();
@@ -75,23 +78,7 @@ TEST_CASE("Normalisation x = T_x x_n keeps the input/output map (Rupp App. A.9)"
   CHECK((T.x_scale.cwiseProduct(n.A * x_n + n.B * u_n)).isApprox(m.A * x + m.B * u, 1e-12));
 }
 
-TEST_CASE("Euler discretisation F = t_s A + I, G = t_s B, H = C (Rupp Eq. 3.37)") {
-  const LinearModel m = rupp_a8_model();
-  const DiscreteModel d = euler_discretize(m, 0.005);
-  CHECK(d.F(0, 0) == Approx(1.0 - 0.005 * 88.0302));
-  CHECK(d.F(3, 0) == Approx(0.0025));
-  CHECK(d.G(0, 0) == Approx(0.005 * 88.0302));
-  CHECK(d.H == m.C);
-  CHECK_THROWS_WITH(euler_discretize(m, 0.0), Catch::Contains("ts_s"));
-}
-
-TEST_CASE("A LinearModel with inconsistent sizes is refused, naming the field") {
-  LinearModel m = rupp_a8_model();
-  m.B = Eigen::MatrixXd::Zero(7, 6);
-  CHECK_THROWS_WITH(validated(m, "test"), Catch::Contains("B"));
-  m = rupp_a8_model();
-  m.output_names.pop_back();
-  CHECK_THROWS_WITH(validated(m, "test"), Catch::Contains("output_names"));
+TEST_CASE("A normalisation that does not fit the model is refused, naming the field") {
   Normalization T = rupp_a9_normalization();
   T.u_scale(2) = 0.0;
   CHECK_THROWS_WITH(normalized(rupp_a8_model(), T), Catch::Contains("u_scale"));

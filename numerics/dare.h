@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-namespace fdisim::diagnosis::sfdi {
+namespace fdisim::numerics {
 
 /// Result of a discrete algebraic Riccati solve.
 struct DareSolution {
@@ -28,4 +28,4 @@ DareSolution solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
 double dare_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                      const Eigen::MatrixXd& R, const Eigen::MatrixXd& X);
 
-}  // namespace fdisim::diagnosis::sfdi
+}  // namespace fdisim::numerics

@@ -5,11 +5,12 @@
 #include <stdexcept>
 #include <string>
 
-namespace fdisim::diagnosis::smac_fdi {
+#include "numerics/units.h"
+
+namespace fdisim::numerics {
 
 /// Discrete first-order low-pass 1/(1 + tau s), tau = 1/(2 pi f_c), by exact discretisation of a
 /// piecewise-constant input: y_k = y_{k-1} + a (x_k - y_{k-1}), a = 1 - exp(-2 pi f_c dt).
-/// Used for LP1, LP2 (SMAC-FDI Sec. 3.2), f_i1 and f_i3 (Sec. 3.4).
 class LowPass {
  public:
   LowPass() = default;
@@ -18,7 +19,7 @@ class LowPass {
     if (!(cutoff_hz > 0.0) || !(dt_s > 0.0) || !std::isfinite(cutoff_hz)) {
       throw std::invalid_argument(std::string(what) + ": expected a cut-off frequency > 0 Hz");
     }
-    gain_ = 1.0 - std::exp(-2.0 * 3.14159265358979323846 * cutoff_hz * dt_s);
+    gain_ = 1.0 - std::exp(-2.0 * kPi * cutoff_hz * dt_s);
   }
 
   double step(double x) {
@@ -34,4 +35,4 @@ class LowPass {
   double y_ = 0.0;
 };
 
-}  // namespace fdisim::diagnosis::smac_fdi
+}  // namespace fdisim::numerics

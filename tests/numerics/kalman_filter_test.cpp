@@ -3,18 +3,18 @@
 
 #include <catch2/catch.hpp>
 
-#include "diagnosis/mmae/kalman_filter.h"
+#include "numerics/kalman_filter.h"
 #include "numerics/random.h"
 
-using namespace fdisim::diagnosis;
+using namespace fdisim::numerics;
 
 namespace {
 
 KalmanFilter scalar_filter(double a, double q, double R) {
   KalmanFilter::Params p;
-  p.model.F = Eigen::MatrixXd::Constant(1, 1, a);
-  p.model.G = Eigen::MatrixXd::Constant(1, 1, 1.0);
-  p.model.H = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  p.model.Phi = Eigen::MatrixXd::Constant(1, 1, a);
+  p.model.Gamma = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  p.model.C = Eigen::MatrixXd::Constant(1, 1, 1.0);
   p.Gv = Eigen::MatrixXd::Constant(1, 1, 1.0);
   p.Rv = Eigen::MatrixXd::Constant(1, 1, q);
   p.Rr = Eigen::MatrixXd::Constant(1, 1, R);
@@ -82,9 +82,9 @@ TEST_CASE("The residual density is the Gaussian of Rupp Eq. 3.31") {
 
 TEST_CASE("The Kalman filter refuses inconsistent parameters, naming the field") {
   KalmanFilter::Params p;
-  p.model.F = Eigen::MatrixXd::Identity(2, 2);
-  p.model.G = Eigen::MatrixXd::Ones(2, 1);
-  p.model.H = Eigen::MatrixXd::Ones(1, 2);
+  p.model.Phi = Eigen::MatrixXd::Identity(2, 2);
+  p.model.Gamma = Eigen::MatrixXd::Ones(2, 1);
+  p.model.C = Eigen::MatrixXd::Ones(1, 2);
   p.Rv = Eigen::MatrixXd::Identity(1, 1);
   p.Rr = Eigen::MatrixXd::Zero(1, 1);
   p.Sigma0 = Eigen::MatrixXd::Identity(2, 2);

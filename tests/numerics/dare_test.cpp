@@ -5,12 +5,11 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "diagnosis/sfdi/dare.h"
-#include "diagnosis/sfdi/discretize.h"
+#include "numerics/dare.h"
 
-using namespace fdisim::diagnosis::sfdi;
+using namespace fdisim::numerics;
 
-SCENARIO("The DARE solver matches the scalar closed form", "[sfdi][dare]") {
+SCENARIO("The DARE solver matches the scalar closed form", "[numerics][dare]") {
   // Scalar: x = a^2 x - a^2 b^2 x^2 / (r + b^2 x) + q  <=>
   // b^2 x^2 + (r (1 - a^2) - q b^2) x - q r = 0, positive root.
   for (double a : {0.5, 0.99, 1.0, 1.7}) {
@@ -25,7 +24,7 @@ SCENARIO("The DARE solver matches the scalar closed form", "[sfdi][dare]") {
   }
 }
 
-SCENARIO("The DARE solution of a coupled system has a vanishing residual", "[sfdi][dare]") {
+SCENARIO("The DARE solution of a coupled system has a vanishing residual", "[numerics][dare]") {
   Eigen::MatrixXd A(3, 3), B(3, 2), Q(3, 3), R(2, 2);
   A << 1.1, 0.2, 0.0, -0.3, 0.9, 0.4, 0.0, 0.1, 1.05;  // unstable
   B << 1.0, 0.0, 0.5, 0.2, 0.0, 1.0;
@@ -36,7 +35,7 @@ SCENARIO("The DARE solution of a coupled system has a vanishing residual", "[sfd
   CHECK(s.residual < 1e-10);
   CHECK(dare_residual(A, B, Q, R, s.X) == Approx(s.residual));
   THEN("X is symmetric positive definite and the closed loop is stable") {
-    CHECK((s.X - s.X.transpose()).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK(s.X == s.X.transpose());
     CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(s.X).eigenvalues().minCoeff() > 0.0);
     const Eigen::MatrixXd K = (R + B.transpose() * s.X * B).inverse() * B.transpose() * s.X * A;
     CHECK((A - B * K).eigenvalues().cwiseAbs().maxCoeff() < 1.0);
@@ -46,34 +45,4 @@ SCENARIO("The DARE solution of a coupled system has a vanishing residual", "[sfd
   }
   CHECK_THROWS_AS(solve_dare(A, B, Q, Eigen::MatrixXd::Zero(2, 2)), std::invalid_argument);
   CHECK_THROWS_AS(solve_dare(A, B.topRows(2), Q, R), std::invalid_argument);
-}
-
-SCENARIO("Zero-order-hold discretisation", "[sfdi][dare]") {
-  GIVEN("the scalar x' = a x + b u + w") {
-    const double a = -2.0, b = 3.0, qc = 0.5, dt = 0.1;
-    const DiscreteModel d =
-        discretize(Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b),
-                   Eigen::MatrixXd::Constant(1, 1, qc), dt);
-    THEN("Phi, Gamma and Qd are the closed forms") {
-      CHECK(d.Phi(0, 0) == Approx(std::exp(a * dt)).epsilon(1e-14));
-      CHECK(d.Gamma(0, 0) == Approx(b * (std::exp(a * dt) - 1.0) / a).epsilon(1e-13));
-      CHECK(d.Qd(0, 0) == Approx(qc * (std::exp(2.0 * a * dt) - 1.0) / (2.0 * a)).epsilon(1e-12));
-    }
-  }
-  GIVEN("a double integrator") {
-    Eigen::MatrixXd A(2, 2), B(2, 1);
-    A << 0.0, 1.0, 0.0, 0.0;
-    B << 0.0, 1.0;
-    const DiscreteModel d = discretize(A, B, Eigen::MatrixXd::Identity(2, 2) * 0.0, 2.0);
-    CHECK(d.Phi(0, 1) == Approx(2.0));
-    CHECK(d.Gamma(0, 0) == Approx(2.0));
-    CHECK(d.Gamma(1, 0) == Approx(2.0));
-  }
-  GIVEN("a matrix of large norm") {
-    Eigen::MatrixXd M(2, 2);
-    M << 0.0, 30.0, -30.0, 0.0;  // rotation by 30 rad
-    const Eigen::MatrixXd E = matrix_exponential(M);
-    CHECK(E(0, 0) == Approx(std::cos(30.0)).margin(1e-10));
-    CHECK(E(0, 1) == Approx(std::sin(30.0)).margin(1e-10));
-  }
 }

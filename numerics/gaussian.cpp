@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-#include "diagnosis/mmae/gaussian.h"
+#include "numerics/gaussian.h"
 
 #include <cmath>
 #include <limits>
 
-namespace fdisim::diagnosis {
+namespace fdisim::numerics {
 
 double gaussian_log_density(const Eigen::VectorXd& r, const Eigen::LLT<Eigen::MatrixXd>& Q_llt) {
   if (Q_llt.info() != Eigen::Success) return -std::numeric_limits<double>::infinity();
@@ -21,4 +21,4 @@ double gaussian_log_density(const Eigen::VectorXd& r, const Eigen::MatrixXd& Q) 
   return gaussian_log_density(r, Eigen::LLT<Eigen::MatrixXd>(Q));
 }
 
-}  // namespace fdisim::diagnosis
+}  // namespace fdisim::numerics

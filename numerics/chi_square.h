@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-namespace fdisim::diagnosis {
+namespace fdisim::numerics {
 
 /// Upper tail of the chi-square distribution with `dof` degrees of freedom:
 /// P[X > x] = Q(dof / 2, x / 2), the regularised upper incomplete gamma function (series for
@@ -12,4 +12,4 @@ double chi_square_upper_tail(double dof, double x);
 /// accuracy 1e-12): the bound an innovation test with false-alarm probability `tail` uses.
 double chi_square_quantile_upper(double dof, double tail);
 
-}  // namespace fdisim::diagnosis
+}  // namespace fdisim::numerics

@@ -3,13 +3,14 @@
 
 #include <Eigen/Dense>
 
-#include "diagnosis/mmae/linear_model.h"
+#include "numerics/discrete_model.h"
 
-namespace fdisim::diagnosis {
+namespace fdisim::numerics {
 
-/// Discrete Kalman filter of Rupp Eq. 3.12-3.17 for x(t+1) = F x + G u + G_v v,
-/// y = H x + D u + r, with uncorrelated system and measurement noise (R_vr = 0: the thesis
-/// gives no R_vr in Eq. 3.38, so the R_vr terms of Eq. 3.16-3.17 vanish).
+/// Discrete Kalman filter of Rupp Eq. 3.12-3.17 for x(t+1) = Phi x + Gamma u + G_v v,
+/// y = C x + D u + r (Rupp's F, G, H are Phi, Gamma, C), with uncorrelated system and
+/// measurement noise (R_vr = 0: the thesis gives no R_vr in Eq. 3.38, so the R_vr terms of
+/// Eq. 3.16-3.17 vanish).
 ///
 /// One step is update(y(t), u(t)) (data update, Eq. 3.12-3.15) then predict(u(t))
 /// (Eq. 3.16-3.17). update() also leaves the residual, its covariance and the log of the
@@ -18,7 +19,7 @@ class KalmanFilter {
  public:
   struct Params {
     DiscreteModel model;
-    Eigen::MatrixXd Gv;      ///< n x n_v noise input; empty = model.G (noise on the inputs)
+    Eigen::MatrixXd Gv;      ///< n x n_v noise input; empty = model.Gamma (noise on the inputs)
     Eigen::MatrixXd Rv;      ///< n_v x n_v system noise covariance
     Eigen::MatrixXd Rr;      ///< p x p measurement noise covariance, > 0
     Eigen::MatrixXd Sigma0;  ///< n x n initial prediction error covariance, Sigma(0|-1)
@@ -40,7 +41,7 @@ class KalmanFilter {
   const Eigen::VectorXd& x_filtered() const { return x_filt_; }       ///< xhat(t|t)
   const Eigen::MatrixXd& Sigma_filtered() const { return S_filt_; }   ///< Sigma(t|t)
   const Eigen::MatrixXd& gain() const { return L_; }                  ///< L(t), Eq. 3.14
-  const Eigen::VectorXd& residual() const { return r_; }              ///< y - H xhat(t|t-1) - D u
+  const Eigen::VectorXd& residual() const { return r_; }              ///< y - C xhat(t|t-1) - D u
   const Eigen::MatrixXd& residual_covariance() const { return Q_; }   ///< Q(t), Eq. 3.15
   double log_density() const { return log_density_; }                 ///< ln f, Eq. 3.31
   double nis() const { return nis_; }  ///< r^T Q^-1 r of the last data update
@@ -54,7 +55,4 @@ class KalmanFilter {
   double nis_ = 0.0;
 };
 
-/// R_r of a bank's filters: rr I_p (Rupp Eq. 3.38 / 4.61), or diag(rr_diag) when given.
-Eigen::MatrixXd measurement_noise(double rr, const Eigen::VectorXd& rr_diag, int outputs);
-
-}  // namespace fdisim::diagnosis
+}  // namespace fdisim::numerics
