@@ -8,10 +8,11 @@
 
 #include "config/diagnoser_kinds.h"
 #include "diagnosis/mmae/declaration.h"
-#include "diagnosis/mmae/linear_model.h"
 #include "diagnosis/mmae/mmae_config.h"
 #include "diagnosis/mmae/mmae_diagnoser.h"
+#include "diagnosis/mmae/model_variants.h"
 #include "fields/field.h"
+#include "numerics/linear_model.h"
 
 // What the mmae and emmae kinds share: the monitored components, the bank's outputs, the
 // linear model (the scenario's aircraft linearised at its trim) and the observation map.
@@ -68,7 +69,7 @@ void visit_fields(V& v, BankKindParams<BankParams, Extra>& k) {
 void check_selection(MapReader& params, const DiagnoserContext& context, Selection& selection);
 
 struct Bank {
-  diagnosis::LinearModel model;  ///< inputs: every surface then throttle; outputs: Selection
+  numerics::LinearModel model;  ///< inputs: every surface then throttle; outputs: Selection
   diagnosis::Normalization normalization;
   diagnosis::MmaeObservationMap map;
   std::vector<int> actuator_inputs;  ///< model input index per monitored actuator
@@ -76,7 +77,7 @@ struct Bank {
   std::vector<std::string> targets;  ///< actuators then sensors
 };
 
-/// `model: linearized`: the scenario's aircraft linearised at the trim with plant/linearize
+/// `model: linearized`: the scenario's aircraft linearised at the trim with model::linearize
 /// (states u v w p q r phi theta), normalised with the scales of Rupp App. A.9 carried over to
 /// these coordinates. `model: thesis`: build_thesis_bank.
 Bank build_bank(const Selection& selection, const DiagnoserContext& context);
