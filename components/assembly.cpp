@@ -7,13 +7,13 @@
 
 #include "components/autopilot_component.h"
 #include "components/block_params.h"
-#include "config/diagnoser_kinds.h"
-#include "config/diagnosers/external_kind.h"
 #include "components/diagnoser_component.h"
 #include "components/mrac_component.h"
 #include "components/plant_component.h"
 #include "components/recorder_component.h"
 #include "components/sensors_component.h"
+#include "config/diagnoser_kinds.h"
+#include "config/diagnosers/external_kind.h"
 #include "control/mrac/pitch_design.h"
 #include "model/rigid_body_state.h"
 
@@ -48,7 +48,9 @@ const config::DiagnoserSpec* find_diagnoser(const config::Scenario& s, const std
   return nullptr;
 }
 
-bool excites(const config::DiagnoserSpec& d) { return config::find_diagnoser_kind(d.kind)->excites; }
+bool excites(const config::DiagnoserSpec& d) {
+  return config::find_diagnoser_kind(d.kind)->excites;
+}
 
 components::PlantComponent::PortOptions plant_ports(const config::Scenario& s) {
   components::PlantComponent::PortOptions o;
@@ -87,7 +89,8 @@ std::unique_ptr<components::MracComponent> make_mrac(const config::Scenario& s,
   components::MracComponent::Params p;
   p.group_surfaces = mrac_surfaces(s);
   const control::mrac::PitchDesign design = control::mrac::design_pitch_mrac(
-      model::AircraftModel(s.aircraft), trim, {p.group_surfaces, m.P_m_roots, m.Lambda_roots, m.reduce_order});
+      model::AircraftModel(s.aircraft), trim,
+      {p.group_surfaces, m.P_m_roots, m.Lambda_roots, m.reduce_order});
   control::mrac::Mrac::Params& mp = p.mrac;
   mp.P_m = design.problem.P_m;
   mp.Lambda = design.problem.Lambda;
@@ -97,7 +100,8 @@ std::unique_ptr<components::MracComponent> make_mrac(const config::Scenario& s,
   mp.sign_kp = design.design_tf.high_frequency_gain() >= 0.0 ? 1.0 : -1.0;
   mp.adapt = m.adapt;
   mp.dt_s = static_cast<double>(s.dt_ns * m.rate_divider) * 1e-9;
-  for (int i = 0; i < trim.deflection_rad.size(); ++i) p.trim_deflection_rad.push_back(trim.deflection_rad[i]);
+  for (int i = 0; i < trim.deflection_rad.size(); ++i)
+    p.trim_deflection_rad.push_back(trim.deflection_rad[i]);
   p.trim_pitch_rad = model::euler_321_rad(trim.state.q_NB).y();
   p.reference = m.reference;
   p.amplitude_rad = m.amplitude_rad;
@@ -126,9 +130,11 @@ std::unique_ptr<runtime::Component> make_recorder(const config::Scenario& s,
         extra.name + "_" + model::sensor_channel_unit(static_cast<model::SensorChannel>(channel)));
   }
   if (!s.diagnosers.empty()) {
-    for (const DiagnoserNames& d : names_of(s, context)) p.diagnosers.push_back({d.name, d.targets, d.signals});
+    for (const DiagnoserNames& d : names_of(s, context))
+      p.diagnosers.push_back({d.name, d.targets, d.signals});
   }
-  if (s.mrac.enabled) p.diagnosers.push_back({"mrac", {}, make_mrac(s, context.trim)->signal_names()});
+  if (s.mrac.enabled)
+    p.diagnosers.push_back({"mrac", {}, make_mrac(s, context.trim)->signal_names()});
   p.faults = scored_faults(s);
   return std::make_unique<components::RecorderComponent>(std::move(p));
 }
@@ -153,8 +159,9 @@ std::unique_ptr<runtime::Component> make_autopilot(const config::Scenario& s,
       }
     }
   }
-  return std::make_unique<components::AutopilotComponent>(
-      setup::autopilot_params(s, context.trim), s.autopilot.rate_divider, std::move(reconfiguration));
+  return std::make_unique<components::AutopilotComponent>(setup::autopilot_params(s, context.trim),
+                                                          s.autopilot.rate_divider,
+                                                          std::move(reconfiguration));
 }
 
 }  // namespace
@@ -170,7 +177,8 @@ runtime::ComponentDecl declaration(const config::Scenario& s, const std::string&
     return components::DiagnoserComponent::declaration(d->name, d->rate_divider, excites(*d));
   }
   if (name == "sensors") {
-    return components::SensorsComponent::declaration(setup::sensor_params(s), s.sensors.rate_divider);
+    return components::SensorsComponent::declaration(setup::sensor_params(s),
+                                                     s.sensors.rate_divider);
   }
   if (name == "mrac") return components::MracComponent::declaration(s.mrac.rate_divider);
   if (name == "autopilot") {
@@ -203,9 +211,11 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
                                   "' is external: fdisim has no code for it (docs/PROTOCOL.md)");
     }
     auto diagnoser = std::make_unique<components::DiagnoserComponent>(
-        d->name, d->rate_divider, s.dt_ns, config::make_diagnoser(s, *d, context.trim), excites(*d));
+        d->name, d->rate_divider, s.dt_ns, config::make_diagnoser(s, *d, context.trim),
+        excites(*d));
     // The scenario and the spec outlive the component (both belong to the run).
-    diagnoser->set_factory([&s, d, trim = context.trim] { return config::make_diagnoser(s, *d, trim); });
+    diagnoser->set_factory(
+        [&s, d, trim = context.trim] { return config::make_diagnoser(s, *d, trim); });
     return diagnoser;
   }
   if (name == "sensors") {
@@ -217,7 +227,8 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& s,
   return make_recorder(s, context);
 }
 
-std::vector<DiagnoserNames> diagnoser_names(const config::Scenario& s, const model::TrimPoint& trim) {
+std::vector<DiagnoserNames> diagnoser_names(const config::Scenario& s,
+                                            const model::TrimPoint& trim) {
   std::vector<DiagnoserNames> all;
   for (const config::DiagnoserSpec& d : s.diagnosers) {
     if (d.kind == config::kExternalKind) {
@@ -238,8 +249,9 @@ std::vector<int> mrac_surfaces(const config::Scenario& s) {
     if (s.aircraft.surfaces[i].group == s.mrac.group) group.push_back(static_cast<int>(i));
   }
   if (group.empty()) {
-    throw std::invalid_argument("scenario '" + s.name + "': components.mrac.group: no surface of group '" +
-                                s.mrac.group + "'");
+    throw std::invalid_argument("scenario '" + s.name +
+                                "': components.mrac.group: no surface of group '" + s.mrac.group +
+                                "'");
   }
   return group;
 }
@@ -248,8 +260,8 @@ std::vector<record::ScoredFault> scored_faults(const config::Scenario& s) {
   std::vector<record::ScoredFault> faults;
   for (std::size_t i = 0; i < s.faults.size(); ++i) {
     const config::FaultSpec& f = s.faults[i];
-    faults.push_back({static_cast<int>(i), f.is_sensor_fault() ? f.sensor : f.surface, f.kind_name(),
-                      f.start_ns, f.end_ns});
+    faults.push_back({static_cast<int>(i), f.is_sensor_fault() ? f.sensor : f.surface,
+                      f.kind_name(), f.start_ns, f.end_ns});
   }
   return faults;
 }

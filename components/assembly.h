@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "config/scenario.h"
 #include "components/record/fdi_scoring.h"
 #include "components/record/record_sink.h"
+#include "config/scenario.h"
+#include "model/trim.h"
 #include "runtime/component.h"
 #include "runtime/membership.h"
-#include "model/trim.h"
 
 // Which components a scenario runs, what each is on the bus, and how each is built. The
 // in-process runner and every process of a launched run call these, so one process and many
@@ -27,7 +27,7 @@ struct DiagnoserNames {
 
 /// What a component needs besides the scenario.
 struct BuildContext {
-  model::TrimPoint trim;   ///< setup::trim_for(scenario), computed once by the caller
+  model::TrimPoint trim;  ///< setup::trim_for(scenario), computed once by the caller
   /// The run directory, for a component whose declaration writes_files; empty: none writes
   /// files.
   std::string record_dir;

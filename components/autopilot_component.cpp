@@ -72,7 +72,8 @@ void AutopilotComponent::step(std::int64_t k) {
     throw std::logic_error("autopilot: no sensor_readings for step " + std::to_string(k));
   }
   available_ = reconfigure_ ? availability(k) : control::Autopilot::kAllSurfaces;
-  convert::to_msg(autopilot_.step(convert::measurement_from_msg(*readings), available_), commands_msg_);
+  convert::to_msg(autopilot_.step(convert::measurement_from_msg(*readings), available_),
+                  commands_msg_);
   commands_out_.publish(k, commands_msg_);
 }
 

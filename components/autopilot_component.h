@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "runtime/component.h"
-#include "runtime/membership.h"
 #include "control/autopilot.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
+#include "runtime/component.h"
+#include "runtime/membership.h"
 
 namespace fdisim::components {
 

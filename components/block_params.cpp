@@ -4,9 +4,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "runtime/digest.h"
 #include "control/autopilot_setup.h"
 #include "numerics/random.h"
+#include "runtime/digest.h"
 
 namespace fdisim::setup {
 namespace {
@@ -85,8 +85,8 @@ model::WindParams wind_params(const config::Scenario& s) {
     // WindModel converts back with llround(start_s 1e9): exact for times below 10^6 s.
     gust.start_s = static_cast<double>(g.start_ns) * 1e-9;
     gust.frame = g.frame == "ned" ? model::GustFrame::kNed : model::GustFrame::kBody;
-    gust.shape = g.shape == "full_cosine" ? model::GustShape::kFullCosine
-                                          : model::GustShape::kRampHold;
+    gust.shape =
+        g.shape == "full_cosine" ? model::GustShape::kFullCosine : model::GustShape::kRampHold;
     p.gusts.push_back(gust);
   }
   p.dt_ns = s.dt_ns;

@@ -3,10 +3,10 @@
 
 #include "config/scenario.h"
 #include "control/autopilot.h"
+#include "model/trim.h"
 #include "plant/aircraft_plant.h"
 #include "plant/fault_events.h"
 #include "plant/sensor_suite.h"
-#include "model/trim.h"
 
 // From a scenario to each block's Params. Every process of a run derives its block from the
 // same scenario file with these functions, so one process and many build identical blocks.

@@ -41,7 +41,8 @@ void declare_inputs(runtime::ComponentDecl& d, const std::vector<std::string>* o
     d.input<msg::SensorReadings>(topics::kSensorReadings, Edge::same_step);
   }
   if (wanted(topics::kRedundantSensorReadings)) {
-    d.input<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings, Edge::same_step, optional);
+    d.input<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings, Edge::same_step,
+                                          optional);
   }
   if (wanted(topics::kActuatorCommands)) {
     d.input<msg::ActuatorCommands>(topics::kActuatorCommands, Edge::previous_step, optional);
@@ -53,8 +54,7 @@ void declare_inputs(runtime::ComponentDecl& d, const std::vector<std::string>* o
 
 }  // namespace
 
-DiagnoserComponent::DiagnoserComponent(std::string name, int rate_divider,
-                                       std::int64_t base_dt_ns,
+DiagnoserComponent::DiagnoserComponent(std::string name, int rate_divider, std::int64_t base_dt_ns,
                                        std::unique_ptr<diagnosis::Diagnoser> diagnoser,
                                        bool excites)
     : Component(declaration(name, rate_divider, excites)),
@@ -62,9 +62,9 @@ DiagnoserComponent::DiagnoserComponent(std::string name, int rate_divider,
       excites_(excites),
       dt_ns_(base_dt_ns) {
   if (diagnoser_->signal_names().size() > kMaxSignals) {
-    throw std::invalid_argument("diagnoser '" + this->name() + "': " +
-                                std::to_string(diagnoser_->signal_names().size()) +
-                                " signals, at most " + std::to_string(kMaxSignals) + " fit a sample");
+    throw std::invalid_argument(
+        "diagnoser '" + this->name() + "': " + std::to_string(diagnoser_->signal_names().size()) +
+        " signals, at most " + std::to_string(kMaxSignals) + " fit a sample");
   }
 }
 
@@ -96,14 +96,16 @@ void DiagnoserComponent::connect(runtime::Ports& ports) {
 
 void DiagnoserComponent::rejoin(std::int64_t k) {
   if (!factory_) {
-    throw std::logic_error(name() + ": rejoins at step " + std::to_string(k) + " but has no factory");
+    throw std::logic_error(name() + ": rejoins at step " + std::to_string(k) +
+                           " but has no factory");
   }
   diagnoser_ = factory_();
 }
 
 void DiagnoserComponent::step(std::int64_t k) {
   const msg::SensorReadings* readings = readings_in_.at(k);
-  if (!readings) throw std::logic_error(name() + ": no sensor_readings for step " + std::to_string(k));
+  if (!readings)
+    throw std::logic_error(name() + ": no sensor_readings for step " + std::to_string(k));
   diagnosis::Observation& o = observation_;
   o.step = k;
   // Exact for any k: the header's step times the base period, not an accumulated sum.
@@ -112,28 +114,32 @@ void DiagnoserComponent::step(std::int64_t k) {
   o.redundant_count = 0;
   if (const msg::RedundantSensorReadings* r = redundant_in_.at(k)) {
     o.redundant_count = std::min<int>(r->count(), diagnosis::kMaxRedundantSensors);
-    for (int i = 0; i < o.redundant_count; ++i) o.redundant[static_cast<std::size_t>(i)] = r->value()[static_cast<std::size_t>(i)];
+    for (int i = 0; i < o.redundant_count; ++i)
+      o.redundant[static_cast<std::size_t>(i)] = r->value()[static_cast<std::size_t>(i)];
   }
   const msg::ActuatorCommands* c = commands_in_.at(k);
   o.has_commands = c != nullptr;
   if (c) {
     o.command_rad.resize(c->count());
-    for (int i = 0; i < c->count(); ++i) o.command_rad[i] = c->command_rad()[static_cast<std::size_t>(i)];
+    for (int i = 0; i < c->count(); ++i)
+      o.command_rad[i] = c->command_rad()[static_cast<std::size_t>(i)];
     o.throttle_cmd = c->throttle_cmd();
   }
   const msg::SurfaceDeflections* d = surfaces_in_.at(k);
   o.has_deflections = d != nullptr;
   if (d) {
     o.deflection_rad.resize(d->count());
-    for (int i = 0; i < d->count(); ++i) o.deflection_rad[i] = d->deflection_rad()[static_cast<std::size_t>(i)];
+    for (int i = 0; i < d->count(); ++i)
+      o.deflection_rad[i] = d->deflection_rad()[static_cast<std::size_t>(i)];
     o.throttle = d->throttle();
   }
 
   verdict_.signals.assign(diagnoser_->signal_names().size(), 0.0);
   const auto t0 = std::chrono::steady_clock::now();
   diagnoser_->step(o, verdict_);
-  step_wall_ns_ += std::chrono::duration_cast<std::chrono::nanoseconds>(
-                       std::chrono::steady_clock::now() - t0).count();
+  step_wall_ns_ +=
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+          .count();
   ++steps_run_;
 
   diagnosis_msg_.fault_detected(verdict_.fault_detected);

@@ -6,17 +6,18 @@
 #include <string>
 #include <vector>
 
-#include "runtime/component.h"
 #include "diagnosis/diagnoser.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
+#include "runtime/component.h"
 
 namespace fdisim::components {
 
 /// Any FDI scheme (diagnosis::Diagnoser) as a component named after its scenario instance.
 /// Consumes sensor_readings (same step), redundant_sensor_readings (same step, optional),
-/// actuator_commands (previous step, optional), surface_deflections (same step, optional). Produces diagnosis.<name> at every step it runs
-/// and, when the scheme excites, excitation.<name> (consumed by the plant, previous step).
+/// actuator_commands (previous step, optional), surface_deflections (same step, optional). Produces
+/// diagnosis.<name> at every step it runs and, when the scheme excites, excitation.<name> (consumed
+/// by the plant, previous step).
 class DiagnoserComponent final : public runtime::Component {
  public:
   DiagnoserComponent(std::string name, int rate_divider, std::int64_t base_dt_ns,
@@ -24,7 +25,8 @@ class DiagnoserComponent final : public runtime::Component {
 
   /// Its ports (the constructor declares the same): they depend on its kind only through
   /// whether it excites, never on the scheme, so no scheme is built to learn them.
-  static runtime::ComponentDecl declaration(const std::string& name, int rate_divider, bool excites);
+  static runtime::ComponentDecl declaration(const std::string& name, int rate_divider,
+                                            bool excites);
   /// The ports of a diagnoser of kind external (a process of the user's, docs/PROTOCOL.md),
   /// which fdisim never builds: the topics of `inputs` with the edges a built-in diagnoser
   /// reads them over (all required), and diagnosis.<name>.

@@ -40,7 +40,8 @@ std::vector<std::string> MracComponent::signal_names() const {
 double MracComponent::reference_at(std::int64_t k) const {
   const double t_s = static_cast<double>(k * p_.dt_ns) * 1e-9;
   if (p_.reference == "step") return t_s >= p_.start_s ? p_.amplitude_rad : 0.0;
-  if (p_.reference == "sine") return p_.amplitude_rad * std::sin(p_.omega_radps * t_s);  // Rupp Fig. 17
+  if (p_.reference == "sine")
+    return p_.amplitude_rad * std::sin(p_.omega_radps * t_s);  // Rupp Fig. 17
   return 0.0;
 }
 
@@ -70,8 +71,8 @@ void MracComponent::step(std::int64_t k) {
   commands_msg_.command_rad().fill(0.0);
   for (int s : p_.group_surfaces) {
     // trim + v0 (the deviation the design linearised for), within the surface's limits.
-    commands_msg_.command_rad()[static_cast<std::size_t>(s)] =
-        std::clamp(p_.trim_deflection_rad[static_cast<std::size_t>(s)] + out.v0, p_.min_rad, p_.max_rad);
+    commands_msg_.command_rad()[static_cast<std::size_t>(s)] = std::clamp(
+        p_.trim_deflection_rad[static_cast<std::size_t>(s)] + out.v0, p_.min_rad, p_.max_rad);
   }
   commands_msg_.throttle_cmd(0.0);
   commands_out_.publish(k, commands_msg_);

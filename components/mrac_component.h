@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "runtime/component.h"
 #include "control/mrac/mrac.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
+#include "runtime/component.h"
 
 namespace fdisim::components {
 
@@ -22,14 +22,14 @@ class MracComponent final : public runtime::Component {
  public:
   struct Params {
     control::mrac::Mrac::Params mrac;
-    std::vector<int> group_surfaces;  ///< indices in aircraft order
+    std::vector<int> group_surfaces;          ///< indices in aircraft order
     std::vector<double> trim_deflection_rad;  ///< per aircraft surface
     double trim_pitch_rad = 0.0;
     std::string reference = "hold";  ///< hold, step, sine
     double amplitude_rad = 0.0;
     double start_s = 0.0;
     double omega_radps = 0.1;
-    std::int64_t dt_ns = 5'000'000;  ///< base step
+    std::int64_t dt_ns = 5'000'000;          ///< base step
     double min_rad = -0.35, max_rad = 0.35;  ///< command limits of the group
   };
 

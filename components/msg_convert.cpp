@@ -155,7 +155,8 @@ control::AutopilotMeasurement measurement_from_msg(const msg::SensorReadings& r)
 plant::AircraftPlant::Input plant_input_from_msg(const msg::ActuatorCommands& c) {
   plant::AircraftPlant::Input in;
   in.command_rad.resize(c.count());
-  for (int i = 0; i < c.count(); ++i) in.command_rad[i] = c.command_rad()[static_cast<std::size_t>(i)];
+  for (int i = 0; i < c.count(); ++i)
+    in.command_rad[i] = c.command_rad()[static_cast<std::size_t>(i)];
   in.throttle_cmd = c.throttle_cmd();
   return in;
 }

@@ -3,10 +3,10 @@
 
 #include "control/autopilot.h"
 #include "fdisim_msgs.h"
+#include "model/wind_model.h"
 #include "plant/aircraft_plant.h"
 #include "plant/fault_events.h"
 #include "plant/sensor_suite.h"
-#include "model/wind_model.h"
 
 // Between algorithm value types and topic samples. Headers are stamped by Output::publish.
 namespace fdisim::convert {

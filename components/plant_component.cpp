@@ -42,8 +42,9 @@ PlantComponent::PlantComponent(plant::AircraftPlant::Params params, int rate_div
   if (ports.fault_events == schedule_.params().windows.empty() ||
       ports.wind != plant_.params().wind.has_value() || ports.mrac == mrac_surfaces_.empty()) {
     throw std::invalid_argument("plant: its ports disagree with its blocks (fault_events: " +
-                                std::to_string(ports.fault_events) + ", wind: " +
-                                std::to_string(ports.wind) + ", mrac: " + std::to_string(ports.mrac) + ")");
+                                std::to_string(ports.fault_events) +
+                                ", wind: " + std::to_string(ports.wind) +
+                                ", mrac: " + std::to_string(ports.mrac) + ")");
   }
   held_.command_rad = plant_.params().initial_deflection_rad;
   held_.throttle_cmd = plant_.params().initial_throttle;
@@ -74,14 +75,16 @@ void PlantComponent::step(std::int64_t k) {
   if (k > 0 && !mrac_surfaces_.empty()) {
     const msg::ActuatorCommands* mrac = mrac_in_.at(k);
     if (!mrac) throw std::logic_error("plant: no mrac_commands for step " + std::to_string(k));
-    for (int s : mrac_surfaces_) held_.command_rad[s] = mrac->command_rad()[static_cast<std::size_t>(s)];
+    for (int s : mrac_surfaces_)
+      held_.command_rad[s] = mrac->command_rad()[static_cast<std::size_t>(s)];
   }
   applied_ = held_;
   if (k > 0) {
     for (std::size_t i = 0; i < excitations_in_.size(); ++i) {
       const msg::Excitation* e = excitations_in_[i].at(k);
       if (e && membership_ &&
-          membership_->active_at(static_cast<std::int64_t>(e->header().step())) != excitation_sources_[i]) {
+          membership_->active_at(static_cast<std::int64_t>(e->header().step())) !=
+              excitation_sources_[i]) {
         continue;  // a shadow diagnoser's excitation
       }
       if (e && e->surface() >= 0 && e->surface() < applied_.command_rad.size()) {
@@ -94,7 +97,8 @@ void PlantComponent::step(std::int64_t k) {
       }
     }
   }
-  const plant::AircraftPlant::Output& out = k == 0 ? plant_.initial_output() : plant_.step(k, applied_);
+  const plant::AircraftPlant::Output& out =
+      k == 0 ? plant_.initial_output() : plant_.step(k, applied_);
   convert::to_msg(out, state_msg_);
   convert::to_msg(out, surfaces_msg_);
   convert::to_msg(out, static_cast<int>(std::bitset<32>(out.stuck_mask).count()), faults_msg_);

@@ -5,12 +5,12 @@
 #include <vector>
 
 #include "config/scenario.h"
-#include "runtime/component.h"
-#include "runtime/membership.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
 #include "plant/aircraft_plant.h"
 #include "plant/fault_events.h"
+#include "runtime/component.h"
+#include "runtime/membership.h"
 
 namespace fdisim::components {
 

@@ -40,7 +40,8 @@ std::vector<std::string> diagnoser_names(const RecorderComponent::Params& p) {
 RecorderComponent::RecorderComponent(Params params)
     : Component(declaration(diagnoser_names(params))), params_(std::move(params)) {
   if (params_.record_divider < 1) throw std::invalid_argument("recorder.rate_divider must be >= 1");
-  for (const Params::Diagnoser& d : params_.diagnosers) truths_.emplace_back(params_.faults, d.targets);
+  for (const Params::Diagnoser& d : params_.diagnosers)
+    truths_.emplace_back(params_.faults, d.targets);
 }
 
 runtime::ComponentDecl RecorderComponent::declaration(const std::vector<std::string>& diagnosers) {
@@ -83,20 +84,20 @@ void RecorderComponent::connect(runtime::Ports& ports) {
 
   const auto& names = params_.surface_names;
   state_csv_ = open(record::kAircraftStateFile,
-                    {"north_m", "east_m", "down_m", "u_mps", "v_mps", "w_mps", "qw", "qx", "qy",
-                     "qz", "p_radps", "q_radps", "r_radps", "roll_rad", "pitch_rad", "yaw_rad",
-                     "fx_B_mps2", "fy_B_mps2", "fz_B_mps2", "airspeed_mps", "alpha_rad",
-                     "beta_rad", "altitude_m"});
+                    {"north_m",   "east_m",       "down_m",    "u_mps",    "v_mps",     "w_mps",
+                     "qw",        "qx",           "qy",        "qz",       "p_radps",   "q_radps",
+                     "r_radps",   "roll_rad",     "pitch_rad", "yaw_rad",  "fx_B_mps2", "fy_B_mps2",
+                     "fz_B_mps2", "airspeed_mps", "alpha_rad", "beta_rad", "altitude_m"});
   std::vector<std::string> columns = per_surface(names, "_rad");
   columns.push_back("throttle");
   surfaces_csv_ = open("surface_deflections.csv", columns);
   columns = per_surface(names, "_cmd_rad");
   columns.push_back("throttle_cmd");
   commands_csv_ = open("actuator_commands.csv", columns);
-  readings_csv_ = open("sensor_readings.csv",
-                       {"gyro_p_radps", "gyro_q_radps", "gyro_r_radps", "accel_x_mps2",
-                        "accel_y_mps2", "accel_z_mps2", "airspeed_mps", "alpha_rad", "beta_rad",
-                        "roll_rad", "pitch_rad", "yaw_rad", "altitude_m"});
+  readings_csv_ =
+      open("sensor_readings.csv", {"gyro_p_radps", "gyro_q_radps", "gyro_r_radps", "accel_x_mps2",
+                                   "accel_y_mps2", "accel_z_mps2", "airspeed_mps", "alpha_rad",
+                                   "beta_rad", "roll_rad", "pitch_rad", "yaw_rad", "altitude_m"});
   columns = per_surface(names, "_faulty");
   for (const std::string& c : per_surface(names, "_fault_kind")) columns.push_back(c);
   for (const std::string& c : per_surface(names, "_effectiveness")) columns.push_back(c);
@@ -116,14 +117,14 @@ void RecorderComponent::connect(runtime::Ports& ports) {
     sensor_faults_csv_ = open("sensor_fault_truth.csv", columns);
   }
   if (events_in_.connected()) {
-    events_csv_ = open("fault_events.csv",
-                       {"fault_index", "target_type", "target", "kind", "event"});
+    events_csv_ =
+        open("fault_events.csv", {"fault_index", "target_type", "target", "kind", "event"});
   }
   if (wind_in_.connected()) {
-    wind_csv_ = open("wind.csv", {"wind_north_mps", "wind_east_mps", "wind_down_mps",
-                                  "gust_north_mps", "gust_east_mps", "gust_down_mps", "ug_B_mps",
-                                  "vg_B_mps", "wg_B_mps", "pg_B_radps", "qg_B_radps",
-                                  "rg_B_radps", "inputs_valid"});
+    wind_csv_ =
+        open("wind.csv", {"wind_north_mps", "wind_east_mps", "wind_down_mps", "gust_north_mps",
+                          "gust_east_mps", "gust_down_mps", "ug_B_mps", "vg_B_mps", "wg_B_mps",
+                          "pg_B_radps", "qg_B_radps", "rg_B_radps", "inputs_valid"});
   }
   diagnoses_in_.clear();
   diagnosis_csvs_.clear();
@@ -138,9 +139,11 @@ void RecorderComponent::connect(runtime::Ports& ports) {
 void RecorderComponent::record_diagnoses(std::int64_t k, std::int64_t t_ns) {
   for (std::size_t i = 0; i < diagnoses_in_.size(); ++i) {
     const msg::Diagnosis* d = diagnoses_in_[i].at(k);
-    if (!d || static_cast<std::int64_t>(d->header().step()) != k) continue;  // not a step of its own
+    if (!d || static_cast<std::int64_t>(d->header().step()) != k)
+      continue;  // not a step of its own
     if (params_.sink) {
-      params_.sink->verdict(params_.diagnosers[i].name, k, t_ns, d->fault_detected(), d->isolated_target());
+      params_.sink->verdict(params_.diagnosers[i].name, k, t_ns, d->fault_detected(),
+                            d->isolated_target());
     }
     if (CsvWriter* csv = diagnosis_csvs_[i].get()) {
       csv->begin_row(t_ns, k);
@@ -148,7 +151,8 @@ void RecorderComponent::record_diagnoses(std::int64_t k, std::int64_t t_ns) {
       csv->add(static_cast<std::int64_t>(d->isolated_target()));
       csv->add(static_cast<std::int64_t>(d->under_test()));
       csv->add(static_cast<std::int64_t>(truths_[i].target_at(t_ns)));
-      for (std::size_t j = 0; j < params_.diagnosers[i].signals.size(); ++j) csv->add(d->signals()[j]);
+      for (std::size_t j = 0; j < params_.diagnosers[i].signals.size(); ++j)
+        csv->add(d->signals()[j]);
       csv->end_row();
     }
   }
@@ -174,8 +178,9 @@ void RecorderComponent::record_events(std::int64_t k, std::int64_t t_ns) {
     events_csv_->add(std::string(sensor ? "sensor" : "surface"));
     events_csv_->add(target < names.size() ? names[target] : std::to_string(target));
     events_csv_->add(std::string(
-        sensor ? plant::sensor_fault_kind_name(static_cast<plant::SensorFaultKind>(e->kind()[i]))
-               : plant::surface_fault_kind_name(static_cast<plant::SurfaceFaultKind>(e->kind()[i]))));
+        sensor
+            ? plant::sensor_fault_kind_name(static_cast<plant::SensorFaultKind>(e->kind()[i]))
+            : plant::surface_fault_kind_name(static_cast<plant::SurfaceFaultKind>(e->kind()[i]))));
     events_csv_->add(std::string(e->began()[i] ? "began" : "ended"));
     events_csv_->end_row();
   }

@@ -8,9 +8,9 @@
 #include "components/record/csv_writer.h"
 #include "components/record/fdi_scoring.h"
 #include "components/record/record_sink.h"
-#include "runtime/component.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
+#include "runtime/component.h"
 
 namespace fdisim::components {
 
@@ -28,17 +28,17 @@ namespace fdisim::components {
 class RecorderComponent final : public runtime::Component {
  public:
   struct Params {
-    std::string out_dir;                  ///< empty: write no files
-    std::int64_t dt_ns = 5'000'000;       ///< base step [ns]
-    int record_divider = 1;               ///< the periodic files' rate divider
+    std::string out_dir;             ///< empty: write no files
+    std::int64_t dt_ns = 5'000'000;  ///< base step [ns]
+    int record_divider = 1;          ///< the periodic files' rate divider
     std::vector<std::string> surface_names;
     /// Sensor names by sensor index: the 13 channel names, then the redundant sensors.
     std::vector<std::string> sensor_names;
     std::vector<std::string> redundant_columns;  ///< "<name>_<unit>" per redundant sensor
     struct Diagnoser {
       std::string name;
-      std::vector<std::string> targets;   ///< Diagnoser::target_names()
-      std::vector<std::string> signals;   ///< Diagnoser::signal_names()
+      std::vector<std::string> targets;  ///< Diagnoser::target_names()
+      std::vector<std::string> signals;  ///< Diagnoser::signal_names()
     };
     std::vector<Diagnoser> diagnosers;
     std::vector<record::ScoredFault> faults;  ///< the scenario's, for the truth_target column

@@ -16,7 +16,8 @@ runtime::ComponentDecl SensorsComponent::declaration(const plant::SensorSuite::P
   runtime::ComponentDecl d{"sensors", rate_divider};
   d.input<msg::AircraftState>(topics::kAircraftState, runtime::Edge::same_step);
   d.output<msg::SensorReadings>(topics::kSensorReadings);
-  if (!params.extra.empty()) d.output<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings);
+  if (!params.extra.empty())
+    d.output<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings);
   if (!params.faults.empty()) d.output<msg::SensorFaultTruth>(topics::kSensorFaultTruth);
   return d;
 }
@@ -24,7 +25,8 @@ runtime::ComponentDecl SensorsComponent::declaration(const plant::SensorSuite::P
 void SensorsComponent::connect(runtime::Ports& ports) {
   state_in_ = ports.input<msg::AircraftState>(topics::kAircraftState);
   readings_out_ = ports.output<msg::SensorReadings>(topics::kSensorReadings);
-  redundant_out_ = ports.output_if_declared<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings);
+  redundant_out_ =
+      ports.output_if_declared<msg::RedundantSensorReadings>(topics::kRedundantSensorReadings);
   fault_truth_out_ = ports.output_if_declared<msg::SensorFaultTruth>(topics::kSensorFaultTruth);
 }
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "runtime/component.h"
 #include "fdisim_msgs.h"
 #include "plant/sensor_suite.h"
+#include "runtime/component.h"
 
 namespace fdisim::components {
 

@@ -6,17 +6,22 @@
 // Every topic name, in one place. Types are in idl/fdisim_msgs.idl and idl/fdisim_diagnosis.idl.
 namespace fdisim::topics {
 
-inline constexpr const char* kAircraftState = "aircraft_state";            // msg::AircraftState, plant
-inline constexpr const char* kSurfaceDeflections = "surface_deflections";  // msg::SurfaceDeflections, plant
-inline constexpr const char* kFaultTruth = "fault_truth";                  // msg::FaultTruth, plant
-inline constexpr const char* kSensorReadings = "sensor_readings";          // msg::SensorReadings, sensors
-inline constexpr const char* kActuatorCommands = "actuator_commands";      // msg::ActuatorCommands, autopilot
+inline constexpr const char* kAircraftState = "aircraft_state";  // msg::AircraftState, plant
+inline constexpr const char* kSurfaceDeflections =
+    "surface_deflections";                                         // msg::SurfaceDeflections, plant
+inline constexpr const char* kFaultTruth = "fault_truth";          // msg::FaultTruth, plant
+inline constexpr const char* kSensorReadings = "sensor_readings";  // msg::SensorReadings, sensors
+inline constexpr const char* kActuatorCommands =
+    "actuator_commands";  // msg::ActuatorCommands, autopilot
 // Declared only when the scenario has what they carry (so a plain scenario keeps its fingerprint):
-inline constexpr const char* kRedundantSensorReadings = "redundant_sensor_readings";  // msg::RedundantSensorReadings, sensors
-inline constexpr const char* kSensorFaultTruth = "sensor_fault_truth";     // msg::SensorFaultTruth, sensors
-inline constexpr const char* kFaultEvents = "fault_events";                // msg::FaultEvents, plant
-inline constexpr const char* kWind = "wind";                               // msg::Wind, plant
-inline constexpr const char* kMracCommands = "mrac_commands";  // msg::ActuatorCommands, mrac (its group only)
+inline constexpr const char* kRedundantSensorReadings =
+    "redundant_sensor_readings";  // msg::RedundantSensorReadings, sensors
+inline constexpr const char* kSensorFaultTruth =
+    "sensor_fault_truth";                                    // msg::SensorFaultTruth, sensors
+inline constexpr const char* kFaultEvents = "fault_events";  // msg::FaultEvents, plant
+inline constexpr const char* kWind = "wind";                 // msg::Wind, plant
+inline constexpr const char* kMracCommands =
+    "mrac_commands";  // msg::ActuatorCommands, mrac (its group only)
 
 /// msg::Diagnosis of the diagnoser instance `name` (scenario `diagnosers[].name`).
 inline std::string diagnosis(const std::string& name) { return "diagnosis." + name; }

@@ -59,11 +59,10 @@ void visit_fields(V& v, MracConfig& m) {
           m.P_m_roots);
   v.field({"Lambda_roots", "1/s", "ASG poles (Rupp Eq. 2.73), not empty", negative},
           m.Lambda_roots);
-  v.field({"reduce_order", "", "balanced truncation order; 0: the full model",
-           fields::in_range(0, 3)},
-          m.reduce_order);
-  v.field({"Gamma", "", "adaptation gain, every diagonal entry (Eq. 2.75)",
-           fields::non_negative()},
+  v.field(
+      {"reduce_order", "", "balanced truncation order; 0: the full model", fields::in_range(0, 3)},
+      m.reduce_order);
+  v.field({"Gamma", "", "adaptation gain, every diagonal entry (Eq. 2.75)", fields::non_negative()},
           m.Gamma);
   v.field({"gamma", "", "k1 law gain (Eq. 2.59), extended error only", fields::non_negative()},
           m.gamma);

@@ -69,8 +69,8 @@ void read_diagnoser_changes(MapReader& root, Scenario& s) {
     if (!find_spec(s, s.active_diagnoser)) {
       std::string list;
       for (const auto& n : defined) list += (list.empty() ? "" : ", ") + n;
-      active->fail("unknown diagnoser '" + s.active_diagnoser + "' (diagnosers: " +
-                   (list.empty() ? "none" : list) + ")");
+      active->fail("unknown diagnoser '" + s.active_diagnoser +
+                   "' (diagnosers: " + (list.empty() ? "none" : list) + ")");
     }
   }
   const std::vector<Value> items = root.sequence("diagnoser_changes");
@@ -88,13 +88,15 @@ void read_diagnoser_changes(MapReader& root, Scenario& s) {
         name_value = v;
       }
     }
-    if (given != 1) map.fail("expected exactly one of add, remove, activate (with a diagnoser name)");
+    if (given != 1)
+      map.fail("expected exactly one of add, remove, activate (with a diagnoser name)");
     const DiagnoserSpec* spec = find_spec(s, c.name);
     if (!spec) {
       std::string list;
       for (const auto& n : defined) list += (list.empty() ? "" : ", ") + n;
-      name_value->fail("unknown diagnoser '" + c.name + "' (a change may only name one of diagnosers: " +
-                       (list.empty() ? "none" : list) + ")");
+      name_value->fail(
+          "unknown diagnoser '" + c.name +
+          "' (a change may only name one of diagnosers: " + (list.empty() ? "none" : list) + ")");
     }
     const std::optional<Value> at_s = map.find("at_s");
     const std::optional<Value> at_step = map.find("at_step");
@@ -105,8 +107,9 @@ void read_diagnoser_changes(MapReader& root, Scenario& s) {
     } else {
       c.step = at_step->as<std::int64_t>(in_range(0.0, 1e15));
       if (c.step % spec->rate_divider != 0) {
-        at_step->fail("expected a step of diagnoser '" + c.name + "' (a multiple of its rate divider " +
-                      std::to_string(spec->rate_divider) + "), found " + std::to_string(c.step));
+        at_step->fail("expected a step of diagnoser '" + c.name +
+                      "' (a multiple of its rate divider " + std::to_string(spec->rate_divider) +
+                      "), found " + std::to_string(c.step));
       }
     }
     if (c.step > s.steps()) {
@@ -141,7 +144,8 @@ void read_diagnoser_changes(MapReader& root, Scenario& s) {
 void write_diagnoser_changes(YAML::Emitter& out, const Scenario& s) {
   // Both only when given, so that other scenarios keep their text (and run id).
   if (!s.active_diagnoser.empty()) {
-    out << YAML::Key << "active_diagnoser" << YAML::Value << YAML::DoubleQuoted << s.active_diagnoser;
+    out << YAML::Key << "active_diagnoser" << YAML::Value << YAML::DoubleQuoted
+        << s.active_diagnoser;
   }
   if (s.diagnoser_changes.empty()) return;
   out << YAML::Key << "diagnoser_changes" << YAML::Value << YAML::BeginSeq;

@@ -36,8 +36,8 @@ const DiagnoserKind* find_locked(const std::string& kind) {
 
 bool plain_name(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
   });
 }
 
@@ -73,7 +73,8 @@ std::unique_ptr<diagnosis::Diagnoser> make_diagnoser(const Scenario& scenario,
                                                      const DiagnoserSpec& spec,
                                                      const model::TrimPoint& trim) {
   const DiagnoserKind* kind = find_diagnoser_kind(spec.kind);
-  if (!kind) throw std::invalid_argument("diagnoser '" + spec.name + "': unknown kind '" + spec.kind + "'");
+  if (!kind)
+    throw std::invalid_argument("diagnoser '" + spec.name + "': unknown kind '" + spec.kind + "'");
   const YAML::Node node = YAML::Load(spec.params_yaml);
   const std::string path = "diagnosers." + spec.name + ".params";
   const std::string& file = spec.source_file.empty() ? scenario.source_path : spec.source_file;

@@ -49,11 +49,12 @@ void read_diagnosers(const std::vector<Value>& items, Scenario& s) {
     d.kind_column = kind.mark().column + 1;
     const DiagnoserKind* info = find_diagnoser_kind(d.kind);
     if (!info) {
-      kind.fail("unknown diagnoser kind '" + d.kind + "' (known kinds: " +
-                join(diagnoser_kind_names()) + ")");
+      kind.fail("unknown diagnoser kind '" + d.kind +
+                "' (known kinds: " + join(diagnoser_kind_names()) + ")");
     }
     if (const std::optional<Value> rate = map.find("rate_hz")) {
-      const std::int64_t hz = rate->as<std::int64_t>(in_range(1, static_cast<double>(base_rate_hz)));
+      const std::int64_t hz =
+          rate->as<std::int64_t>(in_range(1, static_cast<double>(base_rate_hz)));
       if (base_rate_hz % hz != 0) {
         rate->fail("expected a rate that divides base_rate_hz (" + std::to_string(base_rate_hz) +
                    ") exactly, found " + std::to_string(hz));
@@ -62,8 +63,8 @@ void read_diagnosers(const std::vector<Value>& items, Scenario& s) {
     }
     if (std::optional<Value> params = map.find("params")) {
       MapReader reader = params->as_map();
-      d.params_yaml = to_text(params->node().IsNull() ? YAML::Node(YAML::NodeType::Map)
-                                                      : params->node());
+      d.params_yaml =
+          to_text(params->node().IsNull() ? YAML::Node(YAML::NodeType::Map) : params->node());
       d.params_line = params->line();
       info->make(reader, DiagnoserContext{s, d, nullptr});
     } else {

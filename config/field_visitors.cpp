@@ -92,8 +92,8 @@ void FieldReader::field(const fields::Field& f, Eigen::Vector3d& member) {
     v->fail("expected a list of 3 numbers, found " + std::to_string(items.size()) + " items");
   }
   for (int i = 0; i < 3; ++i) {
-    member[i] = from_file_units(items[static_cast<std::size_t>(i)].as<double>(bounds_of(f.range)),
-                                f.scale);
+    member[i] =
+        from_file_units(items[static_cast<std::size_t>(i)].as<double>(bounds_of(f.range)), f.scale);
   }
 }
 

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include "config/yaml_reader.h"
 #include "fields/field.h"
@@ -28,7 +28,7 @@ struct has_enum_names : std::false_type {};
 template <class T>
 struct has_enum_names<T, std::void_t<decltype(enum_names(T{}))>> : std::true_type {};
 template <class E>
-inline constexpr bool is_named_enum = std::is_enum_v<E> && has_enum_names<E>::value;
+inline constexpr bool is_named_enum = std::is_enum_v<E>&& has_enum_names<E>::value;
 
 std::string join_names(const std::vector<std::string>& names);
 }  // namespace detail
@@ -128,11 +128,11 @@ class FieldWriter {
 
 /// One key of a table, as `fdisim describe` prints it and docs/SCENARIO.md lists it.
 struct FieldDoc {
-  std::string key;      ///< path within the map, e.g. "aileron.lambda_steps"
-  std::string type;     ///< "number", "integer", "boolean", "string", "one of: a, b", ...
-  std::string unit;     ///< of the file's value; "" none
-  std::string value;    ///< the value, as YAML text
-  std::string range;    ///< e.g. "> 0", "in [0, 1]"; "" unbounded
+  std::string key;    ///< path within the map, e.g. "aileron.lambda_steps"
+  std::string type;   ///< "number", "integer", "boolean", "string", "one of: a, b", ...
+  std::string unit;   ///< of the file's value; "" none
+  std::string value;  ///< the value, as YAML text
+  std::string range;  ///< e.g. "> 0", "in [0, 1]"; "" unbounded
   std::string doc;
 };
 
@@ -229,15 +229,16 @@ ParamsTable params_table(const std::vector<fields::Preset<S>>& presets) {
   table.fields = describe_fields(presets.front().value);
   std::vector<std::string> names;
   for (const fields::Preset<S>& p : presets) names.emplace_back(p.name);
-  table.fields.insert(table.fields.begin(),
-                      FieldDoc{"preset", "one of: " + detail::join_names(names), "",
-                               presets.front().name, "",
-                               "the set of values the other keys override (presets below)"});
+  table.fields.insert(
+      table.fields.begin(),
+      FieldDoc{"preset", "one of: " + detail::join_names(names), "", presets.front().name, "",
+               "the set of values the other keys override (presets below)"});
   for (const fields::Preset<S>& p : presets) {
     PresetDoc doc{p.name, p.doc, {}};
     const std::vector<FieldDoc> rows = describe_fields(p.value);
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (rows[i].value != table.fields[i + 1].value) doc.values.emplace_back(rows[i].key, rows[i].value);
+      if (rows[i].value != table.fields[i + 1].value)
+        doc.values.emplace_back(rows[i].key, rows[i].value);
     }
     table.presets.push_back(std::move(doc));
   }

@@ -29,24 +29,24 @@ struct FaultSpec {
   plant::SurfaceFaultKind surface_kind = plant::SurfaceFaultKind::stuck;
   /// A sensor fault's kind (names: plant/sensor_fault.h); the file must give it.
   plant::SensorFaultKind sensor_kind = plant::SensorFaultKind::bias;
-  double angle_rad = 0.0;           ///< stuck: locked angle [rad] (file: angle_deg)
+  double angle_rad = 0.0;  ///< stuck: locked angle [rad] (file: angle_deg)
   plant::HardOverLimit to = plant::HardOverLimit::max;  ///< hard_over: the limit it runs to
-  double factor = 0.0;              ///< loss_of_effectiveness: in [0, 1) [-]
+  double factor = 0.0;                                  ///< loss_of_effectiveness: in [0, 1) [-]
   plant::Waveform waveform = plant::Waveform::square;   ///< oscillating
-  double amplitude_rad = 0.0;       ///< oscillating [rad] (file: amplitude_deg)
-  std::int64_t period_ns = 0;       ///< oscillating [ns] (file: period_s)
-  double offset_rad = 0.0;          ///< oscillating: centre of the wave [rad] (file: offset_deg)
+  double amplitude_rad = 0.0;                           ///< oscillating [rad] (file: amplitude_deg)
+  std::int64_t period_ns = 0;                           ///< oscillating [ns] (file: period_s)
+  double offset_rad = 0.0;  ///< oscillating: centre of the wave [rad] (file: offset_deg)
   // Sensor kinds, SI inside (the file gives them in the channel's file units).
-  double value = 0.0;            ///< bias [SI]
-  double rate_per_s = 0.0;       ///< drift [SI/s]
-  double sigma = 0.0;            ///< hard_failure: noise standard deviation [SI]
-  double offset = 0.0;           ///< signal [SI]
-  double amplitude = 0.0;        ///< signal [SI]
-  double frequency_radps = 0.0;  ///< signal angular frequency [rad/s]
-  double phase_rad = 0.0;        ///< signal [rad] (file: phase_deg)
+  double value = 0.0;                               ///< bias [SI]
+  double rate_per_s = 0.0;                          ///< drift [SI/s]
+  double sigma = 0.0;                               ///< hard_failure: noise standard deviation [SI]
+  double offset = 0.0;                              ///< signal [SI]
+  double amplitude = 0.0;                           ///< signal [SI]
+  double frequency_radps = 0.0;                     ///< signal angular frequency [rad/s]
+  double phase_rad = 0.0;                           ///< signal [rad] (file: phase_deg)
   plant::SignalMode mode = plant::SignalMode::add;  ///< signal
-  std::int64_t start_ns = 0;        ///< [ns]
-  std::int64_t end_ns = kNever;     ///< [ns]; kNever: the fault does not end
+  std::int64_t start_ns = 0;                        ///< [ns]
+  std::int64_t end_ns = kNever;                     ///< [ns]; kNever: the fault does not end
 
   bool is_sensor_fault() const { return !sensor.empty(); }
   /// The kind's name in files ("stuck", "bias", ...).
@@ -57,9 +57,9 @@ struct FaultSpec {
 
 /// A redundant sensor (components.sensors.extra).
 struct ExtraSensorSpec {
-  std::string name;                  ///< not a channel name; faults name it
-  std::string channel = "p";         ///< one of model::kSensorChannelNames
-  double sigma = 0.0;                ///< [SI] (file: channel units); default the channel's sigma
+  std::string name;           ///< not a channel name; faults name it
+  std::string channel = "p";  ///< one of model::kSensorChannelNames
+  double sigma = 0.0;         ///< [SI] (file: channel units); default the channel's sigma
 };
 
 /// A discrete 1-cosine gust (wind.gusts), model::GustParams with the start in ns.
@@ -75,9 +75,9 @@ struct GustSpec {
 struct WindConfig {
   bool enabled = false;
   Eigen::Vector3d constant_N_mps = Eigen::Vector3d::Zero();  ///< mean wind, NED [m/s]
-  bool dryden = false;                     ///< turbulence on (wind.dryden present)
-  double wind_speed_20ft_mps = 15.4;       ///< W20 (file: wind_speed_20ft_mps or intensity)
-  bool explicit_intensity = false;         ///< sigma_mps and scale_length_m given instead
+  bool dryden = false;                ///< turbulence on (wind.dryden present)
+  double wind_speed_20ft_mps = 15.4;  ///< W20 (file: wind_speed_20ft_mps or intensity)
+  bool explicit_intensity = false;    ///< sigma_mps and scale_length_m given instead
   Eigen::Vector3d sigma_mps{1.0, 1.0, 1.0};
   Eigen::Vector3d scale_length_m{200.0, 200.0, 50.0};
   std::vector<GustSpec> gusts;
@@ -91,7 +91,7 @@ struct SensorsConfig {
   bool enabled = true;
   int rate_divider = 1;
   bool noise = true;
-  model::SensorNoise sigma;  ///< per-channel standard deviations
+  model::SensorNoise sigma;            ///< per-channel standard deviations
   std::vector<ExtraSensorSpec> extra;  ///< redundant sensors, at most model::kMaxExtraSensors
 };
 
@@ -153,15 +153,15 @@ double test_input_rad(const TestInputSpec& input, std::int64_t t_ns);
 /// `params` map is kept as YAML text, read and validated by the kind's reader
 /// (config/diagnoser_kinds.h) at load time and again when the diagnoser is built.
 struct DiagnoserSpec {
-  std::string name;          ///< instance name: topic diagnosis.<name>, diagnosis_<name>.csv
-  std::string kind;          ///< a registered kind (smac_fdi, ...)
-  int rate_divider = 1;      ///< runs at base steps k with k % rate_divider == 0
-  std::string params_yaml;   ///< the params map as YAML text ("{}" when not given)
+  std::string name;         ///< instance name: topic diagnosis.<name>, diagnosis_<name>.csv
+  std::string kind;         ///< a registered kind (smac_fdi, ...)
+  int rate_divider = 1;     ///< runs at base steps k with k % rate_divider == 0
+  std::string params_yaml;  ///< the params map as YAML text ("{}" when not given)
   /// The file that wrote this entry (the scenario's, or a base's): relative paths in params
   /// (sfdi weights:) are taken from its folder, and the lines below are in it.
   std::string source_file;
-  int params_line = 0;       ///< where params began in source_file (for messages)
-  int kind_line = 0;         ///< where `kind:` is in source_file (for messages)
+  int params_line = 0;  ///< where params began in source_file (for messages)
+  int kind_line = 0;    ///< where `kind:` is in source_file (for messages)
   int kind_column = 0;
 };
 
@@ -176,15 +176,15 @@ struct DiagnoserChangeSpec {
 /// A whole scenario: one struct, read from one YAML file (deploy/scenarios/*.yaml) and its bases.
 struct Scenario {
   std::string name;
-  std::string source_path;     ///< the scenario file as given
-  std::string aircraft_path;   ///< resolved path of the aircraft file
+  std::string source_path;           ///< the scenario file as given
+  std::string aircraft_path;         ///< resolved path of the aircraft file
   std::vector<std::string> plugins;  ///< as given in `plugins:` (docs/EXTENDING.md)
   model::AircraftParams aircraft;
 
-  std::int64_t dt_ns = 5'000'000;       ///< base step [ns] (file: base_rate_hz, 1e9 divisible by it)
-  std::int64_t duration_ns = 0;         ///< [ns] (file: duration_s)
+  std::int64_t dt_ns = 5'000'000;  ///< base step [ns] (file: base_rate_hz, 1e9 divisible by it)
+  std::int64_t duration_ns = 0;    ///< [ns] (file: duration_s)
   std::uint64_t seed = 1;
-  model::TrimRequest trim;              ///< initial condition: straight-and-level trim
+  model::TrimRequest trim;  ///< initial condition: straight-and-level trim
 
   PlantConfig plant;
   SensorsConfig sensors;
@@ -193,7 +193,7 @@ struct Scenario {
   RecorderConfig recorder;
   std::vector<FaultSpec> faults;
   WindConfig wind;
-  std::vector<DiagnoserSpec> diagnosers;  ///< in file order; names unique
+  std::vector<DiagnoserSpec> diagnosers;   ///< in file order; names unique
   std::vector<TestInputSpec> test_inputs;  ///< empty: none (and not written by to_yaml)
   /// The diagnoser whose verdict counts (excites the plant, drives reconfiguration); empty:
   /// the first diagnoser present at step 0.

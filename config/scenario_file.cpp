@@ -21,8 +21,8 @@
 #include "config/scenario.h"
 #include "config/scenario_base.h"
 #include "config/yaml_reader.h"
-#include "plant/fault_events.h"
 #include "model/surface_vector.h"
+#include "plant/fault_events.h"
 
 namespace fdisim::config {
 
@@ -100,8 +100,7 @@ void read_aircraft_entry(const Value& v, Scenario& s) {
     std::fclose(file);
   } else {
     v.fail("cannot open aircraft file '" + s.aircraft_path +
-           "' (named relative to the folder of the file that names it): " +
-           std::strerror(errno));
+           "' (named relative to the folder of the file that names it): " + std::strerror(errno));
   }
   s.aircraft = load_aircraft(s.aircraft_path);
 }
@@ -125,15 +124,16 @@ void read_surface_clones(const std::vector<Value>& items, Scenario& s) {
       source.fail("unknown surface '" + source_name + "' (surfaces of aircraft '" +
                   s.aircraft.name + "': " + join(names) + ")");
     }
-    const double efficiency = map.optional<double>("efficiency", 1.0, Bounds{0.0, 100.0, true, false});
+    const double efficiency =
+        map.optional<double>("efficiency", 1.0, Bounds{0.0, 100.0, true, false});
     map.finish();
     if (s.aircraft.surfaces.size() >= static_cast<std::size_t>(model::kMaxSurfaces)) {
       item.fail("expected at most " + std::to_string(model::kMaxSurfaces) +
                 " surfaces in all, this clone is one more");
     }
-    s.aircraft.surfaces.push_back(model::cloned_surface(
-        s.aircraft.surfaces[static_cast<std::size_t>(found - names.begin())], clone_name,
-        efficiency));
+    s.aircraft.surfaces.push_back(
+        model::cloned_surface(s.aircraft.surfaces[static_cast<std::size_t>(found - names.begin())],
+                              clone_name, efficiency));
   }
 }
 
@@ -427,7 +427,8 @@ void read_sensor_fault_kind_keys(MapReader& map, const Value& item, const Channe
     if (const std::optional<Value> phase = map.find("phase_deg")) {
       f.phase_rad = from_file_units(phase->as<double>(in_range(-360.0, 360.0)), kDegToRad);
     }
-    if (const std::optional<Value> mode = map.find("mode")) f.mode = read_enum<plant::SignalMode>(*mode);
+    if (const std::optional<Value> mode = map.find("mode"))
+      f.mode = read_enum<plant::SignalMode>(*mode);
   }
 }
 
@@ -472,7 +473,8 @@ FaultSpec read_surface_fault(MapReader& map, const Value& item, const Value& sur
                  "': " + join(surface_names) + ")");
   }
   const model::SurfaceParams& params = s.aircraft.surfaces[found - surface_names.begin()];
-  if (const std::optional<Value> kind = map.find("kind")) f.surface_kind = read_enum<SurfaceKind>(*kind);
+  if (const std::optional<Value> kind = map.find("kind"))
+    f.surface_kind = read_enum<SurfaceKind>(*kind);
   read_fault_kind_keys(map, item, params, s, f);
   read_window(map, s, f);
   refuse_other_kinds_keys(item, f.surface_kind, kFaultKinds, "surface");
@@ -486,13 +488,14 @@ FaultSpec read_sensor_fault(MapReader& map, const Value& item, const Value& sens
   const std::vector<std::string> names = sensor_names(s);
   if (std::find(names.begin(), names.end(), f.sensor) == names.end()) {
     sensor.fail("unknown sensor '" + f.sensor + "' (channels: " + join(channel_names()) +
-                (s.sensors.extra.empty() ? std::string("; no redundant sensors")
-                                         : "; redundant sensors: " +
-                                               join({names.begin() + model::kSensorChannelCount,
-                                                     names.end()})) +
+                (s.sensors.extra.empty()
+                     ? std::string("; no redundant sensors")
+                     : "; redundant sensors: " +
+                           join({names.begin() + model::kSensorChannelCount, names.end()})) +
                 ")");
   }
-  if (!s.sensors.enabled) sensor.fail("a sensor fault needs the sensors component (components.sensors)");
+  if (!s.sensors.enabled)
+    sensor.fail("a sensor fault needs the sensors component (components.sensors)");
   // No default kind: a sensor fault says what it is.
   f.sensor_kind = read_enum<SensorKind>(map.value("kind"));
   read_sensor_fault_kind_keys(map, item, channel_info(channel_of_sensor(s, f.sensor)), f);
@@ -513,8 +516,8 @@ void check_events_per_step(const std::vector<Value>& items, const Scenario& s) {
     const auto n = std::count(steps.begin(), steps.end(), k);
     if (n > plant::kMaxFaultEventsPerStep) {
       items[i].fail("more than " + std::to_string(plant::kMaxFaultEventsPerStep) +
-                    " faults begin or end at step " + std::to_string(k) + " (" +
-                    std::to_string(n) + "); spread them over more steps");
+                    " faults begin or end at step " + std::to_string(k) + " (" + std::to_string(n) +
+                    "); spread them over more steps");
     }
   }
 }
@@ -548,10 +551,10 @@ void read_faults(const std::vector<Value>& items, Scenario& s) {
       const bool same = other.is_sensor_fault() == f.is_sensor_fault() &&
                         (f.is_sensor_fault() ? other.sensor : other.surface) == target;
       if (same && f.start_ns < other.end_ns && other.start_ns < f.end_ns) {
-        items[i].fail("this fault on " + std::string(f.is_sensor_fault() ? "sensor " : "") +
-                      "'" + target + "' over " + window_text(f) + " overlaps faults[" +
-                      std::to_string(j) + "] (line " + std::to_string(items[j].line()) +
-                      ") over " + window_text(other) + "; faults on one " +
+        items[i].fail("this fault on " + std::string(f.is_sensor_fault() ? "sensor " : "") + "'" +
+                      target + "' over " + window_text(f) + " overlaps faults[" +
+                      std::to_string(j) + "] (line " + std::to_string(items[j].line()) + ") over " +
+                      window_text(other) + "; faults on one " +
                       (f.is_sensor_fault() ? "sensor" : "surface") + " must not overlap");
       }
     }
@@ -617,7 +620,8 @@ void read_dryden(MapReader map, WindConfig& w) {
     map.fail(
         "expected exactly one of 'intensity' (light, moderate, severe), "
         "'wind_speed_20ft_mps' (W20, MIL-F-8785C) or 'sigma_mps' (with 'scale_length_m'), "
-        "found " + std::to_string(given));
+        "found " +
+        std::to_string(given));
   }
   if (level) {
     const std::string name = level->as_choice({"light", "moderate", "severe"});
@@ -633,8 +637,9 @@ void read_dryden(MapReader map, WindConfig& w) {
   }
   if (!sigma) {
     if (const std::optional<Value> lengths = map.find("scale_length_m")) {
-      lengths->fail("scale_length_m goes with sigma_mps only (the low-altitude model takes the "
-                    "scale lengths from the altitude)");
+      lengths->fail(
+          "scale_length_m goes with sigma_mps only (the low-altitude model takes the "
+          "scale lengths from the altitude)");
     }
   }
   map.finish();

@@ -112,37 +112,66 @@ struct AutopilotGains {
 /// limits > 0.
 template <class V>
 void visit_fields(V& v, AutopilotGains& g) {
-  v.field({"tau_gyro_s", "s", "p, q, r filter time constant", fields::non_negative()}, g.tau_gyro_s);
-  v.field({"tau_attitude_s", "s", "roll, pitch filter time constant", fields::non_negative()}, g.tau_attitude_s);
-  v.field({"tau_heading_s", "s", "yaw filter time constant", fields::non_negative()}, g.tau_heading_s);
-  v.field({"tau_altitude_s", "s", "altitude filter time constant", fields::non_negative()}, g.tau_altitude_s);
-  v.field({"tau_airspeed_s", "s", "airspeed filter time constant", fields::non_negative()}, g.tau_airspeed_s);
-  v.field({"tau_yaw_washout_s", "s", "yaw damper washout time constant", fields::non_negative()}, g.tau_yaw_washout_s);
-  v.field({"k_airspeed", "1/(m/s)", "throttle per airspeed error", fields::non_negative()}, g.k_airspeed);
-  v.field({"ki_airspeed", "1/(m s)", "airspeed integral gain", fields::non_negative()}, g.ki_airspeed);
-  v.field({"i_airspeed_limit", "", "throttle authority of the airspeed integrator", fields::non_negative()}, g.i_airspeed_limit);
-  v.field({"k_altitude", "rad/m", "pitch command per altitude error", fields::non_negative()}, g.k_altitude);
-  v.field({"ki_altitude", "rad/(m s)", "altitude integral gain", fields::non_negative()}, g.ki_altitude);
-  v.field({"i_altitude_limit", "rad", "pitch authority of the altitude integrator", fields::non_negative()}, g.i_altitude_limit);
-  v.field({"pitch_cmd_limit_rad", "rad", "|theta_cmd - trim pitch| limit", fields::positive()}, g.pitch_cmd_limit_rad);
+  v.field({"tau_gyro_s", "s", "p, q, r filter time constant", fields::non_negative()},
+          g.tau_gyro_s);
+  v.field({"tau_attitude_s", "s", "roll, pitch filter time constant", fields::non_negative()},
+          g.tau_attitude_s);
+  v.field({"tau_heading_s", "s", "yaw filter time constant", fields::non_negative()},
+          g.tau_heading_s);
+  v.field({"tau_altitude_s", "s", "altitude filter time constant", fields::non_negative()},
+          g.tau_altitude_s);
+  v.field({"tau_airspeed_s", "s", "airspeed filter time constant", fields::non_negative()},
+          g.tau_airspeed_s);
+  v.field({"tau_yaw_washout_s", "s", "yaw damper washout time constant", fields::non_negative()},
+          g.tau_yaw_washout_s);
+  v.field({"k_airspeed", "1/(m/s)", "throttle per airspeed error", fields::non_negative()},
+          g.k_airspeed);
+  v.field({"ki_airspeed", "1/(m s)", "airspeed integral gain", fields::non_negative()},
+          g.ki_airspeed);
+  v.field({"i_airspeed_limit", "", "throttle authority of the airspeed integrator",
+           fields::non_negative()},
+          g.i_airspeed_limit);
+  v.field({"k_altitude", "rad/m", "pitch command per altitude error", fields::non_negative()},
+          g.k_altitude);
+  v.field({"ki_altitude", "rad/(m s)", "altitude integral gain", fields::non_negative()},
+          g.ki_altitude);
+  v.field({"i_altitude_limit", "rad", "pitch authority of the altitude integrator",
+           fields::non_negative()},
+          g.i_altitude_limit);
+  v.field({"pitch_cmd_limit_rad", "rad", "|theta_cmd - trim pitch| limit", fields::positive()},
+          g.pitch_cmd_limit_rad);
   v.field({"k_pitch", "1/rad", "Cm per rad of pitch error", fields::non_negative()}, g.k_pitch);
   v.field({"ki_pitch", "1/(rad s)", "pitch integral gain", fields::non_negative()}, g.ki_pitch);
   v.field({"k_pitch_rate", "s/rad", "Cm per rad/s of q", fields::non_negative()}, g.k_pitch_rate);
-  v.field({"i_pitch_limit", "", "Cm authority of the pitch integrator", fields::non_negative()}, g.i_pitch_limit);
-  v.field({"k_heading", "rad/rad", "bank command per heading error", fields::non_negative()}, g.k_heading);
+  v.field({"i_pitch_limit", "", "Cm authority of the pitch integrator", fields::non_negative()},
+          g.i_pitch_limit);
+  v.field({"k_heading", "rad/rad", "bank command per heading error", fields::non_negative()},
+          g.k_heading);
   v.field({"ki_heading", "1/s", "heading integral gain", fields::non_negative()}, g.ki_heading);
-  v.field({"i_heading_limit", "rad", "bank authority of the heading integrator", fields::non_negative()}, g.i_heading_limit);
-  v.field({"bank_cmd_limit_rad", "rad", "|phi_cmd| limit", fields::positive()}, g.bank_cmd_limit_rad);
+  v.field({"i_heading_limit", "rad", "bank authority of the heading integrator",
+           fields::non_negative()},
+          g.i_heading_limit);
+  v.field({"bank_cmd_limit_rad", "rad", "|phi_cmd| limit", fields::positive()},
+          g.bank_cmd_limit_rad);
   v.field({"k_roll", "1/rad", "Cl per rad of bank error", fields::non_negative()}, g.k_roll);
   v.field({"ki_roll", "1/(rad s)", "roll integral gain", fields::non_negative()}, g.ki_roll);
   v.field({"k_roll_rate", "s/rad", "Cl per rad/s of p", fields::non_negative()}, g.k_roll_rate);
-  v.field({"i_roll_limit", "", "Cl authority of the roll integrator", fields::non_negative()}, g.i_roll_limit);
-  v.field({"k_yaw_rate", "s/rad", "Cn per rad/s of washed-out r", fields::non_negative()}, g.k_yaw_rate);
-  v.field({"ki_sideslip", "1/(rad s)", "Cn per rad s of the vane's beta", fields::non_negative()}, g.ki_sideslip);
-  v.field({"i_sideslip_limit", "", "Cn authority of the sideslip integrator", fields::non_negative()}, g.i_sideslip_limit);
-  v.field({"k_lateral_accel", "s^2/m", "Cn per m/s^2 of -a_y; 0: off", fields::non_negative()}, g.k_lateral_accel);
-  v.field({"ki_lateral_accel", "s/m", "Cn per m/s of integrated -a_y; 0: off", fields::non_negative()}, g.ki_lateral_accel);
-  v.field({"tau_lateral_accel_s", "s", "a_y filter time constant", fields::non_negative()}, g.tau_lateral_accel_s);
+  v.field({"i_roll_limit", "", "Cl authority of the roll integrator", fields::non_negative()},
+          g.i_roll_limit);
+  v.field({"k_yaw_rate", "s/rad", "Cn per rad/s of washed-out r", fields::non_negative()},
+          g.k_yaw_rate);
+  v.field({"ki_sideslip", "1/(rad s)", "Cn per rad s of the vane's beta", fields::non_negative()},
+          g.ki_sideslip);
+  v.field(
+      {"i_sideslip_limit", "", "Cn authority of the sideslip integrator", fields::non_negative()},
+      g.i_sideslip_limit);
+  v.field({"k_lateral_accel", "s^2/m", "Cn per m/s^2 of -a_y; 0: off", fields::non_negative()},
+          g.k_lateral_accel);
+  v.field(
+      {"ki_lateral_accel", "s/m", "Cn per m/s of integrated -a_y; 0: off", fields::non_negative()},
+      g.ki_lateral_accel);
+  v.field({"tau_lateral_accel_s", "s", "a_y filter time constant", fields::non_negative()},
+          g.tau_lateral_accel_s);
 }
 
 template <class V>
@@ -244,8 +273,8 @@ class Autopilot {
   Params params_;
   State state_;
   int n_surfaces_ = 0;
-  std::array<int, model::kMaxSurfaces> axis_{};           ///< group of each surface, as an axis
-  std::array<double, model::kMaxSurfaces> alloc_gain_{};  ///< dc_i / sum dc_j^2 [rad]
+  std::array<int, model::kMaxSurfaces> axis_{};              ///< group of each surface, as an axis
+  std::array<double, model::kMaxSurfaces> alloc_gain_{};     ///< dc_i / sum dc_j^2 [rad]
   std::array<double, model::kMaxSurfaces> effectiveness_{};  ///< dc_i of its axis [1/rad]
   // Low-pass gains 1 - exp(-dt / tau), fixed at construction.
   double a_gyro_ = 1.0, a_attitude_ = 1.0, a_heading_ = 1.0, a_altitude_ = 1.0, a_airspeed_ = 1.0,

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "dds/component_process.h"
 
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -15,8 +15,8 @@
 #include "components/assembly.h"
 #include "components/block_params.h"
 #include "config/config_error.h"
-#include "config/diagnosers/external_kind.h"
 #include "config/diagnoser_changes.h"
+#include "config/diagnosers/external_kind.h"
 #include "dds/control.h"
 #include "dds/dds_ports.h"
 #include "dds/wiring.h"
@@ -91,8 +91,8 @@ class Member {
     component_ = assembly::make_component(scenario_, context, name_);
     participant_ = make_participant(options_.run, name_);
     open_control();
-    ports_ = std::make_unique<DdsPorts>(participant_, options_.run, wiring, name_, run_id_,
-                                        &inbox_, options_.depth);
+    ports_ = std::make_unique<DdsPorts>(participant_, options_.run, wiring, name_, run_id_, &inbox_,
+                                        options_.depth);
     ports_->set_membership(&membership_);
     ports_->connect(*component_);
 
@@ -112,13 +112,15 @@ class Member {
     fd::TypeSupport grant_type(new ctl::GrantPubSubType());
     report_type.register_type(participant_);
     grant_type.register_type(participant_);
-    fd::Topic* report_topic =
-        participant_->create_topic(kReportTopic, report_type.get_type_name(), fd::TOPIC_QOS_DEFAULT);
+    fd::Topic* report_topic = participant_->create_topic(kReportTopic, report_type.get_type_name(),
+                                                         fd::TOPIC_QOS_DEFAULT);
     fd::Topic* grant_topic =
         participant_->create_topic(kGrantTopic, grant_type.get_type_name(), fd::TOPIC_QOS_DEFAULT);
-    if (!pub || !sub || !report_topic || !grant_topic) throw std::runtime_error("DDS set-up failed");
+    if (!pub || !sub || !report_topic || !grant_topic)
+      throw std::runtime_error("DDS set-up failed");
     report_writer_ = pub->create_datawriter(report_topic, report_writer_qos());
-    grant_listener_ = std::make_unique<GrantListener>(&inbox_, &grant_, run_id_, options_.run.token);
+    grant_listener_ =
+        std::make_unique<GrantListener>(&inbox_, &grant_, run_id_, options_.run.token);
     grant_reader_ = sub->create_datareader(grant_topic, grant_reader_qos(), grant_listener_.get());
     if (!report_writer_ || !grant_reader_) throw std::runtime_error("DDS control endpoints failed");
     report_.run_id(run_id_);
@@ -157,8 +159,9 @@ class Member {
   // reader for its status under the inbox mutex can deadlock the whole participant (seen: one
   // member in 20-40 start-ups hung, its receive threads blocked, so its peers never matched it).
   bool handshake() {
-    const auto deadline = Clock::now() + std::chrono::milliseconds(
-                                             static_cast<long long>(options_.join_timeout_s * 1000));
+    const auto deadline =
+        Clock::now() +
+        std::chrono::milliseconds(static_cast<long long>(options_.join_timeout_s * 1000));
     auto announced = Clock::now() - std::chrono::seconds(1);
     for (;;) {
       std::string missing, control_missing;
@@ -250,7 +253,8 @@ class Member {
           if (woke == std::cv_status::timeout) {
             const std::string what = grant_ok ? missing : "grant of step " + std::to_string(k);
             lock.unlock();
-            send(batch_.empty() ? ctl::REPORT_WAITING : ctl::REPORT_PROGRESS, "waiting for " + what);
+            send(batch_.empty() ? ctl::REPORT_WAITING : ctl::REPORT_PROGRESS,
+                 "waiting for " + what);
             lock.lock();
           }
         }
@@ -269,8 +273,8 @@ class Member {
         }
       } catch (const std::exception& e) {
         send(ctl::REPORT_FAILED, "step " + std::to_string(k) + ": " + e.what());
-        std::fprintf(stderr, "%s: step %lld failed: %s\n", name_.c_str(),
-                     static_cast<long long>(k), e.what());
+        std::fprintf(stderr, "%s: step %lld failed: %s\n", name_.c_str(), static_cast<long long>(k),
+                     e.what());
         component_->finish();
         return kComponentFailed;
       }
@@ -300,7 +304,8 @@ class Member {
   }
 
   void apply_live_changes() {
-    while (live_applied_ < grant_.changes.size()) membership_.apply(grant_.changes[live_applied_++]);
+    while (live_applied_ < grant_.changes.size())
+      membership_.apply(grant_.changes[live_applied_++]);
   }
 
   int leave(std::uint8_t state, const std::string& reason) {
@@ -344,8 +349,10 @@ int run_component(const std::string& name, const ComponentOptions& options) {
   }
   for (const config::DiagnoserSpec* d : config::external_diagnosers(scenario)) {
     if (d->name != name) continue;
-    std::fprintf(stderr, "fdisim %s: %s:%d: diagnoser '%s' is of kind external: fdisim has no "
-                 "code for it; start your own process (docs/PROTOCOL.md)\n", name.c_str(),
+    std::fprintf(stderr,
+                 "fdisim %s: %s:%d: diagnoser '%s' is of kind external: fdisim has no "
+                 "code for it; start your own process (docs/PROTOCOL.md)\n",
+                 name.c_str(),
                  (d->source_file.empty() ? scenario.source_path : d->source_file).c_str(),
                  d->kind_line, name.c_str());
     return kComponentBadInput;
@@ -367,11 +374,13 @@ int run_component_process(const std::string& name, int argc, char** argv) {
   ComponentOptions o;
   std::string transport = "localhost";
   app.add_option("scenario", o.scenario_path, "Scenario file (YAML)")->required();
-  app.add_option("--domain", o.run.domain, "DDS domain id of the run")->check(CLI::Range(0, kMaxDomain));
+  app.add_option("--domain", o.run.domain, "DDS domain id of the run")
+      ->check(CLI::Range(0, kMaxDomain));
   app.add_option("--token", o.run.token, "Run token (partition); default: the domain id");
   app.add_option("--transport", transport, "localhost, shm, udp or profile");
   app.add_option("--record-dir", o.record_dir, "Run directory of a component that writes files");
-  app.add_option("--join-timeout", o.join_timeout_s, "Seconds to wait for peers and the first grant");
+  app.add_option("--join-timeout", o.join_timeout_s,
+                 "Seconds to wait for peers and the first grant");
   bool token_given = false;
   try {
     app.parse(argc, argv);

@@ -11,10 +11,10 @@ namespace fdisim::dds {
 struct ComponentOptions {
   std::string scenario_path;
   RunChannel run;
-  std::string record_dir;     ///< the run directory, for a component that writes files (empty: none)
-  double join_timeout_s = 30; ///< give up when the peers or the first grant do not appear
-  int report_every = 32;      ///< steps per progress report (also sent when blocked)
-  int depth = 1024;           ///< samples each data writer/reader may hold (>= window + report_every)
+  std::string record_dir;  ///< the run directory, for a component that writes files (empty: none)
+  double join_timeout_s = 30;  ///< give up when the peers or the first grant do not appear
+  int report_every = 32;       ///< steps per progress report (also sent when blocked)
+  int depth = 1024;  ///< samples each data writer/reader may hold (>= window + report_every)
 };
 
 /// Exit codes of a component process.

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "dds/control.h"
 
+#include <signal.h>
+#include <unistd.h>
 #include <atomic>
 #include <csignal>
 #include <fstream>
-#include <signal.h>
 #include <sstream>
-#include <unistd.h>
 
 namespace fdisim::dds {
 namespace {
@@ -69,9 +69,15 @@ ctl::MembershipChange to_msg(const runtime::MembershipChange& c) {
   m.step(c.step);
   m.diagnoser(c.name);
   switch (c.action) {
-    case runtime::MembershipChange::Action::add: m.action(ctl::CHANGE_ADD); break;
-    case runtime::MembershipChange::Action::remove: m.action(ctl::CHANGE_REMOVE); break;
-    case runtime::MembershipChange::Action::activate: m.action(ctl::CHANGE_ACTIVATE); break;
+    case runtime::MembershipChange::Action::add:
+      m.action(ctl::CHANGE_ADD);
+      break;
+    case runtime::MembershipChange::Action::remove:
+      m.action(ctl::CHANGE_REMOVE);
+      break;
+    case runtime::MembershipChange::Action::activate:
+      m.action(ctl::CHANGE_ACTIVATE);
+      break;
   }
   return m;
 }

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/membership.h"
 #include "fdisim_run_control.h"
+#include "runtime/membership.h"
 
 namespace fdisim::dds {
 

@@ -72,7 +72,8 @@ class DdsChannelBase {
 template <class T, class PubSubType>
 class DdsChannel final : public runtime::Channel<T>, public DdsChannelBase {
  public:
-  DdsChannel(Inbox* inbox, std::uint64_t run_id) : listener_(this), inbox_(inbox), run_id_(run_id) {}
+  DdsChannel(Inbox* inbox, std::uint64_t run_id)
+      : listener_(this), inbox_(inbox), run_id_(run_id) {}
 
   eprosima::fastdds::dds::TopicDataType* make_type() const override { return new PubSubType(); }
   void set_writer(eprosima::fastdds::dds::DataWriter* writer) override { writer_ = writer; }
@@ -98,7 +99,9 @@ class DdsChannel final : public runtime::Channel<T>, public DdsChannelBase {
     pending_.clear();
   }
   bool has(std::int64_t step) const override { return store_.count(step) != 0; }
-  void prune_below(std::int64_t step) override { store_.erase(store_.begin(), store_.lower_bound(step)); }
+  void prune_below(std::int64_t step) override {
+    store_.erase(store_.begin(), store_.lower_bound(step));
+  }
 
  private:
   class Listener final : public eprosima::fastdds::dds::DataReaderListener {
@@ -132,7 +135,7 @@ class DdsChannel final : public runtime::Channel<T>, public DdsChannelBase {
   std::uint64_t run_id_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   bool own_ = false;
-  T scratch_;                                       // listener thread only
+  T scratch_;                                        // listener thread only
   std::vector<std::pair<std::int64_t, T>> pending_;  // guarded by inbox_->mutex
   std::map<std::int64_t, T> store_;                  // stepping thread only
 };

@@ -24,7 +24,8 @@ using ChannelFactory = std::unique_ptr<runtime::ChannelBase> (*)(Inbox*, std::ui
 template <class T>
 std::unique_ptr<runtime::ChannelBase> make_channel(Inbox* inbox, std::uint64_t run_id,
                                                    DdsChannelBase** dds_side) {
-  auto channel = std::make_unique<DdsChannel<T, typename TopicTypeSupport<T>::PubSubType>>(inbox, run_id);
+  auto channel =
+      std::make_unique<DdsChannel<T, typename TopicTypeSupport<T>::PubSubType>>(inbox, run_id);
   *dds_side = channel.get();
   std::unique_ptr<runtime::Channel<T>> typed = std::move(channel);
   return typed;
@@ -166,8 +167,7 @@ bool DdsPorts::inputs_ready(std::int64_t k, std::string* missing, const void** m
 void DdsPorts::prune(std::int64_t k) {
   std::map<TopicState*, std::int64_t> keep_from;
   for (const InputPort& in : inputs_) {
-    const std::int64_t s =
-        runtime::required_step(k, in.edge, in.state->binding.producer_divider);
+    const std::int64_t s = runtime::required_step(k, in.edge, in.state->binding.producer_divider);
     auto [it, inserted] = keep_from.emplace(in.state, s);
     if (!inserted && s < it->second) it->second = s;
   }

@@ -6,10 +6,10 @@
 #include <memory>
 #include <stdexcept>
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/log/Log.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
 
 #include "dds/launch/shm_cleanup.h"
 
@@ -30,10 +30,14 @@ Transport parse_transport(const std::string& text) {
 
 const char* to_string(Transport t) {
   switch (t) {
-    case Transport::localhost: return "localhost";
-    case Transport::shm: return "shm";
-    case Transport::udp: return "udp";
-    case Transport::profile: return "profile";
+    case Transport::localhost:
+      return "localhost";
+    case Transport::shm:
+      return "shm";
+    case Transport::udp:
+      return "udp";
+    case Transport::profile:
+      return "profile";
   }
   return "?";
 }

@@ -23,8 +23,8 @@ const char* to_string(Transport transport);
 
 /// What every endpoint of one run shares.
 struct RunChannel {
-  int domain = 0;               ///< 0..232 (Fast DDS exits above 232)
-  std::uint64_t token = 0;      ///< run token: the partition "fdisim-<token>"
+  int domain = 0;           ///< 0..232 (Fast DDS exits above 232)
+  std::uint64_t token = 0;  ///< run token: the partition "fdisim-<token>"
   Transport transport = Transport::localhost;
 };
 

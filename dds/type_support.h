@@ -18,10 +18,10 @@ namespace fdisim::dds {
 template <class T>
 struct TopicTypeSupport;
 
-#define FDISIM_TOPIC_TYPE(T, PUBSUB)   \
-  template <>                          \
-  struct TopicTypeSupport<T> {         \
-    using PubSubType = PUBSUB;         \
+#define FDISIM_TOPIC_TYPE(T, PUBSUB) \
+  template <>                        \
+  struct TopicTypeSupport<T> {       \
+    using PubSubType = PUBSUB;       \
   }
 
 FDISIM_TOPIC_TYPE(msg::AircraftState, msg::AircraftStatePubSubType);
@@ -44,9 +44,9 @@ template <class... Ts>
 struct TypeList {};
 
 /// Every type a component may publish or read (each needs a TopicTypeSupport above).
-using TopicTypes = TypeList<msg::AircraftState, msg::SurfaceDeflections, msg::ActuatorCommands,
-                            msg::SensorReadings, msg::FaultTruth, msg::RedundantSensorReadings,
-                            msg::SensorFaultTruth, msg::FaultEvents, msg::Wind, msg::Diagnosis,
-                            msg::Excitation>;
+using TopicTypes =
+    TypeList<msg::AircraftState, msg::SurfaceDeflections, msg::ActuatorCommands,
+             msg::SensorReadings, msg::FaultTruth, msg::RedundantSensorReadings,
+             msg::SensorFaultTruth, msg::FaultEvents, msg::Wind, msg::Diagnosis, msg::Excitation>;
 
 }  // namespace fdisim::dds

@@ -16,8 +16,8 @@ namespace fdisim::dds {
 /// run, and checked as `fdisim run` checks it (one producer per topic, one type, no loop of
 /// same-step edges).
 struct Wiring {
-  std::vector<std::string> members;               ///< component names, ascending
-  std::map<std::string, int> dividers;            ///< member -> rate divider
+  std::vector<std::string> members;     ///< component names, ascending
+  std::map<std::string, int> dividers;  ///< member -> rate divider
   std::vector<runtime::TopicInfo> topics;
   std::vector<runtime::ComponentDecl> declarations;  ///< per member, ascending name
 

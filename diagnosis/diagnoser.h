@@ -35,9 +35,9 @@ struct Observation {
   int redundant_count = 0;
   std::array<double, kMaxRedundantSensors> redundant{};
 
-  bool has_commands = false;    ///< false before the autopilot's first step or without one
+  bool has_commands = false;         ///< false before the autopilot's first step or without one
   model::SurfaceVector command_rad;  ///< [rad], aircraft surface order
-  double throttle_cmd = 0.0;    ///< [0, 1]
+  double throttle_cmd = 0.0;         ///< [0, 1]
   bool has_deflections = false;
   model::SurfaceVector deflection_rad;  ///< [rad], aircraft surface order
   double throttle = 0.0;
@@ -46,8 +46,8 @@ struct Observation {
 /// What a diagnoser says at its step. Targets are indices into Diagnoser::target_names().
 struct Verdict {
   bool fault_detected = false;
-  int isolated = -1;    ///< the target declared faulty, -1 none
-  int under_test = -1;  ///< the target under active test, -1 none
+  int isolated = -1;            ///< the target declared faulty, -1 none
+  int under_test = -1;          ///< the target under active test, -1 none
   int excite_surface = -1;      ///< surface (aircraft order) to excite until the next step, -1 none
   double excitation_rad = 0.0;  ///< added to that surface's command [rad]
   std::vector<double> signals;  ///< one per signal_names() entry

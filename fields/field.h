@@ -40,16 +40,18 @@ struct Range {
 };
 inline Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
 inline Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
-inline Range at_least(double min) { return {min, std::numeric_limits<double>::infinity(), false, false}; }
+inline Range at_least(double min) {
+  return {min, std::numeric_limits<double>::infinity(), false, false};
+}
 inline Range in_range(double min, double max) { return {min, max, false, false}; }
 inline Range open_range(double min, double max) { return {min, max, true, true}; }
 
 /// One key of a configuration map.
 struct Field {
-  const char* name;      ///< the key in the file
-  const char* unit;      ///< of the file's value ("" none)
-  const char* doc;       ///< one line: what it is, where it comes from
-  Range range = {};      ///< numbers only
+  const char* name;  ///< the key in the file
+  const char* unit;  ///< of the file's value ("" none)
+  const char* doc;   ///< one line: what it is, where it comes from
+  Range range = {};  ///< numbers only
   /// member = file value * scale: a key in degrees (or Hz) over a member in radians (rad/s).
   double scale = 1.0;
   /// A bool written as one of two names (e.g. "vane" / "accelerometer"); nullptr: true/false.
@@ -64,16 +66,32 @@ struct Field {
   /// An std::int64_t member holding integer nanoseconds of a file value in seconds.
   bool nanoseconds = false;
 
-  Field scaled(double s) const { Field f = *this; f.scale = s; return f; }
+  Field scaled(double s) const {
+    Field f = *this;
+    f.scale = s;
+    return f;
+  }
   Field named(const char* when_false, const char* when_true) const {
     Field f = *this;
     f.false_name = when_false;
     f.true_name = when_true;
     return f;
   }
-  Field list_of(std::size_t n) const { Field f = *this; f.length = n; return f; }
-  Field must_be_given() const { Field f = *this; f.required = true; return f; }
-  Field in_nanoseconds() const { Field f = *this; f.nanoseconds = true; return f; }
+  Field list_of(std::size_t n) const {
+    Field f = *this;
+    f.length = n;
+    return f;
+  }
+  Field must_be_given() const {
+    Field f = *this;
+    f.required = true;
+    return f;
+  }
+  Field in_nanoseconds() const {
+    Field f = *this;
+    f.nanoseconds = true;
+    return f;
+  }
   Field one_of(std::vector<std::string> names) const {
     Field f = *this;
     f.choices = std::move(names);

@@ -129,9 +129,9 @@ ForcesMoments AircraftModel::forces_moments(const RigidBodyState& x, const Contr
   return fm;
 }
 
-RigidBodyDerivative AircraftModel::derivative(const RigidBodyState& x, const ControlState& u,
-                                              const Eigen::Vector3d& wind_N_mps,
-                                              const Eigen::Vector3d& turbulence_rates_B_radps) const {
+RigidBodyDerivative AircraftModel::derivative(
+    const RigidBodyState& x, const ControlState& u, const Eigen::Vector3d& wind_N_mps,
+    const Eigen::Vector3d& turbulence_rates_B_radps) const {
   const AircraftParams& P = params_;
   const Eigen::Matrix3d R_NB = rotation_NB(x.q_NB);
   const Eigen::Vector3d& v = x.velocity_B_mps;

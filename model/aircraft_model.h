@@ -9,9 +9,9 @@ namespace fdisim::model {
 
 /// Air-relative quantities derived from the state and the wind.
 struct AirData {
-  double airspeed_mps = 0.0;     ///< V_T [m/s]
-  double alpha_rad = 0.0;        ///< atan2(w_a, u_a) [rad]
-  double beta_rad = 0.0;         ///< asin(v_a / V_T) [rad]
+  double airspeed_mps = 0.0;         ///< V_T [m/s]
+  double alpha_rad = 0.0;            ///< atan2(w_a, u_a) [rad]
+  double beta_rad = 0.0;             ///< asin(v_a / V_T) [rad]
   double dynamic_pressure_Pa = 0.0;  ///< 0.5 rho V_T^2 [Pa]
 };
 

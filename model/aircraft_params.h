@@ -37,24 +37,24 @@ enum class ForceAxes {
 
 /// One control surface: its effect on each coefficient and its actuator.
 struct SurfaceParams {
-  std::string name;   ///< unique, e.g. "aileron1"
-  std::string group;  ///< "aileron", "elevator" or "rudder": how the autopilot allocates it
-  double dCX = 0.0;   ///< [1/rad]
-  double dCY = 0.0;   ///< [1/rad]
-  double dCZ = 0.0;   ///< [1/rad]
-  double dCl = 0.0;   ///< [1/rad] rolling moment
-  double dCm = 0.0;   ///< [1/rad] pitching moment
-  double dCn = 0.0;   ///< [1/rad] yawing moment
-  double min_rad = -0.35;            ///< position limit [rad]
-  double max_rad = 0.35;             ///< position limit [rad]
-  double rate_limit_radps = 5.0;     ///< |d delta/dt| limit [rad/s]
-  double time_constant_s = 0.02;     ///< first-order lag of the actuator [s]
+  std::string name;        ///< unique, e.g. "aileron1"
+  std::string group;       ///< "aileron", "elevator" or "rudder": how the autopilot allocates it
+  double dCX = 0.0;        ///< [1/rad]
+  double dCY = 0.0;        ///< [1/rad]
+  double dCZ = 0.0;        ///< [1/rad]
+  double dCl = 0.0;        ///< [1/rad] rolling moment
+  double dCm = 0.0;        ///< [1/rad] pitching moment
+  double dCn = 0.0;        ///< [1/rad] yawing moment
+  double min_rad = -0.35;  ///< position limit [rad]
+  double max_rad = 0.35;   ///< position limit [rad]
+  double rate_limit_radps = 5.0;  ///< |d delta/dt| limit [rad/s]
+  double time_constant_s = 0.02;  ///< first-order lag of the actuator [s]
 };
 
 /// Thrust along body x: T = throttle * max_thrust_N, throttle in [0, 1] after a first-order lag.
 struct ThrustParams {
-  double max_thrust_N = 100.0;    ///< [N]
-  double time_constant_s = 0.2;   ///< [s]
+  double max_thrust_N = 100.0;   ///< [N]
+  double time_constant_s = 0.2;  ///< [s]
 };
 
 /// A redundant copy of a surface (Rupp sec. 5.2, Eq. 5.15-5.16: xi_red = c_1 xi_1 + ... +
@@ -64,13 +64,13 @@ SurfaceParams cloned_surface(const SurfaceParams& source, std::string name, doub
 /// Everything the plant needs to know about one aircraft. Filled from a file in deploy/aircraft/.
 struct AircraftParams {
   std::string name;
-  double mass_kg = 0.0;                                    ///< [kg]
+  double mass_kg = 0.0;                                      ///< [kg]
   Eigen::Matrix3d inertia_B_kgm2 = Eigen::Matrix3d::Zero();  ///< full inertia, body axes [kg m^2]
-  double wing_area_m2 = 0.0;                               ///< S [m^2]
-  double span_m = 0.0;                                     ///< b [m]
-  double chord_m = 0.0;                                    ///< c-bar [m]
-  double air_density_kgpm3 = 1.225;                        ///< rho, constant [kg/m^3]
-  double gravity_mps2 = 9.81;                              ///< g [m/s^2]
+  double wing_area_m2 = 0.0;                                 ///< S [m^2]
+  double span_m = 0.0;                                       ///< b [m]
+  double chord_m = 0.0;                                      ///< c-bar [m]
+  double air_density_kgpm3 = 1.225;                          ///< rho, constant [kg/m^3]
+  double gravity_mps2 = 9.81;                                ///< g [m/s^2]
   ForceAxes force_axes = ForceAxes::body;
   CoefficientTerms CX, CY, CZ;  ///< force coefficients (axes per force_axes)
   CoefficientTerms Cl, Cm, Cn;  ///< moment coefficients, body axes

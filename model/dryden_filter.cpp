@@ -14,10 +14,10 @@ ExpMoments exp_moments(double x) {
   if (x < 1.0) {
     // Sum_k (-x)^k / (k! (n + k + 1)); stops once a term is below 1e-18 (J_n >= 1/(3e) here),
     // at most 21 terms at x < 1. Reciprocals from a table: divisions would dominate the step.
-    static constexpr double kInv[23] = {
-        1.0,        1.0 / 2,  1.0 / 3,  1.0 / 4,  1.0 / 5,  1.0 / 6,  1.0 / 7,  1.0 / 8,
-        1.0 / 9,    1.0 / 10, 1.0 / 11, 1.0 / 12, 1.0 / 13, 1.0 / 14, 1.0 / 15, 1.0 / 16,
-        1.0 / 17,   1.0 / 18, 1.0 / 19, 1.0 / 20, 1.0 / 21, 1.0 / 22, 1.0 / 23};
+    static constexpr double kInv[23] = {1.0,      1.0 / 2,  1.0 / 3,  1.0 / 4,  1.0 / 5,  1.0 / 6,
+                                        1.0 / 7,  1.0 / 8,  1.0 / 9,  1.0 / 10, 1.0 / 11, 1.0 / 12,
+                                        1.0 / 13, 1.0 / 14, 1.0 / 15, 1.0 / 16, 1.0 / 17, 1.0 / 18,
+                                        1.0 / 19, 1.0 / 20, 1.0 / 21, 1.0 / 22, 1.0 / 23};
     double j0 = 0.0, j1 = 0.0, j2 = 0.0;
     double term = 1.0;  // (-x)^k / k!
     for (int k = 0; k <= 20; ++k) {

@@ -51,7 +51,10 @@ class DrydenSecondOrder {
 class LaggedDerivative {
  public:
   /// Starts at rest on y (output 0).
-  void reset(double y) { z_ = y; y_prev_ = y; }
+  void reset(double y) {
+    z_ = y;
+    y_prev_ = y;
+  }
   /// Takes the next sample y after a step dtheta >= 0; tau > 0. Returns (y - z) / tau.
   double step(double y, double dtheta, double tau);
 

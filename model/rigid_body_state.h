@@ -9,10 +9,11 @@ namespace fdisim::model {
 /// The 13 rigid-body states. N is the local north-east-down frame, B the body frame
 /// (x forward, y right wing, z down).
 struct RigidBodyState {
-  Eigen::Vector3d position_N_m = Eigen::Vector3d::Zero();   ///< NED position [m] (z = -altitude)
-  Eigen::Vector3d velocity_B_mps = Eigen::Vector3d::Zero(); ///< u, v, w: velocity over ground in B [m/s]
-  Eigen::Quaterniond q_NB = Eigen::Quaterniond::Identity(); ///< unit quaternion, v_N = q_NB * v_B
-  Eigen::Vector3d omega_B_radps = Eigen::Vector3d::Zero();  ///< p, q, r [rad/s]
+  Eigen::Vector3d position_N_m = Eigen::Vector3d::Zero();  ///< NED position [m] (z = -altitude)
+  Eigen::Vector3d velocity_B_mps =
+      Eigen::Vector3d::Zero();  ///< u, v, w: velocity over ground in B [m/s]
+  Eigen::Quaterniond q_NB = Eigen::Quaterniond::Identity();  ///< unit quaternion, v_N = q_NB * v_B
+  Eigen::Vector3d omega_B_radps = Eigen::Vector3d::Zero();   ///< p, q, r [rad/s]
 };
 
 /// Time derivative of RigidBodyState (quaternion derivative as 4 coefficients w, x, y, z).

@@ -51,13 +51,13 @@ inline const char* sensor_channel_unit(SensorChannel channel) {
 /// Noise standard deviations. Defaults: SMAC-FDI Table 1 where it gives one (gyros, pitot,
 /// flow vanes); the others are typical small-UAV values, documented in the scenario reference.
 struct SensorNoise {
-  double gyro_radps = 0.08;       ///< Table 1
-  double accel_mps2 = 0.1;        ///< not in the paper: MEMS accelerometer, 0.1 m/s^2
-  double airspeed_mps = 5.0;      ///< Table 1 (pitot tube)
-  double alpha_rad = 0.049;       ///< Table 1 (flow vane)
-  double beta_rad = 0.049;        ///< Table 1 (flow vane)
-  double attitude_rad = 0.005;    ///< not in the paper: AHRS attitude, about 0.3 deg
-  double altitude_m = 0.5;        ///< not in the paper: baro/GPS altitude
+  double gyro_radps = 0.08;     ///< Table 1
+  double accel_mps2 = 0.1;      ///< not in the paper: MEMS accelerometer, 0.1 m/s^2
+  double airspeed_mps = 5.0;    ///< Table 1 (pitot tube)
+  double alpha_rad = 0.049;     ///< Table 1 (flow vane)
+  double beta_rad = 0.049;      ///< Table 1 (flow vane)
+  double attitude_rad = 0.005;  ///< not in the paper: AHRS attitude, about 0.3 deg
+  double altitude_m = 0.5;      ///< not in the paper: baro/GPS altitude
 };
 
 template <class V>
@@ -76,13 +76,14 @@ void visit_fields(V& v, SensorNoise& n) {
 
 /// One step of sensor readings.
 struct SensorReadings {
-  Eigen::Vector3d gyro_B_radps = Eigen::Vector3d::Zero();   ///< p, q, r [rad/s]
-  Eigen::Vector3d accel_B_mps2 = Eigen::Vector3d::Zero();   ///< specific force, B [m/s^2]
-  double airspeed_mps = 0.0;                                ///< [m/s]
-  double alpha_rad = 0.0;                                   ///< [rad]
-  double beta_rad = 0.0;                                    ///< [rad]
-  Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();      ///< roll, pitch, yaw [rad], yaw wrapped to (-pi, pi]
-  double altitude_m = 0.0;                                  ///< [m]
+  Eigen::Vector3d gyro_B_radps = Eigen::Vector3d::Zero();  ///< p, q, r [rad/s]
+  Eigen::Vector3d accel_B_mps2 = Eigen::Vector3d::Zero();  ///< specific force, B [m/s^2]
+  double airspeed_mps = 0.0;                               ///< [m/s]
+  double alpha_rad = 0.0;                                  ///< [rad]
+  double beta_rad = 0.0;                                   ///< [rad]
+  Eigen::Vector3d euler_rad =
+      Eigen::Vector3d::Zero();  ///< roll, pitch, yaw [rad], yaw wrapped to (-pi, pi]
+  double altitude_m = 0.0;      ///< [m]
   /// Redundant sensors, in the order of SensorSuite::Params::extra [SI unit of each channel].
   int extra_count = 0;
   std::array<double, kMaxExtraSensors> extra_value{};

@@ -151,10 +151,8 @@ void WindModel::step_turbulence(double altitude_m, double airspeed_mps, bool fir
   // tau' = tau V / L. On the first call the lag starts at rest (q_g = r_g = 0).
   double q_g = 0.0, r_g = 0.0;
   if (!first) {
-    q_g = in.sigma_mps.z() / l_w *
-          derivative_q_.step(y_w, dx_m / l_w, 4.0 * b / (kPi * l_w));
-    r_g = -in.sigma_mps.y() / l_v *
-          derivative_r_.step(y_v, dx_m / l_v, 3.0 * b / (kPi * l_v));
+    q_g = in.sigma_mps.z() / l_w * derivative_q_.step(y_w, dx_m / l_w, 4.0 * b / (kPi * l_w));
+    r_g = -in.sigma_mps.y() / l_v * derivative_r_.step(y_v, dx_m / l_v, 3.0 * b / (kPi * l_v));
   }
 
   out_.linear_turbulence_B_mps =

@@ -21,7 +21,7 @@ struct DrydenParams {
   /// If true, sigma_mps and scale_length_m are used as given at every altitude instead of
   /// the low-altitude formulas of W20 and h.
   bool explicit_intensity = false;
-  Eigen::Vector3d sigma_mps{1.0, 1.0, 1.0};           ///< sigma_u, sigma_v, sigma_w [m/s]
+  Eigen::Vector3d sigma_mps{1.0, 1.0, 1.0};            ///< sigma_u, sigma_v, sigma_w [m/s]
   Eigen::Vector3d scale_length_m{200.0, 200.0, 50.0};  ///< L_u, L_v, L_w [m]
   /// Wingspan b [m]: sets the p_g, q_g, r_g filters (MIL-F-8785C 3.7.2.2).
   double wingspan_m = 2.0;
@@ -53,7 +53,8 @@ struct WindParams {
   DrydenParams dryden;
   std::vector<GustParams> gusts;
   std::int64_t dt_ns = 5'000'000;  ///< base step [ns], > 0
-  std::uint64_t seed = 0;          ///< the block's numerics::RandomStream seed (numerics::derive_seed per component)
+  std::uint64_t seed =
+      0;  ///< the block's numerics::RandomStream seed (numerics::derive_seed per component)
 };
 
 /// The wind at t_k = k dt. wind_N_mps enters the airframe as v_air_B = v_B - R_BN wind_N
@@ -63,7 +64,7 @@ struct WindSample {
   std::int64_t step = 0;
   Eigen::Vector3d wind_N_mps = Eigen::Vector3d::Zero();  ///< constant + gusts + turbulence [m/s]
   Eigen::Vector3d gust_N_mps = Eigen::Vector3d::Zero();  ///< sum of discrete gusts, NED [m/s]
-  Eigen::Vector3d linear_turbulence_B_mps = Eigen::Vector3d::Zero();  ///< u_g, v_g, w_g [m/s]
+  Eigen::Vector3d linear_turbulence_B_mps = Eigen::Vector3d::Zero();   ///< u_g, v_g, w_g [m/s]
   Eigen::Vector3d turbulence_rates_B_radps = Eigen::Vector3d::Zero();  ///< p_g, q_g, r_g [rad/s]
   /// False when an input was not finite (it was then replaced: airspeed by 0, altitude by
   /// the 10 ft floor, attitude by identity) so that the state never becomes NaN.
@@ -125,7 +126,7 @@ class WindModel {
   LaggedDerivative derivative_q_;
   LaggedDerivative derivative_r_;
   std::vector<GustState> gust_states_;
-  double distance_m_ = 0.0;       ///< distance flown through the air since the first call [m]
+  double distance_m_ = 0.0;  ///< distance flown through the air since the first call [m]
   double last_airspeed_mps_ = 0.0;
   bool started_ = false;
   WindSample out_;

@@ -276,8 +276,8 @@ const AircraftPlant::Output& AircraftPlant::step(std::int64_t k, const Input& in
 
   // Wind held over the step, from the state at t_{k-1}.
   if (wind_) {
-    out_.wind = wind_->step(k, -out_.state.position_N_m.z(), out_.air.airspeed_mps,
-                            out_.state.q_NB);
+    out_.wind =
+        wind_->step(k, -out_.state.position_N_m.z(), out_.air.airspeed_mps, out_.state.q_NB);
   }
   const Eigen::Vector3d wind_N_mps = out_.wind.wind_N_mps;
   const Eigen::Vector3d omega_g_B_radps = out_.wind.turbulence_rates_B_radps;

@@ -7,10 +7,10 @@
 #include <optional>
 #include <vector>
 
-#include "plant/actuator.h"
 #include "model/aircraft_model.h"
-#include "plant/surface_fault.h"
 #include "model/wind_model.h"
+#include "plant/actuator.h"
+#include "plant/surface_fault.h"
 
 namespace fdisim::plant {
 
@@ -40,8 +40,8 @@ class AircraftPlant {
  public:
   struct Params {
     model::AircraftParams aircraft;
-    std::int64_t dt_ns = 5'000'000;     ///< base step [ns]
-    int substeps = 1;                   ///< RK4 substeps per base step, >= 1
+    std::int64_t dt_ns = 5'000'000;  ///< base step [ns]
+    int substeps = 1;                ///< RK4 substeps per base step, >= 1
     model::RigidBodyState initial_state;
     model::SurfaceVector initial_deflection_rad;  ///< size = number of surfaces
     double initial_throttle = 0.0;
@@ -52,20 +52,21 @@ class AircraftPlant {
 
   struct Input {
     model::SurfaceVector command_rad;  ///< one per surface [rad]
-    double throttle_cmd = 0.0;  ///< [0, 1]
+    double throttle_cmd = 0.0;         ///< [0, 1]
   };
 
   struct Output {
     std::int64_t step = 0;
     model::RigidBodyState state;
-    model::SurfaceVector deflection_rad;         ///< actual surface positions at t_k [rad]
+    model::SurfaceVector deflection_rad;  ///< actual surface positions at t_k [rad]
     double throttle = 0.0;                ///< actual throttle at t_k [-]
     model::AirData air;
     Eigen::Vector3d specific_force_B_mps2 = Eigen::Vector3d::Zero();
-    Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();   ///< roll, pitch, yaw
+    Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();  ///< roll, pitch, yaw
     // Ground truth of the faults at step k (the fault that governed [t_{k-1}, t_k]).
     std::uint32_t stuck_mask = 0;  ///< bit i set: some fault (any kind) on surface i
-    std::array<SurfaceFaultKind, model::kMaxSurfaces> fault_kind{};  ///< per surface; none if healthy
+    std::array<SurfaceFaultKind, model::kMaxSurfaces>
+        fault_kind{};                    ///< per surface; none if healthy
     model::SurfaceVector effectiveness;  ///< aerodynamic multiplier per surface [-], 1 healthy
     model::WindSample wind;  ///< the wind held over [t_{k-1}, t_k] (zero without a wind model)
   };

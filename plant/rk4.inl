@@ -8,7 +8,8 @@ namespace fdisim::plant {
 namespace detail {
 
 /// x + s * d, with the quaternion treated as a plain 4-vector (w, x, y, z).
-inline model::RigidBodyState add_scaled(const model::RigidBodyState& x, const model::RigidBodyDerivative& d, double s) {
+inline model::RigidBodyState add_scaled(const model::RigidBodyState& x,
+                                        const model::RigidBodyDerivative& d, double s) {
   model::RigidBodyState y;
   y.position_N_m = x.position_N_m + s * d.position_N_mps;
   y.velocity_B_mps = x.velocity_B_mps + s * d.velocity_B_mps2;

@@ -91,7 +91,6 @@ double wrap_pi(double angle_rad) {
 
 }  // namespace
 
-
 int sensor_index(const std::vector<ExtraSensor>& extra, std::string_view name) {
   for (int i = 0; i < model::kSensorChannelCount; ++i) {
     if (model::kSensorChannelNames[static_cast<std::size_t>(i)] == name) return i;
@@ -219,9 +218,10 @@ model::SensorReadings SensorSuite::step(const AircraftPlant::Output& truth) {
   }
   for (int i = 0; i < sensor_count(); ++i) {
     const std::size_t si = static_cast<std::size_t>(i);
-    last_output_[si] = i < model::kSensorChannelCount
-                           ? model::channel_value(r, channel_of(i))
-                           : r.extra_value[si - static_cast<std::size_t>(model::kSensorChannelCount)];
+    last_output_[si] =
+        i < model::kSensorChannelCount
+            ? model::channel_value(r, channel_of(i))
+            : r.extra_value[si - static_cast<std::size_t>(model::kSensorChannelCount)];
   }
   has_last_ = true;
   return r;

@@ -8,9 +8,9 @@
 
 #include <Eigen/Core>
 
-#include "plant/aircraft_plant.h"
-#include "numerics/random.h"
 #include "model/sensor_readings.h"
+#include "numerics/random.h"
+#include "plant/aircraft_plant.h"
 #include "plant/sensor_fault.h"
 
 namespace fdisim::plant {
@@ -20,14 +20,14 @@ namespace fdisim::plant {
 struct ExtraSensor {
   std::string name;  ///< unique, not a channel name; faults name it
   model::SensorChannel channel = model::SensorChannel::p;
-  double sigma = 0.0;       ///< white noise standard deviation [SI unit of the channel]
-  std::uint64_t seed = 0;   ///< its own stream (numerics::derive_seed(seed, "sensors/<name>"))
+  double sigma = 0.0;      ///< white noise standard deviation [SI unit of the channel]
+  std::uint64_t seed = 0;  ///< its own stream (numerics::derive_seed(seed, "sensors/<name>"))
 };
 
 /// Ground truth of the sensor faults at one step, per sensor index (primary channels in
 /// SensorChannel order, then the redundant sensors).
 struct SensorFaultTruth {
-  int sensor_count = model::kSensorChannelCount;  ///< 13 + number of redundant sensors
+  int sensor_count = model::kSensorChannelCount;           ///< 13 + number of redundant sensors
   std::array<SensorFaultKind, model::kMaxSensors> kind{};  ///< none when healthy
   /// The fault's effect on the output: faulty reading - the reading it would have given
   /// healthy (noise included) [SI]; 0 when healthy.
@@ -51,10 +51,10 @@ class SensorSuite {
     bool noise_enabled = true;
     model::SensorNoise noise;
     std::uint64_t seed = 0;
-    std::int64_t dt_ns = 5'000'000;      ///< base step [ns], for drift and signal faults
-    std::vector<ExtraSensor> extra{};    ///< at most model::kMaxExtraSensors
-    std::vector<SensorFault> faults{};   ///< windows on one sensor must not overlap
-    std::uint64_t fault_seed = 0;        ///< stream of the hard-failure noise
+    std::int64_t dt_ns = 5'000'000;     ///< base step [ns], for drift and signal faults
+    std::vector<ExtraSensor> extra{};   ///< at most model::kMaxExtraSensors
+    std::vector<SensorFault> faults{};  ///< windows on one sensor must not overlap
+    std::uint64_t fault_seed = 0;       ///< stream of the hard-failure noise
   };
 
   explicit SensorSuite(const Params& params);  // validates; throws std::invalid_argument
@@ -66,7 +66,9 @@ class SensorSuite {
   const SensorFaultTruth& fault_truth() const { return truth_; }
   const Params& params() const { return params_; }
   /// Number of sensors: 13 primary + redundant.
-  int sensor_count() const { return model::kSensorChannelCount + static_cast<int>(params_.extra.size()); }
+  int sensor_count() const {
+    return model::kSensorChannelCount + static_cast<int>(params_.extra.size());
+  }
   /// Channel of a sensor index.
   model::SensorChannel channel_of(int sensor) const;
 
@@ -81,7 +83,7 @@ class SensorSuite {
   std::array<double, model::kMaxSensors> last_output_{};
   bool has_last_ = false;
   std::array<int, model::kMaxSensors> latched_;  // index of the stuck fault holding a value, or -1
-  std::array<double, model::kMaxSensors> held_{};                 // its held value
+  std::array<double, model::kMaxSensors> held_{};  // its held value
 };
 
 /// Sensor index of a name: a channel name (kSensorChannelNames) or the name of a redundant

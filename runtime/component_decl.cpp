@@ -1,20 +1,20 @@
 // SPDX-License-Identifier: MIT
 #include "runtime/component_decl.h"
 
-#include <cstdlib>
 #include <cxxabi.h>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace fdisim::runtime {
 
 bool operator==(const PortDecl& a, const PortDecl& b) {
-  return a.direction == b.direction && a.topic == b.topic && a.type == b.type &&
-         a.edge == b.edge && a.need == b.need && a.use == b.use;
+  return a.direction == b.direction && a.topic == b.topic && a.type == b.type && a.edge == b.edge &&
+         a.need == b.need && a.use == b.use;
 }
 
 bool operator==(const ComponentDecl& a, const ComponentDecl& b) {
-  return a.name == b.name && a.rate_divider == b.rate_divider &&
-         a.writes_files == b.writes_files && a.ports == b.ports;
+  return a.name == b.name && a.rate_divider == b.rate_divider && a.writes_files == b.writes_files &&
+         a.ports == b.ports;
 }
 
 ComponentDecl& ComponentDecl::add(Direction direction, std::string topic, std::type_index type,

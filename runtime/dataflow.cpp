@@ -112,8 +112,8 @@ Dataflow check_dataflow(std::vector<ComponentDecl> components) {
       auto [it, added] = topics.emplace(port.topic, Topic{port.type, -1});
       if (!added && it->second.type != port.type) {
         throw WiringError("topic '" + port.topic + "' is used as " + type_name(port.type) +
-                          " by component '" + m[i].name + "' but as " +
-                          type_name(it->second.type) + " elsewhere");
+                          " by component '" + m[i].name + "' but as " + type_name(it->second.type) +
+                          " elsewhere");
       }
       if (port.direction != Direction::output) continue;
       if (it->second.producer >= 0) {
@@ -128,7 +128,8 @@ Dataflow check_dataflow(std::vector<ComponentDecl> components) {
   for (std::size_t i = 0; i < m.size(); ++i) {
     for (const PortDecl& port : m[i].ports) {
       if (port.direction != Direction::input) continue;
-      readers.push_back(Reader{static_cast<int>(i), topics.find(port.topic)->second.producer, &port});
+      readers.push_back(
+          Reader{static_cast<int>(i), topics.find(port.topic)->second.producer, &port});
     }
   }
   for (const Reader& r : readers) {

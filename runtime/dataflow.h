@@ -22,7 +22,7 @@ class WiringError : public std::runtime_error {
 struct TopicInfo {
   std::string name;
   std::type_index type = typeid(void);
-  std::string producer;                ///< empty: no component publishes it
+  std::string producer;  ///< empty: no component publishes it
   int producer_divider = 1;
   std::vector<std::string> consumers;  ///< component names, ascending, no duplicates
 };
@@ -34,7 +34,7 @@ struct Dataflow {
   /// Member names in run order: Kahn's algorithm over same-step edges, ties broken by name, so
   /// the order the members were given never matters.
   std::vector<std::string> schedule;
-  std::vector<TopicInfo> topics;       ///< ascending name
+  std::vector<TopicInfo> topics;  ///< ascending name
 
   const TopicInfo* topic(std::string_view name) const;
   const ComponentDecl* member(std::string_view name) const;

@@ -15,7 +15,9 @@ void InProcessRunner::add(std::unique_ptr<Component> component) {
   components_.push_back(std::move(component));
 }
 
-TopicBinding& InProcessRunner::bind(const PortDecl& port) { return *topics_.find(port.topic)->second; }
+TopicBinding& InProcessRunner::bind(const PortDecl& port) {
+  return *topics_.find(port.topic)->second;
+}
 
 void InProcessRunner::prepare() {
   if (prepared_) return;
@@ -24,7 +26,8 @@ void InProcessRunner::prepare() {
   const Dataflow flow = check_dataflow(std::move(declarations));
 
   std::map<std::string, int, std::less<>> index;
-  for (std::size_t i = 0; i < components_.size(); ++i) index[components_[i]->name()] = static_cast<int>(i);
+  for (std::size_t i = 0; i < components_.size(); ++i)
+    index[components_[i]->name()] = static_cast<int>(i);
   for (const TopicInfo& t : flow.topics) {
     auto binding = std::make_unique<TopicBinding>();
     binding->name = t.name;

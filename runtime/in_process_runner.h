@@ -50,8 +50,8 @@ class InProcessRunner final : public Ports {
   std::vector<std::unique_ptr<Component>> components_;
   std::vector<StepDigest> digests_;
   std::map<std::string, std::unique_ptr<TopicBinding>, std::less<>> topics_;
-  std::vector<int> schedule_;     ///< component indices in run order
-  std::vector<int> by_name_;      ///< component indices in name order (fingerprint order)
+  std::vector<int> schedule_;  ///< component indices in run order
+  std::vector<int> by_name_;   ///< component indices in name order (fingerprint order)
   std::vector<std::uint64_t> name_hashes_;
   const Membership* membership_ = nullptr;
   std::vector<bool> has_stepped_;

@@ -21,9 +21,12 @@ bool inside(const std::vector<std::pair<std::int64_t, std::int64_t>>& intervals,
 
 const char* action_name(MembershipChange::Action action) {
   switch (action) {
-    case MembershipChange::Action::add: return "add";
-    case MembershipChange::Action::remove: return "remove";
-    case MembershipChange::Action::activate: return "activate";
+    case MembershipChange::Action::add:
+      return "add";
+    case MembershipChange::Action::remove:
+      return "remove";
+    case MembershipChange::Action::activate:
+      return "activate";
   }
   return "?";
 }
@@ -48,7 +51,8 @@ Membership::Membership(std::vector<std::pair<std::string, int>> diagnosers,
   }
   for (const std::string& name : initial) {
     if (!find(name)) {
-      throw std::invalid_argument("unknown diagnoser '" + name + "' (defined: " + defined_list() + ")");
+      throw std::invalid_argument("unknown diagnoser '" + name + "' (defined: " + defined_list() +
+                                  ")");
     }
   }
   rebuild();
@@ -76,11 +80,12 @@ std::string Membership::defined_list() const {
 
 void Membership::apply(const MembershipChange& c) {
   const Entry* e = find(c.name);
-  const std::string what = std::string(action_name(c.action)) + " '" + c.name + "' at step " +
-                           std::to_string(c.step);
+  const std::string what =
+      std::string(action_name(c.action)) + " '" + c.name + "' at step " + std::to_string(c.step);
   if (!e) {
-    throw std::invalid_argument(what + ": unknown diagnoser (defined in the scenario's diagnosers: " +
-                                defined_list() + ")");
+    throw std::invalid_argument(
+        what + ": unknown diagnoser (defined in the scenario's diagnosers: " + defined_list() +
+        ")");
   }
   if (c.step < 0) throw std::invalid_argument(what + ": negative step");
   if (c.step % e->divider != 0) {
@@ -109,15 +114,16 @@ void Membership::rebuild() {
   active_.clear();
   if (!initial_active_.empty()) {
     if (!present(initial_active_, 0)) {
-      throw std::invalid_argument("active diagnoser '" + initial_active_ +
-                                  "' is not present at step 0 (it must be defined and not added later)");
+      throw std::invalid_argument(
+          "active diagnoser '" + initial_active_ +
+          "' is not present at step 0 (it must be defined and not added later)");
     }
     active_.emplace_back(0, initial_active_);
   }
   for (const MembershipChange& c : changes_) {
     Entry* e = find(c.name);
-    const std::string what = std::string(action_name(c.action)) + " '" + c.name + "' at step " +
-                             std::to_string(c.step);
+    const std::string what =
+        std::string(action_name(c.action)) + " '" + c.name + "' at step " + std::to_string(c.step);
     const bool here = present(c.name, c.step);
     switch (c.action) {
       case MembershipChange::Action::add:
@@ -127,17 +133,18 @@ void Membership::rebuild() {
       case MembershipChange::Action::remove:
         if (!here) throw std::invalid_argument(what + ": it is not present");
         if (active_at(c.step) == c.name) {
-          throw std::invalid_argument(what + ": it is the active diagnoser; activate another one first");
+          throw std::invalid_argument(what +
+                                      ": it is the active diagnoser; activate another one first");
         }
         e->present.back().second = c.step;
         // A later activation of it (scheduled) would now find it absent: checked below.
         break;
       case MembershipChange::Action::activate:
         if (!here) {
-          throw std::invalid_argument(what + ": it is not present (" +
-                                      (e->present.empty() ? std::string("not added yet")
-                                                          : std::string("removed")) +
-                                      "); add it first");
+          throw std::invalid_argument(
+              what + ": it is not present (" +
+              (e->present.empty() ? std::string("not added yet") : std::string("removed")) +
+              "); add it first");
         }
         if (!active_.empty() && active_.back().first == c.step) {
           active_.back().second = c.name;
@@ -186,7 +193,8 @@ std::int64_t Membership::boundary_at_or_after(const std::string& name, std::int6
   return (k + d - 1) / d * d;
 }
 
-std::vector<std::pair<std::int64_t, std::int64_t>> Membership::intervals(const std::string& name) const {
+std::vector<std::pair<std::int64_t, std::int64_t>> Membership::intervals(
+    const std::string& name) const {
   const Entry* e = find(name);
   return e ? e->present : std::vector<std::pair<std::int64_t, std::int64_t>>{};
 }

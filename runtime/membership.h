@@ -19,7 +19,7 @@ struct MembershipChange {
   enum class Action { add, remove, activate };
   std::int64_t step = 0;  ///< base step, a multiple of the named diagnoser's rate divider
   Action action = Action::add;
-  std::string name;       ///< a diagnoser defined in the scenario
+  std::string name;  ///< a diagnoser defined in the scenario
 };
 
 const char* action_name(MembershipChange::Action action);

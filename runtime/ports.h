@@ -20,8 +20,8 @@ struct TopicBinding {
   std::string name;
   std::type_index type = typeid(void);
   std::unique_ptr<ChannelBase> channel;
-  int producer = -1;          ///< component index, -1 until an output is declared
-  int producer_divider = 1;   ///< the producer runs at steps k with k % divider == 0
+  int producer = -1;         ///< component index, -1 until an output is declared
+  int producer_divider = 1;  ///< the producer runs at steps k with k % divider == 0
 };
 
 /// The step the input of step `k` must come from: the producer's latest step <= k - lag,
@@ -153,7 +153,8 @@ class Ports {
   template <class T>
   Output<T> make_output(const Taken& t) {
     if (t.binding == nullptr) return Output<T>();
-    return Output<T>(static_cast<Channel<T>*>(t.binding->channel.get()), &current_digest(), run_id());
+    return Output<T>(static_cast<Channel<T>*>(t.binding->channel.get()), &current_digest(),
+                     run_id());
   }
   template <class T>
   Input<T> make_input(const Taken& t) {

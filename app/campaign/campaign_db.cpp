@@ -128,10 +128,16 @@ void insert_results(sqlite3* db, const std::vector<ResultRow>& results) {
               "?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21)");
   for (const ResultRow& r : results) {
     s.bind(1, r.run).bind(2, r.fault).bind(3, r.diagnoser).bind(4, r.kind).bind(5, r.fault_class);
-    s.bind(6, r.fault_kind).bind(7, r.target).bind(8, r.magnitude).bind(9, r.start_s).bind(10, r.end_s);
+    s.bind(6, r.fault_kind)
+        .bind(7, r.target)
+        .bind(8, r.magnitude)
+        .bind(9, r.start_s)
+        .bind(10, r.end_s);
     s.bind(11, r.can_isolate).bind(12, r.detected).bind(13, r.alarm_at_start);
     s.bind(14, r.detection_delay_s).bind(15, r.isolation_delay_s).bind(16, r.isolated_as);
-    s.bind(17, r.isolation_correct).bind(18, r.removal_delay_s).bind(19, r.correct_isolation_delay_s);
+    s.bind(17, r.isolation_correct)
+        .bind(18, r.removal_delay_s)
+        .bind(19, r.correct_isolation_delay_s);
     s.bind(20, r.correct_isolation_share).bind(21, r.longest_ambiguity_s);
     s.run();
   }
@@ -170,10 +176,11 @@ void Database::require_current_results_table() const {
   Statement s(db_, "SELECT name FROM pragma_table_info('results')");
   std::set<std::string> columns;
   while (s.step()) columns.insert(s.text(0));
-  for (const char* column : {"correct_isolation_delay_s", "correct_isolation_share", "longest_ambiguity_s"}) {
+  for (const char* column :
+       {"correct_isolation_delay_s", "correct_isolation_share", "longest_ambiguity_s"}) {
     if (!columns.count(column)) {
-      throw DbError(std::string("written by an older fdisim (its results table has no column ") + column +
-                    "): run the campaign into a new database");
+      throw DbError(std::string("written by an older fdisim (its results table has no column ") +
+                    column + "): run the campaign into a new database");
     }
   }
 }
@@ -233,14 +240,22 @@ void Database::write_run(const RunRow& run, const std::vector<ResultRow>& result
   {
     Statement s(db_, "INSERT INTO false_alarms VALUES (?1, ?2, ?3, ?4, ?5)");
     for (const FalseAlarmRow& f : false_alarms) {
-      s.bind(1, f.run).bind(2, f.diagnoser).bind(3, f.count).bind(4, f.fault_free_s).bind(5, f.alarm_s);
+      s.bind(1, f.run)
+          .bind(2, f.diagnoser)
+          .bind(3, f.count)
+          .bind(4, f.fault_free_s)
+          .bind(5, f.alarm_s);
       s.run();
     }
   }
   {
     Statement s(db_, "INSERT INTO run_step_cost VALUES (?1, ?2, ?3, ?4, ?5)");
     for (const StepCostRow& c : costs) {
-      s.bind(1, run.index).bind(2, c.diagnoser).bind(3, c.kind).bind(4, c.total_ns).bind(5, c.steps);
+      s.bind(1, run.index)
+          .bind(2, c.diagnoser)
+          .bind(3, c.kind)
+          .bind(4, c.total_ns)
+          .bind(5, c.steps);
       s.run();
     }
   }
@@ -249,9 +264,10 @@ void Database::write_run(const RunRow& run, const std::vector<ResultRow>& result
 
 std::vector<RunRow> Database::runs() const {
   std::vector<RunRow> rows;
-  Statement s(db_,
-              "SELECT idx, seed, fault_class, status, error, wall_time_s, scenario_yaml, fingerprint "
-              "FROM runs ORDER BY idx");
+  Statement s(
+      db_,
+      "SELECT idx, seed, fault_class, status, error, wall_time_s, scenario_yaml, fingerprint "
+      "FROM runs ORDER BY idx");
   while (s.step()) {
     rows.push_back({static_cast<int>(s.integer(0)), std::stoull(s.text(1)), s.text(2), s.text(3),
                     s.text(4), s.real(5), s.text(6), s.text(7)});
@@ -292,7 +308,9 @@ std::vector<ResultRow> Database::results() const {
 
 std::vector<FalseAlarmRow> Database::false_alarms() const {
   std::vector<FalseAlarmRow> rows;
-  Statement s(db_, "SELECT run, diagnoser, count, fault_free_s, alarm_s FROM false_alarms ORDER BY run, diagnoser");
+  Statement s(db_,
+              "SELECT run, diagnoser, count, fault_free_s, alarm_s FROM false_alarms ORDER BY run, "
+              "diagnoser");
   while (s.step()) {
     rows.push_back({static_cast<int>(s.integer(0)), s.text(1), static_cast<int>(s.integer(2)),
                     s.real(3), s.real(4)});
@@ -309,8 +327,9 @@ std::vector<StepCostRow> Database::step_costs() const {
 
 std::vector<StepCostRow> Database::run_step_costs(int run) const {
   std::vector<StepCostRow> rows;
-  Statement s(db_, "SELECT diagnoser, kind, total_ns, steps FROM run_step_cost WHERE run = ?1 "
-                   "ORDER BY diagnoser");
+  Statement s(db_,
+              "SELECT diagnoser, kind, total_ns, steps FROM run_step_cost WHERE run = ?1 "
+              "ORDER BY diagnoser");
   s.bind(1, run);
   while (s.step()) rows.push_back({s.text(0), s.text(1), s.integer(2), s.integer(3)});
   return rows;

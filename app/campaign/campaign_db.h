@@ -17,16 +17,16 @@ namespace fdisim::campaign {
 /// One row of `results`: a run's fault scored for one diagnoser.
 struct ResultRow {
   int run = 0;
-  int fault = 0;                 ///< index in the run's fault list
+  int fault = 0;  ///< index in the run's fault list
   std::string diagnoser;
   std::string kind;
   std::string fault_class;
   std::string fault_kind;
   std::string target;
-  double magnitude = 0.0;        ///< in the class's file units
+  double magnitude = 0.0;  ///< in the class's file units
   double start_s = 0.0;
   std::optional<double> end_s;
-  bool can_isolate = false;      ///< target is one of the diagnoser's target_names
+  bool can_isolate = false;  ///< target is one of the diagnoser's target_names
   bool detected = false;
   /// Detected at the scheme's first step at or after the fault's start: its alarm was (in
   /// all likelihood) already up when the fault began.
@@ -51,13 +51,13 @@ struct FalseAlarmRow {
 
 struct RunRow {
   int index = 0;
-  std::uint64_t seed = 0;       ///< the run's scenario seed
+  std::uint64_t seed = 0;  ///< the run's scenario seed
   std::string fault_class;
-  std::string status;           ///< "ok" or "failed"
-  std::string error;            ///< failed: the exception's message
-  double wall_time_s = 0.0;     ///< timing: not reproducible
+  std::string status;        ///< "ok" or "failed"
+  std::string error;         ///< failed: the exception's message
+  double wall_time_s = 0.0;  ///< timing: not reproducible
   std::string scenario_yaml;
-  std::string fingerprint;      ///< 16 hex digits; empty when failed
+  std::string fingerprint;  ///< 16 hex digits; empty when failed
 };
 
 struct StepCostRow {
@@ -103,7 +103,7 @@ class Database {
                  const std::vector<StepCostRow>& costs = {});
 
   std::vector<RunRow> runs() const;
-  std::vector<ResultRow> results() const;  ///< ordered by run, fault, diagnoser
+  std::vector<ResultRow> results() const;           ///< ordered by run, fault, diagnoser
   std::vector<FalseAlarmRow> false_alarms() const;  ///< ordered by run, diagnoser
   /// Totals per diagnoser over every run (the `step_cost` view).
   std::vector<StepCostRow> step_costs() const;

@@ -21,14 +21,16 @@ double round_to(double x, double step) { return std::round(x / step) * step; }
 
 std::string fault_yaml(const FaultClass& c, const std::string& target, double magnitude,
                        bool negative, double start_s, double duration_s) {
-  std::string text = std::string("{") + (c.sensor ? "sensor: " : "surface: ") + target +
-                     ", kind: " + c.kind;
+  std::string text =
+      std::string("{") + (c.sensor ? "sensor: " : "surface: ") + target + ", kind: " + c.kind;
   if (!c.magnitude_key.empty()) {
-    text += ", " + c.magnitude_key + ": " + config::format_number(negative ? -magnitude : magnitude);
+    text +=
+        ", " + c.magnitude_key + ": " + config::format_number(negative ? -magnitude : magnitude);
   }
   if (c.kind == "hard_over") text += negative ? ", to: min" : ", to: max";
   text += ", start_s: " + config::format_number(start_s);
-  if (c.duration_s) text += ", end_s: " + config::format_number(round_to(start_s + duration_s, 1e-3));
+  if (c.duration_s)
+    text += ", end_s: " + config::format_number(round_to(start_s + duration_s, 1e-3));
   return text + "}";
 }
 
@@ -70,21 +72,25 @@ DrawnRun draw_run(const Campaign& campaign, int index) {
     node["faults"] = YAML::Node(YAML::NodeType::Sequence);
   } else {
     const std::size_t n = chosen->targets.size();
-    const std::string& target = chosen->targets[std::min(n - 1, static_cast<std::size_t>(u_target * static_cast<double>(n)))];
+    const std::string& target =
+        chosen
+            ->targets[std::min(n - 1, static_cast<std::size_t>(u_target * static_cast<double>(n)))];
     run.magnitude = chosen->magnitude ? round_to(draw(*chosen->magnitude, u_magnitude), 1e-4) : 0.0;
     const bool negative = chosen->random_sign && u_sign < 0.5;
     if (negative) run.magnitude = -run.magnitude;
     const double start_s = round_to(draw(chosen->start_s, u_start), 1e-3);
     const double duration_s = chosen->duration_s ? draw(*chosen->duration_s, u_duration) : 0.0;
-    node["faults"] = YAML::Load("[" + fault_yaml(*chosen, target, std::fabs(run.magnitude), negative,
-                                                 start_s, duration_s) + "]");
+    node["faults"] = YAML::Load(
+        "[" + fault_yaml(*chosen, target, std::fabs(run.magnitude), negative, start_s, duration_s) +
+        "]");
   }
   if (campaign.wind) {
     const WindDispersion& w = *campaign.wind;
     YAML::Node dryden(YAML::NodeType::Map);
     if (!w.intensities.empty()) {
       const std::size_t n = w.intensities.size();
-      dryden["intensity"] = w.intensities[std::min(n - 1, static_cast<std::size_t>(u_wind * static_cast<double>(n)))];
+      dryden["intensity"] =
+          w.intensities[std::min(n - 1, static_cast<std::size_t>(u_wind * static_cast<double>(n)))];
     } else {
       dryden["wind_speed_20ft_mps"] =
           config::format_number(round_to(draw(*w.wind_speed_20ft_mps, u_wind), 1e-3));
@@ -92,7 +98,8 @@ DrawnRun draw_run(const Campaign& campaign, int index) {
     node["wind"]["dryden"] = dryden;
   }
   if (campaign.model_uncertainty) {
-    const std::string value = config::format_number(round_to(draw(*campaign.model_uncertainty, u_model), 1e-4));
+    const std::string value =
+        config::format_number(round_to(draw(*campaign.model_uncertainty, u_model), 1e-4));
     for (YAML::Node d : node["diagnosers"]) {
       if (d["params"]["model_uncertainty"].IsDefined()) d["params"]["model_uncertainty"] = value;
     }

@@ -12,10 +12,10 @@ namespace fdisim::campaign {
 /// One run of a campaign, fully resolved.
 struct DrawnRun {
   int index = 0;
-  std::uint64_t draw_seed = 0;    ///< derive_seed(campaign seed, "run-<index>")
-  std::string fault_class;        ///< the drawn class's name
-  double magnitude = 0.0;         ///< drawn magnitude in the class's file units (0: none)
-  std::string scenario_yaml;      ///< config::to_yaml of the scenario: `fdisim run` replays it
+  std::uint64_t draw_seed = 0;  ///< derive_seed(campaign seed, "run-<index>")
+  std::string fault_class;      ///< the drawn class's name
+  double magnitude = 0.0;       ///< drawn magnitude in the class's file units (0: none)
+  std::string scenario_yaml;    ///< config::to_yaml of the scenario: `fdisim run` replays it
   config::Scenario scenario;
 };
 

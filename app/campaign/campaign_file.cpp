@@ -28,11 +28,15 @@ struct KindInfo {
 // The fault kinds a campaign can draw (docs/SCENARIO.md, Faults). `oscillating` and `signal`
 // need more than one magnitude and are not offered.
 constexpr KindInfo kKinds[] = {
-    {"stuck", false, "angle_deg"},     {"lock_in_place", false, ""},
-    {"floating", false, ""},           {"hard_over", false, ""},
+    {"stuck", false, "angle_deg"},
+    {"lock_in_place", false, ""},
+    {"floating", false, ""},
+    {"hard_over", false, ""},
     {"loss_of_effectiveness", false, "factor"},
-    {"bias", true, "value"},           {"drift", true, "rate"},
-    {"stuck", true, ""},               {"hard_failure", true, "sigma"},
+    {"bias", true, "value"},
+    {"drift", true, "rate"},
+    {"stuck", true, ""},
+    {"hard_failure", true, "sigma"},
 };
 
 Range read_range(const Value& v, const config::Bounds& bounds = config::Bounds{}) {
@@ -96,7 +100,8 @@ FaultClass read_class(const Value& item, const config::Scenario& base) {
     }
     if (!info) {
       kind.fail("expected a " + std::string(c.sensor ? "sensor" : "surface") +
-                " fault kind a campaign can draw (" + offered + ", or none), found '" + c.kind + "'");
+                " fault kind a campaign can draw (" + offered + ", or none), found '" + c.kind +
+                "'");
     }
     c.magnitude_key = info->magnitude_key;
     if (const std::optional<Value> mag = m.find("magnitude")) {
@@ -126,12 +131,13 @@ void check_class(const Value& item, const FaultClass& c, const Campaign& campaig
     item.fail("the fault must start (and end) within the base's " + config::format_number(run_s) +
               " s run; start_s + duration_s reaches " + config::format_number(last_end) + " s");
   }
-  const double mags[2] = {c.magnitude ? c.magnitude->min : 0.0, c.magnitude ? c.magnitude->max : 0.0};
+  const double mags[2] = {c.magnitude ? c.magnitude->min : 0.0,
+                          c.magnitude ? c.magnitude->max : 0.0};
   for (const std::string& target : c.targets) {
     for (double mag : mags) {
       for (bool negative : {false, c.random_sign}) {
-        const std::string text =
-            fault_yaml(c, target, mag, negative, c.start_s.max, c.duration_s ? c.duration_s->max : 0.0);
+        const std::string text = fault_yaml(c, target, mag, negative, c.start_s.max,
+                                            c.duration_s ? c.duration_s->max : 0.0);
         try {
           YAML::Node node = YAML::Load(config::to_yaml(campaign.base));
           node["faults"] = YAML::Load("[" + text + "]");
@@ -202,7 +208,8 @@ Campaign load_campaign(const std::string& path) {
       w.wind_speed_20ft_mps = read_range(*w20, config::in_range(0.0, 100.0));
     }
     if (w.intensities.empty() && !w.wind_speed_20ft_mps) {
-      wind->fail("expected 'intensity: [light, moderate, severe]' or 'wind_speed_20ft_mps: [min, max]'");
+      wind->fail(
+          "expected 'intensity: [light, moderate, severe]' or 'wind_speed_20ft_mps: [min, max]'");
     }
     wind->finish();
     c.wind = w;

@@ -28,25 +28,25 @@ struct FaultClass {
   std::optional<Range> magnitude;    ///< in that key's file units
   bool random_sign = false;          ///< magnitude (or hard_over's `to`) gets a random sign
   Range start_s;
-  std::optional<Range> duration_s;   ///< absent: the fault lasts to the end of the run
-  double weight = 1.0;               ///< relative probability of the class
-  int line = 0;                      ///< in the campaign file (messages)
+  std::optional<Range> duration_s;  ///< absent: the fault lasts to the end of the run
+  double weight = 1.0;              ///< relative probability of the class
+  int line = 0;                     ///< in the campaign file (messages)
 };
 
 /// How the wind's turbulence is dispersed (absent: the base scenario's wind as it is).
 struct WindDispersion {
-  std::vector<std::string> intensities;  ///< draw one of light, moderate, severe
+  std::vector<std::string> intensities;      ///< draw one of light, moderate, severe
   std::optional<Range> wind_speed_20ft_mps;  ///< or draw W20 uniformly
 };
 
 struct Campaign {
   std::string name;
-  std::string path;             ///< the campaign file as given
-  std::string file_hash;        ///< FNV-1a 64 of the file's bytes, 16 hex digits
-  std::string base_path;        ///< the base scenario, resolved against the campaign's folder
+  std::string path;       ///< the campaign file as given
+  std::string file_hash;  ///< FNV-1a 64 of the file's bytes, 16 hex digits
+  std::string base_path;  ///< the base scenario, resolved against the campaign's folder
   int runs = 0;
   std::uint64_t seed = 0;
-  bool draw_seed = true;        ///< each run draws its scenario seed (noise, turbulence)
+  bool draw_seed = true;  ///< each run draws its scenario seed (noise, turbulence)
   std::vector<FaultClass> classes;
   std::optional<WindDispersion> wind;
   std::optional<Range> model_uncertainty;  ///< sets params.model_uncertainty where present

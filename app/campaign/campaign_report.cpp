@@ -57,15 +57,15 @@ void run_gnuplot(const std::string& dir, const std::string& script, const std::s
   char buffer[512];
   while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
   if (::pclose(pipe) != 0) {
-    throw std::runtime_error(png + ": gnuplot failed (deploy/setup.sh installs gnuplot-nox): " + output);
+    throw std::runtime_error(png +
+                             ": gnuplot failed (deploy/setup.sh installs gnuplot-nox): " + output);
   }
 }
 
 // A clustered bar chart: one cluster per fault class, one bar per scheme. Values NaN are
 // drawn as missing (n/a or no data).
 void bar_chart(const Report& r, const std::string& out_dir, const std::string& stem,
-               const std::string& title, const std::string& ylabel,
-               double (*value)(const Cell&)) {
+               const std::string& title, const std::string& ylabel, double (*value)(const Cell&)) {
   const fs::path dat = fs::path(out_dir) / (stem + ".dat");
   const fs::path gp = fs::path(out_dir) / (stem + ".gp");
   const fs::path png = fs::path(out_dir) / (stem + ".png");
@@ -97,9 +97,7 @@ void bar_chart(const Report& r, const std::string& out_dir, const std::string& s
   run_gnuplot(out_dir, stem + ".gp", png.string());
 }
 
-double detection_rate(const Cell& c) {
-  return c.faults ? 100.0 * c.detected / c.faults : NAN;
-}
+double detection_rate(const Cell& c) { return c.faults ? 100.0 * c.detected / c.faults : NAN; }
 double isolation_rate(const Cell& c) {
   return c.isolable ? 100.0 * c.isolated_correctly / c.isolable : NAN;
 }
@@ -107,7 +105,8 @@ double median_detection(const Cell& c) {
   return c.detection_delays_s.empty() ? NAN : *quantile(c.detection_delays_s, 0.5);
 }
 
-// A table with one row per fault class and one column per scheme; cell(class, scheme) gives the text.
+// A table with one row per fault class and one column per scheme; cell(class, scheme) gives the
+// text.
 template <class CellText>
 void class_table(std::ostringstream& md, const Report& r, CellText cell) {
   md << "| fault class |";
@@ -212,36 +211,49 @@ std::string report_markdown(const Report& r, bool with_figures) {
   md << "# Campaign report: " << r.campaign << "\n\n";
   md << r.runs << " runs in the database, " << r.failed << " failed"
      << (r.failed ? " (listed at the end, left out of every table)" : "") << ".\n\n";
-  md << "Definitions: README \"Scoring\" and docs/CAMPAIGNS.md. Rates count the faults of the class "
-        "(one per run); delays are median / p95 / max in seconds over the detected (resp. correctly "
+  md << "Definitions: README \"Scoring\" and docs/CAMPAIGNS.md. Rates count the faults of the "
+        "class "
+        "(one per run); delays are median / p95 / max in seconds over the detected (resp. "
+        "correctly "
         "isolated) faults; `n/a`: the scheme cannot isolate the class's targets (not in its "
-        "target_names); `-`: no data. \"k at start\": k of the detections came at the scheme's first "
-        "step after the fault began, i.e. its alarm was already up (see the false alarm table).\n\n";
+        "target_names); `-`: no data. \"k at start\": k of the detections came at the scheme's "
+        "first "
+        "step after the fault began, i.e. its alarm was already up (see the false alarm "
+        "table).\n\n";
 
   md << "## Detection rate\n\n";
   class_table(md, r, [&](const std::string& c, const std::string& d) {
     const Cell& cell = r.cell(c, d);
     std::string text = percent(cell.detected, cell.faults);
-    if (cell.detected_at_start > 0) text += ", " + std::to_string(cell.detected_at_start) + " at start";
+    if (cell.detected_at_start > 0)
+      text += ", " + std::to_string(cell.detected_at_start) + " at start";
     return text;
   });
   md << "\n## Correct isolation rate\n\n";
-  class_table(md, r, [&](const std::string& c, const std::string& d) { return isolation_text(r.cell(c, d)); });
+  class_table(md, r, [&](const std::string& c, const std::string& d) {
+    return isolation_text(r.cell(c, d));
+  });
   md << "\n## Delays [s]: detection and correct isolation (median / p95 / max)\n\n"
-        "| fault class | scheme | runs | detection | isolation |\n| --- | --- | --- | --- | --- |\n";
+        "| fault class | scheme | runs | detection | isolation |\n| --- | --- | --- | --- | --- "
+        "|\n";
   for (const std::string& c : r.classes) {
     for (const std::string& d : r.diagnosers) {
       const Cell& cell = r.cell(c, d);
       if (cell.faults == 0) continue;
-      md << "| " << c << " | " << d << " | " << cell.faults << " | " << delays(cell.detection_delays_s)
-         << " | " << (cell.isolable ? delays(cell.isolation_delays_s) : "n/a") << " |\n";
+      md << "| " << c << " | " << d << " | " << cell.faults << " | "
+         << delays(cell.detection_delays_s) << " | "
+         << (cell.isolable ? delays(cell.isolation_delays_s) : "n/a") << " |\n";
     }
   }
-  md << "\n## Ambiguity [s] and the share of the faulted time isolated right\n\nOver the isolable faults "
-        "the scheme raised an alarm for: the longest stretch, from its first alarm to the fault's end, "
-        "without the fault's own target isolated (a wrong isolation, none, a drop; median / p95 / max), "
+  md << "\n## Ambiguity [s] and the share of the faulted time isolated right\n\nOver the isolable "
+        "faults "
+        "the scheme raised an alarm for: the longest stretch, from its first alarm to the fault's "
+        "end, "
+        "without the fault's own target isolated (a wrong isolation, none, a drop; median / p95 / "
+        "max), "
         "and the mean share of the fault's active time with its target isolated.\n\n"
-        "| fault class | scheme | faults | ambiguity | isolated right |\n| --- | --- | --- | --- | --- |\n";
+        "| fault class | scheme | faults | ambiguity | isolated right |\n| --- | --- | --- | --- | "
+        "--- |\n";
   for (const std::string& c : r.classes) {
     for (const std::string& d : r.diagnosers) {
       const Cell& cell = r.cell(c, d);
@@ -249,8 +261,8 @@ std::string report_markdown(const Report& r, bool with_figures) {
       const std::size_t n = cell.ambiguities_s.size();
       const std::string share_text =
           n == 0 ? "-" : fixed(100.0 * cell.correct_share_sum / static_cast<double>(n), 0) + "%";
-      md << "| " << c << " | " << d << " | " << cell.ambiguities_s.size() << " | " << delays(cell.ambiguities_s)
-         << " | " << share_text << " |\n";
+      md << "| " << c << " | " << d << " | " << cell.ambiguities_s.size() << " | "
+         << delays(cell.ambiguities_s) << " | " << share_text << " |\n";
     }
   }
   md << "\n## False alarms per hour of fault-free flight\n\nFault-free flight: the diagnoser steps "
@@ -283,7 +295,8 @@ std::string report_markdown(const Report& r, bool with_figures) {
        << " |\n";
   }
   if (with_figures) {
-    md << "\n## Figures\n\n![detection rate](detection.png)\n\n![correct isolation rate](isolation.png)"
+    md << "\n## Figures\n\n![detection rate](detection.png)\n\n![correct isolation "
+          "rate](isolation.png)"
           "\n\n![median detection delay](delays.png)\n";
   }
   if (!r.failures.empty()) {
@@ -307,9 +320,10 @@ std::string write_report(const Report& r, const std::string& out_dir, bool figur
     if (!out) throw std::runtime_error(out_dir + "/report.md: write failed");
   }
   if (figures && !r.classes.empty() && !r.diagnosers.empty()) {
-    bar_chart(r, out_dir, "detection", "Detection rate by fault class", "detected [%]", detection_rate);
-    bar_chart(r, out_dir, "isolation", "Correct isolation rate (n/a: not drawn)", "isolated correctly [%]",
-              isolation_rate);
+    bar_chart(r, out_dir, "detection", "Detection rate by fault class", "detected [%]",
+              detection_rate);
+    bar_chart(r, out_dir, "isolation", "Correct isolation rate (n/a: not drawn)",
+              "isolated correctly [%]", isolation_rate);
     bar_chart(r, out_dir, "delays", "Median detection delay", "delay [s]", median_detection);
   }
   return md;

@@ -14,10 +14,10 @@ namespace fdisim::campaign {
 struct Cell {
   std::string diagnoser;
   std::string fault_class;
-  int faults = 0;                ///< scored faults (runs) behind the cell
+  int faults = 0;  ///< scored faults (runs) behind the cell
   int detected = 0;
-  int detected_at_start = 0;     ///< detections with delay 0: the alarm was up when the fault began
-  int isolable = 0;              ///< faults whose target the scheme can isolate
+  int detected_at_start = 0;  ///< detections with delay 0: the alarm was up when the fault began
+  int isolable = 0;           ///< faults whose target the scheme can isolate
   int isolated_correctly = 0;
   std::vector<double> detection_delays_s;  ///< of the detected faults, ascending
   std::vector<double> isolation_delays_s;  ///< of the correct isolations, ascending
@@ -26,9 +26,9 @@ struct Cell {
   /// faulted time isolated right (the mean is over ambiguities_s.size()).
   std::vector<double> ambiguities_s;
   double correct_share_sum = 0.0;
-  int false_alarms = 0;          ///< in the class's runs
+  int false_alarms = 0;  ///< in the class's runs
   double fault_free_s = 0.0;
-  double alarm_s = 0.0;          ///< of the fault-free time, in alarm
+  double alarm_s = 0.0;  ///< of the fault-free time, in alarm
 };
 
 struct Report {

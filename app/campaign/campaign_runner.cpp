@@ -104,7 +104,8 @@ RunRows rows_of(const DrawnRun& drawn, const RunResult& result) {
       r.isolated_as = score.isolated_as;
       r.isolation_correct = !score.isolated_as.empty() && score.isolated_as == fault.target;
       if (score.removal_delay_ns) r.removal_delay_s = seconds(*score.removal_delay_ns);
-      if (score.correct_isolation_delay_ns) r.correct_isolation_delay_s = seconds(*score.correct_isolation_delay_ns);
+      if (score.correct_isolation_delay_ns)
+        r.correct_isolation_delay_s = seconds(*score.correct_isolation_delay_ns);
       r.correct_isolation_share = score.correct_isolation_share();
       r.longest_ambiguity_s = seconds(score.longest_ambiguity_ns);
       rows.results.push_back(std::move(r));
@@ -134,16 +135,20 @@ RunnerSummary run_campaign(const Campaign& campaign, Database& db, const RunnerO
       options.shard_index >= options.shard_count) {
     throw std::invalid_argument("shard: expected i/n with 0 <= i < n");
   }
-  db.bind_campaign({campaign.name, campaign.file_hash, campaign.base_path, campaign.runs, campaign.seed});
+  db.bind_campaign(
+      {campaign.name, campaign.file_hash, campaign.base_path, campaign.runs, campaign.seed});
   RunnerSummary summary;
   const std::set<int> recorded = db.recorded_runs();
   std::vector<int> todo;
   for (int i = options.shard_index; i < campaign.runs; i += options.shard_count) {
     ++summary.in_shard;
-    if (recorded.count(i)) ++summary.skipped;
-    else todo.push_back(i);
+    if (recorded.count(i))
+      ++summary.skipped;
+    else
+      todo.push_back(i);
   }
-  int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  int jobs =
+      options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
   jobs = std::max(1, std::min(jobs, static_cast<int>(todo.size())));
 
   std::mutex mutex;

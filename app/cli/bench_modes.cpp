@@ -1,25 +1,25 @@
 // SPDX-License-Identifier: MIT
 #include "app/cli/bench_modes.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "app/run/simulation.h"
 #include "components/block_params.h"
 #include "config/scenario.h"
-#include "dds/wiring.h"
 #include "dds/launch/launch.h"
-#include "runtime/run_fingerprint.h"
-#include "app/run/simulation.h"
+#include "dds/wiring.h"
 #include "fdisim_msgs.h"
+#include "runtime/run_fingerprint.h"
 
 namespace fdisim::cli {
 namespace {
@@ -80,7 +80,8 @@ struct Launched {
   int code = 1;
 };
 
-Launched launch_once(const std::string& scenario, dds::Transport t, int window, const std::string& out) {
+Launched launch_once(const std::string& scenario, dds::Transport t, int window,
+                     const std::string& out) {
   launch::Options o;
   o.scenario_path = scenario;
   o.out = out;
@@ -114,7 +115,8 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
   const double sim_s = steps * static_cast<double>(s.dt_ns) * 1e-9;
   const dds::Wiring w = dds::wiring_of(s);
   const std::string tmp = (std::filesystem::temp_directory_path() /
-                           ("fdisim-bench-modes-" + std::to_string(::getpid()))).string();
+                           ("fdisim-bench-modes-" + std::to_string(::getpid())))
+                              .string();
   std::filesystem::create_directories(tmp);
   std::printf("scenario %s: %lld steps at %.0f Hz (%.1f s simulated); members:", s.name.c_str(),
               static_cast<long long>(s.steps()), 1e9 / static_cast<double>(s.dt_ns), sim_s);
@@ -125,7 +127,8 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
   // -> plant has three edges and repeats every max(divider) steps of its slowest member.
   double loop_hops = 0;
   if (w.dividers.count("sensors") && w.dividers.count("autopilot")) {
-    const int d = std::max({w.dividers.at("plant"), w.dividers.at("sensors"), w.dividers.at("autopilot")});
+    const int d =
+        std::max({w.dividers.at("plant"), w.dividers.at("sensors"), w.dividers.at("autopilot")});
     loop_hops = 3.0 / d;
   }
 
@@ -151,7 +154,8 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
 
   int result = 0;
   const std::pair<const char*, dds::Transport> modes[] = {
-      {"launched, shared memory", dds::Transport::shm}, {"launched, UDP on 127.0.0.1", dds::Transport::udp}};
+      {"launched, shared memory", dds::Transport::shm},
+      {"launched, UDP on 127.0.0.1", dds::Transport::udp}};
   for (const auto& [label, transport] : modes) {
     std::vector<double> lw;
     std::map<std::string, long> rss;
@@ -173,12 +177,14 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
     if (lw.empty()) continue;
     const double step_s = median(lw) / steps;
     std::printf("%-34s %9.0f steps/s %7.1fx real time  fingerprint %s%s\n", label, 1 / step_s,
-                sim_s / median(lw), lfp.c_str(), lfp == runtime::to_hex(fp) ? " (same)" : " (DIFFERENT)");
+                sim_s / median(lw), lfp.c_str(),
+                lfp == runtime::to_hex(fp) ? " (same)" : " (DIFFERENT)");
     if (lfp != runtime::to_hex(fp)) result = 1;
     if (loop_hops > 0) {
       const double hop_s = (step_s - inproc_step_s) / loop_hops;
-      std::printf("  %.2f hops per step on the critical path: %.1f us per hop = %.2fx the raw floor\n",
-                  loop_hops, hop_s * 1e6, hop_s / (rtt * 0.5));
+      std::printf(
+          "  %.2f hops per step on the critical path: %.1f us per hop = %.2fx the raw floor\n",
+          loop_hops, hop_s * 1e6, hop_s / (rtt * 0.5));
     }
     // CPU per step (median over the repeats): on 2 cores the processes share, the sum bounds
     // the speed whatever the latency of a hop.
@@ -189,7 +195,8 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
       cpu_total += us;
       std::printf(" %s %.1f", n.c_str(), us);
     }
-    std::printf(" (sum %.1f: %.2f of the wall time per step)\n", cpu_total, cpu_total * 1e-6 / step_s);
+    std::printf(" (sum %.1f: %.2f of the wall time per step)\n", cpu_total,
+                cpu_total * 1e-6 / step_s);
     // A thread wake-up is the unit cost of a hop (the pipe floor pays one per hop).
     double switches_total = 0;
     std::printf("  context switches per step:");
@@ -201,7 +208,8 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
     std::printf(" (sum %.1f, %.1f per critical-path hop)\n", switches_total,
                 loop_hops > 0 ? switches_total / loop_hops : 0.0);
     std::printf("  peak RSS [MiB]:");
-    for (const auto& [n, kb] : rss) std::printf(" %s %.1f", n.c_str(), static_cast<double>(kb) / 1024.0);
+    for (const auto& [n, kb] : rss)
+      std::printf(" %s %.1f", n.c_str(), static_cast<double>(kb) / 1024.0);
     std::printf("\n");
     std::fflush(stdout);
   }

@@ -47,8 +47,8 @@ int merge_command(const CampaignOptions& o) {
   campaign::Database out(o.merge_out);
   for (const std::string& part : o.merge_parts) out.merge_from(part);
   const std::size_t runs = out.recorded_runs().size();
-  std::printf("merged %zu part(s) into %s: %zu runs\n", o.merge_parts.size(),
-              o.merge_out.c_str(), runs);
+  std::printf("merged %zu part(s) into %s: %zu runs\n", o.merge_parts.size(), o.merge_out.c_str(),
+              runs);
   return 0;
 }
 
@@ -56,24 +56,30 @@ int merge_command(const CampaignOptions& o) {
 
 CLI::App* add_campaign_command(CLI::App& app, CampaignOptions& o) {
   o.campaign = app.add_subcommand(
-      "campaign", "Run a Monte Carlo campaign in this process (threads) into a SQLite database; "
-                  "re-running resumes (docs/CAMPAIGNS.md)");
-  o.campaign->add_option("file", o.file, "Campaign file (YAML), e.g. deploy/campaigns/all-schemes.yaml");
+      "campaign",
+      "Run a Monte Carlo campaign in this process (threads) into a SQLite database; "
+      "re-running resumes (docs/CAMPAIGNS.md)");
+  o.campaign->add_option("file", o.file,
+                         "Campaign file (YAML), e.g. deploy/campaigns/all-schemes.yaml");
   o.campaign->add_option("--db", o.db, "Database to write (default: <campaign name>.sqlite)");
   o.campaign->add_option("--jobs,-j", o.jobs, "Worker threads (default: the hardware's cores)")
       ->check(CLI::Range(1, 1024));
-  o.campaign->add_option("--shard", o.shard,
-                         "Run only the runs with index % n == i (i/n, e.g. 1/4), for one machine of several");
+  o.campaign->add_option(
+      "--shard", o.shard,
+      "Run only the runs with index % n == i (i/n, e.g. 1/4), for one machine of several");
   o.campaign->add_flag("-q,--quiet", o.quiet, "No progress and no summary line");
   o.merge = o.campaign->add_subcommand("merge", "Union shard databases of one campaign into OUT");
   o.merge->add_option("out", o.merge_out, "Database to write (created if absent)")->required();
-  o.merge->add_option("parts", o.merge_parts, "Shard databases")->required()->check(CLI::ExistingFile);
+  o.merge->add_option("parts", o.merge_parts, "Shard databases")
+      ->required()
+      ->check(CLI::ExistingFile);
   return o.campaign;
 }
 
 int run_campaign_command(const CampaignOptions& o) {
   if (*o.merge) return merge_command(o);
-  if (o.file.empty()) throw std::invalid_argument("campaign: a campaign FILE is required (see --help)");
+  if (o.file.empty())
+    throw std::invalid_argument("campaign: a campaign FILE is required (see --help)");
   // Installed first: a Ctrl-C while the campaign file is read (a few seconds on a loaded
   // machine) must stop the command too, also when the shell started it with SIGINT ignored.
   g_interrupted = false;
@@ -102,10 +108,13 @@ int run_campaign_command(const CampaignOptions& o) {
 
 CLI::App* add_report_command(CLI::App& app, CampaignOptions& o) {
   CLI::App* report = app.add_subcommand(
-      "report", "Print and write (Markdown, PNG) the comparison of the schemes of a campaign database");
+      "report",
+      "Print and write (Markdown, PNG) the comparison of the schemes of a campaign database");
   report->add_option("db", o.report_db, "Campaign database (fdisim campaign --db)")
-      ->required()->check(CLI::ExistingFile);
-  report->add_option("--out", o.report_out, "Folder for report.md and the figures (default: <db>-report)");
+      ->required()
+      ->check(CLI::ExistingFile);
+  report->add_option("--out", o.report_out,
+                     "Folder for report.md and the figures (default: <db>-report)");
   report->add_flag("--no-plots", o.no_plots, "Markdown only, no gnuplot figures");
   return report;
 }

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "app/cli/ctl_command.h"
 
+#include <unistd.h>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
 #include <random>
 #include <thread>
-#include <unistd.h>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -71,9 +71,8 @@ CtlAnswer send_ctl(const CtlOptions& o) {
     throw std::invalid_argument("ctl " + o.action + ": name the diagnoser");
   }
   // A request id no other sender on the partition is likely to pick (the pid and a clock).
-  const std::uint64_t request =
-      (static_cast<std::uint64_t>(::getpid()) << 32) ^
-      static_cast<std::uint64_t>(Clock::now().time_since_epoch().count());
+  const std::uint64_t request = (static_cast<std::uint64_t>(::getpid()) << 32) ^
+                                static_cast<std::uint64_t>(Clock::now().time_since_epoch().count());
   fd::DomainParticipant* participant = dds::make_participant(o.run, "ctl");
   struct Cleanup {
     fd::DomainParticipant* p;
@@ -91,14 +90,16 @@ CtlAnswer send_ctl(const CtlOptions& o) {
   ack_type.register_type(participant);
   fd::Topic* ct = participant->create_topic(dds::kCtlCommandTopic, command_type.get_type_name(),
                                             fd::TOPIC_QOS_DEFAULT);
-  fd::Topic* at = participant->create_topic(dds::kCtlAckTopic, ack_type.get_type_name(),
-                                            fd::TOPIC_QOS_DEFAULT);
+  fd::Topic* at =
+      participant->create_topic(dds::kCtlAckTopic, ack_type.get_type_name(), fd::TOPIC_QOS_DEFAULT);
   AckListener listener(o.run.token, request);
   fd::DataReader* reader = sub->create_datareader(at, dds::ctl_ack_reader_qos(), &listener);
   fd::DataWriter* writer = pub->create_datawriter(ct, dds::ctl_writer_qos());
-  if (!pub || !sub || !ct || !at || !reader || !writer) throw std::runtime_error("DDS set-up failed");
+  if (!pub || !sub || !ct || !at || !reader || !writer)
+    throw std::runtime_error("DDS set-up failed");
 
-  const auto deadline = Clock::now() + std::chrono::milliseconds(static_cast<long long>(o.timeout_s * 1000));
+  const auto deadline =
+      Clock::now() + std::chrono::milliseconds(static_cast<long long>(o.timeout_s * 1000));
   // Both directions matched before the command goes (the topics are VOLATILE).
   for (;;) {
     fd::PublicationMatchedStatus pm;
@@ -109,7 +110,8 @@ CtlAnswer send_ctl(const CtlOptions& o) {
     if (Clock::now() > deadline) {
       throw std::runtime_error("no coordinator on domain " + std::to_string(o.run.domain) +
                                ", token " + std::to_string(o.run.token) + " within " +
-                               std::to_string(o.timeout_s) + " s (is the launch running? use the "
+                               std::to_string(o.timeout_s) +
+                               " s (is the launch running? use the "
                                "domain and token it printed)");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));  // discovery, not simulation time
@@ -123,15 +125,17 @@ CtlAnswer send_ctl(const CtlOptions& o) {
   if (!writer->write(&c)) throw std::runtime_error("command write failed");
   std::unique_lock<std::mutex> lock(listener.mutex);
   if (!listener.cv.wait_until(lock, deadline, [&] { return listener.answered; })) {
-    throw std::runtime_error("the coordinator did not answer within " + std::to_string(o.timeout_s) + " s");
+    throw std::runtime_error("the coordinator did not answer within " +
+                             std::to_string(o.timeout_s) + " s");
   }
   return listener.answer;
 }
 
 CLI::App* add_ctl_command(CLI::App& app, CtlOptions& o) {
   CLI::App* ctl = app.add_subcommand(
-      "ctl", "Add, remove or activate a diagnoser of a running launch (applied at the next step "
-             "of that diagnoser beyond the coordinator's granted window, and recorded)");
+      "ctl",
+      "Add, remove or activate a diagnoser of a running launch (applied at the next step "
+      "of that diagnoser beyond the coordinator's granted window, and recorded)");
   ctl->add_option("action", o.action, "add, remove, activate or status")
       ->required()
       ->check(CLI::IsMember({"add", "remove", "activate", "status"}));
@@ -139,8 +143,10 @@ CLI::App* add_ctl_command(CLI::App& app, CtlOptions& o) {
   ctl->add_option("--domain", o.run.domain, "DDS domain id of the run (as the launch printed it)")
       ->required()
       ->check(CLI::Range(0, dds::kMaxDomain));
-  ctl->add_option("--token", o.run.token, "Run token (partition) of the run; default: the domain id");
-  ctl->add_option("--run-id", o.run_id, "Only the run with this id (decimal; 0: any run on the token)");
+  ctl->add_option("--token", o.run.token,
+                  "Run token (partition) of the run; default: the domain id");
+  ctl->add_option("--run-id", o.run_id,
+                  "Only the run with this id (decimal; 0: any run on the token)");
   ctl->add_option("--transport", o.transport, "localhost (default), shm, udp or profile")
       ->check(CLI::IsMember({"localhost", "shm", "udp", "profile"}));
   ctl->add_option("--timeout", o.timeout_s, "Seconds to find the coordinator and get its answer");

@@ -13,12 +13,12 @@
 namespace fdisim::cli {
 
 struct CtlOptions {
-  std::string action;             ///< add, remove, activate or status
-  std::string diagnoser;          ///< a diagnoser of the run's scenario (not for status)
-  dds::RunChannel run;            ///< domain, token, transport as the launch printed them
+  std::string action;                   ///< add, remove, activate or status
+  std::string diagnoser;                ///< a diagnoser of the run's scenario (not for status)
+  dds::RunChannel run;                  ///< domain, token, transport as the launch printed them
   std::string transport = "localhost";  ///< --transport as given (parsed into run.transport)
-  std::uint64_t run_id = 0;       ///< 0: whatever run uses the token
-  double timeout_s = 10;          ///< for the coordinator to match and answer
+  std::uint64_t run_id = 0;             ///< 0: whatever run uses the token
+  double timeout_s = 10;                ///< for the coordinator to match and answer
 };
 
 /// What the coordinator answered.

@@ -16,8 +16,9 @@ namespace fdisim::cli {
 CLI::App* add_describe_command(CLI::App& app, DescribeOptions& o) {
   CLI::App* c = app.add_subcommand(
       "describe", "Print the keys of a component or a diagnoser kind: defaults, units, presets");
-  c->add_option("name", o.name, "A section (trim, plant, sensors, autopilot, mrac, recorder, wind) "
-                                "or a diagnoser kind (smac_fdi, ...); none: list them");
+  c->add_option("name", o.name,
+                "A section (trim, plant, sensors, autopilot, mrac, recorder, wind) "
+                "or a diagnoser kind (smac_fdi, ...); none: list them");
   c->add_option("--scenario", o.scenario, "Load this scenario first (its plugins' kinds)");
   c->add_flag("--markdown", o.markdown, "Print docs/SCENARIO.md's generated key reference");
   c->add_option("--update-doc", o.update_doc,

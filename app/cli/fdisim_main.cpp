@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include "app/cli/bench_modes.h"
 #include "app/cli/campaign_command.h"
@@ -22,17 +22,17 @@
 #include "app/cli/plot_command.h"
 #include "app/cli/progress.h"
 #include "app/cli/sfdi_tune_command.h"
-#include "dds/coordinator/coordinator.h"
-#include "dds/component_process.h"
-#include "dds/launch/launch.h"
-#include "config/config_error.h"
-#include "config/scenario.h"
 #include "app/run/run_directory.h"
 #include "app/run/run_files.h"
-#include "runtime/in_process_runner.h"
-#include "runtime/run_fingerprint.h"
 #include "app/run/simulation.h"
 #include "app/version.h"
+#include "config/config_error.h"
+#include "config/scenario.h"
+#include "dds/component_process.h"
+#include "dds/coordinator/coordinator.h"
+#include "dds/launch/launch.h"
+#include "runtime/in_process_runner.h"
+#include "runtime/run_fingerprint.h"
 
 namespace {
 
@@ -108,10 +108,11 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
                 runtime::to_hex(result.fingerprint).c_str());
     if (result.has_metrics) {
       const auto& f = result.metrics;
-      std::printf("after %.0f s: max |altitude error| %.2f m, max |airspeed error| %.2f m/s, "
-                  "max |bank| %.2f deg\n",
-                  static_cast<double>(f.transient_ns) * 1e-9, f.max_abs_altitude_error_m,
-                  f.max_abs_airspeed_error_mps, f.max_abs_bank_rad * 180.0 / M_PI);
+      std::printf(
+          "after %.0f s: max |altitude error| %.2f m, max |airspeed error| %.2f m/s, "
+          "max |bank| %.2f deg\n",
+          static_cast<double>(f.transient_ns) * 1e-9, f.max_abs_altitude_error_m,
+          f.max_abs_airspeed_error_mps, f.max_abs_bank_rad * 180.0 / M_PI);
     }
   }
   return 0;
@@ -123,11 +124,12 @@ int bench_command(const std::string& scenario_path, int repeat) {
   const config::Scenario scenario = load(scenario_path);
   const double sim_s = static_cast<double>(scenario.steps() * scenario.dt_ns) * 1e-9;
   std::printf("scenario %s (%s): %lld steps of %.3f ms (%.0f Hz), %.1f s simulated, %d runs each\n",
-              scenario.name.c_str(), scenario_path.c_str(), static_cast<long long>(scenario.steps()),
-              static_cast<double>(scenario.dt_ns) * 1e-6, 1e9 / static_cast<double>(scenario.dt_ns),
-              sim_s, repeat);
-  const std::string tmp = (std::filesystem::temp_directory_path() /
-                           ("fdisim-bench-" + std::to_string(::getpid()))).string();
+              scenario.name.c_str(), scenario_path.c_str(),
+              static_cast<long long>(scenario.steps()), static_cast<double>(scenario.dt_ns) * 1e-6,
+              1e9 / static_cast<double>(scenario.dt_ns), sim_s, repeat);
+  const std::string tmp =
+      (std::filesystem::temp_directory_path() / ("fdisim-bench-" + std::to_string(::getpid())))
+          .string();
   struct Mode {
     const char* label;
     bool recorder;
@@ -188,22 +190,26 @@ int main(int argc, char** argv) {
   bool force = false;
   bool quiet = false;
   CLI::App* run = app.add_subcommand("run", "Run a scenario with every component in this process");
-  run->add_option("scenario", scenario_path, "Scenario file (YAML), e.g. deploy/scenarios/straight-and-level.yaml")
+  run->add_option("scenario", scenario_path,
+                  "Scenario file (YAML), e.g. deploy/scenarios/straight-and-level.yaml")
       ->required();
   run->add_option("--out", out, "Run directory to write (default: runs/<scenario>-<UTC time>)");
   run->add_flag("--force", force, "Replace the run directory if it exists");
   run->add_flag("-q,--quiet", quiet, "No progress and no result lines");
   bool plots = false;
-  run->add_flag("--plots", plots, "Also draw the standard figures into RUN_DIR/plots (as `fdisim plot`)");
+  run->add_flag("--plots", plots,
+                "Also draw the standard figures into RUN_DIR/plots (as `fdisim plot`)");
 
   std::string plot_dir;
   CLI::App* plot = cli::add_plot_command(app, plot_dir);
 
   std::string bench_scenario;  // empty: default_scenario_path(), looked up only for bench
-  int repeat = 0;  // 0: the mode's default, 5 runs in one process, 3 with --modes
-  CLI::App* bench = app.add_subcommand("bench", "Print steps per second and real-time factor of a scenario in one process");
+  int repeat = 0;              // 0: the mode's default, 5 runs in one process, 3 with --modes
+  CLI::App* bench = app.add_subcommand(
+      "bench", "Print steps per second and real-time factor of a scenario in one process");
   bench->add_option("scenario", bench_scenario, "Scenario file (default: the default scenario)");
-  bench->add_option("--repeat", repeat, "Runs per mode (default 5; 3 with --modes)")->check(CLI::Range(1, 1000));
+  bench->add_option("--repeat", repeat, "Runs per mode (default 5; 3 with --modes)")
+      ->check(CLI::Range(1, 1000));
   cli::add_mrac_design_command(app);
   cli::add_mrac_plot_command(app);
   cli::add_sfdi_tune_command(app);
@@ -216,14 +222,20 @@ int main(int argc, char** argv) {
   CLI::App* describe = cli::add_describe_command(app, describe_options);
   bool modes = false;
   int window = 256;
-  bench->add_flag("--modes", modes, "Compare one process, launched over shared memory and over UDP, and a pipe");
-  bench->add_option("--window", window, "Grant window of the launched runs [steps]")->check(CLI::Range(1, 512));
+  bench->add_flag("--modes", modes,
+                  "Compare one process, launched over shared memory and over UDP, and a pipe");
+  bench->add_option("--window", window, "Grant window of the launched runs [steps]")
+      ->check(CLI::Range(1, 512));
   // Listed for --help; dispatched above.
-  app.add_subcommand("launch", "Run a scenario as one process per component over Fast DDS (see launch --help)")
+  app.add_subcommand(
+         "launch", "Run a scenario as one process per component over Fast DDS (see launch --help)")
       ->allow_extras();
-  app.add_subcommand("component", "Run one component NAME of a launched run (component NAME SCENARIO --domain D)")
+  app.add_subcommand(
+         "component",
+         "Run one component NAME of a launched run (component NAME SCENARIO --domain D)")
       ->allow_extras();
-  app.add_subcommand("coordinator", "Run the coordinator of a launched run (see coordinator --help)")
+  app.add_subcommand("coordinator",
+                     "Run the coordinator of a launched run (see coordinator --help)")
       ->allow_extras();
 
   try {

@@ -20,7 +20,8 @@ using fdisim::numerics::kRadToDeg;
 
 // gnuplot's enhanced text turns '_' into a subscript: legends use spaces.
 std::string label(std::string column) {
-  if (column.size() > 4 && column.compare(column.size() - 4, 4, "_rad") == 0) column.resize(column.size() - 4);
+  if (column.size() > 4 && column.compare(column.size() - 4, 4, "_rad") == 0)
+    column.resize(column.size() - 4);
   for (char& c : column) {
     if (c == '_') c = ' ';
   }
@@ -36,7 +37,8 @@ struct Options {
 void draw(const Options& o) {
   const std::string mrac_csv = o.run_dir + "/diagnosis_mrac.csv";
   if (!std::filesystem::exists(mrac_csv)) {
-    throw std::invalid_argument(o.run_dir + ": no diagnosis_mrac.csv (not a run with an mrac component)");
+    throw std::invalid_argument(o.run_dir +
+                                ": no diagnosis_mrac.csv (not a run with an mrac component)");
   }
   const std::string state = o.run_dir + "/aircraft_state.csv";
   plot::Figure f;
@@ -44,17 +46,22 @@ void draw(const Options& o) {
   plot::Panel pitch{"pitch attitude [deg]", {{state, "pitch_rad", "pitch, MRAC", kRadToDeg}}, {}};
   if (!o.compare_dir.empty()) {
     pitch.series.push_back({o.compare_dir + "/aircraft_state.csv", "pitch_rad",
-                            "pitch, " + std::filesystem::path(o.compare_dir).filename().string(), kRadToDeg});
+                            "pitch, " + std::filesystem::path(o.compare_dir).filename().string(),
+                            kRadToDeg});
   }
   f.panels.push_back(pitch);
   f.panels.push_back({"MRAC, deviation from trim [deg]",
-                      {{mrac_csv, "r", "r", kRadToDeg}, {mrac_csv, "y_m", "y m (reference model)", kRadToDeg}, {mrac_csv, "y", "y", kRadToDeg}},
+                      {{mrac_csv, "r", "r", kRadToDeg},
+                       {mrac_csv, "y_m", "y m (reference model)", kRadToDeg},
+                       {mrac_csv, "y", "y", kRadToDeg}},
                       {}});
   f.panels.push_back({"tracking error y - y_m [deg]", {{mrac_csv, "e", "e", kRadToDeg}}, {}});
   // v0 first, so that the positions of the surfaces that follow it are drawn on top.
-  plot::Panel surfaces{"elevators [deg]", {{mrac_csv, "v0", "v0 (common command - trim)", kRadToDeg}}, {}};
+  plot::Panel surfaces{
+      "elevators [deg]", {{mrac_csv, "v0", "v0 (common command - trim)", kRadToDeg}}, {}};
   for (const std::string& c : plot::csv_columns(o.run_dir + "/surface_deflections.csv")) {
-    if (c.rfind("elevator", 0) == 0) surfaces.series.push_back({o.run_dir + "/surface_deflections.csv", c, label(c), kRadToDeg});
+    if (c.rfind("elevator", 0) == 0)
+      surfaces.series.push_back({o.run_dir + "/surface_deflections.csv", c, label(c), kRadToDeg});
   }
   f.panels.push_back(surfaces);
   plot::Panel theta{"adapting parameters", {}, {}};
@@ -74,8 +81,10 @@ void add_mrac_plot_command(CLI::App& app) {
   auto opts = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "mrac-plot", "Draw the MRAC figure of a run (pitch, reference model, elevators, parameters)");
-  cmd->add_option("run_dir", opts->run_dir, "A run directory of a scenario with an mrac component")->required();
-  cmd->add_option("--compare", opts->compare_dir, "A second run whose pitch attitude goes on the first panel");
+  cmd->add_option("run_dir", opts->run_dir, "A run directory of a scenario with an mrac component")
+      ->required();
+  cmd->add_option("--compare", opts->compare_dir,
+                  "A second run whose pitch attitude goes on the first panel");
   cmd->add_option("--out", opts->out, "PNG to write (default RUN_DIR/plots/mrac.png)");
   // As mrac-design: runs in the callback; errors become a CLI error (exit 2), success exit 0.
   cmd->callback([opts]() {

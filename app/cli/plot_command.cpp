@@ -7,9 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/plot/run_plots.h"
 #include "config/config_error.h"
 #include "config/scenario.h"
-#include "app/plot/run_plots.h"
 
 namespace fdisim::cli {
 

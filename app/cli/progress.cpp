@@ -8,7 +8,9 @@
 namespace fdisim::cli {
 
 Progress::Progress(std::string label, bool quiet)
-    : label_(std::move(label)), quiet_(quiet), tty_(::isatty(2) != 0),
+    : label_(std::move(label)),
+      quiet_(quiet),
+      tty_(::isatty(2) != 0),
       start_(std::chrono::steady_clock::now()) {}
 
 void Progress::update(std::int64_t done, std::int64_t total) {

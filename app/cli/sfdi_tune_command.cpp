@@ -8,8 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "config/config_error.h"
 #include "app/harness/harness.h"
+#include "config/config_error.h"
 #include "diagnosis/sfdi/sfdi_observer.h"
 #include "diagnosis/sfdi/weight_tuner.h"
 #include "diagnosis/sfdi/weights_file.h"

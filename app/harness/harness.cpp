@@ -53,7 +53,8 @@ struct ScratchDir {
   fs::path path;
   ScratchDir() {
     std::string pattern = (fs::temp_directory_path() / "fdisim-harness-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw std::runtime_error("harness: cannot create a temp folder");
+    if (!::mkdtemp(pattern.data()))
+      throw std::runtime_error("harness: cannot create a temp folder");
     path = pattern;
   }
   ~ScratchDir() {
@@ -96,7 +97,8 @@ config::Scenario apply(config::Scenario s, const Overrides& o) {
     if (f.start_s) spec.start_ns = to_ns(*f.start_s, "start_s");
     if (f.end_s) spec.end_ns = *f.end_s < 0 ? config::kNever : to_ns(*f.end_s, "end_s");
     if (spec.end_ns <= spec.start_ns) {
-      throw std::invalid_argument("faults[" + std::to_string(f.index) + "]: end_s must be after start_s");
+      throw std::invalid_argument("faults[" + std::to_string(f.index) +
+                                  "]: end_s must be after start_s");
     }
   }
   return s;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "config/scenario.h"
 #include "app/run/simulation.h"
+#include "config/scenario.h"
 
 // A test harness for integration tests: runs a scenario in this process, with overrides, and
 // hands back the summary and every recorded signal. Deterministic (same inputs, same
@@ -20,9 +20,9 @@ struct Overrides {
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;  ///< whole base steps
   struct FaultTimes {
-    std::size_t index = 0;             ///< into the scenario's fault list
+    std::size_t index = 0;  ///< into the scenario's fault list
     std::optional<double> start_s;
-    std::optional<double> end_s;       ///< a negative value: the fault does not end
+    std::optional<double> end_s;  ///< a negative value: the fault does not end
   };
   std::vector<FaultTimes> faults;
   bool record = true;  ///< false: no CSVs (summary and scores only; faster)
@@ -37,9 +37,9 @@ struct Table {
 };
 
 struct Result {
-  config::Scenario scenario;   ///< as run, overrides applied
-  RunResult run;               ///< fingerprint, flight metrics, FDI scores (typed)
-  std::string summary_json;    ///< the text `fdisim run` writes as summary.json
+  config::Scenario scenario;  ///< as run, overrides applied
+  RunResult run;              ///< fingerprint, flight metrics, FDI scores (typed)
+  std::string summary_json;   ///< the text `fdisim run` writes as summary.json
   /// Every CSV of the run by file stem: aircraft_state, sensor_readings, diagnosis_<name>, ...
   std::map<std::string, Table> signals;
 };

@@ -70,8 +70,7 @@ void render(const Figure& figure, const std::string& png) {
     std::ofstream gp(script);
     const int height = figure.panel_height_px * static_cast<int>(figure.panels.size()) + 60;
     gp << "# fdisim figure: gnuplot " << quoted(script) << " redraws " << quoted(png) << "\n";
-    gp << "set terminal pngcairo size " << figure.width_px << "," << height
-       << " font 'sans,9'\n";
+    gp << "set terminal pngcairo size " << figure.width_px << "," << height << " font 'sans,9'\n";
     gp << "set output " << quoted(png) << "\n";
     gp << "set datafile separator ','\n";
     gp << "set termoption noenhanced\n";  // names with '_' stay as they are
@@ -92,8 +91,10 @@ void render(const Figure& figure, const std::string& png) {
   while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
   const int status = ::pclose(pipe);
   if (status != 0) {
-    throw std::runtime_error(png + ": gnuplot failed (is gnuplot-nox installed? deploy/setup.sh "
-                             "installs it): " + output);
+    throw std::runtime_error(png +
+                             ": gnuplot failed (is gnuplot-nox installed? deploy/setup.sh "
+                             "installs it): " +
+                             output);
   }
 }
 

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "config/diagnoser_kinds.h"
 #include "app/plot/gnuplot_figure.h"
+#include "config/diagnoser_kinds.h"
 #include "numerics/units.h"
 
 namespace fdisim::plot {
@@ -17,7 +17,8 @@ using fdisim::numerics::kRadToDeg;
 
 std::string need(const std::string& run_dir, const std::string& file) {
   const std::string path = run_dir + "/" + file;
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": missing (was the run recorded?)");
+  if (!std::filesystem::exists(path))
+    throw std::runtime_error(path + ": missing (was the run recorded?)");
   return path;
 }
 
@@ -28,11 +29,13 @@ Figure flight_figure(const std::string& run_dir, const config::Scenario& s) {
   f.panels.push_back({"altitude [m]", {{state, "altitude_m", "altitude"}}, {}});
   f.panels.push_back({"airspeed [m/s]", {{state, "airspeed_mps", "V_T"}}, {}});
   f.panels.push_back({"attitude [deg]",
-                      {{state, "roll_rad", "roll", kRadToDeg}, {state, "pitch_rad", "pitch", kRadToDeg},
+                      {{state, "roll_rad", "roll", kRadToDeg},
+                       {state, "pitch_rad", "pitch", kRadToDeg},
                        {state, "yaw_rad", "yaw", kRadToDeg}},
                       {}});
   f.panels.push_back({"rates [deg/s]",
-                      {{state, "p_radps", "p", kRadToDeg}, {state, "q_radps", "q", kRadToDeg},
+                      {{state, "p_radps", "p", kRadToDeg},
+                       {state, "q_radps", "q", kRadToDeg},
                        {state, "r_radps", "r", kRadToDeg}},
                       {}});
   return f;

@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 RunDirectory::RunDirectory(std::string final_path, bool replace)
     : final_(std::move(final_path)), replace_(replace) {
   if (fs::exists(final_) && !replace_) {
-    throw std::runtime_error(final_ + ": already exists (choose another --out, or --force to replace it)");
+    throw std::runtime_error(final_ +
+                             ": already exists (choose another --out, or --force to replace it)");
   }
   staging_ = final_ + ".partial-" + std::to_string(::getpid());
   std::error_code ec;
@@ -38,7 +39,9 @@ void RunDirectory::commit() {
     if (ec) throw std::runtime_error(final_ + ": cannot replace: " + ec.message());
   }
   fs::rename(staging_, final_, ec);
-  if (ec) throw std::runtime_error(final_ + ": cannot move the run directory into place: " + ec.message());
+  if (ec)
+    throw std::runtime_error(final_ +
+                             ": cannot move the run directory into place: " + ec.message());
   committed_ = true;
 }
 

@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runtime/run_fingerprint.h"
 #include "app/version.h"
+#include "runtime/run_fingerprint.h"
 
 namespace fdisim::run {
 namespace {
@@ -51,11 +51,13 @@ ordered_json diagnosis_summary(const RunResult& r) {
       ordered_json present = ordered_json::array();
       for (const auto& [from, to] : d.present) {
         const bool open = to == std::numeric_limits<std::int64_t>::max() || to > r.steps;
-        present.push_back({seconds(from * r.dt_ns), open ? seconds(r.steps * r.dt_ns) : seconds(to * r.dt_ns)});
+        present.push_back(
+            {seconds(from * r.dt_ns), open ? seconds(r.steps * r.dt_ns) : seconds(to * r.dt_ns)});
       }
       j["present_s"] = present;
-      j["scored"] = "only while present (present_s); a fault that starts while it is absent is "
-                    "scored from its next presence";
+      j["scored"] =
+          "only while present (present_s); a fault that starts while it is absent is "
+          "scored from its next presence";
     }
     ordered_json faults = ordered_json::array();
     for (std::size_t i = 0; i < scorer.faults().size(); ++i) {
@@ -66,10 +68,12 @@ ordered_json diagnosis_summary(const RunResult& r) {
       fj["target"] = f.target;
       fj["kind"] = f.kind;
       fj["start_s"] = seconds(f.start_ns);
-      fj["end_s"] = f.end_ns == config::kNever ? ordered_json(nullptr) : ordered_json(seconds(f.end_ns));
+      fj["end_s"] =
+          f.end_ns == config::kNever ? ordered_json(nullptr) : ordered_json(seconds(f.end_ns));
       fj["detection_delay_s"] = optional_seconds(score.detection_delay_ns);
       fj["isolation_delay_s"] = optional_seconds(score.isolation_delay_ns);
-      fj["isolated_as"] = score.isolated_as.empty() ? ordered_json(nullptr) : ordered_json(score.isolated_as);
+      fj["isolated_as"] =
+          score.isolated_as.empty() ? ordered_json(nullptr) : ordered_json(score.isolated_as);
       fj["isolation_correct"] = score.isolated_as == f.target;
       fj["removal_delay_s"] = optional_seconds(score.removal_delay_ns);
       fj["correct_isolation_delay_s"] = optional_seconds(score.correct_isolation_delay_ns);
@@ -127,7 +131,8 @@ std::string summary_json(const config::Scenario& s, const RunResult& r) {
   trim["throttle"] = r.trim.throttle;
   ordered_json deflections = ordered_json::object();
   for (std::size_t i = 0; i < s.aircraft.surfaces.size(); ++i) {
-    deflections[s.aircraft.surfaces[i].name] = deg(r.trim.deflection_rad[static_cast<Eigen::Index>(i)]);
+    deflections[s.aircraft.surfaces[i].name] =
+        deg(r.trim.deflection_rad[static_cast<Eigen::Index>(i)]);
   }
   trim["deflection_deg"] = deflections;
   j["trim"] = trim;

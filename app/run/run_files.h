@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "config/scenario.h"
 #include "app/run/simulation.h"
+#include "config/scenario.h"
 
 namespace fdisim::run {
 

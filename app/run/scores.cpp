@@ -27,7 +27,8 @@ void add_scores(const config::Scenario& s, const record::RunScoring& scoring,
   result.diagnosers.clear();
   for (std::size_t i = 0; i < s.diagnosers.size(); ++i) {
     const config::DiagnoserSpec& d = s.diagnosers[i];
-    result.diagnosers.push_back({d.name, d.kind, scoring.scorers()[i], membership.intervals(d.name)});
+    result.diagnosers.push_back(
+        {d.name, d.kind, scoring.scorers()[i], membership.intervals(d.name)});
   }
 }
 

@@ -6,17 +6,18 @@
 #include <string>
 #include <vector>
 
-#include "config/scenario.h"
 #include "components/record/fdi_scoring.h"
 #include "components/record/flight_metrics.h"
-#include "runtime/membership.h"
+#include "config/scenario.h"
 #include "model/trim.h"
+#include "runtime/membership.h"
 
 namespace fdisim {
 
 /// How to run a scenario in one process.
 struct RunOptions {
-  std::string record_dir;   ///< the run directory for the components that write files; empty: no files
+  std::string
+      record_dir;  ///< the run directory for the components that write files; empty: no files
   /// false: leave out the components that publish nothing (the recorder), and so the scores
   /// (benchmarks of the flight itself).
   bool with_sinks = true;
@@ -26,7 +27,7 @@ struct RunOptions {
 
 /// What a run gives back.
 struct RunResult {
-  std::int64_t steps = 0;            ///< base steps advanced: steps 0..steps were computed
+  std::int64_t steps = 0;  ///< base steps advanced: steps 0..steps were computed
   std::int64_t dt_ns = 0;
   std::uint64_t run_id = 0;
   std::uint64_t fingerprint = 0;

@@ -10,8 +10,8 @@ namespace fdisim::record {
 
 std::string format_seconds(std::int64_t t_ns) {
   const bool negative = t_ns < 0;
-  const std::uint64_t magnitude = negative ? 0 - static_cast<std::uint64_t>(t_ns)
-                                           : static_cast<std::uint64_t>(t_ns);
+  const std::uint64_t magnitude =
+      negative ? 0 - static_cast<std::uint64_t>(t_ns) : static_cast<std::uint64_t>(t_ns);
   std::string text = (negative ? "-" : "") + std::to_string(magnitude / 1'000'000'000ull);
   std::uint64_t fraction = magnitude % 1'000'000'000ull;
   if (fraction != 0) {

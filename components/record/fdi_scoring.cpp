@@ -8,8 +8,9 @@ namespace fdisim::record {
 namespace {
 
 std::vector<ScoredFault> by_start(std::vector<ScoredFault> faults) {
-  std::stable_sort(faults.begin(), faults.end(),
-                   [](const ScoredFault& a, const ScoredFault& b) { return a.start_ns < b.start_ns; });
+  std::stable_sort(faults.begin(), faults.end(), [](const ScoredFault& a, const ScoredFault& b) {
+    return a.start_ns < b.start_ns;
+  });
   return faults;
 }
 
@@ -62,13 +63,15 @@ void FdiScorer::add(std::int64_t t_ns, bool fault_detected, int isolated) {
     const bool active = t_ns >= fault.start_ns && t_ns < fault.end_ns;
     if (active) quiet = false;
     if (!in_window(f, t_ns)) continue;
-    if (fault_detected && !score.detection_delay_ns) score.detection_delay_ns = t_ns - fault.start_ns;
+    if (fault_detected && !score.detection_delay_ns)
+      score.detection_delay_ns = t_ns - fault.start_ns;
     if (isolating && !score.isolation_delay_ns) {
       score.isolation_delay_ns = t_ns - fault.start_ns;
       score.isolated_as = targets_[static_cast<std::size_t>(isolated)];
     }
     const bool correct = isolating && targets_[static_cast<std::size_t>(isolated)] == fault.target;
-    if (correct && !score.correct_isolation_delay_ns) score.correct_isolation_delay_ns = t_ns - fault.start_ns;
+    if (correct && !score.correct_isolation_delay_ns)
+      score.correct_isolation_delay_ns = t_ns - fault.start_ns;
     if (active) {
       ++score.active_steps;
       if (correct) ++score.correct_steps;
@@ -80,12 +83,14 @@ void FdiScorer::add(std::int64_t t_ns, bool fault_detected, int isolated) {
         if (!a.open_since_ns) a.open_since_ns = t_ns;
         // The stretch so far, counting this step's own duration (the last step interval).
         const std::int64_t step_ns = previous_t_ns_ ? t_ns - *previous_t_ns_ : 0;
-        score.longest_ambiguity_ns = std::max(score.longest_ambiguity_ns, t_ns - *a.open_since_ns + step_ns);
+        score.longest_ambiguity_ns =
+            std::max(score.longest_ambiguity_ns, t_ns - *a.open_since_ns + step_ns);
       }
     }
     const bool noticed = score.detection_delay_ns || score.isolation_delay_ns;
     if (t_ns >= fault.end_ns && noticed && !score.removal_delay_ns) {
-      const bool still_isolated = isolating && targets_[static_cast<std::size_t>(isolated)] == fault.target;
+      const bool still_isolated =
+          isolating && targets_[static_cast<std::size_t>(isolated)] == fault.target;
       if (!fault_detected && !still_isolated) {
         score.removal_delay_ns = t_ns - fault.end_ns;
       } else {

@@ -27,8 +27,8 @@
 namespace fdisim::record {
 
 struct ScoredFault {
-  int index = 0;            ///< position in the scenario's fault list
-  std::string target;       ///< surface or sensor name
+  int index = 0;       ///< position in the scenario's fault list
+  std::string target;  ///< surface or sensor name
   std::string kind;
   std::int64_t start_ns = 0;
   std::int64_t end_ns = 0;  ///< INT64_MAX: the fault does not end
@@ -45,7 +45,9 @@ struct FaultScore {
   std::int64_t longest_ambiguity_ns = 0;
   /// Share of the active steps that isolate f's target (0 without active steps).
   double correct_isolation_share() const {
-    return active_steps == 0 ? 0.0 : static_cast<double>(correct_steps) / static_cast<double>(active_steps);
+    return active_steps == 0
+               ? 0.0
+               : static_cast<double>(correct_steps) / static_cast<double>(active_steps);
   }
 };
 
@@ -98,7 +100,8 @@ class FdiScorer {
   std::vector<Ambiguity> ambiguity_;
   std::vector<std::int64_t> false_alarms_;
   bool previous_alarm_ = false;
-  std::optional<std::int64_t> previous_t_ns_;  // the diagnoser's step: a stretch's last step lasts one
+  std::optional<std::int64_t>
+      previous_t_ns_;  // the diagnoser's step: a stretch's last step lasts one
   std::int64_t quiet_steps_ = 0;
   std::int64_t quiet_alarm_steps_ = 0;
 };

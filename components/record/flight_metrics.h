@@ -13,7 +13,7 @@ namespace fdisim::record {
 struct FlightMetrics {
   std::int64_t transient_ns = 20'000'000'000;  ///< [ns]
   control::AutopilotReference reference;
-  std::int64_t samples = 0;                ///< samples after the transient
+  std::int64_t samples = 0;  ///< samples after the transient
   double max_abs_altitude_error_m = 0.0;
   double max_abs_airspeed_error_mps = 0.0;
   double max_abs_heading_error_rad = 0.0;

@@ -59,7 +59,8 @@ class CsvRows {
   void split() {
     fields_.clear();
     std::size_t start = 0;
-    for (std::size_t comma; (comma = line_.find(',', start)) != std::string::npos; start = comma + 1) {
+    for (std::size_t comma; (comma = line_.find(',', start)) != std::string::npos;
+         start = comma + 1) {
       fields_.push_back(line_.substr(start, comma - start));
     }
     fields_.push_back(line_.substr(start));

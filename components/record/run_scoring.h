@@ -26,12 +26,13 @@ class RunScoring final : public RecordSink {
   };
 
   /// `metrics`: reference and transient set, no samples yet.
-  RunScoring(FlightMetrics metrics, std::vector<ScoredFault> faults, std::vector<Diagnoser> diagnosers);
+  RunScoring(FlightMetrics metrics, std::vector<ScoredFault> faults,
+             std::vector<Diagnoser> diagnosers);
 
   void flight(std::int64_t k, std::int64_t t_ns, double altitude_m, double airspeed_mps,
               double bank_rad, double heading_rad) override;
-  void verdict(const std::string& diagnoser, std::int64_t k, std::int64_t t_ns,
-               bool fault_detected, int isolated) override;
+  void verdict(const std::string& diagnoser, std::int64_t k, std::int64_t t_ns, bool fault_detected,
+               int isolated) override;
 
   /// Whether anything was recorded (a run without a recorder has no scores).
   bool recorded() const { return recorded_; }

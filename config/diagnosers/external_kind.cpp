@@ -23,13 +23,15 @@ struct ExternalParams {
 
 template <class V>
 void visit_fields(V& v, ExternalParams& p) {
-  v.field(fields::Field{"targets", "", "what it may isolate: surfaces, sensor channels, redundant "
-                                       "sensors"}
+  v.field(fields::Field{"targets", "",
+                        "what it may isolate: surfaces, sensor channels, redundant "
+                        "sensors"}
               .must_be_given(),
           p.targets);
   v.field({"signals", "", "names of its signal columns (at most 48)"}, p.signals);
-  v.field({"inputs", "", "topics it reads: sensor_readings, redundant_sensor_readings, "
-                         "actuator_commands, surface_deflections"},
+  v.field({"inputs", "",
+           "topics it reads: sensor_readings, redundant_sensor_readings, "
+           "actuator_commands, surface_deflections"},
           p.inputs);
 }
 
@@ -125,7 +127,8 @@ DiagnoserKind external_kind() {
 
 ExternalDiagnoser external_diagnoser(const Scenario& s, const DiagnoserSpec& spec) {
   if (spec.kind != kExternalKind) {
-    throw std::invalid_argument("diagnoser '" + spec.name + "' is of kind " + spec.kind + ", not external");
+    throw std::invalid_argument("diagnoser '" + spec.name + "' is of kind " + spec.kind +
+                                ", not external");
   }
   const model::TrimPoint unused;  // the kind reads its params only; a trim asks it to build
   const auto built = make_diagnoser(s, spec, unused);

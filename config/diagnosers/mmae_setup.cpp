@@ -15,8 +15,8 @@ namespace {
 using model::EulerState;
 
 // The states of the bank: Rupp's A.8 (p q r q1 q2 u v w) in Euler coordinates.
-const std::vector<EulerState> kStates = {EulerState::u, EulerState::v, EulerState::w,
-                                         EulerState::p, EulerState::q, EulerState::r,
+const std::vector<EulerState> kStates = {EulerState::u,   EulerState::v,    EulerState::w,
+                                         EulerState::p,   EulerState::q,    EulerState::r,
                                          EulerState::phi, EulerState::theta};
 const std::vector<std::string> kStateNames = {"u_mps",   "v_mps",   "w_mps",   "p_radps",
                                               "q_radps", "r_radps", "phi_rad", "theta_rad"};
@@ -44,8 +44,8 @@ std::string join(const std::vector<std::string>& items) {
 }
 
 // The names under `key` (read by the table), each one of `allowed` and listed once.
-void check_names(MapReader& params, const std::string& key,
-                 const std::vector<std::string>& allowed, const std::string& what) {
+void check_names(MapReader& params, const std::string& key, const std::vector<std::string>& allowed,
+                 const std::string& what) {
   const std::optional<Value> given = params.find(key);
   if (!given) return;
   std::vector<std::string> names;
@@ -137,8 +137,8 @@ namespace {
 void add_actuator_lag(Bank& bank, const Scenario& s) {
   std::vector<double> tau;
   for (const int surface : bank.map.input_surface) {
-    tau.push_back(surface < 0 ? 0.0
-                              : s.aircraft.surfaces[static_cast<std::size_t>(surface)].time_constant_s);
+    tau.push_back(
+        surface < 0 ? 0.0 : s.aircraft.surfaces[static_cast<std::size_t>(surface)].time_constant_s);
   }
   const int n = bank.model.states();
   bank.model = diagnosis::with_input_lag(bank.model, tau);
@@ -146,7 +146,9 @@ void add_actuator_lag(Bank& bank, const Scenario& s) {
   x_scale.conservativeResize(bank.model.states());
   for (std::size_t j = 0, l = 0; j < tau.size(); ++j) {
     // A lag state is the surface's position: the input's scale (Rupp A.9 T_u).
-    if (tau[j] > 0.0) x_scale(n + static_cast<Eigen::Index>(l++)) = bank.normalization.u_scale(static_cast<Eigen::Index>(j));
+    if (tau[j] > 0.0)
+      x_scale(n + static_cast<Eigen::Index>(l++)) =
+          bank.normalization.u_scale(static_cast<Eigen::Index>(j));
   }
 }
 
@@ -156,7 +158,8 @@ Bank build_model_bank(const Selection& sel, const DiagnoserContext& context);
 
 Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
   const Scenario& s = context.scenario;
-  Bank bank = sel.model == BankModel::thesis ? build_thesis_bank(context) : build_model_bank(sel, context);
+  Bank bank =
+      sel.model == BankModel::thesis ? build_thesis_bank(context) : build_model_bank(sel, context);
   const numerics::LinearModel& m = bank.model;
   // Without commands the plant holds its initial (trim) commands.
   bank.map.held_input.assign(m.u_op.data(), m.u_op.data() + m.u_op.size());
@@ -208,7 +211,7 @@ Bank build_model_bank(const Selection& sel, const DiagnoserContext& context) {
   m.C.resize(outputs, n);
   m.D.resize(outputs, inputs);
   m.state_names = kStateNames;
-  m.x_op = lin.x_op;  // the trim's Euler states
+  m.x_op = lin.x_op;                // the trim's Euler states
   m.input_names = lin.input_names;  // every surface, then "throttle"
   m.u_op = lin.u_op;
   for (int j = 0; j < surfaces; ++j) bank.map.input_surface.push_back(j);
@@ -238,8 +241,8 @@ Eigen::VectorXd sensor_noise_rr(const Bank& bank, const DiagnoserContext& contex
   const model::SensorNoise& n = s.sensors.sigma;
   // Per channel, in model::kSensorChannelNames order.
   const std::array<double, model::kSensorChannelCount> channel_sigma = {
-      n.airspeed_mps, n.alpha_rad,    n.beta_rad,     n.gyro_radps,   n.gyro_radps,
-      n.gyro_radps,   n.accel_mps2,   n.accel_mps2,   n.accel_mps2,   n.attitude_rad,
+      n.airspeed_mps, n.alpha_rad,    n.beta_rad,   n.gyro_radps, n.gyro_radps,
+      n.gyro_radps,   n.accel_mps2,   n.accel_mps2, n.accel_mps2, n.attitude_rad,
       n.attitude_rad, n.attitude_rad, n.altitude_m};
   const double V0 = s.trim.airspeed_mps;
   using Map = diagnosis::MmaeObservationMap;
@@ -265,13 +268,14 @@ Eigen::VectorXd sensor_noise_rr(const Bank& bank, const DiagnoserContext& contex
 }
 
 namespace {
-const std::vector<std::string> kSurfaces = {"aileron", "aileron1", "aileron2", "elevator",
-                                            "elevator1", "elevator2", "rudder", "rudder1",
-                                            "rudder2"};
+const std::vector<std::string> kSurfaces = {"aileron",  "aileron1",  "aileron2",
+                                            "elevator", "elevator1", "elevator2",
+                                            "rudder",   "rudder1",   "rudder2"};
 const std::vector<std::string> kRates = {"p", "p2", "q", "q2", "r", "r2"};
 const std::vector<std::string> kAirData = {"airspeed", "alpha", "beta"};
 
-std::vector<std::string> prefixed(const std::string& prefix, const std::vector<std::string>& names) {
+std::vector<std::string> prefixed(const std::string& prefix,
+                                  const std::vector<std::string>& names) {
   std::vector<std::string> out;
   for (const std::string& n : names) out.push_back(prefix + n);
   return out;

@@ -43,8 +43,7 @@ void visit_fields(V& v, Selection& s) {
   v.field({"actuators", "", "monitored surfaces (names of the aircraft's)"}, s.actuators);
   v.field({"sensors", "", "monitored sensors (channels or redundant sensors)"}, s.sensors);
   v.field({"model", "", "linearized: the aircraft at its trim; thesis: Rupp's A.8"}, s.model);
-  v.field({"outputs", "", "the bank's outputs; []: air data, gyros, redundant sensors"},
-          s.outputs);
+  v.field({"outputs", "", "the bank's outputs; []: air data, gyros, redundant sensors"}, s.outputs);
   v.field({"rr_from_sensors", "", "R_r from the sensors' noise instead of rr I"},
           s.rr_from_sensors);
   v.field({"actuator_lag", "", "the actuators' lags in the bank's model"}, s.actuator_lag);

@@ -51,22 +51,30 @@ ThesisLayout thesis_layout(const Scenario& s) {
     return layout;
   }
   if (s.trim.heading_rad != 0.0) {
-    layout.error = "model 'thesis' needs initial.trim.heading_deg 0 (Rupp's A.8 is linearised "
-                   "at the quaternion q0 = 1, q3 = 0)";
+    layout.error =
+        "model 'thesis' needs initial.trim.heading_deg 0 (Rupp's A.8 is linearised "
+        "at the quaternion q0 = 1, q3 = 0)";
     return layout;
   }
   // Rupp Eq. 3.34: aileron 1, aileron 2, elevator, rudder 1, rudder 2, thrust.
   layout.input_surface = {ailerons[0], ailerons[1], elevators[0], rudders[0], rudders[1], -1};
   for (int i : layout.input_surface) {
-    layout.input_names.push_back(i < 0 ? "thrust" : s.aircraft.surfaces[static_cast<std::size_t>(i)].name);
+    layout.input_names.push_back(i < 0 ? "thrust"
+                                       : s.aircraft.surfaces[static_cast<std::size_t>(i)].name);
   }
   // Rupp Eq. 3.35 (rebuilt): p1, p2, q, r1, r2, u, v, w.
   const std::string p2_name = s.sensors.extra[static_cast<std::size_t>(p2)].name;
   const std::string r2_name = s.sensors.extra[static_cast<std::size_t>(r2)].name;
   layout.output_names = {"p", p2_name, "q", "r", r2_name, "u", "v", "w"};
   using Map = diagnosis::MmaeObservationMap;
-  layout.output_code = {3, Map::kRedundant + p2, 4, 5, Map::kRedundant + r2,
-                        Map::kBodyVelocity + 0, Map::kBodyVelocity + 1, Map::kBodyVelocity + 2};
+  layout.output_code = {3,
+                        Map::kRedundant + p2,
+                        4,
+                        5,
+                        Map::kRedundant + r2,
+                        Map::kBodyVelocity + 0,
+                        Map::kBodyVelocity + 1,
+                        Map::kBodyVelocity + 2};
   return layout;
 }
 
@@ -91,8 +99,8 @@ Bank build_thesis_bank(const DiagnoserContext& context) {
   m.x_op.resize(8);
   // States p q r q1 q2 u v w; q1 = x, q2 = y of q_NB (q0 = w; A.8 is linearised at q0 = 1,
   // q3 = 0, i.e. heading 0).
-  m.x_op << trim.state.omega_B_radps(0), trim.state.omega_B_radps(1), trim.state.omega_B_radps(2), q.x(), q.y(),
-      v.x(), v.y(), v.z();
+  m.x_op << trim.state.omega_B_radps(0), trim.state.omega_B_radps(1), trim.state.omega_B_radps(2),
+      q.x(), q.y(), v.x(), v.y(), v.z();
   const double max_thrust_N = s.aircraft.thrust.max_thrust_N;
   m.u_op.resize(6);
   for (int j = 0; j < 5; ++j) {

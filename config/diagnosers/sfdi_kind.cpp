@@ -28,7 +28,8 @@ std::unique_ptr<diagnosis::Diagnoser> make_sfdi(MapReader& p, const DiagnoserCon
   const sfdi::SfdiConfig config = read_preset_fields(p, sfdi::sfdi_presets());
   const std::optional<Value> weights = p.find("weights");
   p.finish();
-  if (config.heading_aiding && !config.attitude_aiding) p.fail("heading_aiding needs attitude_aiding");
+  if (config.heading_aiding && !config.attitude_aiding)
+    p.fail("heading_aiding needs attitude_aiding");
   if (c.spec.rate_divider != 1) {
     p.fail(
         "sfdi runs at the base rate (rate_hz = base_rate_hz) and decimates to its 0.1 s "

@@ -40,9 +40,8 @@ PitchDesign design_pitch_mrac(const model::AircraftModel& model, const model::Tr
 
   // Rupp Eq. 2.68: the Gramians of the group's multi-input model; the reduced single-input
   // plant is then the reduced model's columns summed, as for the full one.
-  const BalancedTruncation bt = balanced_truncation(d.four_state, options.reduce_order > 0
-                                                                      ? options.reduce_order
-                                                                      : 4);
+  const BalancedTruncation bt =
+      balanced_truncation(d.four_state, options.reduce_order > 0 ? options.reduce_order : 4);
   d.hankel_singular_values = bt.hankel_singular_values;
   if (options.reduce_order > 0) {
     StateSpace red = bt.reduced;

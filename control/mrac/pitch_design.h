@@ -17,8 +17,8 @@
 namespace fdisim::control::mrac {
 
 struct PitchDesignOptions {
-  std::vector<int> group_surfaces;        ///< indices of the equally actuated surfaces
-  std::vector<double> P_m_roots{-1.0};    ///< reference model poles (Eq. 2.70)
+  std::vector<int> group_surfaces;          ///< indices of the equally actuated surfaces
+  std::vector<double> P_m_roots{-1.0};      ///< reference model poles (Eq. 2.70)
   std::vector<double> Lambda_roots{-10.0};  ///< ASG poles (Eq. 2.73)
   int reduce_order = 2;  ///< balanced truncation to this order; 0: the full four states
 };

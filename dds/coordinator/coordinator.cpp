@@ -16,8 +16,8 @@
 #include <CLI/CLI.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
@@ -25,18 +25,18 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <nlohmann/json.hpp>
 
+#include "app/run/run_files.h"
+#include "app/run/scores.h"
+#include "app/version.h"
 #include "components/block_params.h"
 #include "config/config_error.h"
 #include "config/diagnoser_changes.h"
-#include "dds/coordinator/ledger.h"
 #include "dds/control.h"
+#include "dds/coordinator/ledger.h"
 #include "dds/wiring.h"
-#include "app/run/run_files.h"
-#include "app/run/scores.h"
-#include "runtime/run_fingerprint.h"
-#include "app/version.h"
 #include "fdisim_ctlPubSubTypes.h"
 #include "fdisim_run_controlPubSubTypes.h"
+#include "runtime/run_fingerprint.h"
 
 namespace fdisim::coordinator {
 
@@ -46,7 +46,9 @@ using eprosima::fastrtps::rtps::InstanceHandle_t;
 
 namespace {
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 /// What the middleware threads hand to the coordinator's loop.
 struct Event {
@@ -136,16 +138,20 @@ struct MemberState {
 
 struct Verdict {
   int code = kOk;
-  std::string status = "ok";       // ok, failed, interrupted, join_timeout
+  std::string status = "ok";  // ok, failed, interrupted, join_timeout
   std::string error;
   std::string component;
-  std::int64_t step = -1;          // the step the failing member did not complete
+  std::int64_t step = -1;  // the step the failing member did not complete
 };
 
 class Coordinator {
  public:
   Coordinator(const Options& o, const config::Scenario& s, const dds::Wiring& w)
-      : o_(o), s_(s), w_(w), run_id_(setup::run_id_for(s)), ledger_(w.members, s.steps(), o.window),
+      : o_(o),
+        s_(s),
+        w_(w),
+        run_id_(setup::run_id_for(s)),
+        ledger_(w.members, s.steps(), o.window),
         membership_(config::membership_of(s)) {
     for (const auto& m : w.members) members_[m];
   }
@@ -191,7 +197,8 @@ class Coordinator {
     command_listener_ = std::make_unique<CommandListener>(&queue_, run_id_, o_.run.token);
     command_reader_ = sub->create_datareader(ct, dds::ctl_reader_qos(), command_listener_.get());
     ack_writer_ = pub->create_datawriter(at, dds::ctl_ack_writer_qos());
-    if (!command_reader_ || !ack_writer_) throw std::runtime_error("cannot create the ctl endpoints");
+    if (!command_reader_ || !ack_writer_)
+      throw std::runtime_error("cannot create the ctl endpoints");
     // Announce the run before admitting anyone: a member that is not fdisim's own (an
     // external process, docs/PROTOCOL.md) learns the run id from this durable sample.
     grant(ctl::GRANT_RUN, -1, "announce");
@@ -258,7 +265,8 @@ class Coordinator {
     ack.accepted(true);
     ack.step(m.step);
     ack.message((std::string(runtime::action_name(m.action)) + " '" + name + "' at step " +
-                 std::to_string(m.step)).substr(0, 1000));
+                 std::to_string(m.step))
+                    .substr(0, 1000));
     ack_writer_->write(&ack);
   }
 
@@ -297,7 +305,8 @@ class Coordinator {
     auto it = members_.find(name);
     if (it == members_.end()) {
       if (unknown_.insert(name).second) {
-        std::fprintf(stderr, "coordinator: ignoring '%s', not a member of this scenario\n", name.c_str());
+        std::fprintf(stderr, "coordinator: ignoring '%s', not a member of this scenario\n",
+                     name.c_str());
       }
       return true;
     }
@@ -313,7 +322,8 @@ class Coordinator {
     if (kind == ctl::REPORT_READY) {
       if (!m.ready) {
         m.ready = true;
-        std::printf("coordinator: %s ready (pid %lld on %s)\n", name.c_str(), m.pid, m.host.c_str());
+        std::printf("coordinator: %s ready (pid %lld on %s)\n", name.c_str(), m.pid,
+                    m.host.c_str());
         std::fflush(stdout);
       }
       return true;
@@ -379,8 +389,8 @@ class Coordinator {
   }
 
   bool admit() {
-    const auto deadline = Clock::now() + std::chrono::milliseconds(
-                                             static_cast<long long>(o_.join_timeout_s * 1000));
+    const auto deadline =
+        Clock::now() + std::chrono::milliseconds(static_cast<long long>(o_.join_timeout_s * 1000));
     bool hinted = false;
     std::unique_lock<std::mutex> lock(queue_.mutex);
     for (;;) {
@@ -397,8 +407,10 @@ class Coordinator {
       if (Clock::now() > deadline) {
         std::string absent, unready;
         for (const auto& [name, m] : members_) {
-          if (!m.seen) absent += (absent.empty() ? "" : ", ") + name;
-          else if (!m.ready) unready += (unready.empty() ? "" : "; ") + name + ": " + m.detail;
+          if (!m.seen)
+            absent += (absent.empty() ? "" : ", ") + name;
+          else if (!m.ready)
+            unready += (unready.empty() ? "" : "; ") + name + ": " + m.detail;
         }
         const std::string where = " (domain " + std::to_string(o_.run.domain) + ", token " +
                                   std::to_string(o_.run.token) + ")";
@@ -409,8 +421,9 @@ class Coordinator {
                                   fmt(o_.join_timeout_s) + " s" + where);
         return false;
       }
-      if (!hinted && Clock::now() > deadline - std::chrono::milliseconds(static_cast<long long>(
-                                                   o_.join_timeout_s * 1000) - 1500)) {
+      if (!hinted &&
+          Clock::now() > deadline - std::chrono::milliseconds(
+                                        static_cast<long long>(o_.join_timeout_s * 1000) - 1500)) {
         hinted = true;
         std::printf("coordinator: waiting for %s (domain %d, token %llu)\n", waiting.c_str(),
                     o_.run.domain, static_cast<unsigned long long>(o_.run.token));
@@ -445,8 +458,9 @@ class Coordinator {
     for (;;) {
       if (!drain(lock)) return;
       const std::int64_t target = std::min(ledger_.grant(), paced_limit(start));
-      if (target > granted_ && (target - granted_ >= step_of_grant || target == s_.steps() ||
-                                o_.speed > 0 || target - ledger_.complete_through() <= step_of_grant)) {
+      if (target > granted_ &&
+          (target - granted_ >= step_of_grant || target == s_.steps() || o_.speed > 0 ||
+           target - ledger_.complete_through() <= step_of_grant)) {
         lock.unlock();
         grant(ctl::GRANT_RUN, target);
         lock.lock();
@@ -526,13 +540,15 @@ class Coordinator {
     writer_->wait_for_acknowledgments(ok ? eprosima::fastrtps::Duration_t(1, 0)
                                          : eprosima::fastrtps::Duration_t(0, 100'000'000));
     if (!o_.run_dir.empty()) write_files(since(started));
-    const double sim_s = static_cast<double>(std::max<std::int64_t>(0, ledger_.complete_through()) *
-                                             s_.dt_ns) * 1e-9;
+    const double sim_s =
+        static_cast<double>(std::max<std::int64_t>(0, ledger_.complete_through()) * s_.dt_ns) *
+        1e-9;
     if (ok) {
-      std::printf("coordinator: run complete: steps %lld, sim %.3f s, wall %.3f s (%.1fx real "
-                  "time), fingerprint %s\n",
-                  static_cast<long long>(ledger_.complete_through()), sim_s, wall_s_,
-                  wall_s_ > 0 ? sim_s / wall_s_ : 0.0, runtime::to_hex(ledger_.fingerprint()).c_str());
+      std::printf(
+          "coordinator: run complete: steps %lld, sim %.3f s, wall %.3f s (%.1fx real "
+          "time), fingerprint %s\n",
+          static_cast<long long>(ledger_.complete_through()), sim_s, wall_s_,
+          wall_s_ > 0 ? sim_s / wall_s_ : 0.0, runtime::to_hex(ledger_.fingerprint()).c_str());
     } else {
       std::fprintf(stderr, "coordinator: run %s: %s\n", verdict_.status.c_str(),
                    verdict_.error.c_str());
@@ -572,14 +588,16 @@ class Coordinator {
     m["steps"] = ledger_.complete_through();
     ordered_json members = ordered_json::array();
     for (const auto& [name, ms] : members_) {
-      members.push_back({{"name", name}, {"pid", ms.pid}, {"host", ms.host},
-                         {"divider", w_.dividers.at(name)}});
+      members.push_back(
+          {{"name", name}, {"pid", ms.pid}, {"host", ms.host}, {"divider", w_.dividers.at(name)}});
     }
     m["members"] = members;
-    m["membership_changes"] = ordered_json::parse(run::membership_changes_json(s_, membership_.changes()));
+    m["membership_changes"] =
+        ordered_json::parse(run::membership_changes_json(s_, membership_.changes()));
     ordered_json live = ordered_json::array();
     for (const runtime::MembershipChange& c : live_) {
-      live.push_back({{"step", c.step}, {"action", runtime::action_name(c.action)}, {"diagnoser", c.name}});
+      live.push_back(
+          {{"step", c.step}, {"action", runtime::action_name(c.action)}, {"diagnoser", c.name}});
     }
     m["live_changes"] = live;
     m["fingerprint"] = fp;
@@ -596,8 +614,9 @@ class Coordinator {
     }
     j["steps"] = ledger_.complete_through();
     j["planned_steps"] = s_.steps();
-    const double sim_s = static_cast<double>(std::max<std::int64_t>(0, ledger_.complete_through()) *
-                                             s_.dt_ns) * 1e-9;
+    const double sim_s =
+        static_cast<double>(std::max<std::int64_t>(0, ledger_.complete_through()) * s_.dt_ns) *
+        1e-9;
     j["sim_time_s"] = sim_s;
     j["wall_time_s"] = wall_s_;
     j["total_time_s"] = total_s;
@@ -623,11 +642,14 @@ class Coordinator {
     r.run_id = run_id_;
     r.trim = setup::trim_for(s_);
     try {
-      const bool records = std::any_of(w_.declarations.begin(), w_.declarations.end(),
-                                       [](const runtime::ComponentDecl& d) { return d.writes_files; });
+      const bool records =
+          std::any_of(w_.declarations.begin(), w_.declarations.end(),
+                      [](const runtime::ComponentDecl& d) { return d.writes_files; });
       if (!run::score_run_directory(o_.run_dir, s_, membership_, r.trim, r) && records) {
-        std::fprintf(stderr, "coordinator: nothing recorded in %s: no flight metrics in the "
-                             "summary\n", o_.run_dir.c_str());
+        std::fprintf(stderr,
+                     "coordinator: nothing recorded in %s: no flight metrics in the "
+                     "summary\n",
+                     o_.run_dir.c_str());
       }
     } catch (const std::exception& e) {
       std::fprintf(stderr, "coordinator: no scores in the summary: %s\n", e.what());
@@ -703,7 +725,8 @@ int run_process(int argc, char** argv) {
   app.add_option("--run-dir", o.run_dir, "Folder for scenario.yaml, manifest.json, summary.json");
   app.add_option("--join-timeout", o.join_timeout_s, "Seconds for every member to join");
   app.add_option("--stall-timeout", o.stall_timeout_s, "Seconds without a report that end the run");
-  app.add_option("--window", o.window, "Grant window [steps]; 1 = lockstep")->check(CLI::Range(1, 512));
+  app.add_option("--window", o.window, "Grant window [steps]; 1 = lockstep")
+      ->check(CLI::Range(1, 512));
   app.add_option("--speed", o.speed, "Pace at this factor of real time (0: as fast as possible)");
   app.add_flag("--realtime", realtime, "Pace at real time (--speed 1)");
   try {

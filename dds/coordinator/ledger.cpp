@@ -48,9 +48,7 @@ void Ledger::fold() {
   if (through > folded_through_) folded_through_ = through;
 }
 
-std::int64_t Ledger::grant() const {
-  return std::min(last_step_, folded_through_ + window_);
-}
+std::int64_t Ledger::grant() const { return std::min(last_step_, folded_through_ + window_); }
 
 std::int64_t Ledger::completed(const std::string& member) const {
   auto it = books_.find(member);

@@ -42,7 +42,7 @@ class Ledger {
   };
   void fold();
 
-  std::vector<std::string> names_;      // ascending
+  std::vector<std::string> names_;  // ascending
   std::map<std::string, Book> books_;
   std::int64_t last_step_;
   std::int64_t window_;

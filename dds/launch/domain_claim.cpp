@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "dds/launch/domain_claim.h"
 
-#include <cstdlib>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cstdlib>
 
 namespace fdisim::launch {
 

@@ -1,25 +1,26 @@
 // SPDX-License-Identifier: MIT
 #include "dds/launch/launch.h"
 
-#include <algorithm>
-#include <chrono>
-#include <optional>
-#include <csignal>
-#include <cstdio>
-#include <cstring>
-#include <ctime>
 #include <fcntl.h>
-#include <filesystem>
 #include <poll.h>
-#include <stdexcept>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/signalfd.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
 
 #include <CLI/CLI.hpp>
 
+#include "app/run/run_directory.h"
 #include "components/assembly.h"
 #include "components/block_params.h"
 #include "config/config_error.h"
@@ -27,7 +28,6 @@
 #include "dds/coordinator/coordinator.h"
 #include "dds/launch/domain_claim.h"
 #include "dds/launch/shm_cleanup.h"
-#include "app/run/run_directory.h"
 
 namespace fdisim::launch {
 namespace {
@@ -110,7 +110,8 @@ void forward(Child& c, int fd, std::string& buf, FILE* to, bool quiet, bool flus
   std::size_t start = 0;
   for (std::size_t nl; (nl = buf.find('\n', start)) != std::string::npos; start = nl + 1) {
     if (!quiet || to == stderr) {
-      std::fprintf(to, "[%s] %.*s\n", c.name.c_str(), static_cast<int>(nl - start), buf.data() + start);
+      std::fprintf(to, "[%s] %.*s\n", c.name.c_str(), static_cast<int>(nl - start),
+                   buf.data() + start);
     }
   }
   buf.erase(0, start);
@@ -123,8 +124,9 @@ void forward(Child& c, int fd, std::string& buf, FILE* to, bool quiet, bool flus
 
 std::string describe(int status) {
   if (WIFEXITED(status)) return "exit code " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return std::string("killed by signal ") + std::to_string(WTERMSIG(status)) +
-                                  " (" + strsignal(WTERMSIG(status)) + ")";
+  if (WIFSIGNALED(status))
+    return std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" +
+           strsignal(WTERMSIG(status)) + ")";
   return "status " + std::to_string(status);
 }
 
@@ -159,7 +161,7 @@ Result run(const Options& o) {
   } else {
     rc.domain = o.domain;
   }
-  rc.token = o.token != 0 ? o.token
+  rc.token = o.token != 0    ? o.token
              : o.domain >= 0 ? static_cast<std::uint64_t>(o.domain)
                              : (static_cast<std::uint64_t>(::getpid()) << 32) ^
                                    static_cast<std::uint64_t>(std::time(nullptr));
@@ -185,8 +187,7 @@ Result run(const Options& o) {
     return a;
   };
   std::vector<Child> children;
-  std::vector<std::string> coord_args =
-      common({exe, "coordinator"});
+  std::vector<std::string> coord_args = common({exe, "coordinator"});
   coord_args.insert(coord_args.end(),
                     {"--run-dir", dir.staging(), "--join-timeout", std::to_string(o.join_timeout_s),
                      "--stall-timeout", std::to_string(o.stall_timeout_s), "--window",
@@ -195,16 +196,18 @@ Result run(const Options& o) {
   const pid_t pgid = children.front().pid;
   for (const auto& name : members) {
     if (std::find(own_process.begin(), own_process.end(), name) != own_process.end()) {
-      std::printf("[launch] %s is an external diagnoser: start your process with domain %d, "
-                  "partition fdisim-%llu (docs/PROTOCOL.md)\n",
-                  name.c_str(), rc.domain, static_cast<unsigned long long>(rc.token));
+      std::printf(
+          "[launch] %s is an external diagnoser: start your process with domain %d, "
+          "partition fdisim-%llu (docs/PROTOCOL.md)\n",
+          name.c_str(), rc.domain, static_cast<unsigned long long>(rc.token));
       continue;
     }
     if (std::find(o.external.begin(), o.external.end(), name) != o.external.end()) {
-      std::printf("[launch] %s is external: start it with\n[launch]   %s component %s %s --domain %d "
-                  "--token %llu --transport %s\n",
-                  name.c_str(), exe.c_str(), name.c_str(), o.scenario_path.c_str(), rc.domain,
-                  static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport));
+      std::printf(
+          "[launch] %s is external: start it with\n[launch]   %s component %s %s --domain %d "
+          "--token %llu --transport %s\n",
+          name.c_str(), exe.c_str(), name.c_str(), o.scenario_path.c_str(), rc.domain,
+          static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport));
       continue;
     }
     std::vector<std::string> args = common({exe, "component", name});
@@ -216,11 +219,12 @@ Result run(const Options& o) {
   }
   if (!o.quiet) {
     // What `fdisim ctl` needs to find this run.
-    std::printf("[launch] run '%s': domain %d, token %llu, run id %llu (fdisim ctl ACTION NAME "
-                "--domain %d --token %llu --transport %s)\n",
-                scenario.name.c_str(), rc.domain, static_cast<unsigned long long>(rc.token),
-                static_cast<unsigned long long>(setup::run_id_for(scenario)), rc.domain,
-                static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport));
+    std::printf(
+        "[launch] run '%s': domain %d, token %llu, run id %llu (fdisim ctl ACTION NAME "
+        "--domain %d --token %llu --transport %s)\n",
+        scenario.name.c_str(), rc.domain, static_cast<unsigned long long>(rc.token),
+        static_cast<unsigned long long>(setup::run_id_for(scenario)), rc.domain,
+        static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport));
   }
   std::fflush(stdout);
 
@@ -249,8 +253,10 @@ Result run(const Options& o) {
     for (std::size_t i = 1; i < fds.size(); ++i) {
       if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
       for (auto& c : children) {
-        if (fds[i].fd == c.out_fd) forward(c, c.out_fd, c.out_buf, stdout, o.quiet, false);
-        else if (fds[i].fd == c.err_fd) forward(c, c.err_fd, c.err_buf, stderr, o.quiet, false);
+        if (fds[i].fd == c.out_fd)
+          forward(c, c.out_fd, c.out_buf, stdout, o.quiet, false);
+        else if (fds[i].fd == c.err_fd)
+          forward(c, c.err_fd, c.err_buf, stderr, o.quiet, false);
       }
     }
     signalfd_siginfo si;
@@ -276,8 +282,9 @@ Result run(const Options& o) {
         c.status = status;
         c.max_rss_kb = ru.ru_maxrss;
         result.max_rss_kb[c.name] = ru.ru_maxrss;
-        result.cpu_s[c.name] = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-                               1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+        result.cpu_s[c.name] =
+            static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+            1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
         result.context_switches[c.name] = ru.ru_nvcsw + ru.ru_nivcsw;
         if (c.name == "coordinator") {
           coordinator_code = WIFEXITED(status) ? WEXITSTATUS(status) : coordinator::kFailed;
@@ -318,14 +325,16 @@ Result run(const Options& o) {
 
   const int removed = remove_stale_shm(started_at, rc.domain);
   if (removed > 0) {
-    std::fprintf(stderr, "[launch] removed %d stale shared-memory file(s) of dead processes\n", removed);
+    std::fprintf(stderr, "[launch] removed %d stale shared-memory file(s) of dead processes\n",
+                 removed);
   }
   if (std::filesystem::exists(dir.staging() + "/summary.json")) {
     dir.commit();
     if (!o.quiet) std::printf("[launch] run directory: %s\n", out.c_str());
   }
   result.exit_code = coordinator_code < 0 ? coordinator::kFailed : coordinator_code;
-  if (interrupted && result.exit_code == coordinator::kOk) result.exit_code = coordinator::kInterrupted;
+  if (interrupted && result.exit_code == coordinator::kOk)
+    result.exit_code = coordinator::kInterrupted;
   return result;
 }
 
@@ -339,13 +348,16 @@ int run_process(int argc, char** argv) {
   app.add_flag("--force", o.force, "Replace the run directory if it exists");
   app.add_option("--domain", o.domain, "DDS domain id (default: a free one, claimed on this host)")
       ->check(CLI::Range(0, dds::kMaxDomain));
-  app.add_option("--token", o.token, "Run token (partition; default: the domain when --domain is set)");
+  app.add_option("--token", o.token,
+                 "Run token (partition; default: the domain when --domain is set)");
   app.add_option("--transport", transport, "localhost (default), shm, udp or profile");
   app.add_option("--external", o.external, "A member started by hand (repeatable)");
   app.add_option("--join-timeout", o.join_timeout_s, "Seconds for every member to join");
   app.add_option("--stall-timeout", o.stall_timeout_s, "Seconds without a report that end the run");
-  app.add_option("--window", o.window, "Grant window [steps]; 1 = lockstep")->check(CLI::Range(1, 512));
-  app.add_option("--speed", o.speed, "Pace at this factor of real time (default: as fast as possible)");
+  app.add_option("--window", o.window, "Grant window [steps]; 1 = lockstep")
+      ->check(CLI::Range(1, 512));
+  app.add_option("--speed", o.speed,
+                 "Pace at this factor of real time (default: as fast as possible)");
   app.add_flag("--realtime", realtime, "Pace at real time");
   app.add_flag("-q,--quiet", o.quiet, "Do not forward the children's standard output");
   try {

@@ -11,24 +11,24 @@ namespace fdisim::launch {
 
 struct Options {
   std::string scenario_path;
-  std::string out;                     ///< run directory (default runs/<scenario>-<UTC>)
+  std::string out;  ///< run directory (default runs/<scenario>-<UTC>)
   bool force = false;
-  int domain = -1;                     ///< -1: chosen from the pid
-  std::uint64_t token = 0;             ///< 0: the domain when --domain is given, else unique
+  int domain = -1;          ///< -1: chosen from the pid
+  std::uint64_t token = 0;  ///< 0: the domain when --domain is given, else unique
   dds::Transport transport = dds::Transport::localhost;
-  std::vector<std::string> external;   ///< members the user starts by hand
+  std::vector<std::string> external;  ///< members the user starts by hand
   double join_timeout_s = 20;
   double stall_timeout_s = 5;
   int window = 256;
   double speed = 0;
-  bool quiet = false;                  ///< do not forward the children's stdout
+  bool quiet = false;  ///< do not forward the children's stdout
 };
 
 struct Result {
   int exit_code = 1;
   std::string run_dir;
-  std::map<std::string, long> max_rss_kb;  ///< peak resident set of each child [KiB]
-  std::map<std::string, double> cpu_s;     ///< user + system CPU time of each child [s]
+  std::map<std::string, long> max_rss_kb;        ///< peak resident set of each child [KiB]
+  std::map<std::string, double> cpu_s;           ///< user + system CPU time of each child [s]
   std::map<std::string, long> context_switches;  ///< voluntary + involuntary, of each child
 };
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "dds/launch/shm_cleanup.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace fdisim::launch {
 namespace fs = std::filesystem;

@@ -132,7 +132,7 @@ void FailureEkf::update(const Eigen::VectorXd& y, const Eigen::VectorXd& u) {
   // Rupp Eq. 4.18 (Joseph form); its parameter block is Eq. 4.60 without Q_p
   S_filt_ = I_LH * S_pred_ * I_LH.transpose() + L * params_.Rr * L.transpose();
   nis_ = llt.matrixL().solve(r_).squaredNorm();  // r^T Q^-1 r
-  S_filt_(nz - 1, nz - 1) += params_.Qp;          // Rupp Eq. 4.60 pseudo-noise
+  S_filt_(nz - 1, nz - 1) += params_.Qp;         // Rupp Eq. 4.60 pseudo-noise
   jumped_ = jump_test();
   if (jumped_) {
     S_filt_(nz - 1, nz - 1) += params_.jump_qp;  // the jump rule: Q_p inflated for this step

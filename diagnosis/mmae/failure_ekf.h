@@ -61,12 +61,12 @@ class FailureParameterModel {
 class FailureEkf {
  public:
   struct Params {
-    Eigen::MatrixXd Rv;       ///< system noise covariance (size of model.Gv() columns)
-    Eigen::MatrixXd Rr;       ///< measurement noise covariance, > 0
-    Eigen::MatrixXd Sigma10;  ///< n x n initial state error covariance (Eq. 4.61)
-    double Sigma30 = 0.1;     ///< initial parameter error variance (Eq. 4.61), > 0
-    double Qp = 0.001;        ///< pseudo-noise intensity per step (Eq. 4.60-4.61), >= 0
-    Eigen::VectorXd z0;       ///< zhat(0|-1); empty = 0
+    Eigen::MatrixXd Rv;         ///< system noise covariance (size of model.Gv() columns)
+    Eigen::MatrixXd Rr;         ///< measurement noise covariance, > 0
+    Eigen::MatrixXd Sigma10;    ///< n x n initial state error covariance (Eq. 4.61)
+    double Sigma30 = 0.1;       ///< initial parameter error variance (Eq. 4.61), > 0
+    double Qp = 0.001;          ///< pseudo-noise intensity per step (Eq. 4.60-4.61), >= 0
+    Eigen::VectorXd z0;         ///< zhat(0|-1); empty = 0
     int jump_window_steps = 0;  ///< jump rule window [steps]; 0 = off
     double jump_tail = 1e-3;    ///< false-trigger probability of one window test, in (0, 1)
     double jump_qp = 1.0;       ///< added to Q_p on a trigger (normalised variance), > 0

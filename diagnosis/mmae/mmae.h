@@ -42,8 +42,8 @@ class Mmae {
     double rr = 1.0;                       ///< Rr = rr I_p, Rupp Eq. 3.38 (normalised)
     /// Non-empty: Rr = diag(rr_diag) instead (normalised, one entry > 0 per output).
     Eigen::VectorXd rr_diag;
-    double p_floor = 0.001;                ///< lower limit, Rupp Sec. 3.5
-    double p_initial_failure = 0.001;      ///< Rupp Eq. 3.39
+    double p_floor = 0.001;            ///< lower limit, Rupp Sec. 3.5
+    double p_initial_failure = 0.001;  ///< Rupp Eq. 3.39
     DeclarationParams declaration;
     bool dual_failures = false;  ///< hierarchical bank of Sec. 3.6
   };

@@ -21,8 +21,9 @@ struct EmmaeQp {
 
 template <class V>
 void visit_fields(V& v, DeclarationParams& d) {
-  v.field({"detect_threshold", "", "a failure is detected when the total failure probability "
-                                   "passes it",
+  v.field({"detect_threshold", "",
+           "a failure is detected when the total failure probability "
+           "passes it",
            fields::open_range(0.0, 1.0)},
           d.detect_threshold);
   v.field({"isolate_threshold", "", "one hypothesis above it is isolated",
@@ -70,11 +71,10 @@ void visit_fields(V& v, Emmae::Params& p) {
 
 template <class V>
 void visit_fields(V& v, EmmaeQp& q) {
-  v.field({"qp_actuators", "", "Q_p of each actuator's failure EKF (Eq. 4.60)",
-           fields::non_negative()},
-          q.actuators);
-  v.field({"qp_sensors", "", "Q_p of each sensor's failure EKF (Eq. 4.60)",
-           fields::non_negative()},
+  v.field(
+      {"qp_actuators", "", "Q_p of each actuator's failure EKF (Eq. 4.60)", fields::non_negative()},
+      q.actuators);
+  v.field({"qp_sensors", "", "Q_p of each sensor's failure EKF (Eq. 4.60)", fields::non_negative()},
           q.sensors);
 }
 

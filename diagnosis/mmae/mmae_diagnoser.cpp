@@ -23,13 +23,26 @@ double channel_value(const Observation& in, int channel) {
     return i < in.redundant_count ? in.redundant[static_cast<std::size_t>(i)] : 0.0;
   }
   switch (channel) {
-    case 0: return in.airspeed_mps;
-    case 1: return in.alpha_rad;
-    case 2: return in.beta_rad;
-    case 3: case 4: case 5: return in.gyro_B_radps(channel - 3);
-    case 6: case 7: case 8: return in.accel_B_mps2(channel - 6);
-    case 9: case 10: case 11: return in.euler_rad(channel - 9);
-    default: return in.altitude_m;
+    case 0:
+      return in.airspeed_mps;
+    case 1:
+      return in.alpha_rad;
+    case 2:
+      return in.beta_rad;
+    case 3:
+    case 4:
+    case 5:
+      return in.gyro_B_radps(channel - 3);
+    case 6:
+    case 7:
+    case 8:
+      return in.accel_B_mps2(channel - 6);
+    case 9:
+    case 10:
+    case 11:
+      return in.euler_rad(channel - 9);
+    default:
+      return in.altitude_m;
   }
 }
 
@@ -55,8 +68,8 @@ bool mmae_input_output(const Observation& in, const MmaeObservationMap& map, Eig
   for (std::size_t i = 0; i < inputs; ++i) {
     const int s = map.input_surface[i];
     u(static_cast<Eigen::Index>(i)) = !in.has_commands ? map.held_input[i]
-                                      : s < 0           ? map.throttle_gain * in.throttle_cmd
-                                                        : in.command_rad[s];
+                                      : s < 0          ? map.throttle_gain * in.throttle_cmd
+                                                       : in.command_rad[s];
   }
   for (const MmaeObservationMap::TestInput& t : map.test_inputs) {
     if (in.t_s < t.start_s) continue;

@@ -77,7 +77,8 @@ class MmaeDiagnoser final : public Diagnoser {
 /// parameter estimate (stuck position [rad] or failed sensor output [SI]).
 class EmmaeDiagnoser final : public Diagnoser {
  public:
-  EmmaeDiagnoser(Emmae::Params params, MmaeObservationMap map, std::vector<std::string> target_names);
+  EmmaeDiagnoser(Emmae::Params params, MmaeObservationMap map,
+                 std::vector<std::string> target_names);
   const std::vector<std::string>& target_names() const override { return targets_; }
   const std::vector<std::string>& signal_names() const override { return signals_; }
   void step(const Observation& in, Verdict& out) override;

@@ -7,7 +7,8 @@ namespace fdisim::diagnosis {
 
 /// Rupp App. A.7: the tenth-order linearisation of Sec. 3.5 (states p, q, r, q0..q3, u, v, w;
 /// inputs aileron 1, aileron 2, elevator, rudder 1, rudder 2, thrust; outputs p1, p2, q, r1,
-/// r2, u, v, w), rebuilt from the damaged text extraction (see docs/schemes/mmae.md, What the extraction lost).
+/// r2, u, v, w), rebuilt from the damaged text extraction (see docs/schemes/mmae.md, What the
+/// extraction lost).
 numerics::LinearModel rupp_a7_model();
 
 /// Rupp App. A.8: A.7 with q0 and q3 dropped (they do not influence the input/output

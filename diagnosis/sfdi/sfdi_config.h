@@ -22,8 +22,8 @@ struct SfdiConfig {
   ObserverVariant variant = ObserverVariant::kfi;
   /// The weights file L (weights_file.h), relative to the scenario's folder; "": L = 1 (tuning).
   std::string weights;
-  double model_uncertainty = 0.05;  ///< SfdiObserver::Params::model_uncertainty [-]
-  double warmup_s = 10.0;           ///< SfdiObserver::Params::warmup_steps x 0.1 s [s]
+  double model_uncertainty = 0.05;   ///< SfdiObserver::Params::model_uncertainty [-]
+  double warmup_s = 10.0;            ///< SfdiObserver::Params::warmup_steps x 0.1 s [s]
   double process_noise_scale = 1.0;  ///< multiplies the gain design's process_std [-]
   /// The gain's design turbulence W20 [m/s]; 0: none. Light MIL-F-8785C (7.7 m/s) by default.
   double design_turbulence_w20_mps = SfdiObserver::light_turbulence().wind_speed_20ft_mps;
@@ -36,7 +36,8 @@ inline constexpr double kObserverDt_s = 0.1;
 
 /// The observer's Params for `config` (weights left empty: the caller reads the file), with
 /// `decimation` base steps per observer step.
-SfdiObserver::Params observer_params(const SfdiConfig& config, const model::AircraftParams& aircraft,
+SfdiObserver::Params observer_params(const SfdiConfig& config,
+                                     const model::AircraftParams& aircraft,
                                      const model::TrimRequest& trim, int decimation);
 
 /// `project` (the default): Eq. (5) with attitude and heading aiding, the design for light
@@ -49,16 +50,16 @@ void visit_fields(V& v, SfdiConfig& c) {
           c.variant);
   v.field({"weights", "", "file of the weights L, relative to the scenario's folder; \"\": L = 1"},
           c.weights);
-  v.field({"model_uncertainty", "",
-           "relative error on the observer model's derivatives (its own copy)",
-           fields::in_range(-0.5, 0.5)},
-          c.model_uncertainty);
+  v.field(
+      {"model_uncertainty", "", "relative error on the observer model's derivatives (its own copy)",
+       fields::in_range(-0.5, 0.5)},
+      c.model_uncertainty);
   v.field({"warmup_s", "s", "decision logic armed after this long (start-up transient)",
            fields::non_negative()},
           c.warmup_s);
-  v.field({"process_noise_scale", "", "multiplies the gain design's process noise",
-           fields::positive()},
-          c.process_noise_scale);
+  v.field(
+      {"process_noise_scale", "", "multiplies the gain design's process noise", fields::positive()},
+      c.process_noise_scale);
   v.field({"design_turbulence_w20_mps", "m/s",
            "W20 of the turbulence the gain is designed for; 0: none", fields::in_range(0, 100)},
           c.design_turbulence_w20_mps);

@@ -36,9 +36,9 @@ ActuatorHealthEvaluator::ActuatorHealthEvaluator(Params params) : params_(std::m
     if (!(c.f3_hz >= 0.0) || !std::isfinite(c.f3_hz)) {
       throw std::invalid_argument(name + ".f3_hz: expected a finite value >= 0 (0: f3_hz)");
     }
-    lp3_.emplace_back(c.f3_hz > 0.0 ? c.f3_hz : params_.f3_hz, params_.dt_s,
-                      c.f3_hz > 0.0 ? "ActuatorHealthEvaluator.channels.f3_hz"
-                                    : "ActuatorHealthEvaluator.f3_hz");
+    lp3_.emplace_back(
+        c.f3_hz > 0.0 ? c.f3_hz : params_.f3_hz, params_.dt_s,
+        c.f3_hz > 0.0 ? "ActuatorHealthEvaluator.channels.f3_hz" : "ActuatorHealthEvaluator.f3_hz");
     lp3_cos_.push_back(lp3_.back());
     coherent_ = coherent_ || c.detector == Detector::coherent;
   }
@@ -49,10 +49,9 @@ ActuatorHealthEvaluator::ActuatorHealthEvaluator(Params params) : params_(std::m
 ActuatorHealthEvaluator::Output ActuatorHealthEvaluator::step(const Input& in) {
   Output out;
   out.lambda_rad = model::SurfaceVector::Zero(n_);
-  const bool references_ok = !coherent_ || (in.reference_sin.size() == n_ &&
-                                             in.reference_cos.size() == n_ &&
-                                             in.reference_sin.allFinite() &&
-                                             in.reference_cos.allFinite());
+  const bool references_ok =
+      !coherent_ || (in.reference_sin.size() == n_ && in.reference_cos.size() == n_ &&
+                     in.reference_sin.allFinite() && in.reference_cos.allFinite());
   const bool ok = in.command_rad.size() == n_ && in.excitation_rad.size() == n_ &&
                   in.command_rad.allFinite() && in.excitation_rad.allFinite() && references_ok;
   if (!ok) {  // hold on bad data

@@ -38,16 +38,16 @@ class ActuatorHealthEvaluator {
   };
 
   struct Channel {
-    int lambda_steps = 1;             ///< lambda, 1..kMaxLambda (found experimentally)
-    model::SurfaceVector weights;     ///< w_i, one per surface; empty means e_i (the paper)
-    double f3_hz = 0.0;  ///< this channel's f_i3 [Hz], >= 0; 0: Params::f3_hz
+    int lambda_steps = 1;          ///< lambda, 1..kMaxLambda (found experimentally)
+    model::SurfaceVector weights;  ///< w_i, one per surface; empty means e_i (the paper)
+    double f3_hz = 0.0;            ///< this channel's f_i3 [Hz], >= 0; 0: Params::f3_hz
     Detector detector = Detector::rectified;
   };
 
   struct Params {
-    double dt_s = 0.02;           ///< [s], > 0
-    double f1_hz = 0.5;           ///< f_i1, Eq. (19) with epsilon 5%, Delta T ~ 1 s [Hz]
-    double f3_hz = 0.5;           ///< f_i3 [Hz]
+    double dt_s = 0.02;             ///< [s], > 0
+    double f1_hz = 0.5;             ///< f_i1, Eq. (19) with epsilon 5%, Delta T ~ 1 s [Hz]
+    double f3_hz = 0.5;             ///< f_i3 [Hz]
     std::vector<Channel> channels;  ///< one per surface, aircraft order
   };
 
@@ -81,7 +81,7 @@ class ActuatorHealthEvaluator {
   Params params_;
   int n_ = 0;
   std::vector<numerics::LowPass> lp1_, lp3_;
-  std::vector<numerics::LowPass> lp3_cos_;  ///< coherent channels: lp3_ smooths the sin product
+  std::vector<numerics::LowPass> lp3_cos_;     ///< coherent channels: lp3_ smooths the sin product
   std::vector<model::SurfaceVector> history_;  ///< ring of delta_s, kMaxLambda + 1 deep
   int head_ = 0;                               ///< slot of delta_s(k)
   bool seeded_ = false;

@@ -13,9 +13,9 @@ namespace fdisim::diagnosis::smac_fdi {
 class ExcitationGenerator {
  public:
   struct Params {
-    double dt_s = 0.02;                                        ///< [s], > 0
+    double dt_s = 0.02;                                           ///< [s], > 0
     double amplitude_rad = 2.0 * 3.14159265358979323846 / 180.0;  ///< A (Remark 2) [rad], >= 0
-    double omega_radps = 2.0 * 3.14159265358979323846;         ///< omega (Remark 2) [rad/s], > 0
+    double omega_radps = 2.0 * 3.14159265358979323846;            ///< omega (Remark 2) [rad/s], > 0
     /// Option (not in the paper, which excites every surface at one omega): a surface's own
     /// omega, by surface index; an entry 0 or a surface past the end takes `omega_radps`
     /// [rad/s], each >= 0. Empty (default): every surface at `omega_radps`.
@@ -27,7 +27,7 @@ class ExcitationGenerator {
   };
 
   struct Output {
-    int surface = -1;            ///< surface excited, -1 none
+    int surface = -1;             ///< surface excited, -1 none
     double excitation_rad = 0.0;  ///< delta_s to add to that surface's command [rad]
     double phase_rad = 0.0;       ///< omega t of delta_s [rad] (the coherent AHE's reference)
   };

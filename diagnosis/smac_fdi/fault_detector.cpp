@@ -37,10 +37,10 @@ FaultDetector::FaultDetector(const Params& params) : params_(params) {
   if (!(params_.norm_learn_hz > 0.0) || !(params_.norm_clip > 0.0)) {
     throw std::invalid_argument("FaultDetector.norm_learn_hz, norm_clip: expected > 0");
   }
-  learn_gain_ = 1.0 - std::exp(-2.0 * 3.14159265358979323846 * params_.norm_learn_hz * params_.dt_s);
+  learn_gain_ =
+      1.0 - std::exp(-2.0 * 3.14159265358979323846 * params_.norm_learn_hz * params_.dt_s);
   level_ = LowPass(params_.adaptive_f_hz, params_.dt_s, "FaultDetector.adaptive_f_hz");
-  threshold_radps_ =
-      params_.normalized ? params_.norm_threshold : params_.gamma2_threshold_radps;
+  threshold_radps_ = params_.normalized ? params_.norm_threshold : params_.gamma2_threshold_radps;
   var_.setConstant(params_.norm_floor_radps * params_.norm_floor_radps);
   arm_steps_ = std::llround(params_.arm_s / params_.dt_s);
   if (params_.lp1_order != 1 && params_.lp1_order != 2) {

@@ -15,9 +15,9 @@ namespace fdisim::diagnosis::smac_fdi {
 class FaultDetector {
  public:
   struct Params {
-    double dt_s = 0.02;                     ///< [s], > 0
-    double f1_hz = 0.4;                     ///< LP1 cut-off (Sec. 3.2.2) [Hz]
-    double f2_hz = 0.4;                     ///< LP2 cut-off (Sec. 3.2.2) [Hz]
+    double dt_s = 0.02;  ///< [s], > 0
+    double f1_hz = 0.4;  ///< LP1 cut-off (Sec. 3.2.2) [Hz]
+    double f2_hz = 0.4;  ///< LP2 cut-off (Sec. 3.2.2) [Hz]
     /// Order of LP1: 1 is the paper's first-order filter; 2 cascades two of them at f1 (not in
     /// the paper: the innovation is nearly white above ~4 Hz, and what a first-order LP1 lets
     /// through is rectified by |.| in Eq. (5) into a bias of Gamma2 that hides small faults).
@@ -91,9 +91,9 @@ class FaultDetector {
  private:
   Params params_;
   std::array<numerics::LowPass, 3> lp1_;
-  std::array<numerics::LowPass, 3> lp1b_;  ///< second stage (lp1_order 2)
+  std::array<numerics::LowPass, 3> lp1b_;          ///< second stage (lp1_order 2)
   Eigen::Vector3d var_ = Eigen::Vector3d::Zero();  ///< s_i^2 (normalized) [(rad/s)^2]
-  long long learned_ = 0;                           ///< samples in var_
+  long long learned_ = 0;                          ///< samples in var_
   long long average_steps_ = 0;  ///< steps of the plain average (norm_average_s), 0 = none
   double learn_gain_ = 0.0;
   numerics::LowPass lp2_;
@@ -110,20 +110,18 @@ void visit_fields(V& v, FaultDetector::Params& p) {
   using fields::in_range;
   using fields::positive;
   v.field({"lp1_hz", "Hz", "LP1 cut-off f_1 (Sec. 3.2.2)", positive()}, p.f1_hz);
-  v.field({"lp1_order", "", "LP1 order: 1 the paper's, 2 two cascaded", at_least(1)},
-          p.lp1_order);
+  v.field({"lp1_order", "", "LP1 order: 1 the paper's, 2 two cascaded", at_least(1)}, p.lp1_order);
   v.field({"lp2_hz", "Hz", "LP2 cut-off f_2 (Sec. 3.2.2)", positive()}, p.f2_hz);
-  v.field({"arm_s", "s", "ThereIsaFault held low this long after start (EKF convergence)",
-           at_least(0)},
-          p.arm_s);
+  v.field(
+      {"arm_s", "s", "ThereIsaFault held low this long after start (EKF convergence)", at_least(0)},
+      p.arm_s);
   v.field({"adaptive_threshold_gain", "",
            "adaptive Gamma2,thresh: max(threshold, gain x fault-free level); 0: off", at_least(0)},
           p.adaptive_gain);
   v.field({"adaptive_threshold_hz", "Hz", "cut-off of the adaptive threshold's level filter",
            positive()},
           p.adaptive_f_hz);
-  v.field({"normalized", "", "Gamma1 from each axis' residual over its running RMS"},
-          p.normalized);
+  v.field({"normalized", "", "Gamma1 from each axis' residual over its running RMS"}, p.normalized);
   v.field({"norm_threshold", "", "the threshold of the normalised Gamma2", positive()},
           p.norm_threshold);
   v.field({"norm_floor_radps", "rad/s", "lower bound of the running RMS", positive()},

@@ -45,7 +45,7 @@ class FaultIsolator {
   enum class Mode : std::uint8_t { idle = 0, testing = 1, declared = 2 };
 
   struct SurfaceSpec {
-    int axis = 0;                  ///< 0 roll (aileron group), 1 pitch (elevator), 2 yaw (rudder)
+    int axis = 0;  ///< 0 roll (aileron group), 1 pitch (elevator), 2 yaw (rudder)
     double lambda_threshold_rad = 0.01;  ///< Lambda_i,thresh (Sec. 3.4.4) [rad], > 0
     double test_s = 0.0;  ///< this surface's test_s [s], 0: Params::test_s; else > settle_s
   };
@@ -55,24 +55,24 @@ class FaultIsolator {
     /// p~, q~, r~ thresholds of Sec. 3.5 (paper: 0.03, 0.2, 0.5) on |LP1| [rad/s], > 0
     Eigen::Vector3d axis_threshold_radps = Eigen::Vector3d(0.03, 0.2, 0.5);
     std::vector<SurfaceSpec> surfaces;  ///< aircraft order
-    double settle_s = 0.6;   ///< no failed verdict earlier in a test [s]
+    double settle_s = 0.6;              ///< no failed verdict earlier in a test [s]
     /// Lambda above threshold this long declares the fault [s]. 0.3 s: with 0.1 s a healthy
     /// elevator1's Lambda peak while elevator2 is stuck declared elevator1 (seed 2).
     double confirm_s = 0.3;
-    double test_s = 1.6;     ///< a surface passes after this long [s], > settle_s
-    double abort_s = 0.4;    ///< ThereIsaFault low this long ends a search [s]
-    double clear_s = 0.2;    ///< evidence of recovery this long clears a declared fault [s]
-    bool clear_on_lambda = true;  ///< also clear when Lambda_s < clear_ratio x threshold
-    double clear_ratio = 0.5;     ///< (0, 1]
-    bool use_verdict = false;     ///< health from Input::verdict, not Lambda
+    double test_s = 1.6;           ///< a surface passes after this long [s], > settle_s
+    double abort_s = 0.4;          ///< ThereIsaFault low this long ends a search [s]
+    double clear_s = 0.2;          ///< evidence of recovery this long clears a declared fault [s]
+    bool clear_on_lambda = true;   ///< also clear when Lambda_s < clear_ratio x threshold
+    double clear_ratio = 0.5;      ///< (0, 1]
+    bool use_verdict = false;      ///< health from Input::verdict, not Lambda
     double verdict_test_s = 10.0;  ///< longest test with use_verdict [s], > 0
     bool declare_needs_alarm = false;  ///< declare only while ThereIsaFault is high
   };
 
   struct Input {
-    bool fault_detected = false;                                     ///< ThereIsaFault
-    Eigen::Vector3d lp1_residual_radps = Eigen::Vector3d::Zero();   ///< LP1(p~, q~, r~)
-    model::SurfaceVector lambda_rad;                                 ///< Lambda_i [rad]
+    bool fault_detected = false;                                   ///< ThereIsaFault
+    Eigen::Vector3d lp1_residual_radps = Eigen::Vector3d::Zero();  ///< LP1(p~, q~, r~)
+    model::SurfaceVector lambda_rad;                               ///< Lambda_i [rad]
     /// Lock-in verdict on the surface under test (use_verdict only)
     LockInHealthEvaluator::Verdict verdict = LockInHealthEvaluator::Verdict::undecided;
   };
@@ -110,10 +110,10 @@ class FaultIsolator {
   std::vector<int> order_;  ///< reserved at construction
   int position_ = -1;
   int surface_ = -1;
-  std::int64_t in_test_ = 0;   ///< steps since the current test began
-  std::int64_t above_ = 0;     ///< consecutive steps Lambda above threshold
-  std::int64_t quiet_ = 0;     ///< consecutive steps ThereIsaFault low
-  std::int64_t recovered_ = 0; ///< consecutive steps Lambda below the clear level
+  std::int64_t in_test_ = 0;    ///< steps since the current test began
+  std::int64_t above_ = 0;      ///< consecutive steps Lambda above threshold
+  std::int64_t quiet_ = 0;      ///< consecutive steps ThereIsaFault low
+  std::int64_t recovered_ = 0;  ///< consecutive steps Lambda below the clear level
 };
 
 template <class V>
@@ -125,8 +125,7 @@ void visit_fields(V& v, FaultIsolator::Params& p) {
           p.confirm_s);
   v.field({"test_s", "s", "a tested surface passes after this long", positive()}, p.test_s);
   v.field({"abort_s", "s", "ThereIsaFault low this long ends a search", at_least(0)}, p.abort_s);
-  v.field({"clear_s", "s", "evidence of recovery this long clears a declared fault",
-           at_least(0)},
+  v.field({"clear_s", "s", "evidence of recovery this long clears a declared fault", at_least(0)},
           p.clear_s);
   v.field({"declare_needs_alarm", "", "declare only while ThereIsaFault is high"},
           p.declare_needs_alarm);

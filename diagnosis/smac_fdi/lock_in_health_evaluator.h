@@ -47,7 +47,7 @@ class LockInHealthEvaluator {
                                                         ///< number (4..1000) of steps per period
     double settle_s = 0.5;         ///< samples of a test before the first block [s], >= 0
     int min_blocks = 5;            ///< >= 2
-    int max_blocks = 20;            ///< >= min_blocks
+    int max_blocks = 20;           ///< >= min_blocks
     double failed_fraction = 0.5;  ///< phi threshold, in (0, 1)
     double z = 2.0;                ///< margin in standard deviations, > 0
     double partner_ridge = 0.05;   ///< shrinkage of phi_p (see solve()), >= 0

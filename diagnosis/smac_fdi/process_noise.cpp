@@ -9,8 +9,8 @@ Eigen::Matrix3d discrete_process_noise(const Eigen::Matrix3d& F, const Eigen::Ve
   const Eigen::Matrix3d Rw = Rw_diag.asDiagonal();
   const Eigen::Matrix3d FRw = F * Rw;
   const double T2 = Ts_s * Ts_s;
-  Eigen::Matrix3d R = Rw * Ts_s + (FRw + FRw.transpose()) * (0.5 * T2) +
-                      (FRw * F.transpose()) * (T2 * Ts_s / 3.0);
+  Eigen::Matrix3d R =
+      Rw * Ts_s + (FRw + FRw.transpose()) * (0.5 * T2) + (FRw * F.transpose()) * (T2 * Ts_s / 3.0);
   return 0.5 * (R + R.transpose());  // exactly symmetric
 }
 

@@ -38,14 +38,16 @@ ResidualGenerator::ResidualGenerator(Params params)
   const Eigen::Matrix3d P0s = 0.5 * (params_.P0 + params_.P0.transpose());
   if (!params_.P0.allFinite() || (params_.P0 - P0s).norm() > 1e-12 ||
       P0s.ldlt().info() != Eigen::Success || !(P0s.ldlt().vectorD().array() >= 0.0).all()) {
-    throw std::invalid_argument("ResidualGenerator.P0: expected a symmetric positive semi-definite matrix");
+    throw std::invalid_argument(
+        "ResidualGenerator.P0: expected a symmetric positive semi-definite matrix");
   }
   if (!(params_.air_filter_hz >= 0.0)) {
     throw std::invalid_argument("ResidualGenerator.air_filter_hz: expected >= 0 (0: no filter)");
   }
   if (params_.beta_from_accel && params_.model.aircraft.CY.beta == 0.0) {
     throw std::invalid_argument(
-        "ResidualGenerator.beta_from_accel: the aircraft's C_Ybeta is 0, sideslip is not observable");
+        "ResidualGenerator.beta_from_accel: the aircraft's C_Ybeta is 0, sideslip is not "
+        "observable");
   }
   if (params_.air_filter_hz > 0.0) {
     for (LowPass& lp : air_lp_) {

@@ -23,7 +23,7 @@ class ResidualGenerator {
  public:
   struct Params {
     TurnRateModel::Params model;
-    double dt_s = 0.02;  ///< Ts [s], > 0 (50 Hz, Sec. 4)
+    double dt_s = 0.02;                                        ///< Ts [s], > 0 (50 Hz, Sec. 4)
     Eigen::Vector3d Rv_diag = Eigen::Vector3d::Constant(0.1);  ///< Sec. 3.1.4 [(rad/s)^2]
     Eigen::Vector3d Rw_diag = Eigen::Vector3d::Constant(2.0);  ///< Sec. 3.1.4
     Eigen::Vector3d x0 = Eigen::Vector3d::Zero();              ///< x_(0|-1) [rad/s]
@@ -57,12 +57,12 @@ class ResidualGenerator {
   };
 
   struct State {
-    Eigen::Vector3d x_pred = Eigen::Vector3d::Zero();  ///< x_(k+1|k)
+    Eigen::Vector3d x_pred = Eigen::Vector3d::Zero();      ///< x_(k+1|k)
     Eigen::Matrix3d P_pred = Eigen::Matrix3d::Identity();  ///< Sigma_(k+1|k)
-    Eigen::Matrix3d gain = Eigen::Matrix3d::Zero();    ///< L_k
-    Eigen::Matrix3d F = Eigen::Matrix3d::Zero();       ///< F(k)
-    Eigen::Matrix3d Rwk = Eigen::Matrix3d::Zero();     ///< R_w,k
-    AirInput air_filtered;  ///< what the model used at the last step
+    Eigen::Matrix3d gain = Eigen::Matrix3d::Zero();        ///< L_k
+    Eigen::Matrix3d F = Eigen::Matrix3d::Zero();           ///< F(k)
+    Eigen::Matrix3d Rwk = Eigen::Matrix3d::Zero();         ///< R_w,k
+    AirInput air_filtered;                                 ///< what the model used at the last step
     long long rejected_steps = 0;
   };
 

@@ -60,8 +60,9 @@ SmacFdi::SmacFdi(Params params)
 SmacFdi::Output SmacFdi::step(const Input& in) {
   Output out;
   out.valid = in.command_rad.size() == n_ && in.command_rad.allFinite() &&
-              in.gyro_B_radps.allFinite() && in.accel_B_mps2.allFinite() && std::isfinite(in.air.airspeed_mps) &&
-              std::isfinite(in.air.alpha_rad) && std::isfinite(in.air.beta_rad);
+              in.gyro_B_radps.allFinite() && in.accel_B_mps2.allFinite() &&
+              std::isfinite(in.air.airspeed_mps) && std::isfinite(in.air.alpha_rad) &&
+              std::isfinite(in.air.beta_rad);
   if (!out.valid) {
     // Step contract: report and hold; the excitation in progress goes on (a jump to zero
     // would itself disturb the aircraft), the filters do not move.
@@ -85,8 +86,8 @@ SmacFdi::Output SmacFdi::step(const Input& in) {
 
   // AHE (Sec. 3.4), Eq. (17); the references for its coherent option.
   ActuatorHealthEvaluator::Input ahe_in{in.command_rad, out.excitation_rad,
-                                       model::SurfaceVector::Zero(n_),
-                                       model::SurfaceVector::Zero(n_)};
+                                        model::SurfaceVector::Zero(n_),
+                                        model::SurfaceVector::Zero(n_)};
   if (esg.surface >= 0 && health_.any_coherent()) {
     ahe_in.reference_sin[esg.surface] = std::sin(esg.phase_rad);
     ahe_in.reference_cos[esg.surface] = std::cos(esg.phase_rad);
@@ -131,26 +132,24 @@ LockInHealthEvaluator::Output SmacFdi::step_lock_in(const Eigen::Vector3d& gyro_
   if (surface >= 0 && has_previous_) {
     const int axis = params_.isolator.surfaces[static_cast<std::size_t>(surface)].axis;
     li = lock_in_sample(residual_.model(), params_.dt_s, surface, axis,
-                        partners_[static_cast<std::size_t>(surface)], previous_gyro_,
-                        previous_air_, previous_u_, gyro_B_radps);
+                        partners_[static_cast<std::size_t>(surface)], previous_gyro_, previous_air_,
+                        previous_u_, gyro_B_radps);
   }
   return lock_in_.step(li);
 }
 
 std::vector<std::string> SmacFdi::signal_names() const {
-  std::vector<std::string> names = {"fault_detected",      "isolated_surface",
-                                    "surface_under_test",  "isolator_mode",
-                                    "gamma1_radps",        "gamma2_radps",
-                                    "residual_p_radps",    "residual_q_radps",
-                                    "residual_r_radps",    "lp1_residual_p_radps",
-                                    "lp1_residual_q_radps", "lp1_residual_r_radps",
-                                    "excitation_rad"};
+  std::vector<std::string> names = {
+      "fault_detected",   "isolated_surface",     "surface_under_test",   "isolator_mode",
+      "gamma1_radps",     "gamma2_radps",         "residual_p_radps",     "residual_q_radps",
+      "residual_r_radps", "lp1_residual_p_radps", "lp1_residual_q_radps", "lp1_residual_r_radps",
+      "excitation_rad"};
   for (const model::SurfaceParams& s : params_.residual.model.aircraft.surfaces) {
     names.push_back("lambda_" + s.name + "_rad");
   }
   if (params_.use_lock_in) {
-    for (const char* n : {"lockin_missing_fraction", "lockin_sigma", "lockin_blocks",
-                          "lockin_verdict"}) {
+    for (const char* n :
+         {"lockin_missing_fraction", "lockin_sigma", "lockin_blocks", "lockin_verdict"}) {
       names.emplace_back(n);
     }
   }

@@ -53,17 +53,17 @@ class SmacFdi {
   };
 
   struct Output {
-    bool fault_detected = false;   ///< ThereIsaFault (Gamma2 > threshold)
-    int isolated_surface = -1;     ///< declared faulty, -1 none
-    int surface_under_test = -1;   ///< excited surface, -1 none
+    bool fault_detected = false;  ///< ThereIsaFault (Gamma2 > threshold)
+    int isolated_surface = -1;    ///< declared faulty, -1 none
+    int surface_under_test = -1;  ///< excited surface, -1 none
     FaultIsolator::Mode mode = FaultIsolator::Mode::idle;
-    double gamma1_radps = 0.0;     ///< Eq. (5) [rad/s]
-    double gamma2_radps = 0.0;     ///< LP2(Gamma1) [rad/s]
+    double gamma1_radps = 0.0;                                     ///< Eq. (5) [rad/s]
+    double gamma2_radps = 0.0;                                     ///< LP2(Gamma1) [rad/s]
     Eigen::Vector3d residual_radps = Eigen::Vector3d::Zero();      ///< p~, q~, r~ [rad/s]
     Eigen::Vector3d lp1_residual_radps = Eigen::Vector3d::Zero();  ///< LP1 of them [rad/s]
-    model::SurfaceVector lambda_rad;      ///< Lambda_i, Eq. (17) [rad]
-    double excitation_value_rad = 0.0;    ///< delta_s(k) on surface_under_test [rad]
-    model::SurfaceVector excitation_rad;  ///< the same per surface: add to the commands [rad]
+    model::SurfaceVector lambda_rad;                               ///< Lambda_i, Eq. (17) [rad]
+    double excitation_value_rad = 0.0;      ///< delta_s(k) on surface_under_test [rad]
+    model::SurfaceVector excitation_rad;    ///< the same per surface: add to the commands [rad]
     LockInHealthEvaluator::Output lock_in;  ///< (use_lock_in only)
     bool valid = true;  ///< false: a non-finite or mis-sized input this step (state held)
   };

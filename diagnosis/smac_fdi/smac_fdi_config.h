@@ -46,8 +46,9 @@ void visit_fields(V& v, SmacFdiConfig& c) {
   visit_fields(v, c.detector);
   visit_fields(v, c.excitation);
   visit_fields(v, c.isolator);
-  v.field(fields::Field{"health", "", "health evaluation: the AHE's Lambda (the paper) or the "
-                                      "lock-in"}
+  v.field(fields::Field{"health", "",
+                        "health evaluation: the AHE's Lambda (the paper) or the "
+                        "lock-in"}
               .named("lambda", "lock_in"),
           c.use_lock_in);
   visit_fields(v, c.lock_in);

@@ -104,8 +104,9 @@ const std::vector<fields::Preset<SmacFdiConfig>>& smac_fdi_presets() {
       g->signal_gain = 1.0;
     }
     return std::vector<fields::Preset<SmacFdiConfig>>{
-        {"loop", "the paper's values where this project's loop allows them, the rest measured "
-                 "with it (docs/schemes/smac-fdi.md, Deviations)",
+        {"loop",
+         "the paper's values where this project's loop allows them, the rest measured "
+         "with it (docs/schemes/smac-fdi.md, Deviations)",
          loop},
         {"paper", "the values Ducard (2015) prints (Sec. 3-4, Example 1); the rest the loop's",
          paper},

@@ -104,15 +104,13 @@ void visit_fields(V& v, GroupTuning& g) {
            "Lambda_i,thresh: a tested surface whose Lambda_i stays above it is failed", positive()},
           g.lambda_threshold_rad);
   v.field({"signal_gain", "",
-           "multiplies the watched command: 1 / the share of delta_s the loop cancels",
-           positive()},
+           "multiplies the watched command: 1 / the share of delta_s the loop cancels", positive()},
           g.signal_gain);
   v.field({"excitation_frequency_hz", "Hz",
            "the group's own excitation frequency; 0: excitation_frequency_hz", at_least(0)},
           g.excitation_frequency_hz);
   v.field({"ahe_f3_hz", "Hz", "the group's f_i3; 0: ahe_f3_hz", at_least(0)}, g.f3_hz);
-  v.field({"test_s", "s", "the group's isolator test duration; 0: test_s", at_least(0)},
-          g.test_s);
+  v.field({"test_s", "s", "the group's isolator test duration; 0: test_s", at_least(0)}, g.test_s);
   v.field({"ahe_detector", "", "the AHE's detector: Eq. (17)'s rectifier or the coherent one"},
           g.ahe_detector);
 }

@@ -27,10 +27,9 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 double coefficient(const model::CoefficientTerms& c, double alpha, double beta,
                    const Eigen::Vector3d& rate_hat, const Eigen::Vector3d& w) {
   const double a2 = alpha * alpha;
-  return c.constant + c.alpha * alpha + c.alpha2 * a2 + c.alpha3 * a2 * alpha +
-         c.alpha4 * a2 * a2 + c.beta * beta + c.abs_beta * std::abs(beta) +
-         c.p_hat * rate_hat.x() + c.q_hat * rate_hat.y() + c.r_hat * rate_hat.z() + c.p * w.x() +
-         c.q * w.y() + c.r * w.z();
+  return c.constant + c.alpha * alpha + c.alpha2 * a2 + c.alpha3 * a2 * alpha + c.alpha4 * a2 * a2 +
+         c.beta * beta + c.abs_beta * std::abs(beta) + c.p_hat * rate_hat.x() +
+         c.q_hat * rate_hat.y() + c.r_hat * rate_hat.z() + c.p * w.x() + c.q * w.y() + c.r * w.z();
 }
 
 // d C / d omega [s/rad]: the coefficient is linear in the rates.

@@ -27,8 +27,8 @@ class TurnRateModel {
  public:
   struct Params {
     model::AircraftParams aircraft;
-    double torque_factor = 0.75;      ///< k, multiplies L, M, N [-], > 0
-    double min_airspeed_mps = 1.0;    ///< V_T used is max(V_T, this): guards b/(2 V) [m/s], > 0
+    double torque_factor = 0.75;    ///< k, multiplies L, M, N [-], > 0
+    double min_airspeed_mps = 1.0;  ///< V_T used is max(V_T, this): guards b/(2 V) [m/s], > 0
   };
 
   explicit TurnRateModel(Params params);  // validates; throws std::invalid_argument

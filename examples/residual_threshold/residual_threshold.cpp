@@ -19,10 +19,10 @@ using fdisim::diagnosis::Verdict;
 class ResidualThreshold final : public fdisim::diagnosis::Diagnoser {
  public:
   struct Params {
-    double dt_s = 0.02;                            // diagnoser step [s]
-    double time_constant_s = 1.0;                  // low-pass of each rate [s]
-    double threshold_radps = 2.0 * M_PI / 180.0;   // on the low-passed rate [rad/s]
-    int confirm_steps = 10;                        // beyond the threshold this many steps in a row
+    double dt_s = 0.02;                           // diagnoser step [s]
+    double time_constant_s = 1.0;                 // low-pass of each rate [s]
+    double threshold_radps = 2.0 * M_PI / 180.0;  // on the low-passed rate [rad/s]
+    int confirm_steps = 10;                       // beyond the threshold this many steps in a row
   };
 
   explicit ResidualThreshold(Params p) : p_(p), alpha_(p.dt_s / (p.time_constant_s + p.dt_s)) {}
@@ -77,8 +77,9 @@ FDISIM_PLUGIN {
   config::DiagnoserKind kind;
   kind.kind = "residual_threshold";
   kind.description = "example plugin: low-passed p, q, r against a threshold";
-  kind.make = [](config::MapReader& params, const config::DiagnoserContext& context)
-      -> std::unique_ptr<fdisim::diagnosis::Diagnoser> {
+  kind.make =
+      [](config::MapReader& params,
+         const config::DiagnoserContext& context) -> std::unique_ptr<fdisim::diagnosis::Diagnoser> {
     ResidualThreshold::Params p;
     config::read_fields(params, p);
     params.finish();

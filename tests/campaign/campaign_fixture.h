@@ -18,7 +18,8 @@ inline std::string tiny_base_yaml(const std::string& extra_diagnosers = "") {
          "  recorder: {rate_divider: 4}\n"
          "wind:\n  dryden: {intensity: light}\n"
          "diagnosers:\n"
-         "  - {name: smac, kind: smac_fdi, rate_hz: 50, params: {torque_factor: 0.75, arm_s: 0.5}}\n" +
+         "  - {name: smac, kind: smac_fdi, rate_hz: 50, params: {torque_factor: 0.75, arm_s: "
+         "0.5}}\n" +
          extra_diagnosers;
 }
 
@@ -28,7 +29,8 @@ inline std::string tiny_campaign_yaml(int runs, const std::string& extra = "") {
          "dispersions:\n"
          "  wind: {intensity: [light, moderate]}\n"
          "  faults:\n"
-         "    - {class: aileron-stuck, targets: [aileron1, aileron2], kind: stuck, magnitude: [3, 6],"
+         "    - {class: aileron-stuck, targets: [aileron1, aileron2], kind: stuck, magnitude: [3, "
+         "6],"
          " random_sign: true, start_s: [1.0, 2.0]}\n"
          "    - {class: gyro-bias, targets: [p, q], kind: bias, magnitude: [5, 10], start_s: 1.5,"
          " duration_s: [1, 1.5]}\n"
@@ -37,7 +39,8 @@ inline std::string tiny_campaign_yaml(int runs, const std::string& extra = "") {
 }
 
 /// Writes base.yaml and campaign.yaml into dir; returns the campaign's path.
-inline std::string write_tiny_campaign(const TempDir& dir, int runs, const std::string& base_extra = "",
+inline std::string write_tiny_campaign(const TempDir& dir, int runs,
+                                       const std::string& base_extra = "",
                                        const std::string& campaign_extra = "") {
   dir.write("base.yaml", tiny_base_yaml(base_extra));
   return dir.write("campaign.yaml", tiny_campaign_yaml(runs, campaign_extra));

@@ -31,7 +31,8 @@ config::ConfigError error_of(const std::string& campaign_text) {
 }
 
 std::string with_class(const std::string& item) {
-  return "name: c\nbase: base.yaml\nruns: 3\nseed: 1\ndispersions:\n  faults:\n    - " + item + "\n";
+  return "name: c\nbase: base.yaml\nruns: 3\nseed: 1\ndispersions:\n  faults:\n    - " + item +
+         "\n";
 }
 
 }  // namespace
@@ -73,7 +74,8 @@ TEST_CASE("campaign file: errors name file, line and key", "[campaign]") {
     CHECK(e.message().find("all surfaces or all sensors") != std::string::npos);
   }
   SECTION("kind needs a magnitude") {
-    const config::ConfigError e = error_of(with_class("{class: a, targets: [p], kind: bias, start_s: 1}"));
+    const config::ConfigError e =
+        error_of(with_class("{class: a, targets: [p], kind: bias, start_s: 1}"));
     CHECK(e.message().find("needs 'magnitude'") != std::string::npos);
   }
   SECTION("kind a campaign cannot draw") {
@@ -88,13 +90,13 @@ TEST_CASE("campaign file: errors name file, line and key", "[campaign]") {
     CHECK(e.message().find("scenario reader refuses") != std::string::npos);
   }
   SECTION("fault that does not fit in the run") {
-    const config::ConfigError e = error_of(
-        with_class("{class: a, targets: [p], kind: bias, magnitude: 1, start_s: [1, 3], duration_s: 2}"));
+    const config::ConfigError e = error_of(with_class(
+        "{class: a, targets: [p], kind: bias, magnitude: 1, start_s: [1, 3], duration_s: 2}"));
     CHECK(e.message().find("within the base's 4 s run") != std::string::npos);
   }
   SECTION("range the wrong way round") {
-    const config::ConfigError e = error_of(
-        with_class("{class: a, targets: [p], kind: bias, magnitude: [5, 1], start_s: 1}"));
+    const config::ConfigError e =
+        error_of(with_class("{class: a, targets: [p], kind: bias, magnitude: [5, 1], start_s: 1}"));
     CHECK(e.message().find("min <= max") != std::string::npos);
   }
   SECTION("model uncertainty without a diagnoser that has one") {

@@ -39,14 +39,22 @@ campaign::ResultRow result(int run, const std::string& diagnoser, const std::str
   r.correct_isolation_share = r.isolation_correct ? (30.0 - 10.0 - *isolation) / 30.0 : 0.0;
   if (detection || isolation) {
     const double first_alarm = std::min(detection.value_or(99.0), isolation.value_or(99.0));
-    r.longest_ambiguity_s = r.isolation_correct ? *isolation - first_alarm : 30.0 - 10.0 - first_alarm;
+    r.longest_ambiguity_s =
+        r.isolation_correct ? *isolation - first_alarm : 30.0 - 10.0 - first_alarm;
   }
   return r;
 }
 
-campaign::RunRow run_row(int index, const std::string& fault_class, const std::string& status = "ok") {
-  return {index, static_cast<std::uint64_t>(100 + index), fault_class, status,
-          status == "ok" ? "" : "boom", 0.5, "name: x\n", status == "ok" ? "00000000000000aa" : ""};
+campaign::RunRow run_row(int index, const std::string& fault_class,
+                         const std::string& status = "ok") {
+  return {index,
+          static_cast<std::uint64_t>(100 + index),
+          fault_class,
+          status,
+          status == "ok" ? "" : "boom",
+          0.5,
+          "name: x\n",
+          status == "ok" ? "00000000000000aa" : ""};
 }
 
 }  // namespace
@@ -63,7 +71,8 @@ TEST_CASE("campaign report: rates, delays, n/a and false alarms of a tiny databa
   TempDir dir("campaign-report");
   campaign::Database db((dir.path / "db.sqlite").string());
   db.bind_campaign({"tiny", "0123456789abcdef", "base.yaml", 5, 1});
-  // surface class: A detects 2 of 2 (1 s, 3 s) and isolates 1 correctly; B (sensors only) detects 1.
+  // surface class: A detects 2 of 2 (1 s, 3 s) and isolates 1 correctly; B (sensors only)
+  // detects 1.
   db.write_run(run_row(0, "surface"),
                {result(0, "A", "rudder", true, 1.0, "rudder", 2.0),
                 result(0, "B", "rudder", false, 0.0, "p", 0.6)},
@@ -80,7 +89,8 @@ TEST_CASE("campaign report: rates, delays, n/a and false alarms of a tiny databa
   // fault-free: 36 s, A raises 1 false alarm.
   db.write_run(run_row(3, "fault-free"), {}, {{3, "A", 1, 36.0, 18.0}, {3, "B", 0, 36.0, 0.0}});
   db.write_run(run_row(4, "gyro", "failed"), {}, {});
-  db.write_run(run_row(5, "fault-free"), {}, {}, {{"A", "A_kind", 3000, 10}, {"B", "B_kind", 500, 10}});
+  db.write_run(run_row(5, "fault-free"), {}, {},
+               {{"A", "A_kind", 3000, 10}, {"B", "B_kind", 500, 10}});
   db.write_run(run_row(6, "fault-free"), {}, {}, {{"A", "A_kind", 1000, 10}});
 
   const campaign::Report r = campaign::build_report(db);
@@ -106,7 +116,8 @@ TEST_CASE("campaign report: rates, delays, n/a and false alarms of a tiny databa
   CHECK(md.find("| surface | 50% (1/2) | n/a |") != std::string::npos);
   CHECK(md.find("| gyro | n/a | 100% (1/1) |") != std::string::npos);
   // Delays median / p95 / max.
-  CHECK(md.find("| surface | A | 2 | 1.00 / 3.00 / 3.00 | 2.00 / 2.00 / 2.00 |") != std::string::npos);
+  CHECK(md.find("| surface | A | 2 | 1.00 / 3.00 / 3.00 | 2.00 / 2.00 / 2.00 |") !=
+        std::string::npos);
   // Ambiguity over the faults with an alarm: A on the surface class 1 s (isolated right at 2 s
   // after an alarm at 1 s) and 17 s (wrong: from 3 s to the end); shares 18/30 and 0: 30%.
   CHECK(a_surface.ambiguities_s == std::vector<double>{1.0, 17.0});
@@ -134,14 +145,16 @@ TEST_CASE("campaign report: draws the figures with gnuplot", "[campaign]") {
   }
 }
 
-TEST_CASE("campaign database: a results table without the ambiguity columns is refused", "[campaign]") {
+TEST_CASE("campaign database: a results table without the ambiguity columns is refused",
+          "[campaign]") {
   TempDir dir("campaign-old-db");
   const std::string path = (dir.path / "old.sqlite").string();
   {
     campaign::Database db(path);
     db.exec("DROP TABLE results");
-    db.exec("CREATE TABLE results (run INTEGER, fault INTEGER, diagnoser TEXT, removal_delay_s REAL)");
+    db.exec(
+        "CREATE TABLE results (run INTEGER, fault INTEGER, diagnoser TEXT, removal_delay_s REAL)");
   }
-  CHECK_THROWS_WITH(campaign::Database(path),
-                    Catch::Contains("written by an older fdisim") && Catch::Contains("correct_isolation_delay_s"));
+  CHECK_THROWS_WITH(campaign::Database(path), Catch::Contains("written by an older fdisim") &&
+                                                  Catch::Contains("correct_isolation_delay_s"));
 }

@@ -8,9 +8,9 @@
 
 #include "app/campaign/campaign_db.h"
 #include "app/campaign/campaign_runner.h"
+#include "app/run/simulation.h"
 #include "config/diagnoser_kinds.h"
 #include "runtime/run_fingerprint.h"
-#include "app/run/simulation.h"
 #include "tests/campaign/campaign_fixture.h"
 
 using namespace fdisim;
@@ -23,12 +23,15 @@ std::string content(const campaign::Database& db) {
   std::string text;
   for (const campaign::RunRow& r : db.runs()) {
     text += std::to_string(r.index) + " " + std::to_string(r.seed) + " " + r.fault_class + " " +
-            r.status + " " + r.error + " " + r.fingerprint + " " + std::to_string(r.scenario_yaml.size()) + "\n";
+            r.status + " " + r.error + " " + r.fingerprint + " " +
+            std::to_string(r.scenario_yaml.size()) + "\n";
   }
   for (const campaign::ResultRow& r : db.results()) {
-    text += std::to_string(r.run) + " " + r.diagnoser + " " + r.target + " " + std::to_string(r.detected) +
-            " " + (r.detection_delay_s ? std::to_string(*r.detection_delay_s) : "-") + " " +
-            r.isolated_as + " " + (r.removal_delay_s ? std::to_string(*r.removal_delay_s) : "-") + "\n";
+    text += std::to_string(r.run) + " " + r.diagnoser + " " + r.target + " " +
+            std::to_string(r.detected) + " " +
+            (r.detection_delay_s ? std::to_string(*r.detection_delay_s) : "-") + " " +
+            r.isolated_as + " " + (r.removal_delay_s ? std::to_string(*r.removal_delay_s) : "-") +
+            "\n";
   }
   for (const campaign::FalseAlarmRow& f : db.false_alarms()) {
     text += std::to_string(f.run) + " " + f.diagnoser + " " + std::to_string(f.count) + " " +
@@ -58,8 +61,8 @@ void register_throwing_kind() {
   config::DiagnoserKind k;
   k.kind = "campaign_test_throws";
   k.description = "test only";
-  k.make = [](config::MapReader& params, const config::DiagnoserContext& c)
-      -> std::unique_ptr<diagnosis::Diagnoser> {
+  k.make = [](config::MapReader& params,
+              const config::DiagnoserContext& c) -> std::unique_ptr<diagnosis::Diagnoser> {
     params.finish();
     if (!c.trim) return nullptr;
     return std::make_unique<Throwing>(c.scenario.seed % 2 == 1);
@@ -89,8 +92,8 @@ TEST_CASE("campaign runner: results do not depend on jobs or order", "[campaign]
 TEST_CASE("campaign runner: a run that throws is recorded and the others go on", "[campaign]") {
   register_throwing_kind();
   TempDir dir("campaign");
-  const std::string path = testing::write_tiny_campaign(
-      dir, 6, "  - {name: bad, kind: campaign_test_throws}\n");
+  const std::string path =
+      testing::write_tiny_campaign(dir, 6, "  - {name: bad, kind: campaign_test_throws}\n");
   const campaign::Campaign c = campaign::load_campaign(path);
   campaign::Database db((dir.path / "db.sqlite").string());
   campaign::RunnerOptions o;

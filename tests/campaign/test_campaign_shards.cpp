@@ -32,12 +32,13 @@ std::string reproducible(const campaign::Database& db) {
   }
   for (const campaign::ResultRow& r : db.results()) {
     auto opt = [](const std::optional<double>& v) { return v ? std::to_string(*v) : "null"; };
-    text += std::to_string(r.run) + "|" + std::to_string(r.fault) + "|" + r.diagnoser + "|" + r.kind +
-            "|" + r.fault_class + "|" + r.fault_kind + "|" + r.target + "|" + std::to_string(r.magnitude) +
-            "|" + std::to_string(r.start_s) + "|" + opt(r.end_s) + "|" + std::to_string(r.can_isolate) +
-            "|" + std::to_string(r.detected) + "|" + std::to_string(r.alarm_at_start) + "|" + opt(r.detection_delay_s) + "|" +
-            opt(r.isolation_delay_s) + "|" + r.isolated_as + "|" + std::to_string(r.isolation_correct) +
-            "|" + opt(r.removal_delay_s) + "\n";
+    text += std::to_string(r.run) + "|" + std::to_string(r.fault) + "|" + r.diagnoser + "|" +
+            r.kind + "|" + r.fault_class + "|" + r.fault_kind + "|" + r.target + "|" +
+            std::to_string(r.magnitude) + "|" + std::to_string(r.start_s) + "|" + opt(r.end_s) +
+            "|" + std::to_string(r.can_isolate) + "|" + std::to_string(r.detected) + "|" +
+            std::to_string(r.alarm_at_start) + "|" + opt(r.detection_delay_s) + "|" +
+            opt(r.isolation_delay_s) + "|" + r.isolated_as + "|" +
+            std::to_string(r.isolation_correct) + "|" + opt(r.removal_delay_s) + "\n";
   }
   for (const campaign::FalseAlarmRow& f : db.false_alarms()) {
     text += std::to_string(f.run) + "|" + f.diagnoser + "|" + std::to_string(f.count) + "|" +
@@ -54,10 +55,11 @@ TEST_CASE("campaign shards: two worker processes merged equal one local run", "[
   const std::string d = dir.path.string();
   const std::string exe = fdisim_exe();
   // Both workers at once (in the background), then wait for both.
-  const int workers = shell("cd '" + d + "' && '" + exe + "' campaign '" + file +
-                            "' --shard 0/2 --db part-0.sqlite -q --jobs 1 & p0=$!; cd '" + d +
-                            "' && '" + exe + "' campaign '" + file +
-                            "' --shard 1/2 --db part-1.sqlite -q --jobs 1 & p1=$!; wait $p0 && wait $p1");
+  const int workers =
+      shell("cd '" + d + "' && '" + exe + "' campaign '" + file +
+            "' --shard 0/2 --db part-0.sqlite -q --jobs 1 & p0=$!; cd '" + d + "' && '" + exe +
+            "' campaign '" + file +
+            "' --shard 1/2 --db part-1.sqlite -q --jobs 1 & p1=$!; wait $p0 && wait $p1");
   REQUIRE(workers == 0);
   REQUIRE(shell("cd '" + d + "' && '" + exe +
                 "' campaign merge union.sqlite part-0.sqlite part-1.sqlite > /dev/null") == 0);
@@ -75,9 +77,11 @@ TEST_CASE("campaign shards: two worker processes merged equal one local run", "[
   CHECK(merged.step_costs()[0].steps == local.step_costs()[0].steps);
 
   // Merging a part again changes nothing; a part of another campaign is refused.
-  REQUIRE(shell("cd '" + d + "' && '" + exe + "' campaign merge union.sqlite part-1.sqlite > /dev/null") == 0);
+  REQUIRE(shell("cd '" + d + "' && '" + exe +
+                "' campaign merge union.sqlite part-1.sqlite > /dev/null") == 0);
   CHECK(reproducible(campaign::Database(d + "/union.sqlite")) == reproducible(local));
   dir.write("other.yaml", testing::tiny_campaign_yaml(2) + "# another file\n");
   REQUIRE(shell("cd '" + d + "' && '" + exe + "' campaign other.yaml --db other.sqlite -q") == 0);
-  CHECK(shell("cd '" + d + "' && '" + exe + "' campaign merge union.sqlite other.sqlite 2> /dev/null") != 0);
+  CHECK(shell("cd '" + d + "' && '" + exe +
+              "' campaign merge union.sqlite other.sqlite 2> /dev/null") != 0);
 }

@@ -148,7 +148,8 @@ SCENARIO("a field table reads, writes and describes its struct") {
     CHECK_THAT(message_of("{colour: blue}"), Catch::Contains("expected one of: red, green"));
     CHECK_THAT(message_of("{source: yes}"), Catch::Contains("one of: vane, accelerometer"));
     CHECK_THAT(message_of("{axis: [1, 2]}"), Catch::Contains("expected a list of 3 numbers"));
-    CHECK_THAT(message_of("{roots: [1]}"), Catch::Contains("expected a number in [-1000000000, 0)"));
+    CHECK_THAT(message_of("{roots: [1]}"),
+               Catch::Contains("expected a number in [-1000000000, 0)"));
     CHECK_THAT(message_of("{inner: {step: 2}}"),
                Catch::Contains("p.inner.step: unknown key 'step', did you mean 'steps'?"));
   }
@@ -262,8 +263,8 @@ TEST_CASE("docs/SCENARIO.md's key reference is the tables' (fdisim describe --up
 }
 
 TEST_CASE("resolved diagnoser params: every key, read back to themselves") {
-  const config::Scenario s =
-      config::load_scenario(std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/swap-smac-emmae.yaml");
+  const config::Scenario s = config::load_scenario(std::string(FDISIM_SOURCE_DIR) +
+                                                   "/deploy/scenarios/swap-smac-emmae.yaml");
   const std::string text = config::resolved_diagnoser_params(s);
   CHECK_THAT(text, Catch::Contains("preset: loop") && Catch::Contains("lambda_steps: 8") &&
                        Catch::Contains("qp_actuators"));

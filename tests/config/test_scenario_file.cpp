@@ -301,8 +301,10 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
   SECTION("unknown key at the top level") {
     check_error("unknown_key_top.yaml", 8, "descripton", "unknown key 'descripton'");
     CHECK_THAT(scenario_error(bad("unknown_key_top.yaml")).message(),
-               Contains("(known keys: name, base, plugins, aircraft, surfaces, base_rate_hz, duration_s, seed, initial, "
-                        "components, faults, wind, test_inputs, diagnosers, active_diagnoser, diagnoser_changes)"));
+               Contains("(known keys: name, base, plugins, aircraft, surfaces, base_rate_hz, "
+                        "duration_s, seed, initial, "
+                        "components, faults, wind, test_inputs, diagnosers, active_diagnoser, "
+                        "diagnoser_changes)"));
   }
   SECTION("unknown key in a component") {
     check_error("unknown_key_nested.yaml", 10, "components.sensors.nosie",

@@ -89,7 +89,7 @@ SCENARIO("Sensor faults are read in the channel's file units and kept in SI") {
   CHECK(s.faults[0].sensor == "p");
   CHECK(s.faults[0].surface.empty());
   CHECK(s.faults[0].value == 5 * kDegToRad);  // deg/s in the file
-  CHECK(s.faults[1].value == 1.0);       // m/s^2
+  CHECK(s.faults[1].value == 1.0);            // m/s^2
   CHECK(s.faults[2].rate_per_s == 2 * kDegToRad);
   CHECK(s.faults[3].kind_name() == "stuck");
   CHECK(s.faults[4].sigma == 4.58 * kDegToRad);

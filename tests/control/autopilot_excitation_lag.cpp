@@ -20,7 +20,8 @@
 namespace {
 
 using namespace fdisim;
-using fdisim::numerics::kPi; using fdisim::numerics::kDegToRad;
+using fdisim::numerics::kDegToRad;
+using fdisim::numerics::kPi;
 
 // Fourier coefficient of x at frequency f over whole periods: x ~ a sin + b cos.
 struct Harmonic {
@@ -203,7 +204,8 @@ void noise_on_commands() {
   std::printf("deg; throttle %.4f, largest per-step change %.5f\n", std::sqrt(sum2[5] / n - m * m),
               maxstep[5]);
   const auto& tr = loop.trim();
-  std::printf("Trim: alpha %.3f deg, throttle %.3f, deflections", tr.alpha_rad / kDegToRad, tr.throttle);
+  std::printf("Trim: alpha %.3f deg, throttle %.3f, deflections", tr.alpha_rad / kDegToRad,
+              tr.throttle);
   for (int i = 0; i < 5; ++i) std::printf(" %.3f", tr.deflection_rad[i] / kDegToRad);
   std::printf(" deg\n");
 }

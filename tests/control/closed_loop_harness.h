@@ -13,9 +13,9 @@
 
 #include "control/autopilot.h"
 #include "control/autopilot_setup.h"
+#include "model/trim.h"
 #include "plant/aircraft_plant.h"
 #include "plant/sensor_suite.h"
-#include "model/trim.h"
 #include "tests/support/smac_aircraft.h"
 
 namespace fdisim::testing {

@@ -8,8 +8,8 @@
 
 #include "control/autopilot.h"
 #include "control/autopilot_setup.h"
-#include "tests/support/smac_aircraft.h"
 #include "numerics/units.h"
+#include "tests/support/smac_aircraft.h"
 
 namespace {
 
@@ -370,7 +370,8 @@ TEST_CASE("an unavailable surface holds trim and its group makes the whole deman
   ap.allocate(demand, reduced, kWithoutElevator1);
   CHECK(reduced[2] == p.trim_deflection_rad[2]);
   // The same pitch moment from elevator2 alone: twice its share of the symmetric pair.
-  CHECK(reduced[3] - p.trim_deflection_rad[3] == Approx(2.0 * (full[3] - p.trim_deflection_rad[3])));
+  CHECK(reduced[3] - p.trim_deflection_rad[3] ==
+        Approx(2.0 * (full[3] - p.trim_deflection_rad[3])));
   CHECK(net_moment(p, reduced).y() == Approx(demand.y()).epsilon(1e-12));
   // The other groups are untouched.
   CHECK(reduced[0] == full[0]);

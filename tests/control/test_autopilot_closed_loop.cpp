@@ -21,7 +21,8 @@ constexpr std::int64_t kStepsPerSecond = 200;
 
 void report(const std::string& what, const FlightEnvelope& e) {
   INFO(what << ": max |altitude error| " << e.max_altitude_error_m << " m, max |airspeed error| "
-            << e.max_airspeed_error_mps << " m/s, max |bank| " << e.max_bank_rad / kDegToRad << " deg");
+            << e.max_airspeed_error_mps << " m/s, max |bank| " << e.max_bank_rad / kDegToRad
+            << " deg");
   CHECK_FALSE(e.departed);
   CHECK(e.max_altitude_error_m < 3.0);
   CHECK(e.max_airspeed_error_mps < 1.0);
@@ -59,9 +60,9 @@ SCENARIO("The autopilot keeps flying with any one surface stuck", "[autopilot][c
           fly(loop, 30 * kStepsPerSecond, 10 * kStepsPerSecond, 30.0, 100.0);
       const FlightEnvelope settled = fly(loop, 60 * kStepsPerSecond, 0, 30.0, 100.0);
       THEN("the fault transient stays small, and 20 s after the fault the bounds hold again") {
-        INFO("transient: max |altitude error| "
-             << transient.max_altitude_error_m << " m, max |bank| " << transient.max_bank_rad / kDegToRad
-             << " deg");
+        INFO("transient: max |altitude error| " << transient.max_altitude_error_m
+                                                << " m, max |bank| "
+                                                << transient.max_bank_rad / kDegToRad << " deg");
         CHECK_FALSE(transient.departed);
         CHECK(transient.max_bank_rad < 10.0 * kDegToRad);
         CHECK(transient.max_altitude_error_m < 5.0);

@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "process_fixture.h"
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <chrono>
 #include <csignal>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 
 #include "dds/launch/domain_claim.h"
 #include "dds/launch/shm_cleanup.h"
@@ -133,8 +133,11 @@ std::set<std::string> unused_new_shm(const std::set<std::string>& before) {
 int claim_test_domain() {
   // Claims live as long as the test process; a failed claim is a broken machine, not a pass.
   static std::vector<launch::DomainClaim> claims;
-  launch::DomainClaim c = launch::DomainClaim::claim(100, 199, 100 + static_cast<int>(::getpid() % 100));
-  if (!c.held()) throw std::runtime_error("no free DDS domain in 100..199 (" + launch::DomainClaim::lock_dir() + ")");
+  launch::DomainClaim c =
+      launch::DomainClaim::claim(100, 199, 100 + static_cast<int>(::getpid() % 100));
+  if (!c.held())
+    throw std::runtime_error("no free DDS domain in 100..199 (" + launch::DomainClaim::lock_dir() +
+                             ")");
   claims.push_back(std::move(c));
   return claims.back().domain();
 }

@@ -2,9 +2,9 @@
 // launch::DomainClaim: claims exclude each other, wrap around the range, and end with release().
 #include <catch2/catch.hpp>
 
-#include <filesystem>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <filesystem>
 
 #include "dds/launch/domain_claim.h"
 
@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string fresh_dir() {
-  const fs::path dir = fs::temp_directory_path() / ("fdisim-claim-test-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("fdisim-claim-test-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir.string();
 }
@@ -31,7 +32,7 @@ TEST_CASE("domain claims exclude each other and wrap around their range") {
   REQUIRE(c.held());
   CHECK(a.domain() == 11);  // the hint first
   CHECK(b.domain() == 12);
-  CHECK(c.domain() == 10);  // wrapped
+  CHECK(c.domain() == 10);                                  // wrapped
   CHECK_FALSE(DomainClaim::claim(10, 12, 10, dir).held());  // all taken
 
   b.release();

@@ -3,10 +3,10 @@
 // own domain. Every child is killed by the fixture even when a check fails.
 #include <catch2/catch.hpp>
 
-#include <csignal>
-#include <cstdlib>
 #include <fcntl.h>
 #include <unistd.h>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -43,8 +43,8 @@ std::string in_process_fingerprint(const std::string& scenario, const std::strin
 
 // A launched run's summary holds what fdisim run's does (wall time and mode aside).
 void check_same_summary(const nlohmann::json& launched, const nlohmann::json& in_process) {
-  for (const char* key : {"scenario", "steps", "sim_time_s", "fingerprint", "trim", "flight",
-                          "diagnosis"}) {
+  for (const char* key :
+       {"scenario", "steps", "sim_time_s", "fingerprint", "trim", "flight", "diagnosis"}) {
     INFO(key);
     CHECK(launched.contains(key) == in_process.contains(key));
     if (in_process.contains(key)) CHECK(launched[key] == in_process[key]);
@@ -53,8 +53,8 @@ void check_same_summary(const nlohmann::json& launched, const nlohmann::json& in
 
 std::vector<std::string> launch_args(const std::string& scenario, const std::string& out,
                                      int domain, std::vector<std::string> extra = {}) {
-  std::vector<std::string> a{fdisim_exe(), "launch", scenario, "--out", out,
-                             "--domain", std::to_string(domain)};
+  std::vector<std::string> a{fdisim_exe(),          "launch", scenario, "--out", out, "--domain",
+                             std::to_string(domain)};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
@@ -116,7 +116,8 @@ TEST_CASE("fdisim launch gives the fingerprint of fdisim run, across repeats and
 // actuator_commands, surface_deflections) and the plant's wind and fault paths, launched.
 // No diagnoser kind is built in on this branch yet (the members are the fdisim binary, so the
 // toy kinds of tests/runtime cannot be used): add a diagnoser case here once smac_fdi lands.
-TEST_CASE("fdisim launch with sensor faults, redundant sensors and wind gives fdisim run's result") {
+TEST_CASE(
+    "fdisim launch with sensor faults, redundant sensors and wind gives fdisim run's result") {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("sensors-wind");
   const int domain = claim_test_domain();
@@ -128,8 +129,8 @@ TEST_CASE("fdisim launch with sensor faults, redundant sensors and wind gives fd
   const auto s = summary(out);
   CHECK(s["verdict"] == "ok");
   check_same_summary(s, reference);
-  for (const char* csv : {"aircraft_state", "sensor_readings", "redundant_sensor_readings",
-                          "surface_deflections"}) {
+  for (const char* csv :
+       {"aircraft_state", "sensor_readings", "redundant_sensor_readings", "surface_deflections"}) {
     INFO(csv);
     CHECK(csv_rows(out + "/" + csv + ".csv") == csv_rows(dir + "/run/" + csv + ".csv"));
   }
@@ -170,9 +171,9 @@ namespace {
 void check_stopped_sensors_named(const std::string& transport, int domain, double wait_s) {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("sigstop-" + transport);
-  Process launch(launch_args(kLong, dir + "/out", domain,
-                             {"--stall-timeout", "2", "--transport", transport}),
-                 dir + "/log");
+  Process launch(
+      launch_args(kLong, dir + "/out", domain, {"--stall-timeout", "2", "--transport", transport}),
+      dir + "/log");
   REQUIRE(wait_until_admitted(launch));
   const pid_t sensors = member_pid("sensors", domain);
   REQUIRE(sensors > 0);
@@ -208,11 +209,12 @@ TEST_CASE("a component started by hand joins a launched run that waits for it") 
   const std::string dir = scratch_dir("external");
   const int domain = claim_test_domain();
   const std::string expected = in_process_fingerprint(kShort, dir);
-  Process launch(launch_args(kShort, dir + "/out", domain, {"--external", "sensors"}), dir + "/log");
+  Process launch(launch_args(kShort, dir + "/out", domain, {"--external", "sensors"}),
+                 dir + "/log");
   REQUIRE(wait_for_log(launch, "sensors is external", 30));
   ::usleep(500'000);  // the others are up and waiting (not needed, but the realistic order)
-  Process sensors({std::string(FDISIM_BINARY_DIR) + "/bin/fdisim-sensors", kShort,
-                   "--domain", std::to_string(domain)},
+  Process sensors({std::string(FDISIM_BINARY_DIR) + "/bin/fdisim-sensors", kShort, "--domain",
+                   std::to_string(domain)},
                   dir + "/sensors.log");
   INFO(launch.log());
   REQUIRE(launch.wait(60) == 0);
@@ -225,9 +227,9 @@ TEST_CASE("a member that never joins ends the launch with a clear message") {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("join-timeout");
   const int domain = claim_test_domain();
-  Process launch(launch_args(kShort, dir + "/out", domain,
-                             {"--external", "autopilot", "--join-timeout", "2"}),
-                 dir + "/log");
+  Process launch(
+      launch_args(kShort, dir + "/out", domain, {"--external", "autopilot", "--join-timeout", "2"}),
+      dir + "/log");
   const int code = launch.wait(30);
   INFO(launch.log());
   CHECK(code == 3);

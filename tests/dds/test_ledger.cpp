@@ -27,12 +27,14 @@ TEST_CASE("the ledger folds in step-then-name order whatever order the reports a
   CHECK(ledger.grant() == 3);  // window of 4 from step -1
   // b (divider 2) reports everything at once, before a reports anything.
   std::vector<std::pair<std::int64_t, std::uint64_t>> b;
-  for (std::int64_t k = 0; k <= last; k += 2) b.emplace_back(k, 200 + static_cast<std::uint64_t>(k));
+  for (std::int64_t k = 0; k <= last; k += 2)
+    b.emplace_back(k, 200 + static_cast<std::uint64_t>(k));
   ledger.report("b", last, b);
   CHECK(ledger.complete_through() == -1);
   for (std::int64_t k = 0; k <= last; k += 3) {
     std::vector<std::pair<std::int64_t, std::uint64_t>> a;
-    for (std::int64_t j = k; j < std::min(k + 3, last + 1); ++j) a.emplace_back(j, 100 + static_cast<std::uint64_t>(j));
+    for (std::int64_t j = k; j < std::min(k + 3, last + 1); ++j)
+      a.emplace_back(j, 100 + static_cast<std::uint64_t>(j));
     ledger.report("a", std::min(k + 2, last), a);
     CHECK(ledger.complete_through() == std::min(k + 2, last));
   }

@@ -38,7 +38,8 @@ std::vector<std::vector<std::string>> csv(const std::string& path) {
 }
 
 std::string replay_fingerprint(const std::string& run_dir, const std::string& dir) {
-  Process replay({fdisim_exe(), "run", run_dir + "/scenario.yaml", "--out", dir, "-q"}, dir + ".log");
+  Process replay({fdisim_exe(), "run", run_dir + "/scenario.yaml", "--out", dir, "-q"},
+                 dir + ".log");
   REQUIRE(replay.wait(120) == 0);
   return json_file(dir + "/summary.json")["fingerprint"];
 }
@@ -78,14 +79,16 @@ TEST_CASE("launched: SMAC-FDI swapped for EMMAE and back, no missed step, replay
   CHECK(stale_shm(shm).empty());
 }
 
-TEST_CASE("launched: a live fdisim ctl change is applied at a step beyond the grant, recorded, replayed") {
+TEST_CASE(
+    "launched: a live fdisim ctl change is applied at a step beyond the grant, recorded, "
+    "replayed") {
   const auto shm = fdisim::launch::fastdds_shm_files();
   const std::string dir = scratch_dir("swap-ctl");
   const int domain = claim_test_domain();
   const std::string d = std::to_string(domain);
   // Paced at 2x real time so that the run is still going when the commands arrive.
-  Process launch({fdisim_exe(), "launch", kLive, "--out", dir + "/launch", "--domain", d,
-                  "--speed", "2", "--window", "64"},
+  Process launch({fdisim_exe(), "launch", kLive, "--out", dir + "/launch", "--domain", d, "--speed",
+                  "2", "--window", "64"},
                  dir + "/launch.log");
   REQUIRE(wait_for_log(launch, "coordinator: smac ready", 60));
   auto ctl = [&](std::vector<std::string> args, const std::string& name) {
@@ -138,7 +141,8 @@ TEST_CASE("launched: a live fdisim ctl change is applied at a step beyond the gr
 TEST_CASE("fdisim ctl without a run says so") {
   const std::string dir = scratch_dir("swap-ctl-none");
   const std::string domain = std::to_string(claim_test_domain());
-  Process p({fdisim_exe(), "ctl", "status", "--domain", domain, "--timeout", "1"}, dir + "/ctl.log");
+  Process p({fdisim_exe(), "ctl", "status", "--domain", domain, "--timeout", "1"},
+            dir + "/ctl.log");
   CHECK(p.wait(20) == 3);
   CHECK_THAT(p.log(), Catch::Contains("no coordinator on domain " + domain));
 }

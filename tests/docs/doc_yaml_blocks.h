@@ -17,13 +17,13 @@ namespace fdisim::testing {
 /// Anything else is `unmarked`, which the test reports as a failure: no block goes unchecked.
 struct YamlBlock {
   enum class Reader { unmarked, scenario, aircraft, campaign };
-  std::string doc;      ///< the Markdown file, as given
-  int line = 0;         ///< 1-based line of the block's first line (the marker)
-  std::string text;     ///< the block, its fence's indentation removed
+  std::string doc;   ///< the Markdown file, as given
+  int line = 0;      ///< 1-based line of the block's first line (the marker)
+  std::string text;  ///< the block, its fence's indentation removed
   Reader reader = Reader::unmarked;
   bool fragment = false;
-  std::string base;     ///< FILE of `on FILE`, empty for the default
-  std::string marker;   ///< the first line as written, for messages
+  std::string base;    ///< FILE of `on FILE`, empty for the default
+  std::string marker;  ///< the first line as written, for messages
 };
 
 /// Every ```yaml block of `markdown` (the text of file `doc`), in order. A fence may be

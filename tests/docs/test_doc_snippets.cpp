@@ -100,10 +100,14 @@ struct Placed {
 
 std::string default_folder(YamlBlock::Reader reader) {
   switch (reader) {
-    case YamlBlock::Reader::scenario: return "deploy/scenarios";
-    case YamlBlock::Reader::aircraft: return "deploy/aircraft";
-    case YamlBlock::Reader::campaign: return "deploy/campaigns";
-    case YamlBlock::Reader::unmarked: break;
+    case YamlBlock::Reader::scenario:
+      return "deploy/scenarios";
+    case YamlBlock::Reader::aircraft:
+      return "deploy/aircraft";
+    case YamlBlock::Reader::campaign:
+      return "deploy/campaigns";
+    case YamlBlock::Reader::unmarked:
+      break;
   }
   return "";
 }
@@ -140,10 +144,17 @@ Placed place(const YamlBlock& b, const fs::path& root, int index) {
 
 void load(const YamlBlock& b, const fs::path& file) {
   switch (b.reader) {
-    case YamlBlock::Reader::scenario: (void)fdisim::config::load_scenario(file.string()); return;
-    case YamlBlock::Reader::aircraft: (void)fdisim::config::load_aircraft(file.string()); return;
-    case YamlBlock::Reader::campaign: (void)fdisim::campaign::load_campaign(file.string()); return;
-    case YamlBlock::Reader::unmarked: break;
+    case YamlBlock::Reader::scenario:
+      (void)fdisim::config::load_scenario(file.string());
+      return;
+    case YamlBlock::Reader::aircraft:
+      (void)fdisim::config::load_aircraft(file.string());
+      return;
+    case YamlBlock::Reader::campaign:
+      (void)fdisim::campaign::load_campaign(file.string());
+      return;
+    case YamlBlock::Reader::unmarked:
+      break;
   }
 }
 
@@ -187,7 +198,8 @@ TEST_CASE("yaml blocks: a marker names the reader, the fence's indentation is re
   CHECK(blocks[0].line == 3);
   CHECK(blocks[0].reader == YamlBlock::Reader::scenario);
   CHECK_FALSE(blocks[0].fragment);
-  CHECK(blocks[1].text == "# fragment of: scenario on deploy/scenarios/swap-smac-emmae.yaml\nseed: 2\n");
+  CHECK(blocks[1].text ==
+        "# fragment of: scenario on deploy/scenarios/swap-smac-emmae.yaml\nseed: 2\n");
   CHECK(blocks[1].fragment);
   CHECK(blocks[1].base == "deploy/scenarios/swap-smac-emmae.yaml");
   CHECK(blocks[2].reader == YamlBlock::Reader::unmarked);

@@ -60,7 +60,8 @@ TEST_CASE("a plugin that cannot be found is a bad input naming the file and line
   const std::string dir = scratch_dir("plugin-missing");
   Process run({fdisim_exe(), "run", kScenario, "--out", dir + "/run", "-q"}, dir + "/run.log");
   CHECK(run.wait(60) == 2);
-  CHECK_THAT(run.log(), Catch::Contains("scenario.yaml:6:") &&
-                            Catch::Contains("plugin 'fdisim_example_residual_threshold' not found") &&
-                            Catch::Contains("FDISIM_PLUGIN_PATH"));
+  CHECK_THAT(run.log(),
+             Catch::Contains("scenario.yaml:6:") &&
+                 Catch::Contains("plugin 'fdisim_example_residual_threshold' not found") &&
+                 Catch::Contains("FDISIM_PLUGIN_PATH"));
 }

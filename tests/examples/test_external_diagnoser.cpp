@@ -30,8 +30,8 @@ nlohmann::json launched_run(const std::string& dir, const std::string& token, in
   Process launch({fdisim_exe(), "launch", kScenario, "--out", dir + "/run", "--domain",
                   std::to_string(domain), "--token", token, "-q"},
                  dir + "/launch.log");
-  Process external({FDISIM_EXTERNAL_DIAGNOSER, "--domain", std::to_string(domain), "--token",
-                    token, "--last-step", "4000", "--rate-divider", "4", "--profile",
+  Process external({FDISIM_EXTERNAL_DIAGNOSER, "--domain", std::to_string(domain), "--token", token,
+                    "--last-step", "4000", "--rate-divider", "4", "--profile",
                     source_path("deploy/dds/localhost.xml")},
                    dir + "/external.log");
   INFO(launch.log());
@@ -79,7 +79,8 @@ TEST_CASE("fdisim run refuses an external diagnoser at its line in the scenario"
 
 TEST_CASE("fdisim component refuses to stand in for an external diagnoser") {
   const std::string dir = scratch_dir("external-component");
-  Process member({fdisim_exe(), "component", "ext", kScenario, "--domain", std::to_string(claim_test_domain())},
+  Process member({fdisim_exe(), "component", "ext", kScenario, "--domain",
+                  std::to_string(claim_test_domain())},
                  dir + "/component.log");
   CHECK(member.wait(60) == 2);
   CHECK_THAT(member.log(), Catch::Contains("scenario.yaml:24") && Catch::Contains("kind external"));

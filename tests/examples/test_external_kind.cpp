@@ -6,14 +6,14 @@
 #include <fstream>
 #include <string>
 
+#include "app/harness/harness.h"
 #include "config/config_error.h"
 #include "config/scenario.h"
-#include "app/harness/harness.h"
+#include "examples/external_diagnoser/digest.h"
+#include "fdisim_diagnosis.h"
 #include "runtime/digest.h"
 #include "runtime/ports.h"
 #include "runtime/run_fingerprint.h"
-#include "examples/external_diagnoser/digest.h"
-#include "fdisim_diagnosis.h"
 #include "tests/support/temp_dir.h"
 
 namespace {

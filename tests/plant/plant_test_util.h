@@ -2,8 +2,8 @@
 // Small helpers shared by the plant tests.
 #pragma once
 
-#include "plant/aircraft_plant.h"
 #include "model/trim.h"
+#include "plant/aircraft_plant.h"
 #include "smac_aircraft.h"
 
 namespace fdisim::plant::test {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "plant/aircraft_plant.h"
 #include "numerics/random.h"
+#include "plant/aircraft_plant.h"
 #include "plant_test_util.h"
 
 using namespace fdisim::plant;

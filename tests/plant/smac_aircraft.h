@@ -5,8 +5,8 @@
 #include <string>
 
 #include "model/aircraft_params.h"
-#include "tests/support/smac_aircraft.h"
 #include "numerics/units.h"
+#include "tests/support/smac_aircraft.h"
 
 namespace fdisim::plant::test {
 

@@ -97,9 +97,9 @@ SCENARIO("A stuck surface stays put for its fault window, then follows again", "
       for (std::int64_t k = 1; k <= 500; ++k) {
         AircraftPlant::Input in = test::hold_initial(p);
         const double command =
-            k <= 300
-                ? 10.0 * kDegToRad * std::sin(2.0 * test::kPi * 0.5 * static_cast<double>(k) * 0.005)
-                : -8.0 * kDegToRad;
+            k <= 300 ? 10.0 * kDegToRad *
+                           std::sin(2.0 * test::kPi * 0.5 * static_cast<double>(k) * 0.005)
+                     : -8.0 * kDegToRad;
         in.command_rad[2] = in.command_rad[3] = command;
         const AircraftPlant::Output& out = plant.step(k, in);
         const bool active = k >= 100 && k < 300;
@@ -180,8 +180,9 @@ SCENARIO("A lock-in-place surface keeps the position it had when the fault began
     p.faults = {fault_of(SurfaceFaultKind::lock_in_place, 2, 100, 300)};
     AircraftPlant plant(p);
     const auto command = [](std::int64_t k) {
-      return k < 300 ? 10.0 * kDegToRad * std::sin(2.0 * test::kPi * 0.5 * static_cast<double>(k) * kDt)
-                     : -8.0 * kDegToRad;
+      return k < 300
+                 ? 10.0 * kDegToRad * std::sin(2.0 * test::kPi * 0.5 * static_cast<double>(k) * kDt)
+                 : -8.0 * kDegToRad;
     };
     const std::vector<double> d = fly(plant, p, 2, 500, command);
     THEN("from step 100 to 299 it sits at its position of step 99 (Rupp Eq. 2.2), a moving one") {
@@ -252,7 +253,8 @@ SCENARIO("A floating surface has no aerodynamic effect and trails toward zero", 
     p.initial_deflection_rad[2] = 10.0 * kDegToRad;
     p.faults = {fault_of(SurfaceFaultKind::floating, 2, 50, 250)};
     AircraftPlant plant(p);
-    const std::vector<double> d = fly(plant, p, 2, 450, [](std::int64_t) { return 5.0 * kDegToRad; });
+    const std::vector<double> d =
+        fly(plant, p, 2, 450, [](std::int64_t) { return 5.0 * kDegToRad; });
     THEN("it trails from where it was toward 0 at most at the rate limit, then resumes") {
       CHECK(d[49] == Approx(5.0 * kDegToRad).margin(1e-4));  // 8 time constants
       bool toward_zero = true;
@@ -364,7 +366,8 @@ SCENARIO("An oscillating surface follows its waveform exactly, whatever its comm
     f.period_ns = 100'000'000;  // 20 base steps
     p.faults = {f};
     AircraftPlant plant(p);
-    const std::vector<double> d = fly(plant, p, 3, 450, [](std::int64_t) { return -4.0 * kDegToRad; });
+    const std::vector<double> d =
+        fly(plant, p, 3, 450, [](std::int64_t) { return -4.0 * kDegToRad; });
     THEN(
         "it is offset + amplitude for the first 10 steps of each period, offset - amplitude "
         "after") {

@@ -65,7 +65,8 @@ SCENARIO("fdisim run writes a complete run directory") {
     CHECK(fs::exists(out / file));
   }
   const std::string summary = read(out / "summary.json");
-  for (const char* key : {"\"steps\": 60000", "\"sim_time_s\": 300", "\"wall_time_s\"", "\"fingerprint\""}) {
+  for (const char* key :
+       {"\"steps\": 60000", "\"sim_time_s\": 300", "\"wall_time_s\"", "\"fingerprint\""}) {
     CHECK(summary.find(key) != std::string::npos);
   }
   CHECK(read(out / "aircraft_state.csv").rfind("t_s,step,", 0) == 0);
@@ -82,7 +83,8 @@ SCENARIO("fdisim run writes a complete run directory") {
     }
   }
   AND_WHEN("the same --out is used again without --force") {
-    const Result again = fdisim("run " + scenario("straight-and-level.yaml") + " --out " + out.string());
+    const Result again =
+        fdisim("run " + scenario("straight-and-level.yaml") + " --out " + out.string());
     THEN("it refuses with exit code 2") {
       CHECK(again.exit_code == 2);
       CHECK_THAT(again.output, Catch::Contains("already exists"));

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "app/run/simulation.h"
 #include "config/config_error.h"
 #include "config/diagnoser_kinds.h"
 #include "config/scenario.h"
-#include "app/run/simulation.h"
 #include "numerics/units.h"
 
 using namespace fdisim;
@@ -61,8 +61,12 @@ class TrackingResidual final : public diagnosis::Diagnoser {
 // Never diagnoses; adds a constant to one surface's command from a start time on.
 class ConstantExcitation final : public diagnosis::Diagnoser {
  public:
-  ConstantExcitation(std::vector<std::string> surfaces, int surface, double value_rad, double start_s)
-      : targets_(std::move(surfaces)), surface_(surface), value_rad_(value_rad), start_s_(start_s) {}
+  ConstantExcitation(std::vector<std::string> surfaces, int surface, double value_rad,
+                     double start_s)
+      : targets_(std::move(surfaces)),
+        surface_(surface),
+        value_rad_(value_rad),
+        start_s_(start_s) {}
   const std::vector<std::string>& target_names() const override { return targets_; }
   const std::vector<std::string>& signal_names() const override { return signals_; }
   void step(const diagnosis::Observation& in, diagnosis::Verdict& out) override {
@@ -85,21 +89,25 @@ std::vector<std::string> surface_names(const config::Scenario& s) {
 void register_test_kinds() {
   static const bool once = [] {
     config::register_diagnoser_kind(
-        {"test_tracking_residual", "surface position against command", false,
-         [](config::MapReader& p, const config::DiagnoserContext& c)
-             -> std::unique_ptr<diagnosis::Diagnoser> {
+        {"test_tracking_residual",
+         "surface position against command",
+         false,
+         [](config::MapReader& p,
+            const config::DiagnoserContext& c) -> std::unique_ptr<diagnosis::Diagnoser> {
            const double threshold = p.optional<double>("threshold_deg", 0.5, config::positive());
            const int confirm = p.optional<int>("confirm_steps", 3, config::at_least(1));
            p.finish();
            if (!c.trim) return nullptr;
-           return std::make_unique<TrackingResidual>(surface_names(c.scenario), threshold * kDegToRad,
-                                                     confirm);
+           return std::make_unique<TrackingResidual>(surface_names(c.scenario),
+                                                     threshold * kDegToRad, confirm);
          },
          {}});
     config::register_diagnoser_kind(
-        {"test_constant_excitation", "adds a constant to one surface", true,
-         [](config::MapReader& p, const config::DiagnoserContext& c)
-             -> std::unique_ptr<diagnosis::Diagnoser> {
+        {"test_constant_excitation",
+         "adds a constant to one surface",
+         true,
+         [](config::MapReader& p,
+            const config::DiagnoserContext& c) -> std::unique_ptr<diagnosis::Diagnoser> {
            const int surface = p.required<int>("surface", config::at_least(0));
            const double value = p.required<double>("value_deg");
            const double start = p.optional<double>("start_s", 0.0);
@@ -124,7 +132,8 @@ std::string scenario_text(const std::string& diagnosers, const std::string& faul
          "\nbase_rate_hz: 200\nseed: 3\n"
          "components:\n  plant: {}\n  sensors: {noise: true}\n  autopilot: {}\n"
          "  recorder: {rate_divider: 4}\n"
-         "faults: " + faults + "\ndiagnosers:\n" + diagnosers;
+         "faults: " +
+         faults + "\ndiagnosers:\n" + diagnosers;
 }
 
 config::Scenario load(const TempDir& dir, const std::string& text) {
@@ -163,9 +172,11 @@ std::string read_file(const std::string& path) {
 
 SCENARIO("a diagnoser in the scenario is run, recorded and scored") {
   const TempDir dir;
-  const config::Scenario s =
-      load(dir, scenario_text("  - {name: track, kind: test_tracking_residual, rate_hz: 50, params: {threshold_deg: 1.0}}\n",
-                              "[{surface: elevator1, kind: stuck, angle_deg: 2.0, start_s: 5, end_s: 12}]"));
+  const config::Scenario s = load(
+      dir,
+      scenario_text("  - {name: track, kind: test_tracking_residual, rate_hz: 50, params: "
+                    "{threshold_deg: 1.0}}\n",
+                    "[{surface: elevator1, kind: stuck, angle_deg: 2.0, start_s: 5, end_s: 12}]"));
   RunOptions options;
   options.record_dir = (dir.path / "run").string();
   std::filesystem::create_directories(options.record_dir);
@@ -185,7 +196,8 @@ SCENARIO("a diagnoser in the scenario is run, recorded and scored") {
   for (auto t : score.false_alarm_times_ns()) UNSCOPED_INFO("false alarm at " << t * 1e-9 << " s");
   CHECK(score.false_alarm_times_ns().empty());
 
-  const std::vector<double> isolated = csv_column(options.record_dir + "/diagnosis_track.csv", "isolated");
+  const std::vector<double> isolated =
+      csv_column(options.record_dir + "/diagnosis_track.csv", "isolated");
   CHECK(isolated.size() == 1001);  // 50 Hz over 20 s, steps 0..4000
   const std::vector<double> residual =
       csv_column(options.record_dir + "/diagnosis_track.csv", "elevator1_residual_rad");
@@ -203,7 +215,8 @@ SCENARIO("a passive diagnoser leaves the flight bit-identical; an exciting one m
     return options.record_dir;
   };
   const std::string none = run_to("  []\n", "none");
-  const std::string passive = run_to("  - {name: track, kind: test_tracking_residual}\n", "passive");
+  const std::string passive =
+      run_to("  - {name: track, kind: test_tracking_residual}\n", "passive");
   const std::string excited = run_to(
       "  - {name: exc, kind: test_constant_excitation, rate_hz: 50, params: "
       "{surface: 0, value_deg: 1.0, start_s: 5}}\n",
@@ -212,8 +225,10 @@ SCENARIO("a passive diagnoser leaves the flight bit-identical; an exciting one m
   CHECK(read_file(none + "/aircraft_state.csv") != read_file(excited + "/aircraft_state.csv"));
 
   // Steady state: the actuator follows command + excitation; the row at 15 s.
-  const std::vector<double> position = csv_column(excited + "/surface_deflections.csv", "aileron1_rad");
-  const std::vector<double> command = csv_column(excited + "/actuator_commands.csv", "aileron1_cmd_rad");
+  const std::vector<double> position =
+      csv_column(excited + "/surface_deflections.csv", "aileron1_rad");
+  const std::vector<double> command =
+      csv_column(excited + "/actuator_commands.csv", "aileron1_cmd_rad");
   const std::size_t row = 15 * 50;
   CHECK(std::abs(position.at(row) - command.at(row) - 1.0 * kDegToRad) < 0.05 * kDegToRad);
   CHECK(std::abs(position.at(200) - command.at(200)) < 0.05 * kDegToRad);  // 4 s: not yet
@@ -234,7 +249,8 @@ SCENARIO("the diagnosers section is checked with file, line and key") {
   CHECK_THAT(error("  - {name: a, kind: no_such}\n"),
              Catch::Contains("unknown diagnoser kind 'no_such' (known kinds:") &&
                  Catch::Contains("test_tracking_residual") && Catch::Contains(":13:"));
-  CHECK_THAT(error("  - {name: a, kind: test_tracking_residual}\n  - {name: a, kind: test_tracking_residual}\n"),
+  CHECK_THAT(error("  - {name: a, kind: test_tracking_residual}\n  - {name: a, kind: "
+                   "test_tracking_residual}\n"),
              Catch::Contains("duplicate diagnoser name 'a'") && Catch::Contains(":14:"));
   CHECK_THAT(error("  - {name: plant, kind: test_tracking_residual}\n"),
              Catch::Contains("is taken by a component"));

@@ -16,7 +16,8 @@ constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 
 // Feeds a 10 Hz diagnoser from t0 to t1 (exclusive) with constant verdicts.
 void feed(FdiScorer& s, double t0, double t1, bool detected, int isolated) {
-  for (std::int64_t t = static_cast<std::int64_t>(t0 * 10); t < static_cast<std::int64_t>(t1 * 10); ++t) {
+  for (std::int64_t t = static_cast<std::int64_t>(t0 * 10); t < static_cast<std::int64_t>(t1 * 10);
+       ++t) {
     s.add(t * kS / 10, detected, isolated);
   }
 }
@@ -39,11 +40,11 @@ SCENARIO("a fault detected, isolated and cleared is scored with its three delays
 SCENARIO("alarms with no fault active are false alarms, the tail of a fault is not") {
   FdiScorer s({{0, "rudder", "stuck", 10 * kS, 20 * kS}}, {"rudder"});
   feed(s, 0, 2, false, -1);
-  feed(s, 2, 2.3, true, -1);   // false alarm at 2 s
+  feed(s, 2, 2.3, true, -1);  // false alarm at 2 s
   feed(s, 2.3, 10, false, -1);
-  feed(s, 10, 21, true, 0);    // the fault
-  feed(s, 21, 30, false, -1);  // cleared 1 s after its end
-  feed(s, 30, 30.1, false, 0); // an isolation out of the blue: false alarm at 30 s
+  feed(s, 10, 21, true, 0);     // the fault
+  feed(s, 21, 30, false, -1);   // cleared 1 s after its end
+  feed(s, 30, 30.1, false, 0);  // an isolation out of the blue: false alarm at 30 s
   feed(s, 30.1, 40, false, -1);
   REQUIRE(s.false_alarm_times_ns().size() == 2);
   CHECK(s.false_alarm_times_ns()[0] == 2 * kS);
@@ -52,11 +53,12 @@ SCENARIO("alarms with no fault active are false alarms, the tail of a fault is n
 }
 
 SCENARIO("a missed fault and a misisolation are reported as such") {
-  FdiScorer s({{0, "elevator1", "stuck", 10 * kS, 20 * kS}, {1, "elevator2", "stuck", 30 * kS, kNever}},
-              {"elevator1", "elevator2"});
-  feed(s, 0, 30, false, -1);   // the first fault is never seen
+  FdiScorer s(
+      {{0, "elevator1", "stuck", 10 * kS, 20 * kS}, {1, "elevator2", "stuck", 30 * kS, kNever}},
+      {"elevator1", "elevator2"});
+  feed(s, 0, 30, false, -1);  // the first fault is never seen
   feed(s, 30, 31, true, -1);
-  feed(s, 31, 50, true, 0);    // the second is isolated as elevator1
+  feed(s, 31, 50, true, 0);  // the second is isolated as elevator1
   CHECK_FALSE(s.scores()[0].detection_delay_ns);
   CHECK_FALSE(s.scores()[0].removal_delay_ns);
   CHECK(*s.scores()[1].detection_delay_ns == 0);
@@ -66,7 +68,8 @@ SCENARIO("a missed fault and a misisolation are reported as such") {
 }
 
 SCENARIO("a detection still raised when the next fault begins counts for it at once") {
-  FdiScorer s({{0, "a", "stuck", 10 * kS, 20 * kS}, {1, "b", "stuck", 25 * kS, 30 * kS}}, {"a", "b"});
+  FdiScorer s({{0, "a", "stuck", 10 * kS, 20 * kS}, {1, "b", "stuck", 25 * kS, 30 * kS}},
+              {"a", "b"});
   feed(s, 0, 10, false, -1);
   feed(s, 10, 40, true, -1);  // never cleared
   CHECK(*s.scores()[0].detection_delay_ns == 0);

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/in_process_runner.h"
 #include "fdisim_msgs.h"
+#include "runtime/in_process_runner.h"
 
 using namespace fdisim;
 using runtime::Edge;
@@ -23,11 +23,14 @@ class Toy final : public runtime::Component {
   };
   Toy(std::string name, int divider, std::vector<In> inputs, std::string output,
       std::vector<std::string>* log)
-      : Component(declaration(std::move(name), divider, inputs, output)), specs_(std::move(inputs)),
-        out_topic_(std::move(output)), log_(log) {}
+      : Component(declaration(std::move(name), divider, inputs, output)),
+        specs_(std::move(inputs)),
+        out_topic_(std::move(output)),
+        log_(log) {}
 
   static runtime::ComponentDecl declaration(std::string name, int divider,
-                                            const std::vector<In>& inputs, const std::string& output) {
+                                            const std::vector<In>& inputs,
+                                            const std::string& output) {
     runtime::ComponentDecl d{std::move(name), divider};
     for (const In& in : inputs) d.input<msg::SensorReadings>(in.topic, in.edge);
     if (!output.empty()) d.output<msg::SensorReadings>(output);
@@ -127,7 +130,8 @@ SCENARIO("the runner refuses dataflows that cannot run") {
   WHEN("two components share a name") {
     runner.add(toy("a", 1, {}, "x"));
     THEN("adding the second is refused") {
-      CHECK_THROWS_WITH(runner.add(toy("a", 1, {}, "y")), Catch::Contains("two components are named 'a'"));
+      CHECK_THROWS_WITH(runner.add(toy("a", 1, {}, "y")),
+                        Catch::Contains("two components are named 'a'"));
     }
   }
 }
@@ -137,7 +141,8 @@ SCENARIO("the fingerprint sees any change of any published value") {
     runtime::InProcessRunner runner(1);
     struct Source final : runtime::Component {
       explicit Source(double o)
-          : Component(runtime::ComponentDecl{"source", 1}.output<msg::SensorReadings>("s")), offset(o) {}
+          : Component(runtime::ComponentDecl{"source", 1}.output<msg::SensorReadings>("s")),
+            offset(o) {}
       void connect(runtime::Ports& p) override { out = p.output<msg::SensorReadings>("s"); }
       void step(std::int64_t k) override {
         s.altitude_m(static_cast<double>(k) + (k == 3 ? offset : 0.0));
@@ -190,15 +195,16 @@ SCENARIO("the wiring check needs the declarations only, no component") {
     ComponentDecl b("b");
     b.input<msg::AircraftState>("x", Edge::same_step);
     THEN("both types are named") {
-      CHECK_THROWS_WITH(runtime::check_dataflow({a, b}),
-                        Catch::Contains("topic 'x' is used as") && Catch::Contains("AircraftState"));
+      CHECK_THROWS_WITH(runtime::check_dataflow({a, b}), Catch::Contains("topic 'x' is used as") &&
+                                                             Catch::Contains("AircraftState"));
     }
   }
   WHEN("a declaration names a port twice") {
     ComponentDecl a("a");
     a.output<msg::SensorReadings>("x");
     THEN("it is refused at once") {
-      CHECK_THROWS_WITH(a.output<msg::SensorReadings>("x"), Catch::Contains("declares output 'x' twice"));
+      CHECK_THROWS_WITH(a.output<msg::SensorReadings>("x"),
+                        Catch::Contains("declares output 'x' twice"));
     }
   }
 }
@@ -212,7 +218,8 @@ class Taker final : public runtime::Component {
   explicit Taker(Take take)
       : Component(runtime::ComponentDecl("taker").output<msg::SensorReadings>("x")), take_(take) {}
   void connect(runtime::Ports& ports) override {
-    if (take_ == Take::declared || take_ == Take::undeclared) out_ = ports.output<msg::SensorReadings>("x");
+    if (take_ == Take::declared || take_ == Take::undeclared)
+      out_ = ports.output<msg::SensorReadings>("x");
     if (take_ == Take::undeclared) ports.output<msg::SensorReadings>("y");
     if (take_ == Take::wrong_type) ports.output<msg::AircraftState>("x");
     optional_ = ports.output_if_declared<msg::SensorReadings>("z");
@@ -238,7 +245,8 @@ SCENARIO("a component's connect() can take only the ports it declares") {
   CHECK_NOTHROW(prepare_with(Taker::Take::declared));
   CHECK_THROWS_WITH(prepare_with(Taker::Take::undeclared),
                     Catch::Contains("'taker' takes output 'y' that its declaration does not have"));
-  CHECK_THROWS_WITH(prepare_with(Taker::Take::nothing),
-                    Catch::Contains("'taker' declares output 'x' but its connect() does not take it"));
+  CHECK_THROWS_WITH(
+      prepare_with(Taker::Take::nothing),
+      Catch::Contains("'taker' declares output 'x' but its connect() does not take it"));
   CHECK_THROWS_WITH(prepare_with(Taker::Take::wrong_type), Catch::Contains("but declares"));
 }

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include <catch2/catch.hpp>
 
+#include "fdisim_msgs.h"
 #include "runtime/channel.h"
 #include "runtime/digest.h"
 #include "runtime/ports.h"
-#include "fdisim_msgs.h"
 
 using fdisim::runtime::Edge;
 using fdisim::runtime::required_step;

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "config/scenario.h"
 #include "app/run/simulation.h"
+#include "config/scenario.h"
 #include "tests/support/scenario_files.h"
 
 using namespace fdisim;

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "config/scenario.h"
 #include "app/run/simulation.h"
+#include "config/scenario.h"
 
 using namespace fdisim;
 

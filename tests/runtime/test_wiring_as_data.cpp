@@ -36,16 +36,12 @@ const runtime::PortDecl* port(const runtime::ComponentDecl& d, runtime::Directio
 SCENARIO("a built component has the declaration its kind computes without building it") {
   // Between them: faults of both kinds, wind, redundant sensors, an MRAC, exciting and
   // passive diagnosers, a reconfiguring autopilot, scheduled swaps.
-  const char* files[] = {"deploy/scenarios/straight-and-level.yaml",
-                         "deploy/scenarios/fault-catalogue.yaml",
-                         "deploy/scenarios/sensor-faults.yaml",
-                         "deploy/scenarios/wind-dryden.yaml",
-                         "deploy/scenarios/mrac-jam-mrac.yaml",
-                         "deploy/scenarios/smac-fdi-paper.yaml",
-                         "deploy/scenarios/emmae-aileron2-lock.yaml",
-                         "deploy/scenarios/sfdi-fault-free.yaml",
-                         "deploy/scenarios/swap-reconfigure-on.yaml",
-                         "tests/scenarios/redundant-gyros.yaml"};
+  const char* files[] = {
+      "deploy/scenarios/straight-and-level.yaml",  "deploy/scenarios/fault-catalogue.yaml",
+      "deploy/scenarios/sensor-faults.yaml",       "deploy/scenarios/wind-dryden.yaml",
+      "deploy/scenarios/mrac-jam-mrac.yaml",       "deploy/scenarios/smac-fdi-paper.yaml",
+      "deploy/scenarios/emmae-aileron2-lock.yaml", "deploy/scenarios/sfdi-fault-free.yaml",
+      "deploy/scenarios/swap-reconfigure-on.yaml", "tests/scenarios/redundant-gyros.yaml"};
   for (const char* file : files) {
     INFO(file);
     const config::Scenario s = load(file);
@@ -70,7 +66,8 @@ SCENARIO("the declarations carry what the scenario decides") {
     THEN("the plant declares neither fault_events nor wind, and reads commands a step late") {
       CHECK(port(plant, runtime::Direction::output, "fault_events") == nullptr);
       CHECK(port(plant, runtime::Direction::output, "wind") == nullptr);
-      const runtime::PortDecl* commands = port(plant, runtime::Direction::input, "actuator_commands");
+      const runtime::PortDecl* commands =
+          port(plant, runtime::Direction::input, "actuator_commands");
       REQUIRE(commands != nullptr);
       CHECK(commands->edge == runtime::Edge::previous_step);
       CHECK(commands->need == runtime::Need::optional);
@@ -128,7 +125,8 @@ SCENARIO("scoring the recorder's files gives the scores of scoring as it records
     testing::TempDir empty("scores-empty");
     RunResult none;
     THEN("there is nothing to score") {
-      CHECK_FALSE(run::score_run_directory(empty.path.string(), s, membership, in_process.trim, none));
+      CHECK_FALSE(
+          run::score_run_directory(empty.path.string(), s, membership, in_process.trim, none));
       CHECK_FALSE(none.has_metrics);
     }
   }

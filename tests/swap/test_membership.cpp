@@ -18,7 +18,8 @@ MembershipChange change(std::int64_t step, Action a, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("membership: a late joiner is absent until its step, the active one switches at its step") {
+TEST_CASE(
+    "membership: a late joiner is absent until its step, the active one switches at its step") {
   Membership m = two();
   CHECK(m.present("plant", 0));  // not a diagnoser: always
   CHECK(m.present("smac", 0));

@@ -6,9 +6,9 @@
 #include <cstring>
 #include <fstream>
 
+#include "app/harness/harness.h"
 #include "config/config_error.h"
 #include "config/scenario.h"
-#include "app/harness/harness.h"
 #include "tests/support/temp_dir.h"
 
 using namespace fdisim;
@@ -26,18 +26,21 @@ bool same(const harness::Table& a, const harness::Table& b) {
   if (a.columns != b.columns || a.rows.size() != b.rows.size()) return false;
   for (std::size_t i = 0; i < a.rows.size(); ++i) {
     if (a.rows[i].size() != b.rows[i].size()) return false;
-    if (std::memcmp(a.rows[i].data(), b.rows[i].data(), a.rows[i].size() * sizeof(double)) != 0) return false;
+    if (std::memcmp(a.rows[i].data(), b.rows[i].data(), a.rows[i].size() * sizeof(double)) != 0)
+      return false;
   }
   return true;
 }
 
-config::DiagnoserChangeSpec change(const std::string& action, const std::string& name, std::int64_t step) {
+config::DiagnoserChangeSpec change(const std::string& action, const std::string& name,
+                                   std::int64_t step) {
   return config::DiagnoserChangeSpec{action, name, step};
 }
 
 }  // namespace
 
-TEST_CASE("scheduled swap: rows only while present, the switch at the recorded step, replay identical") {
+TEST_CASE(
+    "scheduled swap: rows only while present, the switch at the recorded step, replay identical") {
   const harness::Result r = harness::run_scenario(kSwap);
   // at_s 8, 12, 24 at 200 Hz, the diagnosers at 50 Hz (divider 4): steps 1600, 2400, 4800.
   REQUIRE(r.run.diagnoser_changes.size() == 3);
@@ -67,7 +70,8 @@ TEST_CASE("scheduled swap: rows only while present, the switch at the recorded s
 TEST_CASE("a passive swap (shadow diagnosers, no reconfiguration) leaves the plant bit-identical") {
   config::Scenario base = config::load_scenario(kSwap);
   base.diagnoser_changes.clear();
-  const char* plant_csvs[] = {"aircraft_state", "surface_deflections", "actuator_commands", "sensor_readings"};
+  const char* plant_csvs[] = {"aircraft_state", "surface_deflections", "actuator_commands",
+                              "sensor_readings"};
   auto check_plant = [&](const harness::Result& x, const harness::Result& y) {
     for (const char* csv : plant_csvs) {
       INFO(csv);
@@ -107,12 +111,13 @@ TEST_CASE("a passive swap (shadow diagnosers, no reconfiguration) leaves the pla
 
 TEST_CASE("bad diagnoser changes are refused at load time with file, line and what is wrong") {
   testing::TempDir dir("swap-bad");
-  const std::string head = std::string("name: bad\naircraft: ") + FDISIM_SOURCE_DIR +
-                           "/deploy/aircraft/smac-fdi.yaml\nduration_s: 10\nbase_rate_hz: 200\nseed: 1\n"
-                           "components: {plant: {}, sensors: {}, autopilot: {}}\n"
-                           "diagnosers:\n"
-                           "  - {name: smac, kind: smac_fdi, rate_hz: 50}\n"
-                           "  - {name: emmae, kind: emmae, rate_hz: 50, params: {actuators: [aileron1]}}\n";
+  const std::string head =
+      std::string("name: bad\naircraft: ") + FDISIM_SOURCE_DIR +
+      "/deploy/aircraft/smac-fdi.yaml\nduration_s: 10\nbase_rate_hz: 200\nseed: 1\n"
+      "components: {plant: {}, sensors: {}, autopilot: {}}\n"
+      "diagnosers:\n"
+      "  - {name: smac, kind: smac_fdi, rate_hz: 50}\n"
+      "  - {name: emmae, kind: emmae, rate_hz: 50, params: {actuators: [aileron1]}}\n";
   auto refused = [&](const std::string& tail, const std::string& words) {
     INFO(tail);
     const std::string path = dir.write("bad.yaml", head + tail);
@@ -127,9 +132,10 @@ TEST_CASE("bad diagnoser changes are refused at load time with file, line and wh
   refused("diagnoser_changes:\n  - {at_s: 1, add: sfdi}\n", "unknown diagnoser 'sfdi'");
   refused("diagnoser_changes:\n  - {at_s: 1, remove: emmae}\n  - {at_s: 2, activate: emmae}\n",
           "not present");
-  refused("diagnoser_changes:\n  - {at_s: 1, add: emmae}\n  - {at_s: 2, remove: emmae}\n"
-          "  - {at_s: 3, activate: emmae}\n",
-          "removed");
+  refused(
+      "diagnoser_changes:\n  - {at_s: 1, add: emmae}\n  - {at_s: 2, remove: emmae}\n"
+      "  - {at_s: 3, activate: emmae}\n",
+      "removed");
   refused("diagnoser_changes:\n  - {at_s: 1, remove: smac}\n", "active diagnoser");
   refused("diagnoser_changes:\n  - {at_s: 1, add: emmae, remove: smac}\n", "exactly one of add");
   refused("diagnoser_changes:\n  - {at_s: 11, add: emmae}\n", "after the run's last step");
@@ -151,15 +157,19 @@ TEST_CASE("a change at_s is rounded up to the diagnoser's next step") {
   CHECK(r.diagnoser_changes.front().step == 1604);
 }
 
-TEST_CASE("reconfiguration: the autopilot leaves the isolated elevator at trim and holds altitude better") {
+TEST_CASE(
+    "reconfiguration: the autopilot leaves the isolated elevator at trim and holds altitude "
+    "better") {
   const std::string dir = std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/";
   const harness::Result off = harness::run_scenario(dir + "swap-reconfigure-off.yaml");
   const harness::Result on = harness::run_scenario(dir + "swap-reconfigure-on.yaml");
   REQUIRE(on.run.diagnosers.at(0).scorer.scores().at(0).isolated_as == "elevator1");
-  const std::int64_t isolated_ns = 10'000'000'000 + *on.run.diagnosers[0].scorer.scores()[0].isolation_delay_ns;
+  const std::int64_t isolated_ns =
+      10'000'000'000 + *on.run.diagnosers[0].scorer.scores()[0].isolation_delay_ns;
   const std::vector<double> t = on.signals.at("actuator_commands").column("t_s");
   const std::vector<double> e1 = on.signals.at("actuator_commands").column("elevator1_cmd_rad");
-  const std::vector<double> e1_off = off.signals.at("actuator_commands").column("elevator1_cmd_rad");
+  const std::vector<double> e1_off =
+      off.signals.at("actuator_commands").column("elevator1_cmd_rad");
   const double trim = on.run.trim.deflection_rad[2];
   // From the step after the isolation on (previous-step edge), elevator1 is commanded to trim.
   for (std::size_t i = 0; i < t.size(); ++i) {

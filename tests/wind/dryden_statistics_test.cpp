@@ -184,13 +184,15 @@ SCENARIO("Dryden turbulence has the specified intensities and the Dryden spectru
       const double var_q = integrate(
           [&](double om) {
             const double a = 4.0 * b * om / (kPi * V);
-            return (om / V) * (om / V) / (1.0 + a * a) * phi_vw(om, kSigma_mps.z(), kScale_m.z(), V);
+            return (om / V) * (om / V) / (1.0 + a * a) *
+                   phi_vw(om, kSigma_mps.z(), kScale_m.z(), V);
           },
           V / kScale_m.z());
       const double var_r = integrate(
           [&](double om) {
             const double a = 3.0 * b * om / (kPi * V);
-            return (om / V) * (om / V) / (1.0 + a * a) * phi_vw(om, kSigma_mps.y(), kScale_m.y(), V);
+            return (om / V) * (om / V) / (1.0 + a * a) *
+                   phi_vw(om, kSigma_mps.y(), kScale_m.y(), V);
           },
           V / kScale_m.y());
       INFO("q: measured " << r.rate_mean_square.y() << " expected " << var_q);
@@ -206,14 +208,14 @@ SCENARIO("Dryden turbulence has the specified intensities and the Dryden spectru
       const double V = kAirspeed_mps;
       for (std::size_t b = 0; b < kBins.size(); ++b) {
         const double f = kBins[b] * kFs_Hz / kSegment;
-        const double gu = sampled_psd(
-            [&](double om) { return phi_u(om, kSigma_mps.x(), kScale_m.x(), V); }, f);
-        const double gv = sampled_psd(
-            [&](double om) { return phi_vw(om, kSigma_mps.y(), kScale_m.y(), V); }, f);
-        const double gw = sampled_psd(
-            [&](double om) { return phi_vw(om, kSigma_mps.z(), kScale_m.z(), V); }, f);
-        INFO("f = " << f << " Hz: u " << r.psd[0][b] / gu << ", v " << r.psd[1][b] / gv
-                    << ", w " << r.psd[2][b] / gw << " (measured / analytic)");
+        const double gu =
+            sampled_psd([&](double om) { return phi_u(om, kSigma_mps.x(), kScale_m.x(), V); }, f);
+        const double gv =
+            sampled_psd([&](double om) { return phi_vw(om, kSigma_mps.y(), kScale_m.y(), V); }, f);
+        const double gw =
+            sampled_psd([&](double om) { return phi_vw(om, kSigma_mps.z(), kScale_m.z(), V); }, f);
+        INFO("f = " << f << " Hz: u " << r.psd[0][b] / gu << ", v " << r.psd[1][b] / gv << ", w "
+                    << r.psd[2][b] / gw << " (measured / analytic)");
         CHECK(r.psd[0][b] == Approx(gu).epsilon(0.10));
         CHECK(r.psd[1][b] == Approx(gv).epsilon(0.10));
         CHECK(r.psd[2][b] == Approx(gw).epsilon(0.10));

@@ -40,8 +40,7 @@ struct Inputs {
 };
 Inputs inputs_at(std::int64_t k) {
   const double t = 0.005 * static_cast<double>(k);
-  return {80.0 + 20.0 * std::sin(0.3 * t), 25.0 + 3.0 * std::cos(0.7 * t),
-          yaw_quaternion(0.2 * t)};
+  return {80.0 + 20.0 * std::sin(0.3 * t), 25.0 + 3.0 * std::cos(0.7 * t), yaw_quaternion(0.2 * t)};
 }
 
 bool same_sample(const WindSample& a, const WindSample& b) {
@@ -281,7 +280,8 @@ SCENARIO("Invalid parameters are refused with the field named", "[wind][validati
     p.gusts.resize(2);
     SECTION("dt_ns") {
       p.dt_ns = 0;
-      CHECK_THROWS_WITH(WindModel(p), Catch::Contains("WindParams.dt_ns") && Catch::Contains("got 0"));
+      CHECK_THROWS_WITH(WindModel(p),
+                        Catch::Contains("WindParams.dt_ns") && Catch::Contains("got 0"));
     }
     SECTION("gust length") {
       p.gusts[1].length_m.y() = 0.0;
@@ -320,8 +320,8 @@ TEST_CASE("WindModel step cost", "[.bench]") {
   const auto t0 = std::chrono::steady_clock::now();
   for (std::int64_t k = 0; k < n; ++k) {
     const double a = 50.0 + 1e-5 * static_cast<double>(k % 1000);
-    const WindSample& s = wind.step(k, a, 25.0 + 1e-6 * static_cast<double>(k % 777),
-                                    Eigen::Quaterniond::Identity());
+    const WindSample& s =
+        wind.step(k, a, 25.0 + 1e-6 * static_cast<double>(k % 777), Eigen::Quaterniond::Identity());
     sink += s.wind_N_mps.x() + s.turbulence_rates_B_radps.y();
   }
   const auto t1 = std::chrono::steady_clock::now();

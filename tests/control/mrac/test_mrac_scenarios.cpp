@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <string>
 
+#include "app/harness/harness.h"
 #include "components/assembly.h"
 #include "components/block_params.h"
-#include "app/harness/harness.h"
 #include "control/mrac/pitch_design.h"
 #include "control/mrac/rupp_pitch_model.h"
 #include "tests/support/scenario_files.h"
@@ -24,8 +24,8 @@ namespace {
 std::string scenario(const std::string& name) { return fdisim::testing::scenario_file(name); }
 
 /// max |column| of table over rows with t_s in [from_s, to_s).
-double max_abs(const fdisim::harness::Table& t, const std::string& column, double from_s, double to_s,
-               double offset = 0.0) {
+double max_abs(const fdisim::harness::Table& t, const std::string& column, double from_s,
+               double to_s, double offset = 0.0) {
   const std::vector<double> ts = t.column("t_s");
   const std::vector<double> v = t.column(column);
   double m = 0.0;
@@ -42,10 +42,12 @@ struct Errors {
 Errors tracking(const std::string& name) {
   const Result r = fdisim::harness::run_scenario(scenario(name));
   const auto& t = r.signals.at("diagnosis_mrac");
-  const Errors e{max_abs(t, "e", 1, 15), max_abs(t, "e", 15, 20), max_abs(t, "e", 20, 25), max_abs(t, "e", 25, 40),
-                 max_abs(t, "e", 40, 45), max_abs(t, "e", 45, 61)};
-  std::printf("%-12s max|y-y_m| [1,15) %.2e  [15,20) %.2e  [20,25) %.2e  [25,40) %.2e  [40,45) %.2e  [45,60] %.2e rad\n",
-              name.c_str(), e.initial, e.before, e.fail1, e.after1, e.fail2, e.after2);
+  const Errors e{max_abs(t, "e", 1, 15),  max_abs(t, "e", 15, 20), max_abs(t, "e", 20, 25),
+                 max_abs(t, "e", 25, 40), max_abs(t, "e", 40, 45), max_abs(t, "e", 45, 61)};
+  std::printf(
+      "%-12s max|y-y_m| [1,15) %.2e  [15,20) %.2e  [20,25) %.2e  [25,40) %.2e  [40,45) %.2e  "
+      "[45,60] %.2e rad\n",
+      name.c_str(), e.initial, e.before, e.fail1, e.after1, e.fail2, e.after2);
   return e;
 }
 
@@ -102,8 +104,8 @@ TEST_CASE("full simulation: MRAC holds pitch through two elevator jams better th
       peak[i] = std::max(peak[i], std::abs(d));
     }
     rms[i] = std::sqrt(sum / n);
-    std::printf("%-20s pitch deviation from trim over [20, 60] s: rms %.5f rad, max %.5f rad\n", names[i],
-                rms[i], peak[i]);
+    std::printf("%-20s pitch deviation from trim over [20, 60] s: rms %.5f rad, max %.5f rad\n",
+                names[i], rms[i], peak[i]);
   }
   CHECK(rms[0] < rms[1]);
   CHECK(peak[0] < peak[1]);
@@ -119,18 +121,21 @@ TEST_CASE("design from the project's Rupp aircraft at the scenario's trim (vs Ru
   const RuppPitchModel rupp = rupp_pitch_model();
   std::printf("project A (x = theta q u w):\n");
   for (int i = 0; i < 4; ++i) {
-    std::printf("  %11.6g %11.6g %11.6g %11.6g   | Rupp %11.6g %11.6g %11.6g %11.6g\n", d.four_state.A(i, 0),
-                d.four_state.A(i, 1), d.four_state.A(i, 2), d.four_state.A(i, 3), rupp.A(i, 0), rupp.A(i, 1),
-                rupp.A(i, 2), rupp.A(i, 3));
+    std::printf("  %11.6g %11.6g %11.6g %11.6g   | Rupp %11.6g %11.6g %11.6g %11.6g\n",
+                d.four_state.A(i, 0), d.four_state.A(i, 1), d.four_state.A(i, 2),
+                d.four_state.A(i, 3), rupp.A(i, 0), rupp.A(i, 1), rupp.A(i, 2), rupp.A(i, 3));
   }
-  std::printf("project B row q: %g %g %g | Rupp %g %g %g\n", d.four_state.B(1, 0), d.four_state.B(1, 1),
-              d.four_state.B(1, 2), rupp.B(1, 0), rupp.B(1, 1), rupp.B(1, 2));
+  std::printf("project B row q: %g %g %g | Rupp %g %g %g\n", d.four_state.B(1, 0),
+              d.four_state.B(1, 1), d.four_state.B(1, 2), rupp.B(1, 0), rupp.B(1, 1), rupp.B(1, 2));
   std::printf("Hankel singular values: %g %g %g %g (Rupp Eq. 2.68: 80.2546 0.9739 0.0125 0.0041)\n",
               d.hankel_singular_values(0), d.hankel_singular_values(1), d.hankel_singular_values(2),
               d.hankel_singular_values(3));
-  std::printf("reduced plant: (%g s + %g) / (s^2 + %g s + %g) (Rupp Eq. 2.69 x 3: 4.557 s + 0.6969 / s^2 + 0.1523 s + 0.002546)\n",
-              d.design_tf.num.coefficients().size() > 1 ? d.design_tf.num.coefficients()[1] : 0.0,
-              d.design_tf.num.coefficients()[0], d.design_tf.den.coefficients()[1], d.design_tf.den.coefficients()[0]);
+  std::printf(
+      "reduced plant: (%g s + %g) / (s^2 + %g s + %g) (Rupp Eq. 2.69 x 3: 4.557 s + 0.6969 / s^2 + "
+      "0.1523 s + 0.002546)\n",
+      d.design_tf.num.coefficients().size() > 1 ? d.design_tf.num.coefficients()[1] : 0.0,
+      d.design_tf.num.coefficients()[0], d.design_tf.den.coefficients()[1],
+      d.design_tf.den.coefficients()[0]);
   std::printf("theta* = %g %g %g k* = %g (Rupp Eq. 2.74: 9.84704 21.6123 -2.38063 0.21946)\n",
               d.matching.theta1(0), d.matching.theta2(0), d.matching.theta0, d.matching.k);
   // The three group columns are proportional to the efficiencies 1 : 0.9 : 1.1 (Eq. 2.61).
@@ -143,7 +148,8 @@ TEST_CASE("design from the project's Rupp aircraft at the scenario's trim (vs Ru
     for (int j = 0; j < 4; ++j) {
       CHECK(d.four_state.A(i, j) == Approx(rupp.A(i, j)).epsilon(1e-3).margin(1e-12));
     }
-    for (int j = 0; j < 3; ++j) CHECK(d.four_state.B(i, j) == Approx(rupp.B(i, j)).epsilon(1e-3).margin(1e-12));
+    for (int j = 0; j < 3; ++j)
+      CHECK(d.four_state.B(i, j) == Approx(rupp.B(i, j)).epsilon(1e-3).margin(1e-12));
   }
   // And the matching parameters of the design from it are those of Rupp Eq. 2.74 within 0.1 %.
   CHECK(d.matching.theta1(0) == Approx(9.84704).epsilon(1e-3));

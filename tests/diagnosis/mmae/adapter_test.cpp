@@ -8,12 +8,11 @@
 
 using namespace fdisim::diagnosis;
 
-TEST_CASE("mmae adapter: u is the command plus the test input, y the listed sensors",
-          "[mmae]") {
+TEST_CASE("mmae adapter: u is the command plus the test input, y the listed sensors", "[mmae]") {
   MmaeObservationMap map;
-  map.input_surface = {1, 0, -1};                           // surface 1, surface 0, throttle
+  map.input_surface = {1, 0, -1};  // surface 1, surface 0, throttle
   map.output_channel = {3, MmaeObservationMap::kRedundant + 1, 0};  // p, 2nd redundant, airspeed
-  map.test_inputs.push_back({0, 0.1, 2.0, 1.0});            // on surface 0 from 1 s
+  map.test_inputs.push_back({0, 0.1, 2.0, 1.0});                    // on surface 0 from 1 s
   Observation in;
   in.t_s = 1.5;
   in.has_commands = true;

@@ -101,8 +101,7 @@ int main(int argc, char** argv) {
   for (auto& a : ep.actuators) a.Qp = 1e-6;
   for (auto& m : ep.sensors) m.Qp = 1e-6;
   fdisim::diagnosis::Emmae emmae_jump(ep);
-  const double jump_ns =
-      ns_per_step([&](int k) { emmae_jump.step({sig.u[k], sig.y[k]}); }, steps);
+  const double jump_ns = ns_per_step([&](int k) { emmae_jump.step({sig.u[k], sig.y[k]}); }, steps);
 
   std::printf("bank                       filters  states  us/step  (steps %d, t_s 5 ms)\n", steps);
   std::printf("mmae                       %7d  %6d  %7.2f\n", mmae.filters_on_line(),

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "config/scenario.h"
 #include "app/harness/harness.h"
+#include "config/scenario.h"
 #include "tests/support/scenario_files.h"
 
 using namespace fdisim;
@@ -93,7 +93,8 @@ constexpr double kFault_s = 4.5;
 
 // The thesis scenarios run open loop with the thesis's rate-sensor noise (Rupp Sec. 3.5). Each
 // runs with the bank built from the simulator's linearisation (model: linearized, the
-// `<kind>-<case>` files) and from the thesis's A.8 matrices (model: thesis, `<kind>-thesis-<case>`).
+// `<kind>-<case>` files) and from the thesis's A.8 matrices (model: thesis,
+// `<kind>-thesis-<case>`).
 
 namespace {
 // The two stems of a case, e.g. ("mmae", "aileron-hard").
@@ -389,7 +390,7 @@ TEST_CASE("emmae matched: the square wave, isolated after the first edge, lost a
   const harness::Table& d = diagnosis(r, "emmae");
   CHECK(r.run.diagnosers[0].scorer.false_alarm_times_ns().empty());
   CHECK(share_isolated_between(d, 5.0, 7.0, kAileron2) > 0.1);  // within the first half period
-  CHECK(share_isolated(d, 7.0, kAileron2) < 0.5);              // every edge: aileron 1 again
+  CHECK(share_isolated(d, 7.0, kAileron2) < 0.5);               // every edge: aileron 1 again
 }
 
 // The matched banks with the jump rule (emmae-thesis-matched-adaptive-*, ours): a small base

@@ -53,8 +53,8 @@ TEST_CASE("model thesis: the A.8 matrices, A.9 scales, about the simulator's tri
   CHECK(m.B == a8.B);
   CHECK(m.C == a8.C);
   CHECK(emmae->bank().params().normalization.x_scale == diagnosis::rupp_a9_normalization().x_scale);
-  CHECK(m.input_names == std::vector<std::string>{"aileron", "aileron2", "elevator", "rudder",
-                                                  "rudder2", "thrust"});
+  CHECK(m.input_names ==
+        std::vector<std::string>{"aileron", "aileron2", "elevator", "rudder", "rudder2", "thrust"});
   CHECK(m.output_names == std::vector<std::string>{"p", "p2", "q", "r", "r2", "u", "v", "w"});
   // The simulator's trim of rupp.yaml at 38.4 m/s against Rupp's set point (Eq. 3.33-3.34).
   CHECK(m.x_op(5) == Approx(a8.x_op(5)).epsilon(0.001));  // u 38.3988 m/s
@@ -149,8 +149,9 @@ TEST_CASE("rr_from_sensors: R_r of each output from the scenario's sensor noise"
 
 TEST_CASE("rr_from_sensors: refused without sensor noise", "[mmae]") {
   std::string text = resolved_text();
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"noise: true", "noise: false"},
-                                 {"sensors: [p, p2, r, r2]", "sensors: [p, p2, r, r2], rr_from_sensors: true"}}) {
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"noise: true", "noise: false"},
+        {"sensors: [p, p2, r, r2]", "sensors: [p, p2, r, r2], rr_from_sensors: true"}}) {
     const std::size_t at = text.find(from);
     REQUIRE(at != std::string::npos);
     text.replace(at, from.size(), to);
@@ -185,7 +186,7 @@ TEST_CASE("emmae jump rule keys: read into every failure EKF, strict", "[mmae]")
   CHECK(e0->bank().ekf(1).params().jump_window_steps == 0);
   CHECK(std::isinf(e0->bank().ekf(1).jump_bound()));
   for (const std::string bad : {"jump_tail: 1.0", "jump_tail: 0", "jump_window_steps: -1",
-                                 "jump_qp: 0", "jump_window: 5"}) {
+                                "jump_qp: 0", "jump_window: 5"}) {
     INFO(bad);
     CHECK_THROWS_WITH(edited(from, from + ", " + bad),
                       Catch::Contains(bad.substr(0, bad.find(':'))));

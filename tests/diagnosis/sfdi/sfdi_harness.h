@@ -23,14 +23,14 @@
 #include "diagnosis/sfdi/decimator.h"
 #include "diagnosis/sfdi/sfdi_observer.h"
 #include "diagnosis/sfdi/weight_tuner.h"
-#include "plant/actuator.h"
-#include "plant/aircraft_plant.h"
-#include "numerics/random.h"
-#include "plant/sensor_suite.h"
 #include "model/trim.h"
 #include "model/wind_model.h"
-#include "tests/support/smac_aircraft.h"
+#include "numerics/random.h"
 #include "numerics/units.h"
+#include "plant/actuator.h"
+#include "plant/aircraft_plant.h"
+#include "plant/sensor_suite.h"
+#include "tests/support/smac_aircraft.h"
 
 namespace fdisim::sfdi_test {
 

@@ -92,6 +92,6 @@ TEST_CASE("KFI couples a p fault less into the other residuals than KF (Fig. 6)"
   s.observer.variant = diagnosis::sfdi::ObserverVariant::kfi;
   const CouplingResult kfi = coupling(s);
   INFO("coupling KF " << kf.coupling << ", KFI " << kfi.coupling);
-  CHECK(kfi.coupling < kf.coupling);   // measured 0.041 against 0.072
+  CHECK(kfi.coupling < kf.coupling);        // measured 0.041 against 0.072
   CHECK(kfi.z[3] > 0.5 * 5.0 * kDegToRad);  // KFI's p residual carries most of the 5 deg/s
 }

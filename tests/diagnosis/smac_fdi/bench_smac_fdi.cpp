@@ -54,10 +54,11 @@ int main() {
       }
     }
     std::sort(ns_per_step.begin(), ns_per_step.end());
-    std::printf("SmacFdi::step%s: median %.1f ns per step (%zu batches of %zu steps; min %.1f, "
-                "max %.1f) [sink %g]\n",
-                variants[v], ns_per_step[ns_per_step.size() / 2],
-                ns_per_step.size(), batch, ns_per_step.front(), ns_per_step.back(), sink);
+    std::printf(
+        "SmacFdi::step%s: median %.1f ns per step (%zu batches of %zu steps; min %.1f, "
+        "max %.1f) [sink %g]\n",
+        variants[v], ns_per_step[ns_per_step.size() / 2], ns_per_step.size(), batch,
+        ns_per_step.front(), ns_per_step.back(), sink);
   }
   return 0;
 }

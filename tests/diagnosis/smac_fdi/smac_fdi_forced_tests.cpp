@@ -9,7 +9,8 @@
 //    after settle_s (the margin a declaration needs), and when in the test that maximum falls;
 //  - stuck (`stuck SURFACE ANGLE_DEG`, from 5 s): how long after its test began the stuck
 //    surface was declared, and how many of its tests passed it (missed).
-//   smac_fdi_forced_tests STEM [first_seed] [seeds] [duration_s] [healthy | stuck SURFACE ANGLE_DEG]
+//   smac_fdi_forced_tests STEM [first_seed] [seeds] [duration_s] [healthy | stuck SURFACE
+//   ANGLE_DEG]
 //       ['{diagnoser params}' (replaces the `smac` diagnoser's params; gamma2 forced as above)]
 // e.g. smac_fdi_forced_tests smac-fdi-paper 1 10 200 healthy
 //      smac_fdi_forced_tests smac-fdi-paper 1 10 60 stuck rudder -1
@@ -168,25 +169,25 @@ int run(int argc, char** argv) {
       while (j < t.size() && isolated[j] >= 0) ++j;  // past the declaration and its clearing
     }
   }
-  std::printf("%s, %s, seeds %llu..%llu, %.0f s each (Gamma2,thresh 1e-6: every surface tested "
-              "in turn)\n",
-              stem.c_str(),
-              stuck ? (stuck_surface + " stuck at " + std::to_string(stuck_deg) + " deg from 5 s")
-                          .c_str()
-                    : "no fault",
-              static_cast<unsigned long long>(first),
-              static_cast<unsigned long long>(first + count - 1), duration_s);
-  std::printf("%-10s %5s %8s | Lambda/threshold: start mean  max | after settle: peak mean  max  "
-              "at (mean) | declared after\n",
-              "surface", "tests", "declared");
+  std::printf(
+      "%s, %s, seeds %llu..%llu, %.0f s each (Gamma2,thresh 1e-6: every surface tested "
+      "in turn)\n",
+      stem.c_str(),
+      stuck ? (stuck_surface + " stuck at " + std::to_string(stuck_deg) + " deg from 5 s").c_str()
+            : "no fault",
+      static_cast<unsigned long long>(first), static_cast<unsigned long long>(first + count - 1),
+      duration_s);
+  std::printf(
+      "%-10s %5s %8s | Lambda/threshold: start mean  max | after settle: peak mean  max  "
+      "at (mean) | declared after\n",
+      "surface", "tests", "declared");
   for (std::size_t i = 0; i < n; ++i) {
     const SurfaceStats& st = stats[i];
     if (st.tests == 0) continue;
     const double k = static_cast<double>(st.tests);
     std::printf("%-10s %5d %8d | %21.3f %5.3f | %17.3f %5.3f %6.2f s |",
-                s.aircraft.surfaces[i].name.c_str(), st.tests, st.declared,
-                st.start_ratio_sum / k, st.start_ratio_max, st.peak_ratio_sum / k,
-                st.peak_ratio_max, st.peak_at_sum / k);
+                s.aircraft.surfaces[i].name.c_str(), st.tests, st.declared, st.start_ratio_sum / k,
+                st.start_ratio_max, st.peak_ratio_sum / k, st.peak_ratio_max, st.peak_at_sum / k);
     if (!st.declared_after_s.empty()) {
       const auto [lo, hi] =
           std::minmax_element(st.declared_after_s.begin(), st.declared_after_s.end());

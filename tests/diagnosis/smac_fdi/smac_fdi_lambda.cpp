@@ -12,7 +12,8 @@
 // healthy surface. The failed case repeats the run with the surface stuck at its trim angle.
 //
 //   cmake --build build --target smac_fdi_lambda
-//   build/tests/diagnosis/smac_fdi/smac_fdi_lambda [seeds] [f_i3_hz] [search_gain 0|1|2] ['{gains}']
+//   build/tests/diagnosis/smac_fdi/smac_fdi_lambda [seeds] [f_i3_hz] [search_gain 0|1|2]
+//   ['{gains}']
 //       [gain_min (1)] [excitation_frequency_hz (1)] [surface (-1 = all)] [rectified|coherent]
 // ('{gains}': the autopilot's, as a scenario's components.autopilot.gains map; the frequency is
 // the excitation's, e.g. a group's own excitation_frequency_hz)
@@ -99,9 +100,9 @@ LambdaStats evaluate(const Record& r, int surface, int lambda, AheSignal signal,
   LambdaStats s;
   int count = 0;
   for (std::size_t j = 0; j < r.t_s.size(); ++j) {
-    const double L = ahe.step({r.command[j], r.excitation[j], r.reference_sin[j],
-                               r.reference_cos[j]})
-                         .lambda_rad[surface];
+    const double L =
+        ahe.step({r.command[j], r.excitation[j], r.reference_sin[j], r.reference_cos[j]})
+            .lambda_rad[surface];
     if (r.t_s[j] >= 20.6 && r.t_s[j] < 24.0) s.early_max = std::max(s.early_max, L);
     if (r.t_s[j] < 24.0) continue;
     s.mean += L;
@@ -135,12 +136,13 @@ int main(int argc, char** argv) {
   }
   const char* names[] = {"aileron1", "aileron2", "elevator1", "elevator2", "rudder"};
   for (AheSignal signal : {AheSignal::own_command, AheSignal::group_equivalent}) {
-    std::printf("\nAHE signal: %s, %s detector (A = 2 deg, %.2f Hz, f_i3 %.2f Hz; Lambda over "
-                "[24, 60] s, early = max over [20.6, 24) s; %d seed(s))\n",
-                signal == AheSignal::own_command ? "own command (paper)" : "group equivalent",
-                g_detector == ActuatorHealthEvaluator::Detector::coherent ? "coherent"
-                                                                          : "rectified (Eq. 17)",
-                g_frequency_hz, g_f3_hz, seeds);
+    std::printf(
+        "\nAHE signal: %s, %s detector (A = 2 deg, %.2f Hz, f_i3 %.2f Hz; Lambda over "
+        "[24, 60] s, early = max over [20.6, 24) s; %d seed(s))\n",
+        signal == AheSignal::own_command ? "own command (paper)" : "group equivalent",
+        g_detector == ActuatorHealthEvaluator::Detector::coherent ? "coherent"
+                                                                  : "rectified (Eq. 17)",
+        g_frequency_hz, g_f3_hz, seeds);
     std::printf("%-10s %6s %5s | healthy mean  max   early | failed mean  min   | midpoint\n",
                 "surface", "lambda", "gain");
     for (int s = 0; s < 5; ++s) {

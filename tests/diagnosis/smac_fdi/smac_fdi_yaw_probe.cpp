@@ -22,8 +22,8 @@
 
 #include "config/autopilot_gains_file.h"
 #include "config/scenario.h"
-#include "smac_scenario_run.h"
 #include "numerics/units.h"
+#include "smac_scenario_run.h"
 
 using namespace fdisim;
 
@@ -53,8 +53,9 @@ Window handling(const harness::Result& r, double from_s, double to_s) {
     if (t[i] < from_s || t[i] >= to_s) continue;
     w.max_beta_deg = std::max(w.max_beta_deg, std::abs(beta[i]) * kRadToDeg);
     w.max_bank_deg = std::max(w.max_bank_deg, std::abs(roll[i]) * kRadToDeg);
-    w.max_heading_deg = std::max(
-        w.max_heading_deg, std::abs(std::remainder(yaw[i] - ref.heading_rad, 2 * M_PI)) * kRadToDeg);
+    w.max_heading_deg =
+        std::max(w.max_heading_deg,
+                 std::abs(std::remainder(yaw[i] - ref.heading_rad, 2 * M_PI)) * kRadToDeg);
     w.max_altitude_m = std::max(w.max_altitude_m, std::abs(h[i] - ref.altitude_m));
   }
   return w;

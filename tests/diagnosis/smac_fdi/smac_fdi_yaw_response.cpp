@@ -10,7 +10,8 @@
 // in opposite phase [diagnoser steps], the rest of the command (standard deviation after the
 // fit) [deg], and the ratio reaction / rest (how much of the AHE's signal is the reaction).
 //   smac_fdi_yaw_response [seeds] ['{gains}'] [surface (4 = rudder)] [freq_hz ...]
-// e.g. smac_fdi_yaw_response 3 '{k_lateral_accel: 0.03, k_yaw_rate: 0.05, tau_lateral_accel_s: 0.05}'
+// e.g. smac_fdi_yaw_response 3 '{k_lateral_accel: 0.03, k_yaw_rate: 0.05, tau_lateral_accel_s:
+// 0.05}'
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -21,8 +22,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "config/autopilot_gains_file.h"
-#include "smac_loop.h"
 #include "numerics/units.h"
+#include "smac_loop.h"
 
 namespace {
 
@@ -89,11 +90,13 @@ int main(int argc, char** argv) {
   std::vector<double> freqs;
   for (int a = 4; a < argc; ++a) freqs.push_back(std::atof(argv[a]));
   if (freqs.empty()) freqs = {0.3, 0.5, 0.7, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0};
-  using fdisim::numerics::kPi; using fdisim::numerics::kRadToDeg;
+  using fdisim::numerics::kPi;
+  using fdisim::numerics::kRadToDeg;
   std::printf("surface %d, A = 2 deg, %d seed(s); gain = |C/S|, phase = arg(C/S)\n", surface,
               seeds);
-  std::printf("%6s | healthy gain (min-max)   phase  lambda  rest sd | ratio | stuck gain  rest sd\n",
-              "f [Hz]");
+  std::printf(
+      "%6s | healthy gain (min-max)   phase  lambda  rest sd | ratio | stuck gain  rest sd\n",
+      "f [Hz]");
   for (double f : freqs) {
     double g_mean = 0.0, g_min = 1e9, g_max = 0.0, rest = 0.0, sg = 0.0, srest = 0.0;
     std::complex<double> h_sum;

@@ -19,24 +19,24 @@
 #include "control/autopilot_setup.h"
 #include "diagnosis/smac_fdi/smac_fdi.h"
 #include "diagnosis/smac_fdi/smac_fdi_setup.h"
-#include "plant/aircraft_plant.h"
-#include "numerics/random.h"
-#include "plant/sensor_suite.h"
 #include "model/trim.h"
-#include "tests/support/smac_aircraft.h"
+#include "numerics/random.h"
 #include "numerics/units.h"
+#include "plant/aircraft_plant.h"
+#include "plant/sensor_suite.h"
+#include "tests/support/smac_aircraft.h"
 
 namespace fdisim::testing {
 
-using fdisim::numerics::kPi;
 using fdisim::numerics::kDegToRad;
+using fdisim::numerics::kPi;
 
 struct SmacLoopSetup {
   double airspeed_mps = 30.0;
   double altitude_m = 100.0;
-  std::int64_t dt_ns = 5'000'000;  ///< 200 Hz base rate
-  int fdi_divider = 4;             ///< 50 Hz diagnoser
-  bool noise = true;               ///< SMAC-FDI Table 1 noise
+  std::int64_t dt_ns = 5'000'000;   ///< 200 Hz base rate
+  int fdi_divider = 4;              ///< 50 Hz diagnoser
+  bool noise = true;                ///< SMAC-FDI Table 1 noise
   model::SensorNoise sensor_noise;  ///< defaults: Table 1
   std::uint64_t seed = 1;
   std::vector<plant::SurfaceFault> faults;
@@ -56,8 +56,8 @@ struct SmacLoopSetup {
 };
 
 /// A stuck fault over [start_s, end_s) in base steps of `dt_ns`.
-inline plant::SurfaceFault stuck_fault(int surface, double angle_deg, double start_s,
-                                       double end_s, std::int64_t dt_ns = 5'000'000) {
+inline plant::SurfaceFault stuck_fault(int surface, double angle_deg, double start_s, double end_s,
+                                       std::int64_t dt_ns = 5'000'000) {
   plant::SurfaceFault f;
   f.surface = surface;
   f.angle_rad = angle_deg * kDegToRad;
@@ -77,9 +77,8 @@ inline model::WindParams dryden_wind(double wind_speed_20ft_mps = 18.1) {
 
 /// The SMAC-FDI paper's Sec. 4 fault sequence (surfaces in smac-fdi.yaml order).
 inline std::vector<plant::SurfaceFault> paper_faults() {
-  return {stuck_fault(0, 1.0, 10, 40), stuck_fault(1, 1.0, 70, 100),
-          stuck_fault(4, -1.0, 130, 160), stuck_fault(2, 2.0, 190, 220),
-          stuck_fault(3, 2.0, 250, 280)};
+  return {stuck_fault(0, 1.0, 10, 40), stuck_fault(1, 1.0, 70, 100), stuck_fault(4, -1.0, 130, 160),
+          stuck_fault(2, 2.0, 190, 220), stuck_fault(3, 2.0, 250, 280)};
 }
 
 class SmacLoop {
@@ -104,8 +103,8 @@ class SmacLoop {
   /// to measure the loop's reaction to delta_s alone).
   void step(const model::SurfaceVector* forced_excitation = nullptr) {
     plant::AircraftPlant::Input in;
-    in.command_rad = command_.command_rad +
-                     (forced_excitation != nullptr ? *forced_excitation : excitation_);
+    in.command_rad =
+        command_.command_rad + (forced_excitation != nullptr ? *forced_excitation : excitation_);
     in.throttle_cmd = command_.throttle_cmd;
     ++k_;
     truth_ = &plant_.step(k_, in);

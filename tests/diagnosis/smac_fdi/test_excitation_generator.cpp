@@ -14,7 +14,8 @@ SCENARIO("The ESG gives A sin(omega t) on the selected surface (Eq. 14, Remark 2
   for (int n = 0; n < 60; ++n) {
     const auto o = esg.step({2});
     CHECK(o.surface == 2);
-    CHECK(o.excitation_rad == Approx(A * std::sin(2.0 * 3.14159265358979323846 * n * 0.02)).margin(1e-15));
+    CHECK(o.excitation_rad ==
+          Approx(A * std::sin(2.0 * 3.14159265358979323846 * n * 0.02)).margin(1e-15));
     // The phase the coherent AHE demodulates with is the one delta_s was made from.
     CHECK(o.phase_rad == Approx(2.0 * 3.14159265358979323846 * n * 0.02).margin(1e-15));
     CHECK(o.excitation_rad == A * std::sin(o.phase_rad));
@@ -23,7 +24,8 @@ SCENARIO("The ESG gives A sin(omega t) on the selected surface (Eq. 14, Remark 2
     const auto o = esg.step({4});
     CHECK(o.surface == 4);
     CHECK(o.excitation_rad == 0.0);
-    CHECK(esg.step({4}).excitation_rad == Approx(A * std::sin(2.0 * 3.14159265358979323846 * 0.02)));
+    CHECK(esg.step({4}).excitation_rad ==
+          Approx(A * std::sin(2.0 * 3.14159265358979323846 * 0.02)));
   }
   WHEN("none is selected") {
     const auto o = esg.step({-1});

@@ -155,8 +155,10 @@ SCENARIO("The normalised statistic: each axis in units of its own fault-free spr
   // White residuals, roll shaken 10x more than pitch and yaw (turbulence on the roll axis).
   const Eigen::Vector3d sigma(0.5, 0.05, 0.05);
   fdisim::numerics::RandomStream rng(7);
-  auto noise = [&] { return Eigen::Vector3d(sigma.x() * rng.normal(), sigma.y() * rng.normal(),
-                                            sigma.z() * rng.normal()); };
+  auto noise = [&] {
+    return Eigen::Vector3d(sigma.x() * rng.normal(), sigma.y() * rng.normal(),
+                           sigma.z() * rng.normal());
+  };
   FaultDetector det(p);
   int alarms = 0;
   for (int i = 0; i < 15000; ++i) {  // 300 s

@@ -34,7 +34,8 @@ FaultIsolator::Input input(bool detected, Eigen::Vector3d lp1, int high_lambda =
 SCENARIO("The isolator's state machine (Sec. 3.5)") {
   FaultIsolator iso(params());
   GIVEN("no fault") {
-    for (int i = 0; i < 10; ++i) CHECK(iso.step(input(false, Eigen::Vector3d::Zero())).mode == Mode::idle);
+    for (int i = 0; i < 10; ++i)
+      CHECK(iso.step(input(false, Eigen::Vector3d::Zero())).mode == Mode::idle);
   }
   GIVEN("a fault is detected with a large q~ residual") {
     const Eigen::Vector3d lp1(0.01, 0.3, 0.0);  // q~ over its 0.2 threshold, p~ under 0.03
@@ -77,9 +78,7 @@ SCENARIO("The isolator's state machine (Sec. 3.5)") {
         }
         AND_WHEN("the surface answers again while the residuals are still high") {
           for (int i = 0; i < 10; ++i) o = iso.step(input(true, lp1));
-          THEN("Lambda below half the threshold clears it") {
-            CHECK(o.isolated_surface == -1);
-          }
+          THEN("Lambda below half the threshold clears it") { CHECK(o.isolated_surface == -1); }
         }
       }
     }

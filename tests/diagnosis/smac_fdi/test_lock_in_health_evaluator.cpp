@@ -10,8 +10,8 @@
 #include "diagnosis/smac_fdi/lock_in_health_evaluator.h"
 #include "diagnosis/smac_fdi/smac_fdi_setup.h"
 #include "numerics/random.h"
-#include "tests/support/smac_aircraft.h"
 #include "numerics/units.h"
+#include "tests/support/smac_aircraft.h"
 
 namespace sf = fdisim::diagnosis::smac_fdi;
 using Verdict = sf::LockInHealthEvaluator::Verdict;
@@ -26,8 +26,9 @@ enum class Truth { healthy, stuck, partner_stuck };
 
 // Feeds `steps` samples of one test: the surface's modelled share r = b (c + s) with the
 // excitation s = A sin(w t) and the loop's reaction c (a quarter of s, lagging 60 deg), the
-// partner's share r_p = b c' (the reaction commanded to it: as large as s, lagging 45 deg), and the equation
-// error e = -(what does not act) + model error (10 % of r) + white noise of `noise` [rad/s].
+// partner's share r_p = b c' (the reaction commanded to it: as large as s, lagging 45 deg), and the
+// equation error e = -(what does not act) + model error (10 % of r) + white noise of `noise`
+// [rad/s].
 sf::LockInHealthEvaluator::Output run(Truth truth, double noise, int steps,
                                       sf::LockInHealthEvaluator::Params p = {},
                                       std::uint64_t seed = 7) {
@@ -139,7 +140,7 @@ TEST_CASE("Lock-in: blocks, settling and restarts") {
   o = ev.step({2, 0.0, 1.0, true, 0.0});
   CHECK(o.blocks == 1);
   CHECK(o.verdict == Verdict::undecided);  // fewer than min_blocks
-  o = ev.step({3, 0.0, 1.0, true, 0.0});     // another surface: a new test
+  o = ev.step({3, 0.0, 1.0, true, 0.0});   // another surface: a new test
   CHECK(o.blocks == 0);
   CHECK(o.surface == 3);
   o = ev.step({-1, 0.0, 0.0, false, 0.0});

@@ -36,9 +36,9 @@ SCENARIO("R_w,k is the integral of Eq. (4) with phi(tau) = I + F tau") {
   const Eigen::Vector3d w2(2.0, 1.5, 3.0);
   const double Ts = 0.02;
   const Eigen::Matrix3d R = discrete_process_noise(F, w2, Ts);
-  const Eigen::Matrix3d num = integrate(
-      [&](double t) { return Eigen::Matrix3d(Eigen::Matrix3d::Identity() + F * t); },
-      w2.asDiagonal(), Ts, 200);
+  const Eigen::Matrix3d num =
+      integrate([&](double t) { return Eigen::Matrix3d(Eigen::Matrix3d::Identity() + F * t); },
+                w2.asDiagonal(), Ts, 200);
   CHECK((R - num).cwiseAbs().maxCoeff() < 1e-12);
   CHECK((R - R.transpose()).norm() == 0.0);
 

@@ -121,8 +121,8 @@ SCENARIO("The model's sideslip from the lateral specific force (beta_from_accel)
   in.air = {V, 0.05, -0.3};  // the vane's beta is ignored
   in.deflection_cmd_rad = model::SurfaceVector::Zero(static_cast<int>(A.surfaces.size()));
   // What the plant's side force gives: a_y = qbar S C_Ybeta beta / m (C_Y of Table A1).
-  in.accel_B_mps2.y() = 0.5 * A.air_density_kgpm3 * V * V * A.wing_area_m2 * A.CY.beta * beta /
-                        A.mass_kg;
+  in.accel_B_mps2.y() =
+      0.5 * A.air_density_kgpm3 * V * V * A.wing_area_m2 * A.CY.beta * beta / A.mass_kg;
   rg.step(in);
   CHECK(rg.state().air_filtered.beta_rad == Approx(beta).epsilon(1e-12));
   CHECK(rg.state().air_filtered.alpha_rad == 0.05);

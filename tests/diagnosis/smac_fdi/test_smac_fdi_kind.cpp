@@ -93,7 +93,9 @@ TEST_CASE("smac_fdi kind: params are read strictly and validated") {
     CHECK(vp.detector.norm_learn_hz == 0.001);
     auto none = p.make("{}");
     CHECK(dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*none)
-              .fdi().params().detector.norm_average_s == 0.0);  // default: the plain average
+              .fdi()
+              .params()
+              .detector.norm_average_s == 0.0);  // default: the plain average
   }
   CHECK_THROWS_AS(p.make("{norm_average_s: -1}"), config::ConfigError);
   // Consistent only as a whole: a test shorter than its settle time is refused at load.
@@ -136,7 +138,8 @@ TEST_CASE("smac_fdi kind: a group's AHE detector (option), rectified by default"
   auto d = p.make("{rudder: {ahe_detector: coherent}}");
   const auto& g = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*d).fdi().params();
   CHECK(g.health.channels[4].detector == Detector::coherent);
-  for (int i = 0; i < 4; ++i) CHECK(g.health.channels[static_cast<std::size_t>(i)].detector == Detector::rectified);
+  for (int i = 0; i < 4; ++i)
+    CHECK(g.health.channels[static_cast<std::size_t>(i)].detector == Detector::rectified);
   CHECK_THROWS_WITH(p.make("{rudder: {ahe_detector: lockin}}"),
                     Catch::Contains("ahe_detector") && Catch::Contains("coherent"));
 }

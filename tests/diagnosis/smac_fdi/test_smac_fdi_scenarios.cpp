@@ -49,8 +49,7 @@ void check_paper_delays(const record::FdiScorer& s, std::initializer_list<std::s
 }
 }  // namespace
 
-SCENARIO("smac-fdi-paper: the five stuck surfaces of Sec. 4, within the paper's figures",
-         "[e2e]") {
+SCENARIO("smac-fdi-paper: the five stuck surfaces of Sec. 4, within the paper's figures", "[e2e]") {
   // The test bed's stiff yaw loop, the rudder's health test at 2 Hz with the coherent AHE
   // detector (README, SMAC-FDI). Seed 1: rudder 0.50 s / 2.22 s. Seeds 1-50 (250 faults):
   // detection <= 0.88 s, isolation <= 3.46 s (one elevator1 at 4.72 s, seed 28), removal
@@ -79,7 +78,9 @@ SCENARIO("smac-fdi-paper-default-loop: the rudder is slow with the default autop
   THEN("every fault is isolated as its own surface, its removal seen within 2 s") {
     check_isolated_right_and_removed(s);
   }
-  THEN("the aileron and elevator faults keep within 1 s and 4 s") { check_paper_delays(s, {0, 1, 3, 4}); }
+  THEN("the aileron and elevator faults keep within 1 s and 4 s") {
+    check_paper_delays(s, {0, 1, 3, 4});
+  }
   THEN("the -1 deg rudder fault is found within 10 s (paper 1 s / 4 s: not met)") {
     CHECK(seconds(s.scores()[2].detection_delay_ns) > 1.0);  // what the stiff loop changes
     CHECK(seconds(s.scores()[2].isolation_delay_ns) < 10.0);

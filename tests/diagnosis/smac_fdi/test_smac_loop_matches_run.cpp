@@ -9,8 +9,8 @@
 #include <cmath>
 #include <string>
 
-#include "config/diagnoser_kinds.h"
 #include "app/harness/harness.h"
+#include "config/diagnoser_kinds.h"
 #include "diagnosis/smac_fdi/smac_fdi_diagnoser.h"
 #include "smac_loop.h"
 #include "smac_scenario_run.h"
@@ -33,10 +33,9 @@ SCENARIO("SmacLoop reproduces the embedded run of smac-fdi-paper bit for bit", "
   REQUIRE(scenario.faults.size() == 5);
   for (const config::FaultSpec& f : scenario.faults) {
     REQUIRE(f.kind_name() == "stuck");
-    setup.faults.push_back(testing::stuck_fault(scenario.aircraft.surface_index(f.surface),
-                                                f.angle_rad / testing::kDegToRad,
-                                                static_cast<double>(f.start_ns) * 1e-9,
-                                                static_cast<double>(f.end_ns) * 1e-9));
+    setup.faults.push_back(testing::stuck_fault(
+        scenario.aircraft.surface_index(f.surface), f.angle_rad / testing::kDegToRad,
+        static_cast<double>(f.start_ns) * 1e-9, static_cast<double>(f.end_ns) * 1e-9));
   }
   const model::TrimPoint trim =
       model::trim_straight_and_level(model::AircraftModel(scenario.aircraft), scenario.trim);
@@ -48,7 +47,7 @@ SCENARIO("SmacLoop reproduces the embedded run of smac-fdi-paper bit for bit", "
 
   const auto step = d.column("step");
   const std::vector<std::string> compared = {
-      "gamma2_radps",        "residual_p_radps",    "residual_r_radps",  "excitation_rad",
+      "gamma2_radps",        "residual_p_radps",     "residual_r_radps",  "excitation_rad",
       "lambda_aileron1_rad", "lambda_elevator2_rad", "lambda_rudder_rad", "isolated",
       "under_test"};
   std::vector<std::vector<double>> recorded;
@@ -58,9 +57,14 @@ SCENARIO("SmacLoop reproduces the embedded run of smac-fdi-paper bit for bit", "
   for (std::size_t row = 0; row < step.size(); ++row) {
     while (loop.k() < static_cast<std::int64_t>(step[row])) loop.step();
     const auto& out = loop.fdi_out();
-    const double mine[] = {out.gamma2_radps,     out.residual_radps[0], out.residual_radps[2],
-                           out.excitation_value_rad, out.lambda_rad[0], out.lambda_rad[3],
-                           out.lambda_rad[4],    static_cast<double>(out.isolated_surface),
+    const double mine[] = {out.gamma2_radps,
+                           out.residual_radps[0],
+                           out.residual_radps[2],
+                           out.excitation_value_rad,
+                           out.lambda_rad[0],
+                           out.lambda_rad[3],
+                           out.lambda_rad[4],
+                           static_cast<double>(out.isolated_surface),
                            static_cast<double>(out.surface_under_test)};
     for (std::size_t c = 0; c < compared.size(); ++c) {
       if (mine[c] != recorded[c][row]) {

@@ -40,8 +40,8 @@ SCENARIO("F(k) of Sec. 3.1.2 matches finite differences of the model (Eq. 1)") {
       Eigen::Vector3d wp = w, wm = w;
       wp[j] += h;
       wm[j] -= h;
-      F_fd.col(j) = (m.omega_dot(wp, air, deflections()) - m.omega_dot(wm, air, deflections())) /
-                    (2.0 * h);
+      F_fd.col(j) =
+          (m.omega_dot(wp, air, deflections()) - m.omega_dot(wm, air, deflections())) / (2.0 * h);
     }
     CHECK((F - F_fd).cwiseAbs().maxCoeff() < 1e-6 * (1.0 + F.cwiseAbs().maxCoeff()));
   }
@@ -57,15 +57,17 @@ SCENARIO("F(k) reproduces the legible terms of the paper's list (Sec. 3.1.2)") {
   const double qbar = 0.5 * P.air_density_kgpm3 * V * V;
   const double p = 0.2, q = -0.1, r = 0.3;
   const Eigen::Matrix3d F = m.jacobian(Eigen::Vector3d(p, q, r), AirInput{V, 0.05, 0.0});
-  const double A11qbar = Izz * S * b * b * P.Cl.p_hat / (2.0 * D1 * V) -
-                         Ixz * S * b * b * P.Cn.p_hat / (2.0 * D1 * V);  // (I^-1)_13 = -Ixz/D1; C_Np~ = 0
+  const double A11qbar =
+      Izz * S * b * b * P.Cl.p_hat / (2.0 * D1 * V) -
+      Ixz * S * b * b * P.Cn.p_hat / (2.0 * D1 * V);  // (I^-1)_13 = -Ixz/D1; C_Np~ = 0
   CHECK(F(0, 0) == Approx(A11qbar * qbar + (-N1 / D1) * q).epsilon(1e-12));
   CHECK(F(1, 0) == Approx(2.0 * Ixz / Iyy * p + (Izz - Ixx) / Iyy * r).epsilon(1e-12));
   CHECK(F(1, 1) == Approx(S * c * c * P.Cm.q_hat / (2.0 * V * Iyy) * qbar).epsilon(1e-12));
   CHECK(F(1, 2) == Approx((Izz - Ixx) / Iyy * p - 2.0 * Ixz / Iyy * r).epsilon(1e-12));
-  CHECK(F(2, 2) == Approx(S * b * b * (Ixx * P.Cn.r_hat - Ixz * P.Cl.r_hat) / (2.0 * D1 * V) * qbar +
-                          (N1 / D1) * q)
-                       .epsilon(1e-12));
+  CHECK(F(2, 2) ==
+        Approx(S * b * b * (Ixx * P.Cn.r_hat - Ixz * P.Cl.r_hat) / (2.0 * D1 * V) * qbar +
+               (N1 / D1) * q)
+            .epsilon(1e-12));
 }
 
 SCENARIO("With torque factor 1 the model is the plant's rotational dynamics") {
@@ -79,9 +81,8 @@ SCENARIO("With torque factor 1 the model is the plant's rotational dynamics") {
   const model::AirData air = plant_model.air_data(x, Eigen::Vector3d::Zero());
   const Eigen::Vector3d expected =
       plant_model.derivative(x, u, Eigen::Vector3d::Zero()).omega_B_radps2;
-  const Eigen::Vector3d got =
-      m.omega_dot(x.omega_B_radps, AirInput{air.airspeed_mps, air.alpha_rad, air.beta_rad},
-                  u.deflection_rad);
+  const Eigen::Vector3d got = m.omega_dot(
+      x.omega_B_radps, AirInput{air.airspeed_mps, air.alpha_rad, air.beta_rad}, u.deflection_rad);
   CHECK((got - expected).norm() < 1e-12 * (1.0 + expected.norm()));
   AND_THEN("factor 0.75 scales the torques, not the gyroscopic term") {
     const TurnRateModel m75 = turn_rate_model_at(0.75);
