@@ -11,6 +11,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
 
+#include "dds/launch/domain_claim.h"
 #include "dds/launch/shm_cleanup.h"
 
 namespace fdisim::dds {
@@ -53,6 +54,9 @@ fd::DomainParticipant* make_participant(const RunChannel& run, const std::string
   // A shared-memory port left by a SIGKILLed participant of this domain poisons the next
   // participant that gets its id: nobody can reach it, and the run never joins. Only files that
   // no live process uses are removed, so a running peer is never touched.
+  // The sweep and the creation of this participant's own ports are one step under the
+  // domain's ports lock, so that no other member's sweep runs between them.
+  const launch::DomainPortsLock ports_lock(run.domain);
   if (run.transport != Transport::udp) launch::remove_stale_domain_ports(run.domain);
   auto* factory = fd::DomainParticipantFactory::get_instance();
   fd::DomainParticipant* p = nullptr;

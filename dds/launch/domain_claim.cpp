@@ -5,6 +5,7 @@
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cerrno>
 #include <cstdlib>
 
 namespace fdisim::launch {
@@ -50,6 +51,24 @@ DomainClaim DomainClaim::claim(int first, int last, int start, const std::string
     ::close(fd);
   }
   return c;
+}
+
+DomainPortsLock::DomainPortsLock(int domain, const std::string& dir) {
+  ::mkdir(dir.c_str(), 01777);
+  const std::string path = dir + "/" + std::to_string(domain) + ".ports.lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  if (fd_ < 0) return;
+  while (::flock(fd_, LOCK_EX) != 0) {
+    if (errno != EINTR) {
+      ::close(fd_);
+      fd_ = -1;
+      return;
+    }
+  }
+}
+
+DomainPortsLock::~DomainPortsLock() {
+  if (fd_ >= 0) ::close(fd_);
 }
 
 void DomainClaim::release() {

@@ -39,4 +39,21 @@ class DomainClaim {
   int domain_ = -1;
 };
 
+/// Held by a member while it removes its domain's dead shared-memory ports and creates its
+/// participant (a blocking flock on <lock_dir>/<domain>.ports.lock): without it, one member's
+/// sweep could list a dead port, find it unused, and unlink the live port that another member
+/// had just created under the same name, and that member is then reached by nobody (seen in
+/// the dead-ports launch test: "member(s) recorder did not join"). Best effort: without a
+/// usable lock folder nothing is held.
+class DomainPortsLock {
+ public:
+  explicit DomainPortsLock(int domain, const std::string& dir = DomainClaim::lock_dir());
+  ~DomainPortsLock();
+  DomainPortsLock(const DomainPortsLock&) = delete;
+  DomainPortsLock& operator=(const DomainPortsLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 }  // namespace fdisim::launch
