@@ -6,6 +6,7 @@ add_library(fdisim_config STATIC
   yaml_reader.cpp
   field_visitors.cpp
   describe.cpp
+  aircraft_entry.cpp
   aircraft_file.cpp
   scenario_file.cpp
   scenario_base.cpp

@@ -6,6 +6,9 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "model/aircraft_model.h"
+#include "model/trim.h"
+
 namespace fdisim::config {
 namespace {
 
@@ -79,7 +82,17 @@ std::unique_ptr<diagnosis::Diagnoser> make_diagnoser(const Scenario& scenario,
   const std::string path = "diagnosers." + spec.name + ".params";
   const std::string& file = spec.source_file.empty() ? scenario.source_path : spec.source_file;
   MapReader params = Value(node, node.Mark(), file, path).as_map();
-  const DiagnoserContext context{scenario, spec, &trim};
+  model::TrimPoint own_trim;
+  if (spec.has_aircraft) {
+    try {
+      own_trim = model::trim_straight_and_level(model::AircraftModel(spec.aircraft), scenario.trim);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(
+          "diagnoser '" + spec.name +
+          "': its aircraft does not trim at the scenario's flight point: " + e.what());
+    }
+  }
+  const DiagnoserContext context{scenario, spec, spec.has_aircraft ? &own_trim : &trim};
   std::unique_ptr<diagnosis::Diagnoser> d = kind->make(params, context);
   if (!d) throw std::logic_error("diagnoser kind '" + spec.kind + "' built nothing");
   return d;

@@ -21,8 +21,14 @@ namespace fdisim::config {
 struct DiagnoserContext {
   const Scenario& scenario;
   const DiagnoserSpec& spec;
-  /// The initial trim; nullptr while the scenario is only being validated.
+  /// The initial trim of the diagnoser's aircraft (aircraft()) at the scenario's flight point;
+  /// nullptr while the scenario is only being validated.
   const model::TrimPoint* trim = nullptr;
+  /// The aircraft the diagnoser models: its own (`aircraft:` of its entry) or, not given, the
+  /// scenario's. A kind reads the aircraft here, never from scenario.aircraft.
+  const model::AircraftParams& aircraft() const {
+    return spec.has_aircraft ? spec.aircraft : scenario.aircraft;
+  }
   /// The diagnoser's own step: spec.rate_divider * scenario.dt_ns [ns].
   std::int64_t dt_ns() const { return spec.rate_divider * scenario.dt_ns; }
 };
@@ -100,6 +106,8 @@ const DiagnoserKind* find_diagnoser_kind(const std::string& kind);
 std::vector<std::string> diagnoser_kind_names();
 
 /// Builds the instance `spec` of the scenario (its params re-read from spec.params_yaml).
+/// `trim` is the truth's (setup::trim_for); a diagnoser with an aircraft of its own is built
+/// at its own aircraft's trim of the same flight point instead.
 std::unique_ptr<diagnosis::Diagnoser> make_diagnoser(const Scenario& scenario,
                                                      const DiagnoserSpec& spec,
                                                      const model::TrimPoint& trim);

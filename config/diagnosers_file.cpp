@@ -4,9 +4,12 @@
 #include <string>
 #include <vector>
 
+#include "config/aircraft_entry.h"
 #include "config/diagnoser_kinds.h"
 #include "config/scenario.h"
 #include "config/yaml_reader.h"
+#include "model/aircraft_model.h"
+#include "model/trim.h"
 
 namespace fdisim::config {
 namespace {
@@ -61,6 +64,19 @@ void read_diagnosers(const std::vector<Value>& items, Scenario& s) {
       }
       d.rate_divider = static_cast<int>(base_rate_hz / hz);
     }
+    if (const std::optional<Value> aircraft = map.find("aircraft")) {
+      std::string path;
+      d.aircraft = detail::with_surface_clones(detail::read_aircraft_entry(*aircraft, path),
+                                               s.surface_clones);
+      d.has_aircraft = true;
+      detail::check_same_surfaces(*aircraft, d.aircraft, s.aircraft);
+      try {  // refused here rather than when the run builds it
+        (void)model::trim_straight_and_level(model::AircraftModel(d.aircraft), s.trim);
+      } catch (const std::exception& e) {
+        aircraft->fail("the diagnoser's aircraft does not trim at the scenario's flight point: " +
+                       std::string(e.what()));
+      }
+    }
     if (std::optional<Value> params = map.find("params")) {
       MapReader reader = params->as_map();
       d.params_yaml =
@@ -86,6 +102,11 @@ void write_diagnosers(YAML::Emitter& out, const Scenario& s) {
     out << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << d.name;
     out << YAML::Key << "kind" << YAML::Value << d.kind;
     out << YAML::Key << "rate_hz" << YAML::Value << std::to_string(base_rate_hz / d.rate_divider);
+    // Only when given, so that a scenario without one keeps its text (and its run id).
+    if (d.has_aircraft) {
+      out << YAML::Key << "aircraft" << YAML::Value;
+      detail::write_aircraft(out, d.aircraft);
+    }
     out << YAML::Key << "params" << YAML::Value << YAML::Flow << YAML::Load(d.params_yaml);
     out << YAML::EndMap;
   }

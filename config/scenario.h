@@ -163,6 +163,19 @@ struct DiagnoserSpec {
   int params_line = 0;  ///< where params began in source_file (for messages)
   int kind_line = 0;    ///< where `kind:` is in source_file (for messages)
   int kind_column = 0;
+  /// The diagnoser's own aircraft model (`aircraft:` of its entry: a file or a map, with the
+  /// scenario's `surfaces:` clones applied): a model error of its own, never the truth's.
+  /// Not given: it models the truth aircraft (has_aircraft false, `aircraft` unused).
+  bool has_aircraft = false;
+  model::AircraftParams aircraft;
+};
+
+/// A redundant copy of a surface (`surfaces:`, Rupp sec. 5.2), applied to the truth aircraft
+/// and to every diagnoser's own.
+struct SurfaceCloneSpec {
+  std::string name;
+  std::string clone_of;
+  double efficiency = 1.0;
 };
 
 /// A scheduled change of the diagnosers taking part (docs/SCENARIO.md, Swapping diagnosers).
@@ -179,7 +192,10 @@ struct Scenario {
   std::string source_path;           ///< the scenario file as given
   std::string aircraft_path;         ///< resolved path of the aircraft file
   std::vector<std::string> plugins;  ///< as given in `plugins:` (docs/EXTENDING.md)
-  model::AircraftParams aircraft;
+  model::AircraftParams aircraft;    ///< the truth, with surface_clones applied
+  /// As read; applied to `aircraft` and to each diagnoser's own. Not written by to_yaml (the
+  /// aircraft it writes has them).
+  std::vector<SurfaceCloneSpec> surface_clones;
 
   std::int64_t dt_ns = 5'000'000;  ///< base step [ns] (file: base_rate_hz, 1e9 divisible by it)
   std::int64_t duration_ns = 0;    ///< [ns] (file: duration_s)

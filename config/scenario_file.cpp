@@ -2,10 +2,7 @@
 // The scenario file (deploy/scenarios/*.yaml); format reference: docs/SCENARIO.md.
 #include <algorithm>
 #include <cassert>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <optional>
@@ -13,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "config/aircraft_entry.h"
 #include "config/autopilot_gains_file.h"
 #include "config/component_fields.h"
 #include "config/diagnoser_kinds.h"
@@ -86,25 +84,6 @@ std::string folder_of(const Value& v) {
   return std::filesystem::path(v.file()).parent_path().string();
 }
 
-void read_aircraft_entry(const Value& v, Scenario& s) {
-  if (v.is_map()) {
-    s.aircraft = detail::read_aircraft(v);
-    s.aircraft_path = v.file();  // inlined: it came from this file
-    return;
-  }
-  if (!v.is_scalar()) v.fail("expected the path of an aircraft file or an aircraft map");
-  s.aircraft_path =
-      (std::filesystem::path(folder_of(v)) / v.as<std::string>()).lexically_normal().string();
-  // Opened here so that a wrong path is reported at the scenario's `aircraft:` line.
-  if (std::FILE* file = std::fopen(s.aircraft_path.c_str(), "rb")) {
-    std::fclose(file);
-  } else {
-    v.fail("cannot open aircraft file '" + s.aircraft_path +
-           "' (named relative to the folder of the file that names it): " + std::strerror(errno));
-  }
-  s.aircraft = load_aircraft(s.aircraft_path);
-}
-
 // surfaces: redundant copies of the aircraft's surfaces (Rupp sec. 5.2), appended in order.
 void read_surface_clones(const std::vector<Value>& items, Scenario& s) {
   for (const Value& item : items) {
@@ -131,9 +110,9 @@ void read_surface_clones(const std::vector<Value>& items, Scenario& s) {
       item.fail("expected at most " + std::to_string(model::kMaxSurfaces) +
                 " surfaces in all, this clone is one more");
     }
-    s.aircraft.surfaces.push_back(
-        model::cloned_surface(s.aircraft.surfaces[static_cast<std::size_t>(found - names.begin())],
-                              clone_name, efficiency));
+    const SurfaceCloneSpec clone{clone_name, source_name, efficiency};
+    s.aircraft = detail::with_surface_clones(std::move(s.aircraft), {clone});
+    s.surface_clones.push_back(clone);
   }
 }
 
@@ -752,7 +731,7 @@ Scenario load_scenario_node(const YAML::Node& node, const std::string& path) {
   if (const std::optional<Value> plugins = root.find("plugins")) {
     load_plugins(plugins->as_sequence(), folder_of(*plugins), s.plugins);
   }
-  read_aircraft_entry(root.value("aircraft"), s);
+  s.aircraft = detail::read_aircraft_entry(root.value("aircraft"), s.aircraft_path);
   read_surface_clones(root.sequence("surfaces"), s);
   read_base_rate(root, s);
   read_duration(root.value("duration_s"), s);

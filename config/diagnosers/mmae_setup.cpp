@@ -87,7 +87,7 @@ int observation_code(const Scenario& s, const std::string& sensor) {
 void check_selection(MapReader& params, const DiagnoserContext& context, Selection& sel) {
   const Scenario& s = context.scenario;
   std::vector<std::string> surfaces;
-  for (const auto& p : s.aircraft.surfaces) surfaces.push_back(p.name);
+  for (const auto& p : context.aircraft().surfaces) surfaces.push_back(p.name);
   const std::vector<std::string> sensors = sensor_names(s);
   check_names(params, "actuators", surfaces, "surface");
   check_names(params, "sensors", sensors, "sensor");
@@ -134,11 +134,11 @@ void check_selection(MapReader& params, const DiagnoserContext& context, Selecti
 namespace {
 
 // Selection::actuator_lag: each surface input lagged by its actuator's time constant.
-void add_actuator_lag(Bank& bank, const Scenario& s) {
+void add_actuator_lag(Bank& bank, const model::AircraftParams& aircraft) {
   std::vector<double> tau;
   for (const int surface : bank.map.input_surface) {
     tau.push_back(
-        surface < 0 ? 0.0 : s.aircraft.surfaces[static_cast<std::size_t>(surface)].time_constant_s);
+        surface < 0 ? 0.0 : aircraft.surfaces[static_cast<std::size_t>(surface)].time_constant_s);
   }
   const int n = bank.model.states();
   bank.model = diagnosis::with_input_lag(bank.model, tau);
@@ -177,7 +177,7 @@ Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
     bank.sensor_outputs.push_back(static_cast<int>(it - m.output_names.begin()));
     bank.targets.push_back(y);
   }
-  if (sel.actuator_lag) add_actuator_lag(bank, s);
+  if (sel.actuator_lag) add_actuator_lag(bank, context.aircraft());
   return bank;
 }
 
@@ -186,8 +186,8 @@ namespace {
 Bank build_model_bank(const Selection& sel, const DiagnoserContext& context) {
   const Scenario& s = context.scenario;
   const model::TrimPoint& trim = *context.trim;
-  const model::AircraftModel aircraft(s.aircraft);
-  const int surfaces = static_cast<int>(s.aircraft.surfaces.size());
+  const model::AircraftModel aircraft(context.aircraft());
+  const int surfaces = static_cast<int>(context.aircraft().surfaces.size());
 
   model::LinearizationOptions options;
   options.states = kStates;

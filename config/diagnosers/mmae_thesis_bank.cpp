@@ -101,7 +101,7 @@ Bank build_thesis_bank(const DiagnoserContext& context) {
   // q3 = 0, i.e. heading 0).
   m.x_op << trim.state.omega_B_radps(0), trim.state.omega_B_radps(1), trim.state.omega_B_radps(2),
       q.x(), q.y(), v.x(), v.y(), v.z();
-  const double max_thrust_N = s.aircraft.thrust.max_thrust_N;
+  const double max_thrust_N = context.aircraft().thrust.max_thrust_N;
   m.u_op.resize(6);
   for (int j = 0; j < 5; ++j) {
     m.u_op(j) = trim.deflection_rad[layout.input_surface[static_cast<std::size_t>(j)]];

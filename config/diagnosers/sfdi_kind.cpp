@@ -42,7 +42,7 @@ std::unique_ptr<diagnosis::Diagnoser> make_sfdi(MapReader& p, const DiagnoserCon
 
   sfdi::SfdiDiagnoser::Params d;
   d.decimation = static_cast<int>(kObserverDt_ns / c.scenario.dt_ns);
-  d.observer = sfdi::observer_params(config, c.scenario.aircraft, c.scenario.trim, d.decimation);
+  d.observer = sfdi::observer_params(config, c.aircraft(), c.scenario.trim, d.decimation);
   if (!config.weights.empty()) {
     // Relative to the file that wrote this diagnoser (a base's, possibly).
     const std::string& written_in =

@@ -26,13 +26,13 @@ std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
 
   sf::SmacFdi::Params p;
   try {
-    p = sf::smac_fdi_params(context.scenario.aircraft, config,
+    p = sf::smac_fdi_params(context.aircraft(), config,
                             static_cast<double>(context.dt_ns()) * 1e-9);
   } catch (const std::invalid_argument& e) {
     params.fail(e.what());  // e.g. a surface group SMAC-FDI does not know
   }
   model::SurfaceVector initial =
-      model::SurfaceVector::Zero(static_cast<int>(context.scenario.aircraft.surfaces.size()));
+      model::SurfaceVector::Zero(static_cast<int>(context.aircraft().surfaces.size()));
   if (context.trim != nullptr) initial = context.trim->deflection_rad;
   try {
     // Built at validation time too, so that inconsistent values fail when the file is loaded.
