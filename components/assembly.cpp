@@ -231,13 +231,8 @@ std::vector<DiagnoserNames> diagnoser_names(const config::Scenario& s,
                                             const model::TrimPoint& trim) {
   std::vector<DiagnoserNames> all;
   for (const config::DiagnoserSpec& d : s.diagnosers) {
-    if (d.kind == config::kExternalKind) {
-      const config::ExternalDiagnoser e = config::external_diagnoser(s, d);
-      all.push_back({d.name, d.kind, e.target_names(), e.signal_names()});
-    } else {
-      const auto built = config::make_diagnoser(s, d, trim);
-      all.push_back({d.name, d.kind, built->target_names(), built->signal_names()});
-    }
+    diagnosis::DiagnoserNames n = config::diagnoser_names(s, d, trim);
+    all.push_back({d.name, d.kind, std::move(n.targets), std::move(n.signals)});
   }
   return all;
 }

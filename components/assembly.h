@@ -59,9 +59,8 @@ std::unique_ptr<runtime::Component> make_component(const config::Scenario& scena
                                                    const BuildContext& context,
                                                    const std::string& name);
 
-/// The names of every diagnoser of the scenario, in scenario order. A scheme fixes them when
-/// it is built and the kind registry offers no other way to learn them, so this builds each
-/// scheme once (an external diagnoser's come from its params).
+/// The names of every diagnoser of the scenario, in scenario order, from each one's params
+/// (config::diagnoser_names: no scheme is built).
 std::vector<DiagnoserNames> diagnoser_names(const config::Scenario& scenario,
                                             const model::TrimPoint& trim);
 

@@ -72,30 +72,60 @@ std::vector<std::string> diagnoser_kind_names() {
   return names;
 }
 
-std::unique_ptr<diagnosis::Diagnoser> make_diagnoser(const Scenario& scenario,
-                                                     const DiagnoserSpec& spec,
-                                                     const model::TrimPoint& trim) {
+namespace {
+
+const DiagnoserKind& kind_of(const DiagnoserSpec& spec) {
   const DiagnoserKind* kind = find_diagnoser_kind(spec.kind);
   if (!kind)
     throw std::invalid_argument("diagnoser '" + spec.name + "': unknown kind '" + spec.kind + "'");
-  const YAML::Node node = YAML::Load(spec.params_yaml);
-  const std::string path = "diagnosers." + spec.name + ".params";
+  return *kind;
+}
+
+MapReader params_of(const Scenario& scenario, const DiagnoserSpec& spec, YAML::Node& node) {
+  node = YAML::Load(spec.params_yaml);
   const std::string& file = spec.source_file.empty() ? scenario.source_path : spec.source_file;
-  MapReader params = Value(node, node.Mark(), file, path).as_map();
-  model::TrimPoint own_trim;
-  if (spec.has_aircraft) {
-    try {
-      own_trim = model::trim_straight_and_level(model::AircraftModel(spec.aircraft), scenario.trim);
-    } catch (const std::exception& e) {
-      throw std::invalid_argument(
-          "diagnoser '" + spec.name +
-          "': its aircraft does not trim at the scenario's flight point: " + e.what());
-    }
+  return Value(node, node.Mark(), file, "diagnosers." + spec.name + ".params").as_map();
+}
+
+// The trim the diagnoser is built at: the truth's, or its own aircraft's at the same request.
+model::TrimPoint trim_of(const Scenario& scenario, const DiagnoserSpec& spec,
+                         const model::TrimPoint& truth) {
+  if (!spec.has_aircraft) return truth;
+  try {
+    return model::trim_straight_and_level(model::AircraftModel(spec.aircraft), scenario.trim);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(
+        "diagnoser '" + spec.name +
+        "': its aircraft does not trim at the scenario's flight point: " + e.what());
   }
-  const DiagnoserContext context{scenario, spec, spec.has_aircraft ? &own_trim : &trim};
-  std::unique_ptr<diagnosis::Diagnoser> d = kind->make(params, context);
+}
+
+}  // namespace
+
+std::unique_ptr<diagnosis::Diagnoser> make_diagnoser(const Scenario& scenario,
+                                                     const DiagnoserSpec& spec,
+                                                     const model::TrimPoint& trim) {
+  const DiagnoserKind& kind = kind_of(spec);
+  YAML::Node node;
+  MapReader params = params_of(scenario, spec, node);
+  const model::TrimPoint own_trim = trim_of(scenario, spec, trim);
+  std::unique_ptr<diagnosis::Diagnoser> d =
+      kind.make(params, DiagnoserContext{scenario, spec, &own_trim});
   if (!d) throw std::logic_error("diagnoser kind '" + spec.kind + "' built nothing");
   return d;
+}
+
+diagnosis::DiagnoserNames diagnoser_names(const Scenario& scenario, const DiagnoserSpec& spec,
+                                          const model::TrimPoint& trim) {
+  const DiagnoserKind& kind = kind_of(spec);
+  if (!kind.names) {
+    const std::unique_ptr<diagnosis::Diagnoser> built = make_diagnoser(scenario, spec, trim);
+    return {built->target_names(), built->signal_names()};
+  }
+  YAML::Node node;
+  MapReader params = params_of(scenario, spec, node);
+  const model::TrimPoint own_trim = trim_of(scenario, spec, trim);
+  return kind.names(params, DiagnoserContext{scenario, spec, &own_trim});
 }
 
 std::string resolved_diagnoser_params(const Scenario& scenario) {

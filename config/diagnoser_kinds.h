@@ -96,6 +96,11 @@ struct DiagnoserKind {
   std::vector<DiagnoserPlot> plots;
   /// Its params table (table_params); a kind without one is described by `description` only.
   KindParams params;
+  /// The targets and signals of the instance `make` builds (context.trim set), from its params
+  /// alone: nothing is built (no filter designed). Empty (a user's kind may leave it): the
+  /// instance is built once to ask it.
+  std::function<diagnosis::DiagnoserNames(MapReader& params, const DiagnoserContext& context)>
+      names;
 };
 
 /// Adds a kind (a user's own scheme: docs/EXTENDING.md). Throws std::invalid_argument if the
@@ -111,6 +116,11 @@ std::vector<std::string> diagnoser_kind_names();
 std::unique_ptr<diagnosis::Diagnoser> make_diagnoser(const Scenario& scenario,
                                                      const DiagnoserSpec& spec,
                                                      const model::TrimPoint& trim);
+
+/// What the instance `spec` can say (its kind's names(), or the built instance's), at the
+/// truth's `trim` (a diagnoser with an aircraft of its own at its own trim, as make_diagnoser).
+diagnosis::DiagnoserNames diagnoser_names(const Scenario& scenario, const DiagnoserSpec& spec,
+                                          const model::TrimPoint& trim);
 
 /// Every diagnoser's params with each key of its kind's table filled in (preset and defaults),
 /// as YAML: `<name>: {kind: K, params: {...}}`; a kind without a table keeps its params as

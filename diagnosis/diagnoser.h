@@ -53,6 +53,14 @@ struct Verdict {
   std::vector<double> signals;  ///< one per signal_names() entry
 };
 
+/// What a diagnoser can say: its target_names() and signal_names(). Each scheme computes them
+/// from its Params alone (a static names()), so the recorder, the scorer and the dataflow learn
+/// them without building the scheme.
+struct DiagnoserNames {
+  std::vector<std::string> targets;
+  std::vector<std::string> signals;
+};
+
 /// A fault detection and isolation scheme stepped at a fixed rate.
 class Diagnoser {
  public:

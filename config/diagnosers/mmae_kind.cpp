@@ -1,12 +1,42 @@
 // SPDX-License-Identifier: MIT
 // Kind `mmae`: Rupp ch. 3, the bank of Kalman filters with Bayesian hypothesis testing
-// (diagnosis/mmae, README section "MMAE and EMMAE").
+// (diagnosis/mmae, docs/schemes/mmae.md).
 #include "config/diagnosers/mmae_kind.h"
+
+#include <optional>
+#include <utility>
 
 #include "config/diagnosers/mmae_setup.h"
 #include "diagnosis/mmae/mmae_diagnoser.h"
 
 namespace fdisim::config {
+namespace {
+
+struct Built {
+  diagnosis::Mmae::Params params;
+  mmae_setup::Bank bank;
+};
+
+// The bank's Params from the kind's params (finish() called); nullopt while only validating.
+std::optional<Built> mmae_params(MapReader& params, const DiagnoserContext& context) {
+  mmae_setup::BankKindParams<diagnosis::Mmae::Params> k;
+  read_fields(params, k);
+  params.finish();
+  mmae_setup::check_selection(params, context, k.selection);
+  const mmae_setup::Selection& sel = k.selection;
+  if (!context.trim) return std::nullopt;
+  Built b{k.bank, mmae_setup::build_bank(sel, context)};
+  diagnosis::Mmae::Params& p = b.params;
+  p.model = b.bank.model;
+  p.normalization = b.bank.normalization;
+  if (sel.rr_from_sensors) p.rr_diag = mmae_setup::sensor_noise_rr(b.bank, context);
+  p.monitored_actuators = b.bank.actuator_inputs;
+  p.monitored_sensors = b.bank.sensor_outputs;
+  p.ts_s = static_cast<double>(context.dt_ns()) * 1e-9;
+  return b;
+}
+
+}  // namespace
 
 DiagnoserKind mmae_kind() {
   DiagnoserKind kind;
@@ -14,22 +44,14 @@ DiagnoserKind mmae_kind() {
   kind.description = "MMAE: Kalman filter bank, hard actuator/sensor failures (Rupp ch. 3)";
   kind.make = [](MapReader& params,
                  const DiagnoserContext& context) -> std::unique_ptr<diagnosis::Diagnoser> {
-    mmae_setup::BankKindParams<diagnosis::Mmae::Params> k;
-    read_fields(params, k);
-    params.finish();
-    mmae_setup::check_selection(params, context, k.selection);
-    const mmae_setup::Selection& sel = k.selection;
-    diagnosis::Mmae::Params p = k.bank;
-    if (!context.trim) return nullptr;
-    mmae_setup::Bank bank = mmae_setup::build_bank(sel, context);
-    p.model = bank.model;
-    p.normalization = bank.normalization;
-    if (sel.rr_from_sensors) p.rr_diag = mmae_setup::sensor_noise_rr(bank, context);
-    p.monitored_actuators = bank.actuator_inputs;
-    p.monitored_sensors = bank.sensor_outputs;
-    p.ts_s = static_cast<double>(context.dt_ns()) * 1e-9;
-    return std::make_unique<diagnosis::MmaeDiagnoser>(std::move(p), std::move(bank.map),
-                                                      std::move(bank.targets));
+    std::optional<Built> b = mmae_params(params, context);
+    if (!b) return nullptr;
+    return std::make_unique<diagnosis::MmaeDiagnoser>(std::move(b->params), std::move(b->bank.map),
+                                                      std::move(b->bank.targets));
+  };
+  kind.names = [](MapReader& params, const DiagnoserContext& context) {
+    std::optional<Built> b = mmae_params(params, context);
+    return diagnosis::MmaeDiagnoser::names(b.value().params, std::move(b->bank.targets));
   };
   kind.plots = mmae_setup::probability_plots();
   kind.params = table_params(mmae_setup::BankKindParams<diagnosis::Mmae::Params>{});

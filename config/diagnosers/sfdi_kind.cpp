@@ -66,6 +66,10 @@ DiagnoserKind sfdi_kind() {
   k.description = "SFDI observer: integrator-augmented EKF, sensor faults (Ariola et al. 2015)";
   k.excites = false;
   k.make = make_sfdi;
+  k.names = [](MapReader& params, const DiagnoserContext& context) {
+    (void)make_sfdi(params, DiagnoserContext{context.scenario, context.spec, nullptr});
+    return sfdi::SfdiDiagnoser::names({});  // checked above; the names do not depend on them
+  };
   k.params = table_params(sfdi::sfdi_presets());
   k.plots = {
       {"weighted residual, air data [-]",

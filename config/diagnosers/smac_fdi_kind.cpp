@@ -19,18 +19,21 @@ namespace {
 namespace sf = diagnosis::smac_fdi;
 using fdisim::numerics::kPi;
 
-std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
-                                                    const DiagnoserContext& context) {
+// The scheme's Params from the kind's params (finish() called): what make and names share.
+sf::SmacFdi::Params smac_fdi_params(MapReader& params, const DiagnoserContext& context) {
   const sf::SmacFdiConfig config = read_preset_fields(params, sf::smac_fdi_presets());
   params.finish();
-
-  sf::SmacFdi::Params p;
   try {
-    p = sf::smac_fdi_params(context.aircraft(), config,
-                            static_cast<double>(context.dt_ns()) * 1e-9);
+    return sf::smac_fdi_params(context.aircraft(), config,
+                               static_cast<double>(context.dt_ns()) * 1e-9);
   } catch (const std::invalid_argument& e) {
     params.fail(e.what());  // e.g. a surface group SMAC-FDI does not know
   }
+}
+
+std::unique_ptr<diagnosis::Diagnoser> make_smac_fdi(MapReader& params,
+                                                    const DiagnoserContext& context) {
+  sf::SmacFdi::Params p = smac_fdi_params(params, context);
   model::SurfaceVector initial =
       model::SurfaceVector::Zero(static_cast<int>(context.aircraft().surfaces.size()));
   if (context.trim != nullptr) initial = context.trim->deflection_rad;
@@ -52,6 +55,9 @@ DiagnoserKind smac_fdi_kind() {
   k.description = "SMAC-FDI (Ducard 2015): single-model EKF residuals, active actuator isolation";
   k.excites = true;
   k.make = make_smac_fdi;
+  k.names = [](MapReader& params, const DiagnoserContext& context) {
+    return sf::SmacFdiDiagnoser::names(smac_fdi_params(params, context));
+  };
   k.params = table_params(sf::smac_fdi_presets());
   // Figs. 7-10: Gamma2 with its threshold (the fault flag and the isolator's verdict against
   // the truth are the framework's panels), the Lambda_i with their thresholds, the residuals

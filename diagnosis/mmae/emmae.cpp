@@ -97,14 +97,12 @@ Emmae::Emmae(Params params)
                              "actuators");
   ScaledModel::check_indices(indices(params_.sensors), model_.physical().outputs(), "Emmae",
                              "sensors");
-  names_.push_back("no_failure");
+  names_ = hypothesis_names(params_);
   for (const auto& a : params_.actuators) {
     ekfs_.push_back(make_ekf(params_, model_, FailureParameterKind::actuator_position, a));
-    names_.push_back(model_.physical().input_names[static_cast<std::size_t>(a.index)]);
   }
   for (const auto& s : params_.sensors) {
     ekfs_.push_back(make_ekf(params_, model_, FailureParameterKind::sensor_output, s));
-    names_.push_back(model_.physical().output_names[static_cast<std::size_t>(s.index)]);
   }
   const Eigen::Index h = static_cast<Eigen::Index>(names_.size());
   last_.probabilities = probabilities_.p();
@@ -161,14 +159,26 @@ Emmae::Output Emmae::step(const Input& in) {
   return out;
 }
 
-std::vector<std::string> Emmae::signal_names() const {
+std::vector<std::string> Emmae::hypothesis_names(const Params& p) {
+  std::vector<std::string> names = {"no_failure"};
+  for (const auto& a : p.actuators) {
+    names.push_back(p.model.input_names.at(static_cast<std::size_t>(a.index)));
+  }
+  for (const auto& s : p.sensors) {
+    names.push_back(p.model.output_names.at(static_cast<std::size_t>(s.index)));
+  }
+  return names;
+}
+
+std::vector<std::string> Emmae::signal_names(const Params& p) {
+  const std::vector<std::string> names = hypothesis_names(p);
   std::vector<std::string> s;
-  for (const std::string& n : names_) s.push_back("p:" + n);
+  for (const std::string& n : names) s.push_back("p:" + n);
   // No parameter for the no-failure hypothesis (it has none): failure hypotheses only.
-  for (std::size_t k = 1; k < names_.size(); ++k) s.push_back("param:" + names_[k]);
-  for (const std::string& n : model_.physical().state_names) s.push_back("xhat:" + n);
+  for (std::size_t k = 1; k < names.size(); ++k) s.push_back("param:" + names[k]);
+  for (const std::string& n : p.model.state_names) s.push_back("xhat:" + n);
   s.insert(s.end(), {"declared", "fault_detected"});
-  for (const std::string& n : names_) s.push_back("nis:" + n);
+  for (const std::string& n : names) s.push_back("nis:" + n);
   return s;
 }
 

@@ -76,7 +76,10 @@ class Emmae {
   const std::vector<std::string>& hypothesis_names() const { return names_; }
   /// p:<hypothesis>..., param:<failure hypothesis>... (none for no failure), xhat:<state>...,
   /// declared, fault_detected, nis:<hypothesis>...
-  std::vector<std::string> signal_names() const;
+  std::vector<std::string> signal_names() const { return signal_names(params_); }
+  /// The same from the params alone (no filter designed).
+  static std::vector<std::string> signal_names(const Params& params);
+  static std::vector<std::string> hypothesis_names(const Params& params);
   Eigen::VectorXd signals(const Output& out) const;
 
   const Params& params() const { return params_; }

@@ -52,7 +52,7 @@ Mmae::Mmae(Params params)
                              "monitored_sensors");
   hypotheses_ = hypothesis_list(params_.monitored_actuators, params_.monitored_sensors,
                                 params_.dual_failures);
-  for (const Hypothesis& h : hypotheses_) names_.push_back(hypothesis_name(h, model_.physical()));
+  names_ = hypothesis_names(params_);
   const int singles =
       static_cast<int>(params_.monitored_actuators.size() + params_.monitored_sensors.size());
   require(params_.p_initial_failure * singles < 1.0, "p_initial_failure",
@@ -187,10 +187,19 @@ void Mmae::back_out() {
   level_1_root_ = -1;
 }
 
-std::vector<std::string> Mmae::signal_names() const {
+std::vector<std::string> Mmae::hypothesis_names(const Params& p) {
+  std::vector<std::string> names;
+  for (const Hypothesis& h :
+       hypothesis_list(p.monitored_actuators, p.monitored_sensors, p.dual_failures)) {
+    names.push_back(hypothesis_name(h, p.model));
+  }
+  return names;
+}
+
+std::vector<std::string> Mmae::signal_names(const Params& p) {
   std::vector<std::string> s;
-  for (const std::string& n : names_) s.push_back("p:" + n);
-  for (const std::string& n : model_.physical().state_names) s.push_back("xhat:" + n);
+  for (const std::string& n : hypothesis_names(p)) s.push_back("p:" + n);
+  for (const std::string& n : p.model.state_names) s.push_back("xhat:" + n);
   s.insert(s.end(), {"declared", "fault_detected", "level"});
   return s;
 }

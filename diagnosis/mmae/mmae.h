@@ -69,7 +69,10 @@ class Mmae {
   const std::vector<std::string>& hypothesis_names() const { return names_; }
   const std::vector<Hypothesis>& hypotheses() const { return hypotheses_; }
   /// p:<hypothesis>..., xhat:<state>..., declared, fault_detected, level
-  std::vector<std::string> signal_names() const;
+  std::vector<std::string> signal_names() const { return signal_names(params_); }
+  /// The same from the params alone (no filter designed).
+  static std::vector<std::string> signal_names(const Params& params);
+  static std::vector<std::string> hypothesis_names(const Params& params);
   Eigen::VectorXd signals(const Output& out) const;
 
   const Params& params() const { return params_; }

@@ -105,6 +105,16 @@ std::vector<std::string> csv_signal_names(const std::vector<std::string>& names)
   return out;
 }
 
+DiagnoserNames MmaeDiagnoser::names(const Mmae::Params& params,
+                                    std::vector<std::string> target_names) {
+  return {std::move(target_names), csv_signal_names(Mmae::signal_names(params))};
+}
+
+DiagnoserNames EmmaeDiagnoser::names(const Emmae::Params& params,
+                                     std::vector<std::string> target_names) {
+  return {std::move(target_names), csv_signal_names(Emmae::signal_names(params))};
+}
+
 MmaeDiagnoser::MmaeDiagnoser(Mmae::Params params, MmaeObservationMap map,
                              std::vector<std::string> target_names)
     : bank_(std::move(params)), map_(std::move(map)), targets_(std::move(target_names)) {

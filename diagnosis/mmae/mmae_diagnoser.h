@@ -60,6 +60,8 @@ class MmaeDiagnoser final : public Diagnoser {
  public:
   /// `target_names` lists monitored actuators then sensors, in params.monitored_* order.
   MmaeDiagnoser(Mmae::Params params, MmaeObservationMap map, std::vector<std::string> target_names);
+  /// Its targets (as given) and signals, from the params alone.
+  static DiagnoserNames names(const Mmae::Params& params, std::vector<std::string> target_names);
   const std::vector<std::string>& target_names() const override { return targets_; }
   const std::vector<std::string>& signal_names() const override { return signals_; }
   void step(const Observation& in, Verdict& out) override;
@@ -79,6 +81,7 @@ class EmmaeDiagnoser final : public Diagnoser {
  public:
   EmmaeDiagnoser(Emmae::Params params, MmaeObservationMap map,
                  std::vector<std::string> target_names);
+  static DiagnoserNames names(const Emmae::Params& params, std::vector<std::string> target_names);
   const std::vector<std::string>& target_names() const override { return targets_; }
   const std::vector<std::string>& signal_names() const override { return signals_; }
   void step(const Observation& in, Verdict& out) override;

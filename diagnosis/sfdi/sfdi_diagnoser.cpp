@@ -16,20 +16,25 @@ int validated_decimation(int d) {
 
 SfdiDiagnoser::SfdiDiagnoser(Params params)
     : observer_(std::move(params.observer)), decimator_(validated_decimation(params.decimation)) {
+  DiagnoserNames n = names(params);
+  targets_ = std::move(n.targets);
+  signals_ = std::move(n.signals);
+}
+
+DiagnoserNames SfdiDiagnoser::names(const Params& /*params*/) {
+  DiagnoserNames n;
   // The simulator's sensor channel names, in the y order of SFDI Eq. (5).
-  targets_ = {"airspeed", "alpha", "beta", "p", "q", "r", "ax", "ay", "az"};
+  n.targets = {"airspeed", "alpha", "beta", "p", "q", "r", "ax", "ay", "az"};
   for (const char* group : {"weighted", "residual", "filtered"}) {
-    for (const std::string& c : targets_) signals_.push_back(std::string(group) + "." + c);
+    for (const std::string& c : n.targets) n.signals.push_back(std::string(group) + "." + c);
   }
   // The observer's state estimate, to compare with the plant's truth (aircraft_state.csv).
   for (const char* x :
        {"u_mps", "v_mps", "w_mps", "p_radps", "q_radps", "r_radps", "roll_rad", "pitch_rad"}) {
-    signals_.push_back(std::string("x_hat.") + x);
+    n.signals.push_back(std::string("x_hat.") + x);
   }
-  signals_.push_back("threshold");
-  signals_.push_back("armed");
-  signals_.push_back("valid");
-  signals_.push_back("diverged");
+  for (const char* s : {"threshold", "armed", "valid", "diverged"}) n.signals.emplace_back(s);
+  return n;
 }
 
 void SfdiDiagnoser::step(const Observation& in, Verdict& out) {

@@ -23,6 +23,8 @@ class SfdiDiagnoser final : public Diagnoser {
   };
 
   explicit SfdiDiagnoser(Params params);  // validates (decimation >= 1), builds the observer
+  /// Its targets and signals: the same for every Params (the observer's outputs are fixed).
+  static DiagnoserNames names(const Params& params);
 
   const std::vector<std::string>& target_names() const override { return targets_; }
   /// weighted.<ch> (L_i r_bar_i), residual.<ch> (integrator outputs, KF: y_hat - y_m),

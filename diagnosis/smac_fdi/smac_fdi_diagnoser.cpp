@@ -12,27 +12,35 @@ SmacFdiDiagnoser::SmacFdiDiagnoser(SmacFdi::Params params, model::SurfaceVector 
     throw std::invalid_argument(
         "SmacFdiDiagnoser.initial_command_rad: expected one entry per aircraft surface");
   }
+  DiagnoserNames n = names(fdi_.params());
+  targets_ = std::move(n.targets);
+  signals_ = std::move(n.signals);
+}
+
+DiagnoserNames SmacFdiDiagnoser::names(const SmacFdi::Params& params) {
+  DiagnoserNames n;
   // The verdict's own columns (fault_detected, isolated, under_test) are recorded by the
   // framework; the signals are what the paper's Figs. 7-10 draw besides them.
-  signals_ = {"isolator_mode",          "gamma1_radps",         "gamma2_radps",
-              "gamma2_threshold_radps", "residual_p_radps",     "residual_q_radps",
-              "residual_r_radps",       "lp1_residual_p_radps", "lp1_residual_q_radps",
-              "lp1_residual_r_radps",   "excitation_rad"};
-  const auto& surfaces = fdi_.params().residual.model.aircraft.surfaces;
+  n.signals = {"isolator_mode",          "gamma1_radps",         "gamma2_radps",
+               "gamma2_threshold_radps", "residual_p_radps",     "residual_q_radps",
+               "residual_r_radps",       "lp1_residual_p_radps", "lp1_residual_q_radps",
+               "lp1_residual_r_radps",   "excitation_rad"};
+  const auto& surfaces = params.residual.model.aircraft.surfaces;
   for (const auto& s : surfaces) {
-    targets_.push_back(s.name);
-    signals_.push_back("lambda_" + s.name + "_rad");
+    n.targets.push_back(s.name);
+    n.signals.push_back("lambda_" + s.name + "_rad");
   }
-  for (const auto& s : surfaces) signals_.push_back("lambda_threshold_" + s.name + "_rad");
-  if (fdi_.params().use_lock_in) {
+  for (const auto& s : surfaces) n.signals.push_back("lambda_threshold_" + s.name + "_rad");
+  if (params.use_lock_in) {
     // Lock-in health evaluation (option): estimate of the tested surface's missing fraction,
     // its standard deviation, the blocks in it, the verdict (0 undecided, 1 healthy, 2 failed).
-    for (const char* n : {"lockin_missing_fraction", "lockin_sigma", "lockin_blocks",
-                          "lockin_verdict", "lockin_failed_fraction"}) {
-      signals_.emplace_back(n);
+    for (const char* name : {"lockin_missing_fraction", "lockin_sigma", "lockin_blocks",
+                             "lockin_verdict", "lockin_failed_fraction"}) {
+      n.signals.emplace_back(name);
     }
   }
-  signals_.push_back("valid");
+  n.signals.push_back("valid");
+  return n;
 }
 
 void SmacFdiDiagnoser::step(const Observation& in, Verdict& out) {

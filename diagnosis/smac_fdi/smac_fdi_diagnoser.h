@@ -18,6 +18,8 @@ class SmacFdiDiagnoser final : public Diagnoser {
   /// `params` as from smac_fdi_params(); `initial_command_rad` is used until the autopilot has
   /// issued a command (e.g. the trim deflections), one entry per surface.
   SmacFdiDiagnoser(SmacFdi::Params params, model::SurfaceVector initial_command_rad);
+  /// Its targets (the aircraft's surfaces) and signals, from the params alone.
+  static DiagnoserNames names(const SmacFdi::Params& params);
 
   const std::vector<std::string>& target_names() const override { return targets_; }
   const std::vector<std::string>& signal_names() const override { return signals_; }

@@ -14,6 +14,7 @@
 #include "components/assembly.h"
 #include "components/block_params.h"
 #include "config/diagnoser_changes.h"
+#include "config/diagnoser_kinds.h"
 #include "config/scenario.h"
 #include "runtime/dataflow.h"
 #include "tests/support/temp_dir.h"
@@ -140,4 +141,36 @@ SCENARIO("a run without the components that publish nothing has no scores") {
   CHECK_FALSE(r.has_metrics);
   CHECK(r.diagnosers.empty());
   for (const std::string& name : r.schedule) CHECK(name != "recorder");
+}
+
+SCENARIO("a diagnoser's targets and signals come from its params, as the built scheme has them") {
+  // Every kind with a scheme of fdisim's: SMAC-FDI (with and without lock-in), SFDI, MMAE with
+  // its thesis and linearised banks, EMMAE.
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  for (const char* folder :
+       {"deploy/scenarios", "deploy/sfdi", "tests/papers/rupp", "tests/papers/smac-fdi"}) {
+    for (const fs::directory_entry& e :
+         fs::directory_iterator(fs::path(FDISIM_SOURCE_DIR) / folder)) {
+      if (e.path().extension() == ".yaml" &&
+          e.path().filename().string().find("base") == std::string::npos) {
+        files.push_back(fs::relative(e.path(), FDISIM_SOURCE_DIR).string());
+      }
+    }
+  }
+  int compared = 0;
+  for (const std::string& file : files) {
+    const config::Scenario s = load(file);
+    const model::TrimPoint trim = setup::trim_for(s);
+    for (const config::DiagnoserSpec& d : s.diagnosers) {
+      if (d.kind == "external") continue;
+      INFO(file << ": " << d.name);
+      const diagnosis::DiagnoserNames n = config::diagnoser_names(s, d, trim);
+      const std::unique_ptr<diagnosis::Diagnoser> built = config::make_diagnoser(s, d, trim);
+      CHECK(n.targets == built->target_names());
+      CHECK(n.signals == built->signal_names());
+      ++compared;
+    }
+  }
+  CHECK(compared >= 20);
 }
