@@ -31,6 +31,28 @@ template <class E>
 inline constexpr bool is_named_enum = std::is_enum_v<E>&& has_enum_names<E>::value;
 
 std::string join_names(const std::vector<std::string>& names);
+
+/// The top-level keys of a table.
+class KeyNames {
+ public:
+  explicit KeyNames(std::vector<std::string>& names) : names_(names) {}
+  template <class T>
+  void field(const fields::Field& f, T&) {
+    names_.emplace_back(f.name);
+  }
+  template <class S>
+  void group(const fields::Field& f, S&) {
+    names_.emplace_back(f.name);
+  }
+  template <class S>
+  void list(const fields::Field& f, std::vector<S>&) {
+    names_.emplace_back(f.name);
+  }
+  void elsewhere(const fields::Field& f) { names_.emplace_back(f.name); }
+
+ private:
+  std::vector<std::string>& names_;
+};
 }  // namespace detail
 
 /// Reads the keys of a table from a map (the map's finish() is the caller's: it may have keys
@@ -55,6 +77,12 @@ class FieldReader {
   }
   template <class S>
   void group(const fields::Field& f, S& member) {
+    if (f.holds_moved_keys) {
+      std::vector<std::string> keys;
+      detail::KeyNames names(keys);
+      visit_fields(names, member);
+      for (const std::string& key : keys) map_.moved(key, f.name);
+    }
     if (std::optional<MapReader> sub = map_.optional_map(f.name)) {
       FieldReader reader(*sub);
       visit_fields(reader, member);

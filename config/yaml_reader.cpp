@@ -326,9 +326,21 @@ std::vector<Value> MapReader::sequence(const std::string& key) {
   return v ? v->as_sequence() : std::vector<Value>{};
 }
 
+void MapReader::moved(const std::string& key, const std::string& group) {
+  moved_.emplace_back(key, group);
+}
+
 void MapReader::finish(const std::string& noun) const {
   for (const Entry& entry : entries_) {
     if (entry.read) continue;
+    const auto moved = std::find_if(moved_.begin(), moved_.end(),
+                                    [&](const auto& m) { return m.first == entry.key; });
+    if (moved != moved_.end()) {
+      throw ConfigError(entry.file, one_based(entry.key_mark.line),
+                        one_based(entry.key_mark.column), join_path(self_.path(), entry.key),
+                        noun + " '" + entry.key + "' is " + moved->second +
+                            " now: write it under " + moved->second + ":");
+    }
     std::string message = "unknown " + noun + " '" + entry.key + "'";
     std::string closest;
     std::size_t best = 3;  // suggest only near misses, and never for a mostly different word

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -132,6 +133,10 @@ class MapReader {
   /// The sequence under key; empty if the key is absent.
   std::vector<Value> sequence(const std::string& key);
 
+  /// key belongs under the sub-map `group` now (e.g. an option moved to `experimental`):
+  /// finish() refuses it here with that hint instead of "unknown".
+  void moved(const std::string& key, const std::string& group);
+
   /// Throws ConfigError at the first key nobody asked about, listing the known ones.
   /// noun names what the keys are ("key", "component").
   void finish(const std::string& noun = "key") const;
@@ -157,6 +162,7 @@ class MapReader {
   Value self_;
   std::vector<Entry> entries_;
   std::vector<std::string> known_;
+  std::vector<std::pair<std::string, std::string>> moved_;  // key, the group it is under now
 };
 
 /// Shortest decimal text that reads back as exactly x (std::to_chars).

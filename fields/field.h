@@ -18,6 +18,8 @@
 //                                   knows (std::vector<double>, std::vector<std::string>,
 //                                   Eigen::Vector3d)
 //   group(const Field&, S& member)  a sub-map: visit_fields(visitor, member) under the key
+//                                   (experimental_group() below: the options tried and not
+//                                   adopted, kept apart from a scheme's adopted ones)
 //   list(const Field&, std::vector<S>& items)  a list of such maps
 //   elsewhere(const Field&)         a key of the map that code of its own reads and writes
 //                                   (listed among the known keys and in the docs)
@@ -65,6 +67,9 @@ struct Field {
   std::vector<std::string> choices = {};
   /// An std::int64_t member holding integer nanoseconds of a file value in seconds.
   bool nanoseconds = false;
+  /// A group whose keys were keys of the map around it once (e.g. `experimental`): the reader
+  /// refuses them there with a hint to write them under the group.
+  bool holds_moved_keys = false;
 
   Field scaled(double s) const {
     Field f = *this;
@@ -90,6 +95,11 @@ struct Field {
   Field in_nanoseconds() const {
     Field f = *this;
     f.nanoseconds = true;
+    return f;
+  }
+  Field moved_here() const {
+    Field f = *this;
+    f.holds_moved_keys = true;
     return f;
   }
   Field one_of(std::vector<std::string> names) const {
@@ -147,6 +157,14 @@ std::vector<std::string> names_list() {
   std::vector<std::string> names;
   for (const EnumName<E>& n : enum_names(E{})) names.emplace_back(n.name);
   return names;
+}
+
+/// The group `experimental` of a scheme's table: the options that were tried and not adopted
+/// (issue 18), kept apart so that a scenario using one says so (`params: {experimental: {KEY:
+/// VALUE}}`); the scheme's page names the measured reason of each. A key of the group written
+/// beside it is refused with a hint.
+inline Field experimental_group(const char* doc) {
+  return Field{"experimental", "", doc}.moved_here();
 }
 
 /// A named set of values of a configuration struct, defined once in the scheme's library

@@ -26,7 +26,7 @@ DiagnoserKind emmae_kind() {
     mmae_setup::Bank bank = mmae_setup::build_bank(sel, context);
     p.model = bank.model;
     p.normalization = bank.normalization;
-    if (sel.rr_from_sensors) p.rr_diag = mmae_setup::sensor_noise_rr(bank, context);
+    if (sel.matched.rr_from_sensors) p.rr_diag = mmae_setup::sensor_noise_rr(bank, context);
     for (int i : bank.actuator_inputs) p.actuators.push_back({i, k.extra.actuators});
     for (int i : bank.sensor_outputs) p.sensors.push_back({i, k.extra.sensors});
     p.ts_s = static_cast<double>(context.dt_ns()) * 1e-9;

@@ -24,7 +24,7 @@ DiagnoserKind mmae_kind() {
     mmae_setup::Bank bank = mmae_setup::build_bank(sel, context);
     p.model = bank.model;
     p.normalization = bank.normalization;
-    if (sel.rr_from_sensors) p.rr_diag = mmae_setup::sensor_noise_rr(bank, context);
+    if (sel.matched.rr_from_sensors) p.rr_diag = mmae_setup::sensor_noise_rr(bank, context);
     p.monitored_actuators = bank.actuator_inputs;
     p.monitored_sensors = bank.sensor_outputs;
     p.ts_s = static_cast<double>(context.dt_ns()) * 1e-9;

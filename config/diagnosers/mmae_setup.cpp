@@ -126,14 +126,14 @@ void check_selection(MapReader& params, const DiagnoserContext& context, Selecti
       sel.outputs.push_back(m);
     }
   }
-  if (sel.rr_from_sensors && !s.sensors.noise) {
+  if (sel.matched.rr_from_sensors && !s.sensors.noise) {
     params.fail("rr_from_sensors needs sensor noise (components.sensors.noise: true)");
   }
 }
 
 namespace {
 
-// Selection::actuator_lag: each surface input lagged by its actuator's time constant.
+// MatchedBanks::actuator_lag: each surface input lagged by its actuator's time constant.
 void add_actuator_lag(Bank& bank, const Scenario& s) {
   std::vector<double> tau;
   for (const int surface : bank.map.input_surface) {
@@ -177,7 +177,7 @@ Bank build_bank(const Selection& sel, const DiagnoserContext& context) {
     bank.sensor_outputs.push_back(static_cast<int>(it - m.output_names.begin()));
     bank.targets.push_back(y);
   }
-  if (sel.actuator_lag) add_actuator_lag(bank, s);
+  if (sel.matched.actuator_lag) add_actuator_lag(bank, s);
   return bank;
 }
 

@@ -26,16 +26,23 @@ inline fields::EnumNames<BankModel> enum_names(BankModel) {
   return fields::names_of(kNames);
 }
 
-struct Selection {
-  std::vector<std::string> actuators;  ///< monitored surface names
-  std::vector<std::string> sensors;    ///< monitored sensor names
-  std::vector<std::string> outputs;    ///< the bank's y, sensor names (monitored ones included)
-  BankModel model = BankModel::linearized;
+/// The matched banks (docs/schemes/emmae.md, "Matched banks"): the bank's R_r and model made to
+/// match the plant the filters run on. Adopted by EMMAE (with the jump rule its goal is met);
+/// tried on MMAE and not adopted there (docs/schemes/mmae.md, "Experimental options").
+struct MatchedBanks {
   /// R_r from the sensors' noise (diag sigma_i^2 / T_y,i^2) instead of rr I (Rupp Eq. 3.38).
   bool rr_from_sensors = false;
   /// The surfaces' actuator lags (aircraft time_constant_s) in the bank's model
   /// (diagnosis::with_input_lag); false: none, as in Rupp.
   bool actuator_lag = false;
+};
+
+struct Selection {
+  std::vector<std::string> actuators;  ///< monitored surface names
+  std::vector<std::string> sensors;    ///< monitored sensor names
+  std::vector<std::string> outputs;    ///< the bank's y, sensor names (monitored ones included)
+  BankModel model = BankModel::linearized;
+  MatchedBanks matched;  ///< keys of their own (BankKindParams' table)
 };
 
 template <class V>
@@ -44,9 +51,13 @@ void visit_fields(V& v, Selection& s) {
   v.field({"sensors", "", "monitored sensors (channels or redundant sensors)"}, s.sensors);
   v.field({"model", "", "linearized: the aircraft at its trim; thesis: Rupp's A.8"}, s.model);
   v.field({"outputs", "", "the bank's outputs; []: air data, gyros, redundant sensors"}, s.outputs);
+}
+
+template <class V>
+void visit_fields(V& v, MatchedBanks& m) {
   v.field({"rr_from_sensors", "", "R_r from the sensors' noise instead of rr I"},
-          s.rr_from_sensors);
-  v.field({"actuator_lag", "", "the actuators' lags in the bank's model"}, s.actuator_lag);
+          m.rr_from_sensors);
+  v.field({"actuator_lag", "", "the actuators' lags in the bank's model"}, m.actuator_lag);
 }
 
 /// A kind's whole params: the selection, then the bank's keys (and EMMAE's Q_p).
@@ -59,8 +70,15 @@ struct BankKindParams {
 template <class V, class BankParams, class Extra>
 void visit_fields(V& v, BankKindParams<BankParams, Extra>& k) {
   visit_fields(v, k.selection);
+  // EMMAE's matched banks are adopted; MMAE's are experimental (MatchedBanks).
+  constexpr bool mmae = std::is_same_v<BankParams, diagnosis::Mmae::Params>;
+  if constexpr (!mmae) visit_fields(v, k.selection.matched);
   diagnosis::visit_fields(v, k.bank);
   if constexpr (!std::is_same_v<Extra, std::nullptr_t>) diagnosis::visit_fields(v, k.extra);
+  if constexpr (mmae) {
+    v.group(fields::experimental_group("options tried and not adopted; see docs/schemes/mmae.md"),
+            k.selection.matched);
+  }
 }
 
 /// Checks the selection read by the table against the scenario (names, the thesis model's
@@ -98,9 +116,9 @@ ThesisLayout thesis_layout(const Scenario& s);
 /// normalisation, inputs and outputs of the map; build_bank adds the rest.
 Bank build_thesis_bank(const DiagnoserContext& context);
 
-/// `rr_from_sensors`: the normalised variance of each bank output's noise, from the scenario's
-/// sensor sigmas (a redundant sensor's own sigma if set; u, v, w of model thesis from the air
-/// data at the trim airspeed: sigma_V, V0 sigma_beta, V0 sigma_alpha).
+/// `rr_from_sensors` (MatchedBanks): the normalised variance of each bank output's noise, from the
+/// scenario's sensor sigmas (a redundant sensor's own sigma if set; u, v, w of model thesis from
+/// the air data at the trim airspeed: sigma_V, V0 sigma_beta, V0 sigma_alpha).
 Eigen::VectorXd sensor_noise_rr(const Bank& bank, const DiagnoserContext& context);
 
 /// Panels of the hypothesis probabilities (actuators, sensors) for the usual names (surfaces

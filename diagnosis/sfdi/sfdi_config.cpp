@@ -19,7 +19,6 @@ SfdiObserver::Params observer_params(const SfdiConfig& c, const model::AircraftP
   o.gain = default_gain_design(kObserverDt_s, decimation, c.attitude_aiding, c.heading_aiding);
   o.design_turbulence.enabled = c.design_turbulence_w20_mps > 0.0;
   o.design_turbulence.wind_speed_20ft_mps = c.design_turbulence_w20_mps;
-  o.gain.process_std *= c.process_noise_scale;
   return o;
 }
 

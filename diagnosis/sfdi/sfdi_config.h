@@ -22,9 +22,8 @@ struct SfdiConfig {
   ObserverVariant variant = ObserverVariant::kfi;
   /// The weights file L (weights_file.h), relative to the scenario's folder; "": L = 1 (tuning).
   std::string weights;
-  double model_uncertainty = 0.05;   ///< SfdiObserver::Params::model_uncertainty [-]
-  double warmup_s = 10.0;            ///< SfdiObserver::Params::warmup_steps x 0.1 s [s]
-  double process_noise_scale = 1.0;  ///< multiplies the gain design's process_std [-]
+  double model_uncertainty = 0.05;  ///< SfdiObserver::Params::model_uncertainty [-]
+  double warmup_s = 10.0;           ///< SfdiObserver::Params::warmup_steps x 0.1 s [s]
   /// The gain's design turbulence W20 [m/s]; 0: none. Light MIL-F-8785C (7.7 m/s) by default.
   double design_turbulence_w20_mps = SfdiObserver::light_turbulence().wind_speed_20ft_mps;
   bool attitude_aiding = true;  ///< SfdiObserver::Params::attitude_aiding
@@ -57,9 +56,6 @@ void visit_fields(V& v, SfdiConfig& c) {
   v.field({"warmup_s", "s", "decision logic armed after this long (start-up transient)",
            fields::non_negative()},
           c.warmup_s);
-  v.field(
-      {"process_noise_scale", "", "multiplies the gain design's process noise", fields::positive()},
-      c.process_noise_scale);
   v.field({"design_turbulence_w20_mps", "m/s",
            "W20 of the turbulence the gain is designed for; 0: none", fields::in_range(0, 100)},
           c.design_turbulence_w20_mps);

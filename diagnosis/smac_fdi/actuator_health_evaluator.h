@@ -14,10 +14,10 @@ namespace fdisim::diagnosis::smac_fdi {
 ///   Lambda_i(k) = LP_i3( | delta_s,i(k - lambda_i) + [c_i - cbar_i](k) | )      Eq. (17)
 /// with cbar_i = LP_i1(c_i) the mean-tracking filter (Eqs. 18-19) and c_i the control signal the
 /// channel watches. In the paper c_i = delta_c,i, the flight controller's command of surface i.
-/// Here c_i = sum_j w_ij delta_c,j (`weights`): w = e_i is the paper's choice; the
-/// group-equivalent choice (smac_fdi_setup.h) adds the other surfaces of i's group, each
-/// weighted by its effectiveness relative to i's, because this project's autopilot spreads its
-/// reaction to the excitation over the whole group (see docs in the README of this folder).
+/// Here c_i = sum_j w_ij delta_c,j (`weights`): w = e_i is the paper's choice, and what
+/// smac_fdi_params() sets (times the group's signal gain). A group-equivalent signal (the other
+/// surfaces of i's group added, weighted by effectiveness) was tried and removed: it misisolated
+/// every aileron2 fault (docs/schemes/smac-fdi.md, "Experimental options").
 ///
 /// Option per channel (not in the paper): the `coherent` detector. Eq. (17) rectifies its
 /// argument, so every bit of noise in the watched command adds to Lambda; a loop whose command

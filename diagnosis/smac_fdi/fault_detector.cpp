@@ -15,8 +15,8 @@ FaultDetector::FaultDetector(const Params& params) : params_(params) {
     throw std::invalid_argument("FaultDetector.gamma2_threshold_radps: expected > 0");
   }
   if (!(params_.arm_s >= 0.0)) throw std::invalid_argument("FaultDetector.arm_s: expected >= 0");
-  if (!(params_.adaptive_gain >= 0.0)) {
-    throw std::invalid_argument("FaultDetector.adaptive_gain: expected >= 0");
+  if (!(params_.experimental.adaptive_gain >= 0.0)) {
+    throw std::invalid_argument("FaultDetector.experimental.adaptive_gain: expected >= 0");
   }
   if (!(params_.norm_threshold > 0.0)) {
     throw std::invalid_argument("FaultDetector.norm_threshold: expected > 0");
@@ -39,15 +39,12 @@ FaultDetector::FaultDetector(const Params& params) : params_(params) {
   }
   learn_gain_ =
       1.0 - std::exp(-2.0 * 3.14159265358979323846 * params_.norm_learn_hz * params_.dt_s);
-  level_ = LowPass(params_.adaptive_f_hz, params_.dt_s, "FaultDetector.adaptive_f_hz");
+  level_ = LowPass(params_.experimental.adaptive_f_hz, params_.dt_s,
+                   "FaultDetector.experimental.adaptive_f_hz");
   threshold_radps_ = params_.normalized ? params_.norm_threshold : params_.gamma2_threshold_radps;
   var_.setConstant(params_.norm_floor_radps * params_.norm_floor_radps);
   arm_steps_ = std::llround(params_.arm_s / params_.dt_s);
-  if (params_.lp1_order != 1 && params_.lp1_order != 2) {
-    throw std::invalid_argument("FaultDetector.lp1_order: expected 1 or 2");
-  }
   for (LowPass& lp : lp1_) lp = LowPass(params_.f1_hz, params_.dt_s, "FaultDetector.f1_hz");
-  lp1b_ = lp1_;
   lp2_ = LowPass(params_.f2_hz, params_.dt_s, "FaultDetector.f2_hz");
 }
 
@@ -65,9 +62,7 @@ FaultDetector::Output FaultDetector::step(const Input& in) {
     return last_;  // hold on bad data
   }
   for (int i = 0; i < 3; ++i) {
-    const auto si = static_cast<std::size_t>(i);
-    const double y = lp1_[si].step(in.residual_radps[i]);
-    out.lp1_residual_radps[i] = params_.lp1_order == 2 ? lp1b_[si].step(y) : y;
+    out.lp1_residual_radps[i] = lp1_[static_cast<std::size_t>(i)].step(in.residual_radps[i]);
   }
   if (params_.normalized) {
     // Eq. (5) with each axis in units of its own fault-free spread (see Params::normalized).
@@ -99,7 +94,7 @@ FaultDetector::Output FaultDetector::step(const Input& in) {
       var_[i] += w * (std::min(y * y, learned_ == 1 ? y * y : c * c) - var_[i]);
     }
   }
-  if (params_.adaptive_gain > 0.0 && !out.fault_detected) {
+  if (params_.experimental.adaptive_gain > 0.0 && !out.fault_detected) {
     // Remark 1: Eq. (12)'s lower bound on-line. The level learns from the first step (while
     // armed it learns the flight condition it starts in) and is frozen while a fault is
     // flagged, so that the fault's own residual does not raise the threshold that detects it.
@@ -107,7 +102,7 @@ FaultDetector::Output FaultDetector::step(const Input& in) {
     const double level = level_.step(out.gamma2_radps);
     const double floor =
         params_.normalized ? params_.norm_threshold : params_.gamma2_threshold_radps;
-    threshold_radps_ = std::max(floor, params_.adaptive_gain * level);
+    threshold_radps_ = std::max(floor, params_.experimental.adaptive_gain * level);
   }
   last_ = out;
   return out;

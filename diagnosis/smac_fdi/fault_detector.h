@@ -15,24 +15,13 @@ namespace fdisim::diagnosis::smac_fdi {
 class FaultDetector {
  public:
   struct Params {
-    double dt_s = 0.02;  ///< [s], > 0
-    double f1_hz = 0.4;  ///< LP1 cut-off (Sec. 3.2.2) [Hz]
-    double f2_hz = 0.4;  ///< LP2 cut-off (Sec. 3.2.2) [Hz]
-    /// Order of LP1: 1 is the paper's first-order filter; 2 cascades two of them at f1 (not in
-    /// the paper: the innovation is nearly white above ~4 Hz, and what a first-order LP1 lets
-    /// through is rectified by |.| in Eq. (5) into a bias of Gamma2 that hides small faults).
-    int lp1_order = 1;
+    double dt_s = 0.02;                     ///< [s], > 0
+    double f1_hz = 0.4;                     ///< LP1 cut-off (Sec. 3.2.2) [Hz]
+    double f2_hz = 0.4;                     ///< LP2 cut-off (Sec. 3.2.2) [Hz]
     double gamma2_threshold_radps = 0.025;  ///< Gamma2,thresh (Remark 1) [rad/s], > 0
     /// ThereIsaFault is held low for this long after start while the EKF gain converges from
     /// Sigma_0 = I (not in the paper) [s], >= 0
     double arm_s = 2.0;
-    /// Adaptive Gamma2,thresh (Remark 1, Sec. 3.2.3), 0 = off (the fixed threshold of Sec. 4):
-    /// the threshold becomes max(gamma2_threshold_radps, adaptive_gain x level), level a slow
-    /// low-pass of Gamma2 updated only while ThereIsaFault is low - an on-line estimate of the
-    /// left side of Eq. (12) (the residual the current model uncertainty and disturbance leave)
-    /// [-], >= 0
-    double adaptive_gain = 0.0;
-    double adaptive_f_hz = 0.01;  ///< cut-off of the level filter [Hz], > 0
     /// Normalised statistic (not in the paper; Remark 1's "current flight conditions" per
     /// axis): Gamma1 = sum_i |LP1(x~_i)| / s_i with s_i the running RMS of LP1(x~_i), never
     /// under norm_floor_radps; Gamma2 = LP2(Gamma1) is then in units of the fault-free spread
@@ -63,6 +52,19 @@ class FaultDetector {
     /// under this x threshold; 1 = the paper's single threshold. A Gamma2 that decays through
     /// the threshold after a fault's end then does not clear and re-raise it [-], (0, 1]
     double release_fraction = 1.0;
+
+    /// Tried and not adopted (docs/schemes/smac-fdi.md, "Experimental options").
+    struct Experimental {
+      /// Adaptive Gamma2,thresh (Remark 1, Sec. 3.2.3), 0 = off (the fixed threshold of
+      /// Sec. 4): the threshold becomes max(gamma2_threshold_radps, adaptive_gain x level),
+      /// level a slow low-pass of Gamma2 updated only while ThereIsaFault is low - an on-line
+      /// estimate of the left side of Eq. (12) (the residual the current model uncertainty and
+      /// disturbance leave) [-], >= 0. In wind it kept the alarm quiet but detected 6 of 50
+      /// faults.
+      double adaptive_gain = 0.0;
+      double adaptive_f_hz = 0.01;  ///< cut-off of the level filter [Hz], > 0
+    };
+    Experimental experimental;
   };
 
   struct Input {
@@ -91,7 +93,6 @@ class FaultDetector {
  private:
   Params params_;
   std::array<numerics::LowPass, 3> lp1_;
-  std::array<numerics::LowPass, 3> lp1b_;          ///< second stage (lp1_order 2)
   Eigen::Vector3d var_ = Eigen::Vector3d::Zero();  ///< s_i^2 (normalized) [(rad/s)^2]
   long long learned_ = 0;                          ///< samples in var_
   long long average_steps_ = 0;  ///< steps of the plain average (norm_average_s), 0 = none
@@ -110,17 +111,10 @@ void visit_fields(V& v, FaultDetector::Params& p) {
   using fields::in_range;
   using fields::positive;
   v.field({"lp1_hz", "Hz", "LP1 cut-off f_1 (Sec. 3.2.2)", positive()}, p.f1_hz);
-  v.field({"lp1_order", "", "LP1 order: 1 the paper's, 2 two cascaded", at_least(1)}, p.lp1_order);
   v.field({"lp2_hz", "Hz", "LP2 cut-off f_2 (Sec. 3.2.2)", positive()}, p.f2_hz);
   v.field(
       {"arm_s", "s", "ThereIsaFault held low this long after start (EKF convergence)", at_least(0)},
       p.arm_s);
-  v.field({"adaptive_threshold_gain", "",
-           "adaptive Gamma2,thresh: max(threshold, gain x fault-free level); 0: off", at_least(0)},
-          p.adaptive_gain);
-  v.field({"adaptive_threshold_hz", "Hz", "cut-off of the adaptive threshold's level filter",
-           positive()},
-          p.adaptive_f_hz);
   v.field({"normalized", "", "Gamma1 from each axis' residual over its running RMS"}, p.normalized);
   v.field({"norm_threshold", "", "the threshold of the normalised Gamma2", positive()},
           p.norm_threshold);
@@ -139,6 +133,18 @@ void visit_fields(V& v, FaultDetector::Params& p) {
            "ThereIsaFault clears below this x threshold; 1: the paper's single threshold",
            in_range(0.0, 1.0)},
           p.release_fraction);
+}
+
+/// The detector's options of the kind's `experimental` group (smac_fdi_config.h).
+template <class V>
+void visit_fields(V& v, FaultDetector::Params::Experimental& e) {
+  v.field({"adaptive_threshold_gain", "",
+           "adaptive Gamma2,thresh: max(threshold, gain x fault-free level); 0: off",
+           fields::at_least(0)},
+          e.adaptive_gain);
+  v.field({"adaptive_threshold_hz", "Hz", "cut-off of the adaptive threshold's level filter",
+           fields::positive()},
+          e.adaptive_f_hz);
 }
 
 }  // namespace fdisim::diagnosis::smac_fdi

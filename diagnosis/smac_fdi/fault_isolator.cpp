@@ -121,7 +121,7 @@ FaultIsolator::Output FaultIsolator::step(const Input& in) {
         break;
       }
       ++in_test_;
-      const bool may_declare = !params_.declare_needs_alarm || in.fault_detected;
+      const bool may_declare = !params_.experimental.declare_needs_alarm || in.fault_detected;
       if (params_.use_verdict) {
         if (in.verdict == LockInHealthEvaluator::Verdict::failed && may_declare) {
           mode_ = Mode::declared;

@@ -32,14 +32,15 @@ namespace fdisim::diagnosis::smac_fdi {
 /// it at once (the verdict is already a confident decision), healthy passes it, undecided keeps
 /// testing up to `verdict_test_s` (then it passes, undecided: no declaration without
 /// evidence). A declared fault is also cleared by a healthy verdict held for `clear_s`.
-/// With `declare_needs_alarm` (option, not in the paper) a test declares its surface only at a
-/// step where ThereIsaFault is high: the isolation says "this surface is failed now", and the
-/// detector is the scheme's judge of "now". A failed verdict (or Lambda confirmed) while the
-/// alarm is low keeps the test going (up to its test time), and declares if the alarm returns
-/// and the evidence still holds. Why: the lock-in averages up to 20 periods, so its verdict can
-/// come from blocks taken during a fault that has already ended (README, phase 8). Measured in
-/// the wind scenarios it removes such a verdict but costs right isolations (the normalised
-/// alarm is low for much of a real fault): not adopted there.
+/// With `experimental.declare_needs_alarm` (tried, not adopted: docs/schemes/smac-fdi.md,
+/// "Experimental options") a test declares its surface only at a step where ThereIsaFault is
+/// high: the isolation says "this surface is failed now", and the detector is the scheme's
+/// judge of "now". A failed verdict (or Lambda confirmed) while the alarm is low keeps the test
+/// going (up to its test time), and declares if the alarm returns and the evidence still holds.
+/// Why: the lock-in averages up to 20 periods, so its verdict can come from blocks taken during
+/// a fault that has already ended (docs/notes/smac-fdi-history.md, phase 8). Measured in the
+/// wind scenarios it removes such a verdict but costs right isolations (the normalised alarm is
+/// low for much of a real fault).
 class FaultIsolator {
  public:
   enum class Mode : std::uint8_t { idle = 0, testing = 1, declared = 2 };
@@ -66,7 +67,12 @@ class FaultIsolator {
     double clear_ratio = 0.5;      ///< (0, 1]
     bool use_verdict = false;      ///< health from Input::verdict, not Lambda
     double verdict_test_s = 10.0;  ///< longest test with use_verdict [s], > 0
-    bool declare_needs_alarm = false;  ///< declare only while ThereIsaFault is high
+
+    /// Tried and not adopted (docs/schemes/smac-fdi.md, "Experimental options").
+    struct Experimental {
+      bool declare_needs_alarm = false;  ///< declare only while ThereIsaFault is high
+    };
+    Experimental experimental;
   };
 
   struct Input {
@@ -127,10 +133,15 @@ void visit_fields(V& v, FaultIsolator::Params& p) {
   v.field({"abort_s", "s", "ThereIsaFault low this long ends a search", at_least(0)}, p.abort_s);
   v.field({"clear_s", "s", "evidence of recovery this long clears a declared fault", at_least(0)},
           p.clear_s);
-  v.field({"declare_needs_alarm", "", "declare only while ThereIsaFault is high"},
-          p.declare_needs_alarm);
   v.field({"lockin_test_s", "s", "longest test with the lock-in (health: lock_in)", positive()},
           p.verdict_test_s);
+}
+
+/// The isolator's options of the kind's `experimental` group (smac_fdi_config.h).
+template <class V>
+void visit_fields(V& v, FaultIsolator::Params::Experimental& e) {
+  v.field({"declare_needs_alarm", "", "declare only while ThereIsaFault is high"},
+          e.declare_needs_alarm);
 }
 
 }  // namespace fdisim::diagnosis::smac_fdi

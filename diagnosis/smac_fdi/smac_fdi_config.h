@@ -27,6 +27,19 @@ struct SmacFdiConfig {
   LockInHealthEvaluator::Params lock_in;
 };
 
+/// The options tried and not adopted (docs/schemes/smac-fdi.md, "Experimental options"):
+/// one group of the kind's table (`experimental:`) over members kept in the blocks they act in.
+struct SmacFdiExperimental {
+  FaultDetector::Params::Experimental& detector;
+  FaultIsolator::Params::Experimental& isolator;
+};
+
+template <class V>
+void visit_fields(V& v, SmacFdiExperimental& e) {
+  visit_fields(v, e.detector);
+  visit_fields(v, e.isolator);
+}
+
 /// The scheme's Params for this aircraft at a diagnoser step of dt_s.
 SmacFdi::Params smac_fdi_params(const model::AircraftParams& aircraft, const SmacFdiConfig& config,
                                 double dt_s);
@@ -52,6 +65,9 @@ void visit_fields(V& v, SmacFdiConfig& c) {
               .named("lambda", "lock_in"),
           c.use_lock_in);
   visit_fields(v, c.lock_in);
+  SmacFdiExperimental experimental{c.detector.experimental, c.isolator.experimental};
+  v.group(fields::experimental_group("options tried and not adopted; see docs/schemes/smac-fdi.md"),
+          experimental);
 }
 
 }  // namespace fdisim::diagnosis::smac_fdi

@@ -8,15 +8,7 @@
 #include <string>
 
 namespace fdisim::diagnosis::smac_fdi {
-namespace {
-
 using fdisim::numerics::kPi;
-
-double axis_effectiveness(const model::SurfaceParams& s, int axis) {
-  return axis == 0 ? s.dCl : (axis == 1 ? s.dCm : s.dCn);
-}
-
-}  // namespace
 
 int group_axis(const std::string& group) {
   if (group == "aileron") return 0;
@@ -47,13 +39,6 @@ SmacFdi::Params smac_fdi_params(const model::AircraftParams& aircraft,
     c.lambda_steps = g.lambda_steps;
     c.weights = model::SurfaceVector::Zero(n);
     c.weights[i] = 1.0;
-    const double own = axis_effectiveness(s, axis);
-    if (tuning.signal == AheSignal::group_equivalent && own != 0.0) {
-      for (int j = 0; j < n; ++j) {
-        const model::SurfaceParams& o = aircraft.surfaces[static_cast<std::size_t>(j)];
-        if (j != i && o.group == s.group) c.weights[j] = axis_effectiveness(o, axis) / own;
-      }
-    }
     c.weights *= g.signal_gain;
     c.f3_hz = g.f3_hz;
     c.detector = g.ahe_detector;

@@ -7,19 +7,6 @@
 
 namespace fdisim::diagnosis::smac_fdi {
 
-/// Which control signal an AHE channel watches (ActuatorHealthEvaluator::Channel::weights).
-enum class AheSignal {
-  /// c_i = delta_c,i, as in the paper (Eq. 17).
-  own_command,
-  /// c_i = sum over i's group of (dC_j / dC_i) delta_c,j, dC the group's axis effectiveness
-  /// (dCl for ailerons, dCm elevators, dCn rudder): the group's reaction expressed as a
-  /// deflection of surface i. An allocator that spreads the compensation of delta_s,i over the
-  /// group (this project's autopilot) then shows all of it, not i's share only. Not the
-  /// default: when the other surface of the group is the failed one, a healthy tested surface
-  /// then reads as failed (the group's command doubles while only i acts).
-  group_equivalent,
-};
-
 /// AHE delay and threshold of the surfaces of one group.
 struct GroupTuning {
   int lambda_steps = 1;                ///< [diagnoser steps]
@@ -44,7 +31,6 @@ struct GroupTuning {
 /// with this project's autopilot on the SMAC-FDI aircraft at 30 m/s, 50 Hz diagnoser, Table 1
 /// noise, by `smac_fdi_lambda` (tests/diagnosis/smac_fdi/); see the README in this folder.
 struct ControllerTuning {
-  AheSignal signal = AheSignal::own_command;
   double f3_hz = 0.25;         ///< f_i3 of the AHE [Hz]
   double air_filter_hz = 0.5;  ///< ResidualGenerator::Params::air_filter_hz [Hz]
   /// The model's sideslip from the lateral accelerometer (ResidualGenerator::Params::
@@ -86,13 +72,6 @@ SmacFdi::Params smac_fdi_params(const model::AircraftParams& aircraft,
 /// The axis (0 roll, 1 pitch, 2 yaw) of a surface group name; throws for an unknown one.
 int group_axis(const std::string& group);
 
-/// Names of the AHE's watched signals (kind key `ahe_signal`).
-inline fields::EnumNames<AheSignal> enum_names(AheSignal) {
-  static constexpr fields::EnumName<AheSignal> kNames[] = {
-      {AheSignal::own_command, "own_command"}, {AheSignal::group_equivalent, "group_equivalent"}};
-  return fields::names_of(kNames);
-}
-
 template <class V>
 void visit_fields(V& v, GroupTuning& g) {
   using fields::at_least;
@@ -133,9 +112,6 @@ void visit_fields(V& v, ControllerTuning& t) {
               .list_of(3),
           t.axis_threshold_radps);
   v.field({"ahe_f3_hz", "Hz", "f_i3 of the AHE's low-pass", positive()}, t.f3_hz);
-  v.field({"ahe_signal", "",
-           "what the AHE watches: the surface's own command (Eq. 17) or the group's equivalent"},
-          t.signal);
   v.group({"aileron", "", "AHE delay, threshold and options of the aileron group"}, t.aileron);
   v.group({"elevator", "", "the same for the elevator group"}, t.elevator);
   v.group({"rudder", "", "the same for the rudder group"}, t.rudder);

@@ -62,6 +62,17 @@ void visit_fields(V& v, Sample& s) {
   v.group({"inner", "", "a sub-map"}, s.inner);
 }
 
+// A table whose option `steps` moved into its experimental group.
+struct WithExperimental {
+  double gain = 1.0;
+  Inner tried;
+};
+template <class V>
+void visit_fields(V& v, WithExperimental& w) {
+  v.field({"gain", "", "an adopted key"}, w.gain);
+  v.group(fields::experimental_group("options tried and not adopted"), w.tried);
+}
+
 config::MapReader map_of(const std::string& yaml, YAML::Node& keep) {
   keep = YAML::Load(yaml);
   return config::Value(keep, keep.Mark(), "x.yaml", "p").as_map();
@@ -174,13 +185,43 @@ SCENARIO("a field table reads, writes and describes its struct") {
   }
 }
 
+SCENARIO("a key moved into the experimental group is refused beside it, with where it went") {
+  const auto read_experimental = [](const std::string& yaml) {
+    YAML::Node node;
+    config::MapReader map = map_of(yaml, node);
+    WithExperimental w;
+    config::read_fields(map, w);
+    map.finish();
+    return w;
+  };
+  const auto message = [&](const std::string& yaml) {
+    try {
+      read_experimental(yaml);
+    } catch (const config::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(read_experimental("{gain: 2, experimental: {steps: 5}}").tried.steps == 5);
+  CHECK(message("{gain: 2,\n steps: 5}") ==
+        "x.yaml:2:2: p.steps: key 'steps' is experimental now: write it under experimental:");
+  CHECK_THAT(message("{experimental: {stepz: 5}}"),
+             Catch::Contains("p.experimental.stepz: unknown key 'stepz', did you mean 'steps'?"));
+  // A group that is not marked keeps its keys to itself: its key beside it is just unknown.
+  CHECK_THAT(message_of("{steps: 5}"), Catch::Contains("unknown key 'steps'"));
+  const std::vector<config::FieldDoc> rows = config::describe_fields(WithExperimental{});
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[1].key == "experimental");
+  CHECK(rows[1].doc == "options tried and not adopted");
+  CHECK(rows[2].key == "experimental.steps");
+}
+
 TEST_CASE("every enum name table names each value once") {
   check_name_table<plant::SurfaceFaultKind>();
   check_name_table<plant::SensorFaultKind>();
   check_name_table<plant::HardOverLimit>();
   check_name_table<plant::Waveform>();
   check_name_table<plant::SignalMode>();
-  check_name_table<diagnosis::smac_fdi::AheSignal>();
   check_name_table<diagnosis::smac_fdi::ActuatorHealthEvaluator::Detector>();
   check_name_table<diagnosis::sfdi::ObserverVariant>();
   check_name_table<config::mmae_setup::BankModel>();
@@ -247,6 +288,13 @@ TEST_CASE("fdisim describe: every built-in kind and component has a table") {
   const std::string smac = config::describe_text(*config::find_section("smac_fdi"));
   CHECK_THAT(smac, Catch::Contains("elevator.lambda_steps = 8 diagnoser steps") &&
                        Catch::Contains("presets:") && Catch::Contains("paper"));
+  CHECK_THAT(smac, Catch::Contains("experimental  (map)") &&
+                       Catch::Contains("experimental.declare_needs_alarm = false") &&
+                       Catch::Contains("experimental.adaptive_threshold_gain = 0"));
+  CHECK_THAT(config::describe_text(*config::find_section("mmae")),
+             Catch::Contains("experimental.rr_from_sensors = false"));
+  CHECK_THAT(config::describe_text(*config::find_section("emmae")),
+             !Catch::Contains("experimental") && Catch::Contains("rr_from_sensors = false"));
   const std::string sensors = config::describe_text(*config::find_section("sensors"));
   CHECK_THAT(sensors, Catch::Contains("sigma.gyro_radps = 0.08 rad/s"));
   const std::string wind = config::describe_text(*config::find_section("wind"));

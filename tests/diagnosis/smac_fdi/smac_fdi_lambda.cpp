@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Finds the AHE delay lambda of every surface experimentally (SMAC-FDI Sec. 3.4: "the delay
 // lambda is determined experimentally"), and what Lambda_i (Eq. 17) then is for a healthy and
-// for a failed (stuck) excited surface, for both AHE signals (the paper's own command, and the
-// group-equivalent command of smac_fdi_setup.h), with the AHE filters of the default params.
+// for a failed (stuck) excited surface, watching the surface's own command (the paper's), with
+// the AHE filters of the default params.
 //
 // Method: the closed loop of smac_loop.h at 30 m/s with Table 1 noise; from t = 20 s the
 // excitation delta_s = A sin(omega t) (Eq. 14, Remark 2) is forced on one surface (the
@@ -32,7 +32,6 @@ namespace {
 
 using namespace fdisim;
 using diagnosis::smac_fdi::ActuatorHealthEvaluator;
-using diagnosis::smac_fdi::AheSignal;
 
 struct Record {
   std::vector<model::SurfaceVector> command, excitation, reference_sin, reference_cos;
@@ -81,10 +80,8 @@ struct LambdaStats {
 
 double g_f3_hz = 0.5;
 
-LambdaStats evaluate(const Record& r, int surface, int lambda, AheSignal signal,
-                     double gain = 1.0) {
+LambdaStats evaluate(const Record& r, int surface, int lambda, double gain = 1.0) {
   diagnosis::smac_fdi::ControllerTuning tuning;
-  tuning.signal = signal;
   // `gain` is the channel's whole signal gain (GroupTuning::signal_gain), not a factor on the
   // default tuning's (the rudder's 2.5): what the tool prints is what a scenario sets. Until
   // 2026-12-14 it was a factor, and the rudder gains of smac-fdi-paper-yaw(-stiff) were
@@ -135,11 +132,12 @@ int main(int argc, char** argv) {
     g_detector = ActuatorHealthEvaluator::Detector::coherent;
   }
   const char* names[] = {"aileron1", "aileron2", "elevator1", "elevator2", "rudder"};
-  for (AheSignal signal : {AheSignal::own_command, AheSignal::group_equivalent}) {
+  {
+    // The watched signal is the surface's own command (Eq. 17); the group-equivalent signal
+    // was removed (docs/schemes/smac-fdi.md, "Experimental options").
     std::printf(
-        "\nAHE signal: %s, %s detector (A = 2 deg, %.2f Hz, f_i3 %.2f Hz; Lambda over "
-        "[24, 60] s, early = max over [20.6, 24) s; %d seed(s))\n",
-        signal == AheSignal::own_command ? "own command (paper)" : "group equivalent",
+        "\nAHE signal: own command (paper), %s detector (A = 2 deg, %.2f Hz, f_i3 %.2f Hz; "
+        "Lambda over [24, 60] s, early = max over [20.6, 24) s; %d seed(s))\n",
         g_detector == ActuatorHealthEvaluator::Detector::coherent ? "coherent"
                                                                   : "rectified (Eq. 17)",
         g_frequency_hz, g_f3_hz, seeds);
@@ -161,13 +159,13 @@ int main(int argc, char** argv) {
              gain += gain < 0.999 ? 0.05 : 0.25) {
           double h = 0.0, f = 0.0, h_max = 0.0, f_min = 1e9;
           for (const Record& r : healthy) {
-            const LambdaStats a = evaluate(r, s, lambda, signal, gain);
+            const LambdaStats a = evaluate(r, s, lambda, gain);
             h += a.mean;
             h_max = std::max(h_max, a.max);
           }
           if (search_gain) {
             for (const Record& r : failed) {
-              const LambdaStats b = evaluate(r, s, lambda, signal, gain);
+              const LambdaStats b = evaluate(r, s, lambda, gain);
               f += b.mean;
               f_min = std::min(f_min, b.min);
             }
@@ -182,8 +180,8 @@ int main(int argc, char** argv) {
       }
       LambdaStats h{0.0, 0.0, 1e9, 0.0}, f{0.0, 0.0, 1e9, 0.0};
       for (std::size_t i = 0; i < healthy.size(); ++i) {
-        const LambdaStats a = evaluate(healthy[i], s, best, signal, best_gain);
-        const LambdaStats b = evaluate(failed[i], s, best, signal, best_gain);
+        const LambdaStats a = evaluate(healthy[i], s, best, best_gain);
+        const LambdaStats b = evaluate(failed[i], s, best, best_gain);
         h.mean += a.mean / seeds;
         h.max = std::max(h.max, a.max);
         h.early_max = std::max(h.early_max, a.early_max);

@@ -2,7 +2,7 @@
 // Tool, not a test: runs a smac-fdi scenario through the harness for some seeds, optionally
 // with the diagnosers' params replaced, and prints the project scorer's numbers (each diagnoser).
 //   smac_fdi_scenarios STEM [first_seed] [seeds] ['{params yaml}']
-// e.g. smac_fdi_scenarios smac-fdi-wind 1 5 '{torque_factor: 0.75, adaptive_threshold_gain: 2.5}'
+// e.g. smac_fdi_scenarios smac-fdi-wind 1 5 '{experimental: {adaptive_threshold_gain: 2.5}}'
 #include <cstdio>
 #include <cstdlib>
 #include <string>

@@ -95,8 +95,8 @@ SCENARIO("The detector is held low while it arms") {
 SCENARIO("The adaptive threshold (Remark 1) follows the fault-free residual level") {
   FaultDetector::Params p;
   p.arm_s = 0.0;
-  p.adaptive_gain = 1.5;
-  p.adaptive_f_hz = 0.05;
+  p.experimental.adaptive_gain = 1.5;
+  p.experimental.adaptive_f_hz = 0.05;
   FaultDetector det(p);
   CHECK(det.threshold_radps() == p.gamma2_threshold_radps);
   GIVEN("a residual level that rises from quiet to windy") {
@@ -127,24 +127,8 @@ SCENARIO("The adaptive threshold (Remark 1) follows the fault-free residual leve
       CHECK(det.threshold_radps() == Approx(before).margin(0.002));
     }
   }
-  p.adaptive_gain = -1.0;
+  p.experimental.adaptive_gain = -1.0;
   CHECK_THROWS_WITH(FaultDetector(p), Catch::Contains("adaptive_gain"));
-}
-
-SCENARIO("LP1 of order 2 cascades two first-order filters at f1") {
-  FaultDetector::Params p;
-  p.arm_s = 0.0;
-  p.lp1_order = 2;
-  FaultDetector det(p);
-  const double a = 1.0 - std::exp(-2.0 * 3.14159265358979323846 * 0.4 * 0.02);
-  const Eigen::Vector3d res(0.1, -0.05, 0.02);
-  const auto o1 = det.step({res});
-  CHECK((o1.lp1_residual_radps - a * a * res).norm() < 1e-15);
-  const auto o2 = det.step({res});
-  // Second stage: y2 = y2 + a (y1 - y2), y1 = a res + (1 - a) a res.
-  CHECK((o2.lp1_residual_radps - (a * a + a * (a * (2.0 - a) - a * a)) * res).norm() < 1e-15);
-  p.lp1_order = 3;
-  CHECK_THROWS_AS(FaultDetector(p), std::invalid_argument);
 }
 
 SCENARIO("The normalised statistic: each axis in units of its own fault-free spread") {

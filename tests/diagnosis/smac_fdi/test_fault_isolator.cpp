@@ -169,7 +169,7 @@ SCENARIO("The isolator on the lock-in verdict (use_verdict)") {
   }
 }
 
-SCENARIO("declare_needs_alarm (option): no declaration while ThereIsaFault is low") {
+SCENARIO("declare_needs_alarm (experimental): no declaration while ThereIsaFault is low") {
   using Verdict = fdisim::diagnosis::smac_fdi::LockInHealthEvaluator::Verdict;
   const Eigen::Vector3d lp1(0.05, 0.0, 0.0);  // the aileron group first
   GIVEN("the lock-in verdict (use_verdict)") {
@@ -177,7 +177,7 @@ SCENARIO("declare_needs_alarm (option): no declaration while ThereIsaFault is lo
     p.use_verdict = true;
     p.verdict_test_s = 2.0;  // 100 steps
     p.abort_s = 4.0;         // 200 steps: the search outlives the alarm's drop
-    p.declare_needs_alarm = true;
+    p.experimental.declare_needs_alarm = true;
     FaultIsolator iso(p);
     auto with = [&](Verdict v, bool detected) {
       FaultIsolator::Input in = input(detected, lp1);
@@ -220,7 +220,7 @@ SCENARIO("declare_needs_alarm (option): no declaration while ThereIsaFault is lo
   GIVEN("Lambda (the paper's AHE)") {
     FaultIsolator::Params p = params();
     p.abort_s = 4.0;
-    p.declare_needs_alarm = true;
+    p.experimental.declare_needs_alarm = true;
     FaultIsolator iso(p);
     iso.step(input(true, lp1));
     FaultIsolator::Output o;

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "config/config_error.h"
@@ -49,8 +51,7 @@ TEST_CASE("smac_fdi kind: the paper scenario's diagnoser is SMAC-FDI at 50 Hz") 
   CHECK(params.residual.model.torque_factor == 0.75);
   CHECK(params.detector.gamma2_threshold_radps == 0.025);  // the paper's, with beta from a_y
   CHECK(params.residual.beta_from_accel);
-  CHECK(params.detector.lp1_order == 1);
-  CHECK(params.detector.adaptive_gain == 0.0);
+  CHECK(params.detector.experimental.adaptive_gain == 0.0);
   CHECK(params.excitation.omega_radps == Approx(2.0 * M_PI));
   CHECK(params.health.channels[2].lambda_steps == 8);  // elevators: the framework's timing
   CHECK(params.health.channels[0].lambda_steps == 4);
@@ -77,14 +78,15 @@ TEST_CASE("smac_fdi kind: params are read strictly and validated") {
   CHECK_THROWS_AS(p.make("{gamma2_threshold_radps: -1}"), config::ConfigError);
   CHECK_THROWS_AS(p.make("{axis_threshold_radps: [0.03, 0.03]}"), config::ConfigError);
   CHECK_THROWS_AS(p.make("{aileron: {lambda_step: 4}}"), config::ConfigError);
-  CHECK_THROWS_AS(p.make("{ahe_signal: mine}"), config::ConfigError);
   CHECK_THROWS_AS(p.make("{beta_source: gps}"), config::ConfigError);
-  CHECK_THROWS_AS(p.make("{lp1_order: 3}"), config::ConfigError);
+  // Removed options (docs/schemes/smac-fdi.md, "Experimental options") are unknown keys.
+  CHECK_THROWS_WITH(p.make("{lp1_order: 2}"), Catch::Contains("unknown key 'lp1_order'"));
+  CHECK_THROWS_WITH(p.make("{ahe_signal: group_equivalent}"),
+                    Catch::Contains("unknown key 'ahe_signal'"));
   {
-    auto v = p.make("{beta_source: vane, lp1_order: 2}");
+    auto v = p.make("{beta_source: vane}");
     const auto& vp = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*v).fdi().params();
     CHECK_FALSE(vp.residual.beta_from_accel);
-    CHECK(vp.detector.lp1_order == 2);
   }
   {
     auto v = p.make("{normalized: true, norm_average_s: 10, norm_learn_hz: 0.001}");
@@ -101,13 +103,37 @@ TEST_CASE("smac_fdi kind: params are read strictly and validated") {
   // Consistent only as a whole: a test shorter than its settle time is refused at load.
   CHECK_THROWS_AS(p.make("{test_s: 0.5, settle_s: 0.6}"), config::ConfigError);
   auto d = p.make(
-      "{torque_factor: 1.0, adaptive_threshold_gain: 2.5, rudder: {lambda_steps: 3},"
-      " axis_threshold_radps: [0.03, 0.2, 0.5]}");
+      "{torque_factor: 1.0, experimental: {adaptive_threshold_gain: 2.5},"
+      " rudder: {lambda_steps: 3}, axis_threshold_radps: [0.03, 0.2, 0.5]}");
   const auto& params = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*d).fdi().params();
   CHECK(params.residual.model.torque_factor == 1.0);
-  CHECK(params.detector.adaptive_gain == 2.5);
+  CHECK(params.detector.experimental.adaptive_gain == 2.5);
   CHECK(params.health.channels[4].lambda_steps == 3);
   CHECK(params.isolator.axis_threshold_radps.z() == 0.5);
+}
+
+TEST_CASE("smac_fdi kind: an experimental option written at the top level says where it went") {
+  // The committed scenario with its experimental options written as before issue 18.
+  const std::string path = testing::smac_scenario_path("smac-fdi-wind-adaptive");
+  std::ifstream in(path);
+  std::stringstream file;
+  file << in.rdbuf();
+  std::string text = file.str();
+  const std::string now =
+      "experimental: {adaptive_threshold_gain: 3.0, adaptive_threshold_hz: 0.05}";
+  const std::size_t at = text.find(now);
+  REQUIRE(at != std::string::npos);
+  CHECK_NOTHROW(config::load_scenario_text(text, path));
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  text.replace(at, now.size(), "adaptive_threshold_gain: 3.0, adaptive_threshold_hz: 0.05");
+  CHECK_THROWS_WITH(
+      config::load_scenario_text(text, path),
+      Catch::Contains(path + ":" + std::to_string(line) + ":") &&
+          Catch::Contains("params.adaptive_threshold_gain: key 'adaptive_threshold_gain' is "
+                          "experimental now: write it under experimental:"));
+  Paper p;
+  CHECK_THROWS_WITH(p.make("{declare_needs_alarm: true}"),
+                    Catch::Contains("key 'declare_needs_alarm' is experimental now"));
 }
 
 TEST_CASE("smac_fdi kind: a group's own excitation frequency, f_i3 and test_s (options)") {
@@ -201,15 +227,17 @@ TEST_CASE("smac_fdi kind: health lock_in, its keys and signals") {
   CHECK(fp.lock_in.settle_s == 0.3);
   CHECK(fp.lock_in.partner_ridge == 0.5);
   CHECK(fp.isolator.verdict_test_s == 8.0);
-  CHECK_FALSE(fp.isolator.declare_needs_alarm);  // default off
+  CHECK_FALSE(fp.isolator.experimental.declare_needs_alarm);  // default off
   {
-    auto g = p.make("{health: lock_in, excitation_frequency_hz: 2.5, declare_needs_alarm: true}");
+    auto g = p.make(
+        "{health: lock_in, excitation_frequency_hz: 2.5,"
+        " experimental: {declare_needs_alarm: true}}");
     CHECK(dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser*>(g.get())
               ->fdi()
               .params()
-              .isolator.declare_needs_alarm);
+              .isolator.experimental.declare_needs_alarm);
   }
-  CHECK_THROWS_AS(p.make("{declare_needs_alarm: 2}"), config::ConfigError);
+  CHECK_THROWS_AS(p.make("{experimental: {declare_needs_alarm: 2}}"), config::ConfigError);
   const auto s = d->signal_names();
   for (const char* n : {"lockin_missing_fraction", "lockin_sigma", "lockin_blocks",
                         "lockin_verdict", "lockin_failed_fraction"}) {
