@@ -31,7 +31,7 @@ std::optional<Built> emmae_params(MapReader& params, const DiagnoserContext& con
   diagnosis::Emmae::Params& p = b.params;
   p.model = b.bank.model;
   p.normalization = b.bank.normalization;
-  if (sel.rr_from_sensors) p.rr_diag = mmae_setup::sensor_noise_rr(b.bank, context);
+  if (sel.matched.rr_from_sensors) p.rr_diag = mmae_setup::sensor_noise_rr(b.bank, context);
   for (int i : b.bank.actuator_inputs) p.actuators.push_back({i, k.extra.actuators});
   for (int i : b.bank.sensor_outputs) p.sensors.push_back({i, k.extra.sensors});
   p.ts_s = static_cast<double>(context.dt_ns()) * 1e-9;

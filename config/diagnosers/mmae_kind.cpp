@@ -29,7 +29,7 @@ std::optional<Built> mmae_params(MapReader& params, const DiagnoserContext& cont
   diagnosis::Mmae::Params& p = b.params;
   p.model = b.bank.model;
   p.normalization = b.bank.normalization;
-  if (sel.rr_from_sensors) p.rr_diag = mmae_setup::sensor_noise_rr(b.bank, context);
+  if (sel.matched.rr_from_sensors) p.rr_diag = mmae_setup::sensor_noise_rr(b.bank, context);
   p.monitored_actuators = b.bank.actuator_inputs;
   p.monitored_sensors = b.bank.sensor_outputs;
   p.ts_s = static_cast<double>(context.dt_ns()) * 1e-9;
