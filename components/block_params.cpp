@@ -72,11 +72,14 @@ model::WindParams wind_params(const config::Scenario& s) {
   const config::WindConfig& w = s.wind;
   model::WindParams p;
   p.constant_N_mps = w.constant_N_mps;
-  p.dryden.enabled = w.dryden;
-  p.dryden.wind_speed_20ft_mps = w.wind_speed_20ft_mps;
-  p.dryden.explicit_intensity = w.explicit_intensity;
-  p.dryden.sigma_mps = w.sigma_mps;
-  p.dryden.scale_length_m = w.scale_length_m;
+  p.dryden.enabled = w.dryden.has_value();
+  if (w.dryden) {
+    const config::DrydenSpec& d = *w.dryden;
+    p.dryden.explicit_intensity = d.sigma_mps.has_value();
+    if (d.wind_speed_20ft_mps) p.dryden.wind_speed_20ft_mps = *d.wind_speed_20ft_mps;
+    if (d.sigma_mps) p.dryden.sigma_mps = *d.sigma_mps;
+    if (d.scale_length_m) p.dryden.scale_length_m = *d.scale_length_m;
+  }
   p.dryden.wingspan_m = s.aircraft.span_m;
   for (const config::GustSpec& g : w.gusts) {
     model::GustParams gust;

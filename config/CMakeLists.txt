@@ -8,6 +8,7 @@ add_library(fdisim_config STATIC
   describe.cpp
   aircraft_file.cpp
   scenario_file.cpp
+  faults_file.cpp
   scenario_base.cpp
   autopilot_gains_file.cpp
   diagnosers_file.cpp

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The tables of the scenario's `components:` sections (fields/field.h): the reader, the writer
-// of the resolved scenario and `fdisim describe <component>` walk them. Sections not listed here
-// (sensors.extra, faults, wind.dryden, diagnosers) are read by hand in scenario_file.cpp.
+// The tables of the scenario's sections (fields/field.h): `components:`, `wind:` and
+// `test_inputs:` (faults: fault_fields.h). The reader, the writer of the resolved scenario and
+// `fdisim describe` walk them; what one entry cannot check alone (a surface the aircraft has, a
+// sensor name that is no channel's) scenario_file.cpp checks after the read.
 
 #include "config/scenario.h"
+#include "config/sensor_channels.h"
 #include "config/yaml_reader.h"
 #include "fields/field.h"
 
@@ -19,12 +21,34 @@ void visit_fields(V& v, PlantConfig& p) {
   v.field({"substeps", "", "RK4 substeps per base step", fields::in_range(1, 1000)}, p.substeps);
 }
 
+/// `sigma` is in the channel's file unit, so it follows `channel`.
+template <class V>
+void visit_fields(V& v, ExtraSensorSpec& e) {
+  using fields::Field;
+  v.field(Field{"name", "", "unique, not a channel name; faults name it (sensor: p2)"}
+              .a_name()
+              .must_be_given(),
+          e.name);
+  v.field(Field{"channel", "", "the channel it measures"}.one_of(channel_names()).must_be_given(),
+          e.channel);
+  v.field(
+      Field{"sigma", kChannelUnit, "its white noise's standard deviation", fields::non_negative()}
+          .scaled(channel_scale(e.channel))
+          .defaults_to("the channel's primary sigma"),
+      e.sigma);
+}
+
 template <class V>
 void visit_fields(V& v, SensorsConfig& s) {
+  using fields::Field;
   v.field({"rate_divider", "base steps", "runs at every Nth base step", rate_divider_range()},
           s.rate_divider);
   v.field({"noise", "", "white Gaussian noise on the readings"}, s.noise);
   v.group({"sigma", "", "the noise's standard deviation per kind of sensor"}, s.sigma);
+  // Left out when empty, so that scenarios without them keep their text (and run id).
+  v.list(Field{"extra", "", "redundant sensors, at most 8 (see Redundant sensors)"}
+             .omitted_when_empty(),
+         s.extra);
 }
 
 /// `reference` and `gains` are written only when given (AutopilotConfig::*_given), so that a
@@ -100,16 +124,49 @@ void visit_fields(V& v, GustSpec& g) {
           g.shape);
 }
 
-/// `dryden` has three exclusive forms and is read and written by scenario_file.cpp.
+/// Three exclusive forms; which one is given scenario_file.cpp checks after the read.
+template <class V>
+void visit_fields(V& v, DrydenSpec& d) {
+  v.field({"intensity", "", "light, moderate, severe: W20 7.7, 15.4, 23.2 m/s (MIL-F-8785C)"},
+          d.intensity);
+  v.field({"wind_speed_20ft_mps", "m/s",
+           "W20: sigma_w = 0.1 W20, intensities and scale lengths from the altitude",
+           fields::in_range(0, 100)},
+          d.wind_speed_20ft_mps);
+  v.field({"sigma_mps", "m/s", "explicit sigma_u,v,w at every altitude, with scale_length_m",
+           fields::in_range(0, 100)},
+          d.sigma_mps);
+  v.field({"scale_length_m", "m", "explicit L_u,v,w, with sigma_mps only",
+           fields::Range{0.0, 1e6, true, false}},
+          d.scale_length_m);
+}
+
 template <class V>
 void visit_fields(V& v, WindConfig& w) {
   v.field({"constant_N_mps", "m/s", "mean wind, north east down", fields::in_range(-100, 100)},
           w.constant_N_mps);
-  v.elsewhere({"dryden", "",
-               "turbulence, exactly one of: intensity (light, moderate, severe: W20 7.7, 15.4, "
-               "23.2 m/s), wind_speed_20ft_mps (0 .. 100), sigma_mps with scale_length_m (3 "
-               "numbers each); absent: none"});
+  v.group({"dryden", "",
+           "turbulence, exactly one of intensity, wind_speed_20ft_mps, sigma_mps; absent: none"},
+          w.dryden);
   v.list({"gusts", "", "discrete 1-cosine gusts; each adds"}, w.gusts);
+}
+
+/// surface_index is not a key: the reader finds it in the aircraft.
+template <class V>
+void visit_fields(V& v, TestInputSpec& t) {
+  using fields::Field;
+  v.field(
+      Field{"surface", "", "a surface of the aircraft (clones included)"}.a_name().must_be_given(),
+      t.surface);
+  v.field(Field{"amplitude_deg", "deg", "a (negative: the phase pi)", fields::in_range(-90, 90)}
+              .scaled(kDegToRad)
+              .must_be_given(),
+          t.amplitude_rad);
+  v.field(Field{"frequency_radps", "rad/s", "omega", fields::non_negative()}.must_be_given(),
+          t.frequency_radps);
+  v.field(
+      Field{"start_s", "s", "nothing before it", fields::in_range(0, kMaxTime_s)}.in_nanoseconds(),
+      t.start_ns);
 }
 
 }  // namespace fdisim::config

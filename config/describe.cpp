@@ -6,6 +6,7 @@
 
 #include "config/component_fields.h"
 #include "config/diagnoser_kinds.h"
+#include "config/faults_file.h"
 
 namespace fdisim::config {
 namespace {
@@ -81,6 +82,14 @@ std::vector<DescribedSection> component_sections() {
        params_table(RecorderConfig{})},
       {"wind", "wind", "still air when absent; constant wind, Dryden turbulence, gusts (WIND.md)",
        params_table(WindConfig{})},
+      {"faults", "faults[]", "a surface fault: one surface in one fault mode (see Faults)",
+       ParamsTable{detail::describe_faults(false), {}}},
+      {"sensor_faults", "faults[]",
+       "a sensor fault: `sensor` instead of `surface`, magnitudes in the channel's unit (see "
+       "Sensor faults)",
+       ParamsTable{detail::describe_faults(true), {}}},
+      {"test_inputs", "test_inputs[]", "a sine added to one surface's command (see Test inputs)",
+       params_table(TestInputSpec{})},
   };
 }
 

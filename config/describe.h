@@ -22,7 +22,7 @@ struct DescribedSection {
 };
 
 /// The sections with a table: initial.trim, the components (plant, sensors, autopilot, mrac,
-/// recorder) and wind.
+/// recorder), wind, faults (surface and sensor) and test inputs.
 std::vector<DescribedSection> component_sections();
 /// The registered diagnoser kinds, by name; a kind without a table has no fields.
 std::vector<DescribedSection> diagnoser_sections();

@@ -2,6 +2,7 @@
 #include "config/field_visitors.h"
 
 #include <cmath>
+#include <limits>
 
 namespace fdisim::config {
 
@@ -60,7 +61,11 @@ void FieldReader::field(const fields::Field& f, double& member) {
 
 void FieldReader::field(const fields::Field& f, std::string& member) {
   if (const std::optional<Value> v = get(f)) {
-    member = f.choices.empty() ? v->as<std::string>() : v->as_choice(f.choices);
+    if (f.is_name) {
+      member = v->as_name();
+    } else {
+      member = f.choices.empty() ? v->as<std::string>() : v->as_choice(f.choices);
+    }
   }
 }
 
@@ -113,6 +118,7 @@ void FieldWriter::field(const fields::Field& f, const int& member) {
 }
 
 void FieldWriter::field(const fields::Field& f, const std::int64_t& member) {
+  if (f.open_ended && member == std::numeric_limits<std::int64_t>::max()) return;
   out_ << YAML::Key << f.name << YAML::Value
        << (f.nanoseconds ? format_seconds(member) : std::to_string(member));
 }
@@ -123,7 +129,8 @@ void FieldWriter::field(const fields::Field& f, const double& member) {
 
 void FieldWriter::field(const fields::Field& f, const std::string& member) {
   out_ << YAML::Key << f.name << YAML::Value;
-  if (f.choices.empty()) out_ << YAML::DoubleQuoted;  // a path may hold any character
+  // A path may hold any character; a name or a choice cannot.
+  if (f.choices.empty() && !f.is_name) out_ << YAML::DoubleQuoted;
   out_ << member;
 }
 
@@ -156,6 +163,7 @@ std::string FieldDescriber::type_of(const fields::Field& f, std::int64_t) {
 }
 std::string FieldDescriber::type_of(const fields::Field&, double) { return "number"; }
 std::string FieldDescriber::type_of(const fields::Field& f, const std::string&) {
+  if (f.is_name) return "name";
   return f.choices.empty() ? "string" : "one of: " + detail::join_names(f.choices);
 }
 std::string FieldDescriber::type_of(const fields::Field& f, const std::vector<double>&) {
@@ -172,8 +180,10 @@ void FieldDescriber::add(const fields::Field& f, std::string type, std::string v
   std::string range = bounds_of(f.range).describe();
   if (!range.empty() && range.front() == ' ') range.erase(0, 1);
   rows_.push_back({prefix_ + f.name, std::move(type), f.unit,
-                   f.required ? std::string("required") : std::move(value), std::move(range),
-                   f.doc});
+                   f.required       ? std::string("required")
+                   : f.default_text ? std::string(f.default_text)
+                                    : std::move(value),
+                   std::move(range), f.doc});
 }
 
 }  // namespace fdisim::config

@@ -6,6 +6,7 @@
 // with a table needs no reader, writer or doc of its own.
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -31,6 +32,16 @@ template <class E>
 inline constexpr bool is_named_enum = std::is_enum_v<E>&& has_enum_names<E>::value;
 
 std::string join_names(const std::vector<std::string>& names);
+
+/// A value of T to read or describe an absent optional over (Eigen's is otherwise unset).
+template <class T>
+T blank() {
+  if constexpr (std::is_base_of_v<Eigen::MatrixBase<T>, T>) {
+    return T::Zero();
+  } else {
+    return T{};
+  }
+}
 }  // namespace detail
 
 /// Reads the keys of a table from a map (the map's finish() is the caller's: it may have keys
@@ -50,8 +61,16 @@ class FieldReader {
   template <class E, std::enable_if_t<detail::is_named_enum<E>, int> = 0>
   void field(const fields::Field& f, E& member) {
     if (const std::optional<Value> v = get(f)) {
-      fields::parse_name(v->as_choice(fields::names_list<E>()), member);
+      fields::parse_name(v->as_choice(fields::names_list<E>(f.excluded)), member);
     }
+  }
+  /// Set when the key is given, else left as it is.
+  template <class T>
+  void field(const fields::Field& f, std::optional<T>& member) {
+    if (!map_.find(f.name)) return;
+    T value = member ? *member : detail::blank<T>();
+    field(f, value);
+    member = std::move(value);
   }
   template <class S>
   void group(const fields::Field& f, S& member) {
@@ -60,6 +79,13 @@ class FieldReader {
       visit_fields(reader, member);
       sub->finish();
     }
+  }
+  /// Set (over a default S) when the key is given, else left as it is.
+  template <class S>
+  void group(const fields::Field& f, std::optional<S>& member) {
+    if (!map_.find(f.name)) return;
+    if (!member) member.emplace();
+    group(f, *member);
   }
   /// Each item over a default-constructed S.
   template <class S>
@@ -103,15 +129,26 @@ class FieldWriter {
   void field(const fields::Field& f, const E& member) {
     out_ << YAML::Key << f.name << YAML::Value << fields::name_of(member);
   }
+  /// Left out when absent.
+  template <class T>
+  void field(const fields::Field& f, const std::optional<T>& member) {
+    if (member) field(f, *member);
+  }
   template <class S>
   void group(const fields::Field& f, S& member) {
     out_ << YAML::Key << f.name << YAML::Value << YAML::Flow << YAML::BeginMap;
     visit_fields(*this, member);
     out_ << YAML::EndMap;
   }
+  /// Left out when absent.
+  template <class S>
+  void group(const fields::Field& f, std::optional<S>& member) {
+    if (member) group(f, *member);
+  }
   /// A block list of one-line maps.
   template <class S>
   void list(const fields::Field& f, std::vector<S>& items) {
+    if (f.left_out_when_empty && items.empty()) return;
     out_ << YAML::Key << f.name << YAML::Value << YAML::BeginSeq;
     for (S& item : items) {
       out_ << YAML::Flow << YAML::BeginMap;
@@ -146,11 +183,25 @@ class FieldDescriber {
   void field(const fields::Field& f, T& member) {
     add(f, type_of(f, member), text_of(f, member));
   }
+  /// No default: absent unless given.
+  template <class T>
+  void field(const fields::Field& f, std::optional<T>& member) {
+    add(f, type_of(f, member ? *member : detail::blank<T>()), member ? text_of(f, *member) : "");
+  }
+  void field(const fields::Field& f, std::int64_t& member) {
+    const bool never = f.open_ended && member == std::numeric_limits<std::int64_t>::max();
+    add(f, type_of(f, member), never ? "never" : text_of(f, member));
+  }
   template <class S>
   void group(const fields::Field& f, S& member) {
     rows_.push_back({prefix_ + f.name, "map", "", "", "", f.doc});
     FieldDescriber sub(rows_, prefix_ + f.name + ".");
     visit_fields(sub, member);
+  }
+  template <class S>
+  void group(const fields::Field& f, std::optional<S>& member) {
+    S value = member.value_or(S{});
+    group(f, value);
   }
   template <class S>
   void list(const fields::Field& f, std::vector<S>&) {
@@ -184,13 +235,35 @@ class FieldDescriber {
   static std::string type_of(const fields::Field& f, const std::vector<std::string>&);
   static std::string type_of(const fields::Field& f, const Eigen::Vector3d&);
   template <class E, std::enable_if_t<detail::is_named_enum<E>, int> = 0>
-  static std::string type_of(const fields::Field&, E) {
-    return "one of: " + detail::join_names(fields::names_list<E>());
+  static std::string type_of(const fields::Field& f, E) {
+    return "one of: " + detail::join_names(fields::names_list<E>(f.excluded));
   }
   void add(const fields::Field& f, std::string type, std::string value);
 
   std::vector<FieldDoc>& rows_;
   std::string prefix_;
+};
+
+/// The keys of a table, in visit order (a group's or a list's own key, not the keys inside).
+class KeyCollector {
+ public:
+  explicit KeyCollector(std::vector<std::string>& keys) : keys_(keys) {}
+  template <class T>
+  void field(const fields::Field& f, T&) {
+    keys_.emplace_back(f.name);
+  }
+  template <class S>
+  void group(const fields::Field& f, S&) {
+    keys_.emplace_back(f.name);
+  }
+  template <class S>
+  void list(const fields::Field& f, std::vector<S>&) {
+    keys_.emplace_back(f.name);
+  }
+  void elsewhere(const fields::Field& f) { keys_.emplace_back(f.name); }
+
+ private:
+  std::vector<std::string>& keys_;
 };
 
 /// Reads the table's keys of `map` over `value` (map.finish() is left to the caller).

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,15 +72,41 @@ struct GustSpec {
   std::string shape = "ramp_hold";                          ///< "ramp_hold" or "full_cosine"
 };
 
+/// MIL-F-8785C 3.7.2.3: the turbulence levels, W20 of 15, 30 and 45 kt.
+enum class DrydenIntensity : std::uint8_t { light, moderate, severe };
+inline fields::EnumNames<DrydenIntensity> enum_names(DrydenIntensity) {
+  using I = DrydenIntensity;
+  static constexpr fields::EnumName<I> kNames[] = {
+      {I::light, "light"}, {I::moderate, "moderate"}, {I::severe, "severe"}};
+  return fields::names_of(kNames);
+}
+/// W20 of a level [m/s].
+inline double wind_speed_20ft_mps(DrydenIntensity level) {
+  switch (level) {
+    case DrydenIntensity::light:
+      return 7.7;
+    case DrydenIntensity::moderate:
+      return 15.4;
+    case DrydenIntensity::severe:
+      return 23.2;
+  }
+  return 15.4;
+}
+
+/// wind.dryden: exactly one of intensity, wind_speed_20ft_mps, or sigma_mps with scale_length_m
+/// (docs/SCENARIO.md, Wind). Once loaded, an intensity is its W20 and intensity is unset.
+struct DrydenSpec {
+  std::optional<DrydenIntensity> intensity;
+  std::optional<double> wind_speed_20ft_mps;      ///< W20, low-altitude model [m/s]
+  std::optional<Eigen::Vector3d> sigma_mps;       ///< explicit sigma_u,v,w [m/s]
+  std::optional<Eigen::Vector3d> scale_length_m;  ///< explicit L_u,v,w [m], with sigma_mps
+};
+
 /// The wind: section (docs/WIND.md). Absent: still air, no wind model, nothing drawn.
 struct WindConfig {
   bool enabled = false;
   Eigen::Vector3d constant_N_mps = Eigen::Vector3d::Zero();  ///< mean wind, NED [m/s]
-  bool dryden = false;                ///< turbulence on (wind.dryden present)
-  double wind_speed_20ft_mps = 15.4;  ///< W20 (file: wind_speed_20ft_mps or intensity)
-  bool explicit_intensity = false;    ///< sigma_mps and scale_length_m given instead
-  Eigen::Vector3d sigma_mps{1.0, 1.0, 1.0};
-  Eigen::Vector3d scale_length_m{200.0, 200.0, 50.0};
+  std::optional<DrydenSpec> dryden;                          ///< absent: no turbulence
   std::vector<GustSpec> gusts;
 };
 

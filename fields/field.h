@@ -21,6 +21,11 @@
 //   list(const Field&, std::vector<S>& items)  a list of such maps
 //   elsewhere(const Field&)         a key of the map that code of its own reads and writes
 //                                   (listed among the known keys and in the docs)
+// and field() and group() also take an std::optional member: a key that may be absent, which
+// the writer then leaves out.
+//
+// A table may depend on members visited before (the keys of a fault's kind follow `kind`): the
+// reader sets them in visit order, so a visit function may branch on them.
 // Nothing here knows YAML (algorithm libraries never include it): the descriptors are data.
 
 #include <cstddef>
@@ -65,6 +70,16 @@ struct Field {
   std::vector<std::string> choices = {};
   /// An std::int64_t member holding integer nanoseconds of a file value in seconds.
   bool nanoseconds = false;
+  /// With nanoseconds: INT64_MAX means "never" (absent in the file, left out by the writer).
+  bool open_ended = false;
+  /// A string that must be a name (letters, digits, '_', '-'), written unquoted.
+  bool is_name = false;
+  /// An enum's name that is not a choice in files ("none" of a fault kind).
+  const char* excluded = nullptr;
+  /// A list of maps left out by the writer when empty (so that files without it keep their text).
+  bool left_out_when_empty = false;
+  /// The default as docs say it, where the struct's value is not it (it depends on other keys).
+  const char* default_text = nullptr;
 
   Field scaled(double s) const {
     Field f = *this;
@@ -95,6 +110,31 @@ struct Field {
   Field one_of(std::vector<std::string> names) const {
     Field f = *this;
     f.choices = std::move(names);
+    return f;
+  }
+  Field never_when_absent() const {
+    Field f = in_nanoseconds();
+    f.open_ended = true;
+    return f;
+  }
+  Field a_name() const {
+    Field f = *this;
+    f.is_name = true;
+    return f;
+  }
+  Field except(const char* enum_name) const {
+    Field f = *this;
+    f.excluded = enum_name;
+    return f;
+  }
+  Field omitted_when_empty() const {
+    Field f = *this;
+    f.left_out_when_empty = true;
+    return f;
+  }
+  Field defaults_to(const char* text) const {
+    Field f = *this;
+    f.default_text = text;
     return f;
   }
 };
@@ -141,12 +181,24 @@ bool parse_name(const std::string& name, E& value) {
   return false;
 }
 
-/// Every name, in table order (for error messages and docs).
+/// Every name, in table order (for error messages and docs), but `excluded` (nullptr: none).
 template <class E>
-std::vector<std::string> names_list() {
+std::vector<std::string> names_list(const char* excluded = nullptr) {
   std::vector<std::string> names;
-  for (const EnumName<E>& n : enum_names(E{})) names.emplace_back(n.name);
+  for (const EnumName<E>& n : enum_names(E{})) {
+    if (!excluded || std::string(n.name) != excluded) names.emplace_back(n.name);
+  }
   return names;
+}
+
+/// Every value, in table order, but the one named `excluded`.
+template <class E>
+std::vector<E> values_list(const char* excluded = nullptr) {
+  std::vector<E> values;
+  for (const EnumName<E>& n : enum_names(E{})) {
+    if (!excluded || std::string(n.name) != excluded) values.push_back(n.value);
+  }
+  return values;
 }
 
 /// A named set of values of a configuration struct, defined once in the scheme's library

@@ -94,11 +94,13 @@ void check_same(const Scenario& a, const Scenario& b) {
   CHECK(a.autopilot.reference.heading_rad == b.autopilot.reference.heading_rad);
   CHECK(a.wind.enabled == b.wind.enabled);
   CHECK(a.wind.constant_N_mps == b.wind.constant_N_mps);
-  CHECK(a.wind.dryden == b.wind.dryden);
-  CHECK(a.wind.wind_speed_20ft_mps == b.wind.wind_speed_20ft_mps);
-  CHECK(a.wind.explicit_intensity == b.wind.explicit_intensity);
-  CHECK(a.wind.sigma_mps == b.wind.sigma_mps);
-  CHECK(a.wind.scale_length_m == b.wind.scale_length_m);
+  REQUIRE(a.wind.dryden.has_value() == b.wind.dryden.has_value());
+  if (a.wind.dryden) {
+    CHECK_FALSE(b.wind.dryden->intensity);  // resolved to its W20
+    CHECK(a.wind.dryden->wind_speed_20ft_mps == b.wind.dryden->wind_speed_20ft_mps);
+    CHECK(a.wind.dryden->sigma_mps == b.wind.dryden->sigma_mps);
+    CHECK(a.wind.dryden->scale_length_m == b.wind.dryden->scale_length_m);
+  }
   REQUIRE(a.wind.gusts.size() == b.wind.gusts.size());
   for (std::size_t i = 0; i < a.wind.gusts.size(); ++i) {
     CHECK(a.wind.gusts[i].amplitude_mps == b.wind.gusts[i].amplitude_mps);
@@ -412,8 +414,7 @@ TEST_CASE("Bad scenarios name the file, the line and the key") {
   }
   SECTION("stuck without angle_deg") {
     check_error("fault_stuck_without_angle.yaml", 11, "faults[0]",
-                "missing required key 'angle_deg' (a stuck fault needs its angle; kind "
-                "lock_in_place locks the surface where it is)");
+                "missing required key 'angle_deg'");
   }
   SECTION("unknown waveform") {
     check_error("fault_unknown_waveform.yaml", 13, "faults[0].waveform",

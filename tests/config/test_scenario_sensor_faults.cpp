@@ -287,8 +287,9 @@ SCENARIO("The wind section: constant, Dryden by level, W20 or sigmas, and the pa
                                 " start_s: 10}\n")));
     CHECK(s.wind.enabled);
     CHECK(s.wind.constant_N_mps == Eigen::Vector3d(1, -2, 0.5));
-    CHECK(s.wind.dryden);
-    CHECK(s.wind.wind_speed_20ft_mps == 15.4);
+    REQUIRE(s.wind.dryden);
+    CHECK(s.wind.dryden->wind_speed_20ft_mps == 15.4);  // moderate
+    CHECK_FALSE(s.wind.dryden->intensity);
     REQUIRE(s.wind.gusts.size() == 1);
     CHECK(s.wind.gusts[0].amplitude_mps == Eigen::Vector3d(3.5, 3.5, 3.0));
     CHECK(s.wind.gusts[0].length_m == Eigen::Vector3d(120, 120, 80));
@@ -303,15 +304,17 @@ SCENARIO("The wind section: constant, Dryden by level, W20 or sigmas, and the pa
                                 "[200, 200, 50]}\n"
                                 "  gusts: [{amplitude_mps: [0, 7.5, 0], length_m: [60, 60, 60],"
                                 " start_s: 5, frame: ned, shape: full_cosine}]\n")));
-    CHECK(s.wind.explicit_intensity);
-    CHECK(s.wind.sigma_mps == Eigen::Vector3d(2.5, 2.5, 1.81));
+    REQUIRE(s.wind.dryden);
+    CHECK(s.wind.dryden->sigma_mps == Eigen::Vector3d(2.5, 2.5, 1.81));
+    CHECK_FALSE(s.wind.dryden->wind_speed_20ft_mps);
     CHECK(s.wind.gusts[0].frame == "ned");
     check_round_trip(s);
   }
   GIVEN("W20 given directly") {
     const Scenario s = load_scenario(
         dir.write("w.yaml", wind_scenario("  dryden: {wind_speed_20ft_mps: 18.1}\n")));
-    CHECK(s.wind.wind_speed_20ft_mps == 18.1);
+    REQUIRE(s.wind.dryden);
+    CHECK(s.wind.dryden->wind_speed_20ft_mps == 18.1);
     CHECK(s.wind.constant_N_mps == Eigen::Vector3d::Zero());
     check_round_trip(s);
   }

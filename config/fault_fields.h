@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The table of a `faults:` entry (fields/field.h; docs/SCENARIO.md, Faults and Sensor faults):
+// its target (`surface` or `sensor`), `kind`, the keys of that kind, and its window. The keys a
+// kind takes follow `kind`, so the reader knows them once it has read the kind; a new kind adds
+// its case below (the compiler points at each switch that lacks it) and nothing else here.
+//
+// What one entry cannot check alone (the surface's limits, the run's duration, faults that
+// overlap) scenario_file.cpp checks after the read.
+
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "config/field_visitors.h"
+#include "config/scenario.h"
+#include "config/sensor_channels.h"
+#include "fields/field.h"
+
+namespace fdisim::config {
+
+/// The file unit of a sensor fault's magnitudes: its sensor's channel's.
+struct FaultUnits {
+  double magnitude_scale = 1.0;  ///< file value * scale = SI
+  const char* magnitude_unit = kChannelUnit;
+};
+
+template <class V>
+void visit_kind_fields(V& v, plant::SurfaceFaultKind kind, FaultSpec& f) {
+  using fields::Field;
+  using K = plant::SurfaceFaultKind;
+  switch (kind) {
+    case K::none:
+    case K::lock_in_place:
+    case K::floating:
+      return;
+    case K::stuck:
+      v.field(Field{"angle_deg", "deg", "the angle it locks at, within the surface's limits",
+                    fields::in_range(-90, 90)}
+                  .scaled(kDegToRad)
+                  .must_be_given(),
+              f.angle_rad);
+      return;
+    case K::hard_over:
+      v.field(Field{"to", "", "the position limit it runs to"}.must_be_given(), f.to);
+      return;
+    case K::loss_of_effectiveness:
+      // 1 would be no fault; 0 is floating with the surface still following its command.
+      v.field(Field{"factor", "", "its aerodynamic effect times factor",
+                    fields::Range{0.0, 1.0, false, true}}
+                  .must_be_given(),
+              f.factor);
+      return;
+    case K::oscillating:
+      v.field(Field{"waveform", "", "the wave of its position"}.must_be_given(), f.waveform);
+      v.field(Field{"amplitude_deg", "deg", "the wave's amplitude",
+                    fields::Range{0.0, 90.0, true, false}}
+                  .scaled(kDegToRad)
+                  .must_be_given(),
+              f.amplitude_rad);
+      v.field(Field{"period_s", "s", "the wave's period, at least two base steps",
+                    fields::Range{0.0, kMaxTime_s, true, false}}
+                  .in_nanoseconds()
+                  .must_be_given(),
+              f.period_ns);
+      v.field(Field{"offset_deg", "deg", "the wave's centre; +- amplitude within the limits",
+                    fields::in_range(-90, 90)}
+                  .scaled(kDegToRad),
+              f.offset_rad);
+      return;
+  }
+}
+
+template <class V>
+void visit_kind_fields(V& v, plant::SensorFaultKind kind, FaultSpec& f, const FaultUnits& u) {
+  using fields::Field;
+  using K = plant::SensorFaultKind;
+  const char* unit = u.magnitude_unit;
+  switch (kind) {
+    case K::none:
+    case K::stuck:
+      return;
+    case K::bias:
+      v.field(Field{"value", unit, "added to the reading"}.scaled(u.magnitude_scale).must_be_given(),
+              f.value);
+      return;
+    case K::drift:
+      v.field(Field{"rate", "channel's unit/s", "the ramp added to the reading, per second"}
+                  .scaled(u.magnitude_scale)
+                  .must_be_given(),
+              f.rate_per_s);
+      return;
+    case K::hard_failure:
+      v.field(Field{"sigma", unit, "the reading is this white noise only", fields::non_negative()}
+                  .scaled(u.magnitude_scale)
+                  .must_be_given(),
+              f.sigma);
+      return;
+    case K::signal:
+      v.field(Field{"offset", unit, "s(t) = offset + amplitude sin(frequency t + phase)"}.scaled(
+                  u.magnitude_scale),
+              f.offset);
+      v.field(Field{"amplitude", unit, "of s(t); offset or amplitude (or both) given",
+                    fields::non_negative()}
+                  .scaled(u.magnitude_scale),
+              f.amplitude);
+      v.field({"frequency_radps", "rad/s", "of s(t), t the run time", fields::non_negative()},
+              f.frequency_radps);
+      v.field(Field{"phase_deg", "deg", "of s(t)", fields::in_range(-360, 360)}.scaled(kDegToRad),
+              f.phase_rad);
+      v.field({"mode", "", "add: y = y_healthy + s(t); replace: y = s(t)"}, f.mode);
+      return;
+  }
+}
+
+/// The window: [start_s, end_s).
+template <class V>
+void visit_window_fields(V& v, FaultSpec& f) {
+  using fields::Field;
+  v.field(Field{"start_s", "s", "the fault's first instant, within the run",
+                fields::in_range(0, kMaxTime_s)}
+              .in_nanoseconds()
+              .must_be_given(),
+          f.start_ns);
+  v.field(Field{"end_s", "s", "the fault's end, after start_s; absent: it does not end",
+                fields::in_range(0, kMaxTime_s)}
+              .never_when_absent(),
+          f.end_ns);
+}
+
+/// A surface fault (f.surface set) or a sensor fault (f.sensor set): the keys of its target and
+/// of f's kind. `units`: a sensor fault's magnitudes (its channel's).
+template <class V>
+void visit_fields(V& v, FaultSpec& f, const FaultUnits& units = {}) {
+  using fields::Field;
+  if (f.is_sensor_fault()) {
+    v.field(Field{"sensor", "", "a channel or a redundant sensor (the error lists them)"}
+                .a_name()
+                .must_be_given(),
+            f.sensor);
+    v.field(Field{"kind", "", "the fault mode; the keys below it are its kinds' own"}
+                .except("none")
+                .must_be_given(),
+            f.sensor_kind);
+    visit_kind_fields(v, f.sensor_kind, f, units);
+  } else {
+    v.field(Field{"surface", "", "a surface of the aircraft (the error lists them)"}
+                .must_be_given(),
+            f.surface);
+    v.field(Field{"kind", "", "the fault mode; the keys below it are its kinds' own"}.except("none"),
+            f.surface_kind);
+    visit_kind_fields(v, f.surface_kind, f);
+  }
+  visit_window_fields(v, f);
+}
+
+/// The keys of a fault of that kind, in table order.
+template <class Kind>
+std::vector<std::string> fault_keys(Kind kind) {
+  FaultSpec f;
+  if constexpr (std::is_same_v<Kind, plant::SensorFaultKind>) {
+    f.sensor = "p";
+    f.sensor_kind = kind;
+  } else {
+    f.surface_kind = kind;
+  }
+  std::vector<std::string> keys;
+  KeyCollector collector(keys);
+  visit_fields(collector, f);
+  return keys;
+}
+
+}  // namespace fdisim::config
