@@ -82,8 +82,9 @@ void visit_kind_fields(V& v, plant::SensorFaultKind kind, FaultSpec& f, const Fa
     case K::stuck:
       return;
     case K::bias:
-      v.field(Field{"value", unit, "added to the reading"}.scaled(u.magnitude_scale).must_be_given(),
-              f.value);
+      v.field(
+          Field{"value", unit, "added to the reading"}.scaled(u.magnitude_scale).must_be_given(),
+          f.value);
       return;
     case K::drift:
       v.field(Field{"rate", "channel's unit/s", "the ramp added to the reading, per second"}
@@ -145,14 +146,83 @@ void visit_fields(V& v, FaultSpec& f, const FaultUnits& units = {}) {
             f.sensor_kind);
     visit_kind_fields(v, f.sensor_kind, f, units);
   } else {
-    v.field(Field{"surface", "", "a surface of the aircraft (the error lists them)"}
-                .must_be_given(),
-            f.surface);
-    v.field(Field{"kind", "", "the fault mode; the keys below it are its kinds' own"}.except("none"),
-            f.surface_kind);
+    v.field(
+        Field{"surface", "", "a surface of the aircraft (the error lists them)"}.must_be_given(),
+        f.surface);
+    v.field(
+        Field{"kind", "", "the fault mode; the keys below it are its kinds' own"}.except("none"),
+        f.surface_kind);
     visit_kind_fields(v, f.surface_kind, f);
   }
   visit_window_fields(v, f);
+}
+
+/// What a Monte Carlo campaign can draw of a fault kind (docs/CAMPAIGNS.md): a kind whose own
+/// keys are none, or one required number (its magnitude), or one required choice of two names
+/// (drawn by the sign: hard_over's `to`). Kinds with more keys (oscillating, signal) are not.
+struct DrawableKind {
+  std::string kind;
+  bool sensor = false;
+  std::string magnitude_key;  ///< "": the kind takes no magnitude
+  std::string sign_key;       ///< "": none; else positive: sign_names[0], negative: [1]
+  std::vector<std::string> sign_names;
+};
+
+namespace detail {
+/// The shape of each key a table visits (number, choice of names, other; required or not).
+class KeyShapes {
+ public:
+  struct Shape {
+    std::string key;
+    bool required = false;
+    bool number = false;
+    std::vector<std::string> names;  ///< an enum's (its excluded name left out)
+  };
+  template <class T>
+  void field(const fields::Field& f, T&) {
+    Shape shape{f.name, f.required, std::is_same_v<T, double>, {}};
+    if constexpr (detail::is_named_enum<T>) shape.names = fields::names_list<T>(f.excluded);
+    shapes.push_back(std::move(shape));
+  }
+  std::vector<Shape> shapes;
+};
+}  // namespace detail
+
+/// The fault kinds a campaign can draw, surface kinds first, each in its name table's order.
+inline std::vector<DrawableKind> drawable_fault_kinds() {
+  std::vector<DrawableKind> kinds;
+  auto consider = [&kinds](const std::string& name, bool sensor, const auto& visit) {
+    detail::KeyShapes own;
+    visit(own);
+    DrawableKind k{name, sensor, "", "", {}};
+    if (own.shapes.size() > 1) return;
+    if (own.shapes.size() == 1) {
+      const detail::KeyShapes::Shape& key = own.shapes.front();
+      if (!key.required) return;
+      if (key.number) {
+        k.magnitude_key = key.key;
+      } else if (key.names.size() == 2) {
+        k.sign_key = key.key;
+        k.sign_names = key.names;
+      } else {
+        return;
+      }
+    }
+    kinds.push_back(std::move(k));
+  };
+  for (plant::SurfaceFaultKind kind : fields::values_list<plant::SurfaceFaultKind>("none")) {
+    consider(fields::name_of(kind), false, [kind](detail::KeyShapes& v) {
+      FaultSpec f;
+      visit_kind_fields(v, kind, f);
+    });
+  }
+  for (plant::SensorFaultKind kind : fields::values_list<plant::SensorFaultKind>("none")) {
+    consider(fields::name_of(kind), true, [kind](detail::KeyShapes& v) {
+      FaultSpec f;
+      visit_kind_fields(v, kind, f, FaultUnits{});
+    });
+  }
+  return kinds;
 }
 
 /// The keys of a fault of that kind, in table order.

@@ -73,8 +73,8 @@ void refuse_other_kinds_keys(const Value& item, Kind kind) {
       const YAML::Mark mark = it->first.Mark();
       throw ConfigError(item.file(), mark.line + 1, mark.column + 1, item.path() + "." + key,
                         "unknown key '" + key + "' for a fault of kind '" + kind_name +
-                            "' (it belongs to kind " + fields::name_of(other) +
-                            "; known keys of " + kind_name + ": " + join(own) + ")");
+                            "' (it belongs to kind " + fields::name_of(other) + "; known keys of " +
+                            kind_name + ": " + join(own) + ")");
     }
   }
 }
@@ -107,8 +107,8 @@ void check_surface_fault(MapReader& map, const Value& surface, const Scenario& s
         f.offset_rad + f.amplitude_rad > params.max_rad) {
       const Value amplitude = map.value("amplitude_deg");
       amplitude.fail("expected offset_deg +- amplitude_deg within the limits of '" + f.surface +
-                     "' " + limits_text(params) + ", found " + degrees_text(f.offset_rad) +
-                     " +- " + amplitude.node().Scalar() + " deg");
+                     "' " + limits_text(params) + ", found " + degrees_text(f.offset_rad) + " +- " +
+                     amplitude.node().Scalar() + " deg");
     }
   }
 }

@@ -14,8 +14,8 @@ namespace fdisim::config {
 
 struct ChannelInfo {
   const char* name;
-  double scale;      ///< file value * scale = SI
-  const char* unit;  ///< of the file value
+  double scale;                       ///< file value * scale = SI
+  const char* unit;                   ///< of the file value
   double model::SensorNoise::*sigma;  ///< the primary sensor's noise
 };
 

@@ -27,7 +27,7 @@ std::string fault_yaml(const FaultClass& c, const std::string& target, double ma
     text +=
         ", " + c.magnitude_key + ": " + config::format_number(negative ? -magnitude : magnitude);
   }
-  if (c.kind == "hard_over") text += negative ? ", to: min" : ", to: max";
+  if (!c.sign_key.empty()) text += ", " + c.sign_key + ": " + c.sign_names[negative ? 1 : 0];
   text += ", start_s: " + config::format_number(start_s);
   if (c.duration_s)
     text += ", end_s: " + config::format_number(round_to(start_s + duration_s, 1e-3));

@@ -10,6 +10,7 @@
 #include "app/campaign/campaign_draw.h"
 #include "config/config_error.h"
 #include "config/diagnoser_kinds.h"
+#include "config/fault_fields.h"
 #include "config/yaml_reader.h"
 #include "plant/sensor_fault.h"
 
@@ -19,25 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using config::MapReader;
 using config::Value;
-
-struct KindInfo {
-  const char* kind;
-  bool sensor;
-  const char* magnitude_key;  // "" = the kind takes no magnitude
-};
-// The fault kinds a campaign can draw (docs/SCENARIO.md, Faults). `oscillating` and `signal`
-// need more than one magnitude and are not offered.
-constexpr KindInfo kKinds[] = {
-    {"stuck", false, "angle_deg"},
-    {"lock_in_place", false, ""},
-    {"floating", false, ""},
-    {"hard_over", false, ""},
-    {"loss_of_effectiveness", false, "factor"},
-    {"bias", true, "value"},
-    {"drift", true, "rate"},
-    {"stuck", true, ""},
-    {"hard_failure", true, "sigma"},
-};
 
 Range read_range(const Value& v, const config::Bounds& bounds = config::Bounds{}) {
   if (v.is_scalar()) {
@@ -91,12 +73,13 @@ FaultClass read_class(const Value& item, const config::Scenario& base) {
       c.targets.push_back(name);
     }
     if (c.targets.empty()) targets.fail("expected at least one target");
-    const KindInfo* info = nullptr;
+    // The kinds the fault table lets a campaign draw (config/fault_fields.h).
+    std::optional<config::DrawableKind> info;
     std::string offered;
-    for (const KindInfo& k : kKinds) {
+    for (const config::DrawableKind& k : config::drawable_fault_kinds()) {
       if (k.sensor != c.sensor) continue;
-      offered += (offered.empty() ? "" : ", ") + std::string(k.kind);
-      if (c.kind == k.kind) info = &k;
+      offered += (offered.empty() ? "" : ", ") + k.kind;
+      if (c.kind == k.kind) info = k;
     }
     if (!info) {
       kind.fail("expected a " + std::string(c.sensor ? "sensor" : "surface") +
@@ -104,6 +87,8 @@ FaultClass read_class(const Value& item, const config::Scenario& base) {
                 "'");
     }
     c.magnitude_key = info->magnitude_key;
+    c.sign_key = info->sign_key;
+    c.sign_names = info->sign_names;
     if (const std::optional<Value> mag = m.find("magnitude")) {
       if (c.magnitude_key.empty()) mag->fail("kind '" + c.kind + "' takes no magnitude");
       c.magnitude = read_range(*mag);

@@ -26,7 +26,10 @@ struct FaultClass {
   std::string kind;                  ///< a fault kind of docs/SCENARIO.md, or "none" (fault-free)
   std::string magnitude_key;         ///< the fault key `magnitude` fills (angle_deg, value, ...)
   std::optional<Range> magnitude;    ///< in that key's file units
-  bool random_sign = false;          ///< magnitude (or hard_over's `to`) gets a random sign
+  /// The key the sign picks a name of (hard_over's `to`: max, min); "" none.
+  std::string sign_key;
+  std::vector<std::string> sign_names;  ///< positive: [0], negative: [1]
+  bool random_sign = false;             ///< magnitude (or the sign key's name) gets a random sign
   Range start_s;
   std::optional<Range> duration_s;  ///< absent: the fault lasts to the end of the run
   double weight = 1.0;              ///< relative probability of the class

@@ -114,7 +114,8 @@ SCENARIO("A fault's kind must be one of its target's kinds") {
 TEST_CASE("Each fault kind's keys come from the one table") {
   using fdisim::config::fault_keys;
   using Keys = std::vector<std::string>;
-  CHECK(fault_keys(SurfaceFaultKind::hard_over) == Keys{"surface", "kind", "to", "start_s", "end_s"});
+  CHECK(fault_keys(SurfaceFaultKind::hard_over) ==
+        Keys{"surface", "kind", "to", "start_s", "end_s"});
   CHECK(fault_keys(SurfaceFaultKind::floating) == Keys{"surface", "kind", "start_s", "end_s"});
   CHECK(fault_keys(SensorFaultKind::bias) == Keys{"sensor", "kind", "value", "start_s", "end_s"});
   // The key reference lists each kind's own keys, led by the kind's name.
@@ -124,8 +125,8 @@ TEST_CASE("Each fault kind's keys come from the one table") {
     const Keys keys = fault_keys(kind);
     for (std::size_t i = 2; i + 2 < keys.size(); ++i) {
       const auto& rows = section->table.fields;
-      const auto row = std::find_if(rows.begin(), rows.end(),
-                                    [&](const auto& r) { return r.key == keys[i]; });
+      const auto row =
+          std::find_if(rows.begin(), rows.end(), [&](const auto& r) { return r.key == keys[i]; });
       REQUIRE(row != rows.end());
       CHECK_THAT(row->doc, StartsWith(std::string(fields::name_of(kind)) + ": "));
     }
@@ -170,13 +171,28 @@ SCENARIO("Redundant sensors, turbulence and test inputs are read through their t
     CHECK_THAT(input.message(), Contains("missing required key 'frequency_radps'"));
   }
   THEN("what one entry cannot check alone is checked after the read, at its key") {
-    const ConfigError surface = error_of(
-        "[]\ntest_inputs:\n  - {surface: elevon, amplitude_deg: 1, frequency_radps: 1}\n");
+    const ConfigError surface =
+        error_of("[]\ntest_inputs:\n  - {surface: elevon, amplitude_deg: 1, frequency_radps: 1}\n");
     CHECK(surface.key() == "test_inputs[0].surface");
     CHECK_THAT(surface.message(), Contains("unknown surface 'elevon'"));
-    const ConfigError scale = error_of("[]\nwind:\n  dryden: {wind_speed_20ft_mps: 3, "
-                                       "scale_length_m: [1, 1, 1]}\n");
+    const ConfigError scale = error_of(
+        "[]\nwind:\n  dryden: {wind_speed_20ft_mps: 3, "
+        "scale_length_m: [1, 1, 1]}\n");
     CHECK(scale.key() == "wind.dryden.scale_length_m");
     CHECK_THAT(scale.message(), Contains("goes with sigma_mps only"));
   }
+}
+
+TEST_CASE("A campaign draws the kinds whose table has at most one key it can draw") {
+  std::vector<std::string> surface, sensor;
+  for (const fdisim::config::DrawableKind& k : fdisim::config::drawable_fault_kinds()) {
+    const std::string text = k.kind + (k.magnitude_key.empty() ? "" : "/" + k.magnitude_key) +
+                             (k.sign_key.empty() ? "" : "/" + k.sign_key);
+    (k.sensor ? sensor : surface).push_back(text);
+  }
+  // oscillating and signal take several keys and are not offered.
+  CHECK(surface == std::vector<std::string>{"stuck/angle_deg", "lock_in_place", "floating",
+                                            "hard_over/to", "loss_of_effectiveness/factor"});
+  CHECK(sensor ==
+        std::vector<std::string>{"bias/value", "drift/rate", "stuck", "hard_failure/sigma"});
 }
