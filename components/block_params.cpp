@@ -12,16 +12,8 @@ namespace fdisim::setup {
 namespace {
 
 plant::SurfaceFault surface_fault(const config::Scenario& s, const config::FaultSpec& f) {
-  plant::SurfaceFault fault;
+  plant::SurfaceFault fault = f.surface_fault;  // the kind and its parameters
   fault.surface = s.aircraft.surface_index(f.surface);
-  fault.kind = f.surface_kind;
-  fault.angle_rad = f.angle_rad;
-  fault.to = f.to;
-  fault.factor = fault.kind == plant::SurfaceFaultKind::loss_of_effectiveness ? f.factor : 1.0;
-  fault.waveform = f.waveform;
-  fault.amplitude_rad = f.amplitude_rad;
-  fault.period_ns = f.period_ns;
-  fault.offset_rad = f.offset_rad;
   // Seconds became ns once in the reader; ns become steps once here.
   fault.start_step = s.step_at_or_after(f.start_ns);
   fault.end_step = f.end_ns == config::kNever ? INT64_MAX : s.step_at_or_after(f.end_ns);
@@ -50,17 +42,8 @@ int sensor_of(const config::Scenario& s, const config::FaultSpec& f) {
 }
 
 plant::SensorFault sensor_fault(const config::Scenario& s, const config::FaultSpec& f) {
-  plant::SensorFault fault;
+  plant::SensorFault fault = f.sensor_fault;  // the kind and its parameters
   fault.sensor = sensor_of(s, f);
-  fault.kind = f.sensor_kind;
-  fault.value = f.value;
-  fault.rate_per_s = f.rate_per_s;
-  fault.sigma = f.sigma;
-  fault.offset = f.offset;
-  fault.amplitude = f.amplitude;
-  fault.omega_radps = f.frequency_radps;
-  fault.phase_rad = f.phase_rad;
-  fault.mode = f.mode;
   fault.start_step = s.step_at_or_after(f.start_ns);
   fault.end_step = f.end_ns == config::kNever ? INT64_MAX : s.step_at_or_after(f.end_ns);
   return fault;

@@ -40,34 +40,35 @@ void visit_kind_fields(V& v, plant::SurfaceFaultKind kind, FaultSpec& f) {
                     fields::in_range(-90, 90)}
                   .scaled(kDegToRad)
                   .must_be_given(),
-              f.angle_rad);
+              f.surface_fault.angle_rad);
       return;
     case K::hard_over:
-      v.field(Field{"to", "", "the position limit it runs to"}.must_be_given(), f.to);
+      v.field(Field{"to", "", "the position limit it runs to"}.must_be_given(), f.surface_fault.to);
       return;
     case K::loss_of_effectiveness:
       // 1 would be no fault; 0 is floating with the surface still following its command.
       v.field(Field{"factor", "", "its aerodynamic effect times factor",
                     fields::Range{0.0, 1.0, false, true}}
                   .must_be_given(),
-              f.factor);
+              f.surface_fault.factor);
       return;
     case K::oscillating:
-      v.field(Field{"waveform", "", "the wave of its position"}.must_be_given(), f.waveform);
+      v.field(Field{"waveform", "", "the wave of its position"}.must_be_given(),
+              f.surface_fault.waveform);
       v.field(Field{"amplitude_deg", "deg", "the wave's amplitude",
                     fields::Range{0.0, 90.0, true, false}}
                   .scaled(kDegToRad)
                   .must_be_given(),
-              f.amplitude_rad);
+              f.surface_fault.amplitude_rad);
       v.field(Field{"period_s", "s", "the wave's period, at least two base steps",
                     fields::Range{0.0, kMaxTime_s, true, false}}
                   .in_nanoseconds()
                   .must_be_given(),
-              f.period_ns);
+              f.surface_fault.period_ns);
       v.field(Field{"offset_deg", "deg", "the wave's centre; +- amplitude within the limits",
                     fields::in_range(-90, 90)}
                   .scaled(kDegToRad),
-              f.offset_rad);
+              f.surface_fault.offset_rad);
       return;
   }
 }
@@ -84,33 +85,33 @@ void visit_kind_fields(V& v, plant::SensorFaultKind kind, FaultSpec& f, const Fa
     case K::bias:
       v.field(
           Field{"value", unit, "added to the reading"}.scaled(u.magnitude_scale).must_be_given(),
-          f.value);
+          f.sensor_fault.value);
       return;
     case K::drift:
       v.field(Field{"rate", "channel's unit/s", "the ramp added to the reading, per second"}
                   .scaled(u.magnitude_scale)
                   .must_be_given(),
-              f.rate_per_s);
+              f.sensor_fault.rate_per_s);
       return;
     case K::hard_failure:
       v.field(Field{"sigma", unit, "the reading is this white noise only", fields::non_negative()}
                   .scaled(u.magnitude_scale)
                   .must_be_given(),
-              f.sigma);
+              f.sensor_fault.sigma);
       return;
     case K::signal:
       v.field(Field{"offset", unit, "s(t) = offset + amplitude sin(frequency t + phase)"}.scaled(
                   u.magnitude_scale),
-              f.offset);
+              f.sensor_fault.offset);
       v.field(Field{"amplitude", unit, "of s(t); offset or amplitude (or both) given",
                     fields::non_negative()}
                   .scaled(u.magnitude_scale),
-              f.amplitude);
+              f.sensor_fault.amplitude);
       v.field({"frequency_radps", "rad/s", "of s(t), t the run time", fields::non_negative()},
-              f.frequency_radps);
+              f.sensor_fault.omega_radps);
       v.field(Field{"phase_deg", "deg", "of s(t)", fields::in_range(-360, 360)}.scaled(kDegToRad),
-              f.phase_rad);
-      v.field({"mode", "", "add: y = y_healthy + s(t); replace: y = s(t)"}, f.mode);
+              f.sensor_fault.phase_rad);
+      v.field({"mode", "", "add: y = y_healthy + s(t); replace: y = s(t)"}, f.sensor_fault.mode);
       return;
   }
 }
@@ -143,16 +144,16 @@ void visit_fields(V& v, FaultSpec& f, const FaultUnits& units = {}) {
     v.field(Field{"kind", "", "the fault mode; the keys below it are its kinds' own"}
                 .except("none")
                 .must_be_given(),
-            f.sensor_kind);
-    visit_kind_fields(v, f.sensor_kind, f, units);
+            f.sensor_fault.kind);
+    visit_kind_fields(v, f.sensor_fault.kind, f, units);
   } else {
     v.field(
         Field{"surface", "", "a surface of the aircraft (the error lists them)"}.must_be_given(),
         f.surface);
     v.field(
         Field{"kind", "", "the fault mode; the keys below it are its kinds' own"}.except("none"),
-        f.surface_kind);
-    visit_kind_fields(v, f.surface_kind, f);
+        f.surface_fault.kind);
+    visit_kind_fields(v, f.surface_fault.kind, f);
   }
   visit_window_fields(v, f);
 }
@@ -231,9 +232,9 @@ std::vector<std::string> fault_keys(Kind kind) {
   FaultSpec f;
   if constexpr (std::is_same_v<Kind, plant::SensorFaultKind>) {
     f.sensor = "p";
-    f.sensor_kind = kind;
+    f.sensor_fault.kind = kind;
   } else {
-    f.surface_kind = kind;
+    f.surface_fault.kind = kind;
   }
   std::vector<std::string> keys;
   KeyCollector collector(keys);

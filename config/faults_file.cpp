@@ -90,25 +90,26 @@ void check_surface_fault(MapReader& map, const Value& surface, const Scenario& s
                  "': " + join(names) + ")");
   }
   const model::SurfaceParams& params = s.aircraft.surfaces[found - names.begin()];
-  if (f.surface_kind == SurfaceKind::stuck) {
-    if (f.angle_rad < params.min_rad || f.angle_rad > params.max_rad) {
+  if (f.surface_fault.kind == SurfaceKind::stuck) {
+    if (f.surface_fault.angle_rad < params.min_rad || f.surface_fault.angle_rad > params.max_rad) {
       const Value angle = map.value("angle_deg");
       angle.fail("expected an angle within the limits of '" + f.surface + "' " +
                  limits_text(params) + ", found " + angle.node().Scalar());
     }
-  } else if (f.surface_kind == SurfaceKind::oscillating) {
+  } else if (f.surface_fault.kind == SurfaceKind::oscillating) {
     // Below two samples per period the wave aliases into something else.
-    if (f.period_ns < 2 * s.dt_ns) {
+    if (f.surface_fault.period_ns < 2 * s.dt_ns) {
       const Value period = map.value("period_s");
       period.fail("expected a period of at least two base steps (" + format_seconds(2 * s.dt_ns) +
                   " s), found " + period.node().Scalar());
     }
-    if (f.offset_rad - f.amplitude_rad < params.min_rad ||
-        f.offset_rad + f.amplitude_rad > params.max_rad) {
+    if (f.surface_fault.offset_rad - f.surface_fault.amplitude_rad < params.min_rad ||
+        f.surface_fault.offset_rad + f.surface_fault.amplitude_rad > params.max_rad) {
       const Value amplitude = map.value("amplitude_deg");
       amplitude.fail("expected offset_deg +- amplitude_deg within the limits of '" + f.surface +
-                     "' " + limits_text(params) + ", found " + degrees_text(f.offset_rad) + " +- " +
-                     amplitude.node().Scalar() + " deg");
+                     "' " + limits_text(params) + ", found " +
+                     degrees_text(f.surface_fault.offset_rad) + " +- " + amplitude.node().Scalar() +
+                     " deg");
     }
   }
 }
@@ -171,14 +172,14 @@ FaultSpec read_fault(const Value& item, const Scenario& s) {
   FieldReader reader(map);
   visit_fields(reader, f, units);
   if (sensor) {
-    refuse_other_kinds_keys(item, f.sensor_kind);
+    refuse_other_kinds_keys(item, f.sensor_fault.kind);
   } else {
-    refuse_other_kinds_keys(item, f.surface_kind);
+    refuse_other_kinds_keys(item, f.surface_fault.kind);
   }
   map.finish();
 
   if (surface) check_surface_fault(map, *surface, s, f);
-  if (f.is_sensor_fault() && f.sensor_kind == SensorKind::signal && !node["offset"] &&
+  if (f.is_sensor_fault() && f.sensor_fault.kind == SensorKind::signal && !node["offset"] &&
       !node["amplitude"]) {
     const ChannelInfo* c = find_channel(channel_of_sensor(s, f.sensor));
     item.fail("a signal fault needs 'offset' or 'amplitude' (or both) (channel '" +
@@ -209,8 +210,7 @@ void check_events_per_step(const std::vector<Value>& items, const Scenario& s) {
 // The common rows (target, kind, window) and, between kind and window, each kind's own, its doc
 // led by the kinds that take it.
 template <class Kind>
-std::vector<FieldDoc> describe_kinds(FaultSpec f, Kind FaultSpec::*kind_member) {
-  Kind& kind = f.*kind_member;
+std::vector<FieldDoc> describe_kinds(FaultSpec& f, Kind& kind) {  // kind: a member of f
   std::vector<FieldDoc> as_given;  // its kind row has the default kind
   FieldDescriber given_describer(as_given);
   visit_fields(given_describer, f);
@@ -281,9 +281,9 @@ void write_faults(YAML::Emitter& out, const Scenario& s) {
 
 std::vector<FieldDoc> describe_faults(bool sensor) {
   FaultSpec f;
-  if (!sensor) return describe_kinds(f, &FaultSpec::surface_kind);
+  if (!sensor) return describe_kinds(f, f.surface_fault.kind);
   f.sensor = "p";
-  return describe_kinds(f, &FaultSpec::sensor_kind);
+  return describe_kinds(f, f.sensor_fault.kind);
 }
 
 }  // namespace fdisim::config::detail

@@ -19,40 +19,27 @@ namespace fdisim::config {
 inline constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 
 /// A scheduled fault on one surface or one sensor, times already in integer nanoseconds.
-/// Exactly one of `surface` and `sensor` is set. `kind` says which of the kind-specific
-/// members are meaningful (docs/SCENARIO.md, Faults); the others keep their defaults and are
-/// neither read nor written.
+/// Exactly one of `surface` and `sensor` is set. Its kind and the kind's parameters are the
+/// plant's own (plant/surface_fault.h, plant/sensor_fault.h), in SI: a kind's parameter is
+/// declared once there, and the table (config/fault_fields.h) reads and writes only the ones of
+/// its kind. Their target index and steps are set when the plant's faults are built
+/// (components/block_params.cpp), from the names and the window here.
 struct FaultSpec {
   std::string surface;  ///< surface name, checked against the aircraft; empty for a sensor fault
   /// Sensor fault: a channel name (model::kSensorChannelNames) or a redundant sensor's name.
   std::string sensor;
-  /// A surface fault's kind (names: plant/surface_fault.h); `stuck` when the file gives none.
-  plant::SurfaceFaultKind surface_kind = plant::SurfaceFaultKind::stuck;
-  /// A sensor fault's kind (names: plant/sensor_fault.h); the file must give it.
-  plant::SensorFaultKind sensor_kind = plant::SensorFaultKind::bias;
-  double angle_rad = 0.0;  ///< stuck: locked angle [rad] (file: angle_deg)
-  plant::HardOverLimit to = plant::HardOverLimit::max;  ///< hard_over: the limit it runs to
-  double factor = 0.0;                                  ///< loss_of_effectiveness: in [0, 1) [-]
-  plant::Waveform waveform = plant::Waveform::square;   ///< oscillating
-  double amplitude_rad = 0.0;                           ///< oscillating [rad] (file: amplitude_deg)
-  std::int64_t period_ns = 0;                           ///< oscillating [ns] (file: period_s)
-  double offset_rad = 0.0;  ///< oscillating: centre of the wave [rad] (file: offset_deg)
-  // Sensor kinds, SI inside (the file gives them in the channel's file units).
-  double value = 0.0;                               ///< bias [SI]
-  double rate_per_s = 0.0;                          ///< drift [SI/s]
-  double sigma = 0.0;                               ///< hard_failure: noise standard deviation [SI]
-  double offset = 0.0;                              ///< signal [SI]
-  double amplitude = 0.0;                           ///< signal [SI]
-  double frequency_radps = 0.0;                     ///< signal angular frequency [rad/s]
-  double phase_rad = 0.0;                           ///< signal [rad] (file: phase_deg)
-  plant::SignalMode mode = plant::SignalMode::add;  ///< signal
-  std::int64_t start_ns = 0;                        ///< [ns]
-  std::int64_t end_ns = kNever;                     ///< [ns]; kNever: the fault does not end
+  /// A surface fault's kind (`stuck` when the file gives none) and parameters.
+  plant::SurfaceFault surface_fault;
+  /// A sensor fault's kind (the file must give it) and parameters.
+  plant::SensorFault sensor_fault;
+  std::int64_t start_ns = 0;     ///< [ns]
+  std::int64_t end_ns = kNever;  ///< [ns]; kNever: the fault does not end
 
   bool is_sensor_fault() const { return !sensor.empty(); }
   /// The kind's name in files ("stuck", "bias", ...).
   std::string kind_name() const {
-    return is_sensor_fault() ? fields::name_of(sensor_kind) : fields::name_of(surface_kind);
+    return is_sensor_fault() ? fields::name_of(sensor_fault.kind)
+                             : fields::name_of(surface_fault.kind);
   }
 };
 

@@ -135,8 +135,8 @@ TEST_CASE("campaign draw: run i is the same whatever the order", "[campaign]") {
       CHECK(f.start_ns >= 1'000'000'000);
       CHECK(f.start_ns <= 2'000'000'000);
       if (r.fault_class == "aileron-stuck") {
-        CHECK(std::abs(f.angle_rad) >= 3.0 * config::kDegToRad - 1e-12);
-        CHECK(std::abs(f.angle_rad) <= 6.0 * config::kDegToRad + 1e-12);
+        CHECK(std::abs(f.surface_fault.angle_rad) >= 3.0 * config::kDegToRad - 1e-12);
+        CHECK(std::abs(f.surface_fault.angle_rad) <= 6.0 * config::kDegToRad + 1e-12);
         CHECK(f.end_ns == config::kNever);
       } else {
         CHECK(f.is_sensor_fault());

@@ -114,24 +114,24 @@ void check_same(const Scenario& a, const Scenario& b) {
   REQUIRE(a.faults.size() == b.faults.size());
   for (std::size_t i = 0; i < a.faults.size(); ++i) {
     CHECK(a.faults[i].surface == b.faults[i].surface);
-    CHECK(a.faults[i].surface_kind == b.faults[i].surface_kind);
-    CHECK(a.faults[i].sensor_kind == b.faults[i].sensor_kind);
-    CHECK(a.faults[i].angle_rad == b.faults[i].angle_rad);
-    CHECK(a.faults[i].to == b.faults[i].to);
-    CHECK(a.faults[i].factor == b.faults[i].factor);
-    CHECK(a.faults[i].waveform == b.faults[i].waveform);
-    CHECK(a.faults[i].amplitude_rad == b.faults[i].amplitude_rad);
-    CHECK(a.faults[i].period_ns == b.faults[i].period_ns);
-    CHECK(a.faults[i].offset_rad == b.faults[i].offset_rad);
+    CHECK(a.faults[i].surface_fault.kind == b.faults[i].surface_fault.kind);
+    CHECK(a.faults[i].sensor_fault.kind == b.faults[i].sensor_fault.kind);
+    CHECK(a.faults[i].surface_fault.angle_rad == b.faults[i].surface_fault.angle_rad);
+    CHECK(a.faults[i].surface_fault.to == b.faults[i].surface_fault.to);
+    CHECK(a.faults[i].surface_fault.factor == b.faults[i].surface_fault.factor);
+    CHECK(a.faults[i].surface_fault.waveform == b.faults[i].surface_fault.waveform);
+    CHECK(a.faults[i].surface_fault.amplitude_rad == b.faults[i].surface_fault.amplitude_rad);
+    CHECK(a.faults[i].surface_fault.period_ns == b.faults[i].surface_fault.period_ns);
+    CHECK(a.faults[i].surface_fault.offset_rad == b.faults[i].surface_fault.offset_rad);
     CHECK(a.faults[i].sensor == b.faults[i].sensor);
-    CHECK(a.faults[i].value == b.faults[i].value);
-    CHECK(a.faults[i].rate_per_s == b.faults[i].rate_per_s);
-    CHECK(a.faults[i].sigma == b.faults[i].sigma);
-    CHECK(a.faults[i].offset == b.faults[i].offset);
-    CHECK(a.faults[i].amplitude == b.faults[i].amplitude);
-    CHECK(a.faults[i].frequency_radps == b.faults[i].frequency_radps);
-    CHECK(a.faults[i].phase_rad == b.faults[i].phase_rad);
-    CHECK(a.faults[i].mode == b.faults[i].mode);
+    CHECK(a.faults[i].sensor_fault.value == b.faults[i].sensor_fault.value);
+    CHECK(a.faults[i].sensor_fault.rate_per_s == b.faults[i].sensor_fault.rate_per_s);
+    CHECK(a.faults[i].sensor_fault.sigma == b.faults[i].sensor_fault.sigma);
+    CHECK(a.faults[i].sensor_fault.offset == b.faults[i].sensor_fault.offset);
+    CHECK(a.faults[i].sensor_fault.amplitude == b.faults[i].sensor_fault.amplitude);
+    CHECK(a.faults[i].sensor_fault.omega_radps == b.faults[i].sensor_fault.omega_radps);
+    CHECK(a.faults[i].sensor_fault.phase_rad == b.faults[i].sensor_fault.phase_rad);
+    CHECK(a.faults[i].sensor_fault.mode == b.faults[i].sensor_fault.mode);
     CHECK(a.faults[i].start_ns == b.faults[i].start_ns);
     CHECK(a.faults[i].end_ns == b.faults[i].end_ns);
   }
@@ -233,7 +233,7 @@ SCENARIO("The shipped scenarios load with the expected values") {
     const auto& f = s.faults[0];
     CHECK(f.surface == "elevator1");
     CHECK(f.kind_name() == "stuck");
-    CHECK(f.angle_rad == 2.0 * kDegToRad);
+    CHECK(f.surface_fault.angle_rad == 2.0 * kDegToRad);
     CHECK(f.start_ns == 60'000'000'000);
     CHECK(f.end_ns == 240'000'000'000);
     CHECK(s.step_at_or_after(f.start_ns) == 12'000);
@@ -247,34 +247,34 @@ SCENARIO("The fault catalogue reads every fault kind with its keys") {
   const auto& stuck = s.faults[0];
   CHECK(stuck.surface == "aileron1");
   CHECK(stuck.kind_name() == "stuck");
-  CHECK(stuck.angle_rad == 1.0 * kDegToRad);
+  CHECK(stuck.surface_fault.angle_rad == 1.0 * kDegToRad);
   CHECK(stuck.start_ns == 10'000'000'000);
   CHECK(stuck.end_ns == 40'000'000'000);
   const auto& lock = s.faults[1];
   CHECK(lock.surface == "aileron2");
   CHECK(lock.kind_name() == "lock_in_place");
-  CHECK(lock.angle_rad == 0.0);  // unused: it locks where the surface is
+  CHECK(lock.surface_fault.angle_rad == 0.0);  // unused: it locks where the surface is
   CHECK(s.faults[2].kind_name() == "floating");
   CHECK(s.faults[2].surface == "rudder");
   const auto& loe = s.faults[3];
   CHECK(loe.kind_name() == "loss_of_effectiveness");
-  CHECK(loe.factor == 0.3);
+  CHECK(loe.surface_fault.factor == 0.3);
   const auto& square = s.faults[4];
   CHECK(square.surface == "elevator2");
   CHECK(square.kind_name() == "oscillating");
-  CHECK(fdisim::fields::name_of(square.waveform) == std::string("square"));
-  CHECK(square.amplitude_rad == 2.0 * kDegToRad);
-  CHECK(square.offset_rad == 2.0 * kDegToRad);
-  CHECK(square.period_ns == 4'000'000'000);
+  CHECK(fdisim::fields::name_of(square.surface_fault.waveform) == std::string("square"));
+  CHECK(square.surface_fault.amplitude_rad == 2.0 * kDegToRad);
+  CHECK(square.surface_fault.offset_rad == 2.0 * kDegToRad);
+  CHECK(square.surface_fault.period_ns == 4'000'000'000);
   CHECK(square.start_ns == 250'000'000'000);
   CHECK(square.end_ns == 280'000'000'000);
   const auto& hard_over = s.faults[5];
   CHECK(hard_over.kind_name() == "hard_over");
-  CHECK(fdisim::fields::name_of(hard_over.to) == std::string("min"));
+  CHECK(fdisim::fields::name_of(hard_over.surface_fault.to) == std::string("min"));
   const auto& sine = s.faults[6];
-  CHECK(fdisim::fields::name_of(sine.waveform) == std::string("sine"));
-  CHECK(sine.offset_rad == 0.0);  // default
-  CHECK(sine.period_ns == 2'000'000'000);
+  CHECK(fdisim::fields::name_of(sine.surface_fault.waveform) == std::string("sine"));
+  CHECK(sine.surface_fault.offset_rad == 0.0);  // default
+  CHECK(sine.surface_fault.period_ns == 2'000'000'000);
   // Consecutive faults use different surfaces.
   for (std::size_t i = 1; i < s.faults.size(); ++i) {
     CHECK(s.faults[i].surface != s.faults[i - 1].surface);
@@ -508,12 +508,12 @@ SCENARIO("to_yaml writes a self-contained scenario that reads back the same") {
             "     period_s: 1.7, start_s: 5}\n");
     const Scenario s = load_scenario(path);
     REQUIRE(s.faults.size() == 6);
-    CHECK(fdisim::fields::name_of(s.faults[2].to) == std::string("min"));
-    CHECK(s.faults[3].factor == 0.1);
-    CHECK(s.faults[4].period_ns == 17'300'000);
-    CHECK(s.faults[4].offset_rad == -1.3 * kDegToRad);
-    CHECK(s.faults[4].amplitude_rad == 0.7 * kDegToRad);
-    CHECK(s.faults[5].offset_rad == 0.0);
+    CHECK(fdisim::fields::name_of(s.faults[2].surface_fault.to) == std::string("min"));
+    CHECK(s.faults[3].surface_fault.factor == 0.1);
+    CHECK(s.faults[4].surface_fault.period_ns == 17'300'000);
+    CHECK(s.faults[4].surface_fault.offset_rad == -1.3 * kDegToRad);
+    CHECK(s.faults[4].surface_fault.amplitude_rad == 0.7 * kDegToRad);
+    CHECK(s.faults[5].surface_fault.offset_rad == 0.0);
     check_round_trip(s);
     THEN("each fault is written with its own keys only") {
       const std::string text = to_yaml(s);

@@ -88,19 +88,19 @@ SCENARIO("Sensor faults are read in the channel's file units and kept in SI") {
   REQUIRE(s.faults.size() == 8);
   CHECK(s.faults[0].sensor == "p");
   CHECK(s.faults[0].surface.empty());
-  CHECK(s.faults[0].value == 5 * kDegToRad);  // deg/s in the file
-  CHECK(s.faults[1].value == 1.0);            // m/s^2
-  CHECK(s.faults[2].rate_per_s == 2 * kDegToRad);
+  CHECK(s.faults[0].sensor_fault.value == 5 * kDegToRad);  // deg/s in the file
+  CHECK(s.faults[1].sensor_fault.value == 1.0);            // m/s^2
+  CHECK(s.faults[2].sensor_fault.rate_per_s == 2 * kDegToRad);
   CHECK(s.faults[3].kind_name() == "stuck");
-  CHECK(s.faults[4].sigma == 4.58 * kDegToRad);
-  CHECK(fdisim::fields::name_of(s.faults[5].mode) == std::string("replace"));
-  CHECK(s.faults[5].offset == Approx(0.5).epsilon(1e-15));  // Rupp's 0.5 rad/s
-  CHECK(s.faults[5].frequency_radps == 2.0);
-  CHECK(fdisim::fields::name_of(s.faults[6].mode) == std::string("add"));
-  CHECK(s.faults[6].offset == 0.0);
-  CHECK(s.faults[6].amplitude == 0.7);  // m
-  CHECK(s.faults[6].phase_rad == 90 * kDegToRad);
-  CHECK(s.faults[7].value == -1.5 * kDegToRad);
+  CHECK(s.faults[4].sensor_fault.sigma == 4.58 * kDegToRad);
+  CHECK(fdisim::fields::name_of(s.faults[5].sensor_fault.mode) == std::string("replace"));
+  CHECK(s.faults[5].sensor_fault.offset == Approx(0.5).epsilon(1e-15));  // Rupp's 0.5 rad/s
+  CHECK(s.faults[5].sensor_fault.omega_radps == 2.0);
+  CHECK(fdisim::fields::name_of(s.faults[6].sensor_fault.mode) == std::string("add"));
+  CHECK(s.faults[6].sensor_fault.offset == 0.0);
+  CHECK(s.faults[6].sensor_fault.amplitude == 0.7);  // m
+  CHECK(s.faults[6].sensor_fault.phase_rad == 90 * kDegToRad);
+  CHECK(s.faults[7].sensor_fault.value == -1.5 * kDegToRad);
   REQUIRE(s.sensors.extra.size() == 2);
   CHECK(s.sensors.extra[0].sigma == s.sensors.sigma.gyro_radps);  // the channel's default
   CHECK(s.sensors.extra[1].sigma == 2 * kDegToRad);

@@ -43,7 +43,7 @@ SCENARIO("a surface stuck at 2 deg is compensated by the others") {
     config::Scenario s = scenario("straight-and-level.yaml");
     config::FaultSpec f;
     f.surface = surface;
-    f.angle_rad = 2.0 * M_PI / 180.0;
+    f.surface_fault.angle_rad = 2.0 * M_PI / 180.0;
     f.start_ns = 0;  // from the start: the 20 s transient covers the fault's own transient
     s.faults = {f};
     const RunResult r = run(s);

@@ -99,7 +99,7 @@ int run(int argc, char** argv) {
     }
     config::FaultSpec f;
     f.surface = stuck_surface;
-    f.angle_rad = stuck_deg * 3.14159265358979323846 / 180.0;
+    f.surface_fault.angle_rad = stuck_deg * 3.14159265358979323846 / 180.0;
     f.start_ns = 5'000'000'000;
     s.faults.push_back(f);
   }

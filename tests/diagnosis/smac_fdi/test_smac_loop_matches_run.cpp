@@ -34,7 +34,7 @@ SCENARIO("SmacLoop reproduces the embedded run of smac-fdi-paper bit for bit", "
   for (const config::FaultSpec& f : scenario.faults) {
     REQUIRE(f.kind_name() == "stuck");
     setup.faults.push_back(testing::stuck_fault(
-        scenario.aircraft.surface_index(f.surface), f.angle_rad / testing::kDegToRad,
+        scenario.aircraft.surface_index(f.surface), f.surface_fault.angle_rad / testing::kDegToRad,
         static_cast<double>(f.start_ns) * 1e-9, static_cast<double>(f.end_ns) * 1e-9));
   }
   const model::TrimPoint trim =
