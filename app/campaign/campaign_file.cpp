@@ -184,7 +184,8 @@ Campaign load_campaign(const std::string& path) {
     WindDispersion w;
     if (const std::optional<Value> levels = wind->find("intensity")) {
       for (const Value& level : levels->as_sequence()) {
-        w.intensities.push_back(level.as_choice({"light", "moderate", "severe"}));
+        // The scenario's own names of the levels (config/scenario.h).
+        w.intensities.push_back(level.as_choice(fields::names_list<config::DrydenIntensity>()));
       }
       if (w.intensities.empty()) levels->fail("expected at least one of light, moderate, severe");
     }
