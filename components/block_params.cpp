@@ -12,16 +12,8 @@ namespace fdisim::setup {
 namespace {
 
 plant::SurfaceFault surface_fault(const config::Scenario& s, const config::FaultSpec& f) {
-  plant::SurfaceFault fault;
+  plant::SurfaceFault fault = f.surface_fault;  // the kind and its parameters
   fault.surface = s.aircraft.surface_index(f.surface);
-  fault.kind = f.surface_kind;
-  fault.angle_rad = f.angle_rad;
-  fault.to = f.to;
-  fault.factor = fault.kind == plant::SurfaceFaultKind::loss_of_effectiveness ? f.factor : 1.0;
-  fault.waveform = f.waveform;
-  fault.amplitude_rad = f.amplitude_rad;
-  fault.period_ns = f.period_ns;
-  fault.offset_rad = f.offset_rad;
   // Seconds became ns once in the reader; ns become steps once here.
   fault.start_step = s.step_at_or_after(f.start_ns);
   fault.end_step = f.end_ns == config::kNever ? INT64_MAX : s.step_at_or_after(f.end_ns);
@@ -50,17 +42,8 @@ int sensor_of(const config::Scenario& s, const config::FaultSpec& f) {
 }
 
 plant::SensorFault sensor_fault(const config::Scenario& s, const config::FaultSpec& f) {
-  plant::SensorFault fault;
+  plant::SensorFault fault = f.sensor_fault;  // the kind and its parameters
   fault.sensor = sensor_of(s, f);
-  fault.kind = f.sensor_kind;
-  fault.value = f.value;
-  fault.rate_per_s = f.rate_per_s;
-  fault.sigma = f.sigma;
-  fault.offset = f.offset;
-  fault.amplitude = f.amplitude;
-  fault.omega_radps = f.frequency_radps;
-  fault.phase_rad = f.phase_rad;
-  fault.mode = f.mode;
   fault.start_step = s.step_at_or_after(f.start_ns);
   fault.end_step = f.end_ns == config::kNever ? INT64_MAX : s.step_at_or_after(f.end_ns);
   return fault;
@@ -72,11 +55,14 @@ model::WindParams wind_params(const config::Scenario& s) {
   const config::WindConfig& w = s.wind;
   model::WindParams p;
   p.constant_N_mps = w.constant_N_mps;
-  p.dryden.enabled = w.dryden;
-  p.dryden.wind_speed_20ft_mps = w.wind_speed_20ft_mps;
-  p.dryden.explicit_intensity = w.explicit_intensity;
-  p.dryden.sigma_mps = w.sigma_mps;
-  p.dryden.scale_length_m = w.scale_length_m;
+  p.dryden.enabled = w.dryden.has_value();
+  if (w.dryden) {
+    const config::DrydenSpec& d = *w.dryden;
+    p.dryden.explicit_intensity = d.sigma_mps.has_value();
+    if (d.wind_speed_20ft_mps) p.dryden.wind_speed_20ft_mps = *d.wind_speed_20ft_mps;
+    if (d.sigma_mps) p.dryden.sigma_mps = *d.sigma_mps;
+    if (d.scale_length_m) p.dryden.scale_length_m = *d.scale_length_m;
+  }
   p.dryden.wingspan_m = s.aircraft.span_m;
   for (const config::GustSpec& g : w.gusts) {
     model::GustParams gust;

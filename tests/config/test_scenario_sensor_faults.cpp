@@ -88,19 +88,19 @@ SCENARIO("Sensor faults are read in the channel's file units and kept in SI") {
   REQUIRE(s.faults.size() == 8);
   CHECK(s.faults[0].sensor == "p");
   CHECK(s.faults[0].surface.empty());
-  CHECK(s.faults[0].value == 5 * kDegToRad);  // deg/s in the file
-  CHECK(s.faults[1].value == 1.0);            // m/s^2
-  CHECK(s.faults[2].rate_per_s == 2 * kDegToRad);
+  CHECK(s.faults[0].sensor_fault.value == 5 * kDegToRad);  // deg/s in the file
+  CHECK(s.faults[1].sensor_fault.value == 1.0);            // m/s^2
+  CHECK(s.faults[2].sensor_fault.rate_per_s == 2 * kDegToRad);
   CHECK(s.faults[3].kind_name() == "stuck");
-  CHECK(s.faults[4].sigma == 4.58 * kDegToRad);
-  CHECK(fdisim::fields::name_of(s.faults[5].mode) == std::string("replace"));
-  CHECK(s.faults[5].offset == Approx(0.5).epsilon(1e-15));  // Rupp's 0.5 rad/s
-  CHECK(s.faults[5].frequency_radps == 2.0);
-  CHECK(fdisim::fields::name_of(s.faults[6].mode) == std::string("add"));
-  CHECK(s.faults[6].offset == 0.0);
-  CHECK(s.faults[6].amplitude == 0.7);  // m
-  CHECK(s.faults[6].phase_rad == 90 * kDegToRad);
-  CHECK(s.faults[7].value == -1.5 * kDegToRad);
+  CHECK(s.faults[4].sensor_fault.sigma == 4.58 * kDegToRad);
+  CHECK(fdisim::fields::name_of(s.faults[5].sensor_fault.mode) == std::string("replace"));
+  CHECK(s.faults[5].sensor_fault.offset == Approx(0.5).epsilon(1e-15));  // Rupp's 0.5 rad/s
+  CHECK(s.faults[5].sensor_fault.omega_radps == 2.0);
+  CHECK(fdisim::fields::name_of(s.faults[6].sensor_fault.mode) == std::string("add"));
+  CHECK(s.faults[6].sensor_fault.offset == 0.0);
+  CHECK(s.faults[6].sensor_fault.amplitude == 0.7);  // m
+  CHECK(s.faults[6].sensor_fault.phase_rad == 90 * kDegToRad);
+  CHECK(s.faults[7].sensor_fault.value == -1.5 * kDegToRad);
   REQUIRE(s.sensors.extra.size() == 2);
   CHECK(s.sensors.extra[0].sigma == s.sensors.sigma.gyro_radps);  // the channel's default
   CHECK(s.sensors.extra[1].sigma == 2 * kDegToRad);
@@ -287,8 +287,9 @@ SCENARIO("The wind section: constant, Dryden by level, W20 or sigmas, and the pa
                                 " start_s: 10}\n")));
     CHECK(s.wind.enabled);
     CHECK(s.wind.constant_N_mps == Eigen::Vector3d(1, -2, 0.5));
-    CHECK(s.wind.dryden);
-    CHECK(s.wind.wind_speed_20ft_mps == 15.4);
+    REQUIRE(s.wind.dryden);
+    CHECK(s.wind.dryden->wind_speed_20ft_mps == 15.4);  // moderate
+    CHECK_FALSE(s.wind.dryden->intensity);
     REQUIRE(s.wind.gusts.size() == 1);
     CHECK(s.wind.gusts[0].amplitude_mps == Eigen::Vector3d(3.5, 3.5, 3.0));
     CHECK(s.wind.gusts[0].length_m == Eigen::Vector3d(120, 120, 80));
@@ -303,15 +304,17 @@ SCENARIO("The wind section: constant, Dryden by level, W20 or sigmas, and the pa
                                 "[200, 200, 50]}\n"
                                 "  gusts: [{amplitude_mps: [0, 7.5, 0], length_m: [60, 60, 60],"
                                 " start_s: 5, frame: ned, shape: full_cosine}]\n")));
-    CHECK(s.wind.explicit_intensity);
-    CHECK(s.wind.sigma_mps == Eigen::Vector3d(2.5, 2.5, 1.81));
+    REQUIRE(s.wind.dryden);
+    CHECK(s.wind.dryden->sigma_mps == Eigen::Vector3d(2.5, 2.5, 1.81));
+    CHECK_FALSE(s.wind.dryden->wind_speed_20ft_mps);
     CHECK(s.wind.gusts[0].frame == "ned");
     check_round_trip(s);
   }
   GIVEN("W20 given directly") {
     const Scenario s = load_scenario(
         dir.write("w.yaml", wind_scenario("  dryden: {wind_speed_20ft_mps: 18.1}\n")));
-    CHECK(s.wind.wind_speed_20ft_mps == 18.1);
+    REQUIRE(s.wind.dryden);
+    CHECK(s.wind.dryden->wind_speed_20ft_mps == 18.1);
     CHECK(s.wind.constant_N_mps == Eigen::Vector3d::Zero());
     check_round_trip(s);
   }
