@@ -14,27 +14,15 @@ namespace {
 
 using Params = mmae_setup::BankKindParams<diagnosis::Emmae::Params, diagnosis::EmmaeQp>;
 
-struct Built {
-  diagnosis::Emmae::Params params;
-  mmae_setup::Bank bank;
-};
+using Built = mmae_setup::BuiltBank<diagnosis::Emmae::Params>;
 
-// The bank's Params from the kind's params (finish() called); nullopt while only validating.
+// The bank's Params from the kind's params; nullopt while only validating.
 std::optional<Built> emmae_params(MapReader& params, const DiagnoserContext& context) {
   Params k;
-  read_fields(params, k);
-  params.finish();
-  mmae_setup::check_selection(params, context, k.selection);
-  const mmae_setup::Selection& sel = k.selection;
-  if (!context.trim) return std::nullopt;
-  Built b{k.bank, mmae_setup::build_bank(sel, context)};
-  diagnosis::Emmae::Params& p = b.params;
-  p.model = b.bank.model;
-  p.normalization = b.bank.normalization;
-  if (sel.matched.rr_from_sensors) p.rr_diag = mmae_setup::sensor_noise_rr(b.bank, context);
-  for (int i : b.bank.actuator_inputs) p.actuators.push_back({i, k.extra.actuators});
-  for (int i : b.bank.sensor_outputs) p.sensors.push_back({i, k.extra.sensors});
-  p.ts_s = static_cast<double>(context.dt_ns()) * 1e-9;
+  std::optional<Built> b = mmae_setup::read_bank(params, context, k);
+  if (!b) return b;
+  for (int i : b->bank.actuator_inputs) b->params.actuators.push_back({i, k.extra.actuators});
+  for (int i : b->bank.sensor_outputs) b->params.sensors.push_back({i, k.extra.sensors});
   return b;
 }
 

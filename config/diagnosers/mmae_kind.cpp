@@ -12,27 +12,15 @@
 namespace fdisim::config {
 namespace {
 
-struct Built {
-  diagnosis::Mmae::Params params;
-  mmae_setup::Bank bank;
-};
+using Built = mmae_setup::BuiltBank<diagnosis::Mmae::Params>;
 
-// The bank's Params from the kind's params (finish() called); nullopt while only validating.
+// The bank's Params from the kind's params; nullopt while only validating.
 std::optional<Built> mmae_params(MapReader& params, const DiagnoserContext& context) {
   mmae_setup::BankKindParams<diagnosis::Mmae::Params> k;
-  read_fields(params, k);
-  params.finish();
-  mmae_setup::check_selection(params, context, k.selection);
-  const mmae_setup::Selection& sel = k.selection;
-  if (!context.trim) return std::nullopt;
-  Built b{k.bank, mmae_setup::build_bank(sel, context)};
-  diagnosis::Mmae::Params& p = b.params;
-  p.model = b.bank.model;
-  p.normalization = b.bank.normalization;
-  if (sel.matched.rr_from_sensors) p.rr_diag = mmae_setup::sensor_noise_rr(b.bank, context);
-  p.monitored_actuators = b.bank.actuator_inputs;
-  p.monitored_sensors = b.bank.sensor_outputs;
-  p.ts_s = static_cast<double>(context.dt_ns()) * 1e-9;
+  std::optional<Built> b = mmae_setup::read_bank(params, context, k);
+  if (!b) return b;
+  b->params.monitored_actuators = b->bank.actuator_inputs;
+  b->params.monitored_sensors = b->bank.sensor_outputs;
   return b;
 }
 

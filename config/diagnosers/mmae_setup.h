@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -120,6 +121,31 @@ Bank build_thesis_bank(const DiagnoserContext& context);
 /// scenario's sensor sigmas (a redundant sensor's own sigma if set; u, v, w of model thesis from
 /// the air data at the trim airspeed: sigma_V, V0 sigma_beta, V0 sigma_alpha).
 Eigen::VectorXd sensor_noise_rr(const Bank& bank, const DiagnoserContext& context);
+
+/// A bank's Params as both kinds make them, with the bank they run on.
+template <class BankParams>
+struct BuiltBank {
+  BankParams params;
+  Bank bank;
+};
+
+/// Reads a kind's params (finish() called), checks the selection and, given a trim, builds the
+/// bank and fills what both banks' Params share (model, normalisation, R_r, step); nullopt while
+/// the scenario is only being validated. `kind` is the whole params read (selection and bank).
+template <class BankParams, class Extra>
+std::optional<BuiltBank<BankParams>> read_bank(MapReader& params, const DiagnoserContext& context,
+                                               BankKindParams<BankParams, Extra>& kind) {
+  read_fields(params, kind);
+  params.finish();
+  check_selection(params, context, kind.selection);
+  if (!context.trim) return std::nullopt;
+  BuiltBank<BankParams> b{kind.bank, build_bank(kind.selection, context)};
+  b.params.model = b.bank.model;
+  b.params.normalization = b.bank.normalization;
+  if (kind.selection.matched.rr_from_sensors) b.params.rr_diag = sensor_noise_rr(b.bank, context);
+  b.params.ts_s = static_cast<double>(context.dt_ns()) * 1e-9;
+  return b;
+}
 
 /// Panels of the hypothesis probabilities (actuators, sensors) for the usual names (surfaces
 /// of the Rupp set-up and the channels; `fdisim plot` skips the columns a run does not have).

@@ -14,6 +14,7 @@
 #include "config/describe.h"
 #include "config/fault_fields.h"
 #include "config/scenario.h"
+#include "tests/support/fault_scenario_head.h"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
@@ -30,26 +31,11 @@ namespace {
 
 const std::string kSource = FDISIM_SOURCE_DIR;
 
-// Lines 1-9; what follows starts on line 10.
-std::string scenario_head(const std::string& sensors) {
-  return "name: t\n"
-         "aircraft: " +
-         kSource +
-         "/deploy/aircraft/smac-fdi.yaml\n"
-         "duration_s: 20\n"
-         "seed: 3\n"
-         "components:\n"
-         "  plant: {}\n"
-         "  sensors:\n"
-         "    " +
-         sensors +
-         "\n"
-         "faults:\n";
-}
+using fdisim::testing::fault_scenario_head;
 
 ConfigError error_of(const std::string& rest, const std::string& sensors = "noise: true") {
   const TempDir dir;
-  const std::string path = dir.write("s.yaml", scenario_head(sensors) + rest);
+  const std::string path = dir.write("s.yaml", fault_scenario_head(sensors) + rest);
   try {
     (void)load_scenario(path);
   } catch (const ConfigError& e) {
@@ -61,7 +47,7 @@ ConfigError error_of(const std::string& rest, const std::string& sensors = "nois
 }
 
 Scenario load(const TempDir& dir, const std::string& rest, const std::string& sensors) {
-  return load_scenario(dir.write("s.yaml", scenario_head(sensors) + rest));
+  return load_scenario(dir.write("s.yaml", fault_scenario_head(sensors) + rest));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "config/config_error.h"
 #include "config/scenario.h"
 #include "numerics/units.h"
+#include "tests/support/fault_scenario_head.h"
 
 using Catch::Matchers::Contains;
 using fdisim::config::ConfigError;
@@ -27,22 +28,7 @@ using fdisim::numerics::kDegToRad;
 
 using fdisim::testing::TempDir;
 
-// Lines 1-9 of every test scenario; what follows starts on line 10.
-std::string scenario_head(const std::string& sensors) {
-  return "name: t\n"
-         "aircraft: " +
-         kSource +
-         "/deploy/aircraft/smac-fdi.yaml\n"
-         "duration_s: 20\n"
-         "seed: 3\n"
-         "components:\n"
-         "  plant: {}\n"
-         "  sensors:\n"
-         "    " +
-         sensors +
-         "\n"
-         "faults:\n";
-}
+using fdisim::testing::fault_scenario_head;
 
 Scenario load_text(const TempDir& dir, const std::string& text) {
   return load_scenario(dir.write("s.yaml", text));
@@ -51,7 +37,7 @@ Scenario load_text(const TempDir& dir, const std::string& text) {
 // The error of a scenario with these lines after the head (line 10 on).
 ConfigError error_of(const std::string& faults, const std::string& sensors = "noise: true") {
   const TempDir dir;
-  const std::string path = dir.write("s.yaml", scenario_head(sensors) + faults);
+  const std::string path = dir.write("s.yaml", fault_scenario_head(sensors) + faults);
   try {
     (void)load_scenario(path);
   } catch (const ConfigError& e) {
@@ -74,17 +60,18 @@ void check_round_trip(const Scenario& s) {
 SCENARIO("Sensor faults are read in the channel's file units and kept in SI") {
   const TempDir dir;
   const Scenario s = load_text(
-      dir, scenario_head("extra: [{name: p2, channel: p}, {name: r2, channel: r, sigma: 2}]") +
-               "  - {sensor: p, kind: bias, value: 5, start_s: 10}\n"
-               "  - {sensor: az, kind: bias, value: 1, start_s: 5, end_s: 6}\n"
-               "  - {sensor: q, kind: drift, rate: 2, start_s: 1}\n"
-               "  - {sensor: airspeed, kind: stuck, start_s: 2, end_s: 3}\n"
-               "  - {sensor: r2, kind: hard_failure, sigma: 4.58, start_s: 0.0123}\n"
-               "  - {sensor: p2, kind: signal, mode: replace, offset: 28.64788975654116,\n"
-               "     amplitude: 28.64788975654116, frequency_radps: 2, start_s: 4.5}\n"
-               "  - {sensor: altitude, kind: signal, amplitude: 0.7, frequency_radps: 0.3,\n"
-               "     phase_deg: 90, start_s: 7}\n"
-               "  - {sensor: alpha, kind: bias, value: -1.5, start_s: 0}\n");
+      dir,
+      fault_scenario_head("extra: [{name: p2, channel: p}, {name: r2, channel: r, sigma: 2}]") +
+          "  - {sensor: p, kind: bias, value: 5, start_s: 10}\n"
+          "  - {sensor: az, kind: bias, value: 1, start_s: 5, end_s: 6}\n"
+          "  - {sensor: q, kind: drift, rate: 2, start_s: 1}\n"
+          "  - {sensor: airspeed, kind: stuck, start_s: 2, end_s: 3}\n"
+          "  - {sensor: r2, kind: hard_failure, sigma: 4.58, start_s: 0.0123}\n"
+          "  - {sensor: p2, kind: signal, mode: replace, offset: 28.64788975654116,\n"
+          "     amplitude: 28.64788975654116, frequency_radps: 2, start_s: 4.5}\n"
+          "  - {sensor: altitude, kind: signal, amplitude: 0.7, frequency_radps: 0.3,\n"
+          "     phase_deg: 90, start_s: 7}\n"
+          "  - {sensor: alpha, kind: bias, value: -1.5, start_s: 0}\n");
   REQUIRE(s.faults.size() == 8);
   CHECK(s.faults[0].sensor == "p");
   CHECK(s.faults[0].surface.empty());
@@ -198,7 +185,7 @@ TEST_CASE("Bad sensor faults and redundant sensors name the file, line and key")
   }
   SECTION("a sensor and a surface may share a window; one sensor's faults may abut") {
     const TempDir dir;
-    const Scenario s = load_text(dir, scenario_head("noise: true") +
+    const Scenario s = load_text(dir, fault_scenario_head("noise: true") +
                                           "  - {sensor: q, kind: bias, value: 1, start_s: 1, "
                                           "end_s: 5}\n"
                                           "  - {sensor: q, kind: stuck, start_s: 5}\n"
