@@ -9,6 +9,7 @@ add_library(fdisim_config STATIC
   aircraft_entry.cpp
   aircraft_file.cpp
   scenario_file.cpp
+  rate_checks.cpp
   faults_file.cpp
   scenario_base.cpp
   autopilot_gains_file.cpp

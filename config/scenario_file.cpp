@@ -17,6 +17,7 @@
 #include "config/faults_file.h"
 #include "config/field_visitors.h"
 #include "config/plugins.h"
+#include "config/rate_checks.h"
 #include "config/scenario.h"
 #include "config/scenario_base.h"
 #include "config/sensor_channels.h"
@@ -333,6 +334,7 @@ Scenario load_scenario_node(const YAML::Node& node, const std::string& path) {
     initial->finish();
   }
   read_components(root.map("components"), s);
+  detail::check_rates(root, s);
   detail::read_faults(root.sequence("faults"), s);
   if (std::optional<MapReader> wind = root.optional_map("wind")) read_wind(*wind, s);
   read_test_inputs(root, s);
