@@ -33,10 +33,14 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 add_library(fdisim_campaign STATIC
   campaign/campaign_file.cpp
+  campaign/campaign_envelope.cpp
+  campaign/campaign_criteria.cpp
+  campaign/diagnoser_model_error.cpp
   campaign/campaign_draw.cpp
   campaign/campaign_db.cpp
   campaign/campaign_runner.cpp
-  campaign/campaign_report.cpp)
+  campaign/campaign_report.cpp
+  campaign/envelope_report.cpp)
 target_link_libraries(fdisim_campaign
   PUBLIC fdisim_run SQLite::SQLite3 Threads::Threads PRIVATE fdisim_options)
 

@@ -31,6 +31,7 @@ CREATE TABLE IF NOT EXISTS false_alarms (
 CREATE TABLE IF NOT EXISTS run_step_cost (
   run INTEGER NOT NULL REFERENCES runs(idx), diagnoser TEXT NOT NULL, kind TEXT NOT NULL,
   total_ns INTEGER NOT NULL, steps INTEGER NOT NULL, PRIMARY KEY (run, diagnoser));
+CREATE TABLE IF NOT EXISTS campaign_file (path TEXT NOT NULL, text TEXT NOT NULL);
 CREATE VIEW IF NOT EXISTS step_cost AS
   SELECT diagnoser, kind, SUM(total_ns) AS total_ns, SUM(steps) AS steps,
          CAST(SUM(total_ns) AS REAL) / MAX(SUM(steps), 1) AS ns_per_step
@@ -122,6 +123,12 @@ class Transaction {
   bool committed_ = false;
 };
 
+void insert_campaign_file(sqlite3* db, const CampaignRow& row) {
+  Statement s(db, "INSERT INTO campaign_file VALUES (?1, ?2)");
+  s.bind(1, row.file_path).bind(2, row.file_text);
+  s.run();
+}
+
 void insert_results(sqlite3* db, const std::vector<ResultRow>& results) {
   Statement s(db,
               "INSERT INTO results VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, "
@@ -197,8 +204,18 @@ void Database::exec(const std::string& sql) const {
 std::optional<CampaignRow> Database::campaign() const {
   Statement s(db_, "SELECT name, file_hash, base_scenario, runs, seed FROM campaign");
   if (!s.step()) return std::nullopt;
-  return CampaignRow{s.text(0), s.text(1), s.text(2), static_cast<int>(s.integer(3)),
-                     std::stoull(s.text(4))};
+  CampaignRow row;
+  row.name = s.text(0);
+  row.file_hash = s.text(1);
+  row.base_scenario = s.text(2);
+  row.runs = static_cast<int>(s.integer(3));
+  row.seed = std::stoull(s.text(4));
+  Statement f(db_, "SELECT path, text FROM campaign_file");
+  if (f.step()) {
+    row.file_path = f.text(0);
+    row.file_text = f.text(1);
+  }
+  return row;
 }
 
 void Database::bind_campaign(const CampaignRow& row) {
@@ -208,6 +225,12 @@ void Database::bind_campaign(const CampaignRow& row) {
                     "), not '" + row.name + "' (file hash " + row.file_hash +
                     "): use another --db, or delete it to start over");
     }
+    // A database written before the file's text was kept gets it now (same hash: same text).
+    if (have->file_text.empty() && !row.file_text.empty()) {
+      Transaction t(*this);
+      insert_campaign_file(db_, row);
+      t.commit();
+    }
     return;
   }
   Transaction t(*this);
@@ -215,6 +238,7 @@ void Database::bind_campaign(const CampaignRow& row) {
   s.bind(1, row.name).bind(2, row.file_hash).bind(3, row.base_scenario).bind(4, row.runs);
   s.bind(5, std::to_string(row.seed));
   s.run();
+  if (!row.file_text.empty()) insert_campaign_file(db_, row);
   t.commit();
 }
 

@@ -73,6 +73,10 @@ struct CampaignRow {
   std::string base_scenario;
   int runs = 0;
   std::uint64_t seed = 0;
+  /// The campaign file as given and its text (table `campaign_file`): `fdisim report` reads the
+  /// cells, criteria and purpose from it. Empty in a database written before it was kept.
+  std::string file_path;
+  std::string file_text;
 };
 
 /// A SQLite error with the database's message and what was being done.

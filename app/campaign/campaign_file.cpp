@@ -7,7 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/campaign/campaign_criteria.h"
 #include "app/campaign/campaign_draw.h"
+#include "app/campaign/campaign_envelope.h"
 #include "config/config_error.h"
 #include "config/diagnoser_kinds.h"
 #include "config/yaml_reader.h"
@@ -38,18 +40,6 @@ constexpr KindInfo kKinds[] = {
     {"stuck", true, ""},
     {"hard_failure", true, "sigma"},
 };
-
-Range read_range(const Value& v, const config::Bounds& bounds = config::Bounds{}) {
-  if (v.is_scalar()) {
-    const double x = v.as<double>(bounds);
-    return {x, x};
-  }
-  const std::vector<Value> items = v.as_sequence();
-  if (items.size() != 2) v.fail("expected a number or a range [min, max]");
-  const Range r{items[0].as<double>(bounds), items[1].as<double>(bounds)};
-  if (r.max < r.min) v.fail("expected [min, max] with min <= max");
-  return r;
-}
 
 bool is_sensor_name(const config::Scenario& s, const std::string& name) {
   for (std::string_view c : model::kSensorChannelNames) {
@@ -125,11 +115,21 @@ FaultClass read_class(const Value& item, const config::Scenario& base) {
 // magnitude is reported at the class's line, not as a failed run later.
 void check_class(const Value& item, const FaultClass& c, const Campaign& campaign) {
   if (c.kind == "none") return;
-  const double run_s = static_cast<double>(campaign.base.duration_ns) * 1e-9;
+  const double room_s = fault_room_s(campaign);
   const double last_end = c.start_s.max + (c.duration_s ? c.duration_s->max : 0.0);
-  if (last_end >= run_s) {
-    item.fail("the fault must start (and end) within the base's " + config::format_number(run_s) +
-              " s run; start_s + duration_s reaches " + config::format_number(last_end) + " s");
+  if (last_end >= room_s) {
+    if (campaign.envelope.faults_per_run) {
+      item.fail(
+          "with faults_per_run, start_s and duration_s count from the fault's window, "
+          "the shortest run cut into " +
+          std::to_string(campaign.envelope.faults_per_run->max) + " windows of " +
+          config::format_number(room_s) + " s; start_s + duration_s reaches " +
+          config::format_number(last_end) + " s");
+    }
+    item.fail("the fault must start (and end) within the " +
+              std::string(campaign.envelope.duration_s ? "shortest" : "base's") + " " +
+              config::format_number(room_s) + " s run; start_s + duration_s reaches " +
+              config::format_number(last_end) + " s");
   }
   const double mags[2] = {c.magnitude ? c.magnitude->min : 0.0,
                           c.magnitude ? c.magnitude->max : 0.0};
@@ -140,6 +140,7 @@ void check_class(const Value& item, const FaultClass& c, const Campaign& campaig
                                             c.duration_s ? c.duration_s->max : 0.0);
         try {
           YAML::Node node = YAML::Load(config::to_yaml(campaign.base));
+          node["duration_s"] = config::format_number(shortest_run_s(campaign));
           node["faults"] = YAML::Load("[" + text + "]");
           YAML::Emitter out;
           out << node;
@@ -175,7 +176,8 @@ Campaign load_campaign(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     std::stringstream bytes;
     bytes << in.rdbuf();
-    c.file_hash = fnv1a_hex(bytes.str());
+    c.file_text = bytes.str();
+    c.file_hash = fnv1a_hex(c.file_text);
   }
   c.name = root.value("name").as_name();
   const Value base = root.value("base");
@@ -199,9 +201,11 @@ Campaign load_campaign(const std::string& path) {
     WindDispersion w;
     if (const std::optional<Value> levels = wind->find("intensity")) {
       for (const Value& level : levels->as_sequence()) {
-        w.intensities.push_back(level.as_choice({"light", "moderate", "severe"}));
+        w.intensities.push_back(level.as_choice({"none", "light", "moderate", "severe"}));
       }
-      if (w.intensities.empty()) levels->fail("expected at least one of light, moderate, severe");
+      if (w.intensities.empty()) {
+        levels->fail("expected at least one of none, light, moderate, severe");
+      }
     }
     if (const std::optional<Value> w20 = wind->find("wind_speed_20ft_mps")) {
       if (!w.intensities.empty()) w20->fail("give 'intensity' or 'wind_speed_20ft_mps', not both");
@@ -209,7 +213,12 @@ Campaign load_campaign(const std::string& path) {
     }
     if (w.intensities.empty() && !w.wind_speed_20ft_mps) {
       wind->fail(
-          "expected 'intensity: [light, moderate, severe]' or 'wind_speed_20ft_mps: [min, max]'");
+          "expected 'intensity: [none, light, moderate, severe]' or 'wind_speed_20ft_mps: [min, "
+          "max]'");
+    }
+    if (const std::optional<Value> p = wind->find("gust_probability")) {
+      w.gust_probability = p->as<double>(config::in_range(0.0, 1.0));
+      if (c.base.wind.gusts.empty()) p->fail("the base has no wind.gusts to switch on and off");
     }
     wind->finish();
     c.wind = w;
@@ -222,6 +231,7 @@ Campaign load_campaign(const std::string& path) {
     if (!any) mu->fail("no diagnoser of the base has a 'model_uncertainty' parameter to disperse");
     c.model_uncertainty = read_range(*mu, config::in_range(0.0, 1.0));
   }
+  read_envelope(dispersions, c);
   const Value faults = dispersions.value("faults");
   const std::vector<Value> items = faults.as_sequence();
   if (items.empty()) faults.fail("expected at least one fault class");
@@ -234,6 +244,9 @@ Campaign load_campaign(const std::string& path) {
     c.classes.push_back(std::move(fc));
   }
   dispersions.finish();
+  std::vector<std::string> class_names;
+  for (const FaultClass& fc : c.classes) class_names.push_back(fc.name);
+  c.judgement = read_judgement(root, class_names);
   root.finish();
   return c;
 }

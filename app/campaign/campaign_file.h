@@ -35,8 +35,60 @@ struct FaultClass {
 
 /// How the wind's turbulence is dispersed (absent: the base scenario's wind as it is).
 struct WindDispersion {
-  std::vector<std::string> intensities;      ///< draw one of light, moderate, severe
+  std::vector<std::string> intensities;      ///< draw one of none, light, moderate, severe
   std::optional<Range> wind_speed_20ft_mps;  ///< or draw W20 uniformly
+  /// Probability that a run keeps the base's discrete gusts (wind.gusts); absent: always.
+  std::optional<double> gust_probability;
+};
+
+/// A whole number drawn uniformly from {min, ..., max}.
+struct CountRange {
+  int min = 1;
+  int max = 1;
+};
+
+/// `diagnoser_model_error`: the diagnosers' own aircraft models dispersed around the model
+/// each starts from (its own `aircraft:`, else the truth's); the plant's model is never changed.
+struct ModelErrorDispersion {
+  double relative = 0.0;                ///< each factor uniform in [1 - relative, 1 + relative]
+  std::vector<std::string> terms;       ///< diagnoser_model_error.h names; all when not given
+  std::vector<std::string> diagnosers;  ///< of the base; every one when not given
+};
+
+/// The flight-envelope dispersions (docs/CAMPAIGNS.md, Envelope dispersions). Each absent one
+/// leaves the base's value; they draw from a stream of their own (campaign_draw.h).
+struct EnvelopeDispersion {
+  std::optional<Range> airspeed_mps;  ///< trim airspeed (and the autopilot's reference)
+  std::optional<Range> altitude_m;    ///< trim altitude
+  std::optional<Range> duration_s;    ///< run length
+  /// Several faults per flight: the run is cut into n equal windows, one fault class drawn
+  /// for each; a class's start_s and duration_s then count from its window's start.
+  std::optional<CountRange> faults_per_run;
+  std::optional<ModelErrorDispersion> model_error;
+};
+
+/// One envelope cell dimension (`cells.by`): a per-run value, binned by edges when numeric.
+struct CellAxis {
+  std::string name;           ///< airspeed_mps, altitude_m, duration_s, turbulence, faults
+  std::vector<double> edges;  ///< ascending, >= 2 for a numeric axis; empty for a category
+};
+
+/// One acceptance criterion (`criteria:`), judged per cell and diagnoser
+/// (campaign_criteria.h).
+struct Criterion {
+  std::string key;                      ///< e.g. max_false_alarms_per_hour, p95_isolation_s
+  double limit = 0.0;                   ///< the figure must be <= (max_, pNN_) or >= (min_) it
+  double percentile = 0.0;              ///< pNN_ keys: NN / 100
+  std::string fault_class;              ///< "all" or a class of the campaign
+  std::vector<std::string> diagnosers;  ///< empty: every diagnoser
+  int line = 0;
+};
+
+/// What a campaign is for and how it is judged: held-out discipline, cells and criteria.
+struct Judgement {
+  std::string purpose;  ///< "tuning", "validation" or "" (not stated)
+  std::vector<CellAxis> cells;
+  std::vector<Criterion> criteria;
 };
 
 struct Campaign {
@@ -50,6 +102,9 @@ struct Campaign {
   std::vector<FaultClass> classes;
   std::optional<WindDispersion> wind;
   std::optional<Range> model_uncertainty;  ///< sets params.model_uncertainty where present
+  EnvelopeDispersion envelope;
+  Judgement judgement;
+  std::string file_text;  ///< the campaign file's bytes (kept in the database)
   /// The base scenario, validated, with the campaign's `diagnosers:` (if given) in place of
   /// its own (their relative paths resolve against the base scenario's folder).
   config::Scenario base;

@@ -90,10 +90,11 @@ RunRows rows_of(const DrawnRun& drawn, const RunResult& result) {
       r.fault = fault.index;
       r.diagnoser = d.name;
       r.kind = d.kind;
-      r.fault_class = drawn.fault_class;
+      const std::size_t i = static_cast<std::size_t>(fault.index);
+      r.fault_class = i < drawn.fault_classes.size() ? drawn.fault_classes[i] : drawn.fault_class;
       r.fault_kind = fault.kind;
       r.target = fault.target;
-      r.magnitude = drawn.magnitude;
+      r.magnitude = i < drawn.magnitudes.size() ? drawn.magnitudes[i] : drawn.magnitude;
       r.start_s = seconds(fault.start_ns);
       if (fault.end_ns != kNever) r.end_s = seconds(fault.end_ns);
       r.can_isolate = std::find(targets.begin(), targets.end(), fault.target) != targets.end();
@@ -135,8 +136,8 @@ RunnerSummary run_campaign(const Campaign& campaign, Database& db, const RunnerO
       options.shard_index >= options.shard_count) {
     throw std::invalid_argument("shard: expected i/n with 0 <= i < n");
   }
-  db.bind_campaign(
-      {campaign.name, campaign.file_hash, campaign.base_path, campaign.runs, campaign.seed});
+  db.bind_campaign({campaign.name, campaign.file_hash, campaign.base_path, campaign.runs,
+                    campaign.seed, campaign.path, campaign.file_text});
   RunnerSummary summary;
   const std::set<int> recorded = db.recorded_runs();
   std::vector<int> todo;

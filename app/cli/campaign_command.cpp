@@ -4,17 +4,21 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "app/campaign/campaign_criteria.h"
 #include "app/campaign/campaign_db.h"
 #include "app/campaign/campaign_file.h"
 #include "app/campaign/campaign_report.h"
 #include "app/campaign/campaign_runner.h"
+#include "app/campaign/envelope_report.h"
 #include "app/cli/progress.h"
 #include "config/config_error.h"
 
@@ -116,12 +120,57 @@ CLI::App* add_report_command(CLI::App& app, CampaignOptions& o) {
   report->add_option("--out", o.report_out,
                      "Folder for report.md and the figures (default: <db>-report)");
   report->add_flag("--no-plots", o.no_plots, "Markdown only, no gnuplot figures");
+  report
+      ->add_option("--criteria", o.criteria_file,
+                   "Judge with the purpose, cells and criteria of this campaign file (default: "
+                   "the campaign file kept in the database)")
+      ->check(CLI::ExistingFile);
+  report->add_option("--export-worst", o.export_worst,
+                     "Write the worst run of this cell (id c1.. or label) as a scenario file to "
+                     "--out, for `fdisim run`");
+  report->add_option("--criterion", o.export_criterion,
+                     "With --export-worst: the criterion whose worst run (default: the cell's "
+                     "first failed one)");
   return report;
 }
 
+namespace {
+
+// The cells and criteria: from --criteria FILE, else from the campaign file kept in the db.
+campaign::Judgement judgement_for(const CampaignOptions& o, const campaign::CampaignRow& c) {
+  if (!o.criteria_file.empty()) {
+    std::ifstream in(o.criteria_file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return campaign::judgement_of_text(text.str(), o.criteria_file);
+  }
+  if (c.file_text.empty()) return {};
+  return campaign::judgement_of_text(c.file_text, c.file_path + " (kept in the database)");
+}
+
+}  // namespace
+
 int run_report_command(const CampaignOptions& o) {
   const campaign::Database db(o.report_db);
-  if (!db.campaign()) throw std::invalid_argument(o.report_db + ": not a campaign database");
+  const std::optional<campaign::CampaignRow> row = db.campaign();
+  if (!row) throw std::invalid_argument(o.report_db + ": not a campaign database");
+  const campaign::Judgement judgement = judgement_for(o, *row);
+  const std::vector<campaign::RunRow> runs = db.runs();
+  const campaign::Judged judged = campaign::judge(judgement, runs, db.results(), db.false_alarms());
+  if (!o.export_worst.empty()) {
+    if (o.report_out.empty()) {
+      throw std::invalid_argument("--export-worst: give the scenario file to write with --out");
+    }
+    const campaign::Verdict& v =
+        campaign::worst_verdict(judged, o.export_worst, o.export_criterion);
+    campaign::export_run(runs, v.worst_run, o.report_out);
+    std::printf(
+        "cell %s, %s %s (%s): worst run %d (seed %llu) written to %s\nfly it: fdisim run %s\n",
+        v.cell.c_str(), v.diagnoser.c_str(), v.criterion.key.c_str(), v.figure_text.c_str(),
+        v.worst_run, static_cast<unsigned long long>(v.worst_seed), o.report_out.c_str(),
+        o.report_out.c_str());
+    return 0;
+  }
   std::string out = o.report_out;
   if (out.empty()) {
     out = o.report_db;
@@ -130,7 +179,9 @@ int run_report_command(const CampaignOptions& o) {
     out += "-report";
   }
   const std::string md = campaign::write_report(campaign::build_report(db), out, !o.no_plots);
-  std::cout << md << "\nwritten: " << out << "/report.md\n";
+  const std::string envelope = campaign::envelope_markdown(*row, judgement, judged, runs);
+  std::ofstream(out + "/report.md", std::ios::app) << envelope;
+  std::cout << md << envelope << "\nwritten: " << out << "/report.md\n";
   return 0;
 }
 

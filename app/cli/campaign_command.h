@@ -22,6 +22,9 @@ struct CampaignOptions {
   std::string report_db;
   std::string report_out;
   bool no_plots = false;
+  std::string criteria_file;  ///< judge with this campaign file's cells and criteria
+  std::string export_worst;   ///< a cell (id or label): write its worst run to report_out
+  std::string export_criterion;
   CLI::App* campaign = nullptr;  ///< set by add_campaign_command
   CLI::App* merge = nullptr;
 };
@@ -33,7 +36,8 @@ struct CampaignOptions {
 CLI::App* add_campaign_command(CLI::App& app, CampaignOptions& options);
 int run_campaign_command(const CampaignOptions& options);
 
-/// `fdisim report DB [--out DIR] [--no-plots]`.
+/// `fdisim report DB [--out DIR] [--no-plots] [--criteria FILE]` and
+/// `fdisim report DB --export-worst CELL [--criterion KEY] --out FILE`.
 CLI::App* add_report_command(CLI::App& app, CampaignOptions& options);
 int run_report_command(const CampaignOptions& options);
 
