@@ -61,8 +61,10 @@ void read_cells(const Value& v, Judgement& j) {
   for (const Value& axis : m.value("by").as_sequence()) {
     const std::string name = axis.as<std::string>();
     if (!contains(kNumericAxes, name) && !contains(kCategoryAxes, name)) {
-      axis.fail("expected a cell axis: airspeed_mps, altitude_m, duration_s (with bin edges), "
-                "turbulence or faults, found '" + name + "'");
+      axis.fail(
+          "expected a cell axis: airspeed_mps, altitude_m, duration_s (with bin edges), "
+          "turbulence or faults, found '" +
+          name + "'");
     }
     for (const CellAxis& a : j.cells) {
       if (a.name == name) axis.fail("axis '" + name + "' given twice");
@@ -118,9 +120,10 @@ void read_criteria(const Value& v, const std::vector<std::string>& classes, Judg
     }
     m.finish("criterion");
     if (found.empty()) {
-      item.fail("expected at least one criterion: max_false_alarms_per_hour, min_detection_rate, "
-                "min_correct_isolation_rate, max_misisolations, min_isolated_share, "
-                "pNN_detection_s, pNN_isolation_s, pNN_removal_s (NN 1..100)");
+      item.fail(
+          "expected at least one criterion: max_false_alarms_per_hour, min_detection_rate, "
+          "min_correct_isolation_rate, max_misisolations, min_isolated_share, "
+          "pNN_detection_s, pNN_isolation_s, pNN_removal_s (NN 1..100)");
     }
     j.criteria.insert(j.criteria.end(), found.begin(), found.end());
   }
@@ -149,8 +152,8 @@ std::vector<double> cell_rank(const std::vector<CellAxis>& axes, const RunPoint&
       const double x = a.name == "airspeed_mps" ? p.airspeed_mps
                        : a.name == "altitude_m" ? p.altitude_m
                                                 : p.duration_s;
-      rank.push_back(static_cast<double>(
-          std::upper_bound(a.edges.begin(), a.edges.end() - 1, x) - a.edges.begin()));
+      rank.push_back(static_cast<double>(std::upper_bound(a.edges.begin(), a.edges.end() - 1, x) -
+                                         a.edges.begin()));
     }
   }
   return rank;
@@ -210,12 +213,13 @@ Verdict judge_one(const Criterion& c, const std::string& cell, const std::string
     }
     if (hours > 0.0) {
       v.figure = count / hours;
-      v.figure_text = fixed(*v.figure, 1) + " /h (" + std::to_string(count) + " in " +
-                      fixed(hours, 2) + " h)";
+      v.figure_text =
+          fixed(*v.figure, 1) + " /h (" + std::to_string(count) + " in " + fixed(hours, 2) + " h)";
     }
   } else {
     std::vector<double> values;
     int hits = 0;
+    int at_start = 0;  // detections whose alarm was already up when the fault began
     double sum = 0.0;
     const std::optional<std::pair<double, std::string>> delay = delay_key(c.key);
     for (const ResultRow* r : rows) {
@@ -224,13 +228,14 @@ Verdict judge_one(const Criterion& c, const std::string& cell, const std::string
       if (c.key == "min_detection_rate") {
         ++v.n;
         hits += r->detected ? 1 : 0;
+        at_start += r->alarm_at_start ? 1 : 0;
         worst.offer(r->run, r->detected ? r->detection_delay_s.value_or(0.0) : kInf);
       } else if (c.key == "min_correct_isolation_rate") {
         if (!r->can_isolate) continue;
         ++v.n;
         hits += r->isolation_correct ? 1 : 0;
         // A wrong target declared is worse than none; then the slowest right one.
-        worst.offer(r->run, misisolated            ? 2e300
+        worst.offer(r->run, misisolated             ? 2e300
                             : !r->isolation_correct ? 1e300
                                                     : r->correct_isolation_delay_s.value_or(0.0));
       } else if (c.key == "max_misisolations") {
@@ -272,13 +277,14 @@ Verdict judge_one(const Criterion& c, const std::string& cell, const std::string
         std::sort(values.begin(), values.end());
         v.figure = *quantile(values, c.percentile);
         const auto missing = std::count(values.begin(), values.end(), kInf);
-        v.figure_text = (std::isfinite(*v.figure) ? fixed(*v.figure, 2) + " s" : "never") +
-                        " (n " + std::to_string(v.n) +
+        v.figure_text = (std::isfinite(*v.figure) ? fixed(*v.figure, 2) + " s" : "never") + " (n " +
+                        std::to_string(v.n) +
                         (missing ? ", " + std::to_string(missing) + " never" : "") + ")";
       } else {
         v.figure = static_cast<double>(hits) / v.n;
         v.figure_text = fixed(100.0 * *v.figure, 0) + "% (" + std::to_string(hits) + "/" +
-                        std::to_string(v.n) + ")";
+                        std::to_string(v.n) +
+                        (at_start ? ", " + std::to_string(at_start) + " at start" : "") + ")";
       }
     }
   }
@@ -331,10 +337,10 @@ RunPoint run_point(const std::string& scenario_yaml) {
   } else if (dryden["wind_speed_20ft_mps"].IsDefined()) {
     // The scenario reader's levels (MIL-F-8785C: 15, 30, 45 kt).
     const double w20 = dryden["wind_speed_20ft_mps"].as<double>();
-    p.turbulence = w20 == 7.7      ? "light"
-                   : w20 == 15.4   ? "moderate"
-                   : w20 == 23.2   ? "severe"
-                                   : "W20=" + config::format_number(w20);
+    p.turbulence = w20 == 7.7    ? "light"
+                   : w20 == 15.4 ? "moderate"
+                   : w20 == 23.2 ? "severe"
+                                 : "W20=" + config::format_number(w20);
   } else {
     p.turbulence = "sigma";
   }

@@ -47,9 +47,11 @@ ModelErrorDispersion read_model_error(const Value& v, const Campaign& c) {
     for (const Value& t : terms->as_sequence()) {
       const std::string name = t.as<std::string>();
       if (std::find(known.begin(), known.end(), name) == known.end()) {
-        t.fail("expected mass_kg, <C>.<term> (C: CX CY CZ Cl Cm Cn; term: constant, alpha, "
-               "alpha2, alpha3, alpha4, beta, abs_beta, p_hat, q_hat, r_hat, p, q, r) or a "
-               "surface effect dCX .. dCn, found '" + name + "'");
+        t.fail(
+            "expected mass_kg, <C>.<term> (C: CX CY CZ Cl Cm Cn; term: constant, alpha, "
+            "alpha2, alpha3, alpha4, beta, abs_beta, p_hat, q_hat, r_hat, p, q, r) or a "
+            "surface effect dCX .. dCn, found '" +
+            name + "'");
       }
       d.terms.push_back(name);
     }
@@ -113,8 +115,9 @@ void read_envelope(MapReader& dispersions, Campaign& c) {
     if (!e.airspeed_mps && !e.altitude_m) m.fail("expected airspeed_mps and/or altitude_m");
     m.finish();
     if (c.base.autopilot.reference_given) {
-      trim->fail("the base's autopilot has a fixed reference, which a dispersed trim point "
-                 "would not follow: leave components.autopilot.reference out of the base");
+      trim->fail(
+          "the base's autopilot has a fixed reference, which a dispersed trim point "
+          "would not follow: leave components.autopilot.reference out of the base");
     }
   }
   if (const std::optional<Value> d = dispersions.find("duration_s")) {
@@ -127,8 +130,7 @@ void read_envelope(MapReader& dispersions, Campaign& c) {
     }
   }
   if (const std::optional<Value> n = dispersions.find("faults_per_run")) {
-    const std::vector<Value> items =
-        n->is_scalar() ? std::vector<Value>{*n, *n} : n->as_sequence();
+    const std::vector<Value> items = n->is_scalar() ? std::vector<Value>{*n, *n} : n->as_sequence();
     if (items.size() != 2) n->fail("expected a count or a range [min, max]");
     e.faults_per_run = CountRange{items[0].as<int>(config::in_range(1, 100)),
                                   items[1].as<int>(config::in_range(1, 100))};
@@ -153,10 +155,10 @@ void read_envelope(MapReader& dispersions, Campaign& c) {
     for (double f : {1.0 - e.model_error->relative, 1.0 + e.model_error->relative}) {
       const model::AircraftParams scaled =
           with_model_error(own, e.model_error->terms, [f] { return f; });
-      check_trims(*model_error_at,
-                  "diagnoser '" + d.name + "''s model with every term times " +
-                      config::format_number(f),
-                  scaled, c);
+      check_trims(
+          *model_error_at,
+          "diagnoser '" + d.name + "''s model with every term times " + config::format_number(f),
+          scaled, c);
     }
   }
 }

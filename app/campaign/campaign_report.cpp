@@ -106,15 +106,17 @@ double median_detection(const Cell& c) {
 }
 
 // A table with one row per fault class and one column per scheme; cell(class, scheme) gives the
-// text.
+// text. fault_rows: leave out the combined classes of several-fault runs (`a+b`, a run's class
+// only: each of its faults has its own class).
 template <class CellText>
-void class_table(std::ostringstream& md, const Report& r, CellText cell) {
+void class_table(std::ostringstream& md, const Report& r, CellText cell, bool fault_rows = false) {
   md << "| fault class |";
   for (const std::string& d : r.diagnosers) md << " " << d << " |";
   md << "\n| --- |";
   for (std::size_t i = 0; i < r.diagnosers.size(); ++i) md << " --- |";
   md << "\n";
   for (const std::string& c : r.classes) {
+    if (fault_rows && c.find('+') != std::string::npos) continue;
     md << "| " << c << " |";
     for (const std::string& d : r.diagnosers) md << " " << cell(c, d) << " |";
     md << "\n";
@@ -152,6 +154,12 @@ Report build_report(const Database& db) {
     class_of[run.index] = run.fault_class;
     classes.insert(run.fault_class);
   }
+  // A several-fault run's class is its faults' classes joined (`a+b`): each fault's own class
+  // has a row too, also when no run had it alone.
+  const std::vector<ResultRow> results = db.results();
+  for (const ResultRow& row : results) {
+    if (class_of.count(row.run)) classes.insert(row.fault_class);
+  }
   std::set<std::string> names;
   const std::vector<FalseAlarmRow> alarms = db.false_alarms();
   for (const FalseAlarmRow& f : alarms) names.insert(f.diagnoser);
@@ -168,7 +176,7 @@ Report build_report(const Database& db) {
   auto cell = [&](const std::string& c, const std::string& d) -> Cell& {
     return const_cast<Cell&>(r.cell(c, d));
   };
-  for (const ResultRow& row : db.results()) {
+  for (const ResultRow& row : results) {
     if (!class_of.count(row.run)) continue;
     Cell& c = cell(row.fault_class, row.diagnoser);
     ++c.faults;
@@ -213,7 +221,8 @@ std::string report_markdown(const Report& r, bool with_figures) {
      << (r.failed ? " (listed at the end, left out of every table)" : "") << ".\n\n";
   md << "Definitions: README \"Scoring\" and docs/CAMPAIGNS.md. Rates count the faults of the "
         "class "
-        "(one per run); delays are median / p95 / max in seconds over the detected (resp. "
+        "(one per run; every fault of a several-fault run in its own class); delays are median / "
+        "p95 / max in seconds over the detected (resp. "
         "correctly "
         "isolated) faults; `n/a`: the scheme cannot isolate the class's targets (not in its "
         "target_names); `-`: no data. \"k at start\": k of the detections came at the scheme's "
@@ -222,17 +231,21 @@ std::string report_markdown(const Report& r, bool with_figures) {
         "table).\n\n";
 
   md << "## Detection rate\n\n";
-  class_table(md, r, [&](const std::string& c, const std::string& d) {
-    const Cell& cell = r.cell(c, d);
-    std::string text = percent(cell.detected, cell.faults);
-    if (cell.detected_at_start > 0)
-      text += ", " + std::to_string(cell.detected_at_start) + " at start";
-    return text;
-  });
+  class_table(
+      md, r,
+      [&](const std::string& c, const std::string& d) {
+        const Cell& cell = r.cell(c, d);
+        std::string text = percent(cell.detected, cell.faults);
+        if (cell.detected_at_start > 0)
+          text += ", " + std::to_string(cell.detected_at_start) + " at start";
+        return text;
+      },
+      true);
   md << "\n## Correct isolation rate\n\n";
-  class_table(md, r, [&](const std::string& c, const std::string& d) {
-    return isolation_text(r.cell(c, d));
-  });
+  class_table(
+      md, r,
+      [&](const std::string& c, const std::string& d) { return isolation_text(r.cell(c, d)); },
+      true);
   md << "\n## Delays [s]: detection and correct isolation (median / p95 / max)\n\n"
         "| fault class | scheme | runs | detection | isolation |\n| --- | --- | --- | --- | --- "
         "|\n";

@@ -24,12 +24,18 @@ struct TermName {
   double CoefficientTerms::*member;
 };
 constexpr TermName kTerms[] = {
-    {"constant", &CoefficientTerms::constant}, {"alpha", &CoefficientTerms::alpha},
-    {"alpha2", &CoefficientTerms::alpha2},     {"alpha3", &CoefficientTerms::alpha3},
-    {"alpha4", &CoefficientTerms::alpha4},     {"beta", &CoefficientTerms::beta},
-    {"abs_beta", &CoefficientTerms::abs_beta}, {"p_hat", &CoefficientTerms::p_hat},
-    {"q_hat", &CoefficientTerms::q_hat},       {"r_hat", &CoefficientTerms::r_hat},
-    {"p", &CoefficientTerms::p},               {"q", &CoefficientTerms::q},
+    {"constant", &CoefficientTerms::constant},
+    {"alpha", &CoefficientTerms::alpha},
+    {"alpha2", &CoefficientTerms::alpha2},
+    {"alpha3", &CoefficientTerms::alpha3},
+    {"alpha4", &CoefficientTerms::alpha4},
+    {"beta", &CoefficientTerms::beta},
+    {"abs_beta", &CoefficientTerms::abs_beta},
+    {"p_hat", &CoefficientTerms::p_hat},
+    {"q_hat", &CoefficientTerms::q_hat},
+    {"r_hat", &CoefficientTerms::r_hat},
+    {"p", &CoefficientTerms::p},
+    {"q", &CoefficientTerms::q},
     {"r", &CoefficientTerms::r},
 };
 

@@ -43,8 +43,8 @@ std::string worst_text(const Verdict& v) {
 
 }  // namespace
 
-std::string envelope_markdown(const CampaignRow& campaign, const Judgement& j,
-                              const Judged& judged, const std::vector<RunRow>& runs) {
+std::string envelope_markdown(const CampaignRow& campaign, const Judgement& j, const Judged& judged,
+                              const std::vector<RunRow>& runs) {
   std::ostringstream md;
   md << "\n## Envelope: held-out discipline, cells and criteria\n\n";
   int first = -1;
@@ -178,7 +178,8 @@ void export_run(const std::vector<RunRow>& runs, int run, const std::string& out
     throw std::invalid_argument(
         "run " + std::to_string(run) + "'s scenario does not read from " + out_path +
         " (a relative path in it is taken from the base scenario's folder: write it into a "
-        "folder beside the base's, e.g. one below deploy/): " + e.what());
+        "folder beside the base's, e.g. one below deploy/): " +
+        e.what());
   }
   const std::string tmp = out_path + ".part";
   {

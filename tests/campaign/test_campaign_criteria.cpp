@@ -7,6 +7,7 @@
 
 #include "app/campaign/campaign_criteria.h"
 #include "app/campaign/campaign_db.h"
+#include "app/campaign/campaign_report.h"
 #include "app/campaign/campaign_runner.h"
 #include "app/campaign/envelope_report.h"
 #include "app/run/simulation.h"
@@ -157,8 +158,7 @@ TEST_CASE("criteria: cell labels and bins", "[campaign][criteria]") {
   CHECK(campaign::cell_label(axes, p) == "airspeed_mps=>32,faults=2");
   CHECK(campaign::cell_label({}, p) == "all");
   CHECK(campaign::run_point(point_yaml(25, "")).turbulence == "none");
-  CHECK(campaign::run_point(point_yaml(25, "wind_speed_20ft_mps: 15.4")).turbulence ==
-        "moderate");
+  CHECK(campaign::run_point(point_yaml(25, "wind_speed_20ft_mps: 15.4")).turbulence == "moderate");
   CHECK(campaign::run_point(point_yaml(25, "wind_speed_20ft_mps: 10")).turbulence == "W20=10");
 }
 
@@ -175,8 +175,7 @@ TEST_CASE("criteria: reader errors name file, line and key", "[campaign][criteri
     CHECK(e.message().find("expected at least one criterion") != std::string::npos);
   }
   SECTION("a rate above 1") {
-    const config::ConfigError e =
-        judgement_error("criteria:\n  - {min_detection_rate: 95}\n");
+    const config::ConfigError e = judgement_error("criteria:\n  - {min_detection_rate: 95}\n");
     CHECK(e.line() == 2);
   }
   SECTION("a numeric axis without edges") {
@@ -230,4 +229,29 @@ TEST_CASE("criteria: the worst run exported flies the same run", "[campaign][cri
   const std::string refused = (dir.path / "refused.yaml").string();
   CHECK_THROWS_AS(campaign::export_run(bad, 0, refused), std::invalid_argument);
   CHECK_FALSE(std::filesystem::exists(refused));
+}
+
+TEST_CASE("report: several-fault runs count each fault in its own class", "[campaign][criteria]") {
+  TempDir dir("criteria");
+  campaign::Database db((dir.path / "m.sqlite").string());
+  db.bind_campaign({"m", "0123456789abcdef", "base.yaml", 1, 5, "", ""});
+  campaign::RunRow run = run_row(0, point_yaml(30, ""));
+  run.fault_class = "aileron-stuck+rudder-stuck";
+  campaign::ResultRow a = fault_row(0, 0.5, "aileron1", 1.0);
+  a.fault_class = "aileron-stuck";
+  campaign::ResultRow b = fault_row(0, std::nullopt, "", std::nullopt);
+  b.fault = 1;
+  b.fault_class = "rudder-stuck";
+  b.target = "rudder";
+  db.write_run(run, {a, b}, {{0, "smac", 0, 600, 0}});
+  const campaign::Report r = campaign::build_report(db);
+  CHECK(r.classes ==
+        std::vector<std::string>{"aileron-stuck", "aileron-stuck+rudder-stuck", "rudder-stuck"});
+  CHECK(r.cell("aileron-stuck", "smac").detected == 1);
+  CHECK(r.cell("rudder-stuck", "smac").faults == 1);
+  CHECK(r.cell("aileron-stuck+rudder-stuck", "smac").fault_free_s == 600);
+  const std::string md = campaign::report_markdown(r, false);
+  const std::string rates = md.substr(0, md.find("## Delays"));
+  CHECK(rates.find("aileron-stuck+rudder-stuck") == std::string::npos);       // not a fault's class
+  CHECK(md.find("| aileron-stuck+rudder-stuck | 0.0") != std::string::npos);  // false alarms
 }

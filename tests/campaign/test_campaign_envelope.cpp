@@ -233,9 +233,9 @@ TEST_CASE("envelope draws: the dispersions added leave the existing draws as the
   TempDir dir2("envelope");
   dir2.write("base.yaml", testing::tiny_base_yaml());
   const campaign::Campaign with_trim = campaign::load_campaign(dir2.write(
-      "campaign.yaml", testing::tiny_campaign_yaml(
-                           6, "  trim: {airspeed_mps: [25, 35]}\n"
-                              "  diagnoser_model_error: {relative: 0.05}\n")));
+      "campaign.yaml", testing::tiny_campaign_yaml(6,
+                                                   "  trim: {airspeed_mps: [25, 35]}\n"
+                                                   "  diagnoser_model_error: {relative: 0.05}\n")));
   for (int i = 0; i < 6; ++i) {
     const campaign::DrawnRun a = campaign::draw_run(c, i);
     const campaign::DrawnRun b = campaign::draw_run(with_trim, i);
