@@ -40,7 +40,8 @@ add_library(fdisim_campaign STATIC
   campaign/campaign_db.cpp
   campaign/campaign_runner.cpp
   campaign/campaign_report.cpp
-  campaign/envelope_report.cpp)
+  campaign/envelope_report.cpp
+  campaign/envelope_heat_maps.cpp)
 target_link_libraries(fdisim_campaign
   PUBLIC fdisim_run SQLite::SQLite3 Threads::Threads PRIVATE fdisim_options)
 

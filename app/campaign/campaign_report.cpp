@@ -48,20 +48,6 @@ std::string fa_rate(int count, double seconds, double alarm_s) {
          fixed(seconds / 3600.0, 2) + " h; " + fixed(100.0 * alarm_s / seconds, 0) + "% in alarm)";
 }
 
-// Runs in the output folder so that the kept .gp script names its files relatively.
-void run_gnuplot(const std::string& dir, const std::string& script, const std::string& png) {
-  const std::string command = "cd '" + dir + "' && gnuplot '" + script + "' 2>&1";
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) throw std::runtime_error("cannot start gnuplot for " + png);
-  std::string output;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-  if (::pclose(pipe) != 0) {
-    throw std::runtime_error(png +
-                             ": gnuplot failed (deploy/setup.sh installs gnuplot-nox): " + output);
-  }
-}
-
 // A clustered bar chart: one cluster per fault class, one bar per scheme. Values NaN are
 // drawn as missing (n/a or no data).
 void bar_chart(const Report& r, const std::string& out_dir, const std::string& stem,
@@ -124,6 +110,19 @@ void class_table(std::ostringstream& md, const Report& r, CellText cell, bool fa
 }
 
 }  // namespace
+
+void run_gnuplot(const std::string& dir, const std::string& script, const std::string& png) {
+  const std::string command = "cd '" + dir + "' && gnuplot '" + script + "' 2>&1";
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot start gnuplot for " + png);
+  std::string output;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+  if (::pclose(pipe) != 0) {
+    throw std::runtime_error(png +
+                             ": gnuplot failed (deploy/setup.sh installs gnuplot-nox): " + output);
+  }
+}
 
 std::optional<double> quantile(const std::vector<double>& v, double q) {
   if (v.empty()) return std::nullopt;

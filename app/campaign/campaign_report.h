@@ -53,6 +53,10 @@ std::string report_markdown(const Report& report, bool with_figures);
 /// returns the Markdown. Throws std::runtime_error when gnuplot fails.
 std::string write_report(const Report& report, const std::string& out_dir, bool figures);
 
+/// Runs gnuplot on `script` in `dir` (so that a kept .gp script names its files relatively).
+/// Throws std::runtime_error naming `png` when gnuplot fails.
+void run_gnuplot(const std::string& dir, const std::string& script, const std::string& png);
+
 /// Quantile q in [0, 1] of ascending values (nearest rank); nullopt when empty.
 std::optional<double> quantile(const std::vector<double>& ascending, double q);
 

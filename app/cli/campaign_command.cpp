@@ -18,6 +18,7 @@
 #include "app/campaign/campaign_file.h"
 #include "app/campaign/campaign_report.h"
 #include "app/campaign/campaign_runner.h"
+#include "app/campaign/envelope_heat_maps.h"
 #include "app/campaign/envelope_report.h"
 #include "app/cli/progress.h"
 #include "config/config_error.h"
@@ -179,7 +180,12 @@ int run_report_command(const CampaignOptions& o) {
     out += "-report";
   }
   const std::string md = campaign::write_report(campaign::build_report(db), out, !o.no_plots);
-  const std::string envelope = campaign::envelope_markdown(*row, judgement, judged, runs);
+  std::string envelope = campaign::envelope_markdown(*row, judgement, judged, runs);
+  if (!o.no_plots) {
+    const std::vector<std::string> maps = campaign::write_heat_maps(judgement, judged, out);
+    if (!maps.empty()) envelope += "\n### Heat maps\n\n";
+    for (const std::string& png : maps) envelope += "![" + png + "](" + png + ")\n\n";
+  }
   std::ofstream(out + "/report.md", std::ios::app) << envelope;
   std::cout << md << envelope << "\nwritten: " << out << "/report.md\n";
   return 0;

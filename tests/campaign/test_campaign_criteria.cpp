@@ -9,6 +9,7 @@
 #include "app/campaign/campaign_db.h"
 #include "app/campaign/campaign_report.h"
 #include "app/campaign/campaign_runner.h"
+#include "app/campaign/envelope_heat_maps.h"
 #include "app/campaign/envelope_report.h"
 #include "app/run/simulation.h"
 #include "config/config_error.h"
@@ -142,6 +143,15 @@ TEST_CASE("criteria: judged per cell with the figure and the worst run", "[campa
   CHECK(md.find("runs 0..3") != std::string::npos);
   CHECK(md.find("| c1 | airspeed_mps=24..30,turbulence=none | smac | max_misisolations | all | "
                 "<= 0 | 1 of 2 | **FAIL** | run 1 (seed 101) |") != std::string::npos);
+
+  // Heat maps: one per diagnoser and criterion, a tile per cell with its short figure.
+  CHECK(campaign::short_figure(verdict(0, "max_false_alarms_per_hour")) == "1.0 /h");
+  CHECK(campaign::short_figure(verdict(0, "min_correct_isolation_rate")) == "50%");
+  CHECK(campaign::short_figure(verdict(1, "p50_detection_s")) == "0.20 s");
+  const std::vector<std::string> pngs = campaign::write_heat_maps(j, judged, dir.path.string());
+  REQUIRE(pngs.size() == 4);
+  CHECK(pngs[0] == "envelope-smac-max_false_alarms_per_hour.png");
+  for (const std::string& png : pngs) CHECK(std::filesystem::file_size(dir.path / png) > 1000);
 }
 
 TEST_CASE("criteria: cell labels and bins", "[campaign][criteria]") {
