@@ -1,0 +1,30 @@
+# SPDX-License-Identifier: MIT
+# EMMAE judged over its aircraft's envelope (issue 19): the thesis set-up of
+# emmae-aileron2-lock.yaml (Rupp's aircraft with its redundant aileron2 and rudder2, open loop
+# under the thesis's test inputs, the bank of emmae at 200 Hz) flown at 34-43 m/s (Rupp's set
+# point 38.4 m/s +- 12 %) and 50-300 m, in still air or light or moderate Dryden turbulence,
+# 10-60 s long, with one actuator locked in place at 3-8 s until the end. No scheme is tuned
+# on it: a validation campaign (docs/CAMPAIGNS.md, Held-out discipline). Report:
+# docs/validation/envelope-emmae.md.
+name: envelope-emmae
+purpose: validation
+base: ../scenarios/emmae-aileron2-lock.yaml
+runs: 400
+seed: 190003
+dispersions:
+  seed: true
+  trim: {airspeed_mps: [34, 43], altitude_m: [50, 300]}
+  duration_s: [10, 60]
+  wind: {intensity: [none, light, moderate]}
+  faults:
+    - {class: aileron-lock, targets: [aileron, aileron2], kind: lock_in_place, start_s: [3, 8]}
+    - {class: rudder-lock, targets: [rudder, rudder2], kind: lock_in_place, start_s: [3, 8]}
+    - {class: fault-free, kind: none, weight: 0.5}
+cells:
+  by: [airspeed_mps, turbulence]
+  airspeed_mps: [34, 37, 40, 43]
+# The goal of docs/schemes/emmae.md beyond the thesis: lock-in-place isolated within 2 s, and
+# no false alarm.
+criteria:
+  - {class: all, max_false_alarms_per_hour: 1, max_misisolations: 0, min_detection_rate: 0.95,
+     min_correct_isolation_rate: 0.95, p95_isolation_s: 2, min_isolated_share: 0.8}
