@@ -104,14 +104,14 @@ std::vector<std::string> write_heat_maps(const Judgement& j, const Judged& judge
       }
     }
     std::ofstream g(std::filesystem::path(out_dir) / (stem + ".gp"));
-    g << "set terminal pngcairo size " << (200 + 110 * xs.size()) << ","
-      << (140 + 60 * ys.size()) << " font 'sans,9'\nset output '" << stem << ".png'\n"
+    g << "set terminal pngcairo size " << (200 + 110 * xs.size()) << "," << (140 + 60 * ys.size())
+      << " font 'sans,9'\nset output '" << stem << ".png'\n"
       << "set termoption noenhanced\n"
       << "set title '" << vs.front()->diagnoser << ": " << c.key << " (" << c.fault_class
       << "), limit " << config::format_number(c.limit) << "'\n"
       << "set palette defined (0 '#d9534f', 0.5 '#bbbbbb', 1 '#5cb85c')\nset cbrange [0:1]\n"
-      << "unset colorbox\nset xrange [-0.5:" << xs.size() - 0.5 << "]\nset yrange [-0.5:"
-      << ys.size() - 0.5 << "]\n";
+      << "unset colorbox\nset xrange [-0.5:" << xs.size() - 0.5
+      << "]\nset yrange [-0.5:" << ys.size() - 0.5 << "]\n";
     g << "set xlabel '" << (axes >= 1 ? j.cells[0].name : "") << "'\nset xtics (";
     for (std::size_t i = 0; i < xs.size(); ++i) g << (i ? ", " : "") << "'" << xs[i] << "' " << i;
     g << ")\nset ylabel '" << (axes == 2 ? j.cells[1].name : "") << "'\nset ytics (";
