@@ -305,6 +305,10 @@ Judgement read_judgement(MapReader& root, const std::vector<std::string>& classe
   if (const std::optional<Value> p = root.find("purpose")) {
     j.purpose = p->as_choice({"tuning", "validation"});
   }
+  if (const std::optional<Value> held = root.find("held_out_from")) {
+    if (j.purpose != "validation") held->fail("held_out_from goes with purpose: validation");
+    for (const Value& f : held->as_sequence()) j.held_out_from.push_back(f.as<std::string>());
+  }
   if (const std::optional<Value> cells = root.find("cells")) read_cells(*cells, j);
   if (const std::optional<Value> criteria = root.find("criteria")) {
     read_criteria(*criteria, classes, j);

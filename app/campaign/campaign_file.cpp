@@ -154,6 +154,30 @@ void check_class(const Value& item, const FaultClass& c, const Campaign& campaig
   }
 }
 
+// The held-out discipline, checked: a validation campaign's tuning campaigns are tuning
+// campaigns, and their seed is not its own (else its runs would be theirs).
+void check_held_out(const Value& root, const Campaign& c) {
+  if (c.judgement.held_out_from.empty()) return;
+  const Value at = Value(root.node()["held_out_from"], root.node()["held_out_from"].Mark(), c.path,
+                         "held_out_from");
+  for (const std::string& file : c.judgement.held_out_from) {
+    const std::string path = (fs::path(c.path).parent_path() / file).lexically_normal().string();
+    YAML::Node tuning;
+    try {
+      tuning = config::read_yaml_file(path);
+    } catch (const config::ConfigError& e) {
+      at.fail(std::string("tuning campaign: ") + e.what());
+    }
+    if (!tuning["purpose"].IsDefined() || tuning["purpose"].as<std::string>() != "tuning") {
+      at.fail(file + " is not a tuning campaign (purpose: tuning)");
+    }
+    if (tuning["seed"].IsDefined() && tuning["seed"].as<std::string>() == std::to_string(c.seed)) {
+      at.fail(file + " has this campaign's seed " + std::to_string(c.seed) +
+              ": the validation runs would be its tuning runs; give another seed");
+    }
+  }
+}
+
 }  // namespace
 
 std::string fnv1a_hex(const std::string& bytes) {
@@ -247,6 +271,7 @@ Campaign load_campaign(const std::string& path) {
   std::vector<std::string> class_names;
   for (const FaultClass& fc : c.classes) class_names.push_back(fc.name);
   c.judgement = read_judgement(root, class_names);
+  check_held_out(root.self(), c);
   root.finish();
   return c;
 }

@@ -87,6 +87,9 @@ struct Criterion {
 /// What a campaign is for and how it is judged: held-out discipline, cells and criteria.
 struct Judgement {
   std::string purpose;  ///< "tuning", "validation" or "" (not stated)
+  /// A validation campaign's tuning campaigns (`held_out_from`, as written): load_campaign
+  /// refuses one that is not `purpose: tuning` or has this campaign's seed.
+  std::vector<std::string> held_out_from;
   std::vector<CellAxis> cells;
   std::vector<Criterion> criteria;
 };

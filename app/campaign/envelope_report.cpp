@@ -60,6 +60,10 @@ std::string envelope_markdown(const CampaignRow& campaign, const Judgement& j, c
                            : j.purpose)
      << "**";
   if (j.purpose == "validation") md << " (no scheme default may be tuned on these runs)";
+  for (std::size_t i = 0; i < j.held_out_from.size(); ++i) {
+    md << (i ? ", " : "; held out from the tuning campaign(s) ") << "`" << j.held_out_from[i]
+       << "`";
+  }
   md << "\n- campaign `" << campaign.name << "`, file `" << campaign.file_path << "` (hash "
      << campaign.file_hash << "), seed " << campaign.seed << ": run i draws from derive_seed("
      << campaign.seed << ", \"run-i\")\n";

@@ -272,3 +272,29 @@ TEST_CASE("model error: scales the named terms only, each with its own factor",
                   std::invalid_argument);
   CHECK(campaign::model_error_terms().size() == 1 + 6 * 13 + 6);
 }
+
+TEST_CASE("held-out discipline: a validation campaign's tuning campaigns are checked",
+          "[campaign][envelope]") {
+  TempDir dir("envelope");
+  const std::string validation =
+      with_line("purpose:", "purpose: validation\nheld_out_from: [tuning.yaml]");
+  const auto error = [&]() -> std::string {
+    try {
+      (void)load(dir, validation);
+    } catch (const config::ConfigError& e) {
+      CHECK(e.line() == 6);
+      return e.message();
+    }
+    return "";
+  };
+  dir.write("tuning.yaml", "name: t\npurpose: tuning\nseed: 12\n");
+  CHECK(error().empty());
+  CHECK(load(dir, validation).judgement.held_out_from == std::vector<std::string>{"tuning.yaml"});
+  dir.write("tuning.yaml", "name: t\npurpose: tuning\nseed: 11\n");
+  CHECK(error().find("has this campaign's seed 11") != std::string::npos);
+  dir.write("tuning.yaml", "name: t\npurpose: validation\nseed: 12\n");
+  CHECK(error().find("is not a tuning campaign") != std::string::npos);
+  // Only a validation campaign is held out from others.
+  const config::ConfigError e = error_of(with_line("purpose:", "held_out_from: [tuning.yaml]"));
+  CHECK(e.message().find("goes with purpose: validation") != std::string::npos);
+}
