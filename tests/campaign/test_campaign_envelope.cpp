@@ -298,3 +298,27 @@ TEST_CASE("held-out discipline: a validation campaign's tuning campaigns are che
   const config::ConfigError e = error_of(with_line("purpose:", "held_out_from: [tuning.yaml]"));
   CHECK(e.message().find("goes with purpose: validation") != std::string::npos);
 }
+
+TEST_CASE("envelope draws: the base's gusts kept in a share of the runs", "[campaign][envelope]") {
+  TempDir dir("envelope");
+  std::string base = testing::tiny_base_yaml();
+  const std::string dryden = "  dryden: {intensity: light}\n";
+  base.replace(base.find(dryden), dryden.size(),
+               dryden + "  gusts:\n    - {amplitude_mps: [0, 0, 3], start_s: 1}\n");
+  const campaign::Campaign c = load(dir,
+                                    "name: g\nbase: base.yaml\nruns: 40\nseed: 3\ndispersions:\n"
+                                    "  wind: {intensity: [none, light], gust_probability: 0.5}\n"
+                                    "  faults:\n    - {class: fault-free, kind: none}\n",
+                                    base);
+  int with_gust = 0;
+  std::set<bool> turbulence;
+  for (int i = 0; i < 40; ++i) {
+    const config::Scenario s = campaign::draw_run(c, i).scenario;
+    with_gust += s.wind.gusts.empty() ? 0 : 1;
+    turbulence.insert(s.wind.dryden);
+    CHECK(s.wind.enabled);
+  }
+  CHECK(with_gust > 5);
+  CHECK(with_gust < 35);
+  CHECK(turbulence.size() == 2);
+}
