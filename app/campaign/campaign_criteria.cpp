@@ -111,6 +111,13 @@ void read_criteria(const Value& v, const std::vector<std::string>& classes, Judg
     for (const auto& entry : item.node()) {
       const std::string key = entry.first.as<std::string>();
       const auto delay = delay_key(key);
+      if (!delay && key.size() > 1 && key[0] == 'p' &&
+          std::isdigit(static_cast<unsigned char>(key[1]))) {
+        m.value(key).fail(
+            "expected a delay percentile pNN_detection_s, pNN_isolation_s or "
+            "pNN_removal_s (NN 1..100), found '" +
+            key + "'");
+      }
       if (!delay) continue;
       Criterion c = base;
       c.key = key;
@@ -118,7 +125,7 @@ void read_criteria(const Value& v, const std::vector<std::string>& classes, Judg
       c.limit = m.value(key).as<double>(config::non_negative());
       found.push_back(c);
     }
-    m.finish("criterion");
+    m.finish("key");
     if (found.empty()) {
       item.fail(
           "expected at least one criterion: max_false_alarms_per_hour, min_detection_rate, "

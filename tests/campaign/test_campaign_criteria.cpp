@@ -180,6 +180,12 @@ TEST_CASE("criteria: reader errors name file, line and key", "[campaign][criteri
     CHECK(std::string(e.what()).find("c.yaml:2:") != std::string::npos);
     CHECK(e.message().find("max_false_alarm_per_hour") != std::string::npos);
   }
+  SECTION("a misspelt delay percentile") {
+    const config::ConfigError e =
+        judgement_error("criteria:\n  - {class: all, p95_isolaton_s: 1}\n");
+    CHECK(e.line() == 2);
+    CHECK(e.message().find("expected a delay percentile") != std::string::npos);
+  }
   SECTION("an entry without a criterion") {
     const config::ConfigError e = judgement_error("criteria:\n  - {class: all}\n");
     CHECK(e.message().find("expected at least one criterion") != std::string::npos);
