@@ -48,20 +48,6 @@ std::string fa_rate(int count, double seconds, double alarm_s) {
          fixed(seconds / 3600.0, 2) + " h; " + fixed(100.0 * alarm_s / seconds, 0) + "% in alarm)";
 }
 
-// Runs in the output folder so that the kept .gp script names its files relatively.
-void run_gnuplot(const std::string& dir, const std::string& script, const std::string& png) {
-  const std::string command = "cd '" + dir + "' && gnuplot '" + script + "' 2>&1";
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) throw std::runtime_error("cannot start gnuplot for " + png);
-  std::string output;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-  if (::pclose(pipe) != 0) {
-    throw std::runtime_error(png +
-                             ": gnuplot failed (deploy/setup.sh installs gnuplot-nox): " + output);
-  }
-}
-
 // A clustered bar chart: one cluster per fault class, one bar per scheme. Values NaN are
 // drawn as missing (n/a or no data).
 void bar_chart(const Report& r, const std::string& out_dir, const std::string& stem,
@@ -106,15 +92,17 @@ double median_detection(const Cell& c) {
 }
 
 // A table with one row per fault class and one column per scheme; cell(class, scheme) gives the
-// text.
+// text. fault_rows: leave out the combined classes of several-fault runs (`a+b`, a run's class
+// only: each of its faults has its own class).
 template <class CellText>
-void class_table(std::ostringstream& md, const Report& r, CellText cell) {
+void class_table(std::ostringstream& md, const Report& r, CellText cell, bool fault_rows = false) {
   md << "| fault class |";
   for (const std::string& d : r.diagnosers) md << " " << d << " |";
   md << "\n| --- |";
   for (std::size_t i = 0; i < r.diagnosers.size(); ++i) md << " --- |";
   md << "\n";
   for (const std::string& c : r.classes) {
+    if (fault_rows && c.find('+') != std::string::npos) continue;
     md << "| " << c << " |";
     for (const std::string& d : r.diagnosers) md << " " << cell(c, d) << " |";
     md << "\n";
@@ -122,6 +110,19 @@ void class_table(std::ostringstream& md, const Report& r, CellText cell) {
 }
 
 }  // namespace
+
+void run_gnuplot(const std::string& dir, const std::string& script, const std::string& png) {
+  const std::string command = "cd '" + dir + "' && gnuplot '" + script + "' 2>&1";
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot start gnuplot for " + png);
+  std::string output;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+  if (::pclose(pipe) != 0) {
+    throw std::runtime_error(png +
+                             ": gnuplot failed (deploy/setup.sh installs gnuplot-nox): " + output);
+  }
+}
 
 std::optional<double> quantile(const std::vector<double>& v, double q) {
   if (v.empty()) return std::nullopt;
@@ -152,6 +153,12 @@ Report build_report(const Database& db) {
     class_of[run.index] = run.fault_class;
     classes.insert(run.fault_class);
   }
+  // A several-fault run's class is its faults' classes joined (`a+b`): each fault's own class
+  // has a row too, also when no run had it alone.
+  const std::vector<ResultRow> results = db.results();
+  for (const ResultRow& row : results) {
+    if (class_of.count(row.run)) classes.insert(row.fault_class);
+  }
   std::set<std::string> names;
   const std::vector<FalseAlarmRow> alarms = db.false_alarms();
   for (const FalseAlarmRow& f : alarms) names.insert(f.diagnoser);
@@ -168,7 +175,7 @@ Report build_report(const Database& db) {
   auto cell = [&](const std::string& c, const std::string& d) -> Cell& {
     return const_cast<Cell&>(r.cell(c, d));
   };
-  for (const ResultRow& row : db.results()) {
+  for (const ResultRow& row : results) {
     if (!class_of.count(row.run)) continue;
     Cell& c = cell(row.fault_class, row.diagnoser);
     ++c.faults;
@@ -213,7 +220,8 @@ std::string report_markdown(const Report& r, bool with_figures) {
      << (r.failed ? " (listed at the end, left out of every table)" : "") << ".\n\n";
   md << "Definitions: README \"Scoring\" and docs/CAMPAIGNS.md. Rates count the faults of the "
         "class "
-        "(one per run); delays are median / p95 / max in seconds over the detected (resp. "
+        "(one per run; every fault of a several-fault run in its own class); delays are median / "
+        "p95 / max in seconds over the detected (resp. "
         "correctly "
         "isolated) faults; `n/a`: the scheme cannot isolate the class's targets (not in its "
         "target_names); `-`: no data. \"k at start\": k of the detections came at the scheme's "
@@ -222,17 +230,21 @@ std::string report_markdown(const Report& r, bool with_figures) {
         "table).\n\n";
 
   md << "## Detection rate\n\n";
-  class_table(md, r, [&](const std::string& c, const std::string& d) {
-    const Cell& cell = r.cell(c, d);
-    std::string text = percent(cell.detected, cell.faults);
-    if (cell.detected_at_start > 0)
-      text += ", " + std::to_string(cell.detected_at_start) + " at start";
-    return text;
-  });
+  class_table(
+      md, r,
+      [&](const std::string& c, const std::string& d) {
+        const Cell& cell = r.cell(c, d);
+        std::string text = percent(cell.detected, cell.faults);
+        if (cell.detected_at_start > 0)
+          text += ", " + std::to_string(cell.detected_at_start) + " at start";
+        return text;
+      },
+      true);
   md << "\n## Correct isolation rate\n\n";
-  class_table(md, r, [&](const std::string& c, const std::string& d) {
-    return isolation_text(r.cell(c, d));
-  });
+  class_table(
+      md, r,
+      [&](const std::string& c, const std::string& d) { return isolation_text(r.cell(c, d)); },
+      true);
   md << "\n## Delays [s]: detection and correct isolation (median / p95 / max)\n\n"
         "| fault class | scheme | runs | detection | isolation |\n| --- | --- | --- | --- | --- "
         "|\n";
