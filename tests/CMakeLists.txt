@@ -63,3 +63,8 @@ add_subdirectory(docs)
 add_test(NAME scenario_fingerprints
   COMMAND ${PROJECT_SOURCE_DIR}/tools/check-fingerprints --fdisim $<TARGET_FILE:fdisim> --jobs 2)
 set_tests_properties(scenario_fingerprints PROPERTIES LABELS e2e PROCESSORS 2)
+# The envelope ratchet (issue 19): the first 24 runs of each scheme's envelope campaign keep
+# meeting every criterion tests/validation/<scheme>.met lists (about 30 s with two jobs).
+add_test(NAME validation_ratchet
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/check-ratchet --fdisim $<TARGET_FILE:fdisim> --jobs 2)
+set_tests_properties(validation_ratchet PROPERTIES LABELS e2e PROCESSORS 2)

@@ -141,7 +141,8 @@ RunnerSummary run_campaign(const Campaign& campaign, Database& db, const RunnerO
   RunnerSummary summary;
   const std::set<int> recorded = db.recorded_runs();
   std::vector<int> todo;
-  for (int i = options.shard_index; i < campaign.runs; i += options.shard_count) {
+  const int runs = options.first > 0 ? std::min(options.first, campaign.runs) : campaign.runs;
+  for (int i = options.shard_index; i < runs; i += options.shard_count) {
     ++summary.in_shard;
     if (recorded.count(i))
       ++summary.skipped;

@@ -16,6 +16,9 @@ struct RunnerOptions {
   int jobs = 0;         ///< worker threads; 0: std::thread::hardware_concurrency()
   int shard_index = 0;  ///< runs with index % shard_count == shard_index
   int shard_count = 1;
+  /// Only the runs with index < first (0: all): the first runs of the campaign, drawn as the
+  /// whole campaign draws them (the CI subset of an envelope campaign).
+  int first = 0;
   /// Called on the calling thread after each run is written: (runs done now, runs to do now).
   std::function<void(int, int)> progress;
   /// Set (e.g. by a SIGINT handler) to stop: runs in flight are abandoned at their next

@@ -67,6 +67,10 @@ CLI::App* add_campaign_command(CLI::App& app, CampaignOptions& o) {
   o.campaign->add_option("file", o.file,
                          "Campaign file (YAML), e.g. deploy/campaigns/all-schemes.yaml");
   o.campaign->add_option("--db", o.db, "Database to write (default: <campaign name>.sqlite)");
+  o.campaign
+      ->add_option("--first", o.first,
+                   "Run only the first N runs (drawn as the whole campaign draws them)")
+      ->check(CLI::PositiveNumber);
   o.campaign->add_option("--jobs,-j", o.jobs, "Worker threads (default: the hardware's cores)")
       ->check(CLI::Range(1, 1024));
   o.campaign->add_option(
@@ -92,6 +96,7 @@ int run_campaign_command(const CampaignOptions& o) {
   campaign::RunnerOptions options;
   parse_shard(o.shard, options.shard_index, options.shard_count);
   options.jobs = o.jobs;
+  options.first = o.first;
   campaign::Campaign c = campaign::load_campaign(o.file);  // ConfigError: bad input
   const std::string db_path = o.db.empty() ? c.name + ".sqlite" : o.db;
   campaign::Database db(db_path);
@@ -129,6 +134,9 @@ CLI::App* add_report_command(CLI::App& app, CampaignOptions& o) {
   report->add_option("--export-worst", o.export_worst,
                      "Write the worst run of this cell (id c1.. or label) as a scenario file to "
                      "--out, for `fdisim run`");
+  report->add_option("--verdicts", o.verdicts_out,
+                     "Also write every verdict (cell, diagnoser, class, criterion, faults or runs, "
+                     "figure, pass) as TSV to this file");
   report->add_option("--criterion", o.export_criterion,
                      "With --export-worst: the criterion whose worst run (default: the cell's "
                      "first failed one)");
@@ -147,6 +155,19 @@ campaign::Judgement judgement_for(const CampaignOptions& o, const campaign::Camp
   }
   if (c.file_text.empty()) return {};
   return campaign::judgement_of_text(c.file_text, c.file_path + " (kept in the database)");
+}
+
+// One line per verdict; a cell without data has figure "-" and pass "-".
+void write_verdicts(const campaign::Judged& judged, const std::string& path) {
+  std::ofstream out(path);
+  out << "cell\tdiagnoser\tclass\tcriterion\tn\tfigure\tpass\n";
+  for (const campaign::Verdict& v : judged.verdicts) {
+    out << v.cell << '\t' << v.diagnoser << '\t' << v.criterion.fault_class << '\t'
+        << v.criterion.key << '\t' << v.n << '\t' << (v.figure ? v.figure_text : "-") << '\t'
+        << (v.figure ? (v.pass ? "pass" : "fail") : "-") << '\n';
+  }
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": cannot write the verdicts");
 }
 
 }  // namespace
@@ -172,6 +193,7 @@ int run_report_command(const CampaignOptions& o) {
         o.report_out.c_str());
     return 0;
   }
+  if (!o.verdicts_out.empty()) write_verdicts(judged, o.verdicts_out);
   std::string out = o.report_out;
   if (out.empty()) {
     out = o.report_db;

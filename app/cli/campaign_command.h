@@ -16,6 +16,7 @@ struct CampaignOptions {
   std::string db;
   std::string shard = "0/1";
   int jobs = 0;
+  int first = 0;  ///< only runs 0 .. first-1 (0: all)
   bool quiet = false;
   std::string merge_out;
   std::vector<std::string> merge_parts;
@@ -25,6 +26,7 @@ struct CampaignOptions {
   std::string criteria_file;  ///< judge with this campaign file's cells and criteria
   std::string export_worst;   ///< a cell (id or label): write its worst run to report_out
   std::string export_criterion;
+  std::string verdicts_out;      ///< every verdict as TSV (the CI ratchet reads it)
   CLI::App* campaign = nullptr;  ///< set by add_campaign_command
   CLI::App* merge = nullptr;
 };
