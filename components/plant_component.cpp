@@ -3,9 +3,11 @@
 
 #include <bitset>
 #include <stdexcept>
+#include <string>
 
 #include "components/msg_convert.h"
 #include "components/topics.h"
+#include "plant/plant_integrity.h"
 
 namespace fdisim::components {
 
@@ -99,6 +101,10 @@ void PlantComponent::step(std::int64_t k) {
   }
   const plant::AircraftPlant::Output& out =
       k == 0 ? plant_.initial_output() : plant_.step(k, applied_);
+  // Ends the run here rather than publish a state no flight has (issue 24): exit 1 naming it.
+  if (const std::string why = plant::first_implausible_field(out); !why.empty()) {
+    throw std::runtime_error("plant: step " + std::to_string(k) + ": " + why);
+  }
   convert::to_msg(out, state_msg_);
   convert::to_msg(out, surfaces_msg_);
   convert::to_msg(out, static_cast<int>(std::bitset<32>(out.stuck_mask).count()), faults_msg_);

@@ -5,5 +5,6 @@ add_library(fdisim_plant STATIC
   actuator.cpp
   aircraft_plant.cpp
   fault_events.cpp
+  plant_integrity.cpp
   sensor_suite.cpp)
 target_link_libraries(fdisim_plant PUBLIC fdisim_model PRIVATE fdisim_options)

@@ -9,6 +9,7 @@ fdisim_add_test(test_plant
     rigid_body_test.cpp
     sensor_suite_test.cpp
     sensor_fault_test.cpp
+    plant_integrity_test.cpp
     plant_wind_test.cpp
     rupp_aircraft_test.cpp
     surface_fault_test.cpp
