@@ -249,3 +249,11 @@ TEST_CASE("doc snippets: every yaml block of README.md and docs/ loads") {
     CHECK_FALSE(entry.path().filename().string().rfind("doc-snippet-", 0) == 0);
   }
 }
+
+TEST_CASE("the README stays a first screen: at most 200 lines (issue 18)") {
+  std::ifstream in(kSource / "README.md");
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  CHECK(lines > 50);
+  CHECK(lines <= 200);
+}
