@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <system_error>
 
+#include "config/config_error.h"
 #include "model/surface_vector.h"
 
 namespace fdisim::config::detail {
@@ -30,7 +32,16 @@ model::AircraftParams read_aircraft_entry(const Value& v, std::string& path) {
   path = (std::filesystem::path(v.file()).parent_path() / v.as<std::string>())
              .lexically_normal()
              .string();
-  // Opened here so that a wrong path is reported at the line that names it.
+  // Checked and opened here so that a wrong path is reported at the line that names it (a FIFO
+  // is refused before it is opened: opening one would block).
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) {  // a missing file is said below, with errno
+    try {
+      check_config_file(path);
+    } catch (const ConfigError& e) {
+      v.fail("aircraft file '" + path + "': " + e.message());
+    }
+  }
   if (std::FILE* file = std::fopen(path.c_str(), "rb")) {
     std::fclose(file);
   } else {

@@ -12,6 +12,8 @@
 #include <system_error>
 #include <utility>
 
+#include <sys/stat.h>
+
 namespace fdisim::config {
 namespace {
 
@@ -78,14 +80,42 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+void check_config_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    throw ConfigError(path, std::string("cannot open file: ") + std::strerror(errno));
+  }
+  if (!S_ISREG(st.st_mode)) {
+    const char* what = S_ISFIFO(st.st_mode)   ? "a FIFO"
+                       : S_ISCHR(st.st_mode)  ? "a character device"
+                       : S_ISBLK(st.st_mode)  ? "a block device"
+                       : S_ISDIR(st.st_mode)  ? "a directory"
+                       : S_ISSOCK(st.st_mode) ? "a socket"
+                                              : "not a regular file";
+    throw ConfigError(path, std::string("expected a regular file, found ") + what);
+  }
+  if (st.st_size > kMaxConfigFileBytes) {
+    throw ConfigError(path, "the file has " + std::to_string(st.st_size) +
+                                " bytes; a configuration file may have at most " +
+                                std::to_string(kMaxConfigFileBytes));
+  }
+}
+
 YAML::Node read_yaml_file(const std::string& path) {
+  check_config_file(path);
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
                                                              &std::fclose);
   if (!file) throw ConfigError(path, std::string("cannot open file: ") + std::strerror(errno));
   std::string text;
   char buffer[8192];
   std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
+  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
+    text.append(buffer, n);
+    if (static_cast<long long>(text.size()) > kMaxConfigFileBytes) {  // grew while read
+      throw ConfigError(path, "the file grew beyond " + std::to_string(kMaxConfigFileBytes) +
+                                  " bytes while it was read");
+    }
+  }
   if (std::ferror(file.get())) {
     throw ConfigError(path, std::string("cannot read file: ") + std::strerror(errno));
   }

@@ -24,6 +24,15 @@ namespace fdisim::config {
 /// read, is empty, holds a syntax error (at yaml-cpp's mark) or more than one document.
 YAML::Node read_yaml_file(const std::string& path);
 
+/// The largest configuration file fdisim reads (a scenario, aircraft or campaign file is a few
+/// kB; a bigger one is a mistake, e.g. a log file named by accident).
+inline constexpr long long kMaxConfigFileBytes = 16ll * 1024 * 1024;
+
+/// Throws ConfigError(path, ...) unless `path` is a regular file of at most
+/// kMaxConfigFileBytes: a FIFO would block the reader for ever and a device such as /dev/zero
+/// grow it without limit (issue 24). Checked without opening the file.
+void check_config_file(const std::string& path);
+
 /// The accepted range of a number, checked after conversion.
 struct Bounds {
   double min = -std::numeric_limits<double>::infinity();

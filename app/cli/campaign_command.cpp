@@ -22,6 +22,7 @@
 #include "app/campaign/envelope_report.h"
 #include "app/cli/progress.h"
 #include "config/config_error.h"
+#include "config/yaml_reader.h"
 
 namespace fdisim::cli {
 namespace {
@@ -148,6 +149,7 @@ namespace {
 // The cells and criteria: from --criteria FILE, else from the campaign file kept in the db.
 campaign::Judgement judgement_for(const CampaignOptions& o, const campaign::CampaignRow& c) {
   if (!o.criteria_file.empty()) {
+    config::check_config_file(o.criteria_file);  // a FIFO would block the read
     std::ifstream in(o.criteria_file, std::ios::binary);
     std::stringstream text;
     text << in.rdbuf();

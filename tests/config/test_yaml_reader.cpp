@@ -2,10 +2,14 @@
 // The strict reader on its own, over YAML text held in the test.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <cstdint>
 #include <string>
 
+#include "config/scenario.h"
 #include "config/yaml_reader.h"
+#include "tests/support/temp_dir.h"
 
 using Catch::Matchers::Contains;
 using fdisim::config::ConfigError;
@@ -141,4 +145,24 @@ TEST_CASE("Unit conversions read back bit-exactly") {
   CHECK(format_number(0.1) == "0.1");
   CHECK(format_number(300.0) == "300");
   CHECK(seconds_to_ns(0.1) == 100'000'000);
+}
+
+SCENARIO("only regular files of a sane size are read as configuration (issue 24)") {
+  fdisim::testing::TempDir dir("inputs");
+  // A FIFO blocked the reader for ever; /dev/zero grew it without limit.
+  const std::string fifo = (dir.path / "pipe.yaml").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK_THROWS_WITH(fdisim::config::read_yaml_file(fifo),
+                    Catch::Contains(fifo) && Catch::Contains("found a FIFO"));
+  CHECK_THROWS_WITH(fdisim::config::read_yaml_file("/dev/zero"),
+                    Catch::Contains("found a character device"));
+  CHECK_THROWS_WITH(fdisim::config::read_yaml_file(dir.path.string()),
+                    Catch::Contains("found a directory"));
+  const std::string big = dir.write("big.yaml", std::string(17u * 1024 * 1024, '#'));
+  CHECK_THROWS_WITH(fdisim::config::read_yaml_file(big), Catch::Contains("at most 16777216"));
+  // An aircraft named by a scenario: refused at the scenario's line, before it is opened.
+  const std::string scenario = dir.write(
+      "s.yaml", "name: s\naircraft: pipe.yaml\nduration_s: 1\nseed: 1\ncomponents: {plant: {}}\n");
+  CHECK_THROWS_WITH(fdisim::config::load_scenario(scenario),
+                    Catch::Contains("s.yaml:2:") && Catch::Contains("found a FIFO"));
 }
