@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "config/aircraft_terms.h"
 #include "config/scenario.h"
 #include "config/yaml_reader.h"
 #include "model/surface_vector.h"
@@ -68,34 +69,10 @@ const std::vector<NumberField<SurfaceParams>>& actuator_fields() {
   return fields;
 }
 
-struct TermKey {
-  const char* key;
-  double CoefficientTerms::*member;
-};
-const TermKey kTerms[] = {
-    {"constant", &CoefficientTerms::constant},
-    {"alpha", &CoefficientTerms::alpha},
-    {"alpha2", &CoefficientTerms::alpha2},
-    {"alpha3", &CoefficientTerms::alpha3},
-    {"alpha4", &CoefficientTerms::alpha4},
-    {"beta", &CoefficientTerms::beta},
-    {"abs_beta", &CoefficientTerms::abs_beta},
-    {"p_hat", &CoefficientTerms::p_hat},
-    {"q_hat", &CoefficientTerms::q_hat},
-    {"r_hat", &CoefficientTerms::r_hat},
-    {"p", &CoefficientTerms::p},
-    {"q", &CoefficientTerms::q},
-    {"r", &CoefficientTerms::r},
-};
-
-struct CoefficientKey {
-  const char* key;
-  CoefficientTerms AircraftParams::*member;
-};
-const CoefficientKey kCoefficients[] = {
-    {"CX", &AircraftParams::CX}, {"CY", &AircraftParams::CY}, {"CZ", &AircraftParams::CZ},
-    {"Cl", &AircraftParams::Cl}, {"Cm", &AircraftParams::Cm}, {"Cn", &AircraftParams::Cn},
-};
+using aircraft_terms::kCoefficients;
+using aircraft_terms::kTerms;
+using CoefficientKey = aircraft_terms::Coefficient;
+using TermKey = aircraft_terms::Term;
 
 const std::vector<std::string> kGroups = {"aileron", "elevator", "rudder"};
 

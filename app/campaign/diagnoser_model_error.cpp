@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include "config/aircraft_terms.h"
+
 namespace fdisim::campaign {
 namespace {
 
@@ -10,43 +12,12 @@ using model::AircraftParams;
 using model::CoefficientTerms;
 using model::SurfaceParams;
 
-struct CoefficientName {
-  const char* name;
-  CoefficientTerms AircraftParams::*member;
-};
-constexpr CoefficientName kCoefficients[] = {
-    {"CX", &AircraftParams::CX}, {"CY", &AircraftParams::CY}, {"CZ", &AircraftParams::CZ},
-    {"Cl", &AircraftParams::Cl}, {"Cm", &AircraftParams::Cm}, {"Cn", &AircraftParams::Cn},
-};
-
-struct TermName {
-  const char* name;
-  double CoefficientTerms::*member;
-};
-constexpr TermName kTerms[] = {
-    {"constant", &CoefficientTerms::constant},
-    {"alpha", &CoefficientTerms::alpha},
-    {"alpha2", &CoefficientTerms::alpha2},
-    {"alpha3", &CoefficientTerms::alpha3},
-    {"alpha4", &CoefficientTerms::alpha4},
-    {"beta", &CoefficientTerms::beta},
-    {"abs_beta", &CoefficientTerms::abs_beta},
-    {"p_hat", &CoefficientTerms::p_hat},
-    {"q_hat", &CoefficientTerms::q_hat},
-    {"r_hat", &CoefficientTerms::r_hat},
-    {"p", &CoefficientTerms::p},
-    {"q", &CoefficientTerms::q},
-    {"r", &CoefficientTerms::r},
-};
-
-struct SurfaceTermName {
-  const char* name;
-  double SurfaceParams::*member;
-};
-constexpr SurfaceTermName kSurfaceTerms[] = {
-    {"dCX", &SurfaceParams::dCX}, {"dCY", &SurfaceParams::dCY}, {"dCZ", &SurfaceParams::dCZ},
-    {"dCl", &SurfaceParams::dCl}, {"dCm", &SurfaceParams::dCm}, {"dCn", &SurfaceParams::dCn},
-};
+using config::aircraft_terms::kCoefficients;
+using config::aircraft_terms::kSurfaceTerms;
+using config::aircraft_terms::kTerms;
+using CoefficientName = config::aircraft_terms::Coefficient;
+using TermName = config::aircraft_terms::Term;
+using SurfaceTermName = config::aircraft_terms::SurfaceTerm;
 
 }  // namespace
 
@@ -54,9 +25,9 @@ const std::vector<std::string>& model_error_terms() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n{"mass_kg"};
     for (const CoefficientName& c : kCoefficients) {
-      for (const TermName& t : kTerms) n.push_back(std::string(c.name) + "." + t.name);
+      for (const TermName& t : kTerms) n.push_back(std::string(c.key) + "." + t.key);
     }
-    for (const SurfaceTermName& t : kSurfaceTerms) n.emplace_back(t.name);
+    for (const SurfaceTermName& t : kSurfaceTerms) n.emplace_back(t.key);
     return n;
   }();
   return names;
@@ -74,14 +45,14 @@ AircraftParams with_model_error(const AircraftParams& aircraft,
     }
     for (const CoefficientName& c : kCoefficients) {
       for (const TermName& t : kTerms) {
-        if (term == std::string(c.name) + "." + t.name) {
+        if (term == std::string(c.key) + "." + t.key) {
           (a.*c.member).*t.member *= factor();
           known = true;
         }
       }
     }
     for (const SurfaceTermName& t : kSurfaceTerms) {
-      if (term != t.name) continue;
+      if (term != t.key) continue;
       for (SurfaceParams& s : a.surfaces) s.*t.member *= factor();
       known = true;
     }
