@@ -2,6 +2,8 @@
 // Rate settings that would make a run meaningless are refused when the scenario is read.
 #include <catch2/catch.hpp>
 
+#include "tests/support/scenario_error.h"
+
 #include <string>
 
 #include "config/config_error.h"
@@ -18,15 +20,7 @@ namespace {
 const std::string kBase =
     std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/straight-and-level.yaml";
 
-ConfigError error_of(const std::string& path) {
-  try {
-    (void)load_scenario(path);
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  FAIL("no ConfigError for " << path);
-  throw std::logic_error("unreachable");
-}
+ConfigError error_of(const std::string& path) { return fdisim::testing::scenario_error(path); }
 
 }  // namespace
 

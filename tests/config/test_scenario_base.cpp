@@ -4,6 +4,8 @@
 // tests/config/base/ (their line numbers are part of the tests).
 #include <catch2/catch.hpp>
 
+#include "tests/support/scenario_error.h"
+
 #include <filesystem>
 #include <string>
 
@@ -25,15 +27,7 @@ namespace {
 const std::string kSource = FDISIM_SOURCE_DIR;
 std::string fixture(const std::string& name) { return kSource + "/tests/config/base/" + name; }
 
-ConfigError error_of(const std::string& path) {
-  try {
-    (void)load_scenario(path);
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  FAIL("no ConfigError for " << path);
-  throw std::logic_error("unreachable");
-}
+ConfigError error_of(const std::string& path) { return fdisim::testing::scenario_error(path); }
 
 // The error is at file:line, about key, and says message_part.
 void check_error_at(const ConfigError& e, const std::string& file, int line, const std::string& key,

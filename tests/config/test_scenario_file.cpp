@@ -3,6 +3,8 @@
 // to_yaml.
 #include <catch2/catch.hpp>
 
+#include "tests/support/scenario_error.h"
+
 #include "tests/support/scenario_files.h"
 #include "tests/support/temp_dir.h"
 
@@ -32,15 +34,7 @@ std::string bad(const std::string& name) { return kSource + "/tests/config/bad/"
 
 using fdisim::numerics::kDegToRad;
 
-ConfigError scenario_error(const std::string& path) {
-  try {
-    (void)load_scenario(path);
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  FAIL("no ConfigError for " << path);
-  throw std::logic_error("unreachable");
-}
+using fdisim::testing::scenario_error;
 
 // Checks that the error names the file, the line and the key, and says what it says.
 void check_error(const std::string& fixture, int line, const std::string& key,
