@@ -1,29 +1,19 @@
 // SPDX-License-Identifier: MIT
 #include "diagnosis/mmae/model_variants.h"
 
-#include <sstream>
 #include <stdexcept>
+
+#include "numerics/invalid_argument.h"
 
 namespace fdisim::diagnosis {
 
 using numerics::LinearModel;
 
-namespace {
-
-[[noreturn]] void fail(const std::string& what, const std::string& field,
-                       const std::string& expected, long found) {
-  std::ostringstream msg;
-  msg << what << ": " << field << ": expected " << expected << ", found " << found;
-  throw std::invalid_argument(msg.str());
-}
-
-}  // namespace
-
 LinearModel with_input_lag(const LinearModel& model, const std::vector<double>& tau_s) {
   const LinearModel m = numerics::validated(model, "with_input_lag");
   if (static_cast<int>(tau_s.size()) != m.inputs()) {
-    fail("with_input_lag", "tau_s", std::to_string(m.inputs()) + " entries",
-         static_cast<long>(tau_s.size()));
+    numerics::fail_expected("with_input_lag", "tau_s", std::to_string(m.inputs()) + " entries",
+                            static_cast<long>(tau_s.size()));
   }
   std::vector<int> lagged;
   for (int j = 0; j < m.inputs(); ++j) {
@@ -56,8 +46,8 @@ LinearModel with_input_lag(const LinearModel& model, const std::vector<double>& 
 
 LinearModel with_failed_actuator(const LinearModel& model, int input) {
   if (input < 0 || input >= model.inputs()) {
-    fail("with_failed_actuator", "input", "an index below " + std::to_string(model.inputs()),
-         input);
+    numerics::fail_expected("with_failed_actuator", "input",
+                            "an index below " + std::to_string(model.inputs()), input);
   }
   LinearModel m = model;
   m.B.col(input).setZero();
@@ -67,8 +57,8 @@ LinearModel with_failed_actuator(const LinearModel& model, int input) {
 
 LinearModel with_failed_sensor(const LinearModel& model, int output) {
   if (output < 0 || output >= model.outputs()) {
-    fail("with_failed_sensor", "output", "an index below " + std::to_string(model.outputs()),
-         output);
+    numerics::fail_expected("with_failed_sensor", "output",
+                            "an index below " + std::to_string(model.outputs()), output);
   }
   LinearModel m = model;
   m.C.row(output).setZero();
@@ -80,9 +70,10 @@ Normalization validated(const Normalization& scaling, const LinearModel& model) 
   Normalization s = scaling;
   const auto fill = [](Eigen::VectorXd& v, int size, const char* field) {
     if (v.size() == 0) v = Eigen::VectorXd::Ones(size);
-    if (v.size() != size) fail("Normalization", field, std::to_string(size) + " entries", v.size());
+    if (v.size() != size)
+      numerics::fail_expected("Normalization", field, std::to_string(size) + " entries", v.size());
     if ((v.array() <= 0.0).any() || !v.allFinite()) {
-      fail("Normalization", field, "positive finite entries", 0);
+      numerics::fail_expected("Normalization", field, "positive finite entries", 0);
     }
   };
   fill(s.x_scale, model.states(), "x_scale");
