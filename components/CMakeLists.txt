@@ -20,6 +20,7 @@ add_library(fdisim_components STATIC
   msg_convert.cpp
   plant_component.cpp
   recorder_component.cpp
+  sample_checks.cpp
   sensors_component.cpp)
 target_link_libraries(fdisim_components
   PUBLIC fdisim_runtime fdisim_config fdisim_record fdisim_plant fdisim_control fdisim_mrac

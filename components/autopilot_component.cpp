@@ -25,7 +25,12 @@ AutopilotComponent::AutopilotComponent(control::Autopilot::Params params, int ra
     : Component(declaration(rate_divider, source_names(reconfiguration))),
       autopilot_(std::move(params)),
       reconfigure_(reconfiguration.has_value()),
-      reconfiguration_(reconfiguration ? std::move(*reconfiguration) : Reconfiguration{}) {}
+      reconfiguration_(reconfiguration ? std::move(*reconfiguration) : Reconfiguration{}) {
+  for (const control::AllocatedSurface& s : autopilot_.params().surfaces) {
+    limits_.min_rad.push_back(s.min_rad);
+    limits_.max_rad.push_back(s.max_rad);
+  }
+}
 
 runtime::ComponentDecl AutopilotComponent::declaration(
     int rate_divider, const std::vector<std::string>& reconfigure_from) {
@@ -74,6 +79,7 @@ void AutopilotComponent::step(std::int64_t k) {
   available_ = reconfigure_ ? availability(k) : control::Autopilot::kAllSurfaces;
   convert::to_msg(autopilot_.step(convert::measurement_from_msg(*readings), available_),
                   commands_msg_);
+  require_sound(name(), k, topics::kActuatorCommands, first_invalid_field(commands_msg_, limits_));
   commands_out_.publish(k, commands_msg_);
 }
 

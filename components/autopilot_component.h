@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "components/sample_checks.h"
 #include "control/autopilot.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
@@ -57,6 +58,7 @@ class AutopilotComponent final : public runtime::Component {
   Reconfiguration reconfiguration_;
   control::Autopilot::SurfaceMask available_ = control::Autopilot::kAllSurfaces;
   msg::ActuatorCommands commands_msg_;
+  CommandLimits limits_;  ///< each surface's travel, for the check of every command
 };
 
 }  // namespace fdisim::components

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "components/sample_checks.h"
 #include "components/topics.h"
 
 namespace fdisim::components {
@@ -150,6 +151,10 @@ void DiagnoserComponent::step(std::int64_t k) {
   for (std::size_t i = 0; i < kMaxSignals; ++i) {
     diagnosis_msg_.signals()[i] = i < n ? verdict_.signals[i] : 0.0;
   }
+  require_sound(
+      name(), k, topics::diagnosis(name()),
+      first_invalid_field(diagnosis_msg_, static_cast<int>(diagnoser_->target_names().size()),
+                          diagnoser_->signal_names()));
   diagnosis_out_.publish(k, diagnosis_msg_);
   if (excites_) {
     excitation_msg_.surface(static_cast<std::int16_t>(verdict_.excite_surface));

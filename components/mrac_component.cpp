@@ -29,6 +29,9 @@ MracComponent::MracComponent(Params params, int rate_divider)
   if (signal_names().size() > kMaxSignals) {
     throw std::invalid_argument("mrac: more than 48 signals");
   }
+  signal_names_ = signal_names();
+  limits_.min_rad.assign(p_.trim_deflection_rad.size(), p_.min_rad);
+  limits_.max_rad.assign(p_.trim_deflection_rad.size(), p_.max_rad);
 }
 
 std::vector<std::string> MracComponent::signal_names() const {
@@ -75,6 +78,8 @@ void MracComponent::step(std::int64_t k) {
         p_.trim_deflection_rad[static_cast<std::size_t>(s)] + out.v0, p_.min_rad, p_.max_rad);
   }
   commands_msg_.throttle_cmd(0.0);
+  require_sound(name(), k, topics::kMracCommands,
+                first_invalid_field(commands_msg_, limits_, p_.group_surfaces));
   commands_out_.publish(k, commands_msg_);
 
   std::vector<double> values{r, y};
@@ -86,6 +91,8 @@ void MracComponent::step(std::int64_t k) {
   for (std::size_t i = 0; i < kMaxSignals; ++i) {
     signals_msg_.signals()[i] = i < values.size() ? values[i] : 0.0;
   }
+  require_sound(name(), k, topics::diagnosis(name()),
+                first_invalid_field(signals_msg_, 0, signal_names_));
   signals_out_.publish(k, signals_msg_);
 }
 

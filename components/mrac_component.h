@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "components/sample_checks.h"
 #include "control/mrac/mrac.h"
 #include "fdisim_diagnosis.h"
 #include "fdisim_msgs.h"
@@ -55,6 +56,8 @@ class MracComponent final : public runtime::Component {
   runtime::Output<msg::Diagnosis> signals_out_;
   msg::ActuatorCommands commands_msg_;
   msg::Diagnosis signals_msg_;
+  CommandLimits limits_;  ///< the group's travel on every surface, for the check of every command
+  std::vector<std::string> signal_names_;
 };
 
 }  // namespace fdisim::components

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "components/msg_convert.h"
+#include "components/sample_checks.h"
 #include "components/topics.h"
 #include "plant/plant_integrity.h"
 
@@ -89,9 +90,11 @@ void PlantComponent::step(std::int64_t k) {
               excitation_sources_[i]) {
         continue;  // a shadow diagnoser's excitation
       }
-      if (e && e->surface() >= 0 && e->surface() < applied_.command_rad.size()) {
-        applied_.command_rad[e->surface()] += e->value_rad();
-      }
+      if (!e) continue;
+      // The plant is the one consumer that knows the surfaces: it checks the sample on intake.
+      require_sound(name(), k, topics::excitation(excitation_sources_[i]),
+                    first_invalid_field(*e, static_cast<int>(applied_.command_rad.size())));
+      if (e->surface() >= 0) applied_.command_rad[e->surface()] += e->value_rad();
     }
     for (const config::TestInputSpec& input : test_inputs_) {
       if (input.surface_index >= 0 && input.surface_index < applied_.command_rad.size()) {

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "components/sample_checks.h"
 #include "components/topics.h"
 #include "plant/fault_events.h"
 #include "plant/sensor_fault.h"
@@ -141,6 +142,10 @@ void RecorderComponent::record_diagnoses(std::int64_t k, std::int64_t t_ns) {
     const msg::Diagnosis* d = diagnoses_in_[i].at(k);
     if (!d || static_cast<std::int64_t>(d->header().step()) != k)
       continue;  // not a step of its own
+    // Checked where every diagnoser's samples meet, an external member's too (issue 24).
+    const Params::Diagnoser& spec = params_.diagnosers[i];
+    require_sound(name(), k, topics::diagnosis(spec.name),
+                  first_invalid_field(*d, static_cast<int>(spec.targets.size()), spec.signals));
     if (params_.sink) {
       params_.sink->verdict(params_.diagnosers[i].name, k, t_ns, d->fault_detected(),
                             d->isolated_target());

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "components/msg_convert.h"
+#include "components/sample_checks.h"
 #include "components/topics.h"
 
 namespace fdisim::components {
@@ -35,9 +36,11 @@ void SensorsComponent::step(std::int64_t k) {
   if (!state) throw std::logic_error("sensors: no aircraft_state for step " + std::to_string(k));
   const model::SensorReadings readings = sensors_.step(convert::truth_from_msg(*state));
   convert::to_msg(readings, readings_msg_);
+  require_sound(name(), k, topics::kSensorReadings, first_invalid_field(readings_msg_));
   readings_out_.publish(k, readings_msg_);
   if (redundant_out_.connected()) {
     convert::to_msg(readings, sensors_.params().extra, redundant_msg_);
+    require_sound(name(), k, topics::kRedundantSensorReadings, first_invalid_field(redundant_msg_));
     redundant_out_.publish(k, redundant_msg_);
   }
   if (fault_truth_out_.connected()) {

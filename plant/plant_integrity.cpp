@@ -2,27 +2,12 @@
 #include "plant/plant_integrity.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "numerics/field_check.h"
 
 namespace fdisim::plant {
-namespace {
-
-std::string text(const char* field, double value, const char* why) {
-  char buffer[160];
-  std::snprintf(buffer, sizeof buffer, "%s = %g (%s)", field, value, why);
-  return buffer;
-}
-
-// "" when every entry of v is finite, else the first one's description.
-template <class V>
-std::string first_not_finite(const char* const* names, const V& v) {
-  for (int i = 0; i < static_cast<int>(v.size()); ++i) {
-    if (!std::isfinite(v[i])) return text(names[i], v[i], "not finite");
-  }
-  return "";
-}
-
-}  // namespace
+using numerics::field_problem;
+using numerics::first_not_finite;
 
 std::string first_implausible_field(const AircraftPlant::Output& out,
                                     const PlausibleBounds& bounds) {
@@ -38,28 +23,27 @@ std::string first_implausible_field(const AircraftPlant::Output& out,
         first_not_finite(kForce, out.specific_force_B_mps2)}) {
     if (!why.empty()) return why;
   }
-  for (int i = 0; i < out.deflection_rad.size(); ++i) {
-    if (!std::isfinite(out.deflection_rad[i])) {
-      return text(("deflection_rad[" + std::to_string(i) + "]").c_str(), out.deflection_rad[i],
-                  "not finite");
-    }
+  if (std::string why = first_not_finite("deflection_rad", out.deflection_rad,
+                                         static_cast<int>(out.deflection_rad.size()));
+      !why.empty()) {
+    return why;
   }
-  if (!std::isfinite(out.throttle)) return text("throttle", out.throttle, "not finite");
+  if (!std::isfinite(out.throttle)) return field_problem("throttle", out.throttle, "not finite");
   if (!std::isfinite(out.air.airspeed_mps)) {
-    return text("airspeed_mps", out.air.airspeed_mps, "not finite");
+    return field_problem("airspeed_mps", out.air.airspeed_mps, "not finite");
   }
   const double speed = x.velocity_B_mps.norm();
   if (speed > bounds.max_speed_mps) {
-    return text("|velocity_B|", speed, "faster than the speed of sound");
+    return field_problem("|velocity_B|", speed, "faster than the speed of sound");
   }
   for (int i = 0; i < 3; ++i) {
     if (std::abs(x.omega_B_radps[i]) > bounds.max_rate_radps) {
-      return text(kRates[i], x.omega_B_radps[i], "beyond any small aircraft's rate");
+      return field_problem(kRates[i], x.omega_B_radps[i], "beyond any small aircraft's rate");
     }
   }
   const double q_error = std::abs(x.q_NB.norm() - 1.0);
   if (q_error > bounds.max_quaternion_error) {
-    return text("|q_NB| - 1", q_error, "the attitude quaternion lost its unit norm");
+    return field_problem("|q_NB| - 1", q_error, "the attitude quaternion lost its unit norm");
   }
   return "";
 }
