@@ -15,9 +15,9 @@ using numerics::first_not_finite;
 // "" when index is -1 or one of `count` targets.
 std::string bad_index(const char* field, int index, int count, const char* of) {
   if (index >= -1 && index < count) return "";
-  return field_problem(field, index,
-                       (std::string("not -1 nor one of the ") + std::to_string(count) + " " + of)
-                           .c_str());
+  return field_problem(
+      field, index,
+      (std::string("not -1 nor one of the ") + std::to_string(count) + " " + of).c_str());
 }
 
 }  // namespace
@@ -28,9 +28,9 @@ std::string first_invalid_field(const msg::SensorReadings& r) {
   static const char* const kEuler[] = {"roll_rad", "pitch_rad", "yaw_rad"};
   static const char* const kAir[] = {"airspeed_mps", "alpha_rad", "beta_rad", "altitude_m"};
   const double air[] = {r.airspeed_mps(), r.alpha_rad(), r.beta_rad(), r.altitude_m()};
-  for (std::string why : {first_not_finite(kGyro, r.gyro_B_radps()),
-                          first_not_finite(kAccel, r.accel_B_mps2()),
-                          first_not_finite(kEuler, r.euler_rad()), first_not_finite(kAir, air)}) {
+  for (std::string why :
+       {first_not_finite(kGyro, r.gyro_B_radps()), first_not_finite(kAccel, r.accel_B_mps2()),
+        first_not_finite(kEuler, r.euler_rad()), first_not_finite(kAir, air)}) {
     if (!why.empty()) return why;
   }
   return "";
@@ -50,8 +50,7 @@ std::string first_invalid_field(const msg::ActuatorCommands& c, const CommandLim
     return field_problem("count", c.count(),
                          ("not the aircraft's " + std::to_string(n) + " surfaces").c_str());
   }
-  if (std::string why = first_not_finite("command_rad", c.command_rad(), c.count());
-      !why.empty()) {
+  if (std::string why = first_not_finite("command_rad", c.command_rad(), c.count()); !why.empty()) {
     return why;
   }
   // Rounding of a clamp never leaves the travel; a micro-radian spares a limit read from text.

@@ -58,8 +58,9 @@ void register_broken_kind() {
     config::DiagnoserKind kind;
     kind.kind = "test_broken_verdict";
     kind.description = "test: a verdict that turns bad at a chosen step";
-    kind.make = [](config::MapReader& params, const config::DiagnoserContext& context)
-        -> std::unique_ptr<diagnosis::Diagnoser> {
+    kind.make =
+        [](config::MapReader& params,
+           const config::DiagnoserContext& context) -> std::unique_ptr<diagnosis::Diagnoser> {
       BrokenParams p;
       config::read_fields(params, p);
       params.finish();
@@ -76,12 +77,12 @@ void register_broken_kind() {
 harness::Result run_broken(const std::string& what, int break_at) {
   register_broken_kind();
   const testing::TempDir dir("output-integrity");
-  const std::string path = dir.write(
-      "scenario.yaml", "name: broken-verdict\nbase: " + std::string(FDISIM_SOURCE_DIR) +
-                           "/deploy/scenarios/straight-and-level.yaml\nduration_s: 4\n"
-                           "diagnosers:\n  - {name: broken, kind: test_broken_verdict, "
-                           "rate_hz: 50, params: {what: " +
-                           what + ", break_at: " + std::to_string(break_at) + "}}\n");
+  const std::string path =
+      dir.write("scenario.yaml", "name: broken-verdict\nbase: " + std::string(FDISIM_SOURCE_DIR) +
+                                     "/deploy/scenarios/straight-and-level.yaml\nduration_s: 4\n"
+                                     "diagnosers:\n  - {name: broken, kind: test_broken_verdict, "
+                                     "rate_hz: 50, params: {what: " +
+                                     what + ", break_at: " + std::to_string(break_at) + "}}\n");
   harness::Overrides quick;
   quick.record = false;
   return harness::run_scenario(path, quick);
@@ -93,9 +94,9 @@ SCENARIO("a run ends at a diagnoser's first unsound verdict, naming it") {
   // The sound run first, so the failures below are the verdict's, not the set-up's.
   CHECK(run_broken("nothing", 10).run.steps == 800);
   // Diagnoser step 10 at 50 Hz is base step 40 at 200 Hz.
-  CHECK_THROWS_WITH(run_broken("isolated", 10),
-                    Contains("broken: step 40: diagnosis.broken: isolated_target = 2") &&
-                        Contains("2 targets"));
+  CHECK_THROWS_WITH(
+      run_broken("isolated", 10),
+      Contains("broken: step 40: diagnosis.broken: isolated_target = 2") && Contains("2 targets"));
   CHECK_THROWS_WITH(run_broken("under_test", 0),
                     Contains("broken: step 0: diagnosis.broken: under_test = -3"));
   CHECK_THROWS_WITH(run_broken("signal", 25),
