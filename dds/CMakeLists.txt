@@ -8,7 +8,9 @@ add_library(fdisim_dds STATIC
   participant.cpp
   wiring.cpp
   coordinator/coordinator.cpp
+  coordinator/heartbeat.cpp
   coordinator/ledger.cpp
+  launch/coordinator_watch.cpp
   launch/domain_claim.cpp
   launch/launch.cpp
   launch/shm_cleanup.cpp)

@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -38,6 +39,9 @@ struct GrantState {
   std::uint8_t state = ctl::GRANT_RUN;
   std::string reason;
   std::vector<runtime::MembershipChange> changes;  ///< the live changes granted so far
+  /// When the last grant of this run arrived: the coordinator repeats its latest grant while
+  /// it runs (issue 24, a watched coordinator), so silence means it stopped, died or is cut off.
+  std::optional<std::chrono::steady_clock::time_point> last_grant_at;
 };
 
 class GrantListener final : public fd::DataReaderListener {
@@ -51,6 +55,7 @@ class GrantListener final : public fd::DataReaderListener {
     while (reader->take_next_sample(&g, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || g.run_id() != run_id_ || g.token() != token_) continue;
       std::lock_guard<std::mutex> lock(inbox_->mutex);
+      grant_->last_grant_at = std::chrono::steady_clock::now();
       // The coordinator's announcement (RUN, up_to_step -1, before admission) is not a grant.
       if (g.up_to_step() >= 0 || g.state() != ctl::GRANT_RUN) grant_->seen = true;
       if (g.up_to_step() > grant_->up_to) grant_->up_to = g.up_to_step();
@@ -250,6 +255,10 @@ class Member {
           inbox_.wanted_step = step;
           const auto woke = inbox_.cv.wait_for(lock, kKeepAlive);
           inbox_.wanted = nullptr;
+          if (coordinator_lost_too_long()) {
+            lock.unlock();
+            return coordinator_lost(k);
+          }
           if (woke == std::cv_status::timeout) {
             const std::string what = grant_ok ? missing : "grant of step " + std::to_string(k);
             lock.unlock();
@@ -301,6 +310,23 @@ class Member {
     inbox_.cv.wait_for(lock, std::chrono::seconds(5),
                        [&] { return grant_.state != ctl::GRANT_RUN || stop_requested(); });
     return kComponentOk;
+  }
+
+  // Guarded by the inbox mutex.
+  bool coordinator_lost_too_long() const {
+    return grant_.last_grant_at &&
+           std::chrono::duration<double>(Clock::now() - *grant_.last_grant_at).count() >
+               options_.stall_timeout_s;
+  }
+
+  int coordinator_lost(std::int64_t k) {
+    std::fprintf(stderr,
+                 "%s: the coordinator is lost: no grant for %.1f s while waiting at step "
+                 "%lld (stopped, dead or cut off); last complete step %lld\n",
+                 name_.c_str(), options_.stall_timeout_s, static_cast<long long>(k),
+                 static_cast<long long>(completed_));
+    component_->finish();
+    return kComponentFailed;
   }
 
   void apply_live_changes() {
@@ -381,6 +407,8 @@ int run_component_process(const std::string& name, int argc, char** argv) {
   app.add_option("--record-dir", o.record_dir, "Run directory of a component that writes files");
   app.add_option("--join-timeout", o.join_timeout_s,
                  "Seconds to wait for peers and the first grant");
+  app.add_option("--stall-timeout", o.stall_timeout_s,
+                 "Seconds without a grant from the coordinator that end this member");
   bool token_given = false;
   try {
     app.parse(argc, argv);

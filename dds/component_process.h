@@ -13,8 +13,11 @@ struct ComponentOptions {
   RunChannel run;
   std::string record_dir;  ///< the run directory, for a component that writes files (empty: none)
   double join_timeout_s = 30;  ///< give up when the peers or the first grant do not appear
-  int report_every = 32;       ///< steps per progress report (also sent when blocked)
-  int depth = 1024;  ///< samples each data writer/reader may hold (>= window + report_every)
+  /// Give up when no grant came this long (the coordinator repeats its latest while it runs:
+  /// it is stopped, dead, or cut off on another host): the launch's stall timeout.
+  double stall_timeout_s = 5;
+  int report_every = 32;  ///< steps per progress report (also sent when blocked)
+  int depth = 1024;       ///< samples each data writer/reader may hold (>= window + report_every)
 };
 
 /// Exit codes of a component process.

@@ -32,6 +32,7 @@
 #include "config/config_error.h"
 #include "config/diagnoser_changes.h"
 #include "dds/control.h"
+#include "dds/coordinator/heartbeat.h"
 #include "dds/coordinator/ledger.h"
 #include "dds/wiring.h"
 #include "fdisim_ctlPubSubTypes.h"
@@ -45,6 +46,10 @@ using Clock = std::chrono::steady_clock;
 using eprosima::fastrtps::rtps::InstanceHandle_t;
 
 namespace {
+
+// The latest grant is repeated after this long without one: the members watch the coordinator
+// by its grants (component_process.cpp), so a run waiting on one member still shows it is alive.
+constexpr auto kGrantRepeat = std::chrono::milliseconds(250);
 
 double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -280,6 +285,7 @@ class Coordinator {
     for (const runtime::MembershipChange& c : live_) g.changes().push_back(dds::to_msg(c));
     writer_->write(&g);
     granted_ = up_to;
+    granted_at_ = Clock::now();
   }
 
   // Drains events; returns false when the run must end (verdict_ set).
@@ -429,6 +435,7 @@ class Coordinator {
                     o_.run.domain, static_cast<unsigned long long>(o_.run.token));
         std::fflush(stdout);
       }
+      heartbeat_.beat(-1);
       queue_.cv.wait_for(lock, std::chrono::milliseconds(50));
     }
   }
@@ -455,14 +462,33 @@ class Coordinator {
     std::int64_t progress_step = -1;
     auto progress_at = Clock::now();
     std::unique_lock<std::mutex> lock(queue_.mutex);
+    auto turned_at = Clock::now();
     for (;;) {
       if (!drain(lock)) return;
+      heartbeat_.beat(ledger_.complete_through());
+      // Not scheduled for longer than the stall timeout (SIGSTOP, a starved host): the members'
+      // silence is ours, not theirs. Their clocks restart instead of blaming the one behind.
+      if (since(turned_at) > o_.stall_timeout_s) {
+        std::fprintf(stderr,
+                     "coordinator: did not run for %s s (stopped or starved) at step %lld; "
+                     "the members' stall timers restart\n",
+                     fmt(since(turned_at)).c_str(),
+                     static_cast<long long>(ledger_.complete_through()));
+        for (auto& [name, m] : members_) m.last_seen = Clock::now();
+        progress_at = Clock::now();
+      }
+      turned_at = Clock::now();
       const std::int64_t target = std::min(ledger_.grant(), paced_limit(start));
+
       if (target > granted_ &&
           (target - granted_ >= step_of_grant || target == s_.steps() || o_.speed > 0 ||
            target - ledger_.complete_through() <= step_of_grant)) {
         lock.unlock();
         grant(ctl::GRANT_RUN, target);
+        lock.lock();
+      } else if (Clock::now() - granted_at_ >= kGrantRepeat) {
+        lock.unlock();
+        grant(ctl::GRANT_RUN, granted_);  // the members' sign that it is alive
         lock.lock();
       }
       bool all_finished = ledger_.all_done();
@@ -539,6 +565,7 @@ class Coordinator {
     // (the launch's SIGTERM also makes a member flush and leave).
     writer_->wait_for_acknowledgments(ok ? eprosima::fastrtps::Duration_t(1, 0)
                                          : eprosima::fastrtps::Duration_t(0, 100'000'000));
+    heartbeat_.beat(ledger_.complete_through(), true);
     if (!o_.run_dir.empty()) write_files(since(started));
     const double sim_s =
         static_cast<double>(std::max<std::int64_t>(0, ledger_.complete_through()) * s_.dt_ns) *
@@ -661,6 +688,7 @@ class Coordinator {
   }
 
   Options o_;
+  HeartbeatWriter heartbeat_{o_.heartbeat_fd};
   const config::Scenario& s_;
   const dds::Wiring& w_;
   std::uint64_t run_id_;
@@ -671,6 +699,7 @@ class Coordinator {
   Queue queue_;
   Verdict verdict_;
   std::int64_t granted_ = -1;
+  Clock::time_point granted_at_{};
   std::string host_ = dds::host_name();
   double wall_s_ = 0;
   Clock::time_point run_start_{};
@@ -729,6 +758,8 @@ int run_process(int argc, char** argv) {
       ->check(CLI::Range(1, 512));
   app.add_option("--speed", o.speed, "Pace at this factor of real time (0: as fast as possible)");
   app.add_flag("--realtime", realtime, "Pace at real time (--speed 1)");
+  app.add_option("--heartbeat-fd", o.heartbeat_fd,
+                 "An inherited pipe for the launch's watch of this coordinator");
   try {
     app.parse(argc, argv);
     o.run.transport = dds::parse_transport(transport);

@@ -15,6 +15,7 @@ struct Options {
   double stall_timeout_s = 5;  ///< a member silent this long ends the run
   int window = 256;            ///< grant lookahead [steps]; 1 = lockstep
   double speed = 0;            ///< 0: as fast as possible; F: F x real time (1 = --realtime)
+  int heartbeat_fd = -1;       ///< the launch's watch (coordinator/heartbeat.h); -1: none
 };
 
 /// Exit codes (the launch returns them as its own).

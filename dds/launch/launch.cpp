@@ -26,6 +26,7 @@
 #include "config/config_error.h"
 #include "config/diagnosers/external_kind.h"
 #include "dds/coordinator/coordinator.h"
+#include "dds/launch/coordinator_watch.h"
 #include "dds/launch/domain_claim.h"
 #include "dds/launch/shm_cleanup.h"
 
@@ -53,8 +54,11 @@ std::string self_exe() {
   return buf;
 }
 
-// Forks and execs `args` in process group `pgid` (0: a new group led by the child).
-Child spawn(const std::string& name, const std::vector<std::string>& args, pid_t pgid) {
+// Forks and execs `args` in process group `pgid` (0: a new group led by the child); `pass_fd`
+// (if >= 0) becomes the child's fd kPassedFd.
+constexpr int kPassedFd = 3;
+Child spawn(const std::string& name, const std::vector<std::string>& args, pid_t pgid,
+            int pass_fd = -1) {
   int out[2], err[2];
   if (::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0) {
     throw std::runtime_error("pipe failed");
@@ -73,6 +77,7 @@ Child spawn(const std::string& name, const std::vector<std::string>& args, pid_t
     ::dup2(devnull, 0);
     ::dup2(out[1], 1);
     ::dup2(err[1], 2);
+    if (pass_fd >= 0) ::dup2(pass_fd, kPassedFd);  // dup2 clears close-on-exec
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -188,11 +193,16 @@ Result run(const Options& o) {
   };
   std::vector<Child> children;
   std::vector<std::string> coord_args = common({exe, "coordinator"});
-  coord_args.insert(coord_args.end(),
-                    {"--run-dir", dir.staging(), "--join-timeout", std::to_string(o.join_timeout_s),
-                     "--stall-timeout", std::to_string(o.stall_timeout_s), "--window",
-                     std::to_string(o.window), "--speed", std::to_string(o.speed)});
-  children.push_back(spawn("coordinator", coord_args, 0));
+  coord_args.insert(
+      coord_args.end(),
+      {"--run-dir", dir.staging(), "--join-timeout", std::to_string(o.join_timeout_s),
+       "--stall-timeout", std::to_string(o.stall_timeout_s), "--window", std::to_string(o.window),
+       "--speed", std::to_string(o.speed), "--heartbeat-fd", std::to_string(kPassedFd)});
+  int beat_pipe[2];
+  if (::pipe2(beat_pipe, O_CLOEXEC | O_NONBLOCK) != 0) throw std::runtime_error("pipe failed");
+  children.push_back(spawn("coordinator", coord_args, 0, beat_pipe[1]));
+  ::close(beat_pipe[1]);
+  CoordinatorWatch watch(beat_pipe[0], o.stall_timeout_s, o.join_timeout_s);
   const pid_t pgid = children.front().pid;
   for (const auto& name : members) {
     if (std::find(own_process.begin(), own_process.end(), name) != own_process.end()) {
@@ -214,7 +224,8 @@ Result run(const Options& o) {
     if (assembly::declaration(scenario, name).writes_files) {
       args.insert(args.end(), {"--record-dir", dir.staging()});
     }
-    args.insert(args.end(), {"--join-timeout", std::to_string(o.join_timeout_s + 5)});
+    args.insert(args.end(), {"--join-timeout", std::to_string(o.join_timeout_s + 5),
+                             "--stall-timeout", std::to_string(o.stall_timeout_s)});
     children.push_back(spawn(name, args, pgid));
   }
   if (!o.quiet) {
@@ -245,11 +256,13 @@ Result run(const Options& o) {
   };
   while (alive() > 0 || open_fds() > 0) {
     std::vector<pollfd> fds{{sfd, POLLIN, 0}};
+    if (watch.fd() >= 0) fds.push_back({watch.fd(), POLLIN, 0});
     for (const auto& c : children) {
       if (c.out_fd >= 0) fds.push_back({c.out_fd, POLLIN, 0});
       if (c.err_fd >= 0) fds.push_back({c.err_fd, POLLIN, 0});
     }
     ::poll(fds.data(), fds.size(), 100);
+    watch.read();
     for (std::size_t i = 1; i < fds.size(); ++i) {
       if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
       for (auto& c : children) {
@@ -290,6 +303,7 @@ Result run(const Options& o) {
           coordinator_code = WIFEXITED(status) ? WEXITSTATUS(status) : coordinator::kFailed;
           if (!WIFEXITED(status)) {
             std::fprintf(stderr, "[launch] coordinator %s\n", describe(status).c_str());
+            watch.died("the coordinator was " + describe(status));
           }
           // The members got END or ABORT and leave by themselves; after a failure one of them
           // may be stopped or hung, so wait less before SIGTERM (with SIGCONT) and SIGKILL:
@@ -306,6 +320,15 @@ Result run(const Options& o) {
       }
     }
     const auto now = Clock::now();
+    if (!children.front().reaped && watch.stalled(now)) {
+      // Members wait on grants that will not come: end them all (they flush their files).
+      std::fprintf(stderr, "[launch] %s\n", watch.reason().c_str());
+      // Killed outright (SIGKILL ends a stopped process too): woken by SIGTERM it would report
+      // an interruption, not its stall.
+      ::kill(children.front().pid, SIGKILL);
+      term_at = now;
+      kill_grace = std::chrono::milliseconds(300);
+    }
     if (now >= term_at && alive() > 0) {
       for (const auto& c : children) {
         if (!c.reaped) std::fprintf(stderr, "[launch] terminating %s\n", c.name.c_str());
@@ -328,9 +351,20 @@ Result run(const Options& o) {
     std::fprintf(stderr, "[launch] removed %d stale shared-memory file(s) of dead processes\n",
                  removed);
   }
+  const bool summarised = std::filesystem::exists(dir.staging() + "/summary.json");
+  if (!summarised && coordinator_code != coordinator::kBadInput && !interrupted) {
+    // The coordinator died or stalled before its summary: the run is kept with the verdict, the
+    // error and the last step every member completed, as far as the coordinator told (issue 24).
+    const std::string error = !watch.reason().empty() ? watch.reason()
+                                                      : "the coordinator exited with code " +
+                                                            std::to_string(coordinator_code) +
+                                                            " without writing its summary";
+    write_failed_summary(dir.staging(), scenario, error, watch.complete_step());
+    coordinator_code = coordinator::kFailed;
+  }
   if (std::filesystem::exists(dir.staging() + "/summary.json")) {
     dir.commit();
-    if (!o.quiet) std::printf("[launch] run directory: %s\n", out.c_str());
+    if (!o.quiet || !summarised) std::printf("[launch] run directory: %s\n", out.c_str());
   }
   result.exit_code = coordinator_code < 0 ? coordinator::kFailed : coordinator_code;
   if (interrupted && result.exit_code == coordinator::kOk)

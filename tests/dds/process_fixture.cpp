@@ -117,6 +117,14 @@ pid_t member_pid(const std::string& member, int domain) {
   return -1;
 }
 
+pid_t coordinator_pid(int domain) {
+  for (pid_t pid : processes_with_arg("--domain", std::to_string(domain))) {
+    const auto args = cmdline("/proc/" + std::to_string(pid));
+    if (args.size() > 1 && args[1] == "coordinator") return pid;
+  }
+  return -1;
+}
+
 namespace {
 
 std::set<std::string> unused_new_shm(const std::set<std::string>& before) {

@@ -38,6 +38,8 @@ bool wait_for_log(Process& p, const std::string& text, double timeout_s);
 std::vector<pid_t> processes_with_arg(const std::string& needle, const std::string& value);
 /// The pid of a launched run's member: `fdisim component NAME ... --domain D`.
 pid_t member_pid(const std::string& name, int domain);
+/// The pid of a launched run's coordinator: `fdisim coordinator ... --domain D`.
+pid_t coordinator_pid(int domain);
 
 /// Fast DDS files in /dev/shm that no live process maps or holds open and that were not in
 /// `before`: stale leftovers.

@@ -166,6 +166,71 @@ TEST_CASE("a SIGKILLed component ends the launched run with its name and step") 
 
 namespace {
 
+// Stops (SIGSTOP) or kills (SIGKILL) the coordinator of a long launched run: the launch ends
+// within the stall timeout plus a second, failed, and keeps the run directory with the verdict,
+// the coordinator named and the last complete step it announced (issue 24).
+void check_coordinator_loss_kept(int signal, const std::string& named) {
+  const auto shm = fdisim::launch::fastdds_shm_files();
+  const std::string dir = scratch_dir("coordinator-" + std::to_string(signal));
+  const int domain = claim_test_domain();
+  const double stall = 2.0;
+  Process launch(launch_args(kLong, dir + "/out", domain, {"--stall-timeout", "2"}), dir + "/log");
+  REQUIRE(wait_until_admitted(launch));
+  const pid_t coordinator = coordinator_pid(domain);
+  REQUIRE(coordinator > 0);
+  ::usleep(700'000);
+  ::kill(coordinator, signal);
+  const int code = launch.wait(stall + 1.0);
+  INFO(launch.log());
+  REQUIRE(code != -1);
+  CHECK(code == 1);
+  CHECK(launch.log().find(named) != std::string::npos);
+  const auto s = summary(dir + "/out");
+  CHECK(s["verdict"] == "failed");
+  CHECK(s["failed_component"] == "coordinator");
+  CHECK(s["last_complete_step"].get<std::int64_t>() > 0);
+  CHECK(s["error"].get<std::string>().find(named) != std::string::npos);
+  CHECK(fs::exists(dir + "/out/scenario.yaml"));
+  CHECK(csv_rows(dir + "/out/aircraft_state.csv") > 1);
+  check_clean(domain, shm);
+}
+
+}  // namespace
+
+TEST_CASE("a stopped (SIGSTOP) coordinator ends the launch, which keeps the run directory") {
+  check_coordinator_loss_kept(SIGSTOP, "the coordinator stalled");
+}
+
+TEST_CASE("a SIGKILLed coordinator ends the launch, which keeps the run directory") {
+  check_coordinator_loss_kept(SIGKILL, "killed by signal 9");
+}
+
+TEST_CASE("a member started by hand leaves when its coordinator stops granting") {
+  // The launch waits long (30 s); the member's own watch (--stall-timeout 2) must end it first:
+  // the coordinator repeats its latest grant while it runs, and a stopped one sends none.
+  const std::string dir = scratch_dir("member-watch");
+  const int domain = claim_test_domain();
+  Process launch(
+      launch_args(kLong, dir + "/out", domain, {"--external", "sensors", "--stall-timeout", "30"}),
+      dir + "/log");
+  REQUIRE(wait_for_log(launch, "sensors is external", 30));
+  Process sensors({fdisim_exe(), "component", "sensors", kLong, "--domain", std::to_string(domain),
+                   "--stall-timeout", "2"},
+                  dir + "/sensors.log");
+  REQUIRE(wait_until_admitted(launch));
+  ::usleep(700'000);
+  const pid_t coordinator = coordinator_pid(domain);
+  REQUIRE(coordinator > 0);
+  ::kill(coordinator, SIGSTOP);
+  const int code = sensors.wait(2.0 + 1.5);
+  INFO(sensors.log());
+  CHECK(code == 1);
+  CHECK(sensors.log().find("the coordinator is lost: no grant for 2.0 s") != std::string::npos);
+  ::kill(coordinator, SIGCONT);  // the fixtures kill the rest
+}
+
+namespace {
+
 // Stops the sensors member of a long launched run with SIGSTOP and checks that the run ends
 // within `wait_s`, failed, naming sensors as stalled.
 void check_stopped_sensors_named(const std::string& transport, int domain, double wait_s) {
