@@ -334,6 +334,11 @@ class Coordinator {
       }
       return true;
     }
+    if (const std::string why = implausible_report(name, e.report); !why.empty()) {
+      fail(kFailed, "failed", name, ledger_.completed(name) + 1,
+           "component '" + name + "': " + why + " (a broken or forged report: refused)");
+      return false;
+    }
     std::vector<std::pair<std::int64_t, std::uint64_t>> digests;
     for (const auto& entry : e.report.steps()) digests.emplace_back(entry.step(), entry.digest());
     ledger_.report(name, e.report.completed_step(), digests);
@@ -345,6 +350,26 @@ class Coordinator {
       return false;
     }
     return true;
+  }
+
+  // What no honest member reports (issue 24): a step beyond what it was granted (a member
+  // with divider d completes up to the grant + d - 1), or FINISHED before the last step.
+  std::string implausible_report(const std::string& name, const ctl::Report& r) const {
+    const std::int64_t may =
+        std::min<std::int64_t>(granted_ + w_.dividers.at(name) - 1, s_.steps());
+    std::int64_t furthest = r.completed_step();
+    for (const auto& entry : r.steps()) {
+      furthest = std::max<std::int64_t>(furthest, static_cast<std::int64_t>(entry.step()));
+    }
+    if (furthest > may) {
+      return "reported step " + std::to_string(furthest) + ", beyond its grant of step " +
+             std::to_string(may);
+    }
+    if (r.kind() == ctl::REPORT_FINISHED && r.completed_step() < s_.steps()) {
+      return "reported FINISHED at step " + std::to_string(r.completed_step()) +
+             ", before the last step " + std::to_string(s_.steps());
+    }
+    return "";
   }
 
   bool on_liveliness_lost(const InstanceHandle_t& writer) {

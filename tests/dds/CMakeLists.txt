@@ -6,6 +6,9 @@ fdisim_add_test(dds_heartbeat SOURCES test_heartbeat.cpp LIBS fdisim_dds LABELS 
 fdisim_add_test(dds_launch SOURCES test_launch.cpp process_fixture.cpp
   LIBS fdisim_dds nlohmann_json::nlohmann_json LABELS dds)
 add_dependencies(dds_launch fdisim fdisim-sensors)
+fdisim_add_test(dds_forged_reports SOURCES test_forged_reports.cpp process_fixture.cpp
+  LIBS fdisim_dds LABELS dds)
+add_dependencies(dds_forged_reports fdisim)
 # Swapping diagnosers in launched runs and `fdisim ctl` (docs/ARCHITECTURE.md, Membership changes).
 fdisim_add_test(dds_swap SOURCES test_swap_launch.cpp process_fixture.cpp
   LIBS fdisim_dds nlohmann_json::nlohmann_json LABELS dds)
