@@ -16,6 +16,7 @@ target_include_directories(fdisim_version INTERFACE ${PROJECT_BINARY_DIR}/genera
 # A run: the run directory, its files, and the in-process run of a scenario.
 add_library(fdisim_run STATIC
   run/run_directory.cpp
+  run/output_estimate.cpp
   run/run_files.cpp
   run/scores.cpp
   run/simulation.cpp)

@@ -75,7 +75,11 @@ void InProcessRunner::step(std::int64_t k) {
       if (stepped && membership_->joins_at(c.name(), k)) c.rejoin(k);
       stepped = true;
     }
-    c.step(k);
+    try {
+      c.step(k);
+    } catch (const std::exception& e) {
+      throw StepFailure(c.name(), k, e.what());
+    }
   }
   for (int i : by_name_) {
     StepDigest& d = digests_[static_cast<std::size_t>(i)];

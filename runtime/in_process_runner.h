@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,19 @@
 #include "runtime/run_fingerprint.h"
 
 namespace fdisim::runtime {
+
+/// A component's step threw: which component, at which base step (what() is its message).
+class StepFailure : public std::runtime_error {
+ public:
+  StepFailure(std::string component, std::int64_t step, const std::string& what)
+      : std::runtime_error(what), component_(std::move(component)), step_(step) {}
+  const std::string& component() const { return component_; }
+  std::int64_t step() const { return step_; }
+
+ private:
+  std::string component_;
+  std::int64_t step_;
+};
 
 /// Runs all components in one process over the in-process bus (`fdisim run`).
 /// Per step: every due component in dependency order (producers of same-step edges first,
@@ -31,7 +45,8 @@ class InProcessRunner final : public Ports {
   /// Checks the wiring of the components' declarations (check_dataflow), fixes the schedule
   /// and connects every component. Throws WiringError.
   void prepare();
-  /// Runs base step k (call with k = 0, 1, 2, ... in order).
+  /// Runs base step k (call with k = 0, 1, 2, ... in order). A component that throws makes
+  /// it throw StepFailure, naming that component.
   void step(std::int64_t k);
   /// Lets every component flush.
   void finish();

@@ -11,6 +11,7 @@ add_executable(fdisim
   mrac_plot_command.cpp
   plot_command.cpp
   progress.cpp
+  stop_signals.cpp
   sfdi_tune_command.cpp)
 target_link_libraries(fdisim PRIVATE
   fdisim_run fdisim_harness fdisim_plot fdisim_mrac fdisim_campaign fdisim_dds fdisim_version

@@ -22,6 +22,8 @@
 #include "app/cli/plot_command.h"
 #include "app/cli/progress.h"
 #include "app/cli/sfdi_tune_command.h"
+#include "app/cli/stop_signals.h"
+#include "app/run/output_estimate.h"
 #include "app/run/run_directory.h"
 #include "app/run/run_files.h"
 #include "app/run/simulation.h"
@@ -40,6 +42,7 @@ using namespace fdisim;
 
 constexpr int kExitFailed = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
 
 /// Input problems the user must fix (as opposed to a failure of the run itself).
 struct BadInput : std::runtime_error {
@@ -69,9 +72,18 @@ std::string default_scenario_path() {
 }
 
 int run_command(const std::string& scenario_path, std::string out, bool force, bool quiet,
-                bool plots) {
+                bool plots, bool allow_large) {
+  // Ctrl-C or SIGTERM ends the run at the next check (every 2000 steps): the directory is kept
+  // with what was recorded and verdict `interrupted` (issue 24), never left as .partial-PID.
+  // Noted from here on, so that no signal finds a staging folder without its handler.
+  const cli::StopSignals stop;
   const config::Scenario scenario = load(scenario_path);
   if (out.empty()) out = run::default_run_path(scenario.name);
+  try {
+    run::refuse_large_output(scenario, allow_large);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  }
 
   std::unique_ptr<run::RunDirectory> dir;
   try {
@@ -84,6 +96,8 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
   options.record_dir = dir->staging();
   options.progress = [&](std::int64_t done, std::int64_t total) { progress.update(done, total); };
 
+  options.stop_requested = [&stop] { return stop.requested(); };
+
   RunResult result;
   try {
     result = run_in_process(scenario, options);
@@ -91,6 +105,18 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
     throw BadInput(scenario_path + ": " + e.what());
   } catch (const config::ConfigError& e) {
     throw BadInput(e.what());  // e.g. an external diagnoser, which needs fdisim launch
+  } catch (const RunEndedEarly& e) {
+    run::write_resolved_scenario(dir->staging(), scenario);
+    run::write_ended_early_summary(
+        dir->staging(), scenario,
+        {"run", e.interrupted() ? "interrupted" : "failed",
+         e.interrupted() ? std::string(e.what()) + " (signal " + std::to_string(stop.signal()) + ")"
+                         : e.what(),
+         e.component(), e.last_complete_step()});
+    dir->commit();
+    std::fprintf(stderr, "fdisim: run %s: %s\nfdisim: run directory kept: %s\n",
+                 e.interrupted() ? "interrupted" : "failed", e.what(), out.c_str());
+    return e.interrupted() ? kExitInterrupted : kExitFailed;
   }
   run::write_resolved_scenario(dir->staging(), scenario);
   run::write_manifest(dir->staging(), scenario, result);
@@ -189,12 +215,15 @@ int main(int argc, char** argv) {
   std::string out;
   bool force = false;
   bool quiet = false;
+  bool allow_large = false;
   CLI::App* run = app.add_subcommand("run", "Run a scenario with every component in this process");
   run->add_option("scenario", scenario_path,
                   "Scenario file (YAML), e.g. deploy/scenarios/straight-and-level.yaml")
       ->required();
   run->add_option("--out", out, "Run directory to write (default: runs/<scenario>-<UTC time>)");
   run->add_flag("--force", force, "Replace the run directory if it exists");
+  run->add_flag("--allow-large", allow_large,
+                "Write the run even when it is estimated above 2 GiB of files");
   run->add_flag("-q,--quiet", quiet, "No progress and no result lines");
   bool plots = false;
   run->add_flag("--plots", plots,
@@ -246,7 +275,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return run_command(scenario_path, out, force, quiet, plots);
+    if (*run) return run_command(scenario_path, out, force, quiet, plots, allow_large);
     if (*plot) return cli::run_plot_command(plot_dir, false);
     if (*bench && bench_scenario.empty()) bench_scenario = default_scenario_path();
     if (*bench && modes) return cli::bench_modes(bench_scenario, repeat > 0 ? repeat : 3, window);

@@ -3,8 +3,11 @@
 
 #include "config/diagnoser_kinds.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
@@ -23,7 +26,7 @@ void write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
   out.close();
-  if (!out) throw std::runtime_error(path + ": write failed");
+  if (!out) throw std::runtime_error(path + ": write failed: " + std::strerror(errno));
 }
 
 // Division, not * 1e-9: 860000000 ns gives 0.86, not 0.8600000000000001.
@@ -121,6 +124,7 @@ void write_manifest(const std::string& dir, const config::Scenario& s, const Run
 std::string summary_json(const config::Scenario& s, const RunResult& r) {
   ordered_json j;
   j["scenario"] = s.name;
+  j["verdict"] = "ok";  // a run that ends early writes write_ended_early_summary instead
   j["steps"] = r.steps;
   j["sim_time_s"] = seconds(r.steps * r.dt_ns);
   j["wall_time_s"] = r.wall_time_s;
@@ -160,6 +164,24 @@ std::string summary_json(const config::Scenario& s, const RunResult& r) {
 
 void write_summary(const std::string& dir, const config::Scenario& s, const RunResult& r) {
   write_text(dir + "/summary.json", summary_json(s, r));
+}
+
+void write_ended_early_summary(const std::string& dir, const config::Scenario& s,
+                               const EndedEarly& ended) {
+  ordered_json j;
+  j["scenario"] = s.name;
+  j["mode"] = ended.mode;
+  j["verdict"] = ended.verdict;
+  j["error"] = ended.error;
+  if (!ended.failed_component.empty()) {
+    j["failed_component"] = ended.failed_component;
+    j["failed_step"] = ended.last_complete_step + 1;
+  }
+  j["steps"] = ended.last_complete_step;
+  j["planned_steps"] = s.steps();
+  j["sim_time_s"] = seconds(std::max<std::int64_t>(0, ended.last_complete_step) * s.dt_ns);
+  j["last_complete_step"] = ended.last_complete_step;
+  write_text(dir + "/summary.json", j.dump(2) + "\n");
 }
 
 std::string membership_changes_json(const config::Scenario& s,

@@ -21,6 +21,20 @@ std::string summary_json(const config::Scenario& scenario, const RunResult& resu
 void write_summary(const std::string& dir, const config::Scenario& scenario,
                    const RunResult& result);
 
+/// What a run that ended early says about itself (issue 24: its directory is kept, not
+/// deleted): verdict `interrupted` or `failed`, the error, the failed component and step, the
+/// last step every component completed. No scores: the files may end at different steps.
+struct EndedEarly {
+  std::string mode;  ///< run, launch
+  std::string verdict;
+  std::string error;
+  std::string failed_component;  ///< empty: none (interrupted)
+  std::int64_t last_complete_step = -1;
+};
+/// summary.json of such a run, written into dir.
+void write_ended_early_summary(const std::string& dir, const config::Scenario& scenario,
+                               const EndedEarly& ended);
+
 /// diagnoser_changes.csv: one row per change applied (step, t_s, action, diagnoser), header
 /// only when there were none. Written when the scenario has diagnosers.
 void write_diagnoser_changes(const std::string& dir, const config::Scenario& scenario,

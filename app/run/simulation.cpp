@@ -45,8 +45,19 @@ RunResult run_in_process(const config::Scenario& s, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   constexpr std::int64_t kProgressEvery = 2000;
   for (std::int64_t k = 0; k <= last; ++k) {
-    runner.step(k);
-    if (options.progress && k % kProgressEvery == 0) options.progress(k, last + 1);
+    try {
+      runner.step(k);
+    } catch (const runtime::StepFailure& e) {
+      runner.finish();  // the files hold every step before k
+      throw RunEndedEarly(e.what(), e.component(), k - 1);
+    }
+    if (k % kProgressEvery == 0) {
+      if (options.progress) options.progress(k, last + 1);
+      if (options.stop_requested && options.stop_requested() && k < last) {
+        runner.finish();
+        throw RunEndedEarly("interrupted after step " + std::to_string(k), "", k);
+      }
+    }
   }
   runner.finish();
   result.wall_time_s =

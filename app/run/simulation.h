@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,26 @@ struct RunOptions {
   bool with_sinks = true;
   /// Called now and then with (steps done, steps in all), from the stepping thread.
   std::function<void(std::int64_t, std::int64_t)> progress;
+  /// Asked as often as `progress` is called; true ends the run there (RunInterrupted).
+  std::function<bool()> stop_requested;
+};
+
+/// The run ended early: interrupted (RunOptions::stop_requested), or a component failed
+/// (`component` non-empty; what() is its message). Every component has flushed its files up
+/// to the end of `last_complete_step`.
+class RunEndedEarly : public std::runtime_error {
+ public:
+  RunEndedEarly(const std::string& what, std::string component, std::int64_t last_complete_step)
+      : std::runtime_error(what),
+        component_(std::move(component)),
+        last_complete_step_(last_complete_step) {}
+  bool interrupted() const { return component_.empty(); }
+  const std::string& component() const { return component_; }
+  std::int64_t last_complete_step() const { return last_complete_step_; }
+
+ private:
+  std::string component_;
+  std::int64_t last_complete_step_;
 };
 
 /// What a run gives back.
@@ -58,7 +79,8 @@ struct RunResult {
 };
 
 /// Builds the scenario's components, wires them over the in-process bus and runs every step
-/// 0..scenario.steps(). Throws runtime::WiringError, std::runtime_error.
+/// 0..scenario.steps(). Throws runtime::WiringError, config::ConfigError (bad input, before
+/// step 0), RunEndedEarly.
 RunResult run_in_process(const config::Scenario& scenario, const RunOptions& options);
 
 }  // namespace fdisim

@@ -4,9 +4,6 @@
 #include <unistd.h>
 #include <cerrno>
 #include <cstdio>
-#include <fstream>
-
-#include <nlohmann/json.hpp>
 
 #include "app/run/run_files.h"
 
@@ -43,8 +40,9 @@ bool CoordinatorWatch::stalled(Clock::time_point now) {
   if (!reason_.empty() || fd_ < 0) return false;
   const auto last = beats_.last_beat();
   const double silent = std::chrono::duration<double>(now - last.value_or(started_)).count();
-  const double limit =
-      !last ? startup_s_ : beats_.finishing() ? 10.0 * stall_timeout_s_ : stall_timeout_s_;
+  const double limit = !last                ? startup_s_
+                       : beats_.finishing() ? 10.0 * stall_timeout_s_
+                                            : stall_timeout_s_;
   if (silent <= limit) return false;
   char text[200];
   std::snprintf(text, sizeof text,
@@ -64,18 +62,8 @@ void CoordinatorWatch::died(const std::string& how) {
 void write_failed_summary(const std::string& dir, const config::Scenario& scenario,
                           const std::string& error, std::int64_t last_complete_step) {
   run::write_resolved_scenario(dir, scenario);
-  nlohmann::ordered_json j;
-  j["scenario"] = scenario.name;
-  j["mode"] = "launch";
-  j["verdict"] = "failed";
-  j["error"] = error;
-  j["failed_component"] = "coordinator";
-  j["failed_step"] = last_complete_step + 1;
-  j["steps"] = last_complete_step;
-  j["planned_steps"] = scenario.steps();
-  j["last_complete_step"] = last_complete_step;
-  std::ofstream out(dir + "/summary.json");
-  out << j.dump(2) << "\n";
+  run::write_ended_early_summary(dir, scenario,
+                                 {"launch", "failed", error, "coordinator", last_complete_step});
 }
 
 }  // namespace fdisim::launch

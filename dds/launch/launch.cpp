@@ -20,6 +20,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/run/output_estimate.h"
 #include "app/run/run_directory.h"
 #include "components/assembly.h"
 #include "components/block_params.h"
@@ -140,6 +141,7 @@ std::string describe(int status) {
 Result run(const Options& o) {
   Result result;
   const config::Scenario scenario = config::load_scenario(o.scenario_path);  // throws ConfigError
+  run::refuse_large_output(scenario, o.allow_large);  // std::invalid_argument: bad input
   const std::vector<std::string> members = assembly::component_names(scenario);
   for (const auto& e : o.external) {
     if (std::find(members.begin(), members.end(), e) == members.end()) {
@@ -380,6 +382,8 @@ int run_process(int argc, char** argv) {
   app.add_option("scenario", o.scenario_path, "Scenario file (YAML)")->required();
   app.add_option("--out", o.out, "Run directory (default: runs/<scenario>-<UTC time>)");
   app.add_flag("--force", o.force, "Replace the run directory if it exists");
+  app.add_flag("--allow-large", o.allow_large,
+               "Write the run even when it is estimated above 2 GiB of files");
   app.add_option("--domain", o.domain, "DDS domain id (default: a free one, claimed on this host)")
       ->check(CLI::Range(0, dds::kMaxDomain));
   app.add_option("--token", o.token,

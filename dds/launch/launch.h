@@ -21,7 +21,8 @@ struct Options {
   double stall_timeout_s = 5;
   int window = 256;
   double speed = 0;
-  bool quiet = false;  ///< do not forward the children's stdout
+  bool quiet = false;        ///< do not forward the children's stdout
+  bool allow_large = false;  ///< write the run even when its files are estimated above 2 GiB
 };
 
 struct Result {

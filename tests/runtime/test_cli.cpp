@@ -12,6 +12,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "app/run/output_estimate.h"
+#include "config/scenario.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -21,7 +24,7 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-Result fdisim(const std::string& args) {
+Result run_fdisim(const std::string& args) {
   const std::string command = std::string(FDISIM_EXE) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);
@@ -30,6 +33,18 @@ Result fdisim(const std::string& args) {
   while (std::fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+Result fdisim_shell(const std::string& script) {
+  std::string quoted = "'";
+  for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  FILE* pipe = popen(("sh -c " + quoted + "' 2>&1").c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
+  pclose(pipe);
+  return {0, output};
 }
 
 /// A scratch folder removed at the end of the test, whatever happens.
@@ -56,7 +71,8 @@ std::string read(const fs::path& p) {
 SCENARIO("fdisim run writes a complete run directory") {
   ScratchDir scratch;
   const fs::path out = scratch.path / "run";
-  const Result r = fdisim("run " + scenario("straight-and-level.yaml") + " --out " + out.string());
+  const Result r =
+      run_fdisim("run " + scenario("straight-and-level.yaml") + " --out " + out.string());
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   for (const char* file : {"scenario.yaml", "manifest.json", "summary.json", "aircraft_state.csv",
@@ -71,8 +87,8 @@ SCENARIO("fdisim run writes a complete run directory") {
   }
   CHECK(read(out / "aircraft_state.csv").rfind("t_s,step,", 0) == 0);
   AND_WHEN("the resolved scenario is run again") {
-    const Result again = fdisim("run " + (out / "scenario.yaml").string() + " --out " +
-                                (scratch.path / "again").string());
+    const Result again = run_fdisim("run " + (out / "scenario.yaml").string() + " --out " +
+                                    (scratch.path / "again").string());
     REQUIRE(again.exit_code == 0);
     THEN("it gives the same fingerprint") {
       const auto fingerprint = [](const std::string& json) {
@@ -84,7 +100,7 @@ SCENARIO("fdisim run writes a complete run directory") {
   }
   AND_WHEN("the same --out is used again without --force") {
     const Result again =
-        fdisim("run " + scenario("straight-and-level.yaml") + " --out " + out.string());
+        run_fdisim("run " + scenario("straight-and-level.yaml") + " --out " + out.string());
     THEN("it refuses with exit code 2") {
       CHECK(again.exit_code == 2);
       CHECK_THAT(again.output, Catch::Contains("already exists"));
@@ -103,7 +119,7 @@ SCENARIO("bad scenario input stops with exit code 2 and leaves no run directory"
       << "components:\n  plant: {}\n  sensors: {nosie: true}\n";
   }
   const fs::path out = scratch.path / "run";
-  const Result r = fdisim("run " + bad.string() + " --out " + out.string());
+  const Result r = run_fdisim("run " + bad.string() + " --out " + out.string());
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("bad.yaml:9") && Catch::Contains("nosie"));
   CHECK_FALSE(fs::exists(out));
@@ -111,15 +127,103 @@ SCENARIO("bad scenario input stops with exit code 2 and leaves no run directory"
     CHECK(entry.path().filename().string().find("partial") == std::string::npos);
   }
   WHEN("the scenario file does not exist") {
-    const Result missing = fdisim("run " + (scratch.path / "nope.yaml").string());
+    const Result missing = run_fdisim("run " + (scratch.path / "nope.yaml").string());
     CHECK(missing.exit_code == 2);
     CHECK_THAT(missing.output, Catch::Contains("nope.yaml"));
   }
 }
 
+SCENARIO("a run that fails half-way is kept, saying where and why, and exits 1") {
+  ScratchDir scratch;
+  // A roll-rate drift of 1e308 deg/s: the reading overflows to infinity about 103 s in.
+  const fs::path file = scratch.path / "drift.yaml";
+  std::ofstream(file) << "base: " << scenario("straight-and-level.yaml")
+                      << "\nname: drift-to-infinity\nduration_s: 120\nfaults:\n"
+                         "  - {sensor: p, kind: drift, rate: 1e308, start_s: 2}\n";
+  const fs::path out = scratch.path / "run";
+  const Result r = run_fdisim("run " + file.string() + " --out " + out.string() + " -q");
+  INFO(r.output);
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("sensors: step 21001: sensor_readings: gyro_p_radps = inf") !=
+        std::string::npos);
+  const std::string summary = read(out / "summary.json");
+  CHECK(summary.find("\"verdict\": \"failed\"") != std::string::npos);
+  CHECK(summary.find("\"failed_component\": \"sensors\"") != std::string::npos);
+  CHECK(summary.find("\"last_complete_step\": 21000") != std::string::npos);
+  CHECK(fs::exists(out / "scenario.yaml"));
+  CHECK(fs::file_size(out / "aircraft_state.csv") > 1000);
+  for (const auto& e : fs::directory_iterator(scratch.path)) {
+    CHECK(e.path().filename().string().find(".partial-") == std::string::npos);
+  }
+}
+
+SCENARIO("SIGTERM or SIGINT of fdisim run keeps the directory as interrupted, exit 130") {
+  ScratchDir scratch;
+  const fs::path file = scratch.path / "long.yaml";
+  std::ofstream(file) << "base: " << scenario("straight-and-level.yaml")
+                      << "\nname: long\nduration_s: 50000\n";
+  for (const char* signal : {"TERM", "INT"}) {
+    const fs::path out = scratch.path / (std::string("run-") + signal);
+    // sh starts it in the background, waits for its staging folder (the handlers are in place
+    // before it exists), lets it run a little and signals it. (sh gives a background job SIGINT
+    // ignored; fdisim installs its handler whatever it inherits.)
+    const std::string script =
+        "\"" + std::string(FDISIM_EXE) + "\" run " + file.string() + " --out " + out.string() +
+        " -q --allow-large & p=$!; n=0; until ls -d " + out.string() +
+        ".partial-* >/dev/null 2>&1 || [ $n -gt 600 ]; do n=$((n+1)); sleep 0.05; done; "
+        "sleep 0.5; kill -" +
+        signal + " $p; wait $p; echo exit=$?";
+    const Result r = fdisim_shell(script);
+    INFO(signal << ": " << r.output);
+    CHECK(r.output.find("exit=130") != std::string::npos);
+    const std::string summary = read(out / "summary.json");
+    CHECK(summary.find("\"verdict\": \"interrupted\"") != std::string::npos);
+    CHECK(summary.find("\"last_complete_step\"") != std::string::npos);
+  }
+  for (const auto& e : fs::directory_iterator(scratch.path)) {
+    CHECK(e.path().filename().string().find(".partial-") == std::string::npos);
+  }
+}
+
+SCENARIO("a run estimated above 2 GiB of files is refused unless --allow-large") {
+  ScratchDir scratch;
+  const fs::path file = scratch.path / "huge.yaml";
+  std::ofstream(file) << "base: " << scenario("straight-and-level.yaml")
+                      << "\nname: huge\nduration_s: 1000000\n";
+  const fs::path out = scratch.path / "run";
+  const Result r = run_fdisim("run " + file.string() + " --out " + out.string());
+  INFO(r.output);
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("would write about") != std::string::npos);
+  CHECK(r.output.find("--allow-large") != std::string::npos);
+  // Nothing written: the folder holds the scenario alone.
+  CHECK(std::distance(fs::directory_iterator(scratch.path), fs::directory_iterator{}) == 1);
+  const Result launched = run_fdisim("launch " + file.string() + " --out " + out.string());
+  CHECK(launched.exit_code == 2);
+  CHECK(launched.output.find("would write about") != std::string::npos);
+}
+
+SCENARIO("the output estimate is an upper-side figure of what a run writes") {
+  ScratchDir scratch;
+  for (const char* name : {"straight-and-level.yaml", "sensor-faults.yaml", "wind-dryden.yaml",
+                           "smac-fdi-paper.yaml"}) {
+    const fs::path out = scratch.path / name;
+    REQUIRE(run_fdisim("run " + scenario(name) + " --out " + out.string() + " -q").exit_code == 0);
+    std::uintmax_t written = 0;
+    for (const auto& e : fs::directory_iterator(out)) {
+      if (e.path().extension() == ".csv") written += fs::file_size(e.path());
+    }
+    const auto estimate =
+        fdisim::run::estimate_output(fdisim::config::load_scenario(scenario(name))).bytes;
+    INFO(name << ": written " << written << " B, estimated " << estimate << " B");
+    CHECK(estimate >= written);
+    CHECK(estimate <= 4 * written);
+  }
+}
+
 SCENARIO("every command has --help") {
   for (const char* args : {"--help", "run --help", "bench --help", "plot --help"}) {
-    const Result r = fdisim(args);
+    const Result r = run_fdisim(args);
     INFO(args);
     CHECK(r.exit_code == 0);
     CHECK_THAT(r.output, Catch::Contains("Usage"));
@@ -137,7 +241,7 @@ SCENARIO("fdisim plot draws the standard figures of a run directory") {
       << "faults: [{surface: rudder, kind: stuck, angle_deg: 1, start_s: 2}]\n";
   }
   const fs::path out = scratch.path / "run";
-  const Result r = fdisim("run " + short_run.string() + " -q --plots --out " + out.string());
+  const Result r = run_fdisim("run " + short_run.string() + " -q --plots --out " + out.string());
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   for (const char* png : {"flight.png", "surfaces.png"}) {
@@ -146,7 +250,7 @@ SCENARIO("fdisim plot draws the standard figures of a run directory") {
     CHECK(bytes.rfind("\x89PNG", 0) == 0);
   }
   WHEN("the directory is not a run") {
-    const Result bad = fdisim("plot " + scratch.path.string());
+    const Result bad = run_fdisim("plot " + scratch.path.string());
     CHECK(bad.exit_code == 2);
     CHECK_THAT(bad.output, Catch::Contains("not a run directory"));
   }
