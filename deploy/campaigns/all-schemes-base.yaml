@@ -26,7 +26,7 @@ diagnosers:
     kind: smac_fdi
     rate_hz: 50
     params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10}
-  - {name: sfdi, kind: sfdi, params: {variant: kfi, weights: ../sfdi/weights.txt, model_uncertainty: 0.05}}
+  - {name: sfdi, kind: sfdi, params: {preset: project, variant: kfi, weights: ../sfdi/weights.txt, model_uncertainty: 0.05}}
   - name: mmae
     kind: mmae
     rate_hz: 200

@@ -22,4 +22,4 @@ faults: []
 # weights: relative to this file. The resolved scenario keeps the params as written, so this
 # text is part of the run id of every file on this one: keep it, and this file, where they are.
 diagnosers:
-  - {name: sfdi, kind: sfdi, params: {variant: kfi, weights: ../sfdi/weights.txt, model_uncertainty: 0.05}}
+  - {name: sfdi, kind: sfdi, params: {preset: project, variant: kfi, weights: ../sfdi/weights.txt, model_uncertainty: 0.05}}

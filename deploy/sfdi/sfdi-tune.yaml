@@ -7,4 +7,4 @@ base: ../scenarios/sfdi-fault-free.yaml
 name: sfdi-tune
 seed: 1000
 diagnosers:
-  - {name: sfdi, kind: sfdi, params: {variant: kfi, model_uncertainty: 0.05}}
+  - {name: sfdi, kind: sfdi, params: {preset: project, variant: kfi, model_uncertainty: 0.05}}

@@ -6,6 +6,7 @@ add_library(fdisim_sfdi STATIC
   model_uncertainty.cpp
   observer_gain.cpp
   observer_model.cpp
+  residual_baseline.cpp
   sfdi_config.cpp
   turbulence_noise.cpp
   sfdi_diagnoser.cpp

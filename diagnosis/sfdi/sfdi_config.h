@@ -28,6 +28,13 @@ struct SfdiConfig {
   double design_turbulence_w20_mps = SfdiObserver::light_turbulence().wind_speed_20ft_mps;
   bool attitude_aiding = true;  ///< SfdiObserver::Params::attitude_aiding
   bool heading_aiding = true;   ///< SfdiObserver::Params::heading_aiding
+  bool latch = true;            ///< DecisionLogic::Params::latch
+  /// DecisionLogic::Params::release_samples x 0.1 s [s]: quiet time that ends an alarm.
+  double release_s = 0.5;
+  /// ResidualBaseline (SfdiObserver::Params::baseline_tau_steps x 0.1 s) [s]; 0: off.
+  double baseline_tau_s = 0.0;
+  double baseline_start_s = 2.0;  ///< SfdiObserver::Params::baseline_start_steps x 0.1 s [s]
+  double baseline_max = 0.8;      ///< SfdiObserver::Params::baseline_max_weighted [-]
 };
 
 /// The observer step of SFDI Sec. 5.1 [s].
@@ -39,8 +46,10 @@ SfdiObserver::Params observer_params(const SfdiConfig& config,
                                      const model::AircraftParams& aircraft,
                                      const model::TrimRequest& trim, int decimation);
 
-/// `project` (the default): Eq. (5) with attitude and heading aiding, the design for light
-/// turbulence and 5 % model uncertainty; `paper`: the outputs of Eq. (5) only.
+/// `robust` (the default, issue 21): `project` with an alarm that releases when the evidence
+/// goes (no latch); `project`: Eq. (5) with attitude and heading aiding, the design for light
+/// turbulence and 5 % model uncertainty, the alarm latched; `paper`: `project` with the
+/// outputs of Eq. (5) only.
 const std::vector<fields::Preset<SfdiConfig>>& sfdi_presets();
 
 template <class V>
@@ -63,6 +72,22 @@ void visit_fields(V& v, SfdiConfig& c) {
           c.attitude_aiding);
   v.field({"heading_aiding", "", "the yaw too, psi a state; needs attitude_aiding"},
           c.heading_aiding);
+  v.field({"latch", "", "the first alarm and its isolation hold for ever (the paper's rule)"},
+          c.latch);
+  v.field({"release_s", "s",
+           "without latch: time with every weighted residual at or below 1 that ends an alarm",
+           fields::in_range(0.1, 60)},
+          c.release_s);
+  v.field({"baseline_tau_s", "s",
+           "time constant of the residuals' fault-free offset the decision removes; 0: off",
+           fields::in_range(0, 3600)},
+          c.baseline_tau_s);
+  v.field({"baseline_start_s", "s", "the offset is learnt from this time of the flight on",
+           fields::in_range(0, 60)},
+          c.baseline_start_s);
+  v.field({"baseline_max", "", "the largest offset removed, as a weighted residual",
+           fields::in_range(0.01, 0.99)},
+          c.baseline_max);
 }
 
 }  // namespace fdisim::diagnosis::sfdi

@@ -65,6 +65,7 @@ DecisionLogic::Params decision_params(const SfdiObserver::Params& p) {
   d.threshold = p.threshold;
   d.consecutive = p.consecutive;
   d.latch = p.latch;
+  d.release_samples = p.release_samples;
   d.isolate_largest_exceeding = p.isolate_largest_exceeding;
   return d;
 }
@@ -129,6 +130,14 @@ SfdiObserver::SfdiObserver(Params params)
       decision_(decision_params(params_)),
       x_hat_(model_.trim_state()),
       psi_hat_(model_.trim_heading_rad()) {
+  if (params_.baseline_tau_steps > 0.0) {
+    ResidualBaseline::Params b;
+    b.tau_steps = params_.baseline_tau_steps;
+    b.start_steps = params_.baseline_start_steps;
+    b.max_weighted = params_.baseline_max_weighted;
+    b.L = params_.weights.L;
+    baseline_.emplace(b);
+  }
   if (!(gain_.closed_loop_radius < 1.0)) {
     std::ostringstream msg;
     msg << "sfdi.gain: the designed observer is not stable (spectral radius "
@@ -183,6 +192,8 @@ const SfdiObserver::Output& SfdiObserver::step(const Input& in) {
   }
 
   out_.filtered = average_.step(out_.residual);  // SFDI Sec. 5.1
+  // Ours (issue 21): less the fault-free offset, learnt during the warm-up too, held in alarm.
+  if (baseline_) out_.filtered = baseline_->step(out_.filtered, out_.fault_detected);
   if (out_.steps <= params_.warmup_steps) return out_;
   const DecisionLogic::Output& d = decision_.step(out_.filtered);
   out_.weighted = d.weighted;

@@ -9,12 +9,14 @@
 // threshold 1, five consecutive samples).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "diagnosis/sfdi/decision.h"
 #include "diagnosis/sfdi/observer_gain.h"
 #include "diagnosis/sfdi/observer_model.h"
+#include "diagnosis/sfdi/residual_baseline.h"
 #include "model/sensor_readings.h"
 #include "model/wind_model.h"
 
@@ -76,6 +78,13 @@ class SfdiObserver {
     double threshold = 1.0;
     int consecutive = 5;
     bool latch = true;
+    int release_samples = 5;  ///< DecisionLogic::Params::release_samples
+    /// Ours (issue 21): the decision judges the moving average less its fault-free offset
+    /// (ResidualBaseline, time constant this many steps, started after baseline_start_steps,
+    /// held during an alarm); 0: off (the paper).
+    double baseline_tau_steps = 0.0;
+    int baseline_start_steps = 20;
+    double baseline_max_weighted = 0.8;     ///< ResidualBaseline::Params::max_weighted
     bool isolate_largest_exceeding = true;  ///< DecisionLogic::Params (phase 4 rule)
     /// Observer steps before the decision logic is armed: the start-up transient (observer
     /// started at the diagnoser's own trim) is neither tuned on nor judged.
@@ -106,7 +115,8 @@ class SfdiObserver {
     int isolated = -1;                             ///< channel in y order, -1 none
     OutputVector y_hat = OutputVector::Zero();     ///< h(x_hat^-, u_k)
     OutputVector residual = OutputVector::Zero();  ///< y_I (KFI) or y_hat - y_m (KF)
-    OutputVector filtered = OutputVector::Zero();  ///< moving average of residual
+    /// Moving average of residual (less its baseline with Params::baseline_tau_steps > 0)
+    OutputVector filtered = OutputVector::Zero();
     OutputVector weighted = OutputVector::Zero();  ///< L_i * filtered
   };
 
@@ -142,6 +152,7 @@ class SfdiObserver {
   ObserverGain gain_;
   ResidualAverage average_;
   DecisionLogic decision_;
+  std::optional<ResidualBaseline> baseline_;
   ObserverState x_hat_;
   double psi_hat_ = 0.0;
   OutputVector x_I_ = OutputVector::Zero();

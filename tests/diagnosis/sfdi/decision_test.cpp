@@ -4,9 +4,12 @@
 #include <catch2/catch.hpp>
 
 #include <sstream>
+#include <string>
 
 #include "diagnosis/sfdi/decimator.h"
 #include "diagnosis/sfdi/decision.h"
+#include "diagnosis/sfdi/residual_baseline.h"
+#include "diagnosis/sfdi/sfdi_config.h"
 #include "diagnosis/sfdi/weight_tuner.h"
 #include "diagnosis/sfdi/weights_file.h"
 #include "numerics/random.h"
@@ -75,8 +78,9 @@ SCENARIO("A fault is declared after five consecutive samples above the threshold
       }
     }
   }
-  GIVEN("no latch") {
+  GIVEN("no latch, released after one quiet sample") {
     p.latch = false;
+    p.release_samples = 1;
     DecisionLogic d(p);
     for (int k = 0; k < 5; ++k) d.step(on_channel(2, 0.6));
     CHECK(d.output().fault_detected);
@@ -85,6 +89,53 @@ SCENARIO("A fault is declared after five consecutive samples above the threshold
     CHECK(d.output().isolated == -1);
   }
   p.weights.L[3] = 0.0;
+  CHECK_THROWS_AS(DecisionLogic(p), std::invalid_argument);
+}
+
+SCENARIO("Without latch an alarm is an episode that ends when the evidence goes (issue 21)",
+         "[sfdi][decision]") {
+  DecisionLogic::Params p;
+  p.weights.L = OutputVector::Constant(2.0);  // r > 0.5 exceeds the threshold 1
+  p.latch = false;
+  p.release_samples = 5;
+  DecisionLogic d(p);
+  GIVEN("a fault on q declared, then a drift charging ay further during the alarm") {
+    for (int k = 0; k < 5; ++k) d.step(on_channel(4, 0.8));
+    REQUIRE(d.output().isolated == 4);
+    OutputVector x = on_channel(4, 0.8);
+    x[7] = 2.0;  // ay far over the threshold, q still over it
+    for (int k = 0; k < 10; ++k) d.step(x);
+    THEN("the episode keeps its first isolation") { CHECK(d.output().isolated == 4); }
+    WHEN("every channel is back under the threshold for four samples, one over, then five") {
+      for (int k = 0; k < 4; ++k) d.step(on_channel(4, 0.3));
+      CHECK(d.output().fault_detected);
+      CHECK(d.output().quiet_samples == 4);
+      d.step(on_channel(1, 0.6));  // one sample over: the quiet run starts again
+      CHECK(d.output().quiet_samples == 0);
+      for (int k = 0; k < 4; ++k) CHECK(d.step(on_channel(4, 0.3)).fault_detected);
+      THEN("the fifth quiet sample ends it") {
+        CHECK_FALSE(d.step(on_channel(4, 0.3)).fault_detected);
+        CHECK(d.output().isolated == -1);
+      }
+      AND_THEN("a later fault on az is declared after its own five samples, as az") {
+        d.step(on_channel(4, 0.3));
+        for (int k = 0; k < 4; ++k) CHECK_FALSE(d.step(on_channel(8, -0.9)).fault_detected);
+        CHECK(d.step(on_channel(8, -0.9)).isolated == 8);
+      }
+    }
+  }
+  GIVEN("the same samples with latch") {
+    p.latch = true;
+    DecisionLogic l(p);
+    for (int k = 0; k < 5; ++k) l.step(on_channel(4, 0.8));
+    for (int k = 0; k < 20; ++k) l.step(OutputVector::Zero());
+    for (int k = 0; k < 5; ++k) l.step(on_channel(8, -0.9));
+    THEN("the first isolation stays for ever (the paper's rule, preset project)") {
+      CHECK(l.output().fault_detected);
+      CHECK(l.output().isolated == 4);
+    }
+  }
+  p.release_samples = 0;
   CHECK_THROWS_AS(DecisionLogic(p), std::invalid_argument);
 }
 
@@ -174,4 +225,69 @@ SCENARIO("The decimator averages the heading across the +-pi wrap", "[sfdi][deci
   CHECK(std::remainder(d.output().heading_rad - (M_PI + 0.01), 2.0 * M_PI) ==
         Approx(0.0).margin(1e-12));
   CHECK(std::abs(d.output().heading_rad) <= M_PI);
+}
+
+SCENARIO("The sfdi presets: robust first (the default), project and paper latched",
+         "[sfdi][unit]") {
+  const auto& presets = sfdi_presets();
+  REQUIRE(presets.size() == 3);
+  CHECK(std::string(presets[0].name) == "robust");
+  CHECK(std::string(presets[1].name) == "project");
+  CHECK(std::string(presets[2].name) == "paper");
+  CHECK_FALSE(presets[0].value.latch);
+  CHECK(presets[1].value.latch);
+  CHECK(presets[2].value.latch);
+  CHECK_FALSE(presets[2].value.attitude_aiding);
+  THEN("release_s becomes observer steps of 0.1 s") {
+    SfdiConfig c = presets[0].value;
+    c.release_s = 0.8;
+    const auto o =
+        observer_params(c, fdisim::model::AircraftParams{}, fdisim::model::TrimRequest{}, 20);
+    CHECK(o.release_samples == 8);
+    CHECK_FALSE(o.latch);
+    CHECK(o.baseline_tau_steps == Approx(300.0));
+    CHECK(presets[1].value.baseline_tau_s == 0.0);
+  }
+}
+
+SCENARIO("The residual baseline removes a fault-free offset and never learns a fault",
+         "[sfdi][decision]") {
+  ResidualBaseline::Params p;
+  p.tau_steps = 100.0;
+  p.start_steps = 10;
+  p.max_weighted = 0.8;
+  p.L = OutputVector::Constant(2.0);  // |b_i| <= 0.4
+  GIVEN("a constant offset of 0.3 on ax from the first step") {
+    ResidualBaseline b(p);
+    const OutputVector offset = on_channel(6, 0.3);
+    for (int k = 0; k < 10; ++k) CHECK(b.step(offset, false)[6] == Approx(0.3));
+    THEN("after the start-up steps the running mean takes it at once") {
+      CHECK(b.step(offset, false)[6] == Approx(0.0).margin(1e-12));
+      CHECK(b.baseline()[6] == Approx(0.3));
+    }
+  }
+  GIVEN("an offset beyond the clamp") {
+    ResidualBaseline b(p);
+    for (int k = 0; k < 50; ++k) b.step(on_channel(8, -1.0), false);
+    THEN("only max_weighted / L_i of it is removed") {
+      CHECK(b.baseline()[8] == Approx(-0.4));
+      CHECK(b.step(on_channel(8, -1.0), false)[8] == Approx(-0.6));
+    }
+  }
+  GIVEN("a learnt baseline, then a fault while frozen (an alarm)") {
+    ResidualBaseline b(p);
+    for (int k = 0; k < 50; ++k) b.step(on_channel(3, 0.1), false);
+    for (int k = 0; k < 500; ++k) b.step(on_channel(3, 5.0), true);
+    THEN("the fault is not learnt") { CHECK(b.baseline()[3] == Approx(0.1)); }
+  }
+  GIVEN("after the running mean, an exponential mean of time constant tau") {
+    ResidualBaseline b(p);
+    for (int k = 0; k < 200; ++k) b.step(OutputVector::Zero(), false);
+    for (int k = 0; k < 100; ++k) b.step(on_channel(0, 0.2), false);
+    THEN("a step of 0.2 is learnt as 0.2 (1 - (1 - 1/tau)^tau) after tau samples") {
+      CHECK(b.baseline()[0] == Approx(0.2 * (1.0 - std::pow(1.0 - 0.01, 100))));
+    }
+  }
+  p.max_weighted = 1.0;
+  CHECK_THROWS_AS(ResidualBaseline(p), std::invalid_argument);
 }

@@ -20,4 +20,4 @@ components:
 faults:
   - {sensor: p, kind: bias, value: 5.0, start_s: 10}
 diagnosers:
-  - {name: sfdi, kind: sfdi, params: {variant: kf, model_uncertainty: 0.05, warmup_s: 5, heading_aiding: false}}
+  - {name: sfdi, kind: sfdi, params: {preset: project, variant: kf, model_uncertainty: 0.05, warmup_s: 5, heading_aiding: false}}

@@ -5,4 +5,4 @@
 base: sfdi-fig6-kf.yaml
 name: sfdi-fig6-kfi
 diagnosers:
-  - {name: sfdi, kind: sfdi, params: {variant: kfi, model_uncertainty: 0.05, warmup_s: 5, heading_aiding: false}}
+  - {name: sfdi, kind: sfdi, params: {preset: project, variant: kfi, model_uncertainty: 0.05, warmup_s: 5, heading_aiding: false}}
