@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
-# SFDI judged over its aircraft's envelope (issue 19): the deployed observer of
-# sfdi-fault-free.yaml (KFI, deploy/sfdi/weights.txt) flown at 24-36 m/s and 50-300 m, in still
+# SFDI judged over its aircraft's envelope (issue 19): the default observer (preset robust,
+# issue 21) of sfdi-robust.yaml (KFI, deploy/sfdi/weights-robust.txt) flown at 24-36 m/s and 50-300 m, in still
 # air or light or moderate Dryden turbulence, 60-600 s long, with 1-3 sensor faults per flight
 # (gyro, accelerometer and air-data biases, both signs, each held 6-10 s, one after the
 # other), its own model 5 % off the truth's in every term. No scheme is tuned on it: a
@@ -8,7 +8,8 @@
 # docs/validation/envelope-sfdi.md.
 name: envelope-sfdi
 purpose: validation
-base: ../scenarios/sfdi-fault-free.yaml
+held_out_from: [tuning-sfdi.yaml]
+base: ../scenarios/sfdi-robust.yaml
 runs: 600
 seed: 190002
 dispersions:
@@ -25,9 +26,17 @@ dispersions:
 cells:
   by: [airspeed_mps, turbulence]
   airspeed_mps: [24, 28, 32, 36]
-# The paper's claims for its Table 4 faults (README "SFDI"): no false alarm over 1800 s, every
-# fault detected and isolated within 3 s (Table 4: 0.5-2.4 s measured for its 5 deg/s and
-# 5 m/s^2 faults, 1.1-6.5 s in the paper).
+# Issue 21's "What it must show", as far as criteria can say it (they select a class, not a
+# cell or a magnitude): false alarms at most 1 per flight hour in every cell (the issue asks 0
+# in still air and light turbulence: read the figure of those cells); every fault detected and
+# isolated right, none misisolated; delays at most the paper's Table 4 plus 20 % (gyros 4.5 s
+# -> 5.4 s, accelerometers 6.5 s -> 7.8 s); the air-data faults isolated right in 95 %; the
+# alarm released within 5 s of the fault's end. The campaign's faults are biases of 1-8 deg/s,
+# 0.5-5 m/s^2 and 1-6 m/s or deg, most smaller than Table 4's 5 deg/s and 5 m/s^2.
 criteria:
-  - {class: all, max_false_alarms_per_hour: 1, max_misisolations: 0, min_detection_rate: 0.95,
-     min_correct_isolation_rate: 0.95, p95_detection_s: 3, p95_isolation_s: 3, p95_removal_s: 5}
+  - {class: all, max_false_alarms_per_hour: 1, max_misisolations: 0, p95_removal_s: 5}
+  - {class: gyro-bias, min_detection_rate: 0.95, min_correct_isolation_rate: 0.95,
+     p95_detection_s: 5.4, p95_isolation_s: 5.4}
+  - {class: accel-bias, min_detection_rate: 0.95, min_correct_isolation_rate: 0.95,
+     p95_detection_s: 7.8, p95_isolation_s: 7.8}
+  - {class: airdata-bias, min_correct_isolation_rate: 0.95}
