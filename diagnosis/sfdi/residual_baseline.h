@@ -20,8 +20,8 @@ namespace fdisim::diagnosis::sfdi {
 class ResidualBaseline {
  public:
   struct Params {
-    double tau_steps = 300.0;  ///< the exponential mean's time constant [observer steps]
-    int start_steps = 20;      ///< steps of the start-up transient before the mean starts
+    double tau_steps = 300.0;   ///< the exponential mean's time constant [observer steps]
+    int start_steps = 20;       ///< steps of the start-up transient before the mean starts
     double max_weighted = 0.8;  ///< |L_i b_i| at most this (in (0, 1))
     OutputVector L = OutputVector::Ones();  ///< the decision's weights (SfdiWeights::L)
   };
