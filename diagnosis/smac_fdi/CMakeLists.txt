@@ -9,6 +9,7 @@ add_library(fdisim_smac_fdi STATIC
   lock_in_health_evaluator.cpp
   process_noise.cpp
   residual_generator.cpp
+  response_test.cpp
   smac_fdi.cpp
   smac_fdi_diagnoser.cpp
   smac_fdi_setup.cpp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "diagnosis/smac_fdi/excitation_generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,6 +14,12 @@ ExcitationGenerator::ExcitationGenerator(const Params& params) : params_(params)
   }
   if (!(params_.omega_radps > 0.0) || !std::isfinite(params_.omega_radps)) {
     throw std::invalid_argument("ExcitationGenerator.omega_radps: expected a finite value > 0");
+  }
+  if (!(params_.qbar_reference_mps >= 0.0) || !std::isfinite(params_.qbar_reference_mps)) {
+    throw std::invalid_argument("ExcitationGenerator.qbar_reference_mps: expected >= 0");
+  }
+  if (!(params_.max_amplitude_scale >= 1.0) || !std::isfinite(params_.max_amplitude_scale)) {
+    throw std::invalid_argument("ExcitationGenerator.max_amplitude_scale: expected >= 1");
   }
   for (double w : params_.surface_omega_radps) {
     if (!(w >= 0.0) || !std::isfinite(w)) {
@@ -40,7 +47,14 @@ ExcitationGenerator::Output ExcitationGenerator::step(const Input& in) {
     // SMAC-FDI Eq. (14); t from an integer step count.
     const double t_s = static_cast<double>(n_) * params_.dt_s;
     out.phase_rad = omega_of(surface_) * t_s;
-    out.excitation_rad = params_.amplitude_rad * std::sin(out.phase_rad);
+    out.amplitude_rad = params_.amplitude_rad;
+    if (params_.qbar_reference_mps > 0.0 && in.airspeed_mps > 0.0 &&
+        std::isfinite(in.airspeed_mps)) {
+      // The same moment as A at V_ref: qbar scales as V^2 (ours; tested).
+      const double r = params_.qbar_reference_mps / in.airspeed_mps;
+      out.amplitude_rad *= std::clamp(r * r, 1.0, params_.max_amplitude_scale);
+    }
+    out.excitation_rad = out.amplitude_rad * std::sin(out.phase_rad);
     ++n_;
   }
   return out;

@@ -20,16 +20,25 @@ class ExcitationGenerator {
     /// omega, by surface index; an entry 0 or a surface past the end takes `omega_radps`
     /// [rad/s], each >= 0. Empty (default): every surface at `omega_radps`.
     std::vector<double> surface_omega_radps;
+    /// Option (not in the paper; the `robust` preset): the amplitude follows the dynamic
+    /// pressure, A (V_ref / V)^2 clamped to [A, max_amplitude_scale A], so that the moment of
+    /// the excitation, and with it the response the isolator measures, is that of A at V_ref
+    /// (Sec. 3.3: "as large as possible" against disturbances, small enough for the mission).
+    /// 0 (default): A at every airspeed [m/s], >= 0.
+    double qbar_reference_mps = 0.0;
+    double max_amplitude_scale = 1.5;  ///< [-], >= 1
   };
 
   struct Input {
-    int surface = -1;  ///< surface to excite, -1 none
+    int surface = -1;           ///< surface to excite, -1 none
+    double airspeed_mps = 0.0;  ///< V for qbar_reference_mps (ignored when that is 0) [m/s]
   };
 
   struct Output {
     int surface = -1;             ///< surface excited, -1 none
     double excitation_rad = 0.0;  ///< delta_s to add to that surface's command [rad]
     double phase_rad = 0.0;       ///< omega t of delta_s [rad] (the coherent AHE's reference)
+    double amplitude_rad = 0.0;   ///< the amplitude of delta_s this step [rad]
   };
 
   explicit ExcitationGenerator(const Params& params);  // validates
@@ -59,6 +68,13 @@ void visit_fields(V& v, ExcitationGenerator::Params& p) {
                         fields::positive()}
               .scaled(2.0 * kPi),
           p.omega_radps);
+  v.field({"excitation_qbar_reference_mps", "m/s",
+           "A follows the dynamic pressure: A (V_ref / V)^2, clamped; 0: A at every airspeed",
+           fields::at_least(0)},
+          p.qbar_reference_mps);
+  v.field({"excitation_max_scale", "", "largest factor on A of excitation_qbar_reference_mps",
+           fields::at_least(1)},
+          p.max_amplitude_scale);
 }
 
 }  // namespace fdisim::diagnosis::smac_fdi

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "diagnosis/smac_fdi/lock_in_health_evaluator.h"
+#include "diagnosis/smac_fdi/response_test.h"
 #include "fields/field.h"
 #include "model/surface_vector.h"
 
@@ -32,15 +33,33 @@ namespace fdisim::diagnosis::smac_fdi {
 /// it at once (the verdict is already a confident decision), healthy passes it, undecided keeps
 /// testing up to `verdict_test_s` (then it passes, undecided: no declaration without
 /// evidence). A declared fault is also cleared by a healthy verdict held for `clear_s`.
-/// With `experimental.declare_needs_alarm` (tried, not adopted: docs/schemes/smac-fdi.md,
-/// "Experimental options") a test declares its surface only at a step where ThereIsaFault is
-/// high: the isolation says "this surface is failed now", and the detector is the scheme's
-/// judge of "now". A failed verdict (or Lambda confirmed) while the alarm is low keeps the test
-/// going (up to its test time), and declares if the alarm returns and the evidence still holds.
-/// Why: the lock-in averages up to 20 periods, so its verdict can come from blocks taken during
-/// a fault that has already ended (docs/notes/smac-fdi-history.md, phase 8). Measured in the
-/// wind scenarios it removes such a verdict but costs right isolations (the normalised alarm is
-/// low for much of a real fault).
+/// With `use_response` (option, not in the paper; the `robust` preset) a group of two or more
+/// surfaces is judged by comparing its surfaces' responses (response_test.h), not by Lambda:
+/// each surface of the group is tested for `response_test_s` and its rho and se over the test's
+/// last ResponseTest::short_window_s (clear of the transient at its start) are kept; when
+/// every surface of the group has an estimate not older than `response_valid_s`, the surface
+/// s with the least rho is declared if, against every partner p,
+///   rho_s + k se_s < response_ratio (rho_p - k se_p)   and   rho_s + k se_s < response_boundary
+/// (k = response_confidence): the suspect's failure and its partners' health, both measured.
+/// Otherwise testing goes on (the next surface, the next group, a new round). Why: with its
+/// partner stuck a healthy surface's Lambda reads above a stuck one's, while its response is
+/// larger than when both are healthy (docs/schemes/smac-fdi.md). A group of one surface keeps
+/// the Lambda test, and its verdict also needs the surface's own response low: rho + k se of
+/// the long window under `response_single_boundary` at the step Lambda confirms (a healthy rudder's
+/// Lambda read failed while an aileron was stuck at 7 deg, its response did not); once declared, it
+/// is free again when rho - k se exceeds that boundary for `clear_s`. A declared surface of a
+/// compared group stays declared until its recovery window's rho - k se exceeds response_ratio x
+/// the partners' rho at the declaration for `clear_s` (it answers the excitation as they did), or
+/// the alarm has been low for `response_clear_quiet_s`: the verdict holds for as long as the
+/// evidence of the fault does. With `experimental.declare_needs_alarm` (tried, not adopted:
+/// docs/schemes/smac-fdi.md, "Experimental options") a test declares its surface only at a step
+/// where ThereIsaFault is high: the isolation says "this surface is failed now", and the detector
+/// is the scheme's judge of "now". A failed verdict (or Lambda confirmed) while the alarm is low
+/// keeps the test going (up to its test time), and declares if the alarm returns and the evidence
+/// still holds. Why: the lock-in averages up to 20 periods, so its verdict can come from blocks
+/// taken during a fault that has already ended (docs/notes/smac-fdi-history.md, phase 8). Measured
+/// in the wind scenarios it removes such a verdict but costs right isolations (the normalised alarm
+/// is low for much of a real fault).
 class FaultIsolator {
  public:
   enum class Mode : std::uint8_t { idle = 0, testing = 1, declared = 2 };
@@ -60,13 +79,21 @@ class FaultIsolator {
     /// Lambda above threshold this long declares the fault [s]. 0.3 s: with 0.1 s a healthy
     /// elevator1's Lambda peak while elevator2 is stuck declared elevator1 (seed 2).
     double confirm_s = 0.3;
-    double test_s = 1.6;           ///< a surface passes after this long [s], > settle_s
-    double abort_s = 0.4;          ///< ThereIsaFault low this long ends a search [s]
-    double clear_s = 0.2;          ///< evidence of recovery this long clears a declared fault [s]
-    bool clear_on_lambda = true;   ///< also clear when Lambda_s < clear_ratio x threshold
-    double clear_ratio = 0.5;      ///< (0, 1]
-    bool use_verdict = false;      ///< health from Input::verdict, not Lambda
-    double verdict_test_s = 10.0;  ///< longest test with use_verdict [s], > 0
+    double test_s = 1.6;             ///< a surface passes after this long [s], > settle_s
+    double abort_s = 0.4;            ///< ThereIsaFault low this long ends a search [s]
+    double clear_s = 0.2;            ///< evidence of recovery this long clears a declared fault [s]
+    bool clear_on_lambda = true;     ///< also clear when Lambda_s < clear_ratio x threshold
+    double clear_ratio = 0.5;        ///< (0, 1]
+    bool use_verdict = false;        ///< health from Input::verdict, not Lambda
+    double verdict_test_s = 10.0;    ///< longest test with use_verdict [s], > 0
+    bool use_response = false;       ///< health from Input::response (SmacFdi sets it)
+    double response_ratio = 0.4;     ///< the suspect's rho under this x its partners' [-], > 0
+    double response_boundary = 1.0;  ///< and under this [-], > 0
+    double response_confidence = 1.0;       ///< k of rho +- k se [-], >= 0
+    double response_test_s = 1.6;           ///< test of one surface of a compared group [s], > 0
+    double response_single_boundary = 1.0;  ///< a single group's declaration needs rho under this
+    double response_valid_s = 8.0;          ///< a surface's estimate counts this long [s], > 0
+    double response_clear_quiet_s = 2.0;    ///< alarm low this long clears a declared fault [s]
 
     /// Tried and not adopted (docs/schemes/smac-fdi.md, "Experimental options").
     struct Experimental {
@@ -81,6 +108,8 @@ class FaultIsolator {
     model::SurfaceVector lambda_rad;                               ///< Lambda_i [rad]
     /// Lock-in verdict on the surface under test (use_verdict only)
     LockInHealthEvaluator::Verdict verdict = LockInHealthEvaluator::Verdict::undecided;
+    /// Rate-response estimates of the surface under test (use_response only)
+    ResponseTest::Output response;
   };
 
   struct Output {
@@ -106,6 +135,10 @@ class FaultIsolator {
   void build_order(const Eigen::Vector3d& lp1_residual_radps);
   void start_test(int position);
   void next_test(const Eigen::Vector3d& lp1_residual_radps);
+  void step_response_test(const Input& in, Output& out);
+  /// The surface of `surface`'s group to declare on the kept estimates, -1 none.
+  int compare_group(int surface) const;
+  bool compared(int surface) const;  ///< use_response and its group has two or more surfaces
 
   Params params_;
   int n_ = 0;
@@ -120,6 +153,13 @@ class FaultIsolator {
   std::int64_t above_ = 0;      ///< consecutive steps Lambda above threshold
   std::int64_t quiet_ = 0;      ///< consecutive steps ThereIsaFault low
   std::int64_t recovered_ = 0;  ///< consecutive steps Lambda below the clear level
+  // use_response
+  std::int64_t response_test_steps_ = 0, valid_steps_ = 0, clear_quiet_steps_ = 0;
+  std::int64_t step_ = 0;                     ///< steps since construction
+  std::vector<int> group_size_;               ///< per surface, the surfaces on its axis
+  std::vector<std::int64_t> estimated_at_;    ///< per surface, step of its kept estimate (-1 none)
+  std::vector<ResponseTest::Estimate> kept_;  ///< per surface, its last test's estimate
+  double clear_rho_ = 0.0;                    ///< the declared surface answers above this
 };
 
 template <class V>
@@ -135,6 +175,26 @@ void visit_fields(V& v, FaultIsolator::Params& p) {
           p.clear_s);
   v.field({"lockin_test_s", "s", "longest test with the lock-in (health: lock_in)", positive()},
           p.verdict_test_s);
+  v.field({"response_ratio", "",
+           "response test: a suspect's rho under this x its partners' declares it", positive()},
+          p.response_ratio);
+  v.field({"response_boundary", "", "response test: and under this", positive()},
+          p.response_boundary);
+  v.field({"response_confidence", "", "response test: k of rho +- k se", at_least(0)},
+          p.response_confidence);
+  v.field({"response_test_s", "s", "response test: test of one surface of a compared group",
+           positive()},
+          p.response_test_s);
+  v.field(
+      {"response_single_boundary", "",
+       "response test: a one-surface group's Lambda verdict needs its rho under this", positive()},
+      p.response_single_boundary);
+  v.field(
+      {"response_valid_s", "s", "response test: how long a surface's estimate counts", positive()},
+      p.response_valid_s);
+  v.field({"response_clear_quiet_s", "s",
+           "response test: ThereIsaFault low this long clears a declared fault", at_least(0)},
+          p.response_clear_quiet_s);
 }
 
 /// The isolator's options of the kind's `experimental` group (smac_fdi_config.h).

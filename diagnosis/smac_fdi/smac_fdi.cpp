@@ -11,7 +11,7 @@ namespace fdisim::diagnosis::smac_fdi {
 SmacFdi::Params SmacFdi::with_dt(Params p) {
   if (!(p.dt_s > 0.0)) throw std::invalid_argument("SmacFdi.dt_s: expected > 0");
   p.residual.dt_s = p.detector.dt_s = p.excitation.dt_s = p.health.dt_s = p.isolator.dt_s =
-      p.lock_in.dt_s = p.dt_s;
+      p.lock_in.dt_s = p.response.dt_s = p.dt_s;
   p.lock_in.omega_radps = p.excitation.omega_radps;
   if (p.use_lock_in) {
     for (double w : p.excitation.surface_omega_radps) {
@@ -22,7 +22,11 @@ SmacFdi::Params SmacFdi::with_dt(Params p) {
       }
     }
   }
+  if (p.use_lock_in && p.use_response) {
+    throw std::invalid_argument("SmacFdi: use_lock_in and use_response exclude each other");
+  }
   p.isolator.use_verdict = p.use_lock_in;
+  p.isolator.use_response = p.use_response;
   return p;
 }
 
@@ -34,7 +38,8 @@ SmacFdi::SmacFdi(Params params)
       excitation_(params_.excitation),
       health_(params_.health),
       isolator_(params_.isolator),
-      lock_in_(params_.lock_in) {
+      lock_in_(params_.lock_in),
+      response_(params_.response) {
   if (health_.surface_count() != n_) {
     throw std::invalid_argument("SmacFdi.health.channels: expected one per aircraft surface (" +
                                 std::to_string(n_) + ")");
@@ -60,9 +65,9 @@ SmacFdi::SmacFdi(Params params)
 SmacFdi::Output SmacFdi::step(const Input& in) {
   Output out;
   out.valid = in.command_rad.size() == n_ && in.command_rad.allFinite() &&
-              in.gyro_B_radps.allFinite() && in.accel_B_mps2.allFinite() &&
-              std::isfinite(in.air.airspeed_mps) && std::isfinite(in.air.alpha_rad) &&
-              std::isfinite(in.air.beta_rad);
+              in.euler_rad.allFinite() && in.gyro_B_radps.allFinite() &&
+              in.accel_B_mps2.allFinite() && std::isfinite(in.air.airspeed_mps) &&
+              std::isfinite(in.air.alpha_rad) && std::isfinite(in.air.beta_rad);
   if (!out.valid) {
     // Step contract: report and hold; the excitation in progress goes on (a jump to zero
     // would itself disturb the aircraft), the filters do not move.
@@ -77,10 +82,12 @@ SmacFdi::Output SmacFdi::step(const Input& in) {
   iso_in.lp1_residual_radps = last_.lp1_residual_radps;
   iso_in.lambda_rad = last_.lambda_rad;
   iso_in.verdict = last_.lock_in.verdict;
+  iso_in.response = last_.response;
   const FaultIsolator::Output iso = isolator_.step(iso_in);
 
   // ESG (Sec. 3.3), Eq. (14).
-  const ExcitationGenerator::Output esg = excitation_.step({iso.surface_under_test});
+  const ExcitationGenerator::Output esg =
+      excitation_.step({iso.surface_under_test, residual_.state().air_filtered.airspeed_mps});
   out.excitation_rad = model::SurfaceVector::Zero(n_);
   if (esg.surface >= 0) out.excitation_rad[esg.surface] = esg.excitation_rad;
 
@@ -103,6 +110,34 @@ SmacFdi::Output SmacFdi::step(const Input& in) {
   const ResidualGenerator::Output rg = residual_.step(rg_in);
 
   if (params_.use_lock_in) out.lock_in = step_lock_in(in.gyro_B_radps, iso.surface_under_test);
+  if (params_.use_response) {
+    // A new surface under test starts the windows anew.
+    if (esg.surface != response_surface_) response_.restart();
+    response_surface_ = esg.surface;
+    ResponseTest::Input ri;
+    ri.active = esg.surface >= 0;
+    if (params_.response_attitude) {
+      // The yaw angle unwrapped, so that the test's mean tracker sees no jump at +-pi.
+      if (!has_euler_) attitude_ = in.euler_rad;
+      const Eigen::Vector3d d = in.euler_rad - (has_euler_ ? previous_euler_ : in.euler_rad);
+      for (int a = 0; a < 3; ++a)
+        attitude_[a] += std::remainder(d[a], 2.0 * 3.14159265358979323846);
+      previous_euler_ = in.euler_rad;
+      has_euler_ = true;
+    }
+    ri.rates_radps = params_.response_attitude ? attitude_ : in.gyro_B_radps;
+    if (ri.active) {
+      const double omega = excitation_.omega_of(esg.surface);
+      ri.axis = params_.isolator.surfaces[static_cast<std::size_t>(esg.surface)].axis;
+      ri.phase_rad = esg.phase_rad;
+      ri.omega_radps = omega;
+      ri.expected_radps = expected_response_radps(esg.surface, esg.amplitude_rad, omega,
+                                                  in.gyro_B_radps, residual_.state().air_filtered);
+      // An angle's amplitude is the rate's over omega (small angles, level flight).
+      if (params_.response_attitude) ri.expected_radps /= omega;
+    }
+    out.response = response_.step(ri);
+  }
   previous_gyro_ = in.gyro_B_radps;
   previous_air_ = residual_.state().air_filtered;
   previous_u_ = rg_in.deflection_cmd_rad;
@@ -123,6 +158,22 @@ SmacFdi::Output SmacFdi::step(const Input& in) {
   out.excitation_value_rad = esg.excitation_rad;
   last_ = out;
   return out;
+}
+
+double SmacFdi::expected_response_radps(int surface, double amplitude_rad, double omega_radps,
+                                        const Eigen::Vector3d& gyro_B_radps,
+                                        const AirInput& air) const {
+  // Derived (response_test.h): the axis's one-state response to B_i delta_s at omega,
+  // |B_i| A / |j omega - F_aa|, with B_i = df_a/ddelta_i from Eq. (1) (f is affine in each
+  // deflection) and F_aa the Jacobian's diagonal entry (Sec. 3.1.2).
+  const TurnRateModel& m = residual_.model();
+  const int axis = params_.isolator.surfaces[static_cast<std::size_t>(surface)].axis;
+  model::SurfaceVector u = model::SurfaceVector::Zero(n_);
+  const double f0 = m.omega_dot(gyro_B_radps, air, u)[axis];
+  u[surface] = 1.0;
+  const double b = m.omega_dot(gyro_B_radps, air, u)[axis] - f0;
+  const double faa = m.jacobian(gyro_B_radps, air)(axis, axis);
+  return std::abs(b) * amplitude_rad / std::hypot(omega_radps, faa);
 }
 
 LockInHealthEvaluator::Output SmacFdi::step_lock_in(const Eigen::Vector3d& gyro_B_radps,
@@ -153,6 +204,11 @@ std::vector<std::string> SmacFdi::signal_names() const {
       names.emplace_back(n);
     }
   }
+  if (params_.use_response) {
+    for (const char* n : {"response_rho", "response_se", "response_recovery_rho"}) {
+      names.emplace_back(n);
+    }
+  }
   names.push_back("valid");
   return names;
 }
@@ -177,6 +233,11 @@ std::vector<double> SmacFdi::signal_values(const Output& o) const {
     v.push_back(o.lock_in.sigma);
     v.push_back(static_cast<double>(o.lock_in.blocks));
     v.push_back(static_cast<double>(static_cast<int>(o.lock_in.verdict)));
+  }
+  if (params_.use_response) {
+    v.push_back(o.response.test.rho);
+    v.push_back(o.response.test.se);
+    v.push_back(o.response.recovery.rho);
   }
   v.push_back(o.valid ? 1.0 : 0.0);
   return v;

@@ -16,6 +16,7 @@
 #include "diagnosis/smac_fdi/fault_isolator.h"
 #include "diagnosis/smac_fdi/lock_in_health_evaluator.h"
 #include "diagnosis/smac_fdi/residual_generator.h"
+#include "diagnosis/smac_fdi/response_test.h"
 
 namespace fdisim::diagnosis::smac_fdi {
 
@@ -42,6 +43,14 @@ class SmacFdi {
     /// still runs and is reported.
     bool use_lock_in = false;
     LockInHealthEvaluator::Params lock_in;
+    /// Option (not in the paper; the `robust` preset): the isolator decides on the rate-response
+    /// test (response_test.h); sets isolator.use_response. Excludes use_lock_in.
+    bool use_response = false;
+    ResponseTest::Params response;
+    /// What the response test demodulates: the gyro's rate of the axis, or the measured
+    /// attitude angle (roll, pitch, yaw; Table 1's attitude noise at omega is below the
+    /// gyro's divided by omega: 0.005 rad against 0.08 / 2 pi).
+    bool response_attitude = false;
   };
 
   struct Input {
@@ -50,6 +59,8 @@ class SmacFdi {
     model::SurfaceVector command_rad;  ///< delta_c, flight-controller commands [rad]
     /// Measured specific force [m/s^2] (the model's sideslip with beta_from_accel)
     Eigen::Vector3d accel_B_mps2 = Eigen::Vector3d::Zero();
+    /// Measured roll, pitch, yaw [rad] (the response test with response_signal attitude)
+    Eigen::Vector3d euler_rad = Eigen::Vector3d::Zero();
   };
 
   struct Output {
@@ -65,6 +76,7 @@ class SmacFdi {
     double excitation_value_rad = 0.0;      ///< delta_s(k) on surface_under_test [rad]
     model::SurfaceVector excitation_rad;    ///< the same per surface: add to the commands [rad]
     LockInHealthEvaluator::Output lock_in;  ///< (use_lock_in only)
+    ResponseTest::Output response;          ///< (use_response only)
     bool valid = true;  ///< false: a non-finite or mis-sized input this step (state held)
   };
 
@@ -79,6 +91,10 @@ class SmacFdi {
   const ActuatorHealthEvaluator& health_evaluator() const { return health_; }
   const FaultIsolator& isolator() const { return isolator_; }
   const LockInHealthEvaluator& lock_in() const { return lock_in_; }
+  /// A g of the response test: the open-loop rate amplitude the model expects of an
+  /// excitation of amplitude `amplitude_rad` at `omega_radps` on `surface` [rad/s].
+  double expected_response_radps(int surface, double amplitude_rad, double omega_radps,
+                                 const Eigen::Vector3d& gyro_B_radps, const AirInput& air) const;
   const Output& last() const { return last_; }
 
   /// Names (with units) of the values signal_values() returns, in the same order.
@@ -97,6 +113,11 @@ class SmacFdi {
   ActuatorHealthEvaluator health_;
   FaultIsolator isolator_;
   LockInHealthEvaluator lock_in_;
+  ResponseTest response_;
+  int response_surface_ = -1;  ///< the surface the response windows hold, -1 none
+  Eigen::Vector3d attitude_ = Eigen::Vector3d::Zero();  ///< euler_rad, yaw unwrapped
+  Eigen::Vector3d previous_euler_ = Eigen::Vector3d::Zero();
+  bool has_euler_ = false;
   Output last_;
   // The previous step's measured rates, model air data and deflections sent (the lock-in's
   // one-step equation error); has_previous_ false until one valid step.

@@ -25,6 +25,9 @@ struct SmacFdiConfig {
   FaultIsolator::Params isolator;
   bool use_lock_in = false;
   LockInHealthEvaluator::Params lock_in;
+  bool use_response = false;
+  ResponseTest::Params response;
+  bool response_attitude = false;
 };
 
 /// The options tried and not adopted (docs/schemes/smac-fdi.md, "Experimental options"):
@@ -44,9 +47,9 @@ void visit_fields(V& v, SmacFdiExperimental& e) {
 SmacFdi::Params smac_fdi_params(const model::AircraftParams& aircraft, const SmacFdiConfig& config,
                                 double dt_s);
 
-/// `loop` (the default): the paper's values where this project's loop allows them, the rest
-/// measured with it (README, "Deviations from the paper"); `paper`: the values Ducard (2015)
-/// prints, where it prints one.
+/// `robust` (the default, issue 20): one set of values for the whole envelope; `loop`: the
+/// paper's values where this project's loop allows them, the rest measured with it (README,
+/// "Deviations from the paper"); `paper`: the values Ducard (2015) prints, where it prints one.
 const std::vector<fields::Preset<SmacFdiConfig>>& smac_fdi_presets();
 
 /// The kind's keys: each block's table (its header), in the order of Fig. 3.
@@ -65,6 +68,15 @@ void visit_fields(V& v, SmacFdiConfig& c) {
               .named("lambda", "lock_in"),
           c.use_lock_in);
   visit_fields(v, c.lock_in);
+  v.field({"response_test", "",
+           "compared groups judged by the response test (response_test.h), not Lambda; off "
+           "with health: lock_in"},
+          c.use_response);
+  visit_fields(v, c.response);
+  v.field(fields::Field{"response_signal", "",
+                        "what the response test demodulates: the axis's rate or attitude angle"}
+              .named("rate", "attitude"),
+          c.response_attitude);
   SmacFdiExperimental experimental{c.detector.experimental, c.isolator.experimental};
   v.group(fields::experimental_group("options tried and not adopted; see docs/schemes/smac-fdi.md"),
           experimental);

@@ -39,6 +39,14 @@ DiagnoserNames SmacFdiDiagnoser::names(const SmacFdi::Params& params) {
       n.signals.emplace_back(name);
     }
   }
+  if (params.use_response) {
+    // Rate-response test (option): rho of the test window, its standard error, rho of the
+    // recovery window, and the boundary they are judged against.
+    for (const char* name :
+         {"response_rho", "response_se", "response_recovery_rho", "response_boundary"}) {
+      n.signals.emplace_back(name);
+    }
+  }
   n.signals.push_back("valid");
   return n;
 }
@@ -48,6 +56,7 @@ void SmacFdiDiagnoser::step(const Observation& in, Verdict& out) {
   d.gyro_B_radps = in.gyro_B_radps;
   d.air = {in.airspeed_mps, in.alpha_rad, in.beta_rad};
   d.accel_B_mps2 = in.accel_B_mps2;
+  d.euler_rad = in.euler_rad;
   d.command_rad = in.has_commands ? in.command_rad : initial_command_rad_;
   const SmacFdi::Output o = fdi_.step(d);
 
@@ -77,6 +86,12 @@ void SmacFdiDiagnoser::step(const Observation& in, Verdict& out) {
     out.signals[i++] = static_cast<double>(o.lock_in.blocks);
     out.signals[i++] = static_cast<double>(static_cast<int>(o.lock_in.verdict));
     out.signals[i++] = fdi_.params().lock_in.failed_fraction;
+  }
+  if (fdi_.params().use_response) {
+    out.signals[i++] = o.response.test.rho;
+    out.signals[i++] = o.response.test.se;
+    out.signals[i++] = o.response.recovery.rho;
+    out.signals[i++] = fdi_.params().isolator.response_boundary;
   }
   out.signals[i++] = o.valid ? 1.0 : 0.0;
 }

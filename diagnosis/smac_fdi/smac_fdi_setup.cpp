@@ -69,6 +69,10 @@ SmacFdi::Params smac_fdi_params(const model::AircraftParams& aircraft, const Sma
   p.isolator.surfaces = from_tuning.isolator.surfaces;
   p.use_lock_in = c.use_lock_in;
   p.lock_in = c.lock_in;
+  // `health: lock_in` takes the isolator's health test over from the response test.
+  p.use_response = c.use_response && !c.use_lock_in;
+  p.response = c.response;
+  p.response_attitude = c.response_attitude;
   return p;
 }
 
@@ -88,7 +92,28 @@ const std::vector<fields::Preset<SmacFdiConfig>>& smac_fdi_presets() {
       g->lambda_threshold_rad = 0.01;
       g->signal_gain = 1.0;
     }
+    // Issue 20: the whole envelope (24-36 m/s, calm to moderate turbulence, stuck 0.5-10 deg)
+    // with one set of values, chosen on deploy/campaigns/tuning-smac-fdi.yaml (seed 290001)
+    // and judged on envelope-smac-fdi.yaml (docs/schemes/smac-fdi.md, "The robust preset"):
+    // the normalised detector (its threshold follows each axis's measured fault-free spread,
+    // so turbulence raises it), the rate-response test comparing the partners of a group
+    // (fault_isolator.h), judged on the measured attitude, and a 3 deg excitation.
+    SmacFdiConfig robust = loop;
+    robust.tuning.air_filter_hz = 0.0;
+    robust.detector.normalized = true;
+    robust.detector.norm_threshold = 6.5;
+    robust.detector.arm_s = 2.0;
+    robust.detector.release_fraction = 0.8;
+    robust.detector.norm_learn_hz = 0.001;
+    robust.detector.norm_average_s = 10.0;
+    robust.excitation.amplitude_rad = 3.0 * kPi / 180.0;
+    robust.use_response = true;
+    robust.response_attitude = true;
     return std::vector<fields::Preset<SmacFdiConfig>>{
+        {"robust",
+         "the default: holds across the envelope (issue 20): normalised detector, partners "
+         "compared by their measured response, 3 deg excitation (docs/schemes/smac-fdi.md)",
+         robust},
         {"loop",
          "the paper's values where this project's loop allows them, the rest measured "
          "with it (docs/schemes/smac-fdi.md, Deviations)",

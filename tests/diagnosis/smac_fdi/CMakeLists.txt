@@ -11,6 +11,7 @@ fdisim_add_test(test_smac_fdi
     test_actuator_health_evaluator.cpp
     test_fault_isolator.cpp
     test_lock_in_health_evaluator.cpp
+    test_response_test.cpp
     test_smac_fdi.cpp
   LIBS ${SMAC_LIBS})
 

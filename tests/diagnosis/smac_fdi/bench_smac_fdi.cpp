@@ -3,7 +3,8 @@
 // Inputs are recorded from the closed loop of the Sec. 4 scenario (so the isolator and the
 // excitation run too), then the diagnoser is timed alone on them; prints the median over
 // batches of the per-step cost in ns; the same with the lock-in health evaluation on
-// (health: lock_in; its cost falls on the steps with a surface under test).
+// (health: lock_in; its cost falls on the steps with a surface under test), and with the
+// robust preset's switches.
 //   build/tests/diagnosis/smac_fdi/bench_smac_fdi
 #include <algorithm>
 #include <chrono>
@@ -26,14 +27,22 @@ int main() {
     in.air = {loop.readings().airspeed_mps, loop.readings().alpha_rad, loop.readings().beta_rad};
     in.command_rad = loop.fdi_command();
     in.accel_B_mps2 = loop.readings().accel_B_mps2;
+    in.euler_rad = loop.readings().euler_rad;
     inputs.push_back(in);
   }
   // The paper's AHE; every channel's coherent detector (smac-fdi-paper uses it for the
-  // rudder: this is its upper bound); the lock-in health evaluation.
-  const char* variants[] = {"", " (ahe_detector: coherent)", " (health: lock_in)"};
-  for (int v = 0; v < 3; ++v) {
+  // rudder: this is its upper bound); the lock-in health evaluation; the robust preset's
+  // switches (the normalised detector and the response test on the attitude).
+  const char* variants[] = {"", " (ahe_detector: coherent)", " (health: lock_in)",
+                            " (robust: normalized, response_test, attitude)"};
+  for (int v = 0; v < 4; ++v) {
     auto params = loop.fdi().params();
     params.use_lock_in = v == 2;
+    if (v == 3) {
+      params.use_response = true;
+      params.response_attitude = true;
+      params.detector.normalized = true;
+    }
     if (v == 1) {
       for (auto& c : params.health.channels) {
         c.detector = diagnosis::smac_fdi::ActuatorHealthEvaluator::Detector::coherent;

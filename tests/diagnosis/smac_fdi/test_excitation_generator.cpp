@@ -51,3 +51,23 @@ SCENARIO("The ESG's per-surface frequency option (not in the paper)") {
   p.surface_omega_radps = {-1.0};
   CHECK_THROWS_AS(ExcitationGenerator(p), std::invalid_argument);
 }
+
+SCENARIO("The ESG's amplitude follows the dynamic pressure (option, robust preset)") {
+  const double pi = 3.14159265358979323846, A = 2.0 * pi / 180.0;
+  ExcitationGenerator::Params p;
+  p.qbar_reference_mps = 30.0;
+  p.max_amplitude_scale = 1.5;
+  auto amplitude_at = [&](double v) {
+    ExcitationGenerator esg(p);
+    return esg.step({1, v}).amplitude_rad;
+  };
+  CHECK(amplitude_at(30.0) == Approx(A));
+  CHECK(amplitude_at(36.0) == Approx(A));                         // never under A
+  CHECK(amplitude_at(30.0 / std::sqrt(1.2)) == Approx(1.2 * A));  // (V_ref / V)^2
+  CHECK(amplitude_at(10.0) == Approx(1.5 * A));                   // clamped
+  CHECK(amplitude_at(0.0) == Approx(A));                          // no airspeed: A
+  p.qbar_reference_mps = 0.0;
+  CHECK(amplitude_at(10.0) == Approx(A));  // off
+  p.max_amplitude_scale = 0.5;
+  CHECK_THROWS_AS(ExcitationGenerator(p), std::invalid_argument);
+}

@@ -255,3 +255,114 @@ SCENARIO("A surface's own test_s (option): the rudder tested longer than the oth
   p.surfaces[4].test_s = 0.1;        // shorter than settle_s 0.2
   CHECK_THROWS_AS(FaultIsolator(p), std::invalid_argument);
 }
+
+namespace {
+
+// use_response: 1.0 s tests (50 steps), settle 0.2 s; estimates are the test's inputs.
+FaultIsolator::Params response_params() {
+  FaultIsolator::Params p = params();
+  p.use_response = true;
+  p.response_test_s = 1.0;
+  p.response_ratio = 0.4;
+  p.response_boundary = 1.0;
+  p.response_confidence = 1.0;
+  p.response_single_boundary = 1.0;
+  p.response_clear_quiet_s = 2.0;
+  return p;
+}
+
+// The short window's estimate of the surface under test: rho per surface, se 0.05.
+FaultIsolator::Input response_input(bool detected, const Eigen::Vector3d& lp1, int under_test,
+                                    const std::vector<double>& rho, int high_lambda = -1) {
+  FaultIsolator::Input in = input(detected, lp1, high_lambda);
+  if (under_test >= 0) {
+    const double r = rho[static_cast<std::size_t>(under_test)];
+    in.response.test = {r, 0.05, 50};
+    in.response.recovery = {r, 0.05, 50};
+  }
+  return in;
+}
+
+// Steps until a declaration (or `steps`), feeding each step the estimate of the surface the
+// isolator is testing; returns the declared surface, -1 none.
+int run(FaultIsolator& iso, const Eigen::Vector3d& lp1, const std::vector<double>& rho, int steps,
+        int high_lambda = -1) {
+  int under_test = -1;
+  for (int i = 0; i < steps; ++i) {
+    const auto o = iso.step(response_input(true, lp1, under_test, rho, high_lambda));
+    if (o.declared_now) return o.isolated_surface;
+    under_test = o.surface_under_test;
+  }
+  return -1;
+}
+
+}  // namespace
+
+SCENARIO("The response test compares the partners of a group (ours, issue 20)") {
+  const Eigen::Vector3d roll(0.1, 0.0, 0.0);  // p~ points at the ailerons
+  GIVEN("aileron2 stuck (no answer) and aileron1 answering more than usual (its partner stuck)") {
+    FaultIsolator iso(response_params());
+    const int declared = run(iso, roll, {1.6, 0.1, 1.0, 1.0, 1.5}, 200);
+    THEN("aileron1 is tested first and passes; aileron2 is declared at the end of its test") {
+      CHECK(declared == 1);
+      CHECK(iso.mode() == Mode::declared);
+    }
+  }
+  GIVEN("aileron1 stuck: it is tested first, and declared only once aileron2 has answered") {
+    FaultIsolator iso(response_params());
+    std::vector<double> rho{0.1, 1.6, 1.0, 1.0, 1.5};
+    int under_test = -1, declared = -1, at = -1;
+    for (int i = 0; i < 200 && declared < 0; ++i) {
+      const auto o = iso.step(response_input(true, roll, under_test, rho));
+      if (o.declared_now) declared = o.isolated_surface, at = i;
+      under_test = o.surface_under_test;
+    }
+    CHECK(declared == 0);
+    CHECK(at >= 100);  // after both 1 s tests: the partner's health measured first
+  }
+  GIVEN("the weaker answer is not under response_ratio x the other's") {
+    FaultIsolator iso(response_params());
+    CHECK(run(iso, roll, {1.6, 0.8, 1.0, 1.0, 1.5}, 400) == -1);
+  }
+  GIVEN("both ailerons silent: no partner is healthy") {
+    FaultIsolator iso(response_params());
+    CHECK(run(iso, roll, {0.1, 0.1, 1.0, 1.0, 1.5}, 400) == -1);
+  }
+  GIVEN("a one-surface group (the rudder): Lambda high but the rudder answers") {
+    FaultIsolator iso(response_params());
+    const Eigen::Vector3d yaw(0.0, 0.0, 1.0);
+    THEN("no declaration; with its answer low, it is declared") {
+      CHECK(run(iso, yaw, {1.0, 1.0, 1.0, 1.0, 1.5}, 40, 4) == -1);
+      FaultIsolator iso2(response_params());
+      CHECK(run(iso2, yaw, {1.0, 1.0, 1.0, 1.0, 0.2}, 40, 4) == 4);
+    }
+  }
+}
+
+SCENARIO("A declared surface of a compared group holds until it answers again (ours)") {
+  const Eigen::Vector3d roll(0.1, 0.0, 0.0);
+  FaultIsolator iso(response_params());
+  std::vector<double> rho{1.6, 0.1, 1.0, 1.0, 1.5};
+  REQUIRE(run(iso, roll, rho, 200) == 1);
+  WHEN("the alarm drops for less than response_clear_quiet_s while aileron2 stays silent") {
+    for (int i = 0; i < 90; ++i) {
+      CHECK(iso.step(response_input(false, roll, 1, rho)).isolated_surface == 1);
+    }
+    THEN("the verdict holds") { CHECK(iso.mode() == Mode::declared); }
+  }
+  WHEN("aileron2 answers again (over 0.4 x aileron1's 1.6) for clear_s") {
+    rho[1] = 1.2;
+    int cleared_at = -1;
+    for (int i = 0; i < 30 && cleared_at < 0; ++i) {
+      if (iso.step(response_input(true, roll, 1, rho)).cleared_now) cleared_at = i;
+    }
+    THEN("it is cleared after clear_s (10 steps)") { CHECK(cleared_at == 9); }
+  }
+  WHEN("the alarm stays low for response_clear_quiet_s") {
+    int cleared_at = -1;
+    for (int i = 0; i < 150 && cleared_at < 0; ++i) {
+      if (iso.step(response_input(false, roll, 1, rho)).cleared_now) cleared_at = i;
+    }
+    THEN("it is cleared then (100 steps)") { CHECK(cleared_at == 99); }
+  }
+}

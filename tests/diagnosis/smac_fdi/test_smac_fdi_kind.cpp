@@ -43,7 +43,7 @@ TEST_CASE("smac_fdi kind: the paper scenario's diagnoser is SMAC-FDI at 50 Hz") 
   const config::DiagnoserKind* kind = config::find_diagnoser_kind("smac_fdi");
   REQUIRE(kind != nullptr);
   CHECK(kind->excites);
-  auto d = p.make("{}");
+  auto d = p.make("{preset: loop}");
   auto* smac = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser*>(d.get());
   REQUIRE(smac != nullptr);
   const auto& params = smac->fdi().params();
@@ -72,6 +72,31 @@ TEST_CASE("smac_fdi kind: the paper scenario's diagnoser is SMAC-FDI at 50 Hz") 
   CHECK(lock_in->signal_names().size() <= 48);
 }
 
+TEST_CASE("smac_fdi kind: the default preset is robust (issue 20)") {
+  Paper p;
+  auto d = p.make("{}");
+  const auto& fp = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*d).fdi().params();
+  CHECK(fp.use_response);
+  CHECK(fp.isolator.use_response);
+  CHECK(fp.response_attitude);
+  CHECK(fp.detector.normalized);
+  CHECK(fp.detector.norm_threshold == 6.5);
+  CHECK(fp.detector.arm_s == 2.0);
+  CHECK(fp.residual.air_filter_hz == 0.0);
+  CHECK(fp.excitation.amplitude_rad == Approx(3.0 * M_PI / 180.0));
+  const auto& names = d->signal_names();
+  CHECK(std::find(names.begin(), names.end(), "response_rho") != names.end());
+  CHECK(d->signal_names().size() <= 48);
+  // health: lock_in takes the health test over; the response test is then off.
+  auto l = p.make("{health: lock_in}");
+  const auto& lp = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*l).fdi().params();
+  CHECK(lp.use_lock_in);
+  CHECK_FALSE(lp.use_response);
+  // The loop preset is the one the paper scenarios name: no response test.
+  auto o = p.make("{preset: loop}");
+  CHECK_FALSE(dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*o).fdi().params().use_response);
+}
+
 TEST_CASE("smac_fdi kind: params are read strictly and validated") {
   Paper p;
   CHECK_THROWS_AS(p.make("{torque_factr: 0.75}"), config::ConfigError);
@@ -93,7 +118,7 @@ TEST_CASE("smac_fdi kind: params are read strictly and validated") {
     const auto& vp = dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*v).fdi().params();
     CHECK(vp.detector.norm_average_s == 10.0);
     CHECK(vp.detector.norm_learn_hz == 0.001);
-    auto none = p.make("{}");
+    auto none = p.make("{preset: loop}");
     CHECK(dynamic_cast<diagnosis::smac_fdi::SmacFdiDiagnoser&>(*none)
               .fdi()
               .params()
@@ -172,7 +197,7 @@ TEST_CASE("smac_fdi kind: a group's AHE detector (option), rectified by default"
 
 TEST_CASE("smac_fdi adapter: trim commands before the autopilot's first, verdict and signals") {
   Paper p;
-  auto d = p.make("{}");
+  auto d = p.make("{preset: loop}");
   diagnosis::Observation in;
   in.airspeed_mps = 30.0;
   in.alpha_rad = p.trim.alpha_rad;
