@@ -97,7 +97,8 @@ const std::vector<fields::Preset<SmacFdiConfig>>& smac_fdi_presets() {
     // and judged on envelope-smac-fdi.yaml (docs/schemes/smac-fdi.md, "The robust preset"):
     // the normalised detector (its threshold follows each axis's measured fault-free spread,
     // so turbulence raises it), the rate-response test comparing the partners of a group
-    // (fault_isolator.h), judged on the measured attitude, and a 3 deg excitation.
+    // (fault_isolator.h), judged on the measured attitude, and an excitation of 4 deg at
+    // 30 m/s that keeps its moment at lower airspeeds (x (30/V)^2, at most x 1.5).
     SmacFdiConfig robust = loop;
     robust.tuning.air_filter_hz = 0.0;
     robust.detector.normalized = true;
@@ -106,13 +107,16 @@ const std::vector<fields::Preset<SmacFdiConfig>>& smac_fdi_presets() {
     robust.detector.release_fraction = 0.8;
     robust.detector.norm_learn_hz = 0.001;
     robust.detector.norm_average_s = 10.0;
-    robust.excitation.amplitude_rad = 3.0 * kPi / 180.0;
+    robust.excitation.amplitude_rad = 4.0 * kPi / 180.0;
+    robust.excitation.qbar_reference_mps = 30.0;
+    robust.excitation.max_amplitude_scale = 1.5;
     robust.use_response = true;
     robust.response_attitude = true;
     return std::vector<fields::Preset<SmacFdiConfig>>{
         {"robust",
          "the default: holds across the envelope (issue 20): normalised detector, partners "
-         "compared by their measured response, 3 deg excitation (docs/schemes/smac-fdi.md)",
+         "compared by their measured response, 4 deg excitation kept in moment to 24 m/s "
+         "(docs/schemes/smac-fdi.md)",
          robust},
         {"loop",
          "the paper's values where this project's loop allows them, the rest measured "

@@ -83,7 +83,8 @@ TEST_CASE("smac_fdi kind: the default preset is robust (issue 20)") {
   CHECK(fp.detector.norm_threshold == 6.5);
   CHECK(fp.detector.arm_s == 2.0);
   CHECK(fp.residual.air_filter_hz == 0.0);
-  CHECK(fp.excitation.amplitude_rad == Approx(3.0 * M_PI / 180.0));
+  CHECK(fp.excitation.amplitude_rad == Approx(4.0 * M_PI / 180.0));
+  CHECK(fp.excitation.qbar_reference_mps == 30.0);
   const auto& names = d->signal_names();
   CHECK(std::find(names.begin(), names.end(), "response_rho") != names.end());
   CHECK(d->signal_names().size() <= 48);
