@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "diagnosis/smac_fdi/response_test.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <complex>
 #include <stdexcept>
 
@@ -80,8 +80,7 @@ ResponseTest::Output ResponseTest::step(const Input& in) {
     return out;
   }
   const double x = in.rates_radps[in.axis] - mean_[in.axis];
-  const Sample s{x * std::sin(in.phase_rad), x * std::cos(in.phase_rad), x * x,
-                 in.expected_radps};
+  const Sample s{x * std::sin(in.phase_rad), x * std::cos(in.phase_rad), x * x, in.expected_radps};
   auto add = [](Sample& a, const Sample& b, double sign) {
     a.s += sign * b.s;
     a.c += sign * b.c;

@@ -32,25 +32,26 @@ namespace fdisim::diagnosis::smac_fdi {
 class ResponseTest {
  public:
   struct Params {
-    double dt_s = 0.02;            ///< [s], > 0
-    double highpass_hz = 0.5;      ///< cut-off of the mean tracker removed before demodulating [Hz], > 0
-    double window_s = 1.0;         ///< window of the test estimate [s], > 0
-    double short_window_s = 1.0;   ///< window of the recovery estimate [s], (0, window_s]
+    double dt_s = 0.02;  ///< [s], > 0
+    double highpass_hz =
+        0.5;                ///< cut-off of the mean tracker removed before demodulating [Hz], > 0
+    double window_s = 1.0;  ///< window of the test estimate [s], > 0
+    double short_window_s = 1.0;  ///< window of the recovery estimate [s], (0, window_s]
   };
 
   struct Input {
-    bool active = false;           ///< a surface is excited; false empties the windows
+    bool active = false;  ///< a surface is excited; false empties the windows
     Eigen::Vector3d rates_radps = Eigen::Vector3d::Zero();  ///< measured p, q, r [rad/s]
-    int axis = 0;                  ///< the tested surface's axis, 0..2
-    double phase_rad = 0.0;        ///< omega t of the excitation [rad]
-    double omega_radps = 0.0;      ///< its omega [rad/s], > 0 when active
-    double expected_radps = 0.0;   ///< A g, the expected open-loop amplitude [rad/s]
+    int axis = 0;                                           ///< the tested surface's axis, 0..2
+    double phase_rad = 0.0;                                 ///< omega t of the excitation [rad]
+    double omega_radps = 0.0;                               ///< its omega [rad/s], > 0 when active
+    double expected_radps = 0.0;  ///< A g, the expected open-loop amplitude [rad/s]
   };
 
   struct Estimate {
-    double rho = 0.0;   ///< a / (A g) [-]
-    double se = 0.0;    ///< its standard error [-]
-    int samples = 0;    ///< in the window
+    double rho = 0.0;  ///< a / (A g) [-]
+    double se = 0.0;   ///< its standard error [-]
+    int samples = 0;   ///< in the window
   };
 
   struct Output {
