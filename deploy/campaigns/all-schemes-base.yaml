@@ -19,13 +19,13 @@ wind:
 faults:
   - {surface: aileron1, kind: stuck, angle_deg: 3.0, start_s: 15}
 diagnosers:
-  - {name: smac, kind: smac_fdi, rate_hz: 50, params: {torque_factor: 0.75}}
+  - {name: smac, kind: smac_fdi, rate_hz: 50, params: {preset: loop, torque_factor: 0.75}}
   # SMAC-FDI again with its turbulence option, the normalised detector (README "SMAC-FDI";
   # it learns the fault-free spread over its first 10 s; the faults start at 12-18 s).
   - name: smac_norm
     kind: smac_fdi
     rate_hz: 50
-    params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10}
+    params: {preset: loop, torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10}
   - {name: sfdi, kind: sfdi, params: {variant: kfi, weights: ../sfdi/weights.txt, model_uncertainty: 0.05}}
   - name: mmae
     kind: mmae

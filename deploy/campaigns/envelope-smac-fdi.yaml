@@ -1,12 +1,15 @@
 # SPDX-License-Identifier: MIT
-# SMAC-FDI judged over its aircraft's envelope (issue 19): the committed paper scenario
-# (smac-fdi-paper.yaml: its loop, its tuned SMAC-FDI) flown at 24-36 m/s and 50-300 m, in still
+# SMAC-FDI judged over its aircraft's envelope (issue 19): the committed paper scenario's flight
+# (smac-fdi-paper.yaml: its aircraft, its loop), with SMAC-FDI's default preset (`robust`,
+# issue 20; the scenario itself names `loop`), flown at 24-36 m/s and 50-300 m, in still
 # air or light or moderate Dryden turbulence, 60-600 s long, with 1-3 stuck surfaces per flight
 # (0.5 deg to 10 deg, both signs, each held 6-10 s, one after the other). No scheme is tuned on
-# it: it is a validation campaign (docs/CAMPAIGNS.md, Held-out discipline).
+# it: it is a validation campaign (docs/CAMPAIGNS.md, Held-out discipline); the robust preset
+# was chosen on tuning-smac-fdi.yaml (seed 290001).
 # Report: docs/validation/envelope-smac-fdi.md.
 name: envelope-smac-fdi
 purpose: validation
+held_out_from: [tuning-smac-fdi.yaml]
 base: ../scenarios/smac-fdi-paper.yaml
 runs: 600
 seed: 190001
@@ -25,9 +28,24 @@ dispersions:
 cells:
   by: [airspeed_mps, turbulence]
   airspeed_mps: [24, 28, 32, 36]
-# The paper's claims (README "SMAC-FDI"): detection within 1 s, isolation within ~3.5 s, no
-# false alarm, none misisolated; and removal (the alarm cleared after the surface is freed).
+# The base's diagnoser with the default preset: the scenario's own keys (its yaw loop's rudder
+# test and yaw-group threshold) kept, no `preset:`.
+diagnosers:
+  - name: smac
+    kind: smac_fdi
+    rate_hz: 50
+    params:
+      torque_factor: 0.75
+      axis_threshold_radps: [0.03, 0.03, 0.02]
+      rudder: {excitation_frequency_hz: 2, ahe_f3_hz: 0.1, test_s: 3.0, ahe_detector: coherent,
+               lambda_steps: 4, signal_gain: 0.5, lambda_threshold_rad: 0.0129}
+# Issue 20, "What it must show", at its strictest (calm air) in every cell: no misisolation,
+# no false alarm, isolated right >= 98 % within 4 s, detection within 1 s, removal within 2 s,
+# the right surface isolated >= 90 % of the fault's time. The issue relaxes turbulence (light:
+# 95 % within 8 s; moderate: 90 %, <= 1 false alarm per hour) and counts only faults of 1 deg
+# or more for isolation; a criterion is one limit for every cell, so those figures are given
+# per turbulence level in docs/validation/envelope-smac-fdi.md and docs/schemes/smac-fdi.md.
 criteria:
-  - {class: all, max_false_alarms_per_hour: 1, max_misisolations: 0, min_detection_rate: 0.95,
-     min_correct_isolation_rate: 0.95, min_isolated_share: 0.5, p95_detection_s: 1,
-     p95_isolation_s: 3.5, p95_removal_s: 2.5}
+  - {class: all, max_false_alarms_per_hour: 0, max_misisolations: 0, min_detection_rate: 0.95,
+     min_correct_isolation_rate: 0.98, min_isolated_share: 0.9, p95_detection_s: 1,
+     p95_isolation_s: 4, p95_removal_s: 2}

@@ -41,6 +41,7 @@ diagnosers:
     kind: smac_fdi
     rate_hz: 50
     params:
+      preset: loop      # the figures below; the default preset (robust) is judged in the envelope
       torque_factor: 0.75
       # The yaw group's residual threshold (default 0.012): this loop answers aileron and
       # elevator faults with more yaw, and 0.012 sent 6 of 160 of them to the 3 s rudder test

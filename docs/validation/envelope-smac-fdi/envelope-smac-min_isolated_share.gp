@@ -1,7 +1,7 @@
 set terminal pngcairo size 530,320 font 'sans,9'
 set output 'envelope-smac-min_isolated_share.png'
 set termoption noenhanced
-set title 'smac: min_isolated_share (all), limit 0.5'
+set title 'smac: min_isolated_share (all), limit 0.9'
 set palette defined (0 '#d9534f', 0.5 '#bbbbbb', 1 '#5cb85c')
 set cbrange [0:1]
 unset colorbox

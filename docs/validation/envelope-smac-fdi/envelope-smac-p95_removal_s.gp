@@ -1,7 +1,7 @@
 set terminal pngcairo size 530,320 font 'sans,9'
 set output 'envelope-smac-p95_removal_s.png'
 set termoption noenhanced
-set title 'smac: p95_removal_s (all), limit 2.5'
+set title 'smac: p95_removal_s (all), limit 2'
 set palette defined (0 '#d9534f', 0.5 '#bbbbbb', 1 '#5cb85c')
 set cbrange [0:1]
 unset colorbox

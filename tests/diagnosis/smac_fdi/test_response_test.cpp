@@ -73,7 +73,8 @@ SCENARIO("The response test reads the amplitude at omega over the expected one (
   }
   GIVEN("restart() after a response") {
     ResponseTest test(p);
-    for (int k = 0; k < 100; ++k) test.step(sample(k * p.dt_s, 0.05 * std::sin(2.0 * kPi * k * p.dt_s), 0.05));
+    for (int k = 0; k < 100; ++k)
+      test.step(sample(k * p.dt_s, 0.05 * std::sin(2.0 * kPi * k * p.dt_s), 0.05));
     test.restart();
     const auto o = test.step(sample(2.0, 0.0, 0.05));
     CHECK(o.test.samples == 1);
@@ -101,7 +102,8 @@ SCENARIO("The response test reads the amplitude at omega over the expected one (
   }
 }
 
-SCENARIO("The expected amplitude |b| A / hypot(omega, f) of x' = f x + b A sin(omega t) (derived)") {
+SCENARIO(
+    "The expected amplitude |b| A / hypot(omega, f) of x' = f x + b A sin(omega t) (derived)") {
   // The formula SmacFdi::expected_response_radps uses, against a fine simulation of the
   // one-state system it stands for.
   const double f = -11.9, b = 40.0, A = 0.05, w = 2.0 * kPi, dt = 1e-5;

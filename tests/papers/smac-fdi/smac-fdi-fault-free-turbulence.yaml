@@ -15,10 +15,10 @@ diagnosers:
     rate_hz: 50
     # Remark 1: adaptive Gamma2 threshold (experimental: docs/schemes/smac-fdi.md); with the
     # fixed one this flight has ~300 false alarms.
-    params: {torque_factor: 0.75, arm_s: 10,
+    params: {preset: loop, torque_factor: 0.75, arm_s: 10,
              experimental: {adaptive_threshold_gain: 3.0, adaptive_threshold_hz: 0.05}}
   - name: smac_norm
     kind: smac_fdi
     rate_hz: 50
     # The normalised detector of smac-fdi-wind-normalized.yaml, side by side (README, SMAC-FDI).
-    params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10}
+    params: {preset: loop, torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10}

@@ -28,4 +28,4 @@ diagnosers:
   - name: smac
     kind: smac_fdi
     rate_hz: 50
-    params: {torque_factor: 0.75}
+    params: {preset: loop, torque_factor: 0.75}

@@ -11,5 +11,5 @@ diagnosers:
     # Remark 1: adaptive Gamma2 threshold: 3 x a 0.05 Hz low-pass of the fault-free Gamma2,
     # never under 0.025 rad/s; 10 s to learn the flight condition. Experimental (tried, not
     # adopted: it detects 6 of 50 faults; docs/schemes/smac-fdi.md, "Experimental options").
-    params: {torque_factor: 0.75, arm_s: 10,
+    params: {preset: loop, torque_factor: 0.75, arm_s: 10,
              experimental: {adaptive_threshold_gain: 3.0, adaptive_threshold_hz: 0.05}}

@@ -29,7 +29,7 @@ diagnosers:
     # level, 31 % at 0.002). air_filter_hz 0: the 0.5 Hz prefilter delayed the gusts' sideslip
     # that C_n,beta turns into yaw moment: yaw LP1 rms 0.010-0.013 -> 0.008-0.009 rad/s (seed 3),
     # so the rudder's -0.03 rad/s stands out (beta comes from the accelerometer, not the vane).
-    params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10,
+    params: {preset: loop, torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10,
              health: lock_in, excitation_amplitude_deg: 6, excitation_frequency_hz: 2.5,
              abort_s: 10, release_fraction: 0.8, air_filter_hz: 0, norm_learn_hz: 0.001,
              norm_average_s: 10}

@@ -11,4 +11,4 @@ diagnosers:
     # Normalised detector (README, SMAC-FDI): each axis's LP1 residual in units of its own
     # running fault-free spread, so that the roll turbulence does not hide a pitch bias;
     # Gamma2 (about 2.4 without a fault) against 6.5; 10 s to learn the flight condition.
-    params: {torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10}
+    params: {preset: loop, torque_factor: 0.75, normalized: true, norm_threshold: 6.5, arm_s: 10}
