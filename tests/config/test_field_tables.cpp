@@ -234,9 +234,10 @@ TEST_CASE("every enum name table names each value once") {
 SCENARIO("SMAC-FDI's presets are values of its config, overridable key by key") {
   namespace sf = diagnosis::smac_fdi;
   const auto& presets = sf::smac_fdi_presets();
-  REQUIRE(presets.size() == 2);
-  CHECK(std::string(presets[0].name) == "loop");
-  CHECK(std::string(presets[1].name) == "paper");
+  REQUIRE(presets.size() == 3);
+  CHECK(std::string(presets[0].name) == "robust");  // the default (issue 20)
+  CHECK(std::string(presets[1].name) == "loop");
+  CHECK(std::string(presets[2].name) == "paper");
   // The default is what the runs use: the kind reader's old literals are now the library's.
   CHECK(sf::ControllerTuning{}.elevator.lambda_steps == 8);
   const auto read_config = [&](const std::string& yaml) {
@@ -260,17 +261,29 @@ SCENARIO("SMAC-FDI's presets are values of its config, overridable key by key") 
   WHEN("no preset is named") {
     const sf::SmacFdiConfig c = read_config("{}");
     CHECK(c.tuning.axis_threshold_radps == sf::ControllerTuning{}.axis_threshold_radps);
+    CHECK(c.use_response);  // robust
+    CHECK(c.detector.normalized);
+  }
+  WHEN("loop is named") {
+    const sf::SmacFdiConfig c = read_config("{preset: loop}");
+    CHECK_FALSE(c.use_response);
+    CHECK_FALSE(c.detector.normalized);
   }
   WHEN("an unknown preset is named") {
-    CHECK_THROWS_WITH(read_config("{preset: robust}"),
-                      Catch::Contains("preset: expected one of: loop, paper"));
+    CHECK_THROWS_WITH(read_config("{preset: fast}"),
+                      Catch::Contains("preset: expected one of: robust, loop, paper"));
   }
   THEN("the table shows what each preset changes") {
     const config::ParamsTable table = config::params_table(presets);
     CHECK(table.fields.front().key == "preset");
-    CHECK(table.presets[0].values.empty());
-    bool axis = false;
+    CHECK(table.presets[0].values.empty());  // what the others change from the default's
+    bool response = false;
     for (const auto& [key, value] : table.presets[1].values) {
+      if (key == "response_test") response = value == "false";
+    }
+    CHECK(response);  // loop turns the response test off
+    bool axis = false;
+    for (const auto& [key, value] : table.presets[2].values) {
       if (key == "axis_threshold_radps") axis = value == "[0.03, 0.2, 0.5]";
     }
     CHECK(axis);
