@@ -19,7 +19,7 @@ using Built = mmae_setup::BuiltBank<diagnosis::Emmae::Params>;
 // The bank's Params from the kind's params; nullopt while only validating.
 std::optional<Built> emmae_params(MapReader& params, const DiagnoserContext& context) {
   Params k;
-  std::optional<Built> b = mmae_setup::read_bank(params, context, k);
+  std::optional<Built> b = mmae_setup::read_bank(params, context, k, mmae_setup::emmae_presets());
   if (!b) return b;
   for (int i : b->bank.actuator_inputs) b->params.actuators.push_back({i, k.extra.actuators});
   for (int i : b->bank.sensor_outputs) b->params.sensors.push_back({i, k.extra.sensors});
@@ -44,7 +44,7 @@ DiagnoserKind emmae_kind() {
     return diagnosis::EmmaeDiagnoser::names(b.value().params, std::move(b->bank.targets));
   };
   kind.plots = mmae_setup::probability_plots();
-  kind.params = table_params(Params{});
+  kind.params = table_params(mmae_setup::emmae_presets());
   for (const DiagnoserPlot& p : mmae_setup::parameter_plots()) kind.plots.push_back(p);
   return kind;
 }

@@ -17,7 +17,7 @@ using Built = mmae_setup::BuiltBank<diagnosis::Mmae::Params>;
 // The bank's Params from the kind's params; nullopt while only validating.
 std::optional<Built> mmae_params(MapReader& params, const DiagnoserContext& context) {
   mmae_setup::BankKindParams<diagnosis::Mmae::Params> k;
-  std::optional<Built> b = mmae_setup::read_bank(params, context, k);
+  std::optional<Built> b = mmae_setup::read_bank(params, context, k, mmae_setup::mmae_presets());
   if (!b) return b;
   b->params.monitored_actuators = b->bank.actuator_inputs;
   b->params.monitored_sensors = b->bank.sensor_outputs;
@@ -42,7 +42,7 @@ DiagnoserKind mmae_kind() {
     return diagnosis::MmaeDiagnoser::names(b.value().params, std::move(b->bank.targets));
   };
   kind.plots = mmae_setup::probability_plots();
-  kind.params = table_params(mmae_setup::BankKindParams<diagnosis::Mmae::Params>{});
+  kind.params = table_params(mmae_setup::mmae_presets());
   return kind;
 }
 

@@ -14,6 +14,10 @@ namespace {
 
 using model::EulerState;
 
+// The robust presets' values (tuning-emmae.yaml, docs/schemes/emmae.md).
+constexpr double kRobustMarginPerS = 1.0;
+constexpr double kRobustDesignW20 = 7.7;  // MIL-F-8785C light
+
 // The states of the bank: Rupp's A.8 (p q r q1 q2 u v w) in Euler coordinates.
 const std::vector<EulerState> kStates = {EulerState::u,   EulerState::v,    EulerState::w,
                                          EulerState::p,   EulerState::q,    EulerState::r,
@@ -281,6 +285,58 @@ std::vector<std::string> prefixed(const std::string& prefix,
   return out;
 }
 }  // namespace
+
+diagnosis::TurbulenceNoise turbulence_at_trim(const Bank& bank, const DiagnoserContext& context,
+                                              double ts_s, double w20_mps) {
+  const Scenario& s = context.scenario;
+  const double span = context.aircraft().span_m;
+  return diagnosis::turbulence_noise(bank.model, bank.normalization,
+                                     diagnosis::dryden_intensity(w20_mps, s.trim.altitude_m, span),
+                                     s.trim.airspeed_mps, span, ts_s);
+}
+
+const std::vector<fields::Preset<MmaeKindParams>>& mmae_presets() {
+  static const std::vector<fields::Preset<MmaeKindParams>> presets = [] {
+    const MmaeKindParams paper;  // Rupp Eqs. 3.38-3.39, Sec. 3.5
+    MmaeKindParams robust = paper;
+    robust.bank.evidence_margin_per_s = kRobustMarginPerS;
+    robust.bank.declaration.hold = true;
+    robust.selection.disturbance.design_turbulence_w20_mps = kRobustDesignW20;
+    return std::vector<fields::Preset<MmaeKindParams>>{
+        {"robust",
+         "the thesis's bank with the evidence margin, held verdicts and light turbulence in the "
+         "filters' model (issue 22; docs/schemes/mmae.md)",
+         robust},
+        {"paper", "Rupp's values (Eqs. 3.38-3.39, Sec. 3.5) and declaration", paper},
+    };
+  }();
+  return presets;
+}
+
+const std::vector<fields::Preset<EmmaeKindParams>>& emmae_presets() {
+  static const std::vector<fields::Preset<EmmaeKindParams>> presets = [] {
+    const EmmaeKindParams paper;  // Rupp Eq. 4.61
+    EmmaeKindParams robust = paper;
+    robust.selection.matched.rr_from_sensors = true;
+    // actuator_lag stays off: on tuning-emmae it changed nothing measurable and cost 1.8x.
+    robust.extra.actuators = 1e-6;
+    robust.extra.sensors = 1e-6;
+    robust.bank.jump_window_steps = 5;
+    robust.bank.jump_tail = 0.001;
+    robust.bank.jump_qp = 10.0;
+    robust.bank.evidence_margin_per_s = kRobustMarginPerS;
+    robust.bank.declaration.hold = true;
+    robust.selection.disturbance.design_turbulence_w20_mps = kRobustDesignW20;
+    return std::vector<fields::Preset<EmmaeKindParams>>{
+        {"robust",
+         "measured on deploy/campaigns/tuning-emmae.yaml (issue 22; docs/schemes/emmae.md, "
+         "Robust preset)",
+         robust},
+        {"paper", "Rupp's values (Eq. 4.61) and set-up: no matched banks, no jump rule", paper},
+    };
+  }();
+  return presets;
+}
 
 std::vector<DiagnoserPlot> probability_plots() {
   std::vector<std::string> actuators = prefixed("p_", kSurfaces);

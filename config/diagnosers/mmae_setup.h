@@ -38,12 +38,28 @@ struct MatchedBanks {
   bool actuator_lag = false;
 };
 
+/// Turbulence in the banks' model (ours, issue 22; diagnosis/mmae/turbulence_noise.h): the
+/// Dryden turbulence the filters are designed for, at the scenario's trim (a design choice,
+/// not the truth's wind).
+struct Disturbance {
+  double design_turbulence_w20_mps = 0.0;  ///< W20 [m/s]; 0: none, as in Rupp
+};
+
+template <class V>
+void visit_fields(V& v, Disturbance& d) {
+  v.field({"design_turbulence_w20_mps", "m/s",
+           "W20 of the Dryden turbulence in the filters' model (light 7.7); 0: none",
+           fields::in_range(0, 100)},
+          d.design_turbulence_w20_mps);
+}
+
 struct Selection {
   std::vector<std::string> actuators;  ///< monitored surface names
   std::vector<std::string> sensors;    ///< monitored sensor names
   std::vector<std::string> outputs;    ///< the bank's y, sensor names (monitored ones included)
   BankModel model = BankModel::linearized;
   MatchedBanks matched;  ///< keys of their own (BankKindParams' table)
+  Disturbance disturbance;
 };
 
 template <class V>
@@ -74,6 +90,7 @@ void visit_fields(V& v, BankKindParams<BankParams, Extra>& k) {
   // EMMAE's matched banks are adopted; MMAE's are experimental (MatchedBanks).
   constexpr bool mmae = std::is_same_v<BankParams, diagnosis::Mmae::Params>;
   if constexpr (!mmae) visit_fields(v, k.selection.matched);
+  visit_fields(v, k.selection.disturbance);
   diagnosis::visit_fields(v, k.bank);
   if constexpr (!std::is_same_v<Extra, std::nullptr_t>) diagnosis::visit_fields(v, k.extra);
   if constexpr (mmae) {
@@ -122,6 +139,11 @@ Bank build_thesis_bank(const DiagnoserContext& context);
 /// the air data at the trim airspeed: sigma_V, V0 sigma_beta, V0 sigma_alpha).
 Eigen::VectorXd sensor_noise_rr(const Bank& bank, const DiagnoserContext& context);
 
+/// Disturbance: the Dryden turbulence of W20 w20_mps at the scenario's trim altitude and
+/// airspeed in the bank's model (diagnosis::turbulence_noise).
+diagnosis::TurbulenceNoise turbulence_at_trim(const Bank& bank, const DiagnoserContext& context,
+                                              double ts_s, double w20_mps);
+
 /// A bank's Params as both kinds make them, with the bank they run on.
 template <class BankParams>
 struct BuiltBank {
@@ -133,9 +155,10 @@ struct BuiltBank {
 /// bank and fills what both banks' Params share (model, normalisation, R_r, step); nullopt while
 /// the scenario is only being validated. `kind` is the whole params read (selection and bank).
 template <class BankParams, class Extra>
-std::optional<BuiltBank<BankParams>> read_bank(MapReader& params, const DiagnoserContext& context,
-                                               BankKindParams<BankParams, Extra>& kind) {
-  read_fields(params, kind);
+std::optional<BuiltBank<BankParams>> read_bank(
+    MapReader& params, const DiagnoserContext& context, BankKindParams<BankParams, Extra>& kind,
+    const std::vector<fields::Preset<BankKindParams<BankParams, Extra>>>& presets) {
+  kind = read_preset_fields(params, presets);
   params.finish();
   check_selection(params, context, kind.selection);
   if (!context.trim) return std::nullopt;
@@ -144,8 +167,19 @@ std::optional<BuiltBank<BankParams>> read_bank(MapReader& params, const Diagnose
   b.params.normalization = b.bank.normalization;
   if (kind.selection.matched.rr_from_sensors) b.params.rr_diag = sensor_noise_rr(b.bank, context);
   b.params.ts_s = static_cast<double>(context.dt_ns()) * 1e-9;
+  if (kind.selection.disturbance.design_turbulence_w20_mps > 0.0) {
+    b.params.turbulence = turbulence_at_trim(b.bank, context, b.params.ts_s,
+                                             kind.selection.disturbance.design_turbulence_w20_mps);
+  }
   return b;
 }
+
+/// The presets of the kinds (the first the default): `robust` (issue 22) and `paper` (Rupp's
+/// values and set-up). docs/schemes/mmae.md, docs/schemes/emmae.md.
+using MmaeKindParams = BankKindParams<diagnosis::Mmae::Params>;
+using EmmaeKindParams = BankKindParams<diagnosis::Emmae::Params, diagnosis::EmmaeQp>;
+const std::vector<fields::Preset<MmaeKindParams>>& mmae_presets();
+const std::vector<fields::Preset<EmmaeKindParams>>& emmae_presets();
 
 /// Panels of the hypothesis probabilities (actuators, sensors) for the usual names (surfaces
 /// of the Rupp set-up and the channels; `fdisim plot` skips the columns a run does not have).

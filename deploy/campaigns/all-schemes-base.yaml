@@ -30,8 +30,8 @@ diagnosers:
   - name: mmae
     kind: mmae
     rate_hz: 200
-    params: {actuators: [aileron1, aileron2, elevator1, elevator2, rudder], sensors: [p, q, r]}
+    params: {preset: paper, actuators: [aileron1, aileron2, elevator1, elevator2, rudder], sensors: [p, q, r]}
   - name: emmae
     kind: emmae
     rate_hz: 200
-    params: {actuators: [aileron1, aileron2, elevator1, elevator2, rudder], sensors: [p, q, r]}
+    params: {preset: paper, actuators: [aileron1, aileron2, elevator1, elevator2, rudder], sensors: [p, q, r]}

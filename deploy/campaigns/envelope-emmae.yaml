@@ -8,9 +8,14 @@
 # docs/validation/envelope-emmae.md.
 name: envelope-emmae
 purpose: validation
+held_out_from: [tuning-emmae.yaml]
 base: ../scenarios/emmae-aileron2-lock.yaml
 runs: 400
 seed: 190003
+# The kind's default preset (`robust`, issue 22) on the base's flights; the base scenario itself
+# runs `preset: paper` (the thesis).
+diagnosers:
+  - {name: emmae, kind: emmae, rate_hz: 200, params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}}
 dispersions:
   seed: true
   trim: {airspeed_mps: [34, 43], altitude_m: [50, 300]}
@@ -23,8 +28,8 @@ dispersions:
 cells:
   by: [airspeed_mps, turbulence]
   airspeed_mps: [34, 37, 40, 43]
-# The goal of docs/schemes/emmae.md beyond the thesis: lock-in-place isolated within 2 s, and
-# no false alarm.
+# Issue 22, "What it must show": a lock-in-place isolated within 2 s and its target isolated for
+# at least 95 % of the fault's time, and no false alarm.
 criteria:
   - {class: all, max_false_alarms_per_hour: 1, max_misisolations: 0, min_detection_rate: 0.95,
-     min_correct_isolation_rate: 0.95, p95_isolation_s: 2, min_isolated_share: 0.8}
+     min_correct_isolation_rate: 0.95, p95_isolation_s: 2, min_isolated_share: 0.95}

@@ -9,9 +9,14 @@
 # docs/validation/envelope-mmae.md.
 name: envelope-mmae
 purpose: validation
+held_out_from: [tuning-emmae.yaml]
 base: ../scenarios/mmae-aileron-hard.yaml
 runs: 400
 seed: 190004
+# The kind's default preset (`robust`, issue 22) on the base's flights; the base scenario itself
+# runs `preset: paper` (the thesis).
+diagnosers:
+  - {name: mmae, kind: mmae, rate_hz: 200, params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}}
 dispersions:
   seed: true
   trim: {airspeed_mps: [34, 43], altitude_m: [50, 300]}

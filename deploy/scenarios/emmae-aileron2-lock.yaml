@@ -33,6 +33,6 @@ diagnosers:
   - name: emmae
     kind: emmae
     rate_hz: 200
-    params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}
+    params: {preset: paper, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}
 faults:
   - {surface: aileron2, kind: lock_in_place, start_s: 4.5}

@@ -34,6 +34,6 @@ diagnosers:
   - name: mmae
     kind: mmae
     rate_hz: 200
-    params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}
+    params: {preset: paper, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}
 faults:
   - {surface: aileron, kind: floating, start_s: 4.5}

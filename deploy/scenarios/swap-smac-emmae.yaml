@@ -24,7 +24,7 @@ diagnosers:
   - name: emmae
     kind: emmae
     rate_hz: 50
-    params: {actuators: [aileron1, aileron2, elevator1, elevator2, rudder]}
+    params: {preset: paper, actuators: [aileron1, aileron2, elevator1, elevator2, rudder]}
 active_diagnoser: smac
 diagnoser_changes:
   - {at_s: 8, add: emmae}

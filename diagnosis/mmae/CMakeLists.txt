@@ -12,6 +12,7 @@ add_library(fdisim_mmae STATIC
   mmae_diagnoser.cpp
   model_variants.cpp
   rupp_model.cpp
-  scaled_model.cpp)
+  scaled_model.cpp
+  turbulence_noise.cpp)
 target_link_libraries(fdisim_mmae PUBLIC fdisim_diagnosis_api fdisim_fields PRIVATE fdisim_options)
 

@@ -16,6 +16,9 @@ void validate(const DeclarationParams& params) {
         << params.isolate_threshold;
   } else if (params.dwell_steps < 1) {
     msg << "DeclarationParams: dwell_steps: expected >= 1, found " << params.dwell_steps;
+  } else if (params.release_dwell_steps < 1) {
+    msg << "DeclarationParams: release_dwell_steps: expected >= 1, found "
+        << params.release_dwell_steps;
   } else {
     return;
   }
@@ -42,6 +45,12 @@ void Declaration::step(const Eigen::VectorXd& p) {
   }
   detect_run_ = 1.0 - p(nf_) > params_.detect_threshold ? detect_run_ + 1 : 0;
   nf_run_ = p(nf_) > params_.isolate_threshold ? nf_run_ + 1 : 0;
+  if (!params_.hold) return;
+  if (run_ >= params_.dwell_steps) {
+    held_ = candidate_;  // declared, or replaced by another declaration
+  } else if (nf_run_ >= params_.release_dwell_steps) {
+    held_ = -1;  // no failure confirmed: released
+  }
 }
 
 void Declaration::reset(int declared) {
@@ -49,6 +58,7 @@ void Declaration::reset(int declared) {
   run_ = declared >= 0 ? params_.dwell_steps : 0;
   detect_run_ = declared >= 0 ? params_.dwell_steps : 0;
   nf_run_ = 0;
+  held_ = params_.hold ? declared : -1;
 }
 
 }  // namespace fdisim::diagnosis

@@ -43,6 +43,7 @@ const Emmae::Params& checked(const Emmae::Params& p) {
   require(p.jump_window_steps >= 0, "jump_window_steps", ">= 0 (0 = off)", p.jump_window_steps);
   require(p.jump_tail > 0.0 && p.jump_tail < 1.0, "jump_tail", "in (0, 1)", p.jump_tail);
   require(p.jump_qp > 0.0, "jump_qp", "> 0", p.jump_qp);
+  require(p.evidence_margin_per_s >= 0.0, "evidence_margin_per_s", ">= 0", p.evidence_margin_per_s);
   validate(p.declaration);
   return p;
 }
@@ -61,6 +62,7 @@ KalmanFilter make_nf(const Emmae::Params& p, const ScaledModel& model) {
   kf.Rv = p.rv * Eigen::MatrixXd::Identity(m.inputs(), m.inputs());
   kf.Rr = measurement_noise(p.rr, p.rr_diag, m.outputs());
   kf.Sigma0 = p.sigma10 * Eigen::MatrixXd::Identity(m.states(), m.states());
+  add_turbulence(p.turbulence, kf.Gv, kf.Rv, kf.Rr);  // ours; none: Rupp's
   return KalmanFilter(std::move(kf));
 }
 
@@ -77,6 +79,8 @@ FailureEkf make_ekf(const Emmae::Params& p, const ScaledModel& model, FailurePar
   ekf.jump_window_steps = p.jump_window_steps;
   ekf.jump_tail = p.jump_tail;
   ekf.jump_qp = p.jump_qp;
+  ekf.Qx = p.turbulence.process;  // ours; empty: Rupp's EKF
+  if (p.turbulence.measurement.size() != 0) ekf.Rr += p.turbulence.measurement;
   // The parameter starts at the operating point (deviation 0): a surface at trim, a sensor
   // reading its trim value.
   return FailureEkf(std::move(fm), std::move(ekf));
@@ -128,7 +132,8 @@ Emmae::Output Emmae::step(const Input& in) {
   for (Eigen::Index k = 1; k < h; ++k) {
     FailureEkf& ekf = ekfs_[static_cast<std::size_t>(k - 1)];
     ekf.update(y_n, u_n);
-    log_density(k) = ekf.log_density();
+    // The evidence margin (ours, Params::evidence_margin_per_s); 0: Rupp Eq. 3.31.
+    log_density(k) = ekf.log_density() - params_.evidence_margin_per_s * params_.ts_s;
     nis(k) = ekf.nis();
   }
   const Eigen::VectorXd& p = probabilities_.update(log_density);  // Rupp Eq. 3.30-3.31

@@ -11,6 +11,7 @@
 #include "diagnosis/mmae/failure_ekf.h"
 #include "diagnosis/mmae/hypothesis_probabilities.h"
 #include "diagnosis/mmae/scaled_model.h"
+#include "diagnosis/mmae/turbulence_noise.h"
 #include "numerics/kalman_filter.h"
 
 namespace fdisim::diagnosis {
@@ -42,6 +43,15 @@ class Emmae {
     Eigen::VectorXd rr_diag;
     double p_floor = 0.001;
     double p_initial_failure = 0.001;
+    /// Ours (issue 22): ln f of every failure hypothesis is lowered by this times ts_s each
+    /// step, the drift of a CUSUM test (Page 1954): a failure hypothesis must explain the data
+    /// better than no failure by this many nats per second, so that one that explains it only
+    /// as well (a surface locked where it is held) does not random-walk up from the floor. 0:
+    /// Rupp's Eq. 3.30.
+    double evidence_margin_per_s = 0.0;
+    /// Turbulence in the filters' model (ours, issue 22; turbulence_noise()): added to every
+    /// filter's process and measurement noise. Empty matrices: none, as in Rupp.
+    TurbulenceNoise turbulence;
     /// The jump rule of FailureEkf, the same for every failure EKF (ours; 0 = off, Rupp's
     /// EKF): window [steps], false-trigger probability per test, Q_p added on a trigger.
     int jump_window_steps = 0;

@@ -108,6 +108,11 @@ FailureEkf::FailureEkf(FailureParameterModel model, Params params)
   require(params_.z0.size() == n + 1, "FailureEkf", "z0", std::to_string(n + 1) + " entries");
   GvRvGvT_ = Eigen::MatrixXd::Zero(n + 1, n + 1);
   GvRvGvT_.topLeftCorner(n, n) = model_.Gv() * params_.Rv * model_.Gv().transpose();
+  if (params_.Qx.size() != 0) {
+    require(params_.Qx.rows() == n && params_.Qx.cols() == n, "FailureEkf", "Qx",
+            "empty or " + std::to_string(n) + "x" + std::to_string(n));
+    GvRvGvT_.topLeftCorner(n, n) += params_.Qx;
+  }
   z_pred_ = params_.z0;
   S_pred_ = Eigen::MatrixXd::Zero(n + 1, n + 1);
   S_pred_.topLeftCorner(n, n) = params_.Sigma10;  // Rupp Eq. 4.61

@@ -70,6 +70,9 @@ class FailureEkf {
     int jump_window_steps = 0;  ///< jump rule window [steps]; 0 = off
     double jump_tail = 1e-3;    ///< false-trigger probability of one window test, in (0, 1)
     double jump_qp = 1.0;       ///< added to Q_p on a trigger (normalised variance), > 0
+    /// n x n process noise added to the state block of G Rv G' each step (ours: turbulence,
+    /// diagnosis/mmae/turbulence_noise.h); empty = none, Rupp's EKF.
+    Eigen::MatrixXd Qx;
   };
 
   FailureEkf(FailureParameterModel model, Params params);

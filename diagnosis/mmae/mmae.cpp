@@ -34,6 +34,7 @@ const Mmae::Params& checked(const Mmae::Params& p) {
           p.rr_diag.size() ? p.rr_diag.minCoeff() : 0.0);
   require(p.p_floor >= 0.0 && p.p_floor < 0.1, "p_floor", "in [0, 0.1)", p.p_floor);
   require(p.p_initial_failure >= p.p_floor, "p_initial_failure", ">= p_floor", p.p_initial_failure);
+  require(p.evidence_margin_per_s >= 0.0, "evidence_margin_per_s", ">= 0", p.evidence_margin_per_s);
   require(!p.monitored_actuators.empty() || !p.monitored_sensors.empty(),
           "monitored_actuators/monitored_sensors", "at least one monitored component", 0);
   validate(p.declaration);
@@ -77,6 +78,7 @@ KalmanFilter Mmae::make_filter(int k) const {
   kf.Rv = params_.rv * Eigen::MatrixXd::Identity(m, m);          // Rupp Eq. 3.38
   kf.Rr = measurement_noise(params_.rr, params_.rr_diag, p);     // Rupp Eq. 3.38
   kf.Sigma0 = params_.sigma0 * Eigen::MatrixXd::Identity(n, n);  // Rupp Eq. 3.38
+  add_turbulence(params_.turbulence, kf.Gv, kf.Rv, kf.Rr);       // ours; none: Rupp's
   return KalmanFilter(std::move(kf));
 }
 
@@ -106,6 +108,10 @@ Mmae::Output Mmae::step(const Input& in) {
     KalmanFilter& f = *filters_[static_cast<std::size_t>(active_[static_cast<std::size_t>(j)])];
     f.update(y_n, u_n);
     log_density(j) = f.log_density();
+    // The evidence margin (ours, Params::evidence_margin_per_s) on every failure hypothesis.
+    if (active_[static_cast<std::size_t>(j)] != 0) {
+      log_density(j) -= params_.evidence_margin_per_s * params_.ts_s;
+    }
   }
   const Eigen::VectorXd& p = probabilities_->update(log_density);  // Rupp Eq. 3.30-3.31
 

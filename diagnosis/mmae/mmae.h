@@ -11,6 +11,7 @@
 #include "diagnosis/mmae/hypothesis.h"
 #include "diagnosis/mmae/hypothesis_probabilities.h"
 #include "diagnosis/mmae/scaled_model.h"
+#include "diagnosis/mmae/turbulence_noise.h"
 #include "numerics/kalman_filter.h"
 
 namespace fdisim::diagnosis {
@@ -44,6 +45,15 @@ class Mmae {
     Eigen::VectorXd rr_diag;
     double p_floor = 0.001;            ///< lower limit, Rupp Sec. 3.5
     double p_initial_failure = 0.001;  ///< Rupp Eq. 3.39
+    /// Ours (issue 22): ln f of every failure hypothesis is lowered by this times ts_s each
+    /// step, the drift of a CUSUM test (Page 1954): a failure hypothesis must explain the data
+    /// better than no failure by this many nats per second, so that one that explains it only
+    /// as well (a surface locked where it is held) does not random-walk up from the floor. 0:
+    /// Rupp's Eq. 3.30.
+    double evidence_margin_per_s = 0.0;
+    /// Turbulence in the filters' model (ours, issue 22; turbulence_noise()): added to every
+    /// filter's process and measurement noise. Empty matrices: none, as in Rupp.
+    TurbulenceNoise turbulence;
     DeclarationParams declaration;
     bool dual_failures = false;  ///< hierarchical bank of Sec. 3.6
   };

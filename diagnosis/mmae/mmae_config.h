@@ -32,6 +32,12 @@ void visit_fields(V& v, DeclarationParams& d) {
   v.field({"dwell_steps", "diagnoser steps", "consecutive steps before a declaration",
            fields::at_least(1)},
           d.dwell_steps);
+  v.field(
+      {"hold", "", "hold a declared failure until another is declared or it is released (ours)"},
+      d.hold);
+  v.field({"release_dwell_steps", "diagnoser steps",
+           "with hold: steps of confirmed no failure that release a verdict", fields::at_least(1)},
+          d.release_dwell_steps);
 }
 
 /// The keys MMAE and EMMAE share (Rupp Eqs. 3.38-3.39, 4.61), on either bank's Params.
@@ -44,6 +50,10 @@ void visit_shared_fields(V& v, BankParams& p) {
   v.field({"p_initial_failure", "", "initial probability of each failure (Eq. 3.39)",
            fields::Range{0.0, 0.1, true, false}},
           p.p_initial_failure);
+  v.field({"evidence_margin_per_s", "1/s",
+           "nats per second every failure hypothesis must explain better than no failure (ours)",
+           fields::non_negative()},
+          p.evidence_margin_per_s);
   visit_fields(v, p.declaration);
 }
 

@@ -7,6 +7,7 @@ fdisim_add_test(test_mmae
     jump_rule_test.cpp
     model_variants_test.cpp
     probabilities_test.cpp
+    robust_test.cpp
   LIBS fdisim_mmae fdisim_plant)
 
 # model: thesis of the kinds (Rupp A.8 on the simulator's aircraft).

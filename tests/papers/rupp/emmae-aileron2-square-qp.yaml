@@ -10,4 +10,4 @@ diagnosers:
   - name: emmae
     kind: emmae
     rate_hz: 200
-    params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_actuators: 0.03}
+    params: {preset: paper, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_actuators: 0.03}

@@ -9,6 +9,6 @@ diagnosers:
   - name: emmae
     kind: emmae
     rate_hz: 200
-    params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_actuators: 0.0005}
+    params: {preset: paper, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_actuators: 0.0005}
 faults:
   - {surface: aileron2, kind: oscillating, waveform: square, amplitude_deg: 10.0, period_s: 4.0, start_s: 5.0}

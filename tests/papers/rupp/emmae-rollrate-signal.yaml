@@ -7,6 +7,6 @@ diagnosers:
   - name: emmae
     kind: emmae
     rate_hz: 200
-    params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_sensors: 0.01}
+    params: {preset: paper, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_sensors: 0.01}
 faults:
   - {sensor: p, kind: signal, mode: replace, offset: 28.64788975654116, amplitude: 28.64788975654116, frequency_radps: 2.0, start_s: 4.5}

@@ -6,4 +6,4 @@ diagnosers:
   - name: emmae
     kind: emmae
     rate_hz: 200
-    params: {model: thesis, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_actuators: 0.0005}
+    params: {preset: paper, model: thesis, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_actuators: 0.0005}

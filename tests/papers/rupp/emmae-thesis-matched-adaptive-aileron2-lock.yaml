@@ -13,4 +13,4 @@ diagnosers:
   - name: emmae
     kind: emmae
     rate_hz: 200
-    params: {model: thesis, actuator_lag: true, rr_from_sensors: true, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_actuators: 1.0e-6, qp_sensors: 1.0e-6, jump_window_steps: 5, jump_tail: 0.001, jump_qp: 10}
+    params: {preset: paper, model: thesis, actuator_lag: true, rr_from_sensors: true, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_actuators: 1.0e-6, qp_sensors: 1.0e-6, jump_window_steps: 5, jump_tail: 0.001, jump_qp: 10}

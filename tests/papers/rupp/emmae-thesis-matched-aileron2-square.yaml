@@ -9,4 +9,4 @@ diagnosers:
   - name: emmae
     kind: emmae
     rate_hz: 200
-    params: {model: thesis, actuator_lag: true, rr_from_sensors: true, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_actuators: 0.0005}
+    params: {preset: paper, model: thesis, actuator_lag: true, rr_from_sensors: true, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], qp_actuators: 0.0005}

@@ -6,4 +6,4 @@ diagnosers:
   - name: mmae
     kind: mmae
     rate_hz: 200
-    params: {model: thesis, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}
+    params: {preset: paper, model: thesis, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}
