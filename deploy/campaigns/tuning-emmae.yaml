@@ -23,9 +23,6 @@ dispersions:
 diagnosers:
   - {name: paper, kind: emmae, rate_hz: 200, params: {preset: paper, actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}}
   - {name: robust, kind: emmae, rate_hz: 200, params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}}
-  - {name: nolag, kind: emmae, rate_hz: 200, params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], actuator_lag: false}}
-  - {name: noturb, kind: emmae, rate_hz: 200, params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], design_turbulence_w20_mps: 0}}
-  - {name: margin3, kind: emmae, rate_hz: 200, params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2], evidence_margin_per_s: 3}}
 cells:
   by: [turbulence]
 criteria:

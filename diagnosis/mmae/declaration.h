@@ -15,8 +15,10 @@ namespace fdisim::diagnosis {
 /// A declaration lasts while its condition holds; once it fails the dwell starts again.
 /// With `hold` (ours, issue 22) the verdict is held instead: a declared hypothesis stays
 /// declared (and the fault detected) until another one is declared by the rule above, or no
-/// failure is confirmed for `release_dwell_steps` consecutive steps (the explicit "no fault"
-/// verdict, which a healthy flight keeps from the start).
+/// failure is confirmed for `release_dwell_steps` consecutive steps. The explicit "no fault"
+/// verdict, which a healthy flight keeps from the start, is left only for a declaration or
+/// when the detection condition has held for `release_dwell_steps` (not `dwell_steps`):
+/// leaving a verdict takes as long in both directions.
 struct DeclarationParams {
   double detect_threshold = 0.5;   ///< on the total failure probability, in (0, 1)
   double isolate_threshold = 0.8;  ///< on one hypothesis, in [0.5, 1) so that it is unique
@@ -36,7 +38,10 @@ class Declaration {
   /// Start as if `declared` (or nothing, -1) had just been held for the dwell.
   void reset(int declared);
 
-  bool fault_detected() const { return detect_run_ >= params_.dwell_steps || held_ >= 0; }
+  bool fault_detected() const {
+    return held_ >= 0 ||
+           detect_run_ >= (params_.hold ? params_.release_dwell_steps : params_.dwell_steps);
+  }
   int declared() const {
     if (params_.hold) return held_;
     return run_ >= params_.dwell_steps ? candidate_ : -1;

@@ -47,8 +47,7 @@ void add_turbulence(const TurbulenceNoise& t, Eigen::MatrixXd& Gv, Eigen::Matrix
 }
 
 TurbulenceNoise turbulence_noise(const numerics::LinearModel& m, const Normalization& norm,
-                                 const model::DrydenIntensity& d, double V, double b,
-                                 double ts_s) {
+                                 const model::DrydenIntensity& d, double V, double b, double ts_s) {
   if (!(V > 0.0) || !(b > 0.0) || !(ts_s > 0.0)) {
     throw std::invalid_argument("turbulence_noise: expected airspeed, wingspan and ts > 0");
   }
@@ -81,13 +80,13 @@ TurbulenceNoise turbulence_noise(const numerics::LinearModel& m, const Normaliza
       if (r >= 0) a(r) = 0.0;  // the moment equations: the fast part, in the outputs
     }
     Qc += a * a.transpose() * (2.0 * d.sigma_p_radps * d.sigma_p_radps * tau);
-    const Eigen::VectorXd ty_inv = norm.y_scale.size() ? norm.y_scale.cwiseInverse().eval()
-                                                       : Eigen::VectorXd::Ones(p).eval();
+    const Eigen::VectorXd ty_inv =
+        norm.y_scale.size() ? norm.y_scale.cwiseInverse().eval() : Eigen::VectorXd::Ones(p).eval();
     const Eigen::VectorXd c = ty_inv.asDiagonal() * m.C.col(ip);
     out.measurement = c * c.transpose() * var;
   }
-  const Eigen::VectorXd tx_inv = norm.x_scale.size() ? norm.x_scale.cwiseInverse().eval()
-                                                     : Eigen::VectorXd::Ones(n).eval();
+  const Eigen::VectorXd tx_inv =
+      norm.x_scale.size() ? norm.x_scale.cwiseInverse().eval() : Eigen::VectorXd::Ones(n).eval();
   out.process = tx_inv.asDiagonal() * Qc * tx_inv.asDiagonal() * ts_s;
   return out;
 }

@@ -13,6 +13,7 @@
 #include "diagnosis/mmae/emmae.h"
 #include "diagnosis/mmae/mmae.h"
 #include "diagnosis/mmae/rupp_model.h"
+#include "diagnosis/mmae/turbulence_noise.h"
 #include "numerics/discretize.h"
 
 namespace {
@@ -103,6 +104,33 @@ int main(int argc, char** argv) {
   fdisim::diagnosis::Emmae emmae_jump(ep);
   const double jump_ns = ns_per_step([&](int k) { emmae_jump.step({sig.u[k], sig.y[k]}); }, steps);
 
+  // The robust presets (issue 22): evidence margin, held verdicts, light Dryden turbulence in
+  // the filters' model at 100 m and 38.4 m/s (Rupp's aircraft, span 0.9 m); EMMAE with the
+  // jump rule and R_r of the rate sensors' noise (0.02 rad/s over T_y = 0.1 rad/s).
+  const fdisim::diagnosis::TurbulenceNoise turbulence = fdisim::diagnosis::turbulence_noise(
+      model, mp.normalization, fdisim::diagnosis::dryden_intensity(7.7, 100.0, 0.9), 38.4, 0.9,
+      0.005);
+  mp.dual_failures = false;
+  mp.evidence_margin_per_s = 1.0;
+  mp.declaration.hold = true;
+  mp.turbulence = turbulence;
+  fdisim::diagnosis::Mmae mmae_robust(mp);
+  const double mmae_robust_ns = ns_per_step(
+      [&](int k) {
+        mmae_robust.step({sig.u[k], sig.y[k]});
+      },
+      steps);
+  ep.evidence_margin_per_s = 1.0;
+  ep.declaration.hold = true;
+  ep.turbulence = turbulence;
+  ep.rr_diag = Eigen::VectorXd::Constant(model.outputs(), 0.04);
+  fdisim::diagnosis::Emmae emmae_robust(ep);
+  const double emmae_robust_ns = ns_per_step(
+      [&](int k) {
+        emmae_robust.step({sig.u[k], sig.y[k]});
+      },
+      steps);
+
   std::printf("bank                       filters  states  us/step  (steps %d, t_s 5 ms)\n", steps);
   std::printf("mmae                       %7d  %6d  %7.2f\n", mmae.filters_on_line(),
               model.states(), mmae_ns / 1000.0);
@@ -113,6 +141,10 @@ int main(int argc, char** argv) {
               model.states(), emmae_ns / 1000.0, model.states() + 1);
   std::printf("emmae, jump rule           %7d  %6d  %7.2f  (window 5 steps)\n", 9, model.states(),
               jump_ns / 1000.0);
+  std::printf("mmae, preset robust         %7d  %6d  %7.2f\n", mmae_robust.filters_on_line(),
+              model.states(), mmae_robust_ns / 1000.0);
+  std::printf("emmae, preset robust        %7d  %6d  %7.2f\n", 9, model.states(),
+              emmae_robust_ns / 1000.0);
   std::printf("real-time budget at t_s = 5 ms: 5000 us/step\n");
   return 0;
 }

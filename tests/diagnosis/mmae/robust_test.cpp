@@ -23,7 +23,8 @@ Eigen::VectorXd probabilities(double nf, double a, double b) {
 }
 }  // namespace
 
-TEST_CASE("Held verdict: kept through ambiguity, replaced by a declaration, released by no failure") {
+TEST_CASE(
+    "Held verdict: kept through ambiguity, replaced by a declaration, released by no failure") {
   DeclarationParams dp;
   dp.dwell_steps = 3;
   dp.hold = true;
@@ -35,6 +36,13 @@ TEST_CASE("Held verdict: kept through ambiguity, replaced by a declaration, rele
   const Eigen::VectorXd ambiguous = probabilities(0.05, 0.5, 0.45);
   for (int k = 0; k < 10; ++k) d.step(healthy);  // the "no fault" verdict a healthy flight keeps
   CHECK(d.declared() == -1);
+  CHECK_FALSE(d.fault_detected());
+  for (int k = 0; k < 4; ++k) d.step(ambiguous);  // detected for 4 < 5 steps: still no fault
+  CHECK_FALSE(d.fault_detected());
+  d.step(ambiguous);
+  CHECK(d.fault_detected());  // held as long as a release takes
+  CHECK(d.declared() == -1);
+  d.step(healthy);
   CHECK_FALSE(d.fault_detected());
   for (int k = 0; k < 3; ++k) d.step(first);
   CHECK(d.declared() == 1);
