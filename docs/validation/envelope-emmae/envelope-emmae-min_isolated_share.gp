@@ -1,7 +1,7 @@
 set terminal pngcairo size 530,320 font 'sans,9'
 set output 'envelope-emmae-min_isolated_share.png'
 set termoption noenhanced
-set title 'emmae: min_isolated_share (all), limit 0.8'
+set title 'emmae: min_isolated_share (all), limit 0.95'
 set palette defined (0 '#d9534f', 0.5 '#bbbbbb', 1 '#5cb85c')
 set cbrange [0:1]
 unset colorbox
