@@ -293,8 +293,10 @@ TEST_CASE("fdisim describe: every built-in kind and component has a table") {
                        Catch::Contains("experimental.adaptive_threshold_gain = 0"));
   CHECK_THAT(config::describe_text(*config::find_section("mmae")),
              Catch::Contains("experimental.rr_from_sensors = false"));
+  // EMMAE's default preset is `robust` (issue 22), which takes R_r from the sensors.
   CHECK_THAT(config::describe_text(*config::find_section("emmae")),
-             !Catch::Contains("experimental") && Catch::Contains("rr_from_sensors = false"));
+             !Catch::Contains("experimental") && Catch::Contains("rr_from_sensors = true") &&
+                 Catch::Contains("presets:") && Catch::Contains("paper"));
   const std::string sensors = config::describe_text(*config::find_section("sensors"));
   CHECK_THAT(sensors, Catch::Contains("sigma.gyro_radps = 0.08 rad/s"));
   const std::string wind = config::describe_text(*config::find_section("wind"));

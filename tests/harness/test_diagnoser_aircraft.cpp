@@ -29,7 +29,8 @@ std::string text_of(const std::string& path) {
   return s.str();
 }
 
-// emmae-aileron2-lock with its diagnoser given `aircraft_line` (an `aircraft: ...` entry key).
+// emmae-aileron2-lock with its diagnoser given `aircraft_line` (an `aircraft: ...` entry key),
+// the base's preset (paper) named as the base names it.
 std::string lock_with_aircraft(const std::string& aircraft_line) {
   return "name: lock-own-aircraft\n"
          "base: " +
@@ -41,7 +42,9 @@ std::string lock_with_aircraft(const std::string& aircraft_line) {
          "    kind: emmae\n"
          "    rate_hz: 200\n" +
          aircraft_line +
-         "    params: {actuators: [aileron, aileron2, rudder, rudder2], sensors: [p, p2, r, r2]}\n";
+         "    params: {preset: paper, actuators: [aileron, aileron2, rudder, rudder2], sensors: "
+         "[p, p2, "
+         "r, r2]}\n";
 }
 
 std::string lock_short() { return "name: lock-own-aircraft\nbase: " + kLock + "\nduration_s: 6\n"; }
