@@ -20,7 +20,10 @@ class StopSignals {
   int signal() const;
 
  private:
-  struct sigaction old_int_ {}, old_term_{}, old_hup_{};
+  using Action = struct sigaction;
+  Action old_int_{};
+  Action old_term_{};
+  Action old_hup_{};
 };
 
 }  // namespace fdisim::cli

@@ -38,8 +38,8 @@ void forge(int domain, ctl::Report forged) {
   fd::Publisher* pub = participant->create_publisher(pq);
   fd::TypeSupport type(new ctl::ReportPubSubType());
   type.register_type(participant);
-  fd::Topic* topic =
-      participant->create_topic(fdisim::dds::kReportTopic, type.get_type_name(), fd::TOPIC_QOS_DEFAULT);
+  fd::Topic* topic = participant->create_topic(fdisim::dds::kReportTopic, type.get_type_name(),
+                                               fd::TOPIC_QOS_DEFAULT);
   fd::DataWriter* writer = pub->create_datawriter(topic, fdisim::dds::report_writer_qos());
   REQUIRE(writer != nullptr);
   for (int i = 0; i < 500; ++i) {
@@ -60,9 +60,9 @@ void forge(int domain, ctl::Report forged) {
 TEST_CASE("a forged FINISHED report in a member's name fails the run, it does not end it ok") {
   const std::string dir = scratch_dir("forged-finished");
   const int domain = claim_test_domain();
-  Process launch({fdisim_exe(), "launch", kLong, "--out", dir + "/out", "--domain",
-                  std::to_string(domain)},
-                 dir + "/log");
+  Process launch(
+      {fdisim_exe(), "launch", kLong, "--out", dir + "/out", "--domain", std::to_string(domain)},
+      dir + "/log");
   for (const char* member : {"autopilot", "plant", "recorder", "sensors"}) {
     REQUIRE(wait_for_log(launch, std::string(member) + " ready", 30));
   }
