@@ -24,6 +24,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const std::vector<std::string> kNumericAxes{"airspeed_mps", "altitude_m", "duration_s"};
 const std::vector<std::string> kCategoryAxes{"turbulence", "faults"};
+const std::vector<std::string> kTurbulenceLevels{"none", "light", "moderate", "severe"};
 // The keys of a criteria entry that are criteria, in the order they are judged and printed.
 // The delay percentiles (pNN_detection_s, ...) follow them in the file's order.
 const std::vector<std::string> kFixedKeys{"max_false_alarms_per_hour", "min_detection_rate",
@@ -98,6 +99,14 @@ void read_criteria(const Value& v, const std::vector<std::string>& classes, Judg
       }
     }
     for (const Value& d : m.sequence("diagnosers")) base.diagnosers.push_back(d.as_name());
+    for (const Value& t : m.sequence("turbulence")) {
+      const std::string level = t.as<std::string>();
+      if (!contains(kTurbulenceLevels, level)) {
+        t.fail("expected a turbulence level (none, light, moderate, severe), found '" + level +
+               "'");
+      }
+      base.turbulence.push_back(level);
+    }
     std::vector<Criterion> found;
     for (const std::string& key : kFixedKeys) {
       const std::optional<Value> limit = m.find(key);
@@ -147,7 +156,7 @@ std::string bin_label(const CellAxis& a, double x) {
 
 // Sort key of a run's cell: per axis, the bin's rank (numeric) or the category's rank.
 std::vector<double> cell_rank(const std::vector<CellAxis>& axes, const RunPoint& p) {
-  static const std::vector<std::string> kTurbulence{"none", "light", "moderate", "severe"};
+  const std::vector<std::string>& kTurbulence = kTurbulenceLevels;
   std::vector<double> rank;
   for (const CellAxis& a : axes) {
     if (a.name == "turbulence") {
@@ -177,6 +186,22 @@ struct Pick {
     }
   }
 };
+
+}  // namespace
+
+std::string scope_label(const Criterion& c) {
+  std::string label = c.fault_class;
+  for (std::size_t i = 0; i < c.turbulence.size(); ++i) {
+    label += (i == 0 ? " in " : "/") + c.turbulence[i];
+  }
+  return label;
+}
+
+namespace {
+
+bool turbulence_selected(const Criterion& c, const std::string& level) {
+  return c.turbulence.empty() || contains(c.turbulence, level);
+}
 
 bool diagnoser_selected(const Criterion& c, const std::string& d) {
   return c.diagnosers.empty() || contains(c.diagnosers, d);
@@ -381,10 +406,12 @@ Judged judge(const Judgement& j, const std::vector<RunRow>& runs,
              const std::vector<ResultRow>& results, const std::vector<FalseAlarmRow>& alarms) {
   std::map<std::vector<double>, std::string> order;  // rank -> label
   std::map<int, std::string> cell_of;
+  std::map<int, std::string> turbulence_of;
   std::map<std::string, std::map<int, const RunRow*>> runs_of;
   for (const RunRow& r : runs) {
     if (r.status != "ok") continue;
     const RunPoint p = run_point(r.scenario_yaml);
+    turbulence_of[r.index] = p.turbulence;
     const std::string label = cell_label(j.cells, p);
     std::vector<double> rank = cell_rank(j.cells, p);
     order.emplace(rank, label);
@@ -413,7 +440,25 @@ Judged judge(const Judgement& j, const std::vector<RunRow>& runs,
       }
       for (const Criterion& c : j.criteria) {
         if (!diagnoser_selected(c, d)) continue;
-        out.verdicts.push_back(judge_one(c, cell, d, runs_of[cell], rows, fa));
+        if (c.turbulence.empty()) {
+          out.verdicts.push_back(judge_one(c, cell, d, runs_of[cell], rows, fa));
+          continue;
+        }
+        // Only the cell's runs of the criterion's turbulence levels; none: not judged here.
+        std::map<int, const RunRow*> in_level;
+        for (const auto& [index, run] : runs_of[cell]) {
+          if (turbulence_selected(c, turbulence_of[index])) in_level[index] = run;
+        }
+        if (in_level.empty()) continue;
+        std::vector<const ResultRow*> level_rows;
+        for (const ResultRow* r : rows) {
+          if (in_level.count(r->run)) level_rows.push_back(r);
+        }
+        std::vector<const FalseAlarmRow*> level_fa;
+        for (const FalseAlarmRow* a : fa) {
+          if (in_level.count(a->run)) level_fa.push_back(a);
+        }
+        out.verdicts.push_back(judge_one(c, cell, d, in_level, level_rows, level_fa));
       }
     }
   }

@@ -37,6 +37,10 @@ RunPoint run_point(const std::string& scenario_yaml);
 /// A value below the first edge is "<24", above the last ">36"; the last bin includes its end.
 std::string cell_label(const std::vector<CellAxis>& axes, const RunPoint& point);
 
+/// What a criterion is judged on, as reports print it: its fault class, and its turbulence
+/// levels when it names some ("all in moderate", "aileron-stuck in none/light").
+std::string scope_label(const Criterion& criterion);
+
 /// One criterion judged on one cell for one diagnoser.
 struct Verdict {
   std::string cell;

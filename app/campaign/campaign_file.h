@@ -84,6 +84,9 @@ struct Criterion {
   double percentile = 0.0;              ///< pNN_ keys: NN / 100
   std::string fault_class;              ///< "all" or a class of the campaign
   std::vector<std::string> diagnosers;  ///< empty: every diagnoser
+  /// Judged on the runs of these turbulence levels only (none, light, moderate, severe);
+  /// empty: every run. Limits that differ with the turbulence are several entries.
+  std::vector<std::string> turbulence;
   int line = 0;
 };
 

@@ -96,7 +96,7 @@ std::string envelope_markdown(const CampaignRow& campaign, const Judgement& j, c
   int fail = 0;
   for (const Verdict& v : judged.verdicts) {
     const std::string key = v.diagnoser + "\x1f" + v.criterion.key + "\x1f" +
-                            v.criterion.fault_class + "\x1f" + limit_text(v.criterion);
+                            scope_label(v.criterion) + "\x1f" + limit_text(v.criterion);
     if (!tally.count(key)) order.push_back(key);
     Tally& t = tally[key];
     if (!v.figure) {
@@ -128,7 +128,7 @@ std::string envelope_markdown(const CampaignRow& campaign, const Judgement& j, c
      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const Verdict& v : judged.verdicts) {
     md << "| " << cell_id(judged, v.cell) << " | " << v.cell << " | " << v.diagnoser << " | "
-       << v.criterion.key << " | " << v.criterion.fault_class << " | " << limit_text(v.criterion)
+       << v.criterion.key << " | " << scope_label(v.criterion) << " | " << limit_text(v.criterion)
        << " | " << (v.figure ? v.figure_text : "-") << " | " << result_text(v) << " | "
        << worst_text(v) << " |\n";
   }

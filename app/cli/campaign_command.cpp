@@ -164,7 +164,7 @@ void write_verdicts(const campaign::Judged& judged, const std::string& path) {
   std::ofstream out(path);
   out << "cell\tdiagnoser\tclass\tcriterion\tn\tfigure\tpass\n";
   for (const campaign::Verdict& v : judged.verdicts) {
-    out << v.cell << '\t' << v.diagnoser << '\t' << v.criterion.fault_class << '\t'
+    out << v.cell << '\t' << v.diagnoser << '\t' << scope_label(v.criterion) << '\t'
         << v.criterion.key << '\t' << v.n << '\t' << (v.figure ? v.figure_text : "-") << '\t'
         << (v.figure ? (v.pass ? "pass" : "fail") : "-") << '\n';
   }

@@ -154,6 +154,41 @@ TEST_CASE("criteria: judged per cell with the figure and the worst run", "[campa
   for (const std::string& png : pngs) CHECK(std::filesystem::file_size(dir.path / png) > 1000);
 }
 
+TEST_CASE("criteria: limits per turbulence level judge only the runs of those levels",
+          "[campaign][criteria]") {
+  // Cells by airspeed alone: each holds a calm and a light run; the still-air limit (0 /h)
+  // must see the calm run's alarms only, the light one (1 /h) the light run's.
+  const std::string text =
+      "cells: {by: [airspeed_mps], airspeed_mps: [24, 36]}\n"
+      "criteria:\n"
+      "  - {class: all, turbulence: [none], max_false_alarms_per_hour: 0}\n"
+      "  - {class: all, turbulence: [light, moderate], max_false_alarms_per_hour: 1}\n"
+      "  - {class: all, turbulence: [severe], min_detection_rate: 0.9}\n";
+  const campaign::Judgement j = campaign::judgement_of_text(text, "c.yaml");
+  REQUIRE(j.criteria.size() == 3);
+  CHECK(campaign::scope_label(j.criteria[0]) == "all in none");
+  CHECK(campaign::scope_label(j.criteria[1]) == "all in light/moderate");
+  std::vector<campaign::RunRow> runs{run_row(0, point_yaml(25, "")),
+                                     run_row(1, point_yaml(26, "wind_speed_20ft_mps: 7.7"))};
+  const std::vector<campaign::ResultRow> results{fault_row(0, 0.5, "aileron1", 2.0),
+                                                 fault_row(1, 0.5, "aileron1", 2.0)};
+  // Calm: no alarm in 1 h. Light: one alarm in 1 h.
+  const std::vector<campaign::FalseAlarmRow> alarms{{0, "smac", 0, 3600, 0},
+                                                    {1, "smac", 1, 3600, 5}};
+  const campaign::Judged judged = campaign::judge(j, runs, results, alarms);
+  REQUIRE(judged.cells.size() == 1);
+  // The severe-only criterion has no run of its level here: no verdict at all, not "no data".
+  REQUIRE(judged.verdicts.size() == 2);
+  CHECK(*judged.verdicts[0].figure == Approx(0.0));
+  CHECK(judged.verdicts[0].pass);
+  CHECK(*judged.verdicts[1].figure == Approx(1.0));
+  CHECK(judged.verdicts[1].pass);
+  CHECK(judged.verdicts[1].worst_run == 1);
+  CHECK_THAT(
+      judgement_error("criteria:\n  - {turbulence: [stormy], min_detection_rate: 1}\n").what(),
+      Catch::Contains("c.yaml:2:") && Catch::Contains("stormy"));
+}
+
 TEST_CASE("criteria: cell labels and bins", "[campaign][criteria]") {
   const std::vector<campaign::CellAxis> axes{{"airspeed_mps", {24, 28, 32}}, {"faults", {}}};
   campaign::RunPoint p;
