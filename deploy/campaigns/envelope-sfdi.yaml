@@ -26,15 +26,18 @@ dispersions:
 cells:
   by: [airspeed_mps, turbulence]
   airspeed_mps: [24, 28, 32, 36]
-# Issue 21's "What it must show", as far as criteria can say it (they select a class, not a
-# cell or a magnitude): false alarms at most 1 per flight hour in every cell (the issue asks 0
-# in still air and light turbulence: read the figure of those cells); every fault detected and
+# Issue 21's "What it must show", as far as criteria can say it (they select a class and a
+# turbulence level, not a magnitude): no false alarm in still air and light turbulence, at most
+# 1 per flight hour in moderate (the issue's 1800 s flights are judged here on 60-600 s ones);
+# every fault detected and
 # isolated right, none misisolated; delays at most the paper's Table 4 plus 20 % (gyros 4.5 s
 # -> 5.4 s, accelerometers 6.5 s -> 7.8 s); the air-data faults isolated right in 95 %; the
 # alarm released within 5 s of the fault's end. The campaign's faults are biases of 1-8 deg/s,
 # 0.5-5 m/s^2 and 1-6 m/s or deg, most smaller than Table 4's 5 deg/s and 5 m/s^2.
 criteria:
-  - {class: all, max_false_alarms_per_hour: 1, max_misisolations: 0, p95_removal_s: 5}
+  - {class: all, max_misisolations: 0, p95_removal_s: 5}
+  - {class: all, turbulence: [none, light], max_false_alarms_per_hour: 0}
+  - {class: all, turbulence: [moderate], max_false_alarms_per_hour: 1}
   - {class: gyro-bias, min_detection_rate: 0.95, min_correct_isolation_rate: 0.95,
      p95_detection_s: 5.4, p95_isolation_s: 5.4}
   - {class: accel-bias, min_detection_rate: 0.95, min_correct_isolation_rate: 0.95,

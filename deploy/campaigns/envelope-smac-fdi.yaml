@@ -39,13 +39,17 @@ diagnosers:
       axis_threshold_radps: [0.03, 0.03, 0.02]
       rudder: {excitation_frequency_hz: 2, ahe_f3_hz: 0.1, test_s: 3.0, ahe_detector: coherent,
                lambda_steps: 4, signal_gain: 0.5, lambda_threshold_rad: 0.0129}
-# Issue 20, "What it must show", at its strictest (calm air) in every cell: no misisolation,
-# no false alarm, isolated right >= 98 % within 4 s, detection within 1 s, removal within 2 s,
-# the right surface isolated >= 90 % of the fault's time. The issue relaxes turbulence (light:
-# 95 % within 8 s; moderate: 90 %, <= 1 false alarm per hour) and counts only faults of 1 deg
-# or more for isolation; a criterion is one limit for every cell, so those figures are given
-# per turbulence level in docs/validation/envelope-smac-fdi.md and docs/schemes/smac-fdi.md.
+# Issue 20, "What it must show", per turbulence level: no misisolation anywhere, the right
+# surface isolated >= 90 % of the fault's time after its first isolation, removal within 2 s;
+# calm air: no false alarm, isolated right >= 98 % within 4 s, detection within 1 s; light: no
+# false alarm, 95 % within 8 s; moderate: <= 1 false alarm per hour, 90 %. The issue counts only
+# faults of 1 deg or more for isolation; a criterion cannot select a magnitude, so the 0.5-1 deg
+# faults count here too (docs/schemes/smac-fdi.md gives the >= 1 deg figures).
 criteria:
-  - {class: all, max_false_alarms_per_hour: 0, max_misisolations: 0, min_detection_rate: 0.95,
-     min_correct_isolation_rate: 0.98, min_isolated_share: 0.9, p95_detection_s: 1,
-     p95_isolation_s: 4, p95_removal_s: 2}
+  - {class: all, max_misisolations: 0, min_isolated_share: 0.9, p95_removal_s: 2}
+  - {class: all, turbulence: [none], max_false_alarms_per_hour: 0, min_detection_rate: 0.95,
+     min_correct_isolation_rate: 0.98, p95_detection_s: 1, p95_isolation_s: 4}
+  - {class: all, turbulence: [light], max_false_alarms_per_hour: 0,
+     min_correct_isolation_rate: 0.95, p95_isolation_s: 8}
+  - {class: all, turbulence: [moderate], max_false_alarms_per_hour: 1,
+     min_correct_isolation_rate: 0.90}
