@@ -27,9 +27,9 @@ const std::vector<std::string> kCategoryAxes{"turbulence", "faults"};
 const std::vector<std::string> kTurbulenceLevels{"none", "light", "moderate", "severe"};
 // The keys of a criteria entry that are criteria, in the order they are judged and printed.
 // The delay percentiles (pNN_detection_s, ...) follow them in the file's order.
-const std::vector<std::string> kFixedKeys{"max_false_alarms_per_hour", "min_detection_rate",
+const std::vector<std::string> kFixedKeys{"max_false_alarms_per_hour",  "min_detection_rate",
                                           "min_correct_isolation_rate", "max_misisolations",
-                                          "min_isolated_share"};
+                                          "min_isolated_share",         "max_alarm_share"};
 const std::vector<std::string> kDelayKinds{"detection", "isolation", "removal"};
 
 bool contains(const std::vector<std::string>& v, const std::string& x) {
@@ -113,7 +113,8 @@ void read_criteria(const Value& v, const std::vector<std::string>& classes, Judg
       if (!limit) continue;
       Criterion c = base;
       c.key = key;
-      const bool rate = key.find("_rate") != std::string::npos || key == "min_isolated_share";
+      const bool rate = key.find("_rate") != std::string::npos || key == "min_isolated_share" ||
+                        key == "max_alarm_share";
       c.limit = limit->as<double>(rate ? config::in_range(0.0, 1.0) : config::non_negative());
       found.push_back(c);
     }
@@ -138,7 +139,7 @@ void read_criteria(const Value& v, const std::vector<std::string>& classes, Judg
     if (found.empty()) {
       item.fail(
           "expected at least one criterion: max_false_alarms_per_hour, min_detection_rate, "
-          "min_correct_isolation_rate, max_misisolations, min_isolated_share, "
+          "min_correct_isolation_rate, max_misisolations, min_isolated_share, max_alarm_share, "
           "pNN_detection_s, pNN_isolation_s, pNN_removal_s (NN 1..100)");
     }
     j.criteria.insert(j.criteria.end(), found.begin(), found.end());
@@ -230,9 +231,11 @@ Verdict judge_one(const Criterion& c, const std::string& cell, const std::string
   v.diagnoser = diagnoser;
   v.criterion = c;
   Pick worst;
-  if (c.key == "max_false_alarms_per_hour") {
+  if (c.key == "max_false_alarms_per_hour" || c.key == "max_alarm_share") {
+    const bool share = c.key == "max_alarm_share";
     int count = 0;
     double hours = 0.0;
+    double alarm_hours = 0.0;
     for (const FalseAlarmRow* a : alarms) {
       if (c.fault_class != "all" &&
           !run_has_class(runs_in_cell.at(a->run)->fault_class, c.fault_class)) {
@@ -241,12 +244,20 @@ Verdict judge_one(const Criterion& c, const std::string& cell, const std::string
       ++v.n;
       count += a->count;
       hours += a->fault_free_s / 3600.0;
-      if (a->count > 0) worst.offer(a->run, a->count);
+      alarm_hours += a->alarm_s / 3600.0;
+      if (!share && a->count > 0) worst.offer(a->run, a->count);
+      if (share && a->alarm_s > 0.0) worst.offer(a->run, a->alarm_s / a->fault_free_s);
     }
-    if (hours > 0.0) {
+    if (hours > 0.0 && !share) {
       v.figure = count / hours;
       v.figure_text =
           fixed(*v.figure, 1) + " /h (" + std::to_string(count) + " in " + fixed(hours, 2) + " h)";
+    } else if (hours > 0.0) {
+      // The share of the fault-free flight spent in alarm: a raised alarm that stays is one
+      // false alarm above, and all of its time here (issue 22: under 1 % in light turbulence).
+      v.figure = alarm_hours / hours;
+      v.figure_text = fixed(100.0 * *v.figure, 1) + "% (" + fixed(alarm_hours * 3600.0, 0) +
+                      " s in " + fixed(hours, 2) + " h)";
     }
   } else {
     std::vector<double> values;

@@ -59,6 +59,7 @@ std::string short_figure(const Verdict& v) {
   const double x = *v.figure;
   const std::string& key = v.criterion.key;
   if (key.find("_rate") != std::string::npos) return fixed(100.0 * x, 0) + "%";
+  if (key == "max_alarm_share") return fixed(100.0 * x, 1) + "%";
   if (key == "max_false_alarms_per_hour") return fixed(x, 1) + " /h";
   if (key == "max_misisolations") return fixed(x, 0);
   if (key == "min_isolated_share") return fixed(x, 2);

@@ -23,7 +23,7 @@ std::string cell_id(const Judged& judged, const std::string& label) {
 }
 
 std::string limit_text(const Criterion& c) {
-  const bool rate = c.key.find("_rate") != std::string::npos;
+  const bool rate = c.key.find("_rate") != std::string::npos || c.key == "max_alarm_share";
   const std::string op = c.key.rfind("min_", 0) == 0 ? ">= " : "<= ";
   if (rate) return op + config::format_number(100.0 * c.limit) + "%";
   if (c.percentile > 0.0) return op + config::format_number(c.limit) + " s";

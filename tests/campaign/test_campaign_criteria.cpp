@@ -189,6 +189,26 @@ TEST_CASE("criteria: limits per turbulence level judge only the runs of those le
       Catch::Contains("c.yaml:2:") && Catch::Contains("stormy"));
 }
 
+TEST_CASE("criteria: the share of fault-free flight in alarm", "[campaign][criteria]") {
+  const campaign::Judgement j =
+      campaign::judgement_of_text("criteria:\n  - {class: all, max_alarm_share: 0.01}\n", "c.yaml");
+  std::vector<campaign::RunRow> runs{run_row(0, point_yaml(25, "")),
+                                     run_row(1, point_yaml(26, ""))};
+  // 18 s and 72 s of alarm in an hour each: 1.25 % over both, run 1 the worst.
+  const std::vector<campaign::FalseAlarmRow> alarms{{0, "smac", 1, 3600, 18},
+                                                    {1, "smac", 1, 3600, 72}};
+  const campaign::Judged judged = campaign::judge(j, runs, {}, alarms);
+  REQUIRE(judged.verdicts.size() == 1);
+  const campaign::Verdict& v = judged.verdicts[0];
+  CHECK(*v.figure == Approx(0.0125));
+  CHECK_FALSE(v.pass);
+  CHECK(v.worst_run == 1);
+  CHECK(v.figure_text == "1.2% (90 s in 2.00 h)");
+  CHECK(campaign::short_figure(v) == "1.2%");
+  CHECK_THAT(judgement_error("criteria:\n  - {max_alarm_share: 2}\n").what(),
+             Catch::Contains("c.yaml:2:"));
+}
+
 TEST_CASE("criteria: cell labels and bins", "[campaign][criteria]") {
   const std::vector<campaign::CellAxis> axes{{"airspeed_mps", {24, 28, 32}}, {"faults", {}}};
   campaign::RunPoint p;
