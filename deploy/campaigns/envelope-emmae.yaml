@@ -29,7 +29,12 @@ cells:
   by: [airspeed_mps, turbulence]
   airspeed_mps: [34, 37, 40, 43]
 # Issue 22, "What it must show": a lock-in-place isolated within 2 s and its target isolated for
-# at least 95 % of the fault's time, and no false alarm.
+# at least 95 % of the fault's time; no false alarm in still air; in light turbulence at most 1
+# per flight hour and under 1 % of the fault-free time in alarm. The issue asks the isolation
+# figures in calm air and light turbulence; moderate cells are judged on false alarms only.
 criteria:
-  - {class: all, max_false_alarms_per_hour: 1, max_misisolations: 0, min_detection_rate: 0.95,
+  - {class: all, turbulence: [none, light], max_misisolations: 0, min_detection_rate: 0.95,
      min_correct_isolation_rate: 0.95, p95_isolation_s: 2, min_isolated_share: 0.95}
+  - {class: all, turbulence: [none], max_false_alarms_per_hour: 0}
+  - {class: all, turbulence: [light], max_false_alarms_per_hour: 1, max_alarm_share: 0.01}
+  - {class: all, turbulence: [moderate], max_false_alarms_per_hour: 1}

@@ -1,7 +1,7 @@
 set terminal pngcairo size 530,320 font 'sans,9'
 set output 'envelope-emmae-max_false_alarms_per_hour.png'
 set termoption noenhanced
-set title 'emmae: max_false_alarms_per_hour (all), limit 1'
+set title 'emmae: max_false_alarms_per_hour (all), limit 0'
 set palette defined (0 '#d9534f', 0.5 '#bbbbbb', 1 '#5cb85c')
 set cbrange [0:1]
 unset colorbox
