@@ -23,10 +23,12 @@ OutputEstimate estimate_output(const config::Scenario& s) {
   const std::int64_t n = static_cast<std::int64_t>(s.aircraft.surfaces.size());
   const std::int64_t extra = static_cast<std::int64_t>(s.sensors.extra.size());
   e.periodic_rows = (steps + s.recorder.rate_divider - 1) / s.recorder.rate_divider;
-  // t_s and step in every file; aircraft_state 23, sensor_readings 13, surface_deflections and
-  // actuator_commands n + 1 each, fault_truth 3n + 1; the optional files as if all were there.
+  // t_s and step in each of the 8 files: aircraft_state 23, sensor_readings 13,
+  // surface_deflections and actuator_commands n + 1 each, fault_truth 3n + 1; the optional ones
+  // as if all were there: redundant readings `extra`, sensor_fault_truth 2 (13 + extra) + 1,
+  // wind 13.
   const std::int64_t periodic_columns =
-      2 * 7 + 23 + 13 + 2 * (n + 1) + (3 * n + 1) + extra + 2 * (13 + extra) + 1 + 13;
+      2 * 8 + 23 + 13 + 2 * (n + 1) + (3 * n + 1) + extra + 2 * (13 + extra) + 1 + 13;
   for (const config::DiagnoserSpec& d : s.diagnosers) {
     e.diagnosis_rows += (steps + d.rate_divider - 1) / d.rate_divider;
   }

@@ -14,9 +14,15 @@ namespace {
 
 using model::EulerState;
 
-// The robust presets' values (tuning-emmae.yaml, docs/schemes/emmae.md).
-constexpr double kRobustMarginPerS = 1.0;
-constexpr double kRobustDesignW20 = 7.7;  // MIL-F-8785C light
+// What both robust presets add to their bank (tuning-emmae.yaml, docs/schemes/emmae.md): the
+// evidence margin of 1 nat/s, held verdicts, and light turbulence (MIL-F-8785C W20 7.7 m/s) in
+// the filters' model.
+template <class KindParams>
+void add_robust_evidence(KindParams& p) {
+  p.bank.evidence_margin_per_s = 1.0;
+  p.bank.declaration.hold = true;
+  p.selection.disturbance.design_turbulence_w20_mps = 7.7;
+}
 
 // The states of the bank: Rupp's A.8 (p q r q1 q2 u v w) in Euler coordinates.
 const std::vector<EulerState> kStates = {EulerState::u,   EulerState::v,    EulerState::w,
@@ -299,9 +305,7 @@ const std::vector<fields::Preset<MmaeKindParams>>& mmae_presets() {
   static const std::vector<fields::Preset<MmaeKindParams>> presets = [] {
     const MmaeKindParams paper;  // Rupp Eqs. 3.38-3.39, Sec. 3.5
     MmaeKindParams robust = paper;
-    robust.bank.evidence_margin_per_s = kRobustMarginPerS;
-    robust.bank.declaration.hold = true;
-    robust.selection.disturbance.design_turbulence_w20_mps = kRobustDesignW20;
+    add_robust_evidence(robust);
     return std::vector<fields::Preset<MmaeKindParams>>{
         {"robust",
          "the thesis's bank with the evidence margin, held verdicts and light turbulence in the "
@@ -324,9 +328,7 @@ const std::vector<fields::Preset<EmmaeKindParams>>& emmae_presets() {
     robust.bank.jump_window_steps = 5;
     robust.bank.jump_tail = 0.001;
     robust.bank.jump_qp = 10.0;
-    robust.bank.evidence_margin_per_s = kRobustMarginPerS;
-    robust.bank.declaration.hold = true;
-    robust.selection.disturbance.design_turbulence_w20_mps = kRobustDesignW20;
+    add_robust_evidence(robust);
     return std::vector<fields::Preset<EmmaeKindParams>>{
         {"robust",
          "measured on deploy/campaigns/tuning-emmae.yaml (issue 22; docs/schemes/emmae.md, "

@@ -92,6 +92,13 @@ FaultIsolator::FaultIsolator(Params params) : params_(std::move(params)) {
   order_.reserve(static_cast<std::size_t>(n_));
 }
 
+void FaultIsolator::clear_verdict(Output& out) {
+  mode_ = Mode::idle;
+  surface_ = -1;
+  position_ = -1;
+  out.cleared_now = true;
+}
+
 void FaultIsolator::build_order(const Eigen::Vector3d& lp1_residual_radps) {
   // Sec. 3.5: the residual of each axis against its threshold points at a group.
   const Eigen::Vector3d ratio =
@@ -255,12 +262,7 @@ FaultIsolator::Output FaultIsolator::step(const Input& in) {
         const bool answers =
             r.samples > settle_steps_ && r.rho - params_.response_confidence * r.se > level;
         recovered_ = answers ? recovered_ + 1 : 0;
-        if (quiet_ >= clear_quiet_steps_ || recovered_ >= clear_steps_) {
-          mode_ = Mode::idle;
-          surface_ = -1;
-          position_ = -1;
-          out.cleared_now = true;
-        }
+        if (quiet_ >= clear_quiet_steps_ || recovered_ >= clear_steps_) clear_verdict(out);
         break;
       }
       const double clear_level =
@@ -271,12 +273,7 @@ FaultIsolator::Output FaultIsolator::step(const Input& in) {
               ? in.verdict == LockInHealthEvaluator::Verdict::healthy
               : params_.clear_on_lambda && lambda_ok && in.lambda_rad[surface_] < clear_level;
       recovered_ = recovered ? recovered_ + 1 : 0;
-      if (quiet_ >= clear_steps_ || recovered_ >= clear_steps_) {
-        mode_ = Mode::idle;
-        surface_ = -1;
-        position_ = -1;
-        out.cleared_now = true;
-      }
+      if (quiet_ >= clear_steps_ || recovered_ >= clear_steps_) clear_verdict(out);
       break;
     }
   }

@@ -132,6 +132,8 @@ class FaultIsolator {
   std::int64_t steps_in_test() const { return in_test_; }
 
  private:
+  /// The declared surface is free again: back to idle, the verdict cleared.
+  void clear_verdict(Output& out);
   void build_order(const Eigen::Vector3d& lp1_residual_radps);
   void start_test(int position);
   void next_test(const Eigen::Vector3d& lp1_residual_radps);

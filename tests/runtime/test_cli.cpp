@@ -24,9 +24,9 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-Result run_fdisim(const std::string& args) {
-  const std::string command = std::string(FDISIM_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
+// A shell command line, its stdout and stderr together.
+Result run_shell(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   REQUIRE(pipe != nullptr);
   std::string output;
   std::array<char, 4096> buffer;
@@ -35,16 +35,15 @@ Result run_fdisim(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
+Result run_fdisim(const std::string& args) {
+  return run_shell(std::string(FDISIM_EXE) + " " + args);
+}
+
+// `script` run by sh -c, quoted for it.
 Result fdisim_shell(const std::string& script) {
   std::string quoted = "'";
   for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  FILE* pipe = popen(("sh -c " + quoted + "' 2>&1").c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
-  pclose(pipe);
-  return {0, output};
+  return run_shell("sh -c " + quoted + "'");
 }
 
 /// A scratch folder removed at the end of the test, whatever happens.
