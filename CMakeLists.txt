@@ -18,6 +18,7 @@ find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # per-launch DDS-Security credentials
 
 include(cmake/fdisim_options.cmake)
 include(cmake/fastddsgen.cmake)

@@ -13,7 +13,10 @@ add_library(fdisim_dds STATIC
   launch/coordinator_watch.cpp
   launch/domain_claim.cpp
   launch/launch.cpp
-  launch/shm_cleanup.cpp)
+  launch/shm_cleanup.cpp
+  security/access_documents.cpp
+  security/credentials.cpp
+  security/run_grants.cpp)
 target_link_libraries(fdisim_dds
   PUBLIC fdisim_run fdisim_msgs_pubsub fdisim_run_control_pubsub fastrtps
-  PRIVATE fdisim_options fdisim_version nlohmann_json::nlohmann_json CLI11::CLI11)
+  PRIVATE fdisim_options fdisim_version nlohmann_json::nlohmann_json CLI11::CLI11 OpenSSL::Crypto)

@@ -404,6 +404,9 @@ int run_component_process(const std::string& name, int argc, char** argv) {
       ->check(CLI::Range(0, kMaxDomain));
   app.add_option("--token", o.run.token, "Run token (partition); default: the domain id");
   app.add_option("--transport", transport, "localhost, shm, udp or profile");
+  app.add_option(
+      "--credentials", o.run.credentials,
+      "This participant's DDS-Security folder (as the launch made it; docs/SECURITY.md)");
   app.add_option("--record-dir", o.record_dir, "Run directory of a component that writes files");
   app.add_option("--join-timeout", o.join_timeout_s,
                  "Seconds to wait for peers and the first grant");

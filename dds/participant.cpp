@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "dds/participant.h"
 
+#include <unistd.h>
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
@@ -13,6 +17,7 @@
 
 #include "dds/launch/domain_claim.h"
 #include "dds/launch/shm_cleanup.h"
+#include "dds/security/credentials.h"
 
 namespace fdisim::dds {
 
@@ -20,6 +25,7 @@ namespace fd = eprosima::fastdds::dds;
 using eprosima::fastdds::rtps::SharedMemTransportDescriptor;
 using eprosima::fastdds::rtps::UDPv4TransportDescriptor;
 using eprosima::fastrtps::Duration_t;
+using eprosima::fastrtps::types::ReturnCode_t;
 
 Transport parse_transport(const std::string& text) {
   if (text == "localhost") return Transport::localhost;
@@ -45,6 +51,37 @@ const char* to_string(Transport t) {
 
 std::string partition_of(const RunChannel& run) { return "fdisim-" + std::to_string(run.token); }
 
+namespace {
+
+// Fast DDS's builtin DDS-Security plugins on this participant's files (Fast DDS docs,
+// "Security": the dds.sec.* properties).
+void add_security(fd::DomainParticipantQos& qos, const std::string& folder) {
+  using security::MemberFiles;
+  auto file = [&](const char* name) {
+    const std::string path = std::filesystem::absolute(folder + "/" + name).string();
+    if (::access(path.c_str(), R_OK) != 0) {
+      throw std::runtime_error("credentials: cannot read " + path + ": " + std::strerror(errno));
+    }
+    return "file://" + path;  // Fast DDS takes only file:// URIs, the path absolute
+  };
+  auto& props = qos.properties().properties();
+  props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file(MemberFiles::kIdentityCa));
+  props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate",
+                     file(MemberFiles::kCertificate));
+  props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(MemberFiles::kPrivateKey));
+  props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca",
+                     file(MemberFiles::kIdentityCa));
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance",
+                     file(MemberFiles::kGovernance));
+  props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions",
+                     file(MemberFiles::kPermissions));
+  props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+}  // namespace
+
 fd::DomainParticipant* make_participant(const RunChannel& run, const std::string& name) {
   fd::Log::SetVerbosity(fd::Log::Kind::Error);
   if (run.domain < 0 || run.domain > kMaxDomain) {
@@ -62,8 +99,15 @@ fd::DomainParticipant* make_participant(const RunChannel& run, const std::string
   fd::DomainParticipant* p = nullptr;
   if (run.transport == Transport::profile) {
     // FASTRTPS_DEFAULT_PROFILES_FILE is read by the factory; deploy/dds/*.xml name the profile.
-    p = factory->create_participant_with_profile(static_cast<fd::DomainId_t>(run.domain),
-                                                 "fdisim_participant");
+    fd::DomainParticipantQos qos;
+    factory->load_profiles();
+    if (factory->get_participant_qos_from_profile("fdisim_participant", qos) !=
+        ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error(
+          "no participant profile 'fdisim_participant' (FASTRTPS_DEFAULT_PROFILES_FILE)");
+    }
+    if (!run.credentials.empty()) add_security(qos, run.credentials);
+    p = factory->create_participant(static_cast<fd::DomainId_t>(run.domain), qos);
   } else {
     // Mirrors deploy/dds/localhost.xml (and its shm-only / udp-only variants).
     fd::DomainParticipantQos qos;
@@ -84,6 +128,7 @@ fd::DomainParticipant* make_participant(const RunChannel& run, const std::string
     qos.wire_protocol().builtin.discovery_config.leaseDuration = Duration_t(4, 0);
     qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
         Duration_t(1, 0);
+    if (!run.credentials.empty()) add_security(qos, run.credentials);
     p = factory->create_participant(static_cast<fd::DomainId_t>(run.domain), qos);
   }
   if (p == nullptr) throw std::runtime_error("cannot create the DDS participant for " + name);

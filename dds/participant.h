@@ -26,12 +26,16 @@ struct RunChannel {
   int domain = 0;           ///< 0..232 (Fast DDS exits above 232)
   std::uint64_t token = 0;  ///< run token: the partition "fdisim-<token>"
   Transport transport = Transport::localhost;
+  /// This participant's credentials folder (dds/security/credentials.h), made by the launch;
+  /// empty: no DDS-Security (`--insecure`, or a run outside a launch).
+  std::string credentials;
 };
 
 /// Highest usable domain id (port 7400 + 250 * domain must fit).
 inline constexpr int kMaxDomain = 232;
 
-/// Creates a participant (Fast DDS log tamed to errors). Throws std::runtime_error.
+/// Creates a participant (Fast DDS log tamed to errors), authenticated and access-controlled
+/// when the run has credentials. Throws std::runtime_error.
 eprosima::fastdds::dds::DomainParticipant* make_participant(const RunChannel& run,
                                                             const std::string& name);
 /// Deletes every entity of the participant, then the participant (null is fine).

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev            # linear algebra (plant, control, diagnosis)
   libyaml-cpp-dev          # scenario and aircraft files
   libfastrtps-dev          # Fast DDS 2.x
+  libssl-dev               # per-launch DDS-Security credentials (CA, certificates, signed documents)
   fastddsgen               # IDL -> C++ at build time
   fastdds-tools            # `fastdds` CLI: discovery server, shm clean
   default-jre-headless     # fastddsgen is a Java program

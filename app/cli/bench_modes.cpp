@@ -73,6 +73,7 @@ double pipe_round_trip_s(std::size_t bytes, int batches, int per_batch) {
 
 struct Launched {
   double wall_s = 0;
+  double total_s = 0;  ///< from the coordinator's start to its summary: join + steps + end
   std::string fingerprint;
   std::map<std::string, long> rss_kb;
   std::map<std::string, double> cpu_s;
@@ -80,7 +81,7 @@ struct Launched {
   int code = 1;
 };
 
-Launched launch_once(const std::string& scenario, dds::Transport t, int window,
+Launched launch_once(const std::string& scenario, dds::Transport t, bool insecure, int window,
                      const std::string& out) {
   launch::Options o;
   o.scenario_path = scenario;
@@ -89,6 +90,7 @@ Launched launch_once(const std::string& scenario, dds::Transport t, int window,
   o.quiet = true;
   o.transport = t;
   o.window = window;
+  o.insecure = insecure;
   Launched l;
   const launch::Result r = launch::run(o);
   l.code = r.exit_code;
@@ -100,6 +102,7 @@ Launched launch_once(const std::string& scenario, dds::Transport t, int window,
     const auto j = nlohmann::json::parse(in, nullptr, false);
     if (!j.is_discarded()) {
       l.wall_s = j.value("wall_time_s", 0.0);
+      l.total_s = j.value("total_time_s", 0.0);
       l.fingerprint = j.value("fingerprint", std::string());
     }
   }
@@ -143,32 +146,41 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
     fp = r.fingerprint;
   }
   const double inproc_step_s = median(walls) / steps;
-  std::printf("%-34s %9.0f steps/s %7.0fx real time  fingerprint %s\n",
+  std::printf("%-36s %9.0f steps/s %7.0fx real time  fingerprint %s\n",
               "one process, in-process bus", 1 / inproc_step_s, sim_s / median(walls),
               runtime::to_hex(fp).c_str());
 
   const std::size_t payload = msg::AircraftState::getMaxCdrSerializedSize();
   const double rtt = pipe_round_trip_s(payload, 10, 2000);
-  std::printf("%-34s %9.1f us round trip, %.1f us per hop (%zu-byte payload)\n",
+  std::printf("%-36s %9.1f us round trip, %.1f us per hop (%zu-byte payload)\n",
               "raw floor: pipe between 2 processes", rtt * 1e6, rtt * 0.5e6, payload);
 
   int result = 0;
-  const std::pair<const char*, dds::Transport> modes[] = {
-      {"launched, shared memory", dds::Transport::shm},
-      {"launched, UDP on 127.0.0.1", dds::Transport::udp}};
-  for (const auto& [label, transport] : modes) {
-    std::vector<double> lw;
+  // Launched runs are authenticated and encrypted by default (docs/SECURITY.md); the insecure
+  // rows give the cost of DDS-Security beside them.
+  struct Mode {
+    const char* label;
+    dds::Transport transport;
+    bool insecure;
+  };
+  const Mode modes[] = {{"launched, shared memory", dds::Transport::shm, false},
+                        {"launched, shared memory, --insecure", dds::Transport::shm, true},
+                        {"launched, UDP on 127.0.0.1", dds::Transport::udp, false},
+                        {"launched, UDP, --insecure", dds::Transport::udp, true}};
+  for (const auto& [label, transport, insecure] : modes) {
+    std::vector<double> lw, overhead;
     std::map<std::string, long> rss;
     std::map<std::string, std::vector<double>> cpu, switches;
     std::string lfp;
     for (int i = 0; i < repeat; ++i) {
-      const Launched l = launch_once(scenario_path, transport, window, tmp + "/launch");
+      const Launched l = launch_once(scenario_path, transport, insecure, window, tmp + "/launch");
       if (l.code != 0) {
-        std::printf("%-34s failed (exit %d)\n", label, l.code);
+        std::printf("%-36s failed (exit %d)\n", label, l.code);
         result = 1;
         break;
       }
       lw.push_back(l.wall_s);
+      overhead.push_back(l.total_s - l.wall_s);
       lfp = l.fingerprint;
       for (const auto& [n, kb] : l.rss_kb) rss[n] = std::max(rss[n], kb);
       for (const auto& [n, c] : l.cpu_s) cpu[n].push_back(c);
@@ -176,10 +188,12 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
     }
     if (lw.empty()) continue;
     const double step_s = median(lw) / steps;
-    std::printf("%-34s %9.0f steps/s %7.1fx real time  fingerprint %s%s\n", label, 1 / step_s,
+    std::printf("%-36s %9.0f steps/s %7.1fx real time  fingerprint %s%s\n", label, 1 / step_s,
                 sim_s / median(lw), lfp.c_str(),
                 lfp == runtime::to_hex(fp) ? " (same)" : " (DIFFERENT)");
     if (lfp != runtime::to_hex(fp)) result = 1;
+    std::printf("  join and end (coordinator's total minus stepping time): %.2f s\n",
+                median(overhead));
     if (loop_hops > 0) {
       const double hop_s = (step_s - inproc_step_s) / loop_hops;
       std::printf(

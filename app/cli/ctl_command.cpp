@@ -145,6 +145,9 @@ CLI::App* add_ctl_command(CLI::App& app, CtlOptions& o) {
       ->check(CLI::Range(0, dds::kMaxDomain));
   ctl->add_option("--token", o.run.token,
                   "Run token (partition) of the run; default: the domain id");
+  ctl->add_option(
+      "--credentials", o.run.credentials,
+      "This participant's DDS-Security folder (as the launch made it; docs/SECURITY.md)");
   ctl->add_option("--run-id", o.run_id,
                   "Only the run with this id (decimal; 0: any run on the token)");
   ctl->add_option("--transport", o.transport, "localhost (default), shm, udp or profile")

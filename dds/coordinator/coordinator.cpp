@@ -776,6 +776,9 @@ int run_process(int argc, char** argv) {
   app.add_option("--domain", o.run.domain, "DDS domain id")->check(CLI::Range(0, dds::kMaxDomain));
   app.add_option("--token", o.run.token, "Run token (partition); default: the domain id");
   app.add_option("--transport", transport, "localhost, shm, udp or profile");
+  app.add_option(
+      "--credentials", o.run.credentials,
+      "This participant's DDS-Security folder (as the launch made it; docs/SECURITY.md)");
   app.add_option("--run-dir", o.run_dir, "Folder for scenario.yaml, manifest.json, summary.json");
   app.add_option("--join-timeout", o.join_timeout_s, "Seconds for every member to join");
   app.add_option("--stall-timeout", o.stall_timeout_s, "Seconds without a report that end the run");

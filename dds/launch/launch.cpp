@@ -30,6 +30,9 @@
 #include "dds/launch/coordinator_watch.h"
 #include "dds/launch/domain_claim.h"
 #include "dds/launch/shm_cleanup.h"
+#include "dds/security/credentials.h"
+#include "dds/security/run_grants.h"
+#include "dds/wiring.h"
 
 namespace fdisim::launch {
 namespace {
@@ -175,6 +178,22 @@ Result run(const Options& o) {
   const std::string out = o.out.empty() ? run::default_run_path(scenario.name) : o.out;
   run::RunDirectory dir(out, o.force);
   result.run_dir = out;
+  // Every participant of the run authenticates with an identity made for this run alone.
+  const std::string credentials = o.insecure ? std::string() : dir.staging() + "/credentials";
+  auto credentials_of = [&](const std::string& identity) {
+    return credentials.empty() ? std::string() : credentials + "/" + identity;
+  };
+  if (!credentials.empty()) {
+    for (const auto& m : members) {
+      if (m == dds::security::kCoordinatorIdentity || m == dds::security::kCtlIdentity) {
+        throw std::invalid_argument("a component named '" + m +
+                                    "' clashes with the run's own identity of that name "
+                                    "(rename it, or launch with --insecure)");
+      }
+    }
+    dds::security::write_run_credentials(credentials, rc.domain, dds::partition_of(rc),
+                                         dds::security::run_grants(dds::wiring_of(scenario)));
+  }
 
   // SIGCHLD, SIGINT, SIGTERM arrive through a signalfd in the poll loop.
   sigset_t mask, old_mask;
@@ -193,8 +212,17 @@ Result run(const Options& o) {
                        std::to_string(rc.token), "--transport", dds::to_string(rc.transport)});
     return a;
   };
+  auto with_credentials = [&](std::vector<std::string> a, const std::string& identity) {
+    if (!credentials.empty()) a.insert(a.end(), {"--credentials", credentials_of(identity)});
+    return a;
+  };
+  // How a hand-started participant authenticates, for the lines below.
+  auto credentials_hint = [&](const std::string& identity) {
+    return credentials.empty() ? std::string() : " --credentials " + credentials_of(identity);
+  };
   std::vector<Child> children;
-  std::vector<std::string> coord_args = common({exe, "coordinator"});
+  std::vector<std::string> coord_args =
+      with_credentials(common({exe, "coordinator"}), dds::security::kCoordinatorIdentity);
   coord_args.insert(
       coord_args.end(),
       {"--run-dir", dir.staging(), "--join-timeout", std::to_string(o.join_timeout_s),
@@ -210,19 +238,21 @@ Result run(const Options& o) {
     if (std::find(own_process.begin(), own_process.end(), name) != own_process.end()) {
       std::printf(
           "[launch] %s is an external diagnoser: start your process with domain %d, "
-          "partition fdisim-%llu (docs/PROTOCOL.md)\n",
-          name.c_str(), rc.domain, static_cast<unsigned long long>(rc.token));
+          "partition fdisim-%llu (docs/PROTOCOL.md)%s%s\n",
+          name.c_str(), rc.domain, static_cast<unsigned long long>(rc.token),
+          credentials.empty() ? "" : ", credentials ", credentials_of(name).c_str());
       continue;
     }
     if (std::find(o.external.begin(), o.external.end(), name) != o.external.end()) {
       std::printf(
           "[launch] %s is external: start it with\n[launch]   %s component %s %s --domain %d "
-          "--token %llu --transport %s\n",
+          "--token %llu --transport %s%s\n",
           name.c_str(), exe.c_str(), name.c_str(), o.scenario_path.c_str(), rc.domain,
-          static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport));
+          static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport),
+          credentials_hint(name).c_str());
       continue;
     }
-    std::vector<std::string> args = common({exe, "component", name});
+    std::vector<std::string> args = with_credentials(common({exe, "component", name}), name);
     if (assembly::declaration(scenario, name).writes_files) {
       args.insert(args.end(), {"--record-dir", dir.staging()});
     }
@@ -234,10 +264,11 @@ Result run(const Options& o) {
     // What `fdisim ctl` needs to find this run.
     std::printf(
         "[launch] run '%s': domain %d, token %llu, run id %llu (fdisim ctl ACTION NAME "
-        "--domain %d --token %llu --transport %s)\n",
+        "--domain %d --token %llu --transport %s%s)\n",
         scenario.name.c_str(), rc.domain, static_cast<unsigned long long>(rc.token),
         static_cast<unsigned long long>(setup::run_id_for(scenario)), rc.domain,
-        static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport));
+        static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport),
+        credentials_hint(dds::security::kCtlIdentity).c_str());
   }
   std::fflush(stdout);
 
@@ -353,6 +384,14 @@ Result run(const Options& o) {
     std::fprintf(stderr, "[launch] removed %d stale shared-memory file(s) of dead processes\n",
                  removed);
   }
+  // The identities die with the run: nobody may join it, or another run, with them.
+  if (!credentials.empty()) {
+    std::error_code ec;
+    std::filesystem::remove_all(credentials, ec);
+    if (ec)
+      std::fprintf(stderr, "[launch] cannot remove %s: %s\n", credentials.c_str(),
+                   ec.message().c_str());
+  }
   const bool summarised = std::filesystem::exists(dir.staging() + "/summary.json");
   if (!summarised && coordinator_code != coordinator::kBadInput && !interrupted) {
     // The coordinator died or stalled before its summary: the run is kept with the verdict, the
@@ -398,6 +437,9 @@ int run_process(int argc, char** argv) {
                  "Pace at this factor of real time (default: as fast as possible)");
   app.add_flag("--realtime", realtime, "Pace at real time");
   app.add_flag("-q,--quiet", o.quiet, "Do not forward the children's standard output");
+  app.add_flag("--insecure", o.insecure,
+               "No DDS-Security: any process on the domain can join, publish and read the run "
+               "(for peers without Fast DDS's security plugins; docs/SECURITY.md)");
   try {
     app.parse(argc, argv);
     o.transport = dds::parse_transport(transport);

@@ -17,12 +17,13 @@ struct Options {
   std::uint64_t token = 0;  ///< 0: the domain when --domain is given, else unique
   dds::Transport transport = dds::Transport::localhost;
   std::vector<std::string> external;  ///< members the user starts by hand
-  double join_timeout_s = 20;
+  double join_timeout_s = 60;  ///< docs/SECURITY.md: the handshake resends back off to 31.5 s
   double stall_timeout_s = 5;
   int window = 256;
   double speed = 0;
   bool quiet = false;        ///< do not forward the children's stdout
   bool allow_large = false;  ///< write the run even when its files are estimated above 2 GiB
+  bool insecure = false;     ///< no DDS-Security: anyone on the domain can join (docs/SECURITY.md)
 };
 
 struct Result {
@@ -33,7 +34,9 @@ struct Result {
   std::map<std::string, long> context_switches;  ///< voluntary + involuntary, of each child
 };
 
-/// Starts the coordinator and one process per member (except the external ones) in their own
+/// Makes the run's credentials (unless `insecure`: dds/security/credentials.h) in the 0700
+/// folder `<run dir>.partial-<pid>/credentials`, removed before the run directory is committed,
+/// then starts the coordinator and one process per member (except the external ones) in their own
 /// process group, forwards their output line by line with a `[name] ` prefix, and returns the
 /// coordinator's verdict. Every child is reaped before it returns (SIGTERM, then SIGKILL);
 /// shared-memory files our dead children left are removed.

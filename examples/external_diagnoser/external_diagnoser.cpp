@@ -6,7 +6,8 @@
 //
 //   external_diagnoser --domain D [--token T] --last-step N [--name ext] [--rate-divider 4]
 //       [--sensors-divider 1] [--base-rate-hz 200] [--profile deploy/dds/localhost.xml]
-//       [--threshold-deg-s 2] [--time-constant-s 1] [--confirm-steps 10] [--join-timeout 30]
+//       [--threshold-deg-s 2] [--time-constant-s 1] [--confirm-steps 10] [--join-timeout 65]
+//       [--credentials DIR]   (the folder the launch printed for this diagnoser; docs/SECURITY.md)
 #include <unistd.h>
 
 #include <chrono>
@@ -53,10 +54,11 @@ struct Options {
   int sensors_divider = 1;
   double base_rate_hz = 200;
   std::string profile;
+  std::string credentials;  ///< empty: a launch with --insecure
   double threshold_radps = 2.0 * M_PI / 180.0;
   double time_constant_s = 1.0;
   int confirm_steps = 10;
-  double join_timeout_s = 30;
+  double join_timeout_s = 65;
 };
 
 Options parse(int argc, char** argv) {
@@ -81,6 +83,8 @@ Options parse(int argc, char** argv) {
       o.base_rate_hz = std::stod(v);
     else if (a == "--profile")
       o.profile = v;
+    else if (a == "--credentials")
+      o.credentials = v;
     else if (a == "--threshold-deg-s")
       o.threshold_radps = std::stod(v) * M_PI / 180.0;
     else if (a == "--time-constant-s")
@@ -210,17 +214,41 @@ class Member {
   }
 
  private:
+  // Fast DDS's builtin DDS-Security plugins on the files the launch made (docs/SECURITY.md).
+  void add_security(fd::DomainParticipantQos& qos) const {
+    char abs[4096];
+    if (::realpath(o_.credentials.c_str(), abs) == nullptr) {
+      throw std::runtime_error("cannot read credentials folder " + o_.credentials);
+    }
+    const std::string uri = std::string("file://") + abs + "/";
+    auto& props = qos.properties().properties();
+    props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", uri + "identity_ca.pem");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", uri + "certificate.pem");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", uri + "private_key.pem");
+    props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca",
+                       uri + "identity_ca.pem");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance",
+                       uri + "governance.p7s");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions",
+                       uri + "permissions.p7s");
+    props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  }
+
   void open() {
     fd::Log::SetVerbosity(fd::Log::Kind::Error);
     auto* factory = fd::DomainParticipantFactory::get_instance();
+    fd::DomainParticipantQos qos = fd::PARTICIPANT_QOS_DEFAULT;
     if (!o_.profile.empty()) {
-      if (factory->load_XML_profiles_file(o_.profile) != ReturnCode_t::RETCODE_OK) {
+      if (factory->load_XML_profiles_file(o_.profile) != ReturnCode_t::RETCODE_OK ||
+          factory->get_participant_qos_from_profile("fdisim_participant", qos) !=
+              ReturnCode_t::RETCODE_OK) {
         throw std::runtime_error("cannot load DDS profile " + o_.profile);
       }
-      participant_ = factory->create_participant_with_profile(o_.domain, "fdisim_participant");
-    } else {
-      participant_ = factory->create_participant(o_.domain, fd::PARTICIPANT_QOS_DEFAULT);
     }
+    if (!o_.credentials.empty()) add_security(qos);
+    participant_ = factory->create_participant(o_.domain, qos);
     if (participant_ == nullptr) throw std::runtime_error("cannot create the participant");
 
     const std::string partition = "fdisim-" + std::to_string(o_.token);

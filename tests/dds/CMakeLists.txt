@@ -13,3 +13,9 @@ add_dependencies(dds_forged_reports fdisim)
 fdisim_add_test(dds_swap SOURCES test_swap_launch.cpp process_fixture.cpp
   LIBS fdisim_dds nlohmann_json::nlohmann_json LABELS dds)
 add_dependencies(dds_swap fdisim)
+# DDS-Security of launched runs (docs/SECURITY.md): credentials, intruders, a member's limits.
+fdisim_add_test(dds_credentials SOURCES test_credentials.cpp LIBS fdisim_dds OpenSSL::Crypto
+  LABELS "dds;unit")
+fdisim_add_test(dds_security SOURCES test_security.cpp process_fixture.cpp
+  LIBS fdisim_dds nlohmann_json::nlohmann_json LABELS dds)
+add_dependencies(dds_security fdisim)

@@ -168,6 +168,11 @@ std::set<std::string> stale_shm(const std::set<std::string>& before) {
   return stale;
 }
 
+std::string launch_credentials(const Process& launch, const std::string& out,
+                               const std::string& identity) {
+  return out + ".partial-" + std::to_string(launch.pid()) + "/credentials/" + identity;
+}
+
 std::string fdisim_exe() { return std::string(FDISIM_BINARY_DIR) + "/bin/fdisim"; }
 std::string source_path(const std::string& relative) {
   return std::string(FDISIM_SOURCE_DIR) + "/" + relative;

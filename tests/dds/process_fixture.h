@@ -50,6 +50,11 @@ std::set<std::string> stale_shm(const std::set<std::string>& before);
 /// never share one. Each call claims another domain.
 int claim_test_domain();
 
+/// The credentials folder of `identity` that `fdisim launch` (process `launch`, writing run
+/// directory `out`) made for its run: `<out>.partial-<launch pid>/credentials/<identity>`.
+std::string launch_credentials(const Process& launch, const std::string& out,
+                               const std::string& identity);
+
 /// Path of the built fdisim executable and of a test scenario file.
 std::string fdisim_exe();
 std::string source_path(const std::string& relative);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // A participant that is not a member publishes reports in a member's name (issue 24, forgery):
-// what no honest member can report ends the run, failed, instead of a forged success.
+// what no honest member can report ends the run, failed, instead of a forged success. The run
+// is launched --insecure: this is the coordinator's own check, behind the authentication that a
+// default launch adds (tests/dds/test_security.cpp shows a forger cannot even reach it there).
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -60,9 +62,9 @@ void forge(int domain, ctl::Report forged) {
 TEST_CASE("a forged FINISHED report in a member's name fails the run, it does not end it ok") {
   const std::string dir = scratch_dir("forged-finished");
   const int domain = claim_test_domain();
-  Process launch(
-      {fdisim_exe(), "launch", kLong, "--out", dir + "/out", "--domain", std::to_string(domain)},
-      dir + "/log");
+  Process launch({fdisim_exe(), "launch", kLong, "--out", dir + "/out", "--domain",
+                  std::to_string(domain), "--insecure"},
+                 dir + "/log");
   for (const char* member : {"autopilot", "plant", "recorder", "sensors"}) {
     REQUIRE(wait_for_log(launch, std::string(member) + " ready", 30));
   }

@@ -215,7 +215,8 @@ TEST_CASE("a member started by hand leaves when its coordinator stops granting")
       dir + "/log");
   REQUIRE(wait_for_log(launch, "sensors is external", 30));
   Process sensors({fdisim_exe(), "component", "sensors", kLong, "--domain", std::to_string(domain),
-                   "--stall-timeout", "2"},
+                   "--stall-timeout", "2", "--credentials",
+                   launch_credentials(launch, dir + "/out", "sensors")},
                   dir + "/sensors.log");
   REQUIRE(wait_until_admitted(launch));
   ::usleep(700'000);
@@ -279,7 +280,8 @@ TEST_CASE("a component started by hand joins a launched run that waits for it") 
   REQUIRE(wait_for_log(launch, "sensors is external", 30));
   ::usleep(500'000);  // the others are up and waiting (not needed, but the realistic order)
   Process sensors({std::string(FDISIM_BINARY_DIR) + "/bin/fdisim-sensors", kShort, "--domain",
-                   std::to_string(domain)},
+                   std::to_string(domain), "--credentials",
+                   launch_credentials(launch, dir + "/out", "sensors")},
                   dir + "/sensors.log");
   INFO(launch.log());
   REQUIRE(launch.wait(60) == 0);

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -27,12 +28,16 @@ nlohmann::json read_json(const std::string& path) {
 
 /// One launched run with the external process started beside it; returns the summary.
 nlohmann::json launched_run(const std::string& dir, const std::string& token, int domain) {
+  std::filesystem::create_directories(dir);  // for the logs
   Process launch({fdisim_exe(), "launch", kScenario, "--out", dir + "/run", "--domain",
                   std::to_string(domain), "--token", token, "-q"},
                  dir + "/launch.log");
+  // The launch makes the credentials before it starts anyone: wait for its line.
+  REQUIRE(wait_for_log(launch, "ext is an external diagnoser", 30));
   Process external({FDISIM_EXTERNAL_DIAGNOSER, "--domain", std::to_string(domain), "--token", token,
                     "--last-step", "4000", "--rate-divider", "4", "--profile",
-                    source_path("deploy/dds/localhost.xml")},
+                    source_path("deploy/dds/localhost.xml"), "--credentials",
+                    launch_credentials(launch, dir + "/run", "ext")},
                    dir + "/external.log");
   INFO(launch.log());
   INFO(external.log());
