@@ -99,6 +99,19 @@ std::unique_ptr<components::MracComponent> make_mrac(const config::Scenario& s,
   mp.gamma = m.gamma;
   mp.sign_kp = design.design_tf.high_frequency_gain() >= 0.0 ? 1.0 : -1.0;
   mp.adapt = m.adapt;
+  mp.dead_zone = m.dead_zone_rad;
+  mp.sigma = m.sigma;
+  const auto& first_surface =
+      s.aircraft.surfaces[static_cast<std::size_t>(p.group_surfaces.front())];
+  if (m.projection) {
+    const double trim_rad = trim.deflection_rad[p.group_surfaces.front()];
+    const double travel =
+        std::max(first_surface.max_rad - trim_rad, trim_rad - first_surface.min_rad);
+    const control::mrac::ProjectionBox box =
+        control::mrac::projection_box(design, m.projection_margin, travel);
+    mp.theta_min = box.theta_min;
+    mp.theta_max = box.theta_max;
+  }
   mp.dt_s = static_cast<double>(s.dt_ns * m.rate_divider) * 1e-9;
   for (int i = 0; i < trim.deflection_rad.size(); ++i)
     p.trim_deflection_rad.push_back(trim.deflection_rad[i]);

@@ -94,6 +94,15 @@ void visit_fields(V& v, MracConfig& m) {
            fields::in_range(-0.9, 10.0)},
           m.initial_error);
   v.field({"adapt", "", "false: theta fixed at theta(0)"}, m.adapt);
+  v.field({"projection", "", "theta projected onto the box the design derives from the group"},
+          m.projection);
+  v.field({"projection_margin", "", "the box's widening beyond the failures' theta*, x |theta*|",
+           fields::Range{0.0, 1.0, false, true}},
+          m.projection_margin);
+  v.field({"dead_zone_rad", "rad", "no adaptation while |epsilon| <= it", fields::non_negative()},
+          m.dead_zone_rad);
+  v.field({"sigma", "", "sigma-modification: leakage towards theta(0)", fields::non_negative()},
+          m.sigma);
 }
 
 template <class V>

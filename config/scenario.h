@@ -142,7 +142,22 @@ struct MracConfig {
   double gamma = 1.0;                       ///< k1 law gain (Eq. 2.59), extended error only
   double initial_error = 0.0;               ///< theta(0) = (1 + initial_error) theta* (Fig. 11)
   bool adapt = true;
+  /// The robust modifications (issue 23; control/mrac/mrac.h). These defaults are the
+  /// `robust` preset (mrac_presets(), the default); `preset: thesis` turns them all off.
+  bool projection = true;          ///< theta onto the box of control/mrac/pitch_design.h
+  double projection_margin = 0.5;  ///< that box's widening, times |theta*| (|z_i| for theta1)
+  double dead_zone_rad = 0.0;      ///< no adaptation while |epsilon| <= it
+  double sigma = 0.0;              ///< sigma-modification towards theta(0)
 };
+
+/// The MRAC's presets: the first, `robust`, is what a scenario gets without `preset:`;
+/// `thesis` is Rupp's law as chapter 2 gives it (the figure cases name it).
+struct MracPreset {
+  const char* name;
+  const char* doc;
+  MracConfig values;
+};
+const std::vector<MracPreset>& mrac_presets();
 
 struct RecorderConfig {
   bool enabled = true;

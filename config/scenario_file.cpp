@@ -163,10 +163,44 @@ void check_extra_sensors(const std::vector<Value>& items, Scenario& s) {
   }
 }
 
+const std::vector<MracPreset>& mrac_presets() {
+  static const std::vector<MracPreset> presets = [] {
+    const MracConfig robust;  // the struct's defaults are the robust preset
+    MracConfig thesis;
+    thesis.projection = false;
+    thesis.dead_zone_rad = 0.0;
+    thesis.sigma = 0.0;
+    return std::vector<MracPreset>{
+        {"robust",
+         "the default (issue 23): theta projected onto the box derived from the group's "
+         "efficiencies (docs/schemes/mrac.md, The robust law)",
+         robust},
+        {"thesis", "Rupp's law of chapter 2 as printed: no projection, dead zone or leakage",
+         thesis},
+    };
+  }();
+  return presets;
+}
+
 // components.mrac (docs/SCENARIO.md, MRAC).
 void read_mrac(std::optional<MapReader> mrac, Scenario& s) {
   s.mrac.enabled = mrac.has_value();
   if (!mrac) return;
+  // A preset sets the robust keys (the first is the default); keys given override it. The
+  // resolved scenario writes the values, not the preset's name.
+  if (const std::optional<Value> preset = mrac->find("preset")) {
+    std::vector<std::string> names;
+    for (const MracPreset& p : mrac_presets()) names.emplace_back(p.name);
+    const std::string name = preset->as_choice(names);
+    for (const MracPreset& p : mrac_presets()) {
+      if (name == p.name) {
+        s.mrac.projection = p.values.projection;
+        s.mrac.projection_margin = p.values.projection_margin;
+        s.mrac.dead_zone_rad = p.values.dead_zone_rad;
+        s.mrac.sigma = p.values.sigma;
+      }
+    }
+  }
   read_fields(*mrac, s.mrac);
   for (const char* key : {"P_m_roots", "Lambda_roots"}) {
     const std::optional<Value> roots = mrac->find(key);

@@ -37,6 +37,18 @@ int checked_order(const Mrac::Params& p) {
   require(std::isfinite(p.gamma) && p.gamma >= 0.0, "gamma: expected a finite value >= 0");
   require(p.sign_kp == 1.0 || p.sign_kp == -1.0, "sign_kp: expected +1 or -1");
   require(std::isfinite(p.dt_s) && p.dt_s > 0.0, "dt_s: expected a positive step");
+  require(std::isfinite(p.dead_zone) && p.dead_zone >= 0.0, "dead_zone: expected a value >= 0");
+  require(std::isfinite(p.sigma) && p.sigma >= 0.0, "sigma: expected a value >= 0");
+  require(p.theta_ref.size() == 0 || (p.theta_ref.size() == 2 * n + 1 && p.theta_ref.allFinite()),
+          "theta_ref: expected none or " + std::to_string(2 * n + 1) + " finite values");
+  require(p.theta_min.size() == p.theta_max.size(),
+          "theta_min, theta_max: expected both or neither");
+  if (p.theta_min.size() > 0) {
+    require(p.theta_min.size() == 2 * n + 1 && !p.theta_min.hasNaN() && !p.theta_max.hasNaN() &&
+                (p.theta_min.array() <= p.theta_max.array()).all(),
+            "theta_min, theta_max: expected " + std::to_string(2 * n + 1) +
+                " bounds each with theta_min <= theta_max");
+  }
   return n;
 }
 
@@ -56,6 +68,8 @@ Mrac::Mrac(Params params)
   extended_ = p_.law == AdaptationLaw::kExtendedError || (p_.law == AdaptationLaw::kAuto && !spr);
   r_gain_ = p_.unit_dc_reference ? p_.P_m.coeff(0) : 1.0;
   theta_ = p_.theta_initial;
+  if (p_.theta_ref.size() == 0) p_.theta_ref = p_.theta_initial;
+  project();
   const double k0 = theta_(2 * n_ - 1);  // [theta1 (n-1), theta2 (n-1), theta0, k, theta4]
   if (std::isnan(p_.k1_initial)) {
     require(k0 != 0.0, "k1_initial: expected a value when theta_initial's k is 0");
@@ -103,10 +117,18 @@ Mrac::Output Mrac::step(const Input& in) {
     out.epsilon = out.e;
     theta_dot = -p_.sign_kp * p_.Gamma_diag.cwiseProduct(omega) * out.e;  // Lemma 1, Eq. 2.42
   }
+  if (std::abs(out.epsilon) <= p_.dead_zone) {  // dead zone (Ioannou & Sun Sec. 8.5.4)
+    theta_dot.setZero();
+    k1_dot = 0.0;
+  }
+  if (p_.sigma > 0.0) {  // fixed sigma-modification (Ioannou & Sun Eq. 8.5.14)
+    theta_dot -= p_.sigma * p_.Gamma_diag.cwiseProduct(theta_ - p_.theta_ref);
+  }
   if (p_.adapt) {
     // Forward Euler at the fixed step: the law's right-hand side uses this step's signals only.
     theta_ += p_.dt_s * theta_dot;
     k1_ += p_.dt_s * k1_dot;
+    if (project()) ++projected_steps_;
   }
 
   asg_v0_.advance(v0);
@@ -116,6 +138,13 @@ Mrac::Output Mrac::step(const Input& in) {
   model_v0_.advance(v0);
   last_v0_ = v0;
   return out;
+}
+
+bool Mrac::project() {
+  if (p_.theta_min.size() == 0) return false;
+  const Eigen::VectorXd before = theta_;
+  theta_ = theta_.cwiseMax(p_.theta_min).cwiseMin(p_.theta_max);
+  return theta_ != before;
 }
 
 std::vector<std::string> Mrac::signal_names() const {

@@ -16,6 +16,14 @@
 //
 // The group (how many actuators, their efficiencies, which ones fail) is unknown to the
 // controller: it outputs one common command v0 for the whole group (equal actuation, Fig. 3).
+//
+// Robust modifications (Ioannou & Sun, Robust Adaptive Control, 1996, ch. 8; all off by
+// default, which is the thesis's law):
+//  - dead zone: no adaptation while |eps| <= dead_zone (Sec. 8.5.4, the switching form);
+//  - sigma-modification (fixed sigma, Sec. 8.5.2): theta' += -sigma Gamma (theta - theta_ref);
+//  - projection onto the box [theta_min, theta_max] (Sec. 8.5.3; with a diagonal Gamma the
+//    projection of the gradient onto a box is the clamp of each entry after the step), and
+//    theta(0) clamped into it.
 #pragma once
 
 #include <limits>
@@ -49,6 +57,14 @@ class Mrac {
     double sign_kp = 1.0;  ///< sign of the plant's high-frequency gain, +1 or -1
     AdaptationLaw law = AdaptationLaw::kAuto;
     bool adapt = true;  ///< false: fixed theta (the "without adaptation" runs)
+    /// No adaptation while |epsilon| <= dead_zone (0: none).
+    double dead_zone = 0.0;
+    /// sigma-modification leakage (0: none) towards theta_ref (empty: theta_initial).
+    double sigma = 0.0;
+    Eigen::VectorXd theta_ref;
+    /// Projection box, each of length 2n+1 with theta_min <= theta_max; empty: none.
+    Eigen::VectorXd theta_min;
+    Eigen::VectorXd theta_max;
     /// Static prefilter (Eq. 2.12-2.13 with k_m Zbar_m/Pbar_m = P_m(0)/P_m(s)): the input r
     /// is multiplied by P_m(0) so that y_m follows it with unit DC gain. false: r used as is.
     bool unit_dc_reference = true;
@@ -82,6 +98,8 @@ class Mrac {
   int design_order() const { return n_; }
   bool uses_extended_error() const { return extended_; }
   const Eigen::VectorXd& theta() const { return theta_; }
+  /// Steps at which the projection clamped an entry (diagnostics).
+  long projected_steps() const { return projected_steps_; }
   double k1() const { return k1_; }
   double last_command() const { return last_v0_; }
   const ZohFilterBank& asg_v0() const { return asg_v0_; }
@@ -100,6 +118,8 @@ class Mrac {
   Eigen::VectorXd theta_;
   double k1_ = 0.0;
   double last_v0_ = 0.0;
+  long projected_steps_ = 0;
+  bool project();           // clamps theta_ into the box; true when it moved an entry
   ZohFilterBank asg_v0_;    // omega1
   ZohFilterBank asg_y_;     // omega2
   ZohFilterBank model_;     // y_m = G_m r

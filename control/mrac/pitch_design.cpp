@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "control/mrac/pitch_design.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace fdisim::control::mrac {
@@ -54,6 +56,39 @@ PitchDesign design_pitch_mrac(const model::AircraftModel& model, const model::Tr
                Polynomial::from_real_roots(options.Lambda_roots)};
   d.matching = solve_matching(d.problem);
   return d;
+}
+
+ProjectionBox projection_box(const PitchDesign& d, double margin, double travel_rad) {
+  if (!(margin >= 0.0 && margin < 1.0)) {
+    throw std::invalid_argument("projection_box: margin: expected a value in [0, 1)");
+  }
+  if (d.four_state.B.cols() < 1 || !(travel_rad >= 0.0)) {
+    throw std::invalid_argument("projection_box: expected a group and a travel >= 0");
+  }
+  ProjectionBox box;
+  const Eigen::RowVectorXd b = d.four_state.B.row(1).cwiseAbs();  // x = [theta, q, u, w]
+  box.c_min = d.four_state.B.cols() > 1 ? b.minCoeff() / b.sum() : 1.0;
+  const Eigen::VectorXd t = d.matching.theta();
+  const int n = d.problem.Lambda.degree() + 1;
+  box.theta_min.resize(t.size());
+  box.theta_max.resize(t.size());
+  const Polynomial z = d.problem.plant.num.monic();
+  for (int i = 0; i < n - 1; ++i) {  // theta1: the coefficients of Lambda - Z_p
+    const double w = margin * std::abs(z.coeff(i));
+    box.theta_min(i) = t(i) - w;
+    box.theta_max(i) = t(i) + w;
+  }
+  for (int i = n - 1; i < 2 * n; ++i) {  // theta2, theta0, k: theta* / c, c in [c_min, 1]
+    const double a = t(i);
+    const double b_end = t(i) / box.c_min;
+    const double w = margin * std::abs(t(i));
+    box.theta_min(i) = std::min(a, b_end) - w;
+    box.theta_max(i) = std::max(a, b_end) + w;
+  }
+  const double w4 = (1.0 + margin) * (1.0 - box.c_min) / box.c_min * travel_rad;
+  box.theta_min(2 * n) = -w4;
+  box.theta_max(2 * n) = w4;
+  return box;
 }
 
 }  // namespace fdisim::control::mrac

@@ -20,7 +20,7 @@ components:
   plant: {}
   sensors: {noise: true}
   autopilot: {}
-  mrac: {reference: hold, P_m_roots: [-1], Lambda_roots: [-10], reduce_order: 2, Gamma: 0.2}
+  mrac: {reference: hold, P_m_roots: [-1], Lambda_roots: [-10], reduce_order: 2, Gamma: 0.2, preset: thesis}
   recorder: {rate_divider: 4}
 faults:
   - {surface: elevator, kind: stuck, angle_deg: 2.1, start_s: 20}

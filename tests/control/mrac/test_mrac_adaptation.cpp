@@ -157,3 +157,63 @@ TEST_CASE("Mrac signal names match the recorded values") {
   CHECK(values[4] == 0.2);
   CHECK(names.back() == "k1");
 }
+
+// The robust modifications (Ioannou & Sun 1996, Sec. 8.5), one block at a time.
+TEST_CASE("Projection: theta(0) and every step are clamped into the box") {
+  Mrac::Params p = spr_params();
+  p.theta_min = vec({0.0, 1.9, -1.0, 0.1, -0.001});
+  p.theta_max = vec({0.5, 2.1, 0.0, 0.3, 0.001});
+  Mrac mrac(p);
+  // theta_initial {1, 2, -0.5, 0.2, 0.01}: its first and last entries lie outside.
+  CHECK((mrac.theta() - vec({0.5, 2.0, -0.5, 0.2, 0.001})).norm() < 1e-15);
+  // A large positive error drives theta4 down (theta4' = -Gamma4 e): it stops at the bound.
+  for (int k = 0; k < 2000; ++k) mrac.step({0.0, 1.0});
+  CHECK(mrac.theta()(4) == -0.001);
+  CHECK(mrac.theta()(2) >= -1.0);
+  CHECK(mrac.projected_steps() > 0);
+  // Without a box nothing is clamped.
+  Mrac free(spr_params());
+  for (int k = 0; k < 2000; ++k) free.step({0.0, 1.0});
+  CHECK(free.theta()(4) < -0.001);
+  CHECK(free.projected_steps() == 0);
+}
+
+TEST_CASE("Dead zone: no adaptation while |e| <= dead_zone") {
+  Mrac::Params p = spr_params();
+  p.dead_zone = 0.05;
+  Mrac mrac(p);
+  mrac.step({0.0, 0.04});  // e = 0.04: inside
+  CHECK(mrac.theta() == p.theta_initial);
+  const Mrac::Output o = mrac.step({0.0, 0.2});  // outside: the plain law's step
+  const Eigen::VectorXd expected =
+      p.theta_initial - p.dt_s * p.Gamma_diag.cwiseProduct(o.omega) * o.e;
+  CHECK((mrac.theta() - expected).norm() < 1e-15);
+}
+
+TEST_CASE("sigma-modification: theta leaks towards theta_ref at sigma Gamma") {
+  Mrac::Params p = spr_params();
+  p.sigma = 0.5;
+  p.theta_ref = vec({0.0, 0.0, 0.0, 0.2, 0.0});
+  Mrac mrac(p);
+  mrac.step({0.0, 0.0});  // at rest: e = 0, only the leakage acts
+  const Eigen::VectorXd expected =
+      p.theta_initial - p.dt_s * p.sigma * p.Gamma_diag.cwiseProduct(p.theta_initial - p.theta_ref);
+  CHECK((mrac.theta() - expected).norm() < 1e-15);
+}
+
+TEST_CASE("Robust parameters are validated, naming the field") {
+  Mrac::Params p = spr_params();
+  p.dead_zone = -1.0;
+  CHECK_THROWS_WITH(Mrac(p), Catch::Contains("dead_zone"));
+  p = spr_params();
+  p.sigma = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(Mrac(p), Catch::Contains("sigma"));
+  p = spr_params();
+  p.theta_min = vec({0, 0, 0, 0, 0});
+  CHECK_THROWS_WITH(Mrac(p), Catch::Contains("theta_min, theta_max"));
+  p.theta_max = vec({1, 1, -1, 1, 1});  // min > max in one entry
+  CHECK_THROWS_WITH(Mrac(p), Catch::Contains("theta_min <= theta_max"));
+  p = spr_params();
+  p.theta_ref = vec({1, 2});
+  CHECK_THROWS_WITH(Mrac(p), Catch::Contains("theta_ref"));
+}

@@ -13,6 +13,7 @@
 #include "app/harness/harness.h"
 #include "components/assembly.h"
 #include "components/block_params.h"
+#include "control/mrac/matching.h"
 #include "control/mrac/pitch_design.h"
 #include "control/mrac/rupp_pitch_model.h"
 #include "tests/support/scenario_files.h"
@@ -157,4 +158,54 @@ TEST_CASE("design from the project's Rupp aircraft at the scenario's trim (vs Ru
   CHECK(d.matching.theta0 == Approx(-2.38063).epsilon(1e-3));
   CHECK(d.matching.k == Approx(0.21946).epsilon(1e-3));
   CHECK(is_hurwitz(d.design_tf.num));  // minimum phase: the MRAC's condition
+}
+
+// The projection box (control/mrac/pitch_design.h), a derived formula: with margin 0 it is
+// exactly the set theta*(c) moves in, c in [c_min, 1]; checked against matching solves of the
+// design plant with its gain scaled by c (the group with all but its weakest surface failed,
+// and one in between).
+TEST_CASE("projection box: the matching parameters of every remaining group gain lie in it") {
+  using namespace fdisim::control::mrac;
+  const fdisim::config::Scenario s = fdisim::config::load_scenario(scenario("mrac-fig15"));
+  const fdisim::model::TrimPoint trim = fdisim::setup::trim_for(s);
+  const PitchDesign d = design_pitch_mrac(fdisim::model::AircraftModel(s.aircraft), trim,
+                                          {fdisim::assembly::mrac_surfaces(s), {-1.0}, {-10.0}, 2});
+  const ProjectionBox box = projection_box(d, 0.0, 0.4);
+  // The weakest surface is elevator2 (efficiency 0.9 of 1.0 + 0.9 + 1.1).
+  CHECK(box.c_min == Approx(0.9 / 3.0).epsilon(1e-6));
+  for (double c : {box.c_min, 0.5, 1.0}) {
+    MatchingProblem scaled = d.problem;
+    scaled.plant.num = d.problem.plant.num * c;
+    const Eigen::VectorXd t = solve_matching(scaled).theta();
+    for (int i = 0; i < 4; ++i) {  // theta1, theta2, theta0, k
+      CHECK(t(i) >= box.theta_min(i) - 1e-9 * std::abs(t(i)));
+      CHECK(t(i) <= box.theta_max(i) + 1e-9 * std::abs(t(i)));
+    }
+  }
+  // theta1 does not move with the gain: the box is a point at margin 0, and at margin m it is
+  // theta1* +- m z0 (Z_p = s + z0), so that the controller's pole -(10 - theta1) stays stable.
+  CHECK(box.theta_min(0) == Approx(d.matching.theta1(0)));
+  const ProjectionBox wide = projection_box(d, 0.5, 0.4);
+  const double z0 = d.problem.plant.num.monic().coeff(0);
+  CHECK(wide.theta_max(0) - d.matching.theta1(0) == Approx(0.5 * z0));
+  CHECK(10.0 - wide.theta_max(0) > 0.0);
+  // theta4: (1 + m) (1 - c_min) / c_min times the travel.
+  CHECK(wide.theta_max(4) == Approx(1.5 * (1.0 - 0.3) / 0.3 * 0.4).epsilon(1e-6));
+  CHECK(wide.theta_min(4) == -wide.theta_max(4));
+  CHECK_THROWS_AS(projection_box(d, 1.0, 0.4), std::invalid_argument);
+}
+
+// Issue 23: elevator3 failing first, then elevator1, leaves elevator2 (0.9 of 3.0). With the
+// thesis's law and its +50 % initial error (mrac-fig17-order31, Rupp's sine) the loop diverges;
+// the robust default's projection holds it (docs/schemes/mrac.md, Why that order diverged).
+TEST_CASE(
+    "order elevator3 then elevator1: the thesis's law loses the aircraft, the robust one holds") {
+  const Result thesis = fdisim::harness::run_scenario(scenario("mrac-fig17-order31"));
+  const Result robust = fdisim::harness::run_scenario(scenario("mrac-fig17-order31-robust"));
+  const double lost = max_abs(thesis.signals.at("diagnosis_mrac"), "e", 60, 121);
+  const double held = max_abs(robust.signals.at("diagnosis_mrac"), "e", 45, 121);
+  std::printf("order 3 then 1: max|e| after 60 s thesis %.3g rad, after 45 s robust %.3g rad\n",
+              lost, held);
+  CHECK(lost > 0.1);  // loss of control (the report's |e| >= 0.1 rad)
+  CHECK(held < 0.02 * kA);
 }

@@ -13,7 +13,8 @@ components:
   sensors: {noise: false}     # Rupp's simulations are noise-free
   # The autopilot flies throttle and lateral axes; the elevators follow the MRAC.
   mrac: {reference: step, amplitude_rad: 0.0873, start_s: 1.0, omega_radps: 0.1,
-         P_m_roots: [-1], Lambda_roots: [-1], reduce_order: 2, Gamma: 0.05, initial_error: 0.5}
+         P_m_roots: [-1], Lambda_roots: [-1], reduce_order: 2, Gamma: 0.05, initial_error: 0.5,
+         preset: thesis}   # Rupp's law as printed (the default is the robust preset)
 faults:
   - {surface: elevator, kind: lock_in_place, start_s: 20}
   - {surface: elevator2, kind: lock_in_place, start_s: 40}
