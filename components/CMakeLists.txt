@@ -5,6 +5,7 @@ add_library(fdisim_record STATIC
   record/csv_writer.cpp
   record/fdi_scoring.cpp
   record/flight_metrics.cpp
+  record/pitch_tracking.cpp
   record/record_replay.cpp
   record/run_scoring.cpp)
 target_link_libraries(fdisim_record PUBLIC fdisim_control PRIVATE fdisim_options)

@@ -195,7 +195,7 @@ void RecorderComponent::record_periodic(std::int64_t k, std::int64_t t_ns) {
   if (const msg::AircraftState* s = state_in_.at(k)) {
     if (params_.sink) {
       params_.sink->flight(k, t_ns, -s->position_N_m()[2], s->airspeed_mps(), s->euler_rad()[0],
-                           s->euler_rad()[2]);
+                           s->euler_rad()[2], s->euler_rad()[1]);
     }
     if (state_csv_) {
       CsvWriter& csv = *state_csv_;

@@ -27,10 +27,15 @@ const std::vector<std::string> kCategoryAxes{"turbulence", "faults"};
 const std::vector<std::string> kTurbulenceLevels{"none", "light", "moderate", "severe"};
 // The keys of a criteria entry that are criteria, in the order they are judged and printed.
 // The delay percentiles (pNN_detection_s, ...) follow them in the file's order.
-const std::vector<std::string> kFixedKeys{"max_false_alarms_per_hour",  "min_detection_rate",
-                                          "min_correct_isolation_rate", "max_misisolations",
-                                          "min_isolated_share",         "max_alarm_share"};
+const std::vector<std::string> kFixedKeys{
+    "max_false_alarms_per_hour", "min_detection_rate", "min_correct_isolation_rate",
+    "max_misisolations",         "min_isolated_share", "max_alarm_share",
+    "max_losses_of_control",     "max_peak_error_rad", "min_beats_autopilot_share"};
 const std::vector<std::string> kDelayKinds{"detection", "isolation", "removal"};
+// The criteria judged on the `tracking` rows (a controller's pitch tracking, issue 23), not on
+// a diagnoser's verdicts; pNN_settled_error_rad is one too.
+const std::vector<std::string> kTrackingKeys{"max_losses_of_control", "max_peak_error_rad",
+                                             "min_beats_autopilot_share"};
 
 bool contains(const std::vector<std::string>& v, const std::string& x) {
   return std::find(v.begin(), v.end(), x) != v.end();
@@ -42,19 +47,25 @@ std::string fixed(double x, int decimals) {
   return text;
 }
 
-// pNN_<kind>_s -> (NN / 100, kind), or nullopt when key is not a delay percentile.
+// pNN_<kind>_s -> (NN / 100, kind), pNN_settled_error_rad -> (NN / 100, "settled_error"), or
+// nullopt when key is not a percentile criterion.
 std::optional<std::pair<double, std::string>> delay_key(const std::string& key) {
   if (key.size() < 5 || key[0] != 'p') return std::nullopt;
   std::size_t i = 1;
   while (i < key.size() && std::isdigit(static_cast<unsigned char>(key[i]))) ++i;
   if (i == 1 || i > 4 || key.compare(i, 1, "_") != 0) return std::nullopt;
   const int nn = std::stoi(key.substr(1, i - 1));
+  if (nn < 1 || nn > 100) return std::nullopt;
   for (const std::string& kind : kDelayKinds) {
-    if (key.substr(i + 1) == kind + "_s" && nn >= 1 && nn <= 100) {
-      return std::make_pair(nn / 100.0, kind);
-    }
+    if (key.substr(i + 1) == kind + "_s") return std::make_pair(nn / 100.0, kind);
   }
+  if (key.substr(i + 1) == "settled_error_rad") return std::make_pair(nn / 100.0, "settled_error");
   return std::nullopt;
+}
+
+bool is_tracking_criterion(const std::string& key) {
+  const auto delay = delay_key(key);
+  return contains(kTrackingKeys, key) || (delay && delay->second == "settled_error");
 }
 
 void read_cells(const Value& v, Judgement& j) {
@@ -114,7 +125,7 @@ void read_criteria(const Value& v, const std::vector<std::string>& classes, Judg
       Criterion c = base;
       c.key = key;
       const bool rate = key.find("_rate") != std::string::npos || key == "min_isolated_share" ||
-                        key == "max_alarm_share";
+                        key == "max_alarm_share" || key == "min_beats_autopilot_share";
       c.limit = limit->as<double>(rate ? config::in_range(0.0, 1.0) : config::non_negative());
       found.push_back(c);
     }
@@ -125,7 +136,7 @@ void read_criteria(const Value& v, const std::vector<std::string>& classes, Judg
           std::isdigit(static_cast<unsigned char>(key[1]))) {
         m.value(key).fail(
             "expected a delay percentile pNN_detection_s, pNN_isolation_s or "
-            "pNN_removal_s (NN 1..100), found '" +
+            "pNN_removal_s, or pNN_settled_error_rad (NN 1..100), found '" +
             key + "'");
       }
       if (!delay) continue;
@@ -140,7 +151,9 @@ void read_criteria(const Value& v, const std::vector<std::string>& classes, Judg
       item.fail(
           "expected at least one criterion: max_false_alarms_per_hour, min_detection_rate, "
           "min_correct_isolation_rate, max_misisolations, min_isolated_share, max_alarm_share, "
-          "pNN_detection_s, pNN_isolation_s, pNN_removal_s (NN 1..100)");
+          "pNN_detection_s, pNN_isolation_s, pNN_removal_s (NN 1..100), or of the tracking: "
+          "max_losses_of_control, max_peak_error_rad, min_beats_autopilot_share, "
+          "pNN_settled_error_rad");
     }
     j.criteria.insert(j.criteria.end(), found.begin(), found.end());
   }
@@ -220,6 +233,84 @@ bool run_has_class(const std::string& run_classes, const std::string& c) {
     if (token == c) return true;
   }
   return false;
+}
+
+std::string scientific(double x) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
+// A tracking criterion on one controller's rows of a cell; `autopilot`: the twins' rows by run.
+Verdict judge_tracking(const Criterion& c, const std::string& cell, const std::string& controller,
+                       const std::map<int, const RunRow*>& runs_in_cell,
+                       const std::vector<const TrackingRow*>& rows,
+                       const std::map<int, const TrackingRow*>& autopilot) {
+  Verdict v;
+  v.cell = cell;
+  v.diagnoser = controller;
+  v.criterion = c;
+  Pick worst;
+  int hits = 0;
+  double peak = 0.0;
+  std::vector<double> values;
+  for (const TrackingRow* r : rows) {
+    if (!runs_in_cell.count(r->run)) continue;
+    if (c.fault_class != "all" &&
+        !run_has_class(runs_in_cell.at(r->run)->fault_class, c.fault_class)) {
+      continue;
+    }
+    if (c.key == "max_losses_of_control") {
+      ++v.n;
+      if (r->lost) {
+        ++hits;
+        worst.offer(r->run, r->peak_rad);
+      }
+    } else if (c.key == "max_peak_error_rad") {
+      ++v.n;
+      peak = std::max(peak, r->peak_rad);
+      worst.offer(r->run, r->peak_rad);
+    } else if (c.key == "min_beats_autopilot_share") {
+      const auto twin = autopilot.find(r->run);
+      if (twin == autopilot.end()) continue;
+      ++v.n;
+      const TrackingRow& a = *twin->second;
+      // Not worse on both, rms and peak, than the plain autopilot in the same run (equal only
+      // where the failures disturbed nothing: a lock at trim in still air leaves both at 0).
+      if (r->rms_rad <= a.rms_rad && r->peak_rad <= a.peak_rad) ++hits;
+      const double ratio = std::max(a.rms_rad > 0.0 ? r->rms_rad / a.rms_rad : kInf,
+                                    a.peak_rad > 0.0 ? r->peak_rad / a.peak_rad : kInf);
+      worst.offer(r->run, ratio);
+    } else {
+      if (!r->settled_rad) continue;  // a run without a failure has no settled error
+      ++v.n;
+      values.push_back(*r->settled_rad);
+      worst.offer(r->run, *r->settled_rad);
+    }
+  }
+  if (v.n > 0) {
+    if (c.key == "max_losses_of_control") {
+      v.figure = hits;
+      v.figure_text = std::to_string(hits) + " of " + std::to_string(v.n) + " runs";
+    } else if (c.key == "max_peak_error_rad") {
+      v.figure = peak;
+      v.figure_text = scientific(peak) + " rad (n " + std::to_string(v.n) + ")";
+    } else if (c.key == "min_beats_autopilot_share") {
+      v.figure = static_cast<double>(hits) / v.n;
+      v.figure_text = fixed(100.0 * *v.figure, 0) + "% (" + std::to_string(hits) + "/" +
+                      std::to_string(v.n) + ")";
+    } else {
+      std::sort(values.begin(), values.end());
+      v.figure = *quantile(values, c.percentile);
+      v.figure_text = scientific(*v.figure) + " rad (n " + std::to_string(v.n) + ")";
+    }
+    v.pass = c.key.rfind("min_", 0) == 0 ? *v.figure >= c.limit : *v.figure <= c.limit;
+  }
+  if (worst.run >= 0) {
+    v.worst_run = worst.run;
+    v.worst_seed = runs_in_cell.at(worst.run)->seed;
+  }
+  return v;
 }
 
 Verdict judge_one(const Criterion& c, const std::string& cell, const std::string& diagnoser,
@@ -414,7 +505,8 @@ std::string cell_label(const std::vector<CellAxis>& axes, const RunPoint& p) {
 }
 
 Judged judge(const Judgement& j, const std::vector<RunRow>& runs,
-             const std::vector<ResultRow>& results, const std::vector<FalseAlarmRow>& alarms) {
+             const std::vector<ResultRow>& results, const std::vector<FalseAlarmRow>& alarms,
+             const std::vector<TrackingRow>& tracking) {
   std::map<std::vector<double>, std::string> order;  // rank -> label
   std::map<int, std::string> cell_of;
   std::map<int, std::string> turbulence_of;
@@ -431,6 +523,15 @@ Judged judge(const Judgement& j, const std::vector<RunRow>& runs,
   }
   std::set<std::string> diagnosers;
   for (const FalseAlarmRow& a : alarms) diagnosers.insert(a.diagnoser);
+  // The controllers of the tracking rows are judged on the tracking criteria only, the
+  // diagnosers on the others; the autopilot twin is only the yardstick of the comparison.
+  std::set<std::string> controllers;
+  std::map<int, const TrackingRow*> autopilot;
+  for (const TrackingRow& t : tracking) {
+    if (!cell_of.count(t.run)) continue;
+    controllers.insert(t.controller);
+    if (t.controller == "autopilot") autopilot[t.run] = &t;
+  }
 
   Judged out;
   std::set<std::string> seen;
@@ -450,7 +551,7 @@ Judged judge(const Judgement& j, const std::vector<RunRow>& runs,
         if (it != cell_of.end() && it->second == cell && a.diagnoser == d) fa.push_back(&a);
       }
       for (const Criterion& c : j.criteria) {
-        if (!diagnoser_selected(c, d)) continue;
+        if (!diagnoser_selected(c, d) || is_tracking_criterion(c.key)) continue;
         if (c.turbulence.empty()) {
           out.verdicts.push_back(judge_one(c, cell, d, runs_of[cell], rows, fa));
           continue;
@@ -470,6 +571,25 @@ Judged judge(const Judgement& j, const std::vector<RunRow>& runs,
           if (in_level.count(a->run)) level_fa.push_back(a);
         }
         out.verdicts.push_back(judge_one(c, cell, d, in_level, level_rows, level_fa));
+      }
+    }
+    for (const std::string& controller : controllers) {
+      std::vector<const TrackingRow*> rows;
+      for (const TrackingRow& t : tracking) {
+        const auto it = cell_of.find(t.run);
+        if (it != cell_of.end() && it->second == cell && t.controller == controller) {
+          rows.push_back(&t);
+        }
+      }
+      for (const Criterion& c : j.criteria) {
+        if (!diagnoser_selected(c, controller) || !is_tracking_criterion(c.key)) continue;
+        if (c.key == "min_beats_autopilot_share" && controller == "autopilot") continue;
+        std::map<int, const RunRow*> in_level;
+        for (const auto& [index, run] : runs_of[cell]) {
+          if (turbulence_selected(c, turbulence_of[index])) in_level[index] = run;
+        }
+        if (in_level.empty()) continue;
+        out.verdicts.push_back(judge_tracking(c, cell, controller, in_level, rows, autopilot));
       }
     }
   }

@@ -59,8 +59,12 @@ struct Judged {
   std::vector<Verdict> verdicts;   ///< cell-major, then diagnoser, then criterion
 };
 
-/// Judges every criterion on every cell and diagnoser (ok runs only).
+/// Judges every criterion on every cell and diagnoser (ok runs only): the detection criteria
+/// on each diagnoser's results and false alarms, the tracking criteria (max_losses_of_control,
+/// max_peak_error_rad, min_beats_autopilot_share, pNN_settled_error_rad) on each controller's
+/// `tracking` rows (the autopilot twin's rows are the yardstick of min_beats_autopilot_share).
 Judged judge(const Judgement& judgement, const std::vector<RunRow>& runs,
-             const std::vector<ResultRow>& results, const std::vector<FalseAlarmRow>& alarms);
+             const std::vector<ResultRow>& results, const std::vector<FalseAlarmRow>& alarms,
+             const std::vector<TrackingRow>& tracking = {});
 
 }  // namespace fdisim::campaign

@@ -31,6 +31,10 @@ CREATE TABLE IF NOT EXISTS false_alarms (
 CREATE TABLE IF NOT EXISTS run_step_cost (
   run INTEGER NOT NULL REFERENCES runs(idx), diagnoser TEXT NOT NULL, kind TEXT NOT NULL,
   total_ns INTEGER NOT NULL, steps INTEGER NOT NULL, PRIMARY KEY (run, diagnoser));
+CREATE TABLE IF NOT EXISTS tracking (
+  run INTEGER NOT NULL REFERENCES runs(idx), controller TEXT NOT NULL, from_s REAL NOT NULL,
+  rms_rad REAL NOT NULL, peak_rad REAL NOT NULL, settled_rad REAL, lost INTEGER NOT NULL,
+  lost_s REAL, PRIMARY KEY (run, controller));
 CREATE TABLE IF NOT EXISTS campaign_file (path TEXT NOT NULL, text TEXT NOT NULL);
 CREATE VIEW IF NOT EXISTS step_cost AS
   SELECT diagnoser, kind, SUM(total_ns) AS total_ns, SUM(steps) AS steps,
@@ -251,7 +255,8 @@ std::set<int> Database::recorded_runs() const {
 
 void Database::write_run(const RunRow& run, const std::vector<ResultRow>& results,
                          const std::vector<FalseAlarmRow>& false_alarms,
-                         const std::vector<StepCostRow>& costs) {
+                         const std::vector<StepCostRow>& costs,
+                         const std::vector<TrackingRow>& tracking) {
   Transaction t(*this);
   {
     Statement s(db_, "INSERT INTO runs VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
@@ -280,6 +285,14 @@ void Database::write_run(const RunRow& run, const std::vector<ResultRow>& result
           .bind(3, c.kind)
           .bind(4, c.total_ns)
           .bind(5, c.steps);
+      s.run();
+    }
+  }
+  {
+    Statement s(db_, "INSERT INTO tracking VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+    for (const TrackingRow& r : tracking) {
+      s.bind(1, run.index).bind(2, r.controller).bind(3, r.from_s).bind(4, r.rms_rad);
+      s.bind(5, r.peak_rad).bind(6, r.settled_rad).bind(7, r.lost).bind(8, r.lost_s);
       s.run();
     }
   }
@@ -342,6 +355,26 @@ std::vector<FalseAlarmRow> Database::false_alarms() const {
   return rows;
 }
 
+std::vector<TrackingRow> Database::tracking() const {
+  std::vector<TrackingRow> rows;
+  Statement s(db_,
+              "SELECT run, controller, from_s, rms_rad, peak_rad, settled_rad, lost, lost_s FROM "
+              "tracking ORDER BY run, controller");
+  while (s.step()) {
+    TrackingRow r;
+    r.run = static_cast<int>(s.integer(0));
+    r.controller = s.text(1);
+    r.from_s = s.real(2);
+    r.rms_rad = s.real(3);
+    r.peak_rad = s.real(4);
+    r.settled_rad = s.optional_real(5);
+    r.lost = s.integer(6) != 0;
+    r.lost_s = s.optional_real(7);
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
 std::vector<StepCostRow> Database::step_costs() const {
   std::vector<StepCostRow> rows;
   Statement s(db_, "SELECT diagnoser, kind, total_ns, steps FROM step_cost ORDER BY diagnoser");
@@ -368,12 +401,18 @@ void Database::merge_from(const std::string& part_path) {
   const std::vector<RunRow> runs = part.runs();
   const std::vector<ResultRow> results = part.results();
   const std::vector<FalseAlarmRow> alarms = part.false_alarms();
+  const std::vector<TrackingRow> tracking = part.tracking();
   const std::vector<RunRow> mine = this->runs();
   std::size_t r = 0;
   std::size_t a = 0;
+  std::size_t tr = 0;
   for (const RunRow& run : runs) {
     std::vector<ResultRow> run_results;
     std::vector<FalseAlarmRow> run_alarms;
+    std::vector<TrackingRow> run_tracking;
+    for (; tr < tracking.size() && tracking[tr].run <= run.index; ++tr) {
+      if (tracking[tr].run == run.index) run_tracking.push_back(tracking[tr]);
+    }
     for (; r < results.size() && results[r].run <= run.index; ++r) {
       if (results[r].run == run.index) run_results.push_back(results[r]);
     }
@@ -390,7 +429,7 @@ void Database::merge_from(const std::string& part_path) {
       }
       continue;
     }
-    write_run(run, run_results, run_alarms, part.run_step_costs(run.index));
+    write_run(run, run_results, run_alarms, part.run_step_costs(run.index), run_tracking);
     have.insert(run.index);
   }
 }

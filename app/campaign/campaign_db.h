@@ -49,6 +49,20 @@ struct FalseAlarmRow {
   double alarm_s = 0.0;       ///< of that time, in alarm (a latched alarm counts once above)
 };
 
+/// One row of `tracking`: how a run held its pitch (components/record/pitch_tracking.h), for
+/// the loop that flew the elevators: "mrac", or "autopilot" (the run's plain-autopilot twin,
+/// campaign key autopilot_twin).
+struct TrackingRow {
+  int run = 0;
+  std::string controller;
+  double from_s = 0.0;  ///< rms and peak count from here (the first failure; 0 without one)
+  double rms_rad = 0.0;
+  double peak_rad = 0.0;
+  std::optional<double> settled_rad;  ///< max |e| from 5 s after each failure; none: no failure
+  bool lost = false;                  ///< loss of control: |e| >= 0.1 rad at some time
+  std::optional<double> lost_s;
+};
+
 struct RunRow {
   int index = 0;
   std::uint64_t seed = 0;  ///< the run's scenario seed
@@ -104,11 +118,13 @@ class Database {
   /// One run with its results, false alarms and step costs, in one transaction.
   void write_run(const RunRow& run, const std::vector<ResultRow>& results,
                  const std::vector<FalseAlarmRow>& false_alarms,
-                 const std::vector<StepCostRow>& costs = {});
+                 const std::vector<StepCostRow>& costs = {},
+                 const std::vector<TrackingRow>& tracking = {});
 
   std::vector<RunRow> runs() const;
   std::vector<ResultRow> results() const;           ///< ordered by run, fault, diagnoser
   std::vector<FalseAlarmRow> false_alarms() const;  ///< ordered by run, diagnoser
+  std::vector<TrackingRow> tracking() const;        ///< ordered by run, controller
   /// Totals per diagnoser over every run (the `step_cost` view).
   std::vector<StepCostRow> step_costs() const;
   std::vector<StepCostRow> run_step_costs(int run) const;

@@ -62,9 +62,9 @@ struct FaultUniforms {
 
 // One fault of class c starting at origin_s + the class's start_s, as scenario YAML, with its
 // signed magnitude. end_s: the end when the class gives no duration (0: none).
-std::string draw_fault(const FaultClass& c, const FaultUniforms& u, double origin_s, double end_s,
-                       double& magnitude) {
-  const std::string& target = choose(c.targets, u.target);
+std::string draw_fault(const FaultClass& c, const std::vector<std::string>& targets,
+                       const FaultUniforms& u, double origin_s, double end_s, double& magnitude) {
+  const std::string& target = choose(targets, u.target);
   magnitude = c.magnitude ? round_to(draw(*c.magnitude, u.magnitude), 1e-4) : 0.0;
   const bool negative = c.random_sign && u.sign < 0.5;
   if (negative) magnitude = -magnitude;
@@ -79,7 +79,9 @@ std::string draw_fault(const FaultClass& c, const FaultUniforms& u, double origi
 }
 
 // faults_per_run: n windows of equal length, one class drawn per window (fault-free windows
-// stay empty); a fault without a duration lasts to its window's end (the last: to the run's).
+// stay empty); a fault without a duration lasts to its window's end (the last: to the run's),
+// a persistent one to the run's end, and its target is not drawn again (a window whose class
+// has no target left stays fault-free).
 void draw_windows(const Campaign& campaign, numerics::RandomStream& stream, double run_s,
                   YAML::Node& node, DrawnRun& run) {
   const CountRange& count = *campaign.envelope.faults_per_run;
@@ -89,6 +91,7 @@ void draw_windows(const Campaign& campaign, numerics::RandomStream& stream, doub
       count.min + static_cast<int>(u_count * static_cast<double>(count.max - count.min + 1)));
   std::string faults;
   std::set<std::string> classes;
+  std::set<std::string> failed;  // targets of persistent failures so far
   double window_start = 0.0;
   for (int k = 0; k < count.max; ++k) {
     // Always seven uniforms per possible window, so that window k's draws do not depend on n.
@@ -99,6 +102,14 @@ void draw_windows(const Campaign& campaign, numerics::RandomStream& stream, doub
     if (k >= n) continue;
     const double window_end = round_to(run_s * (k + 1) / n, 1e-3);
     const FaultClass& c = choose_class(campaign, u_class);
+    std::vector<std::string> targets;
+    for (const std::string& t : c.targets) {
+      if (!failed.count(t)) targets.push_back(t);
+    }
+    if (c.kind != "none" && targets.empty()) {
+      window_start = window_end;
+      continue;
+    }
     classes.insert(c.name);
     if (c.kind != "none") {
       // The window's slack, what the class's latest start and longest fault leave of it
@@ -108,8 +119,9 @@ void draw_windows(const Campaign& campaign, numerics::RandomStream& stream, doub
       const double slack =
           std::max(0.0, c.duration_s ? room - c.duration_s->max - 1e-3 : 0.5 * room);
       double magnitude = 0.0;
-      const std::string text = draw_fault(c, u, window_start + u_spread * slack,
-                                          k + 1 < n ? window_end : 0.0, magnitude);
+      const std::string text = draw_fault(c, targets, u, window_start + u_spread * slack,
+                                          k + 1 < n && !c.persistent ? window_end : 0.0, magnitude);
+      if (c.persistent) failed.insert(choose(targets, u.target));
       faults += (faults.empty() ? "" : ", ") + text;
       run.fault_classes.push_back(c.name);
       run.magnitudes.push_back(magnitude);
@@ -195,8 +207,9 @@ DrawnRun draw_run(const Campaign& campaign, int index) {
     if (chosen.kind == "none") {
       node["faults"] = YAML::Node(YAML::NodeType::Sequence);
     } else {
-      const std::string text = draw_fault(
-          chosen, {u_target, u_magnitude, u_sign, u_start, u_duration}, 0.0, 0.0, run.magnitude);
+      const std::string text =
+          draw_fault(chosen, chosen.targets, {u_target, u_magnitude, u_sign, u_start, u_duration},
+                     0.0, 0.0, run.magnitude);
       node["faults"] = YAML::Load("[" + text + "]");
       run.fault_classes.push_back(chosen.name);
       run.magnitudes.push_back(run.magnitude);

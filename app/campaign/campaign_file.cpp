@@ -98,6 +98,10 @@ FaultClass read_class(const Value& item, const config::Scenario& base) {
     if (const std::optional<Value> d = m.find("duration_s")) {
       c.duration_s = read_range(*d, config::Bounds{0.0, config::kMaxTime_s, true, false});
     }
+    if (const std::optional<Value> p = m.find("persistent")) {
+      c.persistent = p->as<bool>();
+      if (c.persistent && c.duration_s) p->fail("a persistent failure has no duration_s");
+    }
   }
   c.weight = m.optional<double>("weight", 1.0, config::positive());
   m.finish();
@@ -205,6 +209,12 @@ Campaign load_campaign(const std::string& path) {
     base.fail(std::string("base scenario: ") + e.what());
   }
   c.runs = root.required<int>("runs", config::in_range(1, 1'000'000));
+  if (const std::optional<Value> twin = root.find("autopilot_twin")) {
+    c.autopilot_twin = twin->as<bool>();
+    if (c.autopilot_twin && !c.base.mrac.enabled) {
+      twin->fail("the base has no components.mrac to compare the plain autopilot with");
+    }
+  }
   c.seed = root.required<std::uint64_t>("seed");
 
   if (const std::optional<Value> diagnosers = root.find("diagnosers")) {

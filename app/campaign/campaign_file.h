@@ -32,8 +32,11 @@ struct FaultClass {
   bool random_sign = false;             ///< magnitude (or the sign key's name) gets a random sign
   Range start_s;
   std::optional<Range> duration_s;  ///< absent: the fault lasts to the end of the run
-  double weight = 1.0;              ///< relative probability of the class
-  int line = 0;                     ///< in the campaign file (messages)
+  /// A failure that stays (`persistent: true`, no duration_s): with faults_per_run it lasts
+  /// to the run's end, not its window's, and no later window draws its target again.
+  bool persistent = false;
+  double weight = 1.0;  ///< relative probability of the class
+  int line = 0;         ///< in the campaign file (messages)
 };
 
 /// How the wind's turbulence is dispersed (absent: the base scenario's wind as it is).
@@ -113,6 +116,9 @@ struct Campaign {
   std::optional<Range> model_uncertainty;  ///< sets params.model_uncertainty where present
   EnvelopeDispersion envelope;
   Judgement judgement;
+  /// `autopilot_twin: true` (a base with components.mrac): every run is flown a second time
+  /// without the MRAC, the plain autopilot flying the elevators, for the tracking comparison.
+  bool autopilot_twin = false;
   std::string file_text;  ///< the campaign file's bytes (kept in the database)
   /// The base scenario, validated, with the campaign's `diagnosers:` (if given) in place of
   /// its own (their relative paths resolve against the base scenario's folder).

@@ -52,7 +52,13 @@ Outcome execute(const Campaign& campaign, int index, const std::atomic<bool>* st
       };
     }
     const RunResult result = run_in_process(drawn.scenario, options);
-    outcome.rows = rows_of(drawn, result);
+    std::optional<RunResult> twin;
+    if (campaign.autopilot_twin && drawn.scenario.mrac.enabled) {
+      config::Scenario plain = drawn.scenario;
+      plain.mrac.enabled = false;  // the autopilot flies the elevators
+      twin = run_in_process(plain, options);
+    }
+    outcome.rows = rows_of(drawn, result, twin ? &*twin : nullptr);
     return outcome;
   } catch (const Interrupted&) {
     return outcome;
@@ -69,7 +75,23 @@ Outcome execute(const Campaign& campaign, int index, const std::atomic<bool>* st
 
 }  // namespace
 
-RunRows rows_of(const DrawnRun& drawn, const RunResult& result) {
+std::optional<TrackingRow> tracking_row(int run, const std::string& controller,
+                                        const RunResult& result) {
+  if (!result.tracking) return std::nullopt;
+  const record::PitchTracking& t = *result.tracking;
+  TrackingRow row;
+  row.run = run;
+  row.controller = controller;
+  row.from_s = t.from_s();
+  row.rms_rad = t.rms_rad();
+  row.peak_rad = t.peak_rad();
+  row.settled_rad = t.settled_rad();
+  row.lost = t.lost();
+  if (t.lost_ns()) row.lost_s = seconds(*t.lost_ns());
+  return row;
+}
+
+RunRows rows_of(const DrawnRun& drawn, const RunResult& result, const RunResult* twin) {
   RunRows rows;
   rows.run.index = drawn.index;
   rows.run.seed = drawn.scenario.seed;
@@ -127,6 +149,14 @@ RunRows rows_of(const DrawnRun& drawn, const RunResult& result) {
       if (spec.name == c.name) kind = spec.kind;
     }
     rows.costs.push_back({c.name, kind, c.step_wall_ns, c.steps});
+  }
+  // Tracking rows for the runs of an MRAC campaign only (the loops of the others are not
+  // under test): the MRAC's own, and its plain-autopilot twin's.
+  if (drawn.scenario.mrac.enabled) {
+    if (auto row = tracking_row(drawn.index, "mrac", result)) rows.tracking.push_back(*row);
+    if (twin) {
+      if (auto row = tracking_row(drawn.index, "autopilot", *twin)) rows.tracking.push_back(*row);
+    }
   }
   return rows;
 }
@@ -193,7 +223,8 @@ RunnerSummary run_campaign(const Campaign& campaign, Database& db, const RunnerO
     }
     if (error) continue;
     try {
-      db.write_run(o.rows->run, o.rows->results, o.rows->false_alarms, o.rows->costs);
+      db.write_run(o.rows->run, o.rows->results, o.rows->false_alarms, o.rows->costs,
+                   o.rows->tracking);
     } catch (...) {
       error = std::current_exception();
       abort = true;

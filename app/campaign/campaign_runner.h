@@ -3,6 +3,8 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "app/campaign/campaign_db.h"
@@ -45,7 +47,14 @@ struct RunRows {
   std::vector<ResultRow> results;
   std::vector<FalseAlarmRow> false_alarms;
   std::vector<StepCostRow> costs;
+  std::vector<TrackingRow> tracking;
 };
-RunRows rows_of(const DrawnRun& drawn, const RunResult& result);
+/// `twin`: the run flown again without the MRAC (Campaign::autopilot_twin), its tracking
+/// written as controller "autopilot".
+RunRows rows_of(const DrawnRun& drawn, const RunResult& result, const RunResult* twin = nullptr);
+
+/// The tracking row of a run's pitch tracking (none when the run could not say).
+std::optional<TrackingRow> tracking_row(int run, const std::string& controller,
+                                        const RunResult& result);
 
 }  // namespace fdisim::campaign

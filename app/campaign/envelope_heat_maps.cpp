@@ -63,6 +63,13 @@ std::string short_figure(const Verdict& v) {
   if (key == "max_false_alarms_per_hour") return fixed(x, 1) + " /h";
   if (key == "max_misisolations") return fixed(x, 0);
   if (key == "min_isolated_share") return fixed(x, 2);
+  if (key == "min_beats_autopilot_share") return fixed(100.0 * x, 0) + "%";
+  if (key == "max_losses_of_control") return fixed(x, 0);
+  if (key.size() > 4 && key.compare(key.size() - 4, 4, "_rad") == 0) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2g", x);
+    return text;
+  }
   return std::isfinite(x) ? fixed(x, 2) + " s" : "never";
 }
 

@@ -23,9 +23,12 @@ std::string cell_id(const Judged& judged, const std::string& label) {
 }
 
 std::string limit_text(const Criterion& c) {
-  const bool rate = c.key.find("_rate") != std::string::npos || c.key == "max_alarm_share";
+  const bool rate = c.key.find("_rate") != std::string::npos || c.key == "max_alarm_share" ||
+                    c.key == "min_beats_autopilot_share";
   const std::string op = c.key.rfind("min_", 0) == 0 ? ">= " : "<= ";
   if (rate) return op + config::format_number(100.0 * c.limit) + "%";
+  const bool radians = c.key.size() > 4 && c.key.compare(c.key.size() - 4, 4, "_rad") == 0;
+  if (radians) return op + config::format_number(c.limit) + " rad";
   if (c.percentile > 0.0) return op + config::format_number(c.limit) + " s";
   if (c.key == "max_false_alarms_per_hour") return op + config::format_number(c.limit) + " /h";
   return op + config::format_number(c.limit);

@@ -180,7 +180,8 @@ int run_report_command(const CampaignOptions& o) {
   if (!row) throw std::invalid_argument(o.report_db + ": not a campaign database");
   const campaign::Judgement judgement = judgement_for(o, *row);
   const std::vector<campaign::RunRow> runs = db.runs();
-  const campaign::Judged judged = campaign::judge(judgement, runs, db.results(), db.false_alarms());
+  const campaign::Judged judged =
+      campaign::judge(judgement, runs, db.results(), db.false_alarms(), db.tracking());
   if (!o.export_worst.empty()) {
     if (o.report_out.empty()) {
       throw std::invalid_argument("--export-worst: give the scenario file to write with --out");

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,10 +17,19 @@
 namespace fdisim::run {
 
 /// The scoring of a run of `scenario`: its faults, its autopilot's reference, each diagnoser's
-/// targets (`names`, scenario order) and the intervals `membership` has it present.
+/// targets (`names`, scenario order) and the intervals `membership` has it present; with
+/// `trim`, the pitch tracking where the run can say (pitch_tracking_for).
 record::RunScoring make_scoring(const config::Scenario& scenario,
                                 const std::vector<assembly::DiagnoserNames>& names,
-                                const runtime::Membership& membership);
+                                const runtime::Membership& membership,
+                                const model::TrimPoint* trim = nullptr);
+
+/// The pitch tracking of a run (issue 23): the trim pitch held through the failures of the
+/// elevator group (the surfaces of components.mrac.group, its faults' starts), by the MRAC
+/// with `reference: hold` or by the plain autopilot (no mrac). Absent for an MRAC with a step
+/// or sine reference (its reference is not the trim pitch).
+std::optional<record::PitchTracking> pitch_tracking_for(const config::Scenario& scenario,
+                                                        const model::TrimPoint& trim);
 
 /// Puts what `scoring` found into `result` (has_metrics, metrics, diagnosers) when anything
 /// was recorded; leaves it as it is otherwise.

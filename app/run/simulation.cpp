@@ -27,7 +27,7 @@ RunResult run_in_process(const config::Scenario& s, const RunOptions& options) {
   const std::vector<assembly::DiagnoserNames> names =
       s.diagnosers.empty() ? std::vector<assembly::DiagnoserNames>{}
                            : assembly::diagnoser_names(s, result.trim);
-  record::RunScoring scoring = run::make_scoring(s, names, membership);
+  record::RunScoring scoring = run::make_scoring(s, names, membership, &result.trim);
   assembly::BuildContext context{result.trim, options.record_dir, &membership, &scoring, &names};
   std::vector<const components::DiagnoserComponent*> diagnosers;
   for (const std::string& name : assembly::component_names(s)) {

@@ -3,12 +3,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "components/record/fdi_scoring.h"
 #include "components/record/flight_metrics.h"
+#include "components/record/pitch_tracking.h"
 #include "config/scenario.h"
 #include "model/trim.h"
 #include "runtime/membership.h"
@@ -57,6 +59,8 @@ struct RunResult {
   model::TrimPoint trim;
   bool has_metrics = false;
   record::FlightMetrics metrics;
+  /// The pitch tracking (run::pitch_tracking_for), when recorded and the run can say.
+  std::optional<record::PitchTracking> tracking;
   /// FDI scores per diagnoser (scenario order), when anything was recorded.
   struct DiagnoserScores {
     std::string name;

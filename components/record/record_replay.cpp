@@ -85,10 +85,11 @@ bool replay_recorded_files(const std::string& dir, std::int64_t dt_ns,
   const std::size_t airspeed = state.column("airspeed_mps");
   const std::size_t roll = state.column("roll_rad");
   const std::size_t yaw = state.column("yaw_rad");
+  const std::size_t pitch = state.column("pitch_rad");
   while (state.next()) {
     const std::int64_t k = state.integer(step);
     sink.flight(k, k * dt_ns, state.number(altitude), state.number(airspeed), state.number(roll),
-                state.number(yaw));
+                state.number(yaw), state.number(pitch));
   }
   for (const std::string& name : diagnosers) {
     CsvRows rows(dir + "/" + diagnosis_file(name));

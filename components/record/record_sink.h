@@ -21,7 +21,7 @@ class RecordSink {
   virtual ~RecordSink() = default;
   /// The true flight at base step k (t_ns = k * dt).
   virtual void flight(std::int64_t k, std::int64_t t_ns, double altitude_m, double airspeed_mps,
-                      double bank_rad, double heading_rad) = 0;
+                      double bank_rad, double heading_rad, double pitch_rad) = 0;
   /// A diagnoser's verdict of its own step k; isolated indexes its targets, -1 none.
   virtual void verdict(const std::string& diagnoser, std::int64_t k, std::int64_t t_ns,
                        bool fault_detected, int isolated) = 0;

@@ -4,15 +4,18 @@
 namespace fdisim::record {
 
 RunScoring::RunScoring(FlightMetrics metrics, std::vector<ScoredFault> faults,
-                       std::vector<Diagnoser> diagnosers)
-    : metrics_(std::move(metrics)), diagnosers_(std::move(diagnosers)) {
+                       std::vector<Diagnoser> diagnosers, std::optional<PitchTracking> tracking)
+    : metrics_(std::move(metrics)),
+      diagnosers_(std::move(diagnosers)),
+      tracking_(std::move(tracking)) {
   for (const Diagnoser& d : diagnosers_) scorers_.emplace_back(faults, d.targets);
 }
 
 void RunScoring::flight(std::int64_t, std::int64_t t_ns, double altitude_m, double airspeed_mps,
-                        double bank_rad, double heading_rad) {
+                        double bank_rad, double heading_rad, double pitch_rad) {
   recorded_ = true;
   metrics_.add(t_ns, altitude_m, airspeed_mps, bank_rad, heading_rad);
+  if (tracking_) tracking_->add(t_ns, pitch_rad);
 }
 
 void RunScoring::verdict(const std::string& diagnoser, std::int64_t k, std::int64_t t_ns,

@@ -326,3 +326,81 @@ TEST_CASE("report: several-fault runs count each fault in its own class", "[camp
   CHECK(rates.find("aileron-stuck+rudder-stuck") == std::string::npos);       // not a fault's class
   CHECK(md.find("| aileron-stuck+rudder-stuck | 0.0") != std::string::npos);  // false alarms
 }
+
+// Issue 23: the tracking rows (an MRAC campaign's pitch tracking and its autopilot twin's),
+// written, read back and judged by the tracking criteria; the diagnosers' criteria skip them.
+TEST_CASE("criteria: tracking rows judged for losses, peak, settled error, the autopilot twin",
+          "[campaign][criteria]") {
+  TempDir dir("tracking");
+  campaign::Database db((dir.path / "t.sqlite").string());
+  const std::string text =
+      "purpose: validation\ncriteria:\n"
+      "  - {class: all, max_losses_of_control: 0, max_peak_error_rad: 0.05,\n"
+      "     p50_settled_error_rad: 0.001, min_beats_autopilot_share: 1}\n"
+      "  - {class: all, max_false_alarms_per_hour: 1}\n";
+  db.bind_campaign({"t", "0123456789abcdef", "base.yaml", 3, 5, "c.yaml", text});
+  const std::string calm = point_yaml(30, "");
+  const auto row = [](int run, const std::string& c, double rms, double peak,
+                      std::optional<double> settled, bool lost) {
+    campaign::TrackingRow t;
+    t.run = run;
+    t.controller = c;
+    t.from_s = 20.0;
+    t.rms_rad = rms;
+    t.peak_rad = peak;
+    t.settled_rad = settled;
+    t.lost = lost;
+    if (lost) t.lost_s = 42.0;
+    return t;
+  };
+  // Run 0: MRAC better. Run 1: MRAC worse on peak, settled 0.003. Run 2: MRAC lost control.
+  db.write_run(
+      run_row(0, calm), {}, {}, {},
+      {row(0, "mrac", 0.001, 0.01, 0.0005, false), row(0, "autopilot", 0.002, 0.02, 0.002, false)});
+  db.write_run(
+      run_row(1, calm), {}, {}, {},
+      {row(1, "mrac", 0.001, 0.03, 0.003, false), row(1, "autopilot", 0.002, 0.02, 0.002, false)});
+  db.write_run(run_row(2, calm), {}, {}, {},
+               {row(2, "mrac", 0.5, 1.5, std::nullopt, true),
+                row(2, "autopilot", 0.01, 0.05, 0.004, false)});
+  const std::vector<campaign::TrackingRow> back = db.tracking();
+  REQUIRE(back.size() == 6);
+  CHECK(back[0].controller == "autopilot");  // ordered by run, controller
+  CHECK(back[1].settled_rad == Approx(0.0005));
+  CHECK(back[5].lost);
+  CHECK(*back[5].lost_s == 42.0);
+  CHECK_FALSE(back[5].settled_rad);
+
+  const campaign::Judgement j = campaign::judgement_of_text(text, "t");
+  const campaign::Judged judged =
+      campaign::judge(j, db.runs(), db.results(), db.false_alarms(), db.tracking());
+  const auto verdict = [&](const std::string& who, const std::string& key) {
+    for (const campaign::Verdict& v : judged.verdicts) {
+      if (v.diagnoser == who && v.criterion.key == key) return v;
+    }
+    FAIL("no verdict " << who << " " << key);
+    return campaign::Verdict{};
+  };
+  const campaign::Verdict losses = verdict("mrac", "max_losses_of_control");
+  CHECK(*losses.figure == 1);
+  CHECK_FALSE(losses.pass);
+  CHECK(losses.worst_run == 2);
+  CHECK(verdict("autopilot", "max_losses_of_control").pass);
+  const campaign::Verdict peak = verdict("mrac", "max_peak_error_rad");
+  CHECK(*peak.figure == 1.5);
+  CHECK(peak.worst_run == 2);
+  const campaign::Verdict settled = verdict("mrac", "p50_settled_error_rad");
+  CHECK(settled.n == 2);                     // the lost run has no settled figure
+  CHECK(*settled.figure == Approx(0.0005));  // nearest rank of {0.0005, 0.003}
+  CHECK(settled.pass);
+  const campaign::Verdict beats = verdict("mrac", "min_beats_autopilot_share");
+  CHECK(*beats.figure == Approx(1.0 / 3.0));
+  CHECK(beats.worst_run == 2);
+  for (const campaign::Verdict& v : judged.verdicts) {
+    // The twin is no candidate for the comparison, and no controller gets detection verdicts.
+    CHECK_FALSE((v.diagnoser == "autopilot" && v.criterion.key == "min_beats_autopilot_share"));
+    CHECK(v.criterion.key != "max_false_alarms_per_hour");
+  }
+  CHECK_THROWS_WITH(campaign::judgement_of_text("criteria:\n  - {p95_settled_error_s: 1}\n", "x"),
+                    Catch::Contains("pNN_settled_error_rad"));
+}

@@ -329,3 +329,41 @@ TEST_CASE("envelope draws: the base's gusts kept in a share of the runs", "[camp
   CHECK(with_gust < 35);
   CHECK(turbulence.size() == 2);
 }
+
+// Issue 23: failures that stay (`persistent: true`): each lasts to the run's end, none
+// repeats a target already failed, and a window whose class has no target left stays empty.
+TEST_CASE("envelope draws: persistent failures last to the end on distinct targets",
+          "[campaign][envelope]") {
+  TempDir dir("envelope");
+  const std::string text =
+      "name: persist\nbase: base.yaml\nruns: 30\nseed: 11\n"
+      "dispersions:\n"
+      "  faults_per_run: [1, 3]\n"
+      "  faults:\n"
+      "    - {class: lock, targets: [aileron1, aileron2], kind: lock_in_place, start_s: [1, 5],"
+      " persistent: true}\n"
+      "    - {class: stuck, targets: [aileron1, aileron2], kind: stuck, magnitude: [1, 3],"
+      " random_sign: true, start_s: [1, 5], persistent: true}\n";
+  const campaign::Campaign c = load(dir, text);
+  REQUIRE(c.classes[0].persistent);
+  bool three_windows_two_faults = false;
+  for (int i = 0; i < 30; ++i) {
+    const config::Scenario& s = campaign::draw_run(c, i).scenario;
+    CHECK(s.faults.size() <= 2);  // two targets
+    std::set<std::string> targets;
+    for (const config::FaultSpec& f : s.faults) {
+      CHECK(f.end_ns == config::kNever);
+      CHECK(targets.insert(f.surface).second);
+    }
+    for (std::size_t f = 1; f < s.faults.size(); ++f) {
+      CHECK(s.faults[f].start_ns > s.faults[f - 1].start_ns);
+    }
+    three_windows_two_faults = three_windows_two_faults || s.faults.size() == 2;
+  }
+  CHECK(three_windows_two_faults);
+  const config::ConfigError e = error_of(
+      with_line("    - {class: rudder-floating",
+                "    - {class: rudder-floating, targets: [rudder], kind: floating, start_s: 1, "
+                "duration_s: 1, persistent: true}"));
+  CHECK_THAT(e.what(), Catch::Contains("a persistent failure has no duration_s"));
+}

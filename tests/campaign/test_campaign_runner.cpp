@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/campaign/campaign_db.h"
+#include "app/campaign/campaign_draw.h"
 #include "app/campaign/campaign_runner.h"
 #include "app/run/simulation.h"
 #include "config/diagnoser_kinds.h"
@@ -203,4 +204,45 @@ TEST_CASE("campaign database: content of a run and its replay", "[campaign]") {
     const config::Scenario s = config::load_scenario_text(r.scenario_yaml, c.base.source_path);
     CHECK(runtime::to_hex(run_in_process(s, RunOptions{}).fingerprint) == r.fingerprint);
   }
+}
+
+// Issue 23: an MRAC campaign with autopilot_twin writes each run's pitch tracking for the MRAC
+// and for the run flown again with the plain autopilot; the run's fingerprint is the MRAC's.
+TEST_CASE("runner: an MRAC campaign records the tracking of the MRAC and its autopilot twin",
+          "[campaign][runner]") {
+  TempDir dir("mrac-campaign");
+  const std::string path =
+      dir.write("campaign.yaml",
+                std::string("name: mrac-tiny\nbase: ") + FDISIM_SOURCE_DIR +
+                    "/deploy/scenarios/mrac-hold.yaml\nruns: 2\nseed: 3\nautopilot_twin: true\n"
+                    "dispersions:\n  duration_s: 12\n  faults:\n"
+                    "    - {class: stuck, targets: [elevator, elevator2, elevator3], kind: stuck,"
+                    " magnitude: [2, 3], random_sign: true, start_s: [2, 4]}\n");
+  const campaign::Campaign c = campaign::load_campaign(path);
+  CHECK(c.autopilot_twin);
+  campaign::Database db((dir.path / "m.sqlite").string());
+  const campaign::RunnerSummary s = campaign::run_campaign(c, db, {});
+  CHECK(s.ran == 2);
+  CHECK(s.failed == 0);
+  const std::vector<campaign::TrackingRow> rows = db.tracking();
+  REQUIRE(rows.size() == 4);
+  for (const campaign::TrackingRow& r : rows) {
+    CHECK(r.peak_rad > 0.0);
+    CHECK(r.settled_rad);
+    CHECK(r.from_s >= 2.0);
+  }
+  CHECK(rows[0].controller == "autopilot");
+  CHECK(rows[1].controller == "mrac");
+  CHECK(rows[0].rms_rad != rows[1].rms_rad);  // two different flights
+  // The run's fingerprint is the MRAC run's (replayable with fdisim run).
+  const campaign::DrawnRun drawn = campaign::draw_run(c, 0);
+  CHECK(db.runs()[0].fingerprint ==
+        runtime::to_hex(run_in_process(drawn.scenario, {}).fingerprint));
+  // A base without components.mrac has nothing to compare.
+  const std::string bad = dir.write(
+      "bad.yaml",
+      std::string("name: bad\nbase: ") + FDISIM_SOURCE_DIR +
+          "/deploy/scenarios/straight-and-level.yaml\nruns: 1\nseed: 3\n"
+          "autopilot_twin: true\ndispersions:\n  faults:\n    - {class: none, kind: none}\n");
+  CHECK_THROWS_WITH(campaign::load_campaign(bad), Catch::Contains("no components.mrac"));
 }

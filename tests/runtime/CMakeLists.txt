@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 fdisim_add_test(test_runtime
   SOURCES test_ports.cpp test_in_process_runner.cpp test_csv_writer.cpp test_fdi_scoring.cpp
+    test_pitch_tracking.cpp
     test_run_directory.cpp test_sample_checks.cpp
   LIBS fdisim_run)
 
