@@ -210,8 +210,50 @@ Report build_report(const Database& db) {
     std::sort(c.ambiguities_s.begin(), c.ambiguities_s.end());
   }
   r.costs = db.step_costs();
+  for (const TrackingRow& t : db.tracking()) {
+    const auto it = class_of.find(t.run);
+    if (it != class_of.end()) r.tracking.emplace_back(it->second, t);
+  }
   return r;
 }
+
+namespace {
+
+std::string spread(std::vector<double> v) {
+  if (v.empty()) return "-";
+  std::sort(v.begin(), v.end());
+  char text[96];
+  std::snprintf(text, sizeof text, "%.2g / %.2g / %.2g", *quantile(v, 0.5), *quantile(v, 0.95),
+                v.back());
+  return text;
+}
+
+// Per run class and controller: losses of control, rms, peak and settled error (issue 23).
+void tracking_section(std::ostringstream& md, const Report& r) {
+  md << "## Pitch tracking\n\nThe true pitch's error from the trim pitch (components/record/"
+        "pitch_tracking.h): rms and peak from the first failure, settled = the largest error "
+        "from 5 s after each failure; loss of control: |e| >= 0.1 rad at any time; `autopilot`: "
+        "the same run flown without the MRAC. Median / p95 / max over the runs, in rad.\n\n"
+        "| run class | controller | runs | lost | rms | peak | settled |\n"
+        "| --- | --- | --- | --- | --- | --- | --- |\n";
+  std::map<std::pair<std::string, std::string>, std::vector<const TrackingRow*>> groups;
+  for (const auto& [c, t] : r.tracking) groups[{c, t.controller}].push_back(&t);
+  for (const auto& [key, rows] : groups) {
+    std::vector<double> rms, peak, settled;
+    int lost = 0;
+    for (const TrackingRow* t : rows) {
+      rms.push_back(t->rms_rad);
+      peak.push_back(t->peak_rad);
+      if (t->settled_rad) settled.push_back(*t->settled_rad);
+      lost += t->lost ? 1 : 0;
+    }
+    md << "| " << key.first << " | " << key.second << " | " << rows.size() << " | " << lost << " | "
+       << spread(rms) << " | " << spread(peak) << " | " << spread(settled) << " |\n";
+  }
+  md << "\n";
+}
+
+}  // namespace
 
 std::string report_markdown(const Report& r, bool with_figures) {
   std::ostringstream md;
@@ -229,87 +271,99 @@ std::string report_markdown(const Report& r, bool with_figures) {
         "step after the fault began, i.e. its alarm was already up (see the false alarm "
         "table).\n\n";
 
-  md << "## Detection rate\n\n";
-  class_table(
-      md, r,
-      [&](const std::string& c, const std::string& d) {
+  if (!r.tracking.empty()) tracking_section(md, r);
+  if (r.diagnosers.empty()) {
+    md << "No diagnoser in this campaign: no detection tables.\n";
+  } else {
+    md << "## Detection rate\n\n";
+    class_table(
+        md, r,
+        [&](const std::string& c, const std::string& d) {
+          const Cell& cell = r.cell(c, d);
+          std::string text = percent(cell.detected, cell.faults);
+          if (cell.detected_at_start > 0)
+            text += ", " + std::to_string(cell.detected_at_start) + " at start";
+          return text;
+        },
+        true);
+    md << "\n## Correct isolation rate\n\n";
+    class_table(
+        md, r,
+        [&](const std::string& c, const std::string& d) { return isolation_text(r.cell(c, d)); },
+        true);
+    md << "\n## Delays [s]: detection and correct isolation (median / p95 / max)\n\n"
+          "| fault class | scheme | runs | detection | isolation |\n| --- | --- | --- | --- | --- "
+          "|\n";
+    for (const std::string& c : r.classes) {
+      for (const std::string& d : r.diagnosers) {
         const Cell& cell = r.cell(c, d);
-        std::string text = percent(cell.detected, cell.faults);
-        if (cell.detected_at_start > 0)
-          text += ", " + std::to_string(cell.detected_at_start) + " at start";
-        return text;
-      },
-      true);
-  md << "\n## Correct isolation rate\n\n";
-  class_table(
-      md, r,
-      [&](const std::string& c, const std::string& d) { return isolation_text(r.cell(c, d)); },
-      true);
-  md << "\n## Delays [s]: detection and correct isolation (median / p95 / max)\n\n"
-        "| fault class | scheme | runs | detection | isolation |\n| --- | --- | --- | --- | --- "
-        "|\n";
-  for (const std::string& c : r.classes) {
-    for (const std::string& d : r.diagnosers) {
-      const Cell& cell = r.cell(c, d);
-      if (cell.faults == 0) continue;
-      md << "| " << c << " | " << d << " | " << cell.faults << " | "
-         << delays(cell.detection_delays_s) << " | "
-         << (cell.isolable ? delays(cell.isolation_delays_s) : "n/a") << " |\n";
+        if (cell.faults == 0) continue;
+        md << "| " << c << " | " << d << " | " << cell.faults << " | "
+           << delays(cell.detection_delays_s) << " | "
+           << (cell.isolable ? delays(cell.isolation_delays_s) : "n/a") << " |\n";
+      }
     }
-  }
-  md << "\n## Ambiguity [s] and the share of the faulted time isolated right\n\nOver the isolable "
-        "faults "
-        "the scheme raised an alarm for: the longest stretch, from its first alarm to the fault's "
-        "end, "
-        "without the fault's own target isolated (a wrong isolation, none, a drop; median / p95 / "
-        "max), "
-        "and the mean share of the fault's active time with its target isolated.\n\n"
-        "| fault class | scheme | faults | ambiguity | isolated right |\n| --- | --- | --- | --- | "
-        "--- |\n";
-  for (const std::string& c : r.classes) {
-    for (const std::string& d : r.diagnosers) {
-      const Cell& cell = r.cell(c, d);
-      if (cell.faults == 0 || !cell.isolable) continue;
-      const std::size_t n = cell.ambiguities_s.size();
-      const std::string share_text =
-          n == 0 ? "-" : fixed(100.0 * cell.correct_share_sum / static_cast<double>(n), 0) + "%";
-      md << "| " << c << " | " << d << " | " << cell.ambiguities_s.size() << " | "
-         << delays(cell.ambiguities_s) << " | " << share_text << " |\n";
+    md << "\n## Ambiguity [s] and the share of the faulted time isolated right\n\nOver the "
+          "isolable "
+          "faults "
+          "the scheme raised an alarm for: the longest stretch, from its first alarm to the "
+          "fault's "
+          "end, "
+          "without the fault's own target isolated (a wrong isolation, none, a drop; median / p95 "
+          "/ "
+          "max), "
+          "and the mean share of the fault's active time with its target isolated.\n\n"
+          "| fault class | scheme | faults | ambiguity | isolated right |\n| --- | --- | --- | --- "
+          "| "
+          "--- |\n";
+    for (const std::string& c : r.classes) {
+      for (const std::string& d : r.diagnosers) {
+        const Cell& cell = r.cell(c, d);
+        if (cell.faults == 0 || !cell.isolable) continue;
+        const std::size_t n = cell.ambiguities_s.size();
+        const std::string share_text =
+            n == 0 ? "-" : fixed(100.0 * cell.correct_share_sum / static_cast<double>(n), 0) + "%";
+        md << "| " << c << " | " << d << " | " << cell.ambiguities_s.size() << " | "
+           << delays(cell.ambiguities_s) << " | " << share_text << " |\n";
+      }
     }
-  }
-  md << "\n## False alarms per hour of fault-free flight\n\nFault-free flight: the diagnoser steps "
-        "with no fault active and none awaiting its removal, in the runs of the class (before the "
-        "fault; fault-free runs whole). A false alarm is an alarm onset there; an alarm that stays "
-        "raised counts once, so the share of that time spent in alarm is given too.\n\n";
-  struct Total {
-    int count = 0;
-    double seconds = 0.0;
-    double alarm_s = 0.0;
-  };
-  std::map<std::string, Total> total;
-  class_table(md, r, [&](const std::string& c, const std::string& d) {
-    const Cell& cell = r.cell(c, d);
-    total[d].count += cell.false_alarms;
-    total[d].seconds += cell.fault_free_s;
-    total[d].alarm_s += cell.alarm_s;
-    return fa_rate(cell.false_alarms, cell.fault_free_s, cell.alarm_s);
-  });
-  md << "| **all** |";
-  for (const std::string& d : r.diagnosers) {
-    md << " " << fa_rate(total[d].count, total[d].seconds, total[d].alarm_s) << " |";
-  }
-  md << "\n\n## Cost per step\n\nWall time inside each scheme's step(), summed over every run of "
-        "the database (timing: depends on the machine and its load, unlike everything above).\n\n"
-        "| scheme | kind | steps | ns per step |\n| --- | --- | --- | --- |\n";
-  for (const StepCostRow& c : r.costs) {
-    md << "| " << c.diagnoser << " | " << c.kind << " | " << c.steps << " | "
-       << fixed(c.steps ? static_cast<double>(c.total_ns) / static_cast<double>(c.steps) : 0.0, 0)
-       << " |\n";
-  }
-  if (with_figures) {
-    md << "\n## Figures\n\n![detection rate](detection.png)\n\n![correct isolation "
-          "rate](isolation.png)"
-          "\n\n![median detection delay](delays.png)\n";
+    md << "\n## False alarms per hour of fault-free flight\n\nFault-free flight: the diagnoser "
+          "steps "
+          "with no fault active and none awaiting its removal, in the runs of the class (before "
+          "the "
+          "fault; fault-free runs whole). A false alarm is an alarm onset there; an alarm that "
+          "stays "
+          "raised counts once, so the share of that time spent in alarm is given too.\n\n";
+    struct Total {
+      int count = 0;
+      double seconds = 0.0;
+      double alarm_s = 0.0;
+    };
+    std::map<std::string, Total> total;
+    class_table(md, r, [&](const std::string& c, const std::string& d) {
+      const Cell& cell = r.cell(c, d);
+      total[d].count += cell.false_alarms;
+      total[d].seconds += cell.fault_free_s;
+      total[d].alarm_s += cell.alarm_s;
+      return fa_rate(cell.false_alarms, cell.fault_free_s, cell.alarm_s);
+    });
+    md << "| **all** |";
+    for (const std::string& d : r.diagnosers) {
+      md << " " << fa_rate(total[d].count, total[d].seconds, total[d].alarm_s) << " |";
+    }
+    md << "\n\n## Cost per step\n\nWall time inside each scheme's step(), summed over every run of "
+          "the database (timing: depends on the machine and its load, unlike everything above).\n\n"
+          "| scheme | kind | steps | ns per step |\n| --- | --- | --- | --- |\n";
+    for (const StepCostRow& c : r.costs) {
+      md << "| " << c.diagnoser << " | " << c.kind << " | " << c.steps << " | "
+         << fixed(c.steps ? static_cast<double>(c.total_ns) / static_cast<double>(c.steps) : 0.0, 0)
+         << " |\n";
+    }
+    if (with_figures) {
+      md << "\n## Figures\n\n![detection rate](detection.png)\n\n![correct isolation "
+            "rate](isolation.png)"
+            "\n\n![median detection delay](delays.png)\n";
+    }
   }
   if (!r.failures.empty()) {
     md << "\n## Failed runs\n\n| run | error |\n| --- | --- |\n";

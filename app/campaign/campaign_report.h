@@ -41,6 +41,8 @@ struct Report {
   const Cell& cell(const std::string& fault_class, const std::string& diagnoser) const;
   std::vector<StepCostRow> costs;
   std::vector<std::pair<int, std::string>> failures;  ///< run index, error
+  /// The pitch tracking of an MRAC campaign (ok runs), with each run's class (runs.fault_class).
+  std::vector<std::pair<std::string, TrackingRow>> tracking;
 };
 
 /// Aggregates the database (ok runs only; failed runs are listed).

@@ -35,7 +35,7 @@ class PitchTracking {
 
   const Params& params() const { return p_; }
   std::int64_t samples() const { return samples_; }  ///< from the first failure on
-  double from_s() const;  ///< the first failure's start, 0 without one
+  double from_s() const;                             ///< the first failure's start, 0 without one
   double rms_rad() const;
   double peak_rad() const { return peak_; }
   std::optional<double> settled_rad() const;

@@ -32,7 +32,7 @@ TEST_CASE("pitch tracking: rms and peak from the first failure, settled from 5 s
   CHECK(t.rms_rad() == Approx(std::sqrt(sum / 21)));
   REQUIRE(t.settled_rad());
   CHECK(*t.settled_rad() == Approx(0.002));  // max of 0.002 (failure 1) and 0.001 (failure 2)
-  CHECK(t.lost());  // the 0.2 rad at t = 0
+  CHECK(t.lost());                           // the 0.2 rad at t = 0
   CHECK(*t.lost_ns() == 0);
 }
 
