@@ -278,8 +278,12 @@ Verdict judge_tracking(const Criterion& c, const std::string& cell, const std::s
       // Not worse on both, rms and peak, than the plain autopilot in the same run (equal only
       // where the failures disturbed nothing: a lock at trim in still air leaves both at 0).
       if (r->rms_rad <= a.rms_rad && r->peak_rad <= a.peak_rad) ++hits;
-      const double ratio = std::max(a.rms_rad > 0.0 ? r->rms_rad / a.rms_rad : kInf,
-                                    a.peak_rad > 0.0 ? r->peak_rad / a.peak_rad : kInf);
+      // Its worst: the largest ratio to the twin (0 / 0, nothing disturbed: a tie, 1).
+      const auto ratio_of = [](double mine, double twin) {
+        return twin > 0.0 ? mine / twin : mine > 0.0 ? kInf : 1.0;
+      };
+      const double ratio =
+          std::max(ratio_of(r->rms_rad, a.rms_rad), ratio_of(r->peak_rad, a.peak_rad));
       worst.offer(r->run, ratio);
     } else {
       if (!r->settled_rad) continue;  // a run without a failure has no settled error
