@@ -70,7 +70,7 @@ std::vector<std::string> reconfiguration_sources(const config::Scenario& s) {
   return names;
 }
 
-// The diagnosis.<name> topics the recorder records: every diagnoser's, then the MRAC's
+// The diagnosis/<name> topics the recorder records: every diagnoser's, then the MRAC's
 // verdict-less one (its signals, written to diagnosis_mrac.csv).
 std::vector<std::string> recorded_diagnoses(const config::Scenario& s) {
   std::vector<std::string> names;

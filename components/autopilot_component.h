@@ -16,7 +16,7 @@ namespace fdisim::components {
 
 /// The autopilot. Consumes sensor_readings (same step). Produces actuator_commands.
 /// With a reconfiguration (scenario `components.autopilot.reconfigure: true`) it also consumes
-/// diagnosis.<name> of every diagnoser (previous step, optional) and, when the sample's
+/// diagnosis/<name> of every diagnoser (previous step, optional) and, when the sample's
 /// diagnoser is the active one at the sample's step and it isolates a surface, allocates that
 /// surface's group around it (control::Autopilot::step's `available`).
 class AutopilotComponent final : public runtime::Component {

@@ -16,7 +16,7 @@ namespace fdisim::components {
 /// Any FDI scheme (diagnosis::Diagnoser) as a component named after its scenario instance.
 /// Consumes sensor_readings (same step), redundant_sensor_readings (same step, optional),
 /// actuator_commands (previous step, optional), surface_deflections (same step, optional). Produces
-/// diagnosis.<name> at every step it runs and, when the scheme excites, excitation.<name> (consumed
+/// diagnosis/<name> at every step it runs and, when the scheme excites, excitation/<name> (consumed
 /// by the plant, previous step).
 class DiagnoserComponent final : public runtime::Component {
  public:
@@ -29,7 +29,7 @@ class DiagnoserComponent final : public runtime::Component {
                                             bool excites);
   /// The ports of a diagnoser of kind external (a process of the user's, docs/PROTOCOL.md),
   /// which fdisim never builds: the topics of `inputs` with the edges a built-in diagnoser
-  /// reads them over (all required), and diagnosis.<name>.
+  /// reads them over (all required), and diagnosis/<name>.
   static runtime::ComponentDecl external_declaration(const std::string& name, int rate_divider,
                                                      const std::vector<std::string>& inputs);
 

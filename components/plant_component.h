@@ -16,7 +16,7 @@ namespace fdisim::components {
 
 /// The aircraft: actuators, faults, rigid body.
 /// Consumes actuator_commands (previous step: the loop's delayed edge; optional, the trim
-/// commands are held without an autopilot) and excitation.<name> of each exciting diagnoser
+/// commands are held without an autopilot) and excitation/<name> of each exciting diagnoser
 /// (previous step), added to the named surface's command. Produces aircraft_state,
 /// surface_deflections, fault_truth at every step it runs; fault_events at every step when the
 /// scenario has faults (surface or sensor: the whole schedule), wind when it has wind (neither

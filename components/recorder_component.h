@@ -21,7 +21,7 @@ namespace fdisim::components {
 /// is lost to the divider; the component therefore runs at every base step). The files of the
 /// topics the scenario may lack (redundant sensors, sensor faults, fault events, wind) exist
 /// only when some component publishes them.
-/// Also diagnosis.<name> of each diagnoser at every step the diagnoser runs, for its CSV.
+/// Also diagnosis/<name> of each diagnoser at every step the diagnoser runs, for its CSV.
 /// Produces nothing (it does not enter the fingerprint). It scores nothing either: it hands
 /// the rows the scoring reads (the flight, the verdicts) to a record::RecordSink as it writes
 /// them (record/run_scoring.h does the scoring, in one process or over the files afterwards).
@@ -47,7 +47,7 @@ class RecorderComponent final : public runtime::Component {
 
   explicit RecorderComponent(Params params);
 
-  /// Its ports: `diagnosers` are the names of the diagnosis.<name> topics it records. The
+  /// Its ports: `diagnosers` are the names of the diagnosis/<name> topics it records. The
   /// constructor declares the same from Params::diagnosers.
   static runtime::ComponentDecl declaration(const std::vector<std::string>& diagnosers);
 

@@ -86,7 +86,7 @@ KindParams table_params(S defaults) {
 struct DiagnoserKind {
   std::string kind;         ///< the name scenarios use
   std::string description;  ///< one line, shown when a kind is unknown
-  bool excites = false;     ///< publishes excitation.<name>, which the plant adds to a command
+  bool excites = false;     ///< publishes excitation/<name>, which the plant adds to a command
   /// Reads `params` (calling finish() on it); returns nullptr when context.trim is nullptr,
   /// the built scheme otherwise. Throws ConfigError for bad params.
   std::function<std::unique_ptr<diagnosis::Diagnoser>(MapReader& params,

@@ -37,6 +37,11 @@ void read_diagnosers(const std::vector<Value>& items, Scenario& s) {
     DiagnoserSpec d;
     const Value name = map.value("name");
     d.name = name.as_name();
+    if (d.name.find('-') != std::string::npos) {
+      // It names the DDS topic rt/fdisim/diagnosis/<name>, whose grammar (DDS 1.4) has no '-'.
+      name.fail("diagnoser name '" + d.name +
+                "': letters, digits or '_' only (it names a DDS topic, where '-' is not allowed)");
+    }
     for (const char* reserved : {"plant", "sensors", "autopilot", "recorder", "coordinator"}) {
       if (d.name == reserved) {
         name.fail("diagnoser name '" + d.name + "' is taken by a component; choose another");

@@ -167,7 +167,7 @@ double test_input_rad(const TestInputSpec& input, std::int64_t t_ns);
 /// `params` map is kept as YAML text, read and validated by the kind's reader
 /// (config/diagnoser_kinds.h) at load time and again when the diagnoser is built.
 struct DiagnoserSpec {
-  std::string name;         ///< instance name: topic diagnosis.<name>, diagnosis_<name>.csv
+  std::string name;         ///< instance name: topic diagnosis/<name>, diagnosis_<name>.csv
   std::string kind;         ///< a registered kind (smac_fdi, ...)
   int rate_divider = 1;     ///< runs at base steps k with k % rate_divider == 0
   std::string params_yaml;  ///< the params map as YAML text ("{}" when not given)

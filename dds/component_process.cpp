@@ -53,8 +53,24 @@ class GrantListener final : public fd::DataReaderListener {
     fd::SampleInfo info;
     bool any = false;
     while (reader->take_next_sample(&g, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || g.run_id() != run_id_ || g.token() != token_) continue;
+      if (!info.valid_data || g.token() != token_) continue;
       std::lock_guard<std::mutex> lock(inbox_->mutex);
+      if (g.protocol() != ctl::PROTOCOL_VERSION) {
+        grant_->state = ctl::GRANT_ABORT;
+        grant_->reason = "the coordinator speaks fdisim protocol " + std::to_string(g.protocol()) +
+                         ", this member " + std::to_string(ctl::PROTOCOL_VERSION);
+        any = true;
+        continue;
+      }
+      if (g.run_id() != run_id_) {
+        // Another resolved scenario than the coordinator's: only its refusal is for us.
+        if (g.state() != ctl::GRANT_RUN) {
+          grant_->state = g.state();
+          grant_->reason = g.reason().to_string();
+          any = true;
+        }
+        continue;
+      }
       grant_->last_grant_at = std::chrono::steady_clock::now();
       // The coordinator's announcement (RUN, up_to_step -1, before admission) is not a grant.
       if (g.up_to_step() >= 0 || g.state() != ctl::GRANT_RUN) grant_->seen = true;
@@ -133,6 +149,8 @@ class Member {
     report_.member(name_);
     report_.pid(static_cast<long long>(::getpid()));
     report_.host(host_name());
+    report_.host_id(host_id());
+    report_.protocol(ctl::PROTOCOL_VERSION);
   }
 
   bool control_matched(std::string* missing) const {

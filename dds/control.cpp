@@ -2,6 +2,7 @@
 #include "dds/control.h"
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <atomic>
 #include <csignal>
@@ -21,6 +22,16 @@ std::string host_name() {
   char name[256] = {};
   if (::gethostname(name, sizeof name - 1) != 0) return "unknown";
   return name;
+}
+
+std::string host_id() {
+  std::ifstream boot("/proc/sys/kernel/random/boot_id");
+  std::string boot_id;
+  struct stat ns {};
+  if (!std::getline(boot, boot_id) || boot_id.empty() || ::stat("/proc/self/ns/pid", &ns) != 0) {
+    return "";
+  }
+  return boot_id + "/" + std::to_string(static_cast<unsigned long long>(ns.st_ino));
 }
 
 ProcessState process_state(long long pid) {

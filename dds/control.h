@@ -10,8 +10,14 @@
 
 namespace fdisim::dds {
 
-/// Host name of this machine (reports carry it: pid checks only make sense on one host).
+/// Host name of this machine (reports carry it, for messages only).
 std::string host_name();
+
+/// Where this process's pid means something: "<kernel boot id>/<pid namespace inode>". Two
+/// processes with the same id can check each other's pids (/proc); the host name is not enough
+/// (two machines may share it, and a process in another pid namespace has other pids). Empty
+/// when /proc does not tell.
+std::string host_id();
 
 /// Whether process `pid` on this host is alive, and if so whether it is stopped (SIGSTOP).
 /// A zombie counts as dead.

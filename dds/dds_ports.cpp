@@ -78,8 +78,11 @@ DdsPorts::TopicState& DdsPorts::topic_state(const std::string& topic, std::type_
   }
   fd::TypeSupport support(state->channel->make_type());
   support.register_type(participant_);
-  state->topic = participant_->create_topic(topic, support.get_type_name(), fd::TOPIC_QOS_DEFAULT);
-  if (state->topic == nullptr) throw std::runtime_error("cannot create DDS topic '" + topic + "'");
+  state->topic =
+      participant_->create_topic(wire_topic(topic), support.get_type_name(), fd::TOPIC_QOS_DEFAULT);
+  if (state->topic == nullptr) {
+    throw std::runtime_error("cannot create DDS topic '" + wire_topic(topic) + "'");
+  }
   return *topics_.emplace(topic, std::move(state)).first->second;
 }
 

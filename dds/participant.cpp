@@ -43,6 +43,8 @@ const char* to_string(Transport t) {
   return "?";
 }
 
+std::string wire_topic(const std::string& dataflow_topic) { return "rt/fdisim/" + dataflow_topic; }
+
 std::string partition_of(const RunChannel& run) { return "fdisim-" + std::to_string(run.token); }
 
 fd::DomainParticipant* make_participant(const RunChannel& run, const std::string& name) {

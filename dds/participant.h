@@ -66,9 +66,13 @@ eprosima::fastdds::dds::DataReaderQos ctl_ack_reader_qos();
 /// Liveliness lease of a member's report writer [ms].
 inline constexpr int kLivelinessLeaseMs = 800;
 
-inline constexpr const char* kReportTopic = "fdisim.report";
-inline constexpr const char* kGrantTopic = "fdisim.grant";
-inline constexpr const char* kCtlCommandTopic = "fdisim.ctl";
-inline constexpr const char* kCtlAckTopic = "fdisim.ctl_ack";
+// Topic names on the bus: ROS 2 style ("rt/" + a ROS name), valid in the DDS 1.4 topic-name
+// grammar (letters, digits, '_', '/'): Cyclone DDS refuses a '.' (issue 25).
+inline constexpr const char* kReportTopic = "rt/fdisim/report";
+inline constexpr const char* kGrantTopic = "rt/fdisim/grant";
+inline constexpr const char* kCtlCommandTopic = "rt/fdisim/ctl";
+inline constexpr const char* kCtlAckTopic = "rt/fdisim/ctl_ack";
+/// The DDS topic of a dataflow topic (components/topics.h): "rt/fdisim/" + its name.
+std::string wire_topic(const std::string& dataflow_topic);
 
 }  // namespace fdisim::dds

@@ -9,6 +9,8 @@ packages=(
   libeigen3-dev            # linear algebra (plant, control, diagnosis)
   libyaml-cpp-dev          # scenario and aircraft files
   libfastrtps-dev          # Fast DDS 2.x
+  cyclonedds-dev           # Cyclone DDS 0.10 (examples/cyclone_diagnoser: another vendor joins a run)
+  cyclonedds-tools         # its idlc: IDL -> C at build time
   fastddsgen               # IDL -> C++ at build time
   fastdds-tools            # `fastdds` CLI: discovery server, shm clean
   default-jre-headless     # fastddsgen is a Java program

@@ -37,7 +37,7 @@ class ExternalDiagnoser final : public diagnosis::Diagnoser {
 
 /// Kind `external`: a diagnoser that runs as its own process, written by the user against
 /// the IDL (docs/PROTOCOL.md). fdisim does not start it: `fdisim launch` waits for it to
-/// join, the recorder records and scores its `diagnosis.<name>` like any other; `fdisim run`
+/// join, the recorder records and scores its `diagnosis/<name>` like any other; `fdisim run`
 /// refuses the scenario. Params: `targets` (names it may isolate, the indices of its
 /// isolated_target), `signals` (names of its signal columns, at most 48) and `inputs`
 /// (topics it reads, default [sensor_readings]).

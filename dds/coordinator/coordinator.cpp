@@ -79,7 +79,9 @@ class ReportListener final : public fd::DataReaderListener {
     fd::SampleInfo info;
     bool any = false;
     while (reader->take_next_sample(&e.report, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || e.report.run_id() != run_id_ || e.report.token() != token_) continue;
+      // A report of this token with another run id is a member with another resolved scenario:
+      // on_report refuses it by name (a sample of another token is another run's).
+      if (!info.valid_data || e.report.token() != token_) continue;
       e.writer = info.publication_handle;
       std::lock_guard<std::mutex> lock(q_->mutex);
       q_->events.push_back(e);
@@ -136,6 +138,7 @@ struct MemberState {
   bool finished = false;
   long long pid = 0;
   std::string host;
+  std::string host_id;  ///< dds::host_id() of the member: its pid is checked when it is ours
   Clock::time_point last_seen = Clock::now();
   std::string detail;
   bool stopped_noted = false;
@@ -279,6 +282,7 @@ class Coordinator {
     ctl::Grant g;
     g.run_id(run_id_);
     g.token(o_.run.token);
+    g.protocol(ctl::PROTOCOL_VERSION);
     g.state(state);
     g.up_to_step(up_to);
     g.reason(reason.substr(0, 250));
@@ -316,11 +320,29 @@ class Coordinator {
       }
       return true;
     }
+    if (e.report.protocol() != ctl::PROTOCOL_VERSION) {
+      fail(kFailed, "failed", name, 0,
+           "component '" + name + "' speaks fdisim protocol " +
+               std::to_string(e.report.protocol()) + ", this run speaks " +
+               std::to_string(ctl::PROTOCOL_VERSION) + " (docs/PROTOCOL.md): refused");
+      return false;
+    }
+    if (e.report.run_id() != run_id_) {
+      // A member's run id is the hash of its own resolved scenario (an external process takes
+      // the announced one): another one means other scenario or aircraft files on its host.
+      const std::string detail = e.report.detail().to_string();
+      fail(kFailed, "failed", name, 0,
+           "component '" + name + "' has another resolved scenario (run id " +
+               runtime::to_hex(e.report.run_id()) + ", this run's " + runtime::to_hex(run_id_) +
+               ")" + (detail.empty() ? "" : ": " + detail) + ": refused");
+      return false;
+    }
     MemberState& m = it->second;
     writers_[e.writer] = name;
     m.last_seen = Clock::now();
     m.pid = e.report.pid();
     m.host = e.report.host().to_string();
+    m.host_id = e.report.host_id().to_string();
     m.detail = e.report.detail().to_string();
     m.stopped_noted = false;
     m.seen = true;
@@ -372,13 +394,16 @@ class Coordinator {
     return "";
   }
 
+  /// Whether the member's pid can be checked here (same kernel boot and pid namespace).
+  bool local(const MemberState& m) const { return !host_id_.empty() && m.host_id == host_id_; }
+
   bool on_liveliness_lost(const InstanceHandle_t& writer) {
     auto w = writers_.find(writer);
     if (w == writers_.end()) return true;
     const std::string& name = w->second;
     MemberState& m = members_[name];
     if (m.finished) return true;
-    if (m.host == dds::host_name()) {
+    if (local(m)) {
       const dds::ProcessState ps = dds::process_state(m.pid);
       if (ps.alive) {
         // Stopped (SIGSTOP) or starved, not dead: the stall timeout decides.
@@ -398,7 +423,7 @@ class Coordinator {
   /// with `consequence` (what the coordinator saw first) in the message. False when none is.
   bool blame_stopped_member(const std::string& consequence) {
     for (const auto& [name, m] : members_) {
-      if (m.finished || m.host != host_) continue;
+      if (m.finished || !local(m)) continue;
       if (!dds::process_state(m.pid).stopped) continue;
       const std::int64_t c = ledger_.completed(name);
       fail(kFailed, "failed", name, c + 1,
@@ -530,7 +555,7 @@ class Coordinator {
       }
       // Crash: on this host the member's pid tells at once (DDS liveliness covers other hosts).
       for (const auto& [name, m] : members_) {
-        if (m.finished || m.host != host_) continue;
+        if (m.finished || !local(m)) continue;
         if (!dds::process_state(m.pid).alive) {
           // A stopped member holding a shared-memory lock makes a healthy peer abort
           // ("Interprocess mutex timeout"): blame the stopped one, the cause.
@@ -725,7 +750,7 @@ class Coordinator {
   Verdict verdict_;
   std::int64_t granted_ = -1;
   Clock::time_point granted_at_{};
-  std::string host_ = dds::host_name();
+  std::string host_id_ = dds::host_id();
   double wall_s_ = 0;
   Clock::time_point run_start_{};
   fd::DomainParticipant* participant_ = nullptr;

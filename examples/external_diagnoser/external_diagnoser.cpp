@@ -7,6 +7,7 @@
 //   external_diagnoser --domain D [--token T] --last-step N [--name ext] [--rate-divider 4]
 //       [--sensors-divider 1] [--base-rate-hz 200] [--profile deploy/dds/localhost.xml]
 //       [--threshold-deg-s 2] [--time-constant-s 1] [--confirm-steps 10] [--join-timeout 30]
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -14,6 +15,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -99,6 +101,15 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
+/// PROTOCOL.md section 4.1: "<kernel boot id>/<pid namespace inode>", where our pid is valid.
+std::string host_id() {
+  std::ifstream boot("/proc/sys/kernel/random/boot_id");
+  std::string id;
+  struct stat ns {};
+  if (!std::getline(boot, id) || ::stat("/proc/self/ns/pid", &ns) != 0) return "";
+  return id + "/" + std::to_string(static_cast<unsigned long long>(ns.st_ino));
+}
+
 /// What the middleware threads hand to the stepping thread.
 struct Inbox {
   std::mutex mutex;
@@ -120,6 +131,12 @@ class GrantListener final : public fd::DataReaderListener {
     while (reader->take_next_sample(&g, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || g.token() != token_) continue;
       std::lock_guard<std::mutex> lock(in_->mutex);
+      if (g.protocol() != ctl::PROTOCOL_VERSION) {  // PROTOCOL.md section 4.1
+        in_->state = ctl::GRANT_ABORT;
+        in_->reason = "the coordinator speaks fdisim protocol " + std::to_string(g.protocol()) +
+                      ", this process " + std::to_string(ctl::PROTOCOL_VERSION);
+        continue;
+      }
       in_->announced = true;
       in_->run_id = g.run_id();
       if (g.up_to_step() > in_->granted) in_->granted = g.up_to_step();
@@ -231,10 +248,10 @@ class Member {
     fd::Publisher* pub = participant_->create_publisher(pq);
     fd::Subscriber* sub = participant_->create_subscriber(sq);
 
-    fd::Topic* report = topic("fdisim.report", new ctl::ReportPubSubType());
-    fd::Topic* grant = topic("fdisim.grant", new ctl::GrantPubSubType());
-    fd::Topic* readings = topic("sensor_readings", new msg::SensorReadingsPubSubType());
-    fd::Topic* diagnosis = topic("diagnosis." + o_.name, new msg::DiagnosisPubSubType());
+    fd::Topic* report = topic("rt/fdisim/report", new ctl::ReportPubSubType());
+    fd::Topic* grant = topic("rt/fdisim/grant", new ctl::GrantPubSubType());
+    fd::Topic* readings = topic("rt/fdisim/sensor_readings", new msg::SensorReadingsPubSubType());
+    fd::Topic* diagnosis = topic("rt/fdisim/diagnosis/" + o_.name, new msg::DiagnosisPubSubType());
 
     fd::DataWriterQos rq = fd::DATAWRITER_QOS_DEFAULT;  // reports
     data_qos(rq);
@@ -264,9 +281,11 @@ class Member {
     char host[256] = {};
     ::gethostname(host, sizeof host - 1);
     report_.token(o_.token);
+    report_.protocol(ctl::PROTOCOL_VERSION);
     report_.member(o_.name);
     report_.pid(static_cast<long long>(::getpid()));
     report_.host(std::string(host));
+    report_.host_id(host_id());
     scheme_.alpha =
         o_.divider / o_.base_rate_hz / (o_.time_constant_s + o_.divider / o_.base_rate_hz);
     scheme_.threshold = o_.threshold_radps;
@@ -286,7 +305,7 @@ class Member {
     diagnosis_writer_->get_publication_matched_status(diagnosis);
     grant_reader_->get_subscription_matched_status(grant);
     readings_reader_->get_subscription_matched_status(readings);
-    // diagnosis.<name>: the recorder reads it; sensor_readings: the sensors write it.
+    // diagnosis/<name>: the recorder reads it; sensor_readings: the sensors write it.
     return report.current_count >= 1 && grant.current_count >= 1 && readings.current_count >= 1 &&
            diagnosis.current_count >= 1;
   }

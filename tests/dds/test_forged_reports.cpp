@@ -50,6 +50,7 @@ void forge(int domain, ctl::Report forged) {
   }
   forged.run_id(setup::run_id_for(config::load_scenario(kLong)));
   forged.token(run.token);
+  forged.protocol(ctl::PROTOCOL_VERSION);
   CHECK(writer->write(&forged));
   writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
   fdisim::dds::delete_participant(participant);

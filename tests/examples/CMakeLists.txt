@@ -11,3 +11,12 @@ add_dependencies(test_external_diagnoser fdisim fdisim_example_external_diagnose
 target_compile_definitions(test_external_diagnoser PRIVATE
   FDISIM_EXTERNAL_DIAGNOSER="$<TARGET_FILE:fdisim_example_external_diagnoser>")
 fdisim_add_test(test_external_kind SOURCES test_external_kind.cpp LIBS fdisim_harness)
+if(TARGET fdisim_example_cyclone_diagnoser)
+  fdisim_add_test(test_cyclone_diagnoser SOURCES test_cyclone_diagnoser.cpp ../dds/process_fixture.cpp
+    LIBS fdisim_dds nlohmann_json::nlohmann_json LABELS "e2e;dds")
+  add_dependencies(test_cyclone_diagnoser fdisim fdisim_example_external_diagnoser
+    fdisim_example_cyclone_diagnoser)
+  target_compile_definitions(test_cyclone_diagnoser PRIVATE
+    FDISIM_EXTERNAL_DIAGNOSER="$<TARGET_FILE:fdisim_example_external_diagnoser>"
+    FDISIM_CYCLONE_DIAGNOSER="$<TARGET_FILE:fdisim_example_cyclone_diagnoser>")
+endif()

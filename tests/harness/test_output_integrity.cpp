@@ -96,9 +96,9 @@ SCENARIO("a run ends at a diagnoser's first unsound verdict, naming it") {
   // Diagnoser step 10 at 50 Hz is base step 40 at 200 Hz.
   CHECK_THROWS_WITH(
       run_broken("isolated", 10),
-      Contains("broken: step 40: diagnosis.broken: isolated_target = 2") && Contains("2 targets"));
+      Contains("broken: step 40: diagnosis/broken: isolated_target = 2") && Contains("2 targets"));
   CHECK_THROWS_WITH(run_broken("under_test", 0),
-                    Contains("broken: step 0: diagnosis.broken: under_test = -3"));
+                    Contains("broken: step 0: diagnosis/broken: under_test = -3"));
   CHECK_THROWS_WITH(run_broken("signal", 25),
-                    Contains("broken: step 100: diagnosis.broken: signal level = inf"));
+                    Contains("broken: step 100: diagnosis/broken: signal level = inf"));
 }

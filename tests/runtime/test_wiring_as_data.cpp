@@ -78,9 +78,9 @@ SCENARIO("the declarations carry what the scenario decides") {
     const config::Scenario s = load("deploy/scenarios/smac-fdi-paper.yaml");
     const std::string name = s.diagnosers.at(0).name;
     THEN("it publishes its excitation and the plant reads it only while it is active") {
-      CHECK(port(assembly::declaration(s, name), runtime::Direction::output, "excitation." + name));
+      CHECK(port(assembly::declaration(s, name), runtime::Direction::output, "excitation/" + name));
       const runtime::PortDecl* in =
-          port(assembly::declaration(s, "plant"), runtime::Direction::input, "excitation." + name);
+          port(assembly::declaration(s, "plant"), runtime::Direction::input, "excitation/" + name);
       REQUIRE(in != nullptr);
       CHECK(in->use == runtime::Use::while_active);
     }
@@ -91,7 +91,7 @@ SCENARIO("the declarations carry what the scenario decides") {
     THEN("its ports come from its params; there is nothing to build") {
       REQUIRE(ext.ports.size() == 2);
       CHECK(port(ext, runtime::Direction::input, "sensor_readings"));
-      CHECK(port(ext, runtime::Direction::output, "diagnosis.ext"));
+      CHECK(port(ext, runtime::Direction::output, "diagnosis/ext"));
       CHECK(ext.rate_divider == 4);
       assembly::BuildContext context;
       context.trim = setup::trim_for(s);
