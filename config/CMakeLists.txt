@@ -4,6 +4,7 @@
 add_library(fdisim_config STATIC
   config_error.cpp
   yaml_reader.cpp
+  scenario_diff.cpp
   field_visitors.cpp
   describe.cpp
   aircraft_entry.cpp

@@ -6,6 +6,8 @@ add_library(fdisim_dds STATIC
   control.cpp
   dds_ports.cpp
   participant.cpp
+  scenario_check.cpp
+  transport_options.cpp
   wiring.cpp
   coordinator/coordinator.cpp
   coordinator/heartbeat.cpp

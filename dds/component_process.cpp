@@ -18,8 +18,11 @@
 #include "config/config_error.h"
 #include "config/diagnoser_changes.h"
 #include "config/diagnosers/external_kind.h"
+#include "config/scenario_diff.h"
 #include "dds/control.h"
 #include "dds/dds_ports.h"
+#include "dds/scenario_check.h"
+#include "dds/transport_options.h"
 #include "dds/wiring.h"
 #include "fdisim_run_controlPubSubTypes.h"
 
@@ -42,6 +45,10 @@ struct GrantState {
   /// When the last grant of this run arrived: the coordinator repeats its latest grant while
   /// it runs (issue 24, a watched coordinator), so silence means it stopped, died or is cut off.
   std::optional<std::chrono::steady_clock::time_point> last_grant_at;
+  /// The run id of a grant of our token that is not ours: the coordinator resolved another
+  /// scenario. With its text (rt/fdisim/scenario) the member names the first differing key.
+  std::optional<std::uint64_t> foreign_run_id;
+  std::optional<std::string> run_text;
 };
 
 class GrantListener final : public fd::DataReaderListener {
@@ -64,6 +71,7 @@ class GrantListener final : public fd::DataReaderListener {
       }
       if (g.run_id() != run_id_) {
         // Another resolved scenario than the coordinator's: only its refusal is for us.
+        grant_->foreign_run_id = g.run_id();
         if (g.state() != ctl::GRANT_RUN) {
           grant_->state = g.state();
           grant_->reason = g.reason().to_string();
@@ -89,6 +97,28 @@ class GrantListener final : public fd::DataReaderListener {
   Inbox* inbox_;
   GrantState* grant_;
   std::uint64_t run_id_;
+  std::uint64_t token_;
+};
+
+/// The coordinator's resolved scenario (rt/fdisim/scenario), kept for a foreign run id.
+class ScenarioListener final : public fd::DataReaderListener {
+ public:
+  ScenarioListener(Inbox* inbox, GrantState* grant, std::uint64_t token)
+      : inbox_(inbox), grant_(grant), token_(token) {}
+  void on_data_available(fd::DataReader* reader) override {
+    ctl::ResolvedScenario text;
+    fd::SampleInfo info;
+    while (reader->take_next_sample(&text, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || text.token() != token_) continue;
+      std::lock_guard<std::mutex> lock(inbox_->mutex);
+      grant_->run_text = text.text();
+      inbox_->cv.notify_all();
+    }
+  }
+
+ private:
+  Inbox* inbox_;
+  GrantState* grant_;
   std::uint64_t token_;
 };
 
@@ -144,6 +174,15 @@ class Member {
         std::make_unique<GrantListener>(&inbox_, &grant_, run_id_, options_.run.token);
     grant_reader_ = sub->create_datareader(grant_topic, grant_reader_qos(), grant_listener_.get());
     if (!report_writer_ || !grant_reader_) throw std::runtime_error("DDS control endpoints failed");
+    fd::TypeSupport scenario_type(new ctl::ResolvedScenarioPubSubType());
+    scenario_type.register_type(participant_);
+    fd::Topic* scenario_topic = participant_->create_topic(
+        kScenarioTopic, scenario_type.get_type_name(), fd::TOPIC_QOS_DEFAULT);
+    scenario_listener_ = std::make_unique<ScenarioListener>(&inbox_, &grant_, options_.run.token);
+    if (!scenario_topic ||
+        !sub->create_datareader(scenario_topic, grant_reader_qos(), scenario_listener_.get())) {
+      throw std::runtime_error("DDS scenario reader failed");
+    }
     report_.run_id(run_id_);
     report_.token(options_.run.token);
     report_.member(name_);
@@ -190,6 +229,9 @@ class Member {
       std::string missing, control_missing;
       const bool control_ok = control_matched(&control_missing);
       const bool ports_ok = ports_->all_matched(&missing);
+      if (const auto text = foreign_run_text(); text && control_ok) {
+        return refuse_foreign_scenario(*text);
+      }
       if (ports_ok && control_ok) break;
       if (ports_ok) missing = control_missing;
       bool ended = false;
@@ -218,6 +260,7 @@ class Member {
     std::unique_lock<std::mutex> lock(inbox_.mutex);
     while (!grant_.seen) {
       lock.unlock();
+      if (const auto text = foreign_run_text()) return refuse_foreign_scenario(*text);
       send(ctl::REPORT_READY);
       lock.lock();
       inbox_.cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return grant_.seen; });
@@ -231,6 +274,28 @@ class Member {
       }
     }
     return true;
+  }
+
+  /// The coordinator's resolved scenario once a grant showed that its run id is not ours.
+  std::optional<std::string> foreign_run_text() {
+    std::lock_guard<std::mutex> lock(inbox_.mutex);
+    if (!grant_.foreign_run_id) return std::nullopt;
+    return grant_.run_text;
+  }
+
+  // The coordinator's run id is not ours: say at which key our resolved scenario differs (its
+  // refusal names us, docs/PROTOCOL.md section 4.1), then wait briefly for that refusal.
+  bool refuse_foreign_scenario(const std::string& run_text) {
+    std::string where = config::first_difference(run_id_text(scenario_), run_text);
+    if (where.empty()) where = "the same keys, another text (another fdisim version?)";
+    const std::string detail = "first differing key " + where;
+    std::fprintf(stderr, "%s: this member's resolved scenario differs from the run's: %s\n",
+                 name_.c_str(), detail.c_str());
+    send(ctl::REPORT_FAILED, detail);
+    report_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+    result_ = kComponentFailed;
+    component_->finish();
+    return false;
   }
 
   bool ended_early(const std::string& reason) {
@@ -372,6 +437,7 @@ class Member {
   fd::DataWriter* report_writer_ = nullptr;
   fd::DataReader* grant_reader_ = nullptr;
   std::unique_ptr<GrantListener> grant_listener_;
+  std::unique_ptr<ScenarioListener> scenario_listener_;
   std::unique_ptr<runtime::Component> component_;
   std::unique_ptr<DdsPorts> ports_;
   ctl::Report report_;
@@ -416,12 +482,12 @@ int run_component(const std::string& name, const ComponentOptions& options) {
 int run_component_process(const std::string& name, int argc, char** argv) {
   CLI::App app{"fdisim component '" + name + "': one member of a launched run"};
   ComponentOptions o;
-  std::string transport = "localhost";
+  TransportArgs transport;
   app.add_option("scenario", o.scenario_path, "Scenario file (YAML)")->required();
   app.add_option("--domain", o.run.domain, "DDS domain id of the run")
       ->check(CLI::Range(0, kMaxDomain));
   app.add_option("--token", o.run.token, "Run token (partition); default: the domain id");
-  app.add_option("--transport", transport, "localhost, shm, udp or profile");
+  add_transport_options(app, transport);
   app.add_option("--record-dir", o.record_dir, "Run directory of a component that writes files");
   app.add_option("--join-timeout", o.join_timeout_s,
                  "Seconds to wait for peers and the first grant");
@@ -431,7 +497,7 @@ int run_component_process(const std::string& name, int argc, char** argv) {
   try {
     app.parse(argc, argv);
     token_given = app.count("--token") > 0;
-    o.run.transport = parse_transport(transport);
+    apply_transport_options(transport, o.run);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kComponentBadInput;
   } catch (const std::invalid_argument& e) {

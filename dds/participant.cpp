@@ -6,8 +6,10 @@
 #include <memory>
 #include <stdexcept>
 
+#include <fastdds/rtps/common/Locator.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
 
@@ -26,7 +28,9 @@ Transport parse_transport(const std::string& text) {
   if (text == "shm") return Transport::shm;
   if (text == "udp") return Transport::udp;
   if (text == "profile") return Transport::profile;
-  throw std::invalid_argument("transport '" + text + "': expected localhost, shm, udp or profile");
+  if (text == "lab") return Transport::lab;
+  throw std::invalid_argument("transport '" + text +
+                              "': expected localhost, shm, udp, lab or profile");
 }
 
 const char* to_string(Transport t) {
@@ -39,6 +43,8 @@ const char* to_string(Transport t) {
       return "udp";
     case Transport::profile:
       return "profile";
+    case Transport::lab:
+      return "lab";
   }
   return "?";
 }
@@ -46,6 +52,49 @@ const char* to_string(Transport t) {
 std::string wire_topic(const std::string& dataflow_topic) { return "rt/fdisim/" + dataflow_topic; }
 
 std::string partition_of(const RunChannel& run) { return "fdisim-" + std::to_string(run.token); }
+
+namespace {
+
+/// Transport::lab: UDPv4 on the lab address and on 127.0.0.1. Loopback too, because Fast DDS
+/// rewrites a peer's locator on one of this host's own addresses to 127.0.0.1 (a discovery
+/// server hands members on its own host out that way): without a loopback socket those
+/// members never hear each other (issue 25). Loopback never leaves the host.
+fd::DomainParticipantQos lab_qos(const RunChannel& run, const std::string& name) {
+  using namespace eprosima::fastrtps::rtps;
+  if (run.address.empty()) {
+    throw std::runtime_error(
+        "transport lab needs this host's address (--address or FDISIM_ADDRESS)");
+  }
+  fd::DomainParticipantQos qos;
+  qos.name("fdisim." + name);
+  qos.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList.emplace_back(run.address);
+  udp->interfaceWhiteList.emplace_back("127.0.0.1");
+  qos.transport().user_transports.push_back(udp);
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  // A remote member's crash is seen when this lease expires (the coordinator cannot check its
+  // pid): 3 s, under the 5 s stall timeout, announced every 0.5 s (6 chances per lease).
+  discovery.leaseDuration = Duration_t(3, 0);
+  discovery.leaseDuration_announcementperiod = Duration_t(0, 500'000'000);
+  if (!run.discovery_server.empty()) {
+    const auto colon = run.discovery_server.rfind(':');
+    const std::string host = run.discovery_server.substr(0, colon);
+    const int port =
+        colon == std::string::npos ? 11811 : std::stoi(run.discovery_server.substr(colon + 1));
+    RemoteServerAttributes server;
+    server.ReadguidPrefix("44.53.00.5f.45.50.52.4f.53.49.4d.41");  // `fastdds discovery -i 0`
+    Locator_t locator;
+    IPLocator::setIPv4(locator, host);
+    locator.port = static_cast<std::uint32_t>(port);
+    server.metatrafficUnicastLocatorList.push_back(locator);
+    discovery.discoveryProtocol = DiscoveryProtocol_t::CLIENT;
+    discovery.m_DiscoveryServers.push_back(server);
+  }
+  return qos;
+}
+
+}  // namespace
 
 fd::DomainParticipant* make_participant(const RunChannel& run, const std::string& name) {
   fd::Log::SetVerbosity(fd::Log::Kind::Error);
@@ -59,13 +108,17 @@ fd::DomainParticipant* make_participant(const RunChannel& run, const std::string
   // The sweep and the creation of this participant's own ports are one step under the
   // domain's ports lock, so that no other member's sweep runs between them.
   const launch::DomainPortsLock ports_lock(run.domain);
-  if (run.transport != Transport::udp) launch::remove_stale_domain_ports(run.domain);
+  if (run.transport != Transport::udp && run.transport != Transport::lab) {
+    launch::remove_stale_domain_ports(run.domain);
+  }
   auto* factory = fd::DomainParticipantFactory::get_instance();
   fd::DomainParticipant* p = nullptr;
   if (run.transport == Transport::profile) {
     // FASTRTPS_DEFAULT_PROFILES_FILE is read by the factory; deploy/dds/*.xml name the profile.
     p = factory->create_participant_with_profile(static_cast<fd::DomainId_t>(run.domain),
                                                  "fdisim_participant");
+  } else if (run.transport == Transport::lab) {
+    p = factory->create_participant(static_cast<fd::DomainId_t>(run.domain), lab_qos(run, name));
   } else {
     // Mirrors deploy/dds/localhost.xml (and its shm-only / udp-only variants).
     fd::DomainParticipantQos qos;

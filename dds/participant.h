@@ -16,6 +16,7 @@ enum class Transport {
   shm,        ///< shared memory only
   udp,        ///< UDP on 127.0.0.1 only, no shared memory, no data-sharing
   profile,    ///< the XML profile "fdisim_participant" from FASTRTPS_DEFAULT_PROFILES_FILE
+  lab,        ///< UDP on RunChannel::address (and 127.0.0.1): several hosts (docs/DEPLOYMENT.md)
 };
 
 Transport parse_transport(const std::string& text);  ///< throws std::invalid_argument
@@ -26,6 +27,12 @@ struct RunChannel {
   int domain = 0;           ///< 0..232 (Fast DDS exits above 232)
   std::uint64_t token = 0;  ///< run token: the partition "fdisim-<token>"
   Transport transport = Transport::localhost;
+  /// Transport::lab: this host's IPv4 address on the lab network (the only interface used
+  /// besides 127.0.0.1).
+  std::string address;
+  /// Transport::lab: "ADDRESS:PORT" of a Fast DDS discovery server (`fastdds discovery -i 0`);
+  /// empty: multicast discovery on the lab network.
+  std::string discovery_server;
 };
 
 /// Highest usable domain id (port 7400 + 250 * domain must fit).
@@ -70,6 +77,7 @@ inline constexpr int kLivelinessLeaseMs = 800;
 // grammar (letters, digits, '_', '/'): Cyclone DDS refuses a '.' (issue 25).
 inline constexpr const char* kReportTopic = "rt/fdisim/report";
 inline constexpr const char* kGrantTopic = "rt/fdisim/grant";
+inline constexpr const char* kScenarioTopic = "rt/fdisim/scenario";
 inline constexpr const char* kCtlCommandTopic = "rt/fdisim/ctl";
 inline constexpr const char* kCtlAckTopic = "rt/fdisim/ctl_ack";
 /// The DDS topic of a dataflow topic (components/topics.h): "rt/fdisim/" + its name.

@@ -21,6 +21,7 @@ packages=(
   libsqlite3-dev           # `fdisim campaign`: the results database (docs/CAMPAIGNS.md)
   sqlite3                  # querying campaign databases by hand (docs/CAMPAIGNS.md)
   python3                  # tools/check-fingerprints (the scenario_fingerprints test)
+  iproute2                 # ip netns: the multi-host tests (tests/multihost)
   clang-format             # tools/check-format (./tools/run-tests checks the tree is formatted)
 )
 

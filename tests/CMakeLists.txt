@@ -38,6 +38,7 @@ add_subdirectory(wind)
 add_subdirectory(harness)
 add_subdirectory(dds)
 add_subdirectory(examples)
+add_subdirectory(multihost)
 
 # cmake --install + find_package(fdisim) from a project of its own (tests/install_consumer).
 add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}

@@ -34,6 +34,8 @@
 #include "dds/control.h"
 #include "dds/coordinator/heartbeat.h"
 #include "dds/coordinator/ledger.h"
+#include "dds/scenario_check.h"
+#include "dds/transport_options.h"
 #include "dds/wiring.h"
 #include "fdisim_ctlPubSubTypes.h"
 #include "fdisim_run_controlPubSubTypes.h"
@@ -50,6 +52,8 @@ namespace {
 // The latest grant is repeated after this long without one: the members watch the coordinator
 // by its grants (component_process.cpp), so a run waiting on one member still shows it is alive.
 constexpr auto kGrantRepeat = std::chrono::milliseconds(250);
+// How long a member whose run id differs gets to say where its scenario differs.
+constexpr auto kForeignGrace = std::chrono::seconds(3);
 
 double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -90,7 +94,11 @@ class ReportListener final : public fd::DataReaderListener {
     if (any) q_->cv.notify_all();
   }
   void on_liveliness_changed(fd::DataReader*, const fd::LivelinessChangedStatus& status) override {
-    if (status.not_alive_count_change <= 0) return;
+    // Fast DDS 2.9 never reported a killed or stopped remote writer's AUTOMATIC liveliness as
+    // lost here (measured: SIGKILL, and SIGSTOP for 4 s, left not_alive_count at 0); what it does
+    // report is the writer unmatched when its participant's lease expires (alive_count -1). Both
+    // mean the same to an unfinished member: it is gone or cut off.
+    if (status.not_alive_count_change <= 0 && status.alive_count_change >= 0) return;
     Event e;
     e.liveliness_lost = true;
     e.writer = status.last_publication_handle;
@@ -207,6 +215,19 @@ class Coordinator {
     ack_writer_ = pub->create_datawriter(at, dds::ctl_ack_writer_qos());
     if (!command_reader_ || !ack_writer_)
       throw std::runtime_error("cannot create the ctl endpoints");
+    // The text the run id hashes, for a member whose own run id differs (it names the key).
+    fd::TypeSupport scenario_type(new ctl::ResolvedScenarioPubSubType());
+    scenario_type.register_type(participant_);
+    fd::Topic* st = participant_->create_topic(dds::kScenarioTopic, scenario_type.get_type_name(),
+                                               fd::TOPIC_QOS_DEFAULT);
+    scenario_writer_ = pub->create_datawriter(st, dds::grant_writer_qos());
+    if (!scenario_writer_) throw std::runtime_error("cannot create the scenario writer");
+    ctl::ResolvedScenario text;
+    text.run_id(run_id_);
+    text.token(o_.run.token);
+    text.protocol(ctl::PROTOCOL_VERSION);
+    text.text(dds::run_id_text(s_));
+    scenario_writer_->write(&text);
     // Announce the run before admitting anyone: a member that is not fdisim's own (an
     // external process, docs/PROTOCOL.md) learns the run id from this durable sample.
     grant(ctl::GRANT_RUN, -1, "announce");
@@ -330,12 +351,14 @@ class Coordinator {
     if (e.report.run_id() != run_id_) {
       // A member's run id is the hash of its own resolved scenario (an external process takes
       // the announced one): another one means other scenario or aircraft files on its host.
-      const std::string detail = e.report.detail().to_string();
-      fail(kFailed, "failed", name, 0,
-           "component '" + name + "' has another resolved scenario (run id " +
-               runtime::to_hex(e.report.run_id()) + ", this run's " + runtime::to_hex(run_id_) +
-               ")" + (detail.empty() ? "" : ": " + detail) + ": refused");
-      return false;
+      // The member compares its text with rt/fdisim/scenario and says FAILED with the first
+      // differing key; without that within kForeignGrace, the refusal names no key.
+      if (e.report.kind() == ctl::REPORT_FAILED) {
+        refuse_foreign(name, e.report.run_id(), e.report.detail().to_string());
+        return false;
+      }
+      foreign_.emplace(name, std::make_pair(Clock::now(), e.report.run_id()));
+      return true;
     }
     MemberState& m = it->second;
     writers_[e.writer] = name;
@@ -394,6 +417,13 @@ class Coordinator {
     return "";
   }
 
+  void refuse_foreign(const std::string& name, std::uint64_t its_run_id, const std::string& why) {
+    fail(kFailed, "failed", name, 0,
+         "component '" + name + "' has another resolved scenario (run id " +
+             runtime::to_hex(its_run_id) + ", this run's " + runtime::to_hex(run_id_) + ")" +
+             (why.empty() ? "" : ": " + why) + ": refused");
+  }
+
   /// Whether the member's pid can be checked here (same kernel boot and pid namespace).
   bool local(const MemberState& m) const { return !host_id_.empty() && m.host_id == host_id_; }
 
@@ -414,7 +444,8 @@ class Coordinator {
     }
     const std::int64_t c = ledger_.completed(name);
     fail(kFailed, "failed", name, c + 1,
-         "component '" + name + "' crashed (lost liveliness) at step " + std::to_string(c + 1) +
+         "component '" + name + "' crashed (lost liveliness" +
+             (m.host.empty() ? "" : " on " + m.host) + ") at step " + std::to_string(c + 1) +
              "; last complete step " + std::to_string(ledger_.complete_through()));
     return false;
   }
@@ -451,6 +482,12 @@ class Coordinator {
     std::unique_lock<std::mutex> lock(queue_.mutex);
     for (;;) {
       if (!drain(lock)) return false;
+      for (const auto& [name, seen] : foreign_) {
+        if (Clock::now() - seen.first > kForeignGrace) {
+          refuse_foreign(name, seen.second, "");
+          return false;
+        }
+      }
       std::string waiting;
       for (const auto& [name, m] : members_) {
         if (!m.ready) waiting += (waiting.empty() ? "" : ", ") + name;
@@ -746,6 +783,8 @@ class Coordinator {
   std::map<std::string, MemberState> members_;
   std::map<InstanceHandle_t, std::string> writers_;
   std::set<std::string> unknown_;
+  /// Members whose reports carry another run id: when first seen, and that run id.
+  std::map<std::string, std::pair<Clock::time_point, std::uint64_t>> foreign_;
   Queue queue_;
   Verdict verdict_;
   std::int64_t granted_ = -1;
@@ -757,6 +796,7 @@ class Coordinator {
   std::unique_ptr<ReportListener> listener_;
   fd::DataReader* reader_ = nullptr;
   fd::DataWriter* writer_ = nullptr;
+  fd::DataWriter* scenario_writer_ = nullptr;
   runtime::Membership membership_;
   std::vector<runtime::MembershipChange> live_;  // granted live changes, in the order received
   bool finishing_ = false;
@@ -795,12 +835,12 @@ int run(const Options& o) {
 int run_process(int argc, char** argv) {
   CLI::App app{"fdisim coordinator: admits the members, grants time, folds the fingerprint"};
   Options o;
-  std::string transport = "localhost";
+  dds::TransportArgs transport;
   bool realtime = false;
   app.add_option("scenario", o.scenario_path, "Scenario file (YAML)")->required();
   app.add_option("--domain", o.run.domain, "DDS domain id")->check(CLI::Range(0, dds::kMaxDomain));
   app.add_option("--token", o.run.token, "Run token (partition); default: the domain id");
-  app.add_option("--transport", transport, "localhost, shm, udp or profile");
+  dds::add_transport_options(app, transport);
   app.add_option("--run-dir", o.run_dir, "Folder for scenario.yaml, manifest.json, summary.json");
   app.add_option("--join-timeout", o.join_timeout_s, "Seconds for every member to join");
   app.add_option("--stall-timeout", o.stall_timeout_s, "Seconds without a report that end the run");
@@ -812,7 +852,7 @@ int run_process(int argc, char** argv) {
                  "An inherited pipe for the launch's watch of this coordinator");
   try {
     app.parse(argc, argv);
-    o.run.transport = dds::parse_transport(transport);
+    dds::apply_transport_options(transport, o.run);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kBadInput;
   } catch (const std::invalid_argument& e) {

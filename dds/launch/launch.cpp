@@ -30,6 +30,7 @@
 #include "dds/launch/coordinator_watch.h"
 #include "dds/launch/domain_claim.h"
 #include "dds/launch/shm_cleanup.h"
+#include "dds/transport_options.h"
 
 namespace fdisim::launch {
 namespace {
@@ -154,6 +155,10 @@ Result run(const Options& o) {
   }
   dds::RunChannel rc;
   rc.transport = o.transport;
+  rc.address = o.address;
+  rc.discovery_server = o.discovery_server;
+  std::string transport_text;  // for the hints printed below
+  for (const std::string& a : dds::transport_arguments(rc)) transport_text += " " + a;
   // Without --domain: a domain no other claimant on this host holds (tests and other launches),
   // held until this launch returns.
   DomainClaim claim;
@@ -190,7 +195,9 @@ Result run(const Options& o) {
   const std::string exe = self_exe();
   auto common = [&](std::vector<std::string> a) {
     a.insert(a.end(), {o.scenario_path, "--domain", std::to_string(rc.domain), "--token",
-                       std::to_string(rc.token), "--transport", dds::to_string(rc.transport)});
+                       std::to_string(rc.token)});
+    const std::vector<std::string> t = dds::transport_arguments(rc);
+    a.insert(a.end(), t.begin(), t.end());
     return a;
   };
   std::vector<Child> children;
@@ -217,9 +224,9 @@ Result run(const Options& o) {
     if (std::find(o.external.begin(), o.external.end(), name) != o.external.end()) {
       std::printf(
           "[launch] %s is external: start it with\n[launch]   %s component %s %s --domain %d "
-          "--token %llu --transport %s\n",
+          "--token %llu%s\n",
           name.c_str(), exe.c_str(), name.c_str(), o.scenario_path.c_str(), rc.domain,
-          static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport));
+          static_cast<unsigned long long>(rc.token), transport_text.c_str());
       continue;
     }
     std::vector<std::string> args = common({exe, "component", name});
@@ -377,7 +384,7 @@ Result run(const Options& o) {
 int run_process(int argc, char** argv) {
   CLI::App app{"fdisim launch: the coordinator and one process per component on this host"};
   Options o;
-  std::string transport = "localhost";
+  dds::TransportArgs transport;
   bool realtime = false;
   app.add_option("scenario", o.scenario_path, "Scenario file (YAML)")->required();
   app.add_option("--out", o.out, "Run directory (default: runs/<scenario>-<UTC time>)");
@@ -388,7 +395,7 @@ int run_process(int argc, char** argv) {
       ->check(CLI::Range(0, dds::kMaxDomain));
   app.add_option("--token", o.token,
                  "Run token (partition; default: the domain when --domain is set)");
-  app.add_option("--transport", transport, "localhost (default), shm, udp or profile");
+  dds::add_transport_options(app, transport);
   app.add_option("--external", o.external, "A member started by hand (repeatable)");
   app.add_option("--join-timeout", o.join_timeout_s, "Seconds for every member to join");
   app.add_option("--stall-timeout", o.stall_timeout_s, "Seconds without a report that end the run");
@@ -400,7 +407,11 @@ int run_process(int argc, char** argv) {
   app.add_flag("-q,--quiet", o.quiet, "Do not forward the children's standard output");
   try {
     app.parse(argc, argv);
-    o.transport = dds::parse_transport(transport);
+    dds::RunChannel rc;
+    dds::apply_transport_options(transport, rc);
+    o.transport = rc.transport;
+    o.address = rc.address;
+    o.discovery_server = rc.discovery_server;
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : coordinator::kBadInput;
   } catch (const std::invalid_argument& e) {

@@ -16,6 +16,8 @@ struct Options {
   int domain = -1;          ///< -1: chosen from the pid
   std::uint64_t token = 0;  ///< 0: the domain when --domain is given, else unique
   dds::Transport transport = dds::Transport::localhost;
+  std::string address;                ///< Transport::lab: this host's address (dds::RunChannel)
+  std::string discovery_server;       ///< Transport::lab: ADDRESS:PORT, or empty for multicast
   std::vector<std::string> external;  ///< members the user starts by hand
   double join_timeout_s = 20;
   double stall_timeout_s = 5;

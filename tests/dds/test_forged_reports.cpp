@@ -27,7 +27,7 @@ const std::string kLong = source_path("deploy/scenarios/straight-and-level.yaml"
 
 // Publishes `forged` on the report topic of domain/token `domain` once the coordinator's
 // reader matched.
-void forge(int domain, ctl::Report forged) {
+void forge(int domain, ctl::Report forged, std::uint16_t protocol = ctl::PROTOCOL_VERSION) {
   fdisim::dds::RunChannel run;
   run.domain = domain;
   run.token = static_cast<std::uint64_t>(domain);
@@ -50,7 +50,7 @@ void forge(int domain, ctl::Report forged) {
   }
   forged.run_id(setup::run_id_for(config::load_scenario(kLong)));
   forged.token(run.token);
-  forged.protocol(ctl::PROTOCOL_VERSION);
+  forged.protocol(protocol);
   CHECK(writer->write(&forged));
   writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
   fdisim::dds::delete_participant(participant);
@@ -79,4 +79,25 @@ TEST_CASE("a forged FINISHED report in a member's name fails the run, it does no
   CHECK(code == 1);
   CHECK(launch.log().find("component 'plant': reported step 60000, beyond its grant") !=
         std::string::npos);
+}
+
+TEST_CASE("a report in another protocol version ends the run naming its member") {
+  const std::string dir = scratch_dir("forged-protocol");
+  const int domain = claim_test_domain();
+  Process launch({fdisim_exe(), "launch", kLong, "--out", dir + "/out", "--domain",
+                  std::to_string(domain), "--external", "recorder"},
+                 dir + "/log");
+  REQUIRE(wait_for_log(launch, "recorder is external", 30));
+  ctl::Report r;
+  r.member("recorder");
+  r.kind(ctl::REPORT_READY);
+  r.pid(1);
+  r.completed_step(-1);
+  forge(domain, r, ctl::PROTOCOL_VERSION + 1);
+  const int code = launch.wait(30);
+  INFO(launch.log());
+  CHECK(code == 1);
+  CHECK(launch.log().find("component 'recorder' speaks fdisim protocol " +
+                          std::to_string(ctl::PROTOCOL_VERSION + 1) + ", this run speaks " +
+                          std::to_string(ctl::PROTOCOL_VERSION)) != std::string::npos);
 }

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -285,6 +286,39 @@ TEST_CASE("a component started by hand joins a launched run that waits for it") 
   REQUIRE(launch.wait(60) == 0);
   CHECK(sensors.wait(10) == 0);
   CHECK(summary(dir + "/out")["fingerprint"] == expected);
+  check_clean(domain, shm);
+}
+
+TEST_CASE("a member with another resolved scenario is refused by name, at the key that differs") {
+  const auto shm = fdisim::launch::fastdds_shm_files();
+  const std::string dir = scratch_dir("foreign-scenario");
+  const int domain = claim_test_domain();
+  // The same scenario on "another host": one value differs (the aircraft path made absolute).
+  std::ifstream in(kShort);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  };
+  replace("../../deploy/", source_path("deploy/"));
+  replace("sensors: {noise: true}", "sensors: {noise: false}");
+  const std::string other = dir + "/other.yaml";
+  std::ofstream(other) << text;
+  Process launch(launch_args(kShort, dir + "/out", domain, {"--external", "sensors"}),
+                 dir + "/log");
+  REQUIRE(wait_for_log(launch, "sensors is external", 30));
+  Process sensors({fdisim_exe(), "component", "sensors", other, "--domain", std::to_string(domain)},
+                  dir + "/sensors.log");
+  const int code = launch.wait(60);
+  INFO(launch.log());
+  INFO(sensors.log());
+  CHECK(code == 1);
+  CHECK(launch.log().find("component 'sensors' has another resolved scenario (run id ") !=
+        std::string::npos);
+  CHECK(launch.log().find("first differing key components.sensors.noise (here false, the run's "
+                          "true): refused") != std::string::npos);
+  CHECK(sensors.wait(20) == 1);
   check_clean(domain, shm);
 }
 

@@ -33,8 +33,9 @@ nlohmann::json launched_run(const std::string& dir, const std::string& token, in
   Process launch({fdisim_exe(), "launch", kScenario, "--out", dir + "/run", "--domain",
                   std::to_string(domain), "--token", token, "-q"},
                  dir + "/launch.log");
-  const std::vector<std::string> run_args{"--domain", std::to_string(domain), "--token", token,
-                                          "--last-step", "4000", "--rate-divider", "4"};
+  const std::vector<std::string> run_args{
+      "--domain", std::to_string(domain), "--token", token, "--last-step",
+      "4000",     "--rate-divider",       "4"};
   external_args.insert(external_args.end(), run_args.begin(), run_args.end());
   Process external(external_args, dir + "/external.log");
   INFO(launch.log());
@@ -62,9 +63,9 @@ TEST_CASE("a Cyclone DDS diagnoser in C joins a launched run, is scored, and mat
   CHECK(d["faults"][0]["isolated_as"] == "p");
   CHECK(d["faults"][0]["isolation_correct"] == true);
 
-  const nlohmann::json fast_dds =
-      launched_run(dir + "/fastdds", token + "4", domain,
-                   {FDISIM_EXTERNAL_DIAGNOSER, "--profile", source_path("deploy/dds/localhost.xml")});
+  const nlohmann::json fast_dds = launched_run(
+      dir + "/fastdds", token + "4", domain,
+      {FDISIM_EXTERNAL_DIAGNOSER, "--profile", source_path("deploy/dds/localhost.xml")});
   CHECK(fast_dds["verdict"] == "ok");
   CHECK(cyclone["fingerprint"] == fast_dds["fingerprint"]);
   CHECK(stale_shm(shm).empty());
