@@ -147,11 +147,10 @@ CLI::App* add_ctl_command(CLI::App& app, CtlOptions& o) {
                   "Run token (partition) of the run; default: the domain id");
   ctl->add_option("--run-id", o.run_id,
                   "Only the run with this id (decimal; 0: any run on the token)");
-  ctl->add_option("--transport", o.transport, "localhost (default), shm, udp or profile")
-      ->check(CLI::IsMember({"localhost", "shm", "udp", "profile"}));
+  dds::add_transport_options(*ctl, o.transport);
   ctl->add_option("--timeout", o.timeout_s, "Seconds to find the coordinator and get its answer");
   ctl->parse_complete_callback([&o, ctl] {
-    o.run.transport = dds::parse_transport(o.transport);
+    dds::apply_transport_options(o.transport, o.run);
     if (ctl->count("--token") == 0) o.run.token = static_cast<std::uint64_t>(o.run.domain);
   });
   return ctl;

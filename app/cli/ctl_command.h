@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "dds/participant.h"
+#include "dds/transport_options.h"
 
 namespace fdisim::cli {
 
@@ -16,7 +17,7 @@ struct CtlOptions {
   std::string action;                   ///< add, remove, activate or status
   std::string diagnoser;                ///< a diagnoser of the run's scenario (not for status)
   dds::RunChannel run;                  ///< domain, token, transport as the launch printed them
-  std::string transport = "localhost";  ///< --transport as given (parsed into run.transport)
+  dds::TransportArgs transport;         ///< --transport, --address, --discovery-server as given
   std::uint64_t run_id = 0;             ///< 0: whatever run uses the token
   double timeout_s = 10;                ///< for the coordinator to match and answer
 };

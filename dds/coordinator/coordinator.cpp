@@ -360,6 +360,7 @@ class Coordinator {
       foreign_.emplace(name, std::make_pair(Clock::now(), e.report.run_id()));
       return true;
     }
+    foreign_.erase(name);  // e.g. an external process that reported before it knew the run id
     MemberState& m = it->second;
     writers_[e.writer] = name;
     m.last_seen = Clock::now();

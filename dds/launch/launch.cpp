@@ -241,10 +241,10 @@ Result run(const Options& o) {
     // What `fdisim ctl` needs to find this run.
     std::printf(
         "[launch] run '%s': domain %d, token %llu, run id %llu (fdisim ctl ACTION NAME "
-        "--domain %d --token %llu --transport %s)\n",
+        "--domain %d --token %llu%s)\n",
         scenario.name.c_str(), rc.domain, static_cast<unsigned long long>(rc.token),
         static_cast<unsigned long long>(setup::run_id_for(scenario)), rc.domain,
-        static_cast<unsigned long long>(rc.token), dds::to_string(rc.transport));
+        static_cast<unsigned long long>(rc.token), transport_text.c_str());
   }
   std::fflush(stdout);
 

@@ -7,12 +7,14 @@
 #   1. UDP with multicast discovery (--transport lab --address);
 #   2. a Fast DDS discovery server on host A, which also runs members (--discovery-server);
 # each must give the fingerprint of `fdisim run`. Then
-#   3. the sensors on B in a pid namespace of their own (the coordinator cannot check their
+#   3. (given CYCLONE_DIAGNOSER) Cyclone DDS's external diagnoser on B beside the sensors: the
+#      fingerprint of the same diagnoser on one host;
+#   4. the sensors on B in a pid namespace of their own (the coordinator cannot check their
 #      pid, as on another machine) are SIGKILLed: the run must end "crashed", within the lease.
 # The namespaces and everything in them are removed on every exit (trap); `--clean` removes
 # the leftovers of a run that was killed before its trap could run (the ctest fixture).
 #
-# Usage: multihost.sh FDISIM SCENARIO WORKDIR
+# Usage: multihost.sh FDISIM SCENARIO WORKDIR [CYCLONE_DIAGNOSER EXTERNAL_SCENARIO]
 #        multihost.sh --clean
 # Needs root and iproute2 (`ip netns`); exits 77 (skipped) without them.
 set -uo pipefail
@@ -41,11 +43,12 @@ if [ "${1:-}" = "--clean" ]; then
   clean_leftovers
   exit 0
 fi
-if [ $# -ne 3 ]; then
-  echo "usage: multihost.sh FDISIM SCENARIO WORKDIR | multihost.sh --clean" >&2
+if [ $# -ne 3 ] && [ $# -ne 5 ]; then
+  echo "usage: multihost.sh FDISIM SCENARIO WORKDIR [CYCLONE_DIAGNOSER EXTERNAL_SCENARIO]" \
+    "| multihost.sh --clean" >&2
   exit 2
 fi
-readonly FDISIM=$1 SCENARIO=$2 WORK=$3
+readonly FDISIM=$1 SCENARIO=$2 WORK=$3 CYCLONE=${4:-} EXTERNAL_SCENARIO=${5:-}
 readonly A=${PREFIX}-$$-a B=${PREFIX}-$$-b
 readonly VA=fdmh$$a VB=fdmh$$b
 readonly ADDR_A=10.213.0.1 ADDR_B=10.213.0.2
@@ -176,6 +179,43 @@ sleep 0.5
 kill -0 "$server" 2>/dev/null || fail "the discovery server did not start"
 two_hosts discovery-server --discovery-server "$ADDR_A:11811"
 kill -9 -- "-$server" 2>/dev/null
+wait "$server" 2>/dev/null
+
+# Another vendor on the other host: Cyclone DDS's diagnoser (examples/cyclone_diagnoser) with
+# the sensors on B, against the same diagnoser on one host (examples/external_diagnoser's
+# scenario: 20 s at 200 Hz, the diagnoser at divider 4).
+if [ -n "$CYCLONE" ]; then
+  cyclone_args=(--last-step 4000 --rate-divider 4 --join-timeout 45)
+  dir=$WORK/cyclone-one-host
+  mkdir -p "$dir"
+  # On the real host: the launch claims a free domain and prints it with the token.
+  spawn "$dir/launch.log" "$FDISIM" launch "$EXTERNAL_SCENARIO" --out "$dir/out"
+  launch=$last
+  wait_for_text "$dir/launch.log" "is an external diagnoser" 30 || fail "cyclone: no launch"
+  line=$(grep "is an external diagnoser" "$dir/launch.log")
+  [[ $line =~ domain\ ([0-9]+),\ partition\ fdisim-([0-9]+) ]] || fail "cyclone: '$line'"
+  spawn "$dir/ext.log" "$CYCLONE" --domain "${BASH_REMATCH[1]}" --token "${BASH_REMATCH[2]}" \
+    "${cyclone_args[@]}"
+  wait_pid "$launch" 120
+  [ "$code" -eq 0 ] || fail "cyclone, one host: the launch exited $code"
+  reference=$(json "$dir/out/summary.json" fingerprint)
+  dir=$WORK/cyclone-two-hosts
+  mkdir -p "$dir"
+  spawn "$dir/launch.log" ip netns exec "$A" "$FDISIM" launch "$EXTERNAL_SCENARIO" \
+    --out "$dir/out" --domain "$DOMAIN" --external sensors --transport lab --address "$ADDR_A" \
+    --join-timeout 40
+  launch=$last
+  spawn "$dir/sensors.log" ip netns exec "$B" "$FDISIM" component sensors "$EXTERNAL_SCENARIO" \
+    --domain "$DOMAIN" --transport lab --address "$ADDR_B" --join-timeout 45
+  spawn "$dir/ext.log" ip netns exec "$B" "$CYCLONE" --domain "$DOMAIN" --interface "$ADDR_B" \
+    "${cyclone_args[@]}"
+  wait_pid "$launch" 150
+  [ "$code" -eq 0 ] || fail "cyclone, two hosts: the launch on host A exited $code"
+  got=$(json "$dir/out/summary.json" fingerprint)
+  [ "$got" = "$reference" ] || fail "cyclone, two hosts: fingerprint $got, one host gives $reference"
+  echo "multihost: Cyclone DDS diagnoser on host B: fingerprint $got (= one host)," \
+    "real-time factor $(json "$dir/out/summary.json" real_time_factor)"
+fi
 
 # A member killed on the other host: no pid check can see it, only DDS can.
 dir=$WORK/crash

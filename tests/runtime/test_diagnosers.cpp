@@ -254,6 +254,9 @@ SCENARIO("the diagnosers section is checked with file, line and key") {
              Catch::Contains("duplicate diagnoser name 'a'") && Catch::Contains(":14:"));
   CHECK_THAT(error("  - {name: plant, kind: test_tracking_residual}\n"),
              Catch::Contains("is taken by a component"));
+  CHECK_THAT(error("  - {name: my-scheme, kind: test_tracking_residual}\n"),
+             Catch::Contains("diagnoser name 'my-scheme': letters, digits or '_' only") &&
+                 Catch::Contains(":13:"));
   CHECK_THAT(error("  - {name: a, kind: test_tracking_residual, rate_hz: 30}\n"),
              Catch::Contains("divides base_rate_hz (200)"));
   CHECK_THAT(error("  - {name: a, kind: test_tracking_residual, params: {threshold: 1}}\n"),
