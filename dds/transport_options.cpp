@@ -46,8 +46,9 @@ void apply_transport_options(const TransportArgs& args, RunChannel& run) {
     return;
   }
   if (run.address.empty()) {
-    throw std::invalid_argument("--transport lab needs --address (or FDISIM_ADDRESS): this "
-                                "host's IPv4 address on the lab network");
+    throw std::invalid_argument(
+        "--transport lab needs --address (or FDISIM_ADDRESS): this "
+        "host's IPv4 address on the lab network");
   }
   if (!is_ipv4(run.address)) {
     throw std::invalid_argument("--address '" + run.address + "': expected an IPv4 address");
@@ -55,7 +56,8 @@ void apply_transport_options(const TransportArgs& args, RunChannel& run) {
   if (!run.discovery_server.empty()) {
     const auto colon = run.discovery_server.rfind(':');
     const std::string host = run.discovery_server.substr(0, colon);
-    const std::string port = colon == std::string::npos ? "11811" : run.discovery_server.substr(colon + 1);
+    const std::string port =
+        colon == std::string::npos ? "11811" : run.discovery_server.substr(colon + 1);
     char* end = nullptr;
     const long p = std::strtol(port.c_str(), &end, 10);
     if (!is_ipv4(host) || port.empty() || *end != '\0' || p < 1 || p > 65535) {
@@ -69,7 +71,8 @@ std::vector<std::string> transport_arguments(const RunChannel& run) {
   std::vector<std::string> a{"--transport", to_string(run.transport)};
   if (run.transport == Transport::lab) {
     a.insert(a.end(), {"--address", run.address});
-    if (!run.discovery_server.empty()) a.insert(a.end(), {"--discovery-server", run.discovery_server});
+    if (!run.discovery_server.empty())
+      a.insert(a.end(), {"--discovery-server", run.discovery_server});
   }
   return a;
 }

@@ -14,12 +14,12 @@
 namespace fdisim::cli {
 
 struct CtlOptions {
-  std::string action;                   ///< add, remove, activate or status
-  std::string diagnoser;                ///< a diagnoser of the run's scenario (not for status)
-  dds::RunChannel run;                  ///< domain, token, transport as the launch printed them
-  dds::TransportArgs transport;         ///< --transport, --address, --discovery-server as given
-  std::uint64_t run_id = 0;             ///< 0: whatever run uses the token
-  double timeout_s = 10;                ///< for the coordinator to match and answer
+  std::string action;            ///< add, remove, activate or status
+  std::string diagnoser;         ///< a diagnoser of the run's scenario (not for status)
+  dds::RunChannel run;           ///< domain, token, transport as the launch printed them
+  dds::TransportArgs transport;  ///< --transport, --address, --discovery-server as given
+  std::uint64_t run_id = 0;      ///< 0: whatever run uses the token
+  double timeout_s = 10;         ///< for the coordinator to match and answer
 };
 
 /// What the coordinator answered.

@@ -20,7 +20,7 @@ RunChannel applied(const TransportArgs& args) {
 
 }  // namespace
 
-TEST_CASE("--transport lab takes the address from the option, else from FDISIM_ADDRESS") {
+TEST_CASE("transport lab takes the address from --address, else from FDISIM_ADDRESS") {
   ::unsetenv("FDISIM_ADDRESS");
   ::unsetenv("FDISIM_DISCOVERY_SERVER");
   CHECK_THROWS_WITH(applied({"lab", "", ""}), Catch::Contains("--transport lab needs --address"));
