@@ -5,6 +5,8 @@ fdisim_add_test(dds_domain_claim SOURCES test_domain_claim.cpp LIBS fdisim_dds L
 fdisim_add_test(dds_heartbeat SOURCES test_heartbeat.cpp LIBS fdisim_dds LABELS "dds;unit")
 fdisim_add_test(dds_transport_options SOURCES test_transport_options.cpp
   LIBS fdisim_dds CLI11::CLI11 LABELS "dds;unit")
+fdisim_add_test(dds_topic_names SOURCES test_topic_names.cpp process_fixture.cpp LIBS fdisim_dds
+  LABELS "dds;unit")
 fdisim_add_test(dds_launch SOURCES test_launch.cpp process_fixture.cpp
   LIBS fdisim_dds nlohmann_json::nlohmann_json LABELS dds)
 add_dependencies(dds_launch fdisim fdisim-sensors)
