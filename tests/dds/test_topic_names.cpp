@@ -16,9 +16,9 @@ namespace fs = std::filesystem;
 
 TEST_CASE("every topic of every shipped scenario has a DDS 1.4 topic name") {
   const std::regex grammar("[A-Za-z_/][A-Za-z0-9_/]*");
-  for (const char* name : {fdisim::dds::kReportTopic, fdisim::dds::kGrantTopic,
-                           fdisim::dds::kScenarioTopic, fdisim::dds::kCtlCommandTopic,
-                           fdisim::dds::kCtlAckTopic}) {
+  for (const char* name :
+       {fdisim::dds::kReportTopic, fdisim::dds::kGrantTopic, fdisim::dds::kScenarioTopic,
+        fdisim::dds::kCtlCommandTopic, fdisim::dds::kCtlAckTopic}) {
     CHECK(std::regex_match(name, grammar));
   }
   int topics = 0;
@@ -26,7 +26,8 @@ TEST_CASE("every topic of every shipped scenario has a DDS 1.4 topic name") {
        fs::directory_iterator(fdisim::testing::source_path("deploy/scenarios"))) {
     if (entry.path().extension() != ".yaml") continue;
     INFO(entry.path().string());
-    const fdisim::dds::Wiring w = fdisim::dds::wiring_of(fdisim::config::load_scenario(entry.path().string()));
+    const fdisim::dds::Wiring w =
+        fdisim::dds::wiring_of(fdisim::config::load_scenario(entry.path().string()));
     for (const auto& t : w.topics) {
       INFO(t.name);
       CHECK(fdisim::dds::wire_topic(t.name).rfind("rt/fdisim/", 0) == 0);
