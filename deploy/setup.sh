@@ -10,6 +10,8 @@ packages=(
   libyaml-cpp-dev          # scenario and aircraft files
   libfastrtps-dev          # Fast DDS 2.x
   libssl-dev               # per-launch DDS-Security credentials (CA, certificates, signed documents)
+  cyclonedds-dev           # Cyclone DDS 0.10 (examples/cyclone_diagnoser: another vendor joins a run)
+  cyclonedds-tools         # its idlc: IDL -> C at build time
   fastddsgen               # IDL -> C++ at build time
   fastdds-tools            # `fastdds` CLI: discovery server, shm clean
   default-jre-headless     # fastddsgen is a Java program
@@ -20,6 +22,7 @@ packages=(
   libsqlite3-dev           # `fdisim campaign`: the results database (docs/CAMPAIGNS.md)
   sqlite3                  # querying campaign databases by hand (docs/CAMPAIGNS.md)
   python3                  # tools/check-fingerprints (the scenario_fingerprints test)
+  iproute2                 # ip netns: the multi-host tests (tests/multihost)
   clang-format             # tools/check-format (./tools/run-tests checks the tree is formatted)
 )
 

@@ -108,15 +108,15 @@ SCENARIO("each member of a run may publish its own topics and read its inputs, n
                                                    "/deploy/scenarios/swap-smac-emmae.yaml");
   const std::vector<MemberGrant> grants = run_grants(fdisim::dds::wiring_of(s));
   const MemberGrant& sensors = grant_of(grants, "sensors");
-  CHECK(has(sensors.publish, "sensor_readings"));
+  CHECK(has(sensors.publish, fdisim::dds::wire_topic("sensor_readings")));
   CHECK(has(sensors.publish, fdisim::dds::kReportTopic));
-  CHECK_FALSE(has(sensors.publish, "aircraft_state"));
+  CHECK_FALSE(has(sensors.publish, fdisim::dds::wire_topic("aircraft_state")));
   CHECK_FALSE(has(sensors.publish, fdisim::dds::kGrantTopic));
-  CHECK(has(sensors.subscribe, "aircraft_state"));
+  CHECK(has(sensors.subscribe, fdisim::dds::wire_topic("aircraft_state")));
   CHECK(has(sensors.subscribe, fdisim::dds::kGrantTopic));
   const MemberGrant& plant = grant_of(grants, "plant");
-  CHECK(has(plant.publish, "aircraft_state"));
-  CHECK_FALSE(has(plant.publish, "sensor_readings"));
+  CHECK(has(plant.publish, fdisim::dds::wire_topic("aircraft_state")));
+  CHECK_FALSE(has(plant.publish, fdisim::dds::wire_topic("sensor_readings")));
   const MemberGrant& coordinator = grant_of(grants, sec::kCoordinatorIdentity);
   CHECK(coordinator.publish ==
         std::vector<std::string>{fdisim::dds::kGrantTopic, fdisim::dds::kCtlAckTopic});
