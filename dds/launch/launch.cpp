@@ -32,8 +32,8 @@
 #include "dds/launch/shm_cleanup.h"
 #include "dds/security/credentials.h"
 #include "dds/security/run_grants.h"
-#include "dds/wiring.h"
 #include "dds/transport_options.h"
+#include "dds/wiring.h"
 
 namespace fdisim::launch {
 namespace {
@@ -160,6 +160,15 @@ Result run(const Options& o) {
   rc.transport = o.transport;
   rc.address = o.address;
   rc.discovery_server = o.discovery_server;
+  if (!o.insecure && !rc.discovery_server.empty()) {
+    // Measured (tests/multihost): every member aborts in Fast DDS 2.9.1's
+    // SecurityManager::encode_rtps_message (assertion receiving_list.size() > 0) when it talks
+    // to a server that has no identity of the run.
+    throw std::invalid_argument(
+        "--discovery-server: Fast DDS's discovery server has no identity of this run, so an "
+        "authenticated launch cannot use it; launch with --insecure on a network you trust, or "
+        "use multicast discovery (docs/SECURITY.md)");
+  }
   std::string transport_text;  // for the hints printed below
   for (const std::string& a : dds::transport_arguments(rc)) transport_text += " " + a;
   // Without --domain: a domain no other claimant on this host holds (tests and other launches),

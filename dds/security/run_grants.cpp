@@ -19,8 +19,9 @@ std::vector<MemberGrant> run_grants(const Wiring& wiring) {
     }
     grants.push_back(std::move(g));
   }
-  grants.push_back(
-      {kCoordinatorIdentity, {kGrantTopic, kCtlAckTopic}, {kReportTopic, kCtlCommandTopic}});
+  grants.push_back({kCoordinatorIdentity,
+                    {kGrantTopic, kScenarioTopic, kCtlAckTopic},
+                    {kReportTopic, kCtlCommandTopic}});
   grants.push_back({kCtlIdentity, {kCtlCommandTopic}, {kCtlAckTopic}});
   return grants;
 }

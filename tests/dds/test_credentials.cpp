@@ -118,8 +118,10 @@ SCENARIO("each member of a run may publish its own topics and read its inputs, n
   CHECK(has(plant.publish, fdisim::dds::wire_topic("aircraft_state")));
   CHECK_FALSE(has(plant.publish, fdisim::dds::wire_topic("sensor_readings")));
   const MemberGrant& coordinator = grant_of(grants, sec::kCoordinatorIdentity);
-  CHECK(coordinator.publish ==
-        std::vector<std::string>{fdisim::dds::kGrantTopic, fdisim::dds::kCtlAckTopic});
+  CHECK(coordinator.publish == std::vector<std::string>{fdisim::dds::kGrantTopic,
+                                                        fdisim::dds::kScenarioTopic,
+                                                        fdisim::dds::kCtlAckTopic});
+
   const MemberGrant& ctl = grant_of(grants, sec::kCtlIdentity);
   CHECK(ctl.publish == std::vector<std::string>{fdisim::dds::kCtlCommandTopic});
   // No topic has two publishers among the grants.

@@ -112,10 +112,12 @@ TEST_CASE("a participant without the run's credentials can neither join, forge n
     fd::DataWriter* grant = in.pub->create_datawriter(
         in.topic<ctl::GrantPubSubType>(fdds::kGrantTopic), fdds::grant_writer_qos());
     fd::DataWriter* state = in.pub->create_datawriter(
-        in.topic<msg::AircraftStatePubSubType>(fdds::wire_topic(topics::kAircraftState)), fdds::data_writer_qos(64));
-    fd::DataReader* spy = spy_participant.sub->create_datareader(
-        spy_participant.topic<msg::SensorReadingsPubSubType>(fdds::wire_topic(topics::kSensorReadings)),
-        fdds::data_reader_qos(64));
+        in.topic<msg::AircraftStatePubSubType>(fdds::wire_topic(topics::kAircraftState)),
+        fdds::data_writer_qos(64));
+    fd::DataReader* spy =
+        spy_participant.sub->create_datareader(spy_participant.topic<msg::SensorReadingsPubSubType>(
+                                                   fdds::wire_topic(topics::kSensorReadings)),
+                                               fdds::data_reader_qos(64));
     REQUIRE(report != nullptr);
     REQUIRE(grant != nullptr);
     REQUIRE(state != nullptr);
@@ -183,15 +185,16 @@ TEST_CASE("a member's credentials are private and let it publish its own topics 
     // Its own: a report (every member's) and the sensor readings; its input: the state.
     CHECK(in.pub->create_datawriter(in.topic<ctl::ReportPubSubType>(fdds::kReportTopic),
                                     fdds::report_writer_qos()) != nullptr);
-    fd::Topic* state = in.topic<msg::AircraftStatePubSubType>(fdds::wire_topic(topics::kAircraftState));
+    fd::Topic* state =
+        in.topic<msg::AircraftStatePubSubType>(fdds::wire_topic(topics::kAircraftState));
     CHECK(in.sub->create_datareader(state, fdds::data_reader_qos(64)) != nullptr);
     // Another member's topic, or the coordinator's: refused by the access control.
     CHECK(in.pub->create_datawriter(state, fdds::data_writer_qos(64)) == nullptr);
     CHECK(in.pub->create_datawriter(in.topic<ctl::GrantPubSubType>(fdds::kGrantTopic),
                                     fdds::grant_writer_qos()) == nullptr);
-    CHECK(in.pub->create_datawriter(
-              in.topic<msg::ActuatorCommandsPubSubType>(fdds::wire_topic(topics::kActuatorCommands)),
-              fdds::data_writer_qos(64)) == nullptr);
+    CHECK(in.pub->create_datawriter(in.topic<msg::ActuatorCommandsPubSubType>(
+                                        fdds::wire_topic(topics::kActuatorCommands)),
+                                    fdds::data_writer_qos(64)) == nullptr);
   }
   INFO(launch.log());
   CHECK(launch.wait(90) == 0);

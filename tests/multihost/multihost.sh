@@ -153,6 +153,8 @@ credentials_of() {
   grep -A1 "\] $2 is external" "$1" | grep -o -- "--credentials [^ ]*" | head -n 1
 }
 
+launch_extra=()  # options of the launch alone
+
 # A run over the two hosts; $1 its name, then the options every process gets besides --address.
 two_hosts() {
   local name=$1
@@ -161,7 +163,7 @@ two_hosts() {
   mkdir -p "$dir"
   spawn "$dir/launch.log" ip netns exec "$A" "$FDISIM" launch "$SCENARIO" --out "$dir/out" \
     --domain "$DOMAIN" --external sensors --external sfdi --transport lab --address "$ADDR_A" \
-    "$@" --join-timeout 40
+    "$@" --join-timeout 40 "${launch_extra[@]}"
   local launch=$last
   for member in sensors sfdi; do
     local credentials
@@ -187,7 +189,14 @@ spawn "$WORK/discovery-server.log" ip netns exec "$A" fast-discovery-server -i 0
 server=$last
 sleep 0.5
 kill -0 "$server" 2>/dev/null || fail "the discovery server did not start"
+# Fast DDS's discovery server has no identity of the run: only an insecure launch can use it
+# (docs/SECURITY.md; a secure one is refused with that reason, checked here too).
+"$FDISIM" launch "$SCENARIO" --out "$WORK/refused" --transport lab --address "$ADDR_A" \
+  --discovery-server "$ADDR_A:11811" >"$WORK/refused.log" 2>&1 && fail "a secure launch took a discovery server"
+grep -q "discovery server" "$WORK/refused.log" || fail "the refusal says nothing of the server: $(cat "$WORK/refused.log")"
+launch_extra=(--insecure)
 two_hosts discovery-server --discovery-server "$ADDR_A:11811"
+launch_extra=()
 kill -9 -- "-$server" 2>/dev/null
 wait "$server" 2>/dev/null
 
