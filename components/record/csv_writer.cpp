@@ -33,6 +33,7 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
   for (const std::string& c : columns) line_ += "," + c;
   line_ += "\n";
   std::fwrite(line_.data(), 1, line_.size(), file_);
+  std::fflush(file_);  // the header at once: a viewer of the running run sees the columns
   line_.reserve(1024);
 }
 
@@ -66,6 +67,13 @@ void CsvWriter::add(const std::string& text) {
 void CsvWriter::end_row() {
   line_ += '\n';
   std::fwrite(line_.data(), 1, line_.size(), file_);
+  if (++rows_ % 8 == 0) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - flushed_at_ >= std::chrono::milliseconds(250)) {
+      std::fflush(file_);
+      flushed_at_ = now;
+    }
+  }
 }
 
 void CsvWriter::close() {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -9,7 +10,9 @@
 namespace fdisim::record {
 
 /// Writes one CSV file fast: a large buffer, numbers by std::to_chars (shortest text that
-/// reads back to the same double, so recorded values are exact).
+/// reads back to the same double, so recorded values are exact). The buffer is flushed at
+/// least every 0.25 s of wall time (checked every 32 rows), so that a reader of a running run
+/// (`fdisim view`, docs/VIEW.md) sees the rows within a second; the bytes are the same.
 class CsvWriter {
  public:
   /// Creates (truncates) the file and writes the header row. Throws std::runtime_error.
@@ -34,6 +37,8 @@ class CsvWriter {
   std::FILE* file_ = nullptr;
   std::vector<char> buffer_;
   std::string line_;
+  std::uint32_t rows_ = 0;
+  std::chrono::steady_clock::time_point flushed_at_ = std::chrono::steady_clock::now();
 };
 
 /// "12.345" for 12345000000 ns: exact, no trailing zeros.
