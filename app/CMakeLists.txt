@@ -52,4 +52,19 @@ add_library(fdisim_plot STATIC
   plot/run_plots.cpp)
 target_link_libraries(fdisim_plot PUBLIC fdisim_config PRIVATE fdisim_options)
 
+# The live web view and the one-file report of a run (docs/VIEW.md): cpp-httplib (Debian's
+# libcpp-httplib-dev, built as a shared library there) serves 127.0.0.1; the page (app/view/web) draws with uPlot,
+# which deploy/setup.sh installs from npm into app/view/web/node_modules.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPPHTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+add_library(fdisim_view STATIC
+  view/run_source.cpp
+  view/view_server.cpp
+  view/live_viewer.cpp
+  view/run_report.cpp)
+target_link_libraries(fdisim_view
+  PUBLIC fdisim_run Threads::Threads
+  PRIVATE PkgConfig::CPPHTTPLIB fdisim_options nlohmann_json::nlohmann_json)
+target_compile_definitions(fdisim_view PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_subdirectory(cli)

@@ -92,6 +92,15 @@ foreach(dir aircraft scenarios campaigns sfdi)
     DESTINATION ${CMAKE_INSTALL_DATADIR}/fdisim/${dir})
 endforeach()
 
+# The live view's page (docs/VIEW.md) with the uPlot that deploy/setup.sh installed from npm,
+# in the same layout: fdisim finds it at PREFIX/share/fdisim/web beside PREFIX/bin.
+install(FILES ${PROJECT_SOURCE_DIR}/app/view/web/index.html ${PROJECT_SOURCE_DIR}/app/view/web/view.js
+  ${PROJECT_SOURCE_DIR}/app/view/web/view.css DESTINATION ${CMAKE_INSTALL_DATADIR}/fdisim/web)
+install(FILES ${PROJECT_SOURCE_DIR}/app/view/web/node_modules/uplot/dist/uPlot.iife.min.js
+  ${PROJECT_SOURCE_DIR}/app/view/web/node_modules/uplot/dist/uPlot.min.css
+  ${PROJECT_SOURCE_DIR}/app/view/web/node_modules/uplot/LICENSE
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/fdisim/web/node_modules/uplot/dist OPTIONAL)
+
 install(EXPORT fdisimTargets NAMESPACE fdisim:: DESTINATION ${FDISIM_INSTALL_CMAKEDIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/fdisimConfig.cmake.in
   ${PROJECT_BINARY_DIR}/fdisimConfig.cmake INSTALL_DESTINATION ${FDISIM_INSTALL_CMAKEDIR})

@@ -15,5 +15,5 @@ add_library(fdisim_dds STATIC
   launch/launch.cpp
   launch/shm_cleanup.cpp)
 target_link_libraries(fdisim_dds
-  PUBLIC fdisim_run fdisim_msgs_pubsub fdisim_run_control_pubsub fastrtps
+  PUBLIC fdisim_run fdisim_view fdisim_msgs_pubsub fdisim_run_control_pubsub fastrtps
   PRIVATE fdisim_options fdisim_version nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Installs every Debian 12 package fdisim needs. Idempotent: installs only what is missing
-# (and runs apt-get update only then). Needs root for the install; uses sudo when not root.
+# Installs every Debian 12 package fdisim needs, then the view's page packages from npm
+# (app/view/web: uPlot, and playwright-core for the page tests). Idempotent: installs only
+# what is missing (and runs apt-get update only then). Needs root for the install; uses sudo
+# when not root.
 set -euo pipefail
 
 packages=(
@@ -20,7 +22,26 @@ packages=(
   sqlite3                  # querying campaign databases by hand (docs/CAMPAIGNS.md)
   python3                  # tools/check-fingerprints (the scenario_fingerprints test)
   clang-format             # tools/check-format (./tools/run-tests checks the tree is formatted)
+  libcpp-httplib-dev       # `fdisim view`, --view: the live view's HTTP server (docs/VIEW.md)
+  chromium                 # the view's page tests, headless (tests/view)
+  curl                     # the view's API test (tests/view)
 )
+# The page's plotting library comes from npm; the machine's Node.js is used when there is one.
+if ! command -v npm >/dev/null; then packages+=(nodejs npm); fi
+
+# npm ci into app/view/web/node_modules as package-lock.json pins it (no-op when installed).
+install_web() {
+  local web
+  web="$(cd "$(dirname "$0")/.." && pwd)/app/view/web"
+  if [ -f "$web/node_modules/uplot/dist/uPlot.iife.min.js" ] &&
+    cmp -s "$web/package-lock.json" "$web/node_modules/.fdisim-installed-lock.json"; then
+    echo "setup: the view's npm packages present"
+    return
+  fi
+  echo "setup: npm ci in $web"
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+  cp "$web/package-lock.json" "$web/node_modules/.fdisim-installed-lock.json"
+}
 
 missing=()
 for p in "${packages[@]}"; do
@@ -31,6 +52,7 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
+  install_web
   exit 0
 fi
 
@@ -44,4 +66,5 @@ export DEBIAN_FRONTEND=noninteractive
 # --no-install-recommends: libasio-dev would otherwise pull ~150 MiB of Boost nobody needs.
 "${as_root[@]}" apt-get update -qq
 "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+install_web
 echo "setup: done"

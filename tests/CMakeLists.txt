@@ -51,6 +51,7 @@ add_test(NAME install_executables COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT
 set_tests_properties(install_executables PROPERTIES LABELS "e2e;dds" RESOURCE_LOCK fdisim_dds_host)
 add_subdirectory(campaign)
 add_subdirectory(swap)
+add_subdirectory(view)
 
 # The layering rules (docs/ARCHITECTURE.md, Layers) over every source's #include lines.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -12,9 +12,11 @@ add_executable(fdisim
   plot_command.cpp
   progress.cpp
   stop_signals.cpp
-  sfdi_tune_command.cpp)
+  sfdi_tune_command.cpp
+  view_command.cpp)
 target_link_libraries(fdisim PRIVATE
-  fdisim_run fdisim_harness fdisim_plot fdisim_mrac fdisim_campaign fdisim_dds fdisim_version
+  fdisim_run fdisim_harness fdisim_plot fdisim_mrac fdisim_campaign fdisim_dds fdisim_view
+  fdisim_version
   fdisim_options CLI11::CLI11)
 target_compile_definitions(fdisim PRIVATE FDISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Plugins (config/plugins.h) resolve fdisim's own symbols against the executable.

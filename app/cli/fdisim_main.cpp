@@ -23,11 +23,13 @@
 #include "app/cli/progress.h"
 #include "app/cli/sfdi_tune_command.h"
 #include "app/cli/stop_signals.h"
+#include "app/cli/view_command.h"
 #include "app/run/output_estimate.h"
 #include "app/run/run_directory.h"
 #include "app/run/run_files.h"
 #include "app/run/simulation.h"
 #include "app/version.h"
+#include "app/view/live_viewer.h"
 #include "config/config_error.h"
 #include "config/scenario.h"
 #include "dds/component_process.h"
@@ -71,8 +73,14 @@ std::string default_scenario_path() {
   return std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + file;
 }
 
+/// --view of `fdisim run` (docs/VIEW.md): port -1 is no viewer.
+struct RunView {
+  int port = -1;
+  double linger_s = 2;
+};
+
 int run_command(const std::string& scenario_path, std::string out, bool force, bool quiet,
-                bool plots, bool allow_large) {
+                bool plots, bool allow_large, const RunView& view) {
   // Ctrl-C or SIGTERM ends the run at the next check (every 2000 steps): the directory is kept
   // with what was recorded and verdict `interrupted` (issue 24), never left as .partial-PID.
   // Noted from here on, so that no signal finds a staging folder without its handler.
@@ -91,10 +99,23 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
   } catch (const std::runtime_error& e) {
     throw BadInput(e.what());
   }
+  std::unique_ptr<view::LiveViewer> viewer;
+  if (view.port >= 0) {
+    try {
+      viewer = std::make_unique<view::LiveViewer>(scenario, out, dir->staging(), "run", view.port);
+    } catch (const std::runtime_error& e) {
+      throw BadInput(e.what());
+    }
+    std::printf("view: %s\n", viewer->url().c_str());
+    std::fflush(stdout);
+  }
   cli::Progress progress("run " + scenario.name, quiet);
   RunOptions options;
   options.record_dir = dir->staging();
-  options.progress = [&](std::int64_t done, std::int64_t total) { progress.update(done, total); };
+  options.progress = [&](std::int64_t done, std::int64_t total) {
+    progress.update(done, total);
+    if (viewer) viewer->progress(done - 1);
+  };
 
   options.stop_requested = [&stop] { return stop.requested(); };
 
@@ -114,6 +135,7 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
                          : e.what(),
          e.component(), e.last_complete_step()});
     dir->commit();
+    if (viewer) viewer->finished(false, view.linger_s);
     std::fprintf(stderr, "fdisim: run %s: %s\nfdisim: run directory kept: %s\n",
                  e.interrupted() ? "interrupted" : "failed", e.what(), out.c_str());
     return e.interrupted() ? kExitInterrupted : kExitFailed;
@@ -123,6 +145,7 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
   run::write_diagnoser_changes(dir->staging(), scenario, result.diagnoser_changes);
   run::write_summary(dir->staging(), scenario, result);
   dir->commit();
+  if (viewer) viewer->finished(true, view.linger_s);
   if (plots) cli::run_plot_command(out, quiet);
 
   if (!quiet) {
@@ -229,8 +252,21 @@ int main(int argc, char** argv) {
   run->add_flag("--plots", plots,
                 "Also draw the standard figures into RUN_DIR/plots (as `fdisim plot`)");
 
+  bool view_flag = false;
+  RunView run_view;
+  run->add_flag("--view", view_flag,
+                "Serve the live web view of this run on 127.0.0.1 while it runs (docs/VIEW.md)");
+  run->add_option("--view-port", run_view.port, "Port of --view (default 0: any free port)")
+      ->check(CLI::Range(0, 65535));
+  run->add_option("--view-linger", run_view.linger_s,
+                  "Seconds the view stays up after the run (default 2)")
+      ->check(CLI::Range(0.0, 3600.0));
+
   std::string plot_dir;
   CLI::App* plot = cli::add_plot_command(app, plot_dir);
+  cli::ViewOptions view_options;
+  CLI::App* view = cli::add_view_command(app, view_options);
+  CLI::App* report_run = cli::add_report_run_command(app, view_options);
 
   std::string bench_scenario;  // empty: default_scenario_path(), looked up only for bench
   int repeat = 0;              // 0: the mode's default, 5 runs in one process, 3 with --modes
@@ -275,7 +311,16 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return run_command(scenario_path, out, force, quiet, plots, allow_large);
+    if (*run) {
+      if (!view_flag) {
+        run_view.port = -1;
+      } else if (run_view.port < 0) {
+        run_view.port = 0;
+      }
+      return run_command(scenario_path, out, force, quiet, plots, allow_large, run_view);
+    }
+    if (*view) return cli::run_view_command(view_options);
+    if (*report_run) return cli::run_report_run_command(view_options);
     if (*plot) return cli::run_plot_command(plot_dir, false);
     if (*bench && bench_scenario.empty()) bench_scenario = default_scenario_path();
     if (*bench && modes) return cli::bench_modes(bench_scenario, repeat > 0 ? repeat : 3, window);

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "app/view/view_server.h"
 
@@ -63,8 +63,7 @@ std::string script_safe(std::string text) {
 bool is_discrete_column(const std::string& c) {
   static const std::set<std::string> names{"fault_detected", "isolated", "under_test",
                                            "truth_target", "active_faults"};
-  return names.count(c) > 0 ||
-         (c.size() > 7 && c.compare(c.size() - 7, 7, "_faulty") == 0);
+  return names.count(c) > 0 || (c.size() > 7 && c.compare(c.size() - 7, 7, "_faulty") == 0);
 }
 
 std::string decimate_csv(const std::string& csv, std::size_t max_rows,
@@ -122,9 +121,9 @@ std::string report_html(const std::string& dir) {
   RunSource source(dir);
   json meta = json::parse(source.meta_json());
   json files = json::object();
-  static const std::set<std::string> state_columns{
-      "altitude_m", "airspeed_mps", "roll_rad", "pitch_rad", "yaw_rad",
-      "p_radps",    "q_radps",      "r_radps"};
+  static const std::set<std::string> state_columns{"altitude_m", "airspeed_mps", "roll_rad",
+                                                   "pitch_rad",  "yaw_rad",      "p_radps",
+                                                   "q_radps",    "r_radps"};
   auto add = [&](const std::string& name, const std::function<bool(const std::string&)>& keep) {
     const fs::path path = fs::path(dir) / name;
     if (fs::exists(path)) files[name] = decimate_csv(read_text(path), kReportRows, keep);
@@ -157,10 +156,10 @@ std::string report_html(const std::string& dir) {
              "<style>" + read_text(web / "node_modules/uplot/dist/uPlot.min.css") + "</style>");
   inline_tag("<link rel=\"stylesheet\" href=\"view.css\">",
              "<style>" + read_text(web / "view.css") + "</style>");
-  inline_tag("<script src=\"uplot.js\"></script>",
-             "<script>" + script_safe(read_text(web / "node_modules/uplot/dist/uPlot.iife.min.js")) +
-                 "</script>\n<script>window.FDISIM_REPORT = " + script_safe(report.dump()) +
-                 ";</script>");
+  inline_tag(
+      "<script src=\"uplot.js\"></script>",
+      "<script>" + script_safe(read_text(web / "node_modules/uplot/dist/uPlot.iife.min.js")) +
+          "</script>\n<script>window.FDISIM_REPORT = " + script_safe(report.dump()) + ";</script>");
   inline_tag("<script src=\"view.js\"></script>",
              "<script>" + script_safe(read_text(web / "view.js")) + "</script>");
   return page;

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
 #include <signal.h>
+#include <nlohmann/json.hpp>
 
 #include "components/assembly.h"
 #include "components/block_params.h"
@@ -158,12 +158,12 @@ std::string RunSource::meta_json() const {
     for (const auto& surface : s->aircraft.surfaces) surfaces.push_back(surface.name);
     json faults = json::array();
     for (const auto& f : s->faults) {
-      faults.push_back({{"target", f.is_sensor_fault() ? f.sensor : f.surface},
-                        {"kind", f.kind_name()},
-                        {"start_s", static_cast<double>(f.start_ns) / 1e9},
-                        {"end_s", f.end_ns == config::kNever
-                                      ? json(nullptr)
-                                      : json(static_cast<double>(f.end_ns) / 1e9)}});
+      faults.push_back(
+          {{"target", f.is_sensor_fault() ? f.sensor : f.surface},
+           {"kind", f.kind_name()},
+           {"start_s", static_cast<double>(f.start_ns) / 1e9},
+           {"end_s", f.end_ns == config::kNever ? json(nullptr)
+                                                : json(static_cast<double>(f.end_ns) / 1e9)}});
     }
     m["faults"] = faults;
     const model::TrimPoint trim = setup::trim_for(*s);
@@ -283,8 +283,8 @@ std::string RunSource::status_json() {
     }
     const Sample& first = samples_.front();
     if (dt_ns > 0 && wall_s - first.wall_s > 0.2 && state == "running") {
-      st["rtf_recent"] = static_cast<double>((step - first.step) * dt_ns) * 1e-9 /
-                         (wall_s - first.wall_s);
+      st["rtf_recent"] =
+          static_cast<double>((step - first.step) * dt_ns) * 1e-9 / (wall_s - first.wall_s);
     }
   }
   if (summary.contains("real_time_factor")) {

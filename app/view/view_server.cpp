@@ -10,6 +10,7 @@
 
 // cpp-httplib: Debian's header-only HTTP server (no hand-written HTTP parser here).
 #include <httplib.h>
+#include <nlohmann/json.hpp>
 
 namespace fdisim::view {
 namespace fs = std::filesystem;
@@ -76,27 +77,26 @@ ViewServer::ViewServer(std::vector<std::shared_ptr<RunSource>> runs, int port)
     return runs_[i].get();
   };
   s.Get("/api/runs", [this](const httplib::Request&, httplib::Response& res) {
-    std::string body = "[";
+    nlohmann::json list = nlohmann::json::array();
     for (std::size_t i = 0; i < runs_.size(); ++i) {
-      body += (i ? "," : "") + std::string("{\"index\":") + std::to_string(i) + ",\"path\":\"" +
-              runs_[i]->path() + "\"}";
+      list.push_back({{"index", i}, {"path", runs_[i]->path()}});
     }
-    res.set_content(body + "]", "application/json");
+    res.set_content(list.dump(), "application/json");
   });
   s.Get(R"(/api/run/(\d+)/meta)", [run_of](const httplib::Request& req, httplib::Response& res) {
     if (RunSource* r = run_of(req, res)) res.set_content(r->meta_json(), "application/json");
   });
-  s.Get(R"(/api/run/(\d+)/status)",
-        [run_of](const httplib::Request& req, httplib::Response& res) {
-          if (RunSource* r = run_of(req, res)) res.set_content(r->status_json(), "application/json");
-        });
+  s.Get(R"(/api/run/(\d+)/status)", [run_of](const httplib::Request& req, httplib::Response& res) {
+    if (RunSource* r = run_of(req, res)) res.set_content(r->status_json(), "application/json");
+  });
   s.Get(R"(/api/run/(\d+)/file/([^/]+))",
         [run_of](const httplib::Request& req, httplib::Response& res) {
           RunSource* r = run_of(req, res);
           if (!r) return;
           const std::string name = req.matches[2];
           std::uint64_t from = 0;
-          if (req.has_param("from")) from = std::strtoull(req.get_param_value("from").c_str(), nullptr, 10);
+          if (req.has_param("from"))
+            from = std::strtoull(req.get_param_value("from").c_str(), nullptr, 10);
           std::uint64_t next = from;
           // At most 4 MiB per answer: the page asks again from X-Next-Offset.
           const auto text = r->read(name, from, std::uint64_t{4} << 20, &next);
@@ -129,7 +129,16 @@ ViewServer::ViewServer(std::vector<std::shared_ptr<RunSource>> runs, int port)
         });
   });
   s.set_tcp_nodelay(true);  // headers and body go in two writes: no Nagle delay between them
-  s.set_keep_alive_timeout(2);
+  // No compression: Debian's cpp-httplib is built with brotli and gzip and compresses every
+  // text answer, each event of the stream too, for a client that accepts it (Chromium does):
+  // with a page open that was 14 % of a core, nearly all of it in brotli (perf), for bytes that
+  // only cross the loopback. The library has no switch for it; it reads Accept-Encoding from
+  // the request when it writes the answer, so the header is dropped before routing (the
+  // Request is the server's own, not const).
+  s.set_pre_routing_handler([](const httplib::Request& req, httplib::Response&) {
+    const_cast<httplib::Request&>(req).headers.erase("Accept-Encoding");
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
   s.set_write_timeout(2, 0);
   s.set_read_timeout(5, 0);
   const std::string host = "127.0.0.1";

@@ -22,6 +22,7 @@
 
 #include "app/run/output_estimate.h"
 #include "app/run/run_directory.h"
+#include "app/view/live_viewer.h"
 #include "components/assembly.h"
 #include "components/block_params.h"
 #include "config/config_error.h"
@@ -175,6 +176,7 @@ Result run(const Options& o) {
   const std::string out = o.out.empty() ? run::default_run_path(scenario.name) : o.out;
   run::RunDirectory dir(out, o.force);
   result.run_dir = out;
+  if (o.view_port >= 0) view::web_dir();  // the page is installed: refused before any child
 
   // SIGCHLD, SIGINT, SIGTERM arrive through a signalfd in the poll loop.
   sigset_t mask, old_mask;
@@ -230,6 +232,18 @@ Result run(const Options& o) {
                              "--stall-timeout", std::to_string(o.stall_timeout_s)});
     children.push_back(spawn(name, args, pgid));
   }
+  // --view: it reads the run's files and the heartbeat's step; nothing here waits for it.
+  // Started after the children, so that none of them inherits its sockets.
+  std::unique_ptr<view::LiveViewer> viewer;
+  if (o.view_port >= 0) {
+    try {
+      viewer =
+          std::make_unique<view::LiveViewer>(scenario, out, dir.staging(), "launch", o.view_port);
+      std::printf("[launch] view: %s\n", viewer->url().c_str());
+    } catch (const std::runtime_error& e) {
+      std::fprintf(stderr, "[launch] %s: the run goes on without a view\n", e.what());
+    }
+  }
   if (!o.quiet) {
     // What `fdisim ctl` needs to find this run.
     std::printf(
@@ -265,6 +279,7 @@ Result run(const Options& o) {
     }
     ::poll(fds.data(), fds.size(), 100);
     watch.read();
+    if (viewer) viewer->progress(watch.complete_step());
     for (std::size_t i = 1; i < fds.size(); ++i) {
       if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
       for (auto& c : children) {
@@ -371,6 +386,8 @@ Result run(const Options& o) {
   result.exit_code = coordinator_code < 0 ? coordinator::kFailed : coordinator_code;
   if (interrupted && result.exit_code == coordinator::kOk)
     result.exit_code = coordinator::kInterrupted;
+  if (viewer)
+    viewer->finished(result.exit_code == coordinator::kOk, interrupted ? 0 : o.view_linger_s);
   return result;
 }
 
@@ -398,6 +415,15 @@ int run_process(int argc, char** argv) {
                  "Pace at this factor of real time (default: as fast as possible)");
   app.add_flag("--realtime", realtime, "Pace at real time");
   app.add_flag("-q,--quiet", o.quiet, "Do not forward the children's standard output");
+  bool view = false;
+  int view_port = 0;
+  app.add_flag("--view", view,
+               "Serve the live web view of this run on 127.0.0.1 while it runs (docs/VIEW.md)");
+  app.add_option("--view-port", view_port, "Port of --view (default 0: any free port)")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--view-linger", o.view_linger_s,
+                 "Seconds the view stays up after the run (default 2)")
+      ->check(CLI::Range(0.0, 3600.0));
   try {
     app.parse(argc, argv);
     o.transport = dds::parse_transport(transport);
@@ -408,6 +434,7 @@ int run_process(int argc, char** argv) {
     return coordinator::kBadInput;
   }
   if (realtime) o.speed = 1.0;
+  if (view) o.view_port = view_port;
   try {
     return run(o).exit_code;
   } catch (const config::ConfigError& e) {

@@ -23,6 +23,8 @@ struct Options {
   double speed = 0;
   bool quiet = false;        ///< do not forward the children's stdout
   bool allow_large = false;  ///< write the run even when its files are estimated above 2 GiB
+  int view_port = -1;        ///< >= 0: serve the live view (app/view) on 127.0.0.1:port (0: any)
+  double view_linger_s = 2;  ///< seconds the view stays up after the run
 };
 
 struct Result {

@@ -21,6 +21,7 @@ set(rules
   "app/harness|app/cli/;dds/;${dds_headers}"
   "app/campaign|app/cli/;dds/;${dds_headers}"
   "app/plot|app/cli/;dds/;${dds_headers}"
+  "app/view|app/cli/;dds/;${dds_headers}"
   "dds|app/cli/")
 
 set(violations 0)

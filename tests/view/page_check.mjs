@@ -2,7 +2,8 @@
 // Loads fdisim's view page (a live server's URL or a report.html file) in headless Chromium
 // (Debian's /usr/bin/chromium, driven by playwright-core) and checks what the page says about
 // itself on <body> (app/view/web/view.js): data-plots, data-last-step, data-state.
-//   node page_check.mjs URL --min-plots N [--advance] [--screenshot FILE] [--timeout S]
+//   node page_check.mjs URL --min-plots N [--advance] [--screenshot FILE [--settle S]
+//     [--width PX]] [--expect TEXT] [--timeout S]
 // --advance: the last plotted step must grow while the page is open (a live run).
 // Exit 0 when every check holds; 1 with the reason otherwise. Every wait is bounded.
 import { createRequire } from 'node:module';
@@ -23,12 +24,15 @@ const minPlots = Number(opt('--min-plots', '1'));
 const advance = args.includes('--advance');
 const screenshot = opt('--screenshot', '');
 const timeoutMs = Number(opt('--timeout', '30')) * 1000;
+const settleMs = Number(opt('--settle', '0')) * 1000;  // wait before the screenshot
+const width = Number(opt('--width', '1360'));
+const expectText = opt('--expect', '');  // text the page must show (e.g. a legend entry)
 
 const fail = (why) => { console.error(`page_check: FAIL: ${why}`); process.exitCode = 1; };
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: ['--no-sandbox'] });
 const errors = [];
 try {
-  const page = await browser.newPage({ viewport: { width: 1360, height: 1500 } });
+  const page = await browser.newPage({ viewport: { width, height: 1000 } });
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') console.log(`page_check: console ${m.type()}: ${m.text()}`); });
   await page.goto(url, { timeout: timeoutMs });
@@ -58,7 +62,11 @@ try {
     return n;
   });
   if (blank > 0) fail(`${blank} chart(s) drew nothing`);
-  if (screenshot) await page.screenshot({ path: screenshot, fullPage: false });
+  if (expectText && !(await page.evaluate((t) => document.body.innerText.includes(t), expectText))) {
+    fail(`the page does not show "${expectText}"`);
+  }
+  if (settleMs > 0) await page.waitForTimeout(settleMs);
+  if (screenshot) await page.screenshot({ path: screenshot, fullPage: true });
   if (errors.length) fail(`page errors: ${errors.join('; ')}`);
   const last = await body();
   console.log(`page_check: ${process.exitCode ? 'failed' : 'ok'}: ${JSON.stringify(last)}`);

@@ -70,16 +70,16 @@ SCENARIO("the viewer serves run files by plain names only") {
   CHECK_FALSE(view::servable_name(""));
 }
 
-SCENARIO("a directory without a summary that nobody writes is incomplete; a run's staging "
-         "folder is found from its final path") {
+SCENARIO(
+    "a directory without a summary that nobody writes is incomplete; a run's staging "
+    "folder is found from its final path") {
   testing::TempDir dir("view");
   const std::filesystem::path final_path = dir.path / "run";
   view::RunSource waiting(final_path.string());
   CHECK(waiting.directory().empty());
   CHECK(waiting.status_json().find("\"state\":\"waiting\"") != std::string::npos);
   // This process is alive: its staging folder is the run's while it is written.
-  const std::filesystem::path staging =
-      dir.path / ("run.partial-" + std::to_string(::getpid()));
+  const std::filesystem::path staging = dir.path / ("run.partial-" + std::to_string(::getpid()));
   std::filesystem::create_directories(staging);
   write(staging / "aircraft_state.csv", "t_s,step,altitude_m\n0,0,100\n0.02,4,100\n");
   CHECK(waiting.directory() == staging.string());
@@ -103,9 +103,8 @@ SCENARIO("the report keeps every n-th row and every edge of a flag") {
     csv << i * 0.02 << ',' << i * 4 << ',' << ((i >= 5001 && i <= 5003) ? 1 : 0) << ','
         << 0.123456789 * i << ",7\n";
   }
-  const std::string out = view::decimate_csv(csv.str(), 1500, [](const std::string& c) {
-    return c == "fault_detected" || c == "noise";
-  });
+  const std::string out = view::decimate_csv(
+      csv.str(), 1500, [](const std::string& c) { return c == "fault_detected" || c == "noise"; });
   std::istringstream in(out);
   std::string header;
   std::getline(in, header);

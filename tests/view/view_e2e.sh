@@ -3,7 +3,8 @@
 # The live view end to end (docs/VIEW.md): view_e2e.sh FDISIM SOURCE_DIR
 #  1. `fdisim run --view` writes the same files and fingerprint as without.
 #  2. `fdisim view` of the recorded run: its API with curl (runs, meta, status, files read
-#     from an offset, only complete lines, no names outside the run, server-sent events).
+#     from an offset, only complete lines, no names outside the run, server-sent events); two
+#     runs overlaid on the page.
 #  3. `fdisim report-run`: report.html, loaded from the file in headless Chromium, draws.
 #  4. `fdisim launch --view` of swap-smac-emmae at real time (30 s): the page in headless Chromium draws and
 #     advances while the run goes on; a stopped (never reading) event client does not hold the
@@ -94,6 +95,12 @@ code=0
 "$fdisim" view "$work/no-such-run" --for 1 > /dev/null 2> "$work/bad.err" || code=$?
 [ "$code" = 2 ] && grep -q 'no such run directory' "$work/bad.err" || fail "bad directory: exit $code"
 echo "API ok"
+# Two runs overlaid: both listed, the page draws the second one's series (legend "B: ...").
+"$fdisim" view "$work/plain" "$work/viewed" --for 120 > "$work/view-two.out" 2>&1 &
+pids+=($!)
+two_url=$(url_of "$work/view-two.out")
+curl -sf --max-time 10 "${two_url}api/runs" | grep -q '"index":1' || fail "the second run is not listed"
+"${check_page[@]}" "$two_url" --min-plots 20 --expect "B: altitude" --timeout 60
 
 echo "--- 3. report.html"
 "$fdisim" report-run "$work/plain"

@@ -76,7 +76,10 @@ async function refreshData() {
 
 // ---- charts ------------------------------------------------------------------------------
 // A chart: a title, a y label, and series {file, column, label, scale, flag} drawn for each run.
-function chartWidth() { return Math.max(320, Math.min(620, (window.innerWidth - 60) / 2)); }
+function chartWidth() {
+  const columns = window.innerWidth >= 1500 ? 3 : 2;
+  return Math.max(320, Math.min(620, Math.floor((window.innerWidth - 40) / columns) - 14));
+}
 
 function seriesData(run, s) {
   const table = run.tables[s.file];
@@ -125,12 +128,18 @@ function makeChart(container, spec) {
     axes.push({ scale: 'flag', side: 1, size: 30, grid: { show: false }, values: (u, v) => v.map((x) => (x === 0 || x === 1 ? x : '')) });
   }
   if (spec.range) scales.y = { range: spec.range };
+  if (spec.targets) {
+    // One tick per target index, -1 (none) included.
+    scales.y = { range: [-1.3, spec.targets - 0.7] };
+    axes[1].splits = () => Array.from({ length: spec.targets + 1 }, (_, i) => i - 1);
+    axes[1].size = 80;
+  }
   const div = document.createElement('div');
   div.className = 'plot';
   div.innerHTML = `<div class="title">${spec.title}</div>`;
   container.appendChild(div);
   const opts = {
-    width: chartWidth(), height: 190, series, axes, scales,
+    width: chartWidth(), height: 170, series, axes, scales,
     cursor: { sync: { key: 'fdisim', setSeries: false }, drag: { x: true, y: false, setScale: false } },
     legend: { live: true },
     hooks: { setSelect: [(u) => onSelect(u)] },
@@ -243,7 +252,8 @@ function diagnoserSpecs(d, header) {
     { title: `${d.name}: alarm`, ylabel: '0/1', range: [-0.1, 1.1], series: [
       { file: f, column: 'fault_detected', label: 'alarm', flag: true },
       { file: 'fault_truth.csv', column: 'active_faults', label: 'faults active (truth)', flag: true, color: '#000' }] },
-    { title: `${d.name}: isolated target vs truth`, ylabel: 'target', values: targetValues(d.targets || []), series: [
+    { title: `${d.name}: isolated target vs truth`, ylabel: 'target', values: targetValues(d.targets || []),
+      targets: (d.targets || []).length, series: [
       { file: f, column: 'isolated', label: 'isolated', flag: true },
       { file: f, column: 'under_test', label: 'under test', flag: true, color: '#aaa' },
       { file: f, column: 'truth_target', label: 'truth', flag: true, color: '#000' }] },
