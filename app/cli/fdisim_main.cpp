@@ -30,6 +30,7 @@
 #include "app/run/simulation.h"
 #include "app/version.h"
 #include "app/view/live_viewer.h"
+#include "app/view/run_report.h"
 #include "config/config_error.h"
 #include "config/scenario.h"
 #include "dds/component_process.h"
@@ -71,6 +72,13 @@ std::string default_scenario_path() {
     if (std::filesystem::exists(installed, ec)) return installed.string();
   }
   return std::string(FDISIM_SOURCE_DIR) + "/deploy/scenarios/" + file;
+}
+
+/// report.html into the run directory before it is committed (docs/VIEW.md); a run without
+/// the page installed says so and goes on.
+void write_report(const std::string& staging, bool quiet) {
+  const std::string why = view::write_report_of_run(staging);
+  if (!why.empty() && !quiet) std::fprintf(stderr, "fdisim: no report.html: %s\n", why.c_str());
 }
 
 /// --view of `fdisim run` (docs/VIEW.md): port -1 is no viewer.
@@ -134,6 +142,7 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
          e.interrupted() ? std::string(e.what()) + " (signal " + std::to_string(stop.signal()) + ")"
                          : e.what(),
          e.component(), e.last_complete_step()});
+    write_report(dir->staging(), quiet);
     dir->commit();
     if (viewer) viewer->finished(false, view.linger_s);
     std::fprintf(stderr, "fdisim: run %s: %s\nfdisim: run directory kept: %s\n",
@@ -144,6 +153,7 @@ int run_command(const std::string& scenario_path, std::string out, bool force, b
   run::write_manifest(dir->staging(), scenario, result);
   run::write_diagnoser_changes(dir->staging(), scenario, result.diagnoser_changes);
   run::write_summary(dir->staging(), scenario, result);
+  write_report(dir->staging(), quiet);
   dir->commit();
   if (viewer) viewer->finished(true, view.linger_s);
   if (plots) cli::run_plot_command(out, quiet);

@@ -120,6 +120,8 @@ std::string report_html(const std::string& dir) {
   }
   RunSource source(dir);
   json meta = json::parse(source.meta_json());
+  meta.erase("path");  // the folder it was written in (a staging one): of no use elsewhere
+  meta.erase("directory");
   json files = json::object();
   static const std::set<std::string> state_columns{"altitude_m", "airspeed_mps", "roll_rad",
                                                    "pitch_rad",  "yaw_rad",      "p_radps",
@@ -181,6 +183,16 @@ std::string write_report(const std::string& dir, const std::string& out) {
   }
   fs::rename(tmp, path);
   return path;
+}
+
+std::string write_report_of_run(const std::string& dir) noexcept {
+  try {
+    if (!fs::exists(fs::path(dir) / "aircraft_state.csv")) return {};
+    write_report(dir);
+    return {};
+  } catch (const std::exception& e) {
+    return e.what();
+  }
 }
 
 }  // namespace fdisim::view

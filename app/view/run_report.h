@@ -31,4 +31,9 @@ std::string report_html(const std::string& dir);
 /// renamed into place: never half-written. Returns the path written.
 std::string write_report(const std::string& dir, const std::string& out = {});
 
+/// What `fdisim run` and `fdisim launch` do before they commit a run directory: write its
+/// report.html; never throws (a report must not fail a run). Returns "" when written or when
+/// the run recorded no flight, else why not (e.g. the page is not installed).
+std::string write_report_of_run(const std::string& dir) noexcept;
+
 }  // namespace fdisim::view

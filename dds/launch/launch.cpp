@@ -23,6 +23,7 @@
 #include "app/run/output_estimate.h"
 #include "app/run/run_directory.h"
 #include "app/view/live_viewer.h"
+#include "app/view/run_report.h"
 #include "components/assembly.h"
 #include "components/block_params.h"
 #include "config/config_error.h"
@@ -380,6 +381,10 @@ Result run(const Options& o) {
     coordinator_code = coordinator::kFailed;
   }
   if (std::filesystem::exists(dir.staging() + "/summary.json")) {
+    // report.html (docs/VIEW.md); never fails the run.
+    const std::string why = view::write_report_of_run(dir.staging());
+    if (!why.empty() && !o.quiet)
+      std::fprintf(stderr, "[launch] no report.html: %s\n", why.c_str());
     dir.commit();
     if (!o.quiet || !summarised) std::printf("[launch] run directory: %s\n", out.c_str());
   }

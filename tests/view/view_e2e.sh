@@ -5,7 +5,8 @@
 #  2. `fdisim view` of the recorded run: its API with curl (runs, meta, status, files read
 #     from an offset, only complete lines, no names outside the run, server-sent events); two
 #     runs overlaid on the page.
-#  3. `fdisim report-run`: report.html, loaded from the file in headless Chromium, draws.
+#  3. report.html, written by the run and by `fdisim report-run`, loaded from the file in
+#     headless Chromium, draws.
 #  4. `fdisim launch --view` of swap-smac-emmae at real time (30 s): the page in headless Chromium draws and
 #     advances while the run goes on; a stopped (never reading) event client does not hold the
 #     run; the launched run's fingerprint is the in-process one.
@@ -103,6 +104,8 @@ curl -sf --max-time 10 "${two_url}api/runs" | grep -q '"index":1' || fail "the s
 "${check_page[@]}" "$two_url" --min-plots 20 --expect "B: altitude" --timeout 60
 
 echo "--- 3. report.html"
+[ -f "$work/plain/report.html" ] || fail "fdisim run wrote no report.html"
+rm "$work/plain/report.html"
 "$fdisim" report-run "$work/plain"
 report_bytes=$(stat -c %s "$work/plain/report.html")
 [ "$report_bytes" -lt 2000000 ] || fail "report.html is $report_bytes bytes"
@@ -131,5 +134,6 @@ wait "$launch_pid" || code=$?
 [ "$code" = 0 ] || { cat "$work/launch.out" >&2; fail "launch --view exited $code"; }
 [ "$(fingerprint "$work/launched/summary.json")" = "$expected" ] ||
   fail "launch --view fingerprint $(fingerprint "$work/launched/summary.json") != $expected"
+[ -f "$work/launched/report.html" ] || fail "fdisim launch wrote no report.html"
 echo "launched with a viewer (and a stopped client): fingerprint $expected"
 echo "view_e2e: ok"
