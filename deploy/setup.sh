@@ -11,6 +11,8 @@ packages=(
   libeigen3-dev            # linear algebra (plant, control, diagnosis)
   libyaml-cpp-dev          # scenario and aircraft files
   libfastrtps-dev          # Fast DDS 2.x
+  cyclonedds-dev           # Cyclone DDS 0.10 (examples/cyclone_diagnoser: another vendor joins a run)
+  cyclonedds-tools         # its idlc: IDL -> C at build time
   fastddsgen               # IDL -> C++ at build time
   fastdds-tools            # `fastdds` CLI: discovery server, shm clean
   default-jre-headless     # fastddsgen is a Java program
@@ -21,6 +23,7 @@ packages=(
   libsqlite3-dev           # `fdisim campaign`: the results database (docs/CAMPAIGNS.md)
   sqlite3                  # querying campaign databases by hand (docs/CAMPAIGNS.md)
   python3                  # tools/check-fingerprints (the scenario_fingerprints test)
+  iproute2                 # ip netns: the multi-host tests (tests/multihost)
   clang-format             # tools/check-format (./tools/run-tests checks the tree is formatted)
   libcpp-httplib-dev       # `fdisim view`, --view: the live view's HTTP server (docs/VIEW.md)
   chromium                 # the view's page tests, headless (tests/view)
