@@ -22,6 +22,8 @@
 
 #include "app/run/output_estimate.h"
 #include "app/run/run_directory.h"
+#include "app/view/live_viewer.h"
+#include "app/view/run_report.h"
 #include "components/assembly.h"
 #include "components/block_params.h"
 #include "config/config_error.h"
@@ -192,6 +194,7 @@ Result run(const Options& o) {
   const std::string out = o.out.empty() ? run::default_run_path(scenario.name) : o.out;
   run::RunDirectory dir(out, o.force);
   result.run_dir = out;
+  if (o.view_port >= 0) view::web_dir();  // the page is installed: refused before any child
   // Every participant of the run authenticates with an identity made for this run alone.
   const std::string credentials = o.insecure ? std::string() : dir.staging() + "/credentials";
   auto credentials_of = [&](const std::string& identity) {
@@ -276,6 +279,18 @@ Result run(const Options& o) {
                              "--stall-timeout", std::to_string(o.stall_timeout_s)});
     children.push_back(spawn(name, args, pgid));
   }
+  // --view: it reads the run's files and the heartbeat's step; nothing here waits for it.
+  // Started after the children, so that none of them inherits its sockets.
+  std::unique_ptr<view::LiveViewer> viewer;
+  if (o.view_port >= 0) {
+    try {
+      viewer =
+          std::make_unique<view::LiveViewer>(scenario, out, dir.staging(), "launch", o.view_port);
+      std::printf("[launch] view: %s\n", viewer->url().c_str());
+    } catch (const std::runtime_error& e) {
+      std::fprintf(stderr, "[launch] %s: the run goes on without a view\n", e.what());
+    }
+  }
   if (!o.quiet) {
     // What `fdisim ctl` needs to find this run.
     std::printf(
@@ -312,6 +327,7 @@ Result run(const Options& o) {
     }
     ::poll(fds.data(), fds.size(), 100);
     watch.read();
+    if (viewer) viewer->progress(watch.complete_step());
     for (std::size_t i = 1; i < fds.size(); ++i) {
       if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
       for (auto& c : children) {
@@ -420,12 +436,18 @@ Result run(const Options& o) {
     coordinator_code = coordinator::kFailed;
   }
   if (std::filesystem::exists(dir.staging() + "/summary.json")) {
+    // report.html (docs/VIEW.md); never fails the run.
+    const std::string why = view::write_report_of_run(dir.staging());
+    if (!why.empty() && !o.quiet)
+      std::fprintf(stderr, "[launch] no report.html: %s\n", why.c_str());
     dir.commit();
     if (!o.quiet || !summarised) std::printf("[launch] run directory: %s\n", out.c_str());
   }
   result.exit_code = coordinator_code < 0 ? coordinator::kFailed : coordinator_code;
   if (interrupted && result.exit_code == coordinator::kOk)
     result.exit_code = coordinator::kInterrupted;
+  if (viewer)
+    viewer->finished(result.exit_code == coordinator::kOk, interrupted ? 0 : o.view_linger_s);
   return result;
 }
 
@@ -456,6 +478,15 @@ int run_process(int argc, char** argv) {
   app.add_flag("--insecure", o.insecure,
                "No DDS-Security: any process on the domain can join, publish and read the run "
                "(for peers without Fast DDS's security plugins; docs/SECURITY.md)");
+  bool view = false;
+  int view_port = 0;
+  app.add_flag("--view", view,
+               "Serve the live web view of this run on 127.0.0.1 while it runs (docs/VIEW.md)");
+  app.add_option("--view-port", view_port, "Port of --view (default 0: any free port)")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--view-linger", o.view_linger_s,
+                 "Seconds the view stays up after the run (default 2)")
+      ->check(CLI::Range(0.0, 3600.0));
   try {
     app.parse(argc, argv);
     dds::RunChannel rc;
@@ -470,6 +501,7 @@ int run_process(int argc, char** argv) {
     return coordinator::kBadInput;
   }
   if (realtime) o.speed = 1.0;
+  if (view) o.view_port = view_port;
   try {
     return run(o).exit_code;
   } catch (const config::ConfigError& e) {

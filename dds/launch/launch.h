@@ -26,6 +26,8 @@ struct Options {
   bool quiet = false;        ///< do not forward the children's stdout
   bool allow_large = false;  ///< write the run even when its files are estimated above 2 GiB
   bool insecure = false;     ///< no DDS-Security: anyone on the domain can join (docs/SECURITY.md)
+  int view_port = -1;        ///< >= 0: serve the live view (app/view) on 127.0.0.1:port (0: any)
+  double view_linger_s = 2;  ///< seconds the view stays up after the run
 };
 
 struct Result {
