@@ -12,7 +12,7 @@ struct ComponentOptions {
   std::string scenario_path;
   RunChannel run;
   std::string record_dir;  ///< the run directory, for a component that writes files (empty: none)
-  double join_timeout_s = 65;  ///< give up when the peers or the first grant do not appear
+  double join_timeout_s = 30;  ///< give up when the peers or the first grant do not appear
   /// Give up when no grant came this long (the coordinator repeats its latest while it runs:
   /// it is stopped, dead, or cut off on another host): the launch's stall timeout.
   double stall_timeout_s = 5;

@@ -34,7 +34,7 @@ struct RunChannel {
   /// empty: multicast discovery on the lab network.
   std::string discovery_server;
   /// This participant's credentials folder (dds/security/credentials.h), made by the launch;
-  /// empty: no DDS-Security (`--insecure`, or a run outside a launch).
+  /// empty: no DDS-Security (a launch without `--secure`).
   std::string credentials;
 };
 

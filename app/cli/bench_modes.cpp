@@ -81,7 +81,7 @@ struct Launched {
   int code = 1;
 };
 
-Launched launch_once(const std::string& scenario, dds::Transport t, bool insecure, int window,
+Launched launch_once(const std::string& scenario, dds::Transport t, bool secure, int window,
                      const std::string& out) {
   launch::Options o;
   o.scenario_path = scenario;
@@ -90,7 +90,7 @@ Launched launch_once(const std::string& scenario, dds::Transport t, bool insecur
   o.quiet = true;
   o.transport = t;
   o.window = window;
-  o.insecure = insecure;
+  o.secure = secure;
   Launched l;
   const launch::Result r = launch::run(o);
   l.code = r.exit_code;
@@ -156,24 +156,23 @@ int bench_modes(const std::string& scenario_path, int repeat, int window) {
               "raw floor: pipe between 2 processes", rtt * 1e6, rtt * 0.5e6, payload);
 
   int result = 0;
-  // Launched runs are authenticated and encrypted by default (docs/SECURITY.md); the insecure
-  // rows give the cost of DDS-Security beside them.
+  // The --secure rows give the cost of DDS-Security (docs/SECURITY.md) beside the others.
   struct Mode {
     const char* label;
     dds::Transport transport;
-    bool insecure;
+    bool secure;
   };
   const Mode modes[] = {{"launched, shared memory", dds::Transport::shm, false},
-                        {"launched, shared memory, --insecure", dds::Transport::shm, true},
+                        {"launched, shared memory, --secure", dds::Transport::shm, true},
                         {"launched, UDP on 127.0.0.1", dds::Transport::udp, false},
-                        {"launched, UDP, --insecure", dds::Transport::udp, true}};
-  for (const auto& [label, transport, insecure] : modes) {
+                        {"launched, UDP, --secure", dds::Transport::udp, true}};
+  for (const auto& [label, transport, secure] : modes) {
     std::vector<double> lw, overhead;
     std::map<std::string, long> rss;
     std::map<std::string, std::vector<double>> cpu, switches;
     std::string lfp;
     for (int i = 0; i < repeat; ++i) {
-      const Launched l = launch_once(scenario_path, transport, insecure, window, tmp + "/launch");
+      const Launched l = launch_once(scenario_path, transport, secure, window, tmp + "/launch");
       if (l.code != 0) {
         std::printf("%-36s failed (exit %d)\n", label, l.code);
         result = 1;

@@ -11,7 +11,7 @@ struct Options {
   std::string scenario_path;
   dds::RunChannel run;
   std::string run_dir;  ///< writes scenario.yaml, manifest.json, summary.json here (empty: none)
-  double join_timeout_s = 60;  ///< every member must be READY by then (docs/SECURITY.md: why 60)
+  double join_timeout_s = 20;  ///< every member must be READY by then
   double stall_timeout_s = 5;  ///< a member silent this long ends the run
   int window = 256;            ///< grant lookahead [steps]; 1 = lockstep
   double speed = 0;            ///< 0: as fast as possible; F: F x real time (1 = --realtime)

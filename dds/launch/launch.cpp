@@ -162,13 +162,13 @@ Result run(const Options& o) {
   rc.transport = o.transport;
   rc.address = o.address;
   rc.discovery_server = o.discovery_server;
-  if (!o.insecure && !rc.discovery_server.empty()) {
+  if (o.secure && !rc.discovery_server.empty()) {
     // Measured (tests/multihost): every member aborts in Fast DDS 2.9.1's
     // SecurityManager::encode_rtps_message (assertion receiving_list.size() > 0) when it talks
     // to a server that has no identity of the run.
     throw std::invalid_argument(
         "--discovery-server: Fast DDS's discovery server has no identity of this run, so an "
-        "authenticated launch cannot use it; launch with --insecure on a network you trust, or "
+        "authenticated launch cannot use it; launch without --secure on a network you trust, or "
         "use multicast discovery (docs/SECURITY.md)");
   }
   std::string transport_text;  // for the hints printed below
@@ -196,7 +196,7 @@ Result run(const Options& o) {
   result.run_dir = out;
   if (o.view_port >= 0) view::web_dir();  // the page is installed: refused before any child
   // Every participant of the run authenticates with an identity made for this run alone.
-  const std::string credentials = o.insecure ? std::string() : dir.staging() + "/credentials";
+  const std::string credentials = o.secure ? dir.staging() + "/credentials" : std::string();
   auto credentials_of = [&](const std::string& identity) {
     return credentials.empty() ? std::string() : credentials + "/" + identity;
   };
@@ -205,7 +205,7 @@ Result run(const Options& o) {
       if (m == dds::security::kCoordinatorIdentity || m == dds::security::kCtlIdentity) {
         throw std::invalid_argument("a component named '" + m +
                                     "' clashes with the run's own identity of that name "
-                                    "(rename it, or launch with --insecure)");
+                                    "(rename it, or launch without --secure)");
       }
     }
     dds::security::write_run_credentials(credentials, rc.domain, dds::partition_of(rc),
@@ -475,9 +475,9 @@ int run_process(int argc, char** argv) {
                  "Pace at this factor of real time (default: as fast as possible)");
   app.add_flag("--realtime", realtime, "Pace at real time");
   app.add_flag("-q,--quiet", o.quiet, "Do not forward the children's standard output");
-  app.add_flag("--insecure", o.insecure,
-               "No DDS-Security: any process on the domain can join, publish and read the run "
-               "(for peers without Fast DDS's security plugins; docs/SECURITY.md)");
+  app.add_flag("--secure", o.secure,
+               "DDS-Security: every participant authenticated with an identity made for this run, "
+               "publishing only its own topics, all traffic encrypted (docs/SECURITY.md)");
   bool view = false;
   int view_port = 0;
   app.add_flag("--view", view,
@@ -501,6 +501,8 @@ int run_process(int argc, char** argv) {
     return coordinator::kBadInput;
   }
   if (realtime) o.speed = 1.0;
+  // Fast DDS's handshake resends back off to 31.5 s (docs/SECURITY.md, "Why 60 s").
+  if (o.secure && app.count("--join-timeout") == 0) o.join_timeout_s = 60;
   if (view) o.view_port = view_port;
   try {
     return run(o).exit_code;

@@ -19,13 +19,13 @@ struct Options {
   std::string address;                ///< Transport::lab: this host's address (dds::RunChannel)
   std::string discovery_server;       ///< Transport::lab: ADDRESS:PORT, or empty for multicast
   std::vector<std::string> external;  ///< members the user starts by hand
-  double join_timeout_s = 60;  ///< docs/SECURITY.md: the handshake resends back off to 31.5 s
+  double join_timeout_s = 20;         ///< 60 with --secure unless given (docs/SECURITY.md)
   double stall_timeout_s = 5;
   int window = 256;
   double speed = 0;
   bool quiet = false;        ///< do not forward the children's stdout
   bool allow_large = false;  ///< write the run even when its files are estimated above 2 GiB
-  bool insecure = false;     ///< no DDS-Security: anyone on the domain can join (docs/SECURITY.md)
+  bool secure = false;       ///< DDS-Security: authenticated, access-controlled, encrypted
   int view_port = -1;        ///< >= 0: serve the live view (app/view) on 127.0.0.1:port (0: any)
   double view_linger_s = 2;  ///< seconds the view stays up after the run
 };
@@ -38,7 +38,7 @@ struct Result {
   std::map<std::string, long> context_switches;  ///< voluntary + involuntary, of each child
 };
 
-/// Makes the run's credentials (unless `insecure`: dds/security/credentials.h) in the 0700
+/// Makes the run's credentials (with `secure`: dds/security/credentials.h) in the 0700
 /// folder `<run dir>.partial-<pid>/credentials`, removed before the run directory is committed,
 /// then starts the coordinator and one process per member (except the external ones) in their own
 /// process group, forwards their output line by line with a `[name] ` prefix, and returns the

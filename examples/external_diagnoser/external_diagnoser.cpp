@@ -6,7 +6,7 @@
 //
 //   external_diagnoser --domain D [--token T] --last-step N [--name ext] [--rate-divider 4]
 //       [--sensors-divider 1] [--base-rate-hz 200] [--profile deploy/dds/localhost.xml]
-//       [--threshold-deg-s 2] [--time-constant-s 1] [--confirm-steps 10] [--join-timeout 65]
+//       [--threshold-deg-s 2] [--time-constant-s 1] [--confirm-steps 10] [--join-timeout 30]
 //       [--credentials DIR]   (the folder the launch printed for this diagnoser; docs/SECURITY.md)
 #include <sys/stat.h>
 #include <unistd.h>
@@ -56,11 +56,11 @@ struct Options {
   int sensors_divider = 1;
   double base_rate_hz = 200;
   std::string profile;
-  std::string credentials;  ///< empty: a launch with --insecure
+  std::string credentials;  ///< empty: a launch without --secure
   double threshold_radps = 2.0 * M_PI / 180.0;
   double time_constant_s = 1.0;
   int confirm_steps = 10;
-  double join_timeout_s = 65;
+  double join_timeout_s = 30;
 };
 
 Options parse(int argc, char** argv) {

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // A participant that is not a member publishes reports in a member's name (issue 24, forgery):
-// what no honest member can report ends the run, failed, instead of a forged success. The run
-// is launched --insecure: this is the coordinator's own check, behind the authentication that a
-// default launch adds (tests/dds/test_security.cpp shows a forger cannot even reach it there).
+// what no honest member can report ends the run, failed, instead of a forged success. These are
+// the coordinator's own checks; a launch with --secure keeps a forger from reaching it at all
+// (tests/dds/test_security.cpp).
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -63,9 +63,9 @@ void forge(int domain, ctl::Report forged, std::uint16_t protocol = ctl::PROTOCO
 TEST_CASE("a forged FINISHED report in a member's name fails the run, it does not end it ok") {
   const std::string dir = scratch_dir("forged-finished");
   const int domain = claim_test_domain();
-  Process launch({fdisim_exe(), "launch", kLong, "--out", dir + "/out", "--domain",
-                  std::to_string(domain), "--insecure"},
-                 dir + "/log");
+  Process launch(
+      {fdisim_exe(), "launch", kLong, "--out", dir + "/out", "--domain", std::to_string(domain)},
+      dir + "/log");
   for (const char* member : {"autopilot", "plant", "recorder", "sensors"}) {
     REQUIRE(wait_for_log(launch, std::string(member) + " ready", 30));
   }
@@ -87,7 +87,7 @@ TEST_CASE("a report in another protocol version ends the run naming its member")
   const std::string dir = scratch_dir("forged-protocol");
   const int domain = claim_test_domain();
   Process launch({fdisim_exe(), "launch", kLong, "--out", dir + "/out", "--domain",
-                  std::to_string(domain), "--external", "recorder", "--insecure"},
+                  std::to_string(domain), "--external", "recorder"},
                  dir + "/log");
   REQUIRE(wait_for_log(launch, "recorder is external", 30));
   ctl::Report r;

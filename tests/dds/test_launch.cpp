@@ -216,8 +216,7 @@ TEST_CASE("a member started by hand leaves when its coordinator stops granting")
       dir + "/log");
   REQUIRE(wait_for_log(launch, "sensors is external", 30));
   Process sensors({fdisim_exe(), "component", "sensors", kLong, "--domain", std::to_string(domain),
-                   "--stall-timeout", "2", "--credentials",
-                   launch_credentials(launch, dir + "/out", "sensors")},
+                   "--stall-timeout", "2"},
                   dir + "/sensors.log");
   REQUIRE(wait_until_admitted(launch));
   ::usleep(700'000);
@@ -281,8 +280,7 @@ TEST_CASE("a component started by hand joins a launched run that waits for it") 
   REQUIRE(wait_for_log(launch, "sensors is external", 30));
   ::usleep(500'000);  // the others are up and waiting (not needed, but the realistic order)
   Process sensors({std::string(FDISIM_BINARY_DIR) + "/bin/fdisim-sensors", kShort, "--domain",
-                   std::to_string(domain), "--credentials",
-                   launch_credentials(launch, dir + "/out", "sensors")},
+                   std::to_string(domain)},
                   dir + "/sensors.log");
   INFO(launch.log());
   REQUIRE(launch.wait(60) == 0);
@@ -310,8 +308,7 @@ TEST_CASE("a member with another resolved scenario is refused by name, at the ke
   Process launch(launch_args(kShort, dir + "/out", domain, {"--external", "sensors"}),
                  dir + "/log");
   REQUIRE(wait_for_log(launch, "sensors is external", 30));
-  Process sensors({fdisim_exe(), "component", "sensors", other, "--domain", std::to_string(domain),
-                   "--credentials", launch_credentials(launch, dir + "/out", "sensors")},
+  Process sensors({fdisim_exe(), "component", "sensors", other, "--domain", std::to_string(domain)},
                   dir + "/sensors.log");
   const int code = launch.wait(60);
   INFO(launch.log());

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Launched runs are authenticated and access-controlled by default (issue 24, docs/SECURITY.md):
+// Launched runs with --secure are authenticated and access-controlled (issue 24, docs/SECURITY.md):
 // a participant without the run's credentials, even root's, can neither join, publish nor read;
 // a member's credentials let it publish its own topics only.
 #include <catch2/catch.hpp>
@@ -97,7 +97,7 @@ TEST_CASE("a participant without the run's credentials can neither join, forge n
   }();
   // Paced at 2x real time: about 10 s of run for the intruder to try everything in.
   Process launch({fdisim_exe(), "launch", kShort, "--out", dir + "/out", "--domain",
-                  std::to_string(domain), "--speed", "2"},
+                  std::to_string(domain), "--speed", "2", "--secure"},
                  dir + "/launch.log");
   REQUIRE(wait_for_log(launch, "coordinator: sensors ready", 60));
   {
@@ -168,7 +168,7 @@ TEST_CASE("a member's credentials are private and let it publish its own topics 
   const std::string dir = scratch_dir("security-member");
   const int domain = claim_test_domain();
   Process launch({fdisim_exe(), "launch", kShort, "--out", dir + "/out", "--domain",
-                  std::to_string(domain), "--speed", "2"},
+                  std::to_string(domain), "--speed", "2", "--secure"},
                  dir + "/launch.log");
   REQUIRE(wait_for_log(launch, "coordinator: sensors ready", 60));
   const std::string sensors = launch_credentials(launch, dir + "/out", "sensors");
@@ -201,7 +201,7 @@ TEST_CASE("a member's credentials are private and let it publish its own topics 
 }
 
 TEST_CASE("two launches of one scenario on one domain with one token do not cross") {
-  // Issue 24: insecure, both runs failed with one fingerprint (same run id, same partition).
+  // Issue 24: without --secure, both runs fail with one fingerprint (same run id, same partition).
   // Each launch's own authority keeps the other's participants out.
   const std::string dir = scratch_dir("security-same-token");
   const std::string domain = std::to_string(claim_test_domain());
@@ -211,7 +211,8 @@ TEST_CASE("two launches of one scenario on one domain with one token do not cros
   auto launch = [&](const std::string& name) {
     return std::make_unique<Process>(
         std::vector<std::string>{fdisim_exe(), "launch", kShort, "--out", dir + "/" + name,
-                                 "--domain", domain, "--token", "77", "--speed", "4", "-q"},
+                                 "--domain", domain, "--token", "77", "--speed", "4", "-q",
+                                 "--secure"},
         dir + "/" + name + ".log");
   };
   const auto first = launch("a");

@@ -94,8 +94,7 @@ TEST_CASE(
   auto ctl = [&](std::vector<std::string> args, const std::string& name) {
     std::vector<std::string> a{fdisim_exe(), "ctl"};
     a.insert(a.end(), args.begin(), args.end());
-    a.insert(a.end(),
-             {"--domain", d, "--credentials", launch_credentials(launch, dir + "/launch", "ctl")});
+    a.insert(a.end(), {"--domain", d});
     Process p(a, dir + "/" + name + ".log");
     const int code = p.wait(30);
     return std::make_pair(code, p.log());

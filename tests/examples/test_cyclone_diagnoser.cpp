@@ -30,9 +30,8 @@ nlohmann::json read_json(const std::string& path) {
 /// One launched run with `external` (its own options appended) started beside it.
 nlohmann::json launched_run(const std::string& dir, const std::string& token, int domain,
                             std::vector<std::string> external_args) {
-  // --insecure: the C diagnoser sets up no DDS-Security (docs/SECURITY.md).
   Process launch({fdisim_exe(), "launch", kScenario, "--out", dir + "/run", "--domain",
-                  std::to_string(domain), "--token", token, "-q", "--insecure"},
+                  std::to_string(domain), "--token", token, "-q"},
                  dir + "/launch.log");
   const std::vector<std::string> run_args{
       "--domain", std::to_string(domain), "--token", token, "--last-step",

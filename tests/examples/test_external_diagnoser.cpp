@@ -36,8 +36,7 @@ nlohmann::json launched_run(const std::string& dir, const std::string& token, in
   REQUIRE(wait_for_log(launch, "ext is an external diagnoser", 30));
   Process external({FDISIM_EXTERNAL_DIAGNOSER, "--domain", std::to_string(domain), "--token", token,
                     "--last-step", "4000", "--rate-divider", "4", "--profile",
-                    source_path("deploy/dds/localhost.xml"), "--credentials",
-                    launch_credentials(launch, dir + "/run", "ext")},
+                    source_path("deploy/dds/localhost.xml")},
                    dir + "/external.log");
   INFO(launch.log());
   INFO(external.log());

@@ -153,7 +153,7 @@ credentials_of() {
   grep -A1 "\] $2 is external" "$1" | grep -o -- "--credentials [^ ]*" | head -n 1
 }
 
-launch_extra=()  # options of the launch alone
+launch_extra=()  # options of the launch alone (e.g. --secure)
 
 # A run over the two hosts; $1 its name, then the options every process gets besides --address.
 two_hosts() {
@@ -182,6 +182,10 @@ two_hosts() {
 }
 
 two_hosts udp
+# The same with --secure: the members on B use the credentials the launch printed for them.
+launch_extra=(--secure)
+two_hosts udp-secure
+launch_extra=()
 
 # The discovery server on host A, beside the coordinator and its members.
 spawn "$WORK/discovery-server.log" ip netns exec "$A" fast-discovery-server -i 0 -l "$ADDR_A" \
@@ -189,14 +193,14 @@ spawn "$WORK/discovery-server.log" ip netns exec "$A" fast-discovery-server -i 0
 server=$last
 sleep 0.5
 kill -0 "$server" 2>/dev/null || fail "the discovery server did not start"
-# Fast DDS's discovery server has no identity of the run: only an insecure launch can use it
-# (docs/SECURITY.md; a secure one is refused with that reason, checked here too).
+# Fast DDS's discovery server has no identity of the run: a --secure launch is refused with that
+# reason (docs/SECURITY.md).
 "$FDISIM" launch "$SCENARIO" --out "$WORK/refused" --transport lab --address "$ADDR_A" \
-  --discovery-server "$ADDR_A:11811" >"$WORK/refused.log" 2>&1 && fail "a secure launch took a discovery server"
-grep -q "discovery server" "$WORK/refused.log" || fail "the refusal says nothing of the server: $(cat "$WORK/refused.log")"
-launch_extra=(--insecure)
+  --discovery-server "$ADDR_A:11811" --secure >"$WORK/refused.log" 2>&1 &&
+  fail "a secure launch took a discovery server"
+grep -q "discovery server" "$WORK/refused.log" ||
+  fail "the refusal says nothing of the server: $(cat "$WORK/refused.log")"
 two_hosts discovery-server --discovery-server "$ADDR_A:11811"
-launch_extra=()
 kill -9 -- "-$server" 2>/dev/null
 wait "$server" 2>/dev/null
 
@@ -207,9 +211,8 @@ if [ -n "$CYCLONE" ]; then
   cyclone_args=(--last-step 4000 --rate-divider 4 --join-timeout 45)
   dir=$WORK/cyclone-one-host
   mkdir -p "$dir"
-  # On the real host: the launch claims a free domain and prints it with the token. Cyclone's
-  # diagnoser has no DDS-Security set up: these runs are --insecure (docs/SECURITY.md).
-  spawn "$dir/launch.log" "$FDISIM" launch "$EXTERNAL_SCENARIO" --out "$dir/out" --insecure
+  # On the real host: the launch claims a free domain and prints it with the token.
+  spawn "$dir/launch.log" "$FDISIM" launch "$EXTERNAL_SCENARIO" --out "$dir/out"
   launch=$last
   wait_for_text "$dir/launch.log" "is an external diagnoser" 30 || fail "cyclone: no launch"
   line=$(grep "is an external diagnoser" "$dir/launch.log")
@@ -223,7 +226,7 @@ if [ -n "$CYCLONE" ]; then
   mkdir -p "$dir"
   spawn "$dir/launch.log" ip netns exec "$A" "$FDISIM" launch "$EXTERNAL_SCENARIO" \
     --out "$dir/out" --domain "$DOMAIN" --external sensors --transport lab --address "$ADDR_A" \
-    --join-timeout 40 --insecure
+    --join-timeout 40
   launch=$last
   spawn "$dir/sensors.log" ip netns exec "$B" "$FDISIM" component sensors "$EXTERNAL_SCENARIO" \
     --domain "$DOMAIN" --transport lab --address "$ADDR_B" --join-timeout 45
