@@ -20,6 +20,7 @@
 #include "config/diagnosers/external_kind.h"
 #include "dds/control.h"
 #include "dds/dds_ports.h"
+#include "dds/type_support.h"
 #include "dds/wiring.h"
 #include "fdisim_run_controlPubSubTypes.h"
 
@@ -113,8 +114,8 @@ class Member {
     sq.partition().push_back(partition_of(options_.run).c_str());
     fd::Publisher* pub = participant_->create_publisher(pq);
     fd::Subscriber* sub = participant_->create_subscriber(sq);
-    fd::TypeSupport report_type(new ctl::ReportPubSubType());
-    fd::TypeSupport grant_type(new ctl::GrantPubSubType());
+    fd::TypeSupport report_type(new CheckedPubSubType<ctl::ReportPubSubType>());
+    fd::TypeSupport grant_type(new CheckedPubSubType<ctl::GrantPubSubType>());
     report_type.register_type(participant_);
     grant_type.register_type(participant_);
     fd::Topic* report_topic = participant_->create_topic(kReportTopic, report_type.get_type_name(),

@@ -5,6 +5,9 @@
 // multi-process runtime serves any topic whose C++ type appears here; adding a topic type is
 // two lines: FDISIM_TOPIC_TYPE(...) below and the type in TopicTypes.
 
+#include <fastcdr/exceptions/Exception.h>
+#include <fastdds/rtps/common/SerializedPayload.h>
+
 #include "fdisim_ctl.h"
 #include "fdisim_ctlPubSubTypes.h"
 #include "fdisim_diagnosis.h"
@@ -14,14 +17,31 @@
 
 namespace fdisim::dds {
 
-/// TopicTypeSupport<T>::PubSubType is the fastddsgen TopicDataType of T.
+/// A fastddsgen TopicDataType that refuses a payload it cannot decode instead of throwing: the
+/// generated deserialize() catches only Fast CDR's NotEnoughMemoryException, so a payload with a
+/// bad encapsulation (BadParamException), read on a middleware thread, ended the member in
+/// std::terminate (found by tests/fuzz/fuzz_sample). Fast DDS drops a sample whose
+/// deserialize() returns false.
+template <class Generated>
+class CheckedPubSubType final : public Generated {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    try {
+      return Generated::deserialize(payload, data);
+    } catch (const eprosima::fastcdr::exception::Exception&) {
+      return false;
+    }
+  }
+};
+
+/// TopicTypeSupport<T>::PubSubType is the fastddsgen TopicDataType of T (checked, above).
 template <class T>
 struct TopicTypeSupport;
 
-#define FDISIM_TOPIC_TYPE(T, PUBSUB) \
-  template <>                        \
-  struct TopicTypeSupport<T> {       \
-    using PubSubType = PUBSUB;       \
+#define FDISIM_TOPIC_TYPE(T, PUBSUB)              \
+  template <>                                     \
+  struct TopicTypeSupport<T> {                    \
+    using PubSubType = CheckedPubSubType<PUBSUB>; \
   }
 
 FDISIM_TOPIC_TYPE(msg::AircraftState, msg::AircraftStatePubSubType);

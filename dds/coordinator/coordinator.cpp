@@ -34,6 +34,7 @@
 #include "dds/control.h"
 #include "dds/coordinator/heartbeat.h"
 #include "dds/coordinator/ledger.h"
+#include "dds/type_support.h"
 #include "dds/wiring.h"
 #include "fdisim_ctlPubSubTypes.h"
 #include "fdisim_run_controlPubSubTypes.h"
@@ -179,8 +180,8 @@ class Coordinator {
     sq.partition().push_back(dds::partition_of(o_.run).c_str());
     fd::Publisher* pub = participant_->create_publisher(pq);
     fd::Subscriber* sub = participant_->create_subscriber(sq);
-    fd::TypeSupport report_type(new ctl::ReportPubSubType());
-    fd::TypeSupport grant_type(new ctl::GrantPubSubType());
+    fd::TypeSupport report_type(new dds::CheckedPubSubType<ctl::ReportPubSubType>());
+    fd::TypeSupport grant_type(new dds::CheckedPubSubType<ctl::GrantPubSubType>());
     report_type.register_type(participant_);
     grant_type.register_type(participant_);
     fd::Topic* rt = participant_->create_topic(dds::kReportTopic, report_type.get_type_name(),
@@ -191,8 +192,8 @@ class Coordinator {
     reader_ = sub->create_datareader(rt, dds::report_reader_qos(), listener_.get());
     writer_ = pub->create_datawriter(gt, dds::grant_writer_qos());
     if (!reader_ || !writer_) throw std::runtime_error("cannot create the coordinator's endpoints");
-    fd::TypeSupport command_type(new ctl::CommandPubSubType());
-    fd::TypeSupport ack_type(new ctl::CommandAckPubSubType());
+    fd::TypeSupport command_type(new dds::CheckedPubSubType<ctl::CommandPubSubType>());
+    fd::TypeSupport ack_type(new dds::CheckedPubSubType<ctl::CommandAckPubSubType>());
     command_type.register_type(participant_);
     ack_type.register_type(participant_);
     fd::Topic* ct = participant_->create_topic(dds::kCtlCommandTopic, command_type.get_type_name(),

@@ -2,6 +2,7 @@
 # The multi-process runtime: coordinator book-keeping (no DDS) and launched runs (processes).
 fdisim_add_test(dds_ledger SOURCES test_ledger.cpp LIBS fdisim_dds LABELS "dds;unit")
 fdisim_add_test(dds_domain_claim SOURCES test_domain_claim.cpp LIBS fdisim_dds LABELS "dds;unit")
+fdisim_add_test(dds_type_support SOURCES test_type_support.cpp LIBS fdisim_dds LABELS "dds;unit")
 fdisim_add_test(dds_heartbeat SOURCES test_heartbeat.cpp LIBS fdisim_dds LABELS "dds;unit")
 fdisim_add_test(dds_launch SOURCES test_launch.cpp process_fixture.cpp
   LIBS fdisim_dds nlohmann_json::nlohmann_json LABELS dds)
