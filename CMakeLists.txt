@@ -11,6 +11,18 @@ endif()
 
 option(FDISIM_BUILD_TESTS "Build the test suite" ON)
 option(FDISIM_BUILD_PROBES "Build the research probe programs beside the tests" OFF)
+# libFuzzer targets of the readers and the sample intake (tests/fuzz, tools/run-fuzzers): a
+# separate Clang build tree, every target instrumented for coverage, ASan and UBSan.
+option(FDISIM_FUZZ "Build the libFuzzer targets (Clang only; tests/fuzz)" OFF)
+if(FDISIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FDISIM_FUZZ needs Clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  # -O1 -gline-tables-only: the build is part of CI's time; line tables suffice for reports.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -O1 -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)
@@ -44,4 +56,7 @@ if(FDISIM_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(Catch)
   add_subdirectory(tests)
+endif()
+if(FDISIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

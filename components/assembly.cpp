@@ -156,7 +156,7 @@ std::unique_ptr<runtime::Component> make_autopilot(const config::Scenario& s,
                                                    const BuildContext& context) {
   std::optional<components::AutopilotComponent::Reconfiguration> reconfiguration;
   if (s.autopilot.reconfigure) {
-    reconfiguration.emplace();
+    reconfiguration = components::AutopilotComponent::Reconfiguration{};  // Clang 14: not emplace()
     reconfiguration->membership = context.membership;
     if (!s.diagnosers.empty()) {
       for (const DiagnoserNames& d : names_of(s, context)) {

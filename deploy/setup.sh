@@ -20,6 +20,8 @@ packages=(
   sqlite3                  # querying campaign databases by hand (docs/CAMPAIGNS.md)
   python3                  # tools/check-fingerprints (the scenario_fingerprints test)
   clang-format             # tools/check-format (./tools/run-tests checks the tree is formatted)
+  clang                    # tools/run-fuzzers: the libFuzzer targets (tests/fuzz) need Clang
+  libclang-rt-14-dev       # libFuzzer, ASan and UBSan runtimes (-fsanitize=fuzzer); --no-install-recommends skips it
 )
 
 missing=()
