@@ -9,10 +9,13 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <sstream>
 #include <system_error>
 #include <utility>
 
 #include <sys/stat.h>
+
+#include <yaml-cpp/eventhandler.h>
 
 namespace fdisim::config {
 namespace {
@@ -101,6 +104,27 @@ void check_config_file(const std::string& path) {
   }
 }
 
+namespace {
+
+// Where each document starts (YAML::Parser's events; the nodes themselves are not built).
+struct DocumentStarts final : YAML::EventHandler {
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
 YAML::Node read_yaml_file(const std::string& path) {
   check_config_file(path);
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
@@ -120,19 +144,35 @@ YAML::Node read_yaml_file(const std::string& path) {
     throw ConfigError(path, std::string("cannot read file: ") + std::strerror(errno));
   }
 
-  std::vector<YAML::Node> documents;
+  // Documents are counted up to two, never all: yaml-cpp 0.7's LoadAll loops for ever,
+  // allocating an empty document each turn, on a ',' outside a flow collection at the top level
+  // (a file that is just ",", or "{a: 1},"): its parser starts a document there without taking
+  // the token (found by tests/fuzz/fuzz_aircraft). Such a second document starts at the ','
+  // (or where the first one did).
+  DocumentStarts starts;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+    }
+    if (starts.marks.size() == 1) document = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(path, one_based(e.mark.line), one_based(e.mark.column), "",
                       "YAML syntax error: " + e.msg);
   }
-  if (documents.empty()) throw ConfigError(path, "the file is empty (expected a map of keys)");
-  if (documents.size() > 1) {
-    throw ConfigError(path,
-                      "expected one YAML document, found " + std::to_string(documents.size()));
+  if (starts.marks.empty()) throw ConfigError(path, "the file is empty (expected a map of keys)");
+  if (starts.marks.size() > 1) {
+    const YAML::Mark& second = starts.marks[1];
+    const auto at = static_cast<std::size_t>(second.pos);
+    if (second.pos == starts.marks[0].pos || (at < text.size() && text[at] == ',')) {
+      throw ConfigError(path, one_based(second.line), one_based(second.column), "",
+                        "YAML syntax error: a ',' outside a flow collection ([...] or {...})");
+    }
+    throw ConfigError(path, one_based(second.line), one_based(second.column), "",
+                      "expected one YAML document, found a second one here");
   }
-  return documents.front();
+  return document;
 }
 
 // ---- Bounds ----

@@ -2,7 +2,10 @@
 // The strict reader on its own, over YAML text held in the test.
 #include <catch2/catch.hpp>
 
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <string>
@@ -165,4 +168,47 @@ SCENARIO("only regular files of a sane size are read as configuration (issue 24)
       "s.yaml", "name: s\naircraft: pipe.yaml\nduration_s: 1\nseed: 1\ncomponents: {plant: {}}\n");
   CHECK_THROWS_WITH(fdisim::config::load_scenario(scenario),
                     Catch::Contains("s.yaml:2:") && Catch::Contains("found a FIFO"));
+}
+
+namespace {
+
+// read_yaml_file(path) in a child process bounded to 5 s and 1 GiB: 0 when it throws a
+// ConfigError whose text holds `expected`, else 1 (another outcome), 2 (no error) or the signal
+// that ended it (SIGALRM: a hang; the loop it replaced also allocated without limit).
+int bounded_read(const std::string& path, const std::string& expected) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::alarm(5);
+    const rlimit memory{1ul << 30, 1ul << 30};
+    ::setrlimit(RLIMIT_AS, &memory);
+    try {
+      (void)fdisim::config::read_yaml_file(path);
+      ::_exit(2);
+    } catch (const ConfigError& e) {
+      ::_exit(std::string(e.what()).find(expected) != std::string::npos ? 0 : 1);
+    } catch (...) {
+      ::_exit(1);
+    }
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 100 + WTERMSIG(status);
+}
+
+}  // namespace
+
+SCENARIO("a ',' at the top level is a syntax error, not a hang (tests/fuzz/fuzz_aircraft)") {
+  fdisim::testing::TempDir dir("comma");
+  // The fuzzer's input reduced: yaml-cpp's LoadAll looped for ever on each of these.
+  CHECK(bounded_read(dir.write("comma.yaml", ","), "comma.yaml:1:1: YAML syntax error: a ','") ==
+        0);
+  CHECK(bounded_read(dir.write("after-map.yaml", "{a: 1},\n"),
+                     "after-map.yaml:1:7: YAML syntax error: a ','") == 0);
+  // Still refused as before: two documents, an empty file.
+  CHECK(bounded_read(dir.write("two.yaml", "a: 1\n---\nb: 2\n"),
+                     "expected one YAML document, found a second one here") == 0);
+  CHECK(bounded_read(dir.write("empty.yaml", "# nothing\n"), "the file is empty") == 0);
+  // And one document reads.
+  const YAML::Node node = fdisim::config::read_yaml_file(dir.write("one.yaml", "a: 1\n"));
+  CHECK(node["a"].as<int>() == 1);
 }

@@ -78,13 +78,11 @@ void intake(const std::uint8_t* data, std::size_t size, Consume&& consume) {
 void one_input(std::uint8_t kind, const Shape& shape, const std::uint8_t* p, std::size_t n) {
   switch (kind % 13) {
     case 0:  // sensors' input: the plant's state
-      intake<msg::AircraftState>(p, n, [](const auto& s) {
-        g_sink = convert::truth_from_msg(s).air.airspeed_mps;
-      });
+      intake<msg::AircraftState>(
+          p, n, [](const auto& s) { g_sink = convert::truth_from_msg(s).air.airspeed_mps; });
       break;
     case 1:  // diagnoser's input: deflections
-      intake<msg::SurfaceDeflections>(p, n,
-                                                                         [](const auto&) {});
+      intake<msg::SurfaceDeflections>(p, n, [](const auto&) {});
       break;
     case 2:  // plant's input: the autopilot's commands
       intake<msg::ActuatorCommands>(p, n, [&](const auto& c) {
@@ -121,9 +119,8 @@ void one_input(std::uint8_t kind, const Shape& shape, const std::uint8_t* p, std
       });
       break;
     case 10:  // plant's input: a diagnoser's excitation
-      intake<msg::Excitation>(p, n, [&](const auto& e) {
-        (void)components::first_invalid_field(e, shape.surfaces);
-      });
+      intake<msg::Excitation>(
+          p, n, [&](const auto& e) { (void)components::first_invalid_field(e, shape.surfaces); });
       break;
     case 11: {  // coordinator's input: a member's report
       ctl::Report r;
