@@ -23,6 +23,7 @@
 #include "dds/dds_ports.h"
 #include "dds/scenario_check.h"
 #include "dds/transport_options.h"
+#include "dds/type_support.h"
 #include "dds/wiring.h"
 #include "fdisim_run_controlPubSubTypes.h"
 
@@ -159,8 +160,8 @@ class Member {
     sq.partition().push_back(partition_of(options_.run).c_str());
     fd::Publisher* pub = participant_->create_publisher(pq);
     fd::Subscriber* sub = participant_->create_subscriber(sq);
-    fd::TypeSupport report_type(new ctl::ReportPubSubType());
-    fd::TypeSupport grant_type(new ctl::GrantPubSubType());
+    fd::TypeSupport report_type(new CheckedPubSubType<ctl::ReportPubSubType>());
+    fd::TypeSupport grant_type(new CheckedPubSubType<ctl::GrantPubSubType>());
     report_type.register_type(participant_);
     grant_type.register_type(participant_);
     fd::Topic* report_topic = participant_->create_topic(kReportTopic, report_type.get_type_name(),
@@ -174,7 +175,7 @@ class Member {
         std::make_unique<GrantListener>(&inbox_, &grant_, run_id_, options_.run.token);
     grant_reader_ = sub->create_datareader(grant_topic, grant_reader_qos(), grant_listener_.get());
     if (!report_writer_ || !grant_reader_) throw std::runtime_error("DDS control endpoints failed");
-    fd::TypeSupport scenario_type(new ctl::ResolvedScenarioPubSubType());
+    fd::TypeSupport scenario_type(new CheckedPubSubType<ctl::ResolvedScenarioPubSubType>());
     scenario_type.register_type(participant_);
     fd::Topic* scenario_topic = participant_->create_topic(
         kScenarioTopic, scenario_type.get_type_name(), fd::TOPIC_QOS_DEFAULT);

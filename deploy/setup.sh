@@ -29,6 +29,8 @@ packages=(
   libcpp-httplib-dev       # `fdisim view`, --view: the live view's HTTP server (docs/VIEW.md)
   chromium                 # the view's page tests, headless (tests/view)
   curl                     # the view's API test (tests/view)
+  clang                    # tools/run-fuzzers: the libFuzzer targets (tests/fuzz) need Clang
+  libclang-rt-14-dev       # libFuzzer, ASan and UBSan runtimes (-fsanitize=fuzzer); --no-install-recommends skips it
 )
 # The page's plotting library comes from npm; the machine's Node.js is used when there is one.
 if ! command -v npm >/dev/null; then packages+=(nodejs npm); fi

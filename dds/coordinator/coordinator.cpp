@@ -36,6 +36,7 @@
 #include "dds/coordinator/ledger.h"
 #include "dds/scenario_check.h"
 #include "dds/transport_options.h"
+#include "dds/type_support.h"
 #include "dds/wiring.h"
 #include "fdisim_ctlPubSubTypes.h"
 #include "fdisim_run_controlPubSubTypes.h"
@@ -190,8 +191,8 @@ class Coordinator {
     sq.partition().push_back(dds::partition_of(o_.run).c_str());
     fd::Publisher* pub = participant_->create_publisher(pq);
     fd::Subscriber* sub = participant_->create_subscriber(sq);
-    fd::TypeSupport report_type(new ctl::ReportPubSubType());
-    fd::TypeSupport grant_type(new ctl::GrantPubSubType());
+    fd::TypeSupport report_type(new dds::CheckedPubSubType<ctl::ReportPubSubType>());
+    fd::TypeSupport grant_type(new dds::CheckedPubSubType<ctl::GrantPubSubType>());
     report_type.register_type(participant_);
     grant_type.register_type(participant_);
     fd::Topic* rt = participant_->create_topic(dds::kReportTopic, report_type.get_type_name(),
@@ -202,8 +203,8 @@ class Coordinator {
     reader_ = sub->create_datareader(rt, dds::report_reader_qos(), listener_.get());
     writer_ = pub->create_datawriter(gt, dds::grant_writer_qos());
     if (!reader_ || !writer_) throw std::runtime_error("cannot create the coordinator's endpoints");
-    fd::TypeSupport command_type(new ctl::CommandPubSubType());
-    fd::TypeSupport ack_type(new ctl::CommandAckPubSubType());
+    fd::TypeSupport command_type(new dds::CheckedPubSubType<ctl::CommandPubSubType>());
+    fd::TypeSupport ack_type(new dds::CheckedPubSubType<ctl::CommandAckPubSubType>());
     command_type.register_type(participant_);
     ack_type.register_type(participant_);
     fd::Topic* ct = participant_->create_topic(dds::kCtlCommandTopic, command_type.get_type_name(),
@@ -216,7 +217,7 @@ class Coordinator {
     if (!command_reader_ || !ack_writer_)
       throw std::runtime_error("cannot create the ctl endpoints");
     // The text the run id hashes, for a member whose own run id differs (it names the key).
-    fd::TypeSupport scenario_type(new ctl::ResolvedScenarioPubSubType());
+    fd::TypeSupport scenario_type(new dds::CheckedPubSubType<ctl::ResolvedScenarioPubSubType>());
     scenario_type.register_type(participant_);
     fd::Topic* st = participant_->create_topic(dds::kScenarioTopic, scenario_type.get_type_name(),
                                                fd::TOPIC_QOS_DEFAULT);
