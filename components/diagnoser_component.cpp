@@ -121,16 +121,19 @@ void DiagnoserComponent::step(std::int64_t k) {
   const msg::ActuatorCommands* c = commands_in_.at(k);
   o.has_commands = c != nullptr;
   if (c) {
-    o.command_rad.resize(c->count());
-    for (int i = 0; i < c->count(); ++i)
-      o.command_rad[i] = c->command_rad()[static_cast<std::size_t>(i)];
+    const int n =
+        components::checked_count(c->count(), c->command_rad().size(), "actuator_commands");
+    o.command_rad.resize(n);
+    for (int i = 0; i < n; ++i) o.command_rad[i] = c->command_rad()[static_cast<std::size_t>(i)];
     o.throttle_cmd = c->throttle_cmd();
   }
   const msg::SurfaceDeflections* d = surfaces_in_.at(k);
   o.has_deflections = d != nullptr;
   if (d) {
-    o.deflection_rad.resize(d->count());
-    for (int i = 0; i < d->count(); ++i)
+    const int n =
+        components::checked_count(d->count(), d->deflection_rad().size(), "surface_deflections");
+    o.deflection_rad.resize(n);
+    for (int i = 0; i < n; ++i)
       o.deflection_rad[i] = d->deflection_rad()[static_cast<std::size_t>(i)];
     o.throttle = d->throttle();
   }

@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include "components/sample_checks.h"
+
 namespace fdisim::convert {
 
 static_assert(model::kMaxSurfaces == msg::MAX_SURFACES, "idl and plant disagree on surfaces");
@@ -154,9 +156,9 @@ control::AutopilotMeasurement measurement_from_msg(const msg::SensorReadings& r)
 
 plant::AircraftPlant::Input plant_input_from_msg(const msg::ActuatorCommands& c) {
   plant::AircraftPlant::Input in;
-  in.command_rad.resize(c.count());
-  for (int i = 0; i < c.count(); ++i)
-    in.command_rad[i] = c.command_rad()[static_cast<std::size_t>(i)];
+  const int n = components::checked_count(c.count(), c.command_rad().size(), "actuator_commands");
+  in.command_rad.resize(n);
+  for (int i = 0; i < n; ++i) in.command_rad[i] = c.command_rad()[static_cast<std::size_t>(i)];
   in.throttle_cmd = c.throttle_cmd();
   return in;
 }

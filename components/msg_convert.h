@@ -26,6 +26,8 @@ void to_msg(const model::WindSample& wind, msg::Wind& out);
 /// The truth a sensor suite needs, rebuilt from the plant's AircraftState sample.
 plant::AircraftPlant::Output truth_from_msg(const msg::AircraftState& state);
 control::AutopilotMeasurement measurement_from_msg(const msg::SensorReadings& readings);
+/// Throws std::invalid_argument for a count beyond the sample's array (only a forged or corrupt
+/// sample has one: every member checks its own outputs before it publishes them).
 plant::AircraftPlant::Input plant_input_from_msg(const msg::ActuatorCommands& command);
 
 }  // namespace fdisim::convert

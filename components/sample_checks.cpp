@@ -43,6 +43,14 @@ std::string first_invalid_field(const msg::RedundantSensorReadings& r) {
   return first_not_finite("value", r.value(), r.count());
 }
 
+int checked_count(unsigned count, std::size_t capacity, const char* what) {
+  if (count > capacity) {
+    throw std::invalid_argument(std::string(what) + ": count " + std::to_string(count) +
+                                " beyond its array of " + std::to_string(capacity));
+  }
+  return static_cast<int>(count);
+}
+
 std::string first_invalid_field(const msg::ActuatorCommands& c, const CommandLimits& limits,
                                 const std::vector<int>& used) {
   const std::size_t n = limits.min_rad.size();

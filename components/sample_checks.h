@@ -28,6 +28,11 @@ struct CommandLimits {
 /// One command per surface, each finite and within the surface's travel (the producers clamp
 /// to it), throttle within [0, 1]; `used` lists the surfaces the producer commands (all when
 /// empty).
+/// `count`, or std::invalid_argument naming `what` when it exceeds the `capacity` of the
+/// sample's fixed-size IDL array: a consumer never reads past it (only a forged or corrupt
+/// sample has such a count; every member checks its own outputs before publishing them).
+int checked_count(unsigned count, std::size_t capacity, const char* what);
+
 std::string first_invalid_field(const msg::ActuatorCommands& c, const CommandLimits& limits,
                                 const std::vector<int>& used = {});
 

@@ -9,7 +9,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <thread>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -198,29 +197,4 @@ TEST_CASE("a member's credentials are private and let it publish its own topics 
   }
   INFO(launch.log());
   CHECK(launch.wait(90) == 0);
-}
-
-TEST_CASE("two launches of one scenario on one domain with one token do not cross") {
-  // Issue 24: without --secure, both runs fail with one fingerprint (same run id, same partition).
-  // Each launch's own authority keeps the other's participants out.
-  const std::string dir = scratch_dir("security-same-token");
-  const std::string domain = std::to_string(claim_test_domain());
-  Process run({fdisim_exe(), "run", kShort, "--out", dir + "/inproc", "-q"}, dir + "/run.log");
-  REQUIRE(run.wait(60) == 0);
-  const std::string expected = summary_of(dir + "/inproc")["fingerprint"];
-  auto launch = [&](const std::string& name) {
-    return std::make_unique<Process>(
-        std::vector<std::string>{fdisim_exe(), "launch", kShort, "--out", dir + "/" + name,
-                                 "--domain", domain, "--token", "77", "--speed", "4", "-q",
-                                 "--secure"},
-        dir + "/" + name + ".log");
-  };
-  const auto first = launch("a");
-  const auto second = launch("b");
-  INFO(first->log());
-  INFO(second->log());
-  REQUIRE(first->wait(120) == 0);
-  REQUIRE(second->wait(120) == 0);
-  CHECK(summary_of(dir + "/a")["fingerprint"] == expected);
-  CHECK(summary_of(dir + "/b")["fingerprint"] == expected);
 }

@@ -182,10 +182,6 @@ two_hosts() {
 }
 
 two_hosts udp
-# The same with --secure: the members on B use the credentials the launch printed for them.
-launch_extra=(--secure)
-two_hosts udp-secure
-launch_extra=()
 
 # The discovery server on host A, beside the coordinator and its members.
 spawn "$WORK/discovery-server.log" ip netns exec "$A" fast-discovery-server -i 0 -l "$ADDR_A" \

@@ -6,10 +6,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "components/msg_convert.h"
 #include "components/sample_checks.h"
 
 using Catch::Matchers::Contains;
 using namespace fdisim;
+using components::checked_count;
 using components::first_invalid_field;
 
 namespace {
@@ -123,4 +125,16 @@ SCENARIO("a problem ends the run naming the component, the step and the topic") 
   CHECK_THROWS_WITH(components::require_sound("autopilot", 12, "actuator_commands",
                                               "command_rad[1] = nan (not finite)"),
                     "autopilot: step 12: actuator_commands: command_rad[1] = nan (not finite)");
+}
+
+SCENARIO("a consumer never reads past a sample's fixed-size array, whatever its count says") {
+  // Found by reading after the fuzzing of issue 24: the plant and the diagnosers looped to the
+  // received count over a 12-entry array.
+  msg::ActuatorCommands c;
+  CHECK(checked_count(12, c.command_rad().size(), "actuator_commands") == 12);
+  CHECK(checked_count(0, c.command_rad().size(), "actuator_commands") == 0);
+  CHECK_THROWS_WITH(checked_count(13, c.command_rad().size(), "actuator_commands"),
+                    "actuator_commands: count 13 beyond its array of 12");
+  c.count(40);
+  CHECK_THROWS_AS(fdisim::convert::plant_input_from_msg(c), std::invalid_argument);
 }
