@@ -91,6 +91,7 @@ Launched launch_once(const std::string& scenario, dds::Transport t, bool secure,
   o.transport = t;
   o.window = window;
   o.secure = secure;
+  if (secure) o.join_timeout_s = 60;  // as `fdisim launch --secure` (docs/SECURITY.md)
   Launched l;
   const launch::Result r = launch::run(o);
   l.code = r.exit_code;
