@@ -6,7 +6,6 @@
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -14,39 +13,9 @@
 
 #include "dds/launch/shm_cleanup.h"
 #include "tests/dds/process_fixture.h"
+#include "tests/examples/external_run.h"
 
 using namespace fdisim::testing;
-
-namespace {
-
-const std::string kScenario = source_path("examples/external_diagnoser/scenario.yaml");
-
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in);
-  return nlohmann::json::parse(in);
-}
-
-/// One launched run with `external` (its own options appended) started beside it.
-nlohmann::json launched_run(const std::string& dir, const std::string& token, int domain,
-                            std::vector<std::string> external_args) {
-  Process launch({fdisim_exe(), "launch", kScenario, "--out", dir + "/run", "--domain",
-                  std::to_string(domain), "--token", token, "-q"},
-                 dir + "/launch.log");
-  const std::vector<std::string> run_args{
-      "--domain", std::to_string(domain), "--token", token, "--last-step",
-      "4000",     "--rate-divider",       "4"};
-  external_args.insert(external_args.end(), run_args.begin(), run_args.end());
-  Process external(external_args, dir + "/external.log");
-  INFO(launch.log());
-  INFO(external.log());
-  REQUIRE(external.wait(120) == 0);
-  REQUIRE(launch.wait(60) == 0);
-  CHECK(processes_with_arg("--token", token).empty());
-  return read_json(dir + "/run/summary.json");
-}
-
-}  // namespace
 
 TEST_CASE("a Cyclone DDS diagnoser in C joins a launched run, is scored, and matches the C++ one") {
   const auto shm = fdisim::launch::fastdds_shm_files();
@@ -54,7 +23,7 @@ TEST_CASE("a Cyclone DDS diagnoser in C joins a launched run, is scored, and mat
   const std::string dir = scratch_dir("cyclone-diagnoser");
   const int domain = claim_test_domain();
   const nlohmann::json cyclone =
-      launched_run(dir + "/cyclone", token, domain, {FDISIM_CYCLONE_DIAGNOSER});
+      launched_external_run(dir + "/cyclone", token, domain, {FDISIM_CYCLONE_DIAGNOSER});
   CHECK(cyclone["verdict"] == "ok");
   CHECK(cyclone["steps"] == 4000);
   const nlohmann::json d = cyclone["diagnosis"]["ext"];
@@ -63,7 +32,7 @@ TEST_CASE("a Cyclone DDS diagnoser in C joins a launched run, is scored, and mat
   CHECK(d["faults"][0]["isolated_as"] == "p");
   CHECK(d["faults"][0]["isolation_correct"] == true);
 
-  const nlohmann::json fast_dds = launched_run(
+  const nlohmann::json fast_dds = launched_external_run(
       dir + "/fastdds", token + "4", domain,
       {FDISIM_EXTERNAL_DIAGNOSER, "--profile", source_path("deploy/dds/localhost.xml")});
   CHECK(fast_dds["verdict"] == "ok");

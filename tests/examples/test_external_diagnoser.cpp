@@ -6,45 +6,22 @@
 
 #include <unistd.h>
 #include <filesystem>
-#include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "dds/launch/shm_cleanup.h"
 #include "tests/dds/process_fixture.h"
+#include "tests/examples/external_run.h"
 
 using namespace fdisim::testing;
 
 namespace {
 
 const std::string kScenario = source_path("examples/external_diagnoser/scenario.yaml");
-
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in);
-  return nlohmann::json::parse(in);
-}
-
-/// One launched run with the external process started beside it; returns the summary.
-nlohmann::json launched_run(const std::string& dir, const std::string& token, int domain) {
-  std::filesystem::create_directories(dir);  // for the logs
-  Process launch({fdisim_exe(), "launch", kScenario, "--out", dir + "/run", "--domain",
-                  std::to_string(domain), "--token", token, "-q"},
-                 dir + "/launch.log");
-  // The launch makes the credentials before it starts anyone: wait for its line.
-  REQUIRE(wait_for_log(launch, "ext is an external diagnoser", 30));
-  Process external({FDISIM_EXTERNAL_DIAGNOSER, "--domain", std::to_string(domain), "--token", token,
-                    "--last-step", "4000", "--rate-divider", "4", "--profile",
-                    source_path("deploy/dds/localhost.xml")},
-                   dir + "/external.log");
-  INFO(launch.log());
-  INFO(external.log());
-  REQUIRE(external.wait(120) == 0);
-  REQUIRE(launch.wait(60) == 0);
-  CHECK(processes_with_arg("--token", token).empty());
-  return read_json(dir + "/run/summary.json");
-}
+const std::vector<std::string> kExternal{FDISIM_EXTERNAL_DIAGNOSER, "--profile",
+                                         source_path("deploy/dds/localhost.xml")};
 
 }  // namespace
 
@@ -53,7 +30,7 @@ TEST_CASE("an external diagnoser built from the IDL alone joins a launched run a
   const std::string token = std::to_string(::getpid()) + "1";
   const std::string dir = scratch_dir("external-diagnoser");
   const int domain = claim_test_domain();
-  const nlohmann::json first = launched_run(dir + "/1", token, domain);
+  const nlohmann::json first = launched_external_run(dir + "/1", token, domain, kExternal);
   CHECK(first["verdict"] == "ok");
   CHECK(first["steps"] == 4000);
   const nlohmann::json d = first["diagnosis"]["ext"];
@@ -67,7 +44,7 @@ TEST_CASE("an external diagnoser built from the IDL alone joins a launched run a
 
   // The same domain again, right after the first run's participants exited (this once hung
   // about 1 in 10 repeats: a lock-order deadlock in the members' start-up, now fixed).
-  const nlohmann::json second = launched_run(dir + "/2", token + "2", domain);
+  const nlohmann::json second = launched_external_run(dir + "/2", token + "2", domain, kExternal);
   CHECK(second["fingerprint"] == first["fingerprint"]);
   CHECK(stale_shm(shm).empty());
 }
